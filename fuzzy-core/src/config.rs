@@ -1,0 +1,483 @@
+//! Configuration checks, run once when an engine is built.
+//!
+//! The checks are `const fn`s, so an invalid engine in a `const` item fails to compile, and the
+//! same code gives run-time callers a [`ConfigError`] that names the place. Stable Rust cannot
+//! call trait methods in a `const fn`, so each number type gets its constructors from one macro
+//! that converts parameters to `f64` and hands them to the shared checks below.
+
+use crate::defuzz::Defuzz;
+use crate::engine::{NoFire, RuleBase};
+use crate::error::{ConfigError, ErrorKind, Place};
+use crate::mamdani::{Mamdani, Ops, Options};
+use crate::mf::Mf;
+use crate::name::Name;
+use crate::num::Math;
+use crate::rule::{Literal, Rule};
+use crate::sugeno::{Crisp, Sugeno, SugenoOptions, SugenoOutput};
+use crate::variable::Variable;
+
+const fn finite(x: f64) -> bool {
+    x.is_finite()
+}
+
+/// The checks of one shape, on its parameters as `f64`.
+const fn check_mf(mf: &Mf<f64>, math: bool) -> Result<(), ErrorKind> {
+    let (p, n) = match *mf {
+        Mf::Triangle { a, b, c } | Mf::Bell { a, b, c } => ([a, b, c, 0.0], 3),
+        Mf::Trapezoid { a, b, c, d } | Mf::Pi { a, b, c, d } => ([a, b, c, d], 4),
+        Mf::LeftShoulder { b: a, c: b }
+        | Mf::RightShoulder { a, b }
+        | Mf::Rectangle { a, b }
+        | Mf::Gauss { sigma: a, c: b }
+        | Mf::Sigmoid { a, c: b }
+        | Mf::S { a, b }
+        | Mf::Z { a, b } => ([a, b, 0.0, 0.0], 2),
+        Mf::Singleton { c } => ([c, 0.0, 0.0, 0.0], 1),
+        Mf::Gauss2 { sigma1: a, c1: b, sigma2: c, c2: d }
+        | Mf::DiffSigmoid { a1: a, c1: b, a2: c, c2: d }
+        | Mf::ProdSigmoid { a1: a, c1: b, a2: c, c2: d } => ([a, b, c, d], 4),
+    };
+    let mut i = 0;
+    while i < n {
+        if !finite(p[i]) {
+            return Err(ErrorKind::NonFinite);
+        }
+        i += 1;
+    }
+    let ordered = match *mf {
+        Mf::Triangle { a, b, c } => a <= b && b <= c,
+        Mf::Trapezoid { a, b, c, d } => a <= b && b <= c && c <= d,
+        Mf::LeftShoulder { b, c } => b <= c,
+        Mf::RightShoulder { a, b } | Mf::Rectangle { a, b } => a <= b,
+        _ => true,
+    };
+    if !ordered {
+        return Err(ErrorKind::Unordered);
+    }
+    let zero_width = match *mf {
+        Mf::Gauss { sigma, .. } => sigma == 0.0,
+        Mf::Gauss2 { sigma1, sigma2, .. } => sigma1 == 0.0 || sigma2 == 0.0,
+        Mf::Bell { a, .. } => a == 0.0,
+        _ => false,
+    };
+    if zero_width {
+        return Err(ErrorKind::ZeroWidth);
+    }
+    if !math && !mf.is_piecewise_linear() {
+        return Err(ErrorKind::NeedsMathBackend);
+    }
+    Ok(())
+}
+
+const fn check_range(lo: f64, hi: f64) -> Result<(), ErrorKind> {
+    if !finite(lo) || !finite(hi) {
+        Err(ErrorKind::NonFinite)
+    } else if lo >= hi {
+        Err(ErrorKind::EmptyRange)
+    } else {
+        Ok(())
+    }
+}
+
+const fn check_count(n: usize, capacity: usize) -> Result<(), ErrorKind> {
+    if n == 0 || n > capacity { Err(ErrorKind::BadCount) } else { Ok(()) }
+}
+
+const fn check_terms(n: usize, capacity: usize) -> Result<(), ErrorKind> {
+    if n == 0 {
+        Err(ErrorKind::NoTerms)
+    } else if n > capacity {
+        Err(ErrorKind::TooManyTerms)
+    } else {
+        Ok(())
+    }
+}
+
+/// A literal refers to an existing term (or is `Any`); past `n_vars` only `Any` is allowed.
+const fn check_literal(lit: Literal, var: usize, n_vars: usize, n_terms: usize) -> bool {
+    match lit {
+        Literal::Any => true,
+        Literal::Is(t) | Literal::Not(t) => var < n_vars && (t as usize) < n_terms,
+    }
+}
+
+/// The index checks of one rule (no arithmetic on `T`, so one generic `const fn`).
+const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usize>(
+    rule: &Rule<T, NI, NO>,
+    inputs: &[Variable<T, NT>; NI],
+    n_inputs: usize,
+    out_terms: &[usize; NO],
+    n_outputs: usize,
+    sugeno: bool,
+) -> Result<(), ErrorKind> {
+    let mut i = 0;
+    while i < NI {
+        let n_terms = if i < n_inputs { inputs[i].n_terms } else { 0 };
+        if !check_literal(rule.antecedent[i], i, n_inputs, n_terms) {
+            return Err(ErrorKind::NoSuchTerm);
+        }
+        i += 1;
+    }
+    let mut any = false;
+    let mut o = 0;
+    while o < NO {
+        let lit = rule.consequent[o];
+        if !check_literal(lit, o, n_outputs, out_terms[o]) {
+            return Err(ErrorKind::NoSuchTerm);
+        }
+        if sugeno && matches!(lit, Literal::Not(_)) {
+            return Err(ErrorKind::NegatedSugenoConsequent);
+        }
+        any = any || !matches!(lit, Literal::Any);
+        o += 1;
+    }
+    if any { Ok(()) } else { Err(ErrorKind::NoConsequent) }
+}
+
+const fn at_input(index: usize, term: Option<usize>, variable: Name, term_name: Name, kind: ErrorKind) -> ConfigError {
+    ConfigError { place: Place::Input { index, term }, variable, term: term_name, kind }
+}
+
+const fn at_output(index: usize, term: Option<usize>, variable: Name, term_name: Name, kind: ErrorKind) -> ConfigError {
+    ConfigError { place: Place::Output { index, term }, variable, term: term_name, kind }
+}
+
+/// The constructors and checks of every engine for one number type; `$key` converts a value
+/// of it to `f64` in a `const fn`.
+macro_rules! impl_config {
+    ($t:ty, $key:path) => {
+        impl Mf<$t> {
+            const fn key(&self) -> Mf<f64> {
+                match *self {
+                    Mf::Triangle { a, b, c } => Mf::Triangle { a: $key(a), b: $key(b), c: $key(c) },
+                    Mf::Trapezoid { a, b, c, d } => {
+                        Mf::Trapezoid { a: $key(a), b: $key(b), c: $key(c), d: $key(d) }
+                    }
+                    Mf::LeftShoulder { b, c } => Mf::LeftShoulder { b: $key(b), c: $key(c) },
+                    Mf::RightShoulder { a, b } => Mf::RightShoulder { a: $key(a), b: $key(b) },
+                    Mf::Rectangle { a, b } => Mf::Rectangle { a: $key(a), b: $key(b) },
+                    Mf::Singleton { c } => Mf::Singleton { c: $key(c) },
+                    Mf::Gauss { sigma, c } => Mf::Gauss { sigma: $key(sigma), c: $key(c) },
+                    Mf::Gauss2 { sigma1, c1, sigma2, c2 } => Mf::Gauss2 {
+                        sigma1: $key(sigma1),
+                        c1: $key(c1),
+                        sigma2: $key(sigma2),
+                        c2: $key(c2),
+                    },
+                    Mf::Bell { a, b, c } => Mf::Bell { a: $key(a), b: $key(b), c: $key(c) },
+                    Mf::Sigmoid { a, c } => Mf::Sigmoid { a: $key(a), c: $key(c) },
+                    Mf::DiffSigmoid { a1, c1, a2, c2 } => {
+                        Mf::DiffSigmoid { a1: $key(a1), c1: $key(c1), a2: $key(a2), c2: $key(c2) }
+                    }
+                    Mf::ProdSigmoid { a1, c1, a2, c2 } => {
+                        Mf::ProdSigmoid { a1: $key(a1), c1: $key(c1), a2: $key(a2), c2: $key(c2) }
+                    }
+                    Mf::Pi { a, b, c, d } => Mf::Pi { a: $key(a), b: $key(b), c: $key(c), d: $key(d) },
+                    Mf::S { a, b } => Mf::S { a: $key(a), b: $key(b) },
+                    Mf::Z { a, b } => Mf::Z { a: $key(a), b: $key(b) },
+                }
+            }
+        }
+
+        impl<const NT: usize> Variable<$t, NT> {
+            /// Range, term count and shapes; with `exact`, shapes the exact centroid can use.
+            const fn check(&self, math: bool, exact: bool) -> Result<(), (Option<usize>, ErrorKind)> {
+                if let Err(k) = check_range($key(self.lo), $key(self.hi)) {
+                    return Err((None, k));
+                }
+                if let Err(k) = check_terms(self.n_terms, NT) {
+                    return Err((None, k));
+                }
+                let mut i = 0;
+                while i < self.n_terms {
+                    let mf = &self.terms[i].mf;
+                    if let Err(k) = check_mf(&mf.key(), math) {
+                        return Err((Some(i), k));
+                    }
+                    if exact && !mf.is_piecewise_linear() {
+                        return Err((Some(i), ErrorKind::NotPiecewiseLinear));
+                    }
+                    if exact && matches!(mf, Mf::Singleton { .. }) {
+                        return Err((Some(i), ErrorKind::ZeroArea));
+                    }
+                    i += 1;
+                }
+                Ok(())
+            }
+        }
+
+        impl<const NI: usize, const NT: usize> SugenoOutput<$t, NI, NT> {
+            const fn check(&self) -> Result<(), (Option<usize>, ErrorKind)> {
+                if let Err(k) = check_range($key(self.lo), $key(self.hi)) {
+                    return Err((None, k));
+                }
+                if let Err(k) = check_terms(self.n_terms, NT) {
+                    return Err((None, k));
+                }
+                let mut i = 0;
+                while i < self.n_terms {
+                    let ok = match self.terms[i].f {
+                        Crisp::Constant(c) => finite($key(c)),
+                        Crisp::Linear { coeffs, offset } => {
+                            let mut ok = finite($key(offset));
+                            let mut j = 0;
+                            while j < NI {
+                                ok = ok && finite($key(coeffs[j]));
+                                j += 1;
+                            }
+                            ok
+                        }
+                    };
+                    if !ok {
+                        return Err((Some(i), ErrorKind::NonFinite));
+                    }
+                    i += 1;
+                }
+                Ok(())
+            }
+        }
+
+        impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize>
+            RuleBase<$t, NI, NO, NT, NR>
+        {
+            const fn check(
+                &self,
+                math: bool,
+                out_terms: &[usize; NO],
+                n_outputs: usize,
+                sugeno: bool,
+            ) -> Result<(), ConfigError> {
+                if let Err(k) = check_count(self.n_inputs, NI) {
+                    return Err(ConfigError::engine(k));
+                }
+                if let Err(k) = check_count(self.n_rules, NR) {
+                    return Err(ConfigError::engine(k));
+                }
+                let mut i = 0;
+                while i < self.n_inputs {
+                    let var = &self.inputs[i];
+                    if let Err((term, k)) = var.check(math, false) {
+                        let tn = match term {
+                            Some(t) => var.terms[t].name,
+                            None => Name::EMPTY,
+                        };
+                        return Err(at_input(i, term, var.name, tn, k));
+                    }
+                    i += 1;
+                }
+                let mut r = 0;
+                while r < self.n_rules {
+                    let rule = &self.rules[r];
+                    let w = $key(rule.weight);
+                    if !(w >= 0.0 && w <= 1.0) {
+                        return Err(ConfigError::rule(r, ErrorKind::WeightOutOfRange));
+                    }
+                    if let Err(k) = check_rule_literals(
+                        rule,
+                        &self.inputs,
+                        self.n_inputs,
+                        out_terms,
+                        n_outputs,
+                        sugeno,
+                    ) {
+                        return Err(ConfigError::rule(r, k));
+                    }
+                    r += 1;
+                }
+                Ok(())
+            }
+        }
+
+        const fn check_no_fire<const NO: usize>(
+            no_fire: &[NoFire<$t>; NO],
+            names: &[Name; NO],
+            n_outputs: usize,
+        ) -> Result<(), ConfigError> {
+            let mut o = 0;
+            while o < n_outputs && o < NO {
+                if let NoFire::Value(v) = no_fire[o] {
+                    if !finite($key(v)) {
+                        return Err(at_output(o, None, names[o], Name::EMPTY, ErrorKind::NonFinite));
+                    }
+                }
+                o += 1;
+            }
+            Ok(())
+        }
+
+        impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
+            Mamdani<$t, NI, NO, NT, NR, A, O, I, G, M>
+        where
+            A: Copy,
+            O: Copy,
+            I: Copy,
+            G: Copy,
+            M: Math<$t>,
+        {
+            /// A checked engine, or an error that names the variable, term or rule at fault.
+            pub const fn try_new(
+                inputs: [Variable<$t, NT>; NI],
+                outputs: [Variable<$t, NT>; NO],
+                rules: [Rule<$t, NI, NO>; NR],
+                ops: Ops<A, O, I, G>,
+                options: Options<$t, NO>,
+            ) -> Result<Self, ConfigError> {
+                let engine = Self::assemble(inputs, NI, outputs, NO, rules, NR, ops, options);
+                match engine.check() {
+                    Ok(()) => Ok(engine),
+                    Err(e) => Err(e),
+                }
+            }
+
+            /// A checked engine.
+            ///
+            /// # Panics
+            /// If the configuration is invalid (see [`Mamdani::try_new`]); in a `const` item
+            /// that is a compile error whose message says what is wrong.
+            pub const fn new(
+                inputs: [Variable<$t, NT>; NI],
+                outputs: [Variable<$t, NT>; NO],
+                rules: [Rule<$t, NI, NO>; NR],
+                ops: Ops<A, O, I, G>,
+                options: Options<$t, NO>,
+            ) -> Self {
+                match Self::try_new(inputs, outputs, rules, ops, options) {
+                    Ok(e) => e,
+                    Err(e) => panic!("{}", e.kind.message()),
+                }
+            }
+
+            /// The same engine with other options (defuzzifier, input and no-fire policies),
+            /// checked again.
+            pub const fn with_options(mut self, options: Options<$t, NO>) -> Result<Self, ConfigError> {
+                self.defuzz = options.defuzz;
+                self.base.input_policy = options.inputs;
+                self.no_fire = options.no_fire;
+                match self.check() {
+                    Ok(()) => Ok(self),
+                    Err(e) => Err(e),
+                }
+            }
+
+            /// Every check, on an assembled engine.
+            pub(crate) const fn check(&self) -> Result<(), ConfigError> {
+                if let Err(k) = check_count(self.n_outputs, NO) {
+                    return Err(ConfigError::engine(k));
+                }
+                if let Some(points) = self.defuzz.points() {
+                    if points < 2 {
+                        return Err(ConfigError::engine(ErrorKind::TooFewPoints));
+                    }
+                }
+                let math = <M as Math<$t>>::AVAILABLE;
+                let exact = matches!(self.defuzz, Defuzz::ExactCentroid);
+                let mut out_terms = [0usize; NO];
+                let mut names = [Name::EMPTY; NO];
+                let mut o = 0;
+                while o < self.n_outputs {
+                    let var = &self.outputs[o];
+                    if let Err((term, k)) = var.check(math, exact) {
+                        let tn = match term {
+                            Some(t) => var.terms[t].name,
+                            None => Name::EMPTY,
+                        };
+                        return Err(at_output(o, term, var.name, tn, k));
+                    }
+                    out_terms[o] = var.n_terms;
+                    names[o] = var.name;
+                    o += 1;
+                }
+                if let Err(e) = self.base.check(math, &out_terms, self.n_outputs, false) {
+                    return Err(e);
+                }
+                check_no_fire(&self.no_fire, &names, self.n_outputs)
+            }
+        }
+
+        impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>
+            Sugeno<$t, NI, NO, NT, NR, A, O, M>
+        where
+            A: Copy,
+            O: Copy,
+            M: Math<$t>,
+        {
+            /// A checked engine, or an error that names the variable, term or rule at fault.
+            pub const fn try_new(
+                inputs: [Variable<$t, NT>; NI],
+                outputs: [SugenoOutput<$t, NI, NT>; NO],
+                rules: [Rule<$t, NI, NO>; NR],
+                connectives: (A, O),
+                options: SugenoOptions<$t, NO>,
+            ) -> Result<Self, ConfigError> {
+                let engine =
+                    Self::assemble(inputs, NI, outputs, NO, rules, NR, connectives, options);
+                match engine.check() {
+                    Ok(()) => Ok(engine),
+                    Err(e) => Err(e),
+                }
+            }
+
+            /// A checked engine.
+            ///
+            /// # Panics
+            /// If the configuration is invalid (see [`Sugeno::try_new`]); in a `const` item
+            /// that is a compile error whose message says what is wrong.
+            pub const fn new(
+                inputs: [Variable<$t, NT>; NI],
+                outputs: [SugenoOutput<$t, NI, NT>; NO],
+                rules: [Rule<$t, NI, NO>; NR],
+                connectives: (A, O),
+                options: SugenoOptions<$t, NO>,
+            ) -> Self {
+                match Self::try_new(inputs, outputs, rules, connectives, options) {
+                    Ok(e) => e,
+                    Err(e) => panic!("{}", e.kind.message()),
+                }
+            }
+
+            /// Every check, on an assembled engine.
+            pub(crate) const fn check(&self) -> Result<(), ConfigError> {
+                if let Err(k) = check_count(self.n_outputs, NO) {
+                    return Err(ConfigError::engine(k));
+                }
+                let mut out_terms = [0usize; NO];
+                let mut names = [Name::EMPTY; NO];
+                let mut o = 0;
+                while o < self.n_outputs {
+                    let var = &self.outputs[o];
+                    if let Err((term, k)) = var.check() {
+                        let tn = match term {
+                            Some(t) => var.terms[t].name,
+                            None => Name::EMPTY,
+                        };
+                        return Err(at_output(o, term, var.name, tn, k));
+                    }
+                    out_terms[o] = var.n_terms;
+                    names[o] = var.name;
+                    o += 1;
+                }
+                let math = <M as Math<$t>>::AVAILABLE;
+                if let Err(e) = self.base.check(math, &out_terms, self.n_outputs, true) {
+                    return Err(e);
+                }
+                check_no_fire(&self.no_fire, &names, self.n_outputs)
+            }
+        }
+    };
+}
+
+const fn f32_key(x: f32) -> f64 {
+    x as f64
+}
+const fn f64_key(x: f64) -> f64 {
+    x
+}
+
+mod for_f32 {
+    use super::*;
+    impl_config!(f32, f32_key);
+}
+mod for_f64 {
+    use super::*;
+    impl_config!(f64, f64_key);
+}

@@ -1,0 +1,424 @@
+//! Defuzzification of a Mamdani output: exact centroid and MATLAB's sampled methods.
+
+use crate::mf::Pl;
+use crate::num::{Math, Real};
+use crate::ops::{AggShape, Aggregation, Implication};
+use crate::variable::Variable;
+
+/// How a Mamdani output's aggregated set becomes one number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Defuzz {
+    /// The centroid ∫x·μ(x)dx / ∫μ(x)dx over the output range, integrated analytically between
+    /// every vertex, clip point and crossing of the aggregated set: no sampling error.
+    /// Needs piecewise-linear output terms.
+    ExactCentroid,
+    /// MATLAB's `centroid`: Σ μ(xᵢ)·xᵢ / Σ μ(xᵢ) over `points` evenly spaced points, both range
+    /// ends included. `points: 101` is MATLAB `evalfis`'s default.
+    Centroid {
+        /// Number of samples (≥ 2).
+        points: u16,
+    },
+    /// MATLAB's `bisector`: the first sample where the running sum of μ reaches half the total.
+    Bisector {
+        /// Number of samples (≥ 2).
+        points: u16,
+    },
+    /// MATLAB's `mom`: the mean of the samples where μ is largest.
+    MeanOfMaximum {
+        /// Number of samples (≥ 2).
+        points: u16,
+    },
+    /// MATLAB's `som`: of the samples where μ is largest, the one with the smallest absolute
+    /// value (ties: the lowest), as MATLAB's `defuzz.m` of 2014–2017 computes it.
+    SmallestOfMaximum {
+        /// Number of samples (≥ 2).
+        points: u16,
+    },
+    /// MATLAB's `lom`: of the samples where μ is largest, the one with the largest absolute
+    /// value (ties: the lowest).
+    LargestOfMaximum {
+        /// Number of samples (≥ 2).
+        points: u16,
+    },
+}
+
+impl Defuzz {
+    /// MATLAB `evalfis`'s default: the centroid over 101 points.
+    pub const MATLAB: Self = Self::Centroid { points: 101 };
+
+    /// The number of samples, or `None` for the exact centroid.
+    pub const fn points(&self) -> Option<u16> {
+        match *self {
+            Self::ExactCentroid => None,
+            Self::Centroid { points }
+            | Self::Bisector { points }
+            | Self::MeanOfMaximum { points }
+            | Self::SmallestOfMaximum { points }
+            | Self::LargestOfMaximum { points } => Some(points),
+        }
+    }
+}
+
+/// One implied set of an output: term `term` (complemented if `negated`) shaped by strength `w`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Implied<T> {
+    pub(crate) term: usize,
+    pub(crate) negated: bool,
+    pub(crate) w: T,
+}
+
+/// 8-point Gauss–Legendre nodes and weights on [0, 1]: exact for polynomials of degree ≤ 15.
+const GAUSS_LEGENDRE_8: [(f64, f64); 8] = {
+    const X: [f64; 4] = [0.1834346424956498, 0.525532409916329, 0.7966664774136268, 0.9602898564975363];
+    const W: [f64; 4] = [0.362683783378362, 0.3137066458778874, 0.22238103445337445, 0.10122853629037618];
+    let mut out = [(0.0, 0.0); 8];
+    let mut i = 0;
+    while i < 4 {
+        out[3 - i] = ((1.0 - X[i]) * 0.5, W[i] * 0.5);
+        out[4 + i] = ((1.0 + X[i]) * 0.5, W[i] * 0.5);
+        i += 1;
+    }
+    out
+};
+
+/// Running ∫μ and ∫xμ (kept as 2∫μ and 6∫xμ so that linear pieces need no division).
+struct Moments<T> {
+    area2: T,
+    moment6: T,
+}
+
+impl<T: Real> Moments<T> {
+    /// Adds the linear piece from (x0, y0) to (x1, y1).
+    #[inline]
+    fn linear(&mut self, x0: T, x1: T, y0: T, y1: T) {
+        let h = x1 - x0;
+        self.area2 = self.area2 + h * (y0 + y1);
+        self.moment6 = self.moment6 + h * (x0 * (y0 + y0 + y1) + x1 * (y0 + y1 + y1));
+    }
+
+    fn centroid(&self, lo: T, hi: T) -> Option<T> {
+        (self.area2 > T::ZERO).then(|| {
+            let three = T::from_u32(3);
+            (self.moment6 / (three * self.area2)).clamp_to(lo, hi)
+        })
+    }
+}
+
+impl<T: Real> Pl<T> {
+    /// The (linear) values at `p` and `q` of the piece between vertices `c − 1` and `c`, where
+    /// `xs[c−1] ≤ p < q ≤ xs[c]`; outside the vertices, the constant end value.
+    #[inline]
+    fn line(&self, c: usize, p: T, q: T) -> (T, T) {
+        if c == 0 {
+            (self.ys[0], self.ys[0])
+        } else if c >= self.n {
+            let y = self.ys[self.n - 1];
+            (y, y)
+        } else {
+            let (x0, y0, x1, y1) = (self.xs[c - 1], self.ys[c - 1], self.xs[c], self.ys[c]);
+            let dy = y1 - y0;
+            let dx = x1 - x0;
+            (y0 + dy * ((p - x0) / dx), y0 + dy * ((q - x0) / dx))
+        }
+    }
+}
+
+/// The exact centroid of the aggregate of `sets[..k]` over the range of `var`, or `None` if
+/// its area is zero. Every set's term must be piecewise linear (checked at configuration).
+pub(crate) fn exact_centroid<T, I, G, const NT: usize, const K: usize>(
+    var: &Variable<T, NT>,
+    sets: &[Implied<T>; K],
+    k: usize,
+    imp: &I,
+    agg: &G,
+) -> Option<T>
+where
+    T: Real,
+    I: Implication<T>,
+    G: Aggregation<T>,
+{
+    let (lo, hi) = (var.lo, var.hi);
+    let zero = T::ZERO;
+    let empty = Pl { xs: [zero; 4], ys: [zero; 4], n: 1 };
+    let mut pls = [empty; K];
+    let mut w = [zero; K];
+    let mut cursor = [0usize; K];
+    let k = k.min(K);
+    for j in 0..k {
+        let set = sets[j];
+        let pl = var.terms.get(set.term).and_then(|t| t.mf.piecewise_linear()).unwrap_or(empty);
+        pls[j] = if set.negated { pl.complement() } else { pl };
+        w[j] = set.w;
+        while cursor[j] < pls[j].n && pls[j].xs[cursor[j]] <= lo {
+            cursor[j] += 1;
+        }
+    }
+
+    let mut acc = Moments { area2: zero, moment6: zero };
+    let mut mu0 = [zero; K];
+    let mut mu1 = [zero; K];
+    let mut p = lo;
+    loop {
+        // The next vertex of any set (or the range end) closes the interval [p, q].
+        let mut q = hi;
+        for j in 0..k {
+            if cursor[j] < pls[j].n {
+                q = q.min(pls[j].xs[cursor[j]]);
+            }
+        }
+        if q > p {
+            for j in 0..k {
+                (mu0[j], mu1[j]) = pls[j].line(cursor[j], p, q);
+            }
+            interval(p, q, &mu0, &mu1, &w, k, imp, agg, &mut acc);
+        }
+        if q >= hi {
+            break;
+        }
+        p = q;
+        for j in 0..k {
+            while cursor[j] < pls[j].n && pls[j].xs[cursor[j]] <= p {
+                cursor[j] += 1;
+            }
+        }
+    }
+    acc.centroid(lo, hi)
+}
+
+/// Adds ∫ over [p, q], on which every set's term is linear (from `mu0` to `mu1`).
+#[expect(clippy::too_many_arguments, reason = "an internal step of one algorithm")]
+#[inline]
+fn interval<T: Real, I: Implication<T>, G: Aggregation<T>, const K: usize>(
+    p: T,
+    q: T,
+    mu0: &[T; K],
+    mu1: &[T; K],
+    w: &[T; K],
+    k: usize,
+    imp: &I,
+    agg: &G,
+    acc: &mut Moments<T>,
+) {
+    let zero = T::ZERO;
+    // Only sets that are non-zero somewhere here matter: 0 is neutral for max, sum and probor.
+    let mut live = [0usize; K];
+    let mut n_live = 0;
+    for j in 0..k {
+        if mu0[j] > zero || mu1[j] > zero {
+            live[n_live] = j;
+            n_live += 1;
+        }
+    }
+    if n_live == 0 {
+        return;
+    }
+    // Implication kinks (clip points), sorted, split the interval into linear pieces.
+    let mut kinks = [zero; K];
+    let mut n_kinks = 0;
+    for &j in &live[..n_live] {
+        if let Some(t) = imp.kink(w[j], mu0[j], mu1[j]) {
+            let mut i = n_kinks;
+            while i > 0 && kinks[i - 1] > t {
+                kinks[i] = kinks[i - 1];
+                i -= 1;
+            }
+            kinks[i] = t;
+            n_kinks += 1;
+        }
+    }
+    let h = q - p;
+    let mut ga = [zero; K];
+    let mut gb = [zero; K];
+    let mut ta = zero;
+    for i in 0..=n_kinks {
+        let tb = if i < n_kinks { kinks[i] } else { T::ONE };
+        if tb > ta {
+            let xa = p + h * ta;
+            let xb = if i < n_kinks { p + h * tb } else { q };
+            for (n, &j) in live[..n_live].iter().enumerate() {
+                let d = mu1[j] - mu0[j];
+                ga[n] = imp.imply(w[j], mu0[j] + d * ta);
+                gb[n] = imp.imply(w[j], mu0[j] + d * tb);
+            }
+            piece(xa, xb, &ga, &gb, n_live, agg, acc);
+        }
+        ta = tb;
+    }
+}
+
+/// Adds ∫ over [xa, xb], on which every live set runs linearly from `ga[n]` to `gb[n]`.
+#[inline]
+fn piece<T: Real, G: Aggregation<T>, const K: usize>(
+    xa: T,
+    xb: T,
+    ga: &[T; K],
+    gb: &[T; K],
+    n: usize,
+    agg: &G,
+    acc: &mut Moments<T>,
+) {
+    let zero = T::ZERO;
+    match agg.shape() {
+        AggShape::Linear => {
+            let (mut ya, mut yb) = (zero, zero);
+            for i in 0..n {
+                ya = agg.aggregate(ya, ga[i]);
+                yb = agg.aggregate(yb, gb[i]);
+            }
+            acc.linear(xa, xb, ya, yb);
+        }
+        AggShape::Envelope => {
+            // Walk the upper envelope of n lines: start on the top line (ties: the steeper),
+            // switch at each crossing by a steeper line.
+            let slope = |i: usize| gb[i] - ga[i];
+            let mut top = 0;
+            for i in 1..n {
+                if ga[i] > ga[top] || (ga[i] >= ga[top] && slope(i) > slope(top)) {
+                    top = i;
+                }
+            }
+            let mut s = zero;
+            loop {
+                let mut next = None;
+                let mut t_next = T::ONE;
+                for i in 0..n {
+                    let m = slope(i) - slope(top);
+                    if i == top || m <= zero {
+                        continue;
+                    }
+                    let t = (ga[top] - ga[i]) / m;
+                    let steeper = next.is_none_or(|b| slope(i) > slope(b));
+                    if t > s && (t < t_next || (t <= t_next && steeper)) {
+                        t_next = t;
+                        next = Some(i);
+                    }
+                }
+                let h = xb - xa;
+                let x0 = xa + h * s;
+                let x1 = if next.is_some() { xa + h * t_next } else { xb };
+                let st = slope(top);
+                acc.linear(x0, x1, ga[top] + st * s, ga[top] + st * t_next);
+                match next {
+                    Some(i) => {
+                        top = i;
+                        s = t_next;
+                    }
+                    None => break,
+                }
+            }
+        }
+        AggShape::Polynomial => {
+            let h = xb - xa;
+            for &(t, wt) in &GAUSS_LEGENDRE_8 {
+                let (t, wt) = (T::from_f64(t), T::from_f64(wt));
+                let mut y = zero;
+                for i in 0..n {
+                    y = agg.aggregate(y, ga[i] + (gb[i] - ga[i]) * t);
+                }
+                let x = xa + h * t;
+                let hw = h * wt * y;
+                let two = T::from_u32(2);
+                let six = T::from_u32(6);
+                acc.area2 = acc.area2 + two * hw;
+                acc.moment6 = acc.moment6 + six * hw * x;
+            }
+        }
+    }
+}
+
+/// A sampled defuzzifier (MATLAB's `fis.c` semantics) of the aggregate of `sets[..k]`, or
+/// `None` if μ is zero at every sample.
+pub(crate) fn sampled<T, I, G, M, const NT: usize, const K: usize>(
+    method: Defuzz,
+    var: &Variable<T, NT>,
+    sets: &[Implied<T>; K],
+    k: usize,
+    imp: &I,
+    agg: &G,
+) -> Option<T>
+where
+    T: Real,
+    I: Implication<T>,
+    G: Aggregation<T>,
+    M: Math<T>,
+{
+    let points = u32::from(method.points().unwrap_or(2).max(2));
+    let (lo, hi) = (var.lo, var.hi);
+    let step = (hi - lo) / T::from_u32(points - 1);
+    let k = k.min(K);
+    let mu = |i: u32| {
+        let x = lo + step * T::from_u32(i);
+        let mut y = T::ZERO;
+        for set in &sets[..k] {
+            let m = var.terms.get(set.term).map_or(T::ZERO, |t| t.mf.eval::<M>(x));
+            let m = if set.negated { T::ONE - m } else { m };
+            y = agg.aggregate(y, imp.imply(set.w, m));
+        }
+        (x, y)
+    };
+    match method {
+        Defuzz::ExactCentroid | Defuzz::Centroid { .. } => {
+            let (mut total, mut sum) = (T::ZERO, T::ZERO);
+            for i in 0..points {
+                let (x, y) = mu(i);
+                total = total + y;
+                sum = sum + y * x;
+            }
+            (total > T::ZERO).then(|| (sum / total).clamp_to(lo, hi))
+        }
+        Defuzz::Bisector { .. } => {
+            let mut total = T::ZERO;
+            for i in 0..points {
+                total = total + mu(i).1;
+            }
+            if total <= T::ZERO {
+                return None;
+            }
+            let half = total * T::HALF;
+            let mut run = T::ZERO;
+            for i in 0..points {
+                let (x, y) = mu(i);
+                run = run + y;
+                if run >= half {
+                    return Some(x);
+                }
+            }
+            Some(hi)
+        }
+        Defuzz::MeanOfMaximum { .. }
+        | Defuzz::SmallestOfMaximum { .. }
+        | Defuzz::LargestOfMaximum { .. } => {
+            let mut best = T::ZERO;
+            for i in 0..points {
+                best = best.max(mu(i).1);
+            }
+            if best <= T::ZERO {
+                return None;
+            }
+            let (mut sum_i, mut count) = (0u32, 0u32);
+            let mut chosen: Option<T> = None;
+            for i in 0..points {
+                let (x, y) = mu(i);
+                if y < best {
+                    continue;
+                }
+                sum_i += i;
+                count += 1;
+                let better = match (method, chosen) {
+                    (_, None) => true,
+                    (Defuzz::SmallestOfMaximum { .. }, Some(c)) => x.abs() < c.abs(),
+                    (_, Some(c)) => x.abs() > c.abs(),
+                };
+                if better {
+                    chosen = Some(x);
+                }
+            }
+            match method {
+                Defuzz::MeanOfMaximum { .. } => {
+                    Some(lo + step * (T::from_u32(sum_i) / T::from_u32(count.max(1))))
+                }
+                _ => chosen,
+            }
+        }
+    }
+}

@@ -1,0 +1,165 @@
+//! Configuration errors: what is wrong and where.
+
+use core::fmt;
+
+use crate::name::Name;
+
+/// Which part of a configuration an error refers to. Indices are 0-based here and printed
+/// 1-based (as in MATLAB's `.fis` files) by `Display`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Place {
+    /// The engine as a whole (counts, methods, defuzzifier).
+    Engine,
+    /// Input variable `index`, and `term` if one term is at fault.
+    Input {
+        /// Input index.
+        index: usize,
+        /// Term index, if one term is at fault.
+        term: Option<usize>,
+    },
+    /// Output variable `index`, and `term` if one term is at fault.
+    Output {
+        /// Output index.
+        index: usize,
+        /// Term index, if one term is at fault.
+        term: Option<usize>,
+    },
+    /// Rule `index`.
+    Rule {
+        /// Rule index.
+        index: usize,
+    },
+}
+
+/// What is wrong.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// A parameter or range end is NaN or infinite.
+    NonFinite,
+    /// The range is empty or reversed (`lo < hi` is required).
+    EmptyRange,
+    /// Shape parameters out of order (e.g. `trimf` needs `a <= b <= c`).
+    Unordered,
+    /// A width parameter (`gaussmf` sigma, `gbellmf` a) is zero.
+    ZeroWidth,
+    /// A smooth shape is used but the engine's math backend is `NoMath`.
+    NeedsMathBackend,
+    /// A variable has no terms.
+    NoTerms,
+    /// More terms than the engine's term capacity `NT`.
+    TooManyTerms,
+    /// The engine has no inputs, no outputs or no rules, or more than its capacity.
+    BadCount,
+    /// A rule names a term index that the variable does not have.
+    NoSuchTerm,
+    /// A rule weight is not in [0, 1].
+    WeightOutOfRange,
+    /// A rule has no consequent for any output.
+    NoConsequent,
+    /// The exact centroid needs piecewise-linear output terms.
+    NotPiecewiseLinear,
+    /// A singleton output term has no area, so a centroid would ignore it.
+    ZeroArea,
+    /// A sampled defuzzifier needs at least 2 points.
+    TooFewPoints,
+    /// A Sugeno rule negates its consequent, which has no meaning for a crisp rule output.
+    NegatedSugenoConsequent,
+}
+
+impl ErrorKind {
+    /// A one-line description (also the compile-time panic message of `const` constructors).
+    pub const fn message(&self) -> &'static str {
+        match self {
+            Self::NonFinite => "a parameter or range end is NaN or infinite",
+            Self::EmptyRange => "the range is empty or reversed (lo < hi is required)",
+            Self::Unordered => {
+                "shape parameters are out of order (trimf needs a <= b <= c, trapmf a <= b <= c <= d, shoulders and rectangles a <= b)"
+            }
+            Self::ZeroWidth => "a width parameter (gaussmf sigma, gbellmf a) is zero",
+            Self::NeedsMathBackend => {
+                "a smooth membership function needs a math backend (enable feature `libm` or `micromath`)"
+            }
+            Self::NoTerms => "a variable has no terms",
+            Self::TooManyTerms => "a variable has more terms than the engine's term capacity",
+            Self::BadCount => {
+                "the number of inputs, outputs or rules is zero or exceeds the engine's capacity"
+            }
+            Self::NoSuchTerm => "a rule refers to a term the variable does not have",
+            Self::WeightOutOfRange => "a rule weight is not in [0, 1]",
+            Self::NoConsequent => "a rule has no consequent for any output",
+            Self::NotPiecewiseLinear => {
+                "the exact centroid needs piecewise-linear output terms (use a sampled centroid for smooth ones)"
+            }
+            Self::ZeroArea => "a singleton output term has no area; a centroid would ignore it",
+            Self::TooFewPoints => "a sampled defuzzifier needs at least 2 points",
+            Self::NegatedSugenoConsequent => "a Sugeno rule cannot negate its consequent",
+        }
+    }
+}
+
+/// A configuration that cannot be used: where, with the names involved, and what is wrong.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ConfigError {
+    /// Where.
+    pub place: Place,
+    /// The variable's name, if the error is in a variable.
+    pub variable: Name,
+    /// The term's name, if the error is in a term.
+    pub term: Name,
+    /// What.
+    pub kind: ErrorKind,
+}
+
+impl ConfigError {
+    pub(crate) const fn engine(kind: ErrorKind) -> Self {
+        Self { place: Place::Engine, variable: Name::EMPTY, term: Name::EMPTY, kind }
+    }
+    pub(crate) const fn rule(index: usize, kind: ErrorKind) -> Self {
+        Self { place: Place::Rule { index }, variable: Name::EMPTY, term: Name::EMPTY, kind }
+    }
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let var = |f: &mut fmt::Formatter<'_>, what: &str, i: usize, t: Option<usize>| {
+            write!(f, "{what} {} '{}'", i + 1, self.variable)?;
+            if let Some(t) = t {
+                write!(f, ", term {} '{}'", t + 1, self.term)?;
+            }
+            Ok(())
+        };
+        match self.place {
+            Place::Engine => f.write_str("engine")?,
+            Place::Input { index, term } => var(f, "input", index, term)?,
+            Place::Output { index, term } => var(f, "output", index, term)?,
+            Place::Rule { index } => write!(f, "rule {}", index + 1)?,
+        }
+        write!(f, ": {}", self.kind.message())
+    }
+}
+
+impl core::error::Error for ConfigError {}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+    use std::string::ToString;
+
+    #[test]
+    fn display_names_place_and_problem() {
+        let e = ConfigError {
+            place: Place::Input { index: 0, term: Some(1) },
+            variable: Name::new("angle_error"),
+            term: Name::new("Z"),
+            kind: ErrorKind::Unordered,
+        };
+        let s = e.to_string();
+        assert!(s.starts_with("input 1 'angle_error', term 2 'Z': shape parameters"), "{s}");
+        assert_eq!(
+            ConfigError::rule(2, ErrorKind::NoSuchTerm).to_string(),
+            "rule 3: a rule refers to a term the variable does not have"
+        );
+    }
+}

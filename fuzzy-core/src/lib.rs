@@ -1,0 +1,35 @@
+#![doc = include_str!("../README.md")]
+#![no_std]
+#![forbid(unsafe_code)]
+
+mod config;
+mod defuzz;
+mod engine;
+mod error;
+mod mamdani;
+mod mf;
+mod name;
+mod num;
+mod ops;
+mod rule;
+mod sugeno;
+mod variable;
+
+pub use defuzz::Defuzz;
+pub use engine::{Inference, InputPolicy, NoFire, State, Status};
+pub use error::{ConfigError, ErrorKind, Place};
+pub use mamdani::{Mamdani, Ops, Options};
+pub use mf::Mf;
+pub use name::{NAME_CAPACITY, Name};
+#[cfg(feature = "libm")]
+pub use num::Libm;
+#[cfg(feature = "micromath")]
+pub use num::Micromath;
+pub use num::{DefaultMath, Math, NoMath, Real};
+pub use ops::{
+    AggMethod, AggShape, Aggregation, AndMethod, BoundedSum, ImpMethod, Implication, Max, Min,
+    OrMethod, ProbOr, Product, SNorm, Sum, TNorm,
+};
+pub use rule::{Connective, Literal, Rule, grid};
+pub use sugeno::{Crisp, Sugeno, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm};
+pub use variable::{Term, Variable};

@@ -1,0 +1,513 @@
+//! The Mamdani engine.
+
+use core::marker::PhantomData;
+
+use crate::defuzz::{Defuzz, Implied, exact_centroid, sampled};
+use crate::engine::{Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, settle};
+use crate::num::{DefaultMath, Math, Real};
+use crate::ops::{AggShape, Aggregation, Implication, Max, Min, SNorm, TNorm};
+use crate::rule::{Literal, Rule};
+use crate::variable::Variable;
+
+/// The four Mamdani operators. With zero-sized operator types this is itself zero-sized.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Ops<A, O, I, G> {
+    /// AND ([`crate::TNorm`]).
+    pub and: A,
+    /// OR ([`crate::SNorm`]).
+    pub or: O,
+    /// Implication ([`crate::Implication`]).
+    pub imp: I,
+    /// Aggregation ([`crate::Aggregation`]).
+    pub agg: G,
+}
+
+impl Ops<Min, Max, Min, Max> {
+    /// min AND, max OR, min implication, max aggregation: MATLAB's `mamfis` defaults.
+    pub const MIN_MAX: Self = Self { and: Min, or: Max, imp: Min, agg: Max };
+}
+
+/// Run-time options of a Mamdani engine.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options<T, const NO: usize> {
+    /// The defuzzifier of every output.
+    pub defuzz: Defuzz,
+    /// What to do with inputs outside their range.
+    pub inputs: InputPolicy,
+    /// Per output, what to do when no rule fires.
+    pub no_fire: [NoFire<T>; NO],
+}
+
+impl<T: Copy, const NO: usize> Options<T, NO> {
+    /// `defuzz`, inputs as they are, midpoint when no rule fires.
+    pub const fn new(defuzz: Defuzz) -> Self {
+        Self { defuzz, inputs: InputPolicy::AsIs, no_fire: [NoFire::Midpoint; NO] }
+    }
+    /// MATLAB `evalfis`: 101-point centroid, inputs not clipped, midpoint when no rule fires.
+    pub const fn matlab() -> Self {
+        Self::new(Defuzz::MATLAB)
+    }
+    /// As [`Options::matlab`] but with the exact centroid.
+    pub const fn exact() -> Self {
+        Self::new(Defuzz::ExactCentroid)
+    }
+    /// The same options with input policy `p`.
+    pub const fn with_inputs(mut self, p: InputPolicy) -> Self {
+        self.inputs = p;
+        self
+    }
+    /// The same options with no-fire policy `nf` for output `output` (ignored if out of range).
+    pub const fn with_no_fire(mut self, output: usize, nf: NoFire<T>) -> Self {
+        if output < NO {
+            self.no_fire[output] = nf;
+        }
+        self
+    }
+    /// The same options with no-fire policy `nf` for every output.
+    pub const fn with_no_fire_all(mut self, nf: NoFire<T>) -> Self {
+        self.no_fire = [nf; NO];
+        self
+    }
+}
+
+/// A Mamdani fuzzy inference system with `NI` inputs, `NO` outputs, up to `NT` terms per
+/// variable and `NR` rules.
+///
+/// The operators are type parameters (`A` AND, `O` OR, `I` implication, `G` aggregation), so
+/// the hot path is monomorphic; `M` is the math backend for smooth shapes. Build it with
+/// `new` (a `const fn`: an invalid `const` engine fails to compile) or `try_new` (an error
+/// that names the variable, term or rule and what is wrong); both exist for `f32` and `f64`.
+/// After that, [`Mamdani::infer`] and friends are infallible and never panic.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mamdani<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    A = Min,
+    O = Max,
+    I = Min,
+    G = Max,
+    M = DefaultMath,
+> {
+    pub(crate) base: RuleBase<T, NI, NO, NT, NR>,
+    pub(crate) outputs: [Variable<T, NT>; NO],
+    pub(crate) n_outputs: usize,
+    pub(crate) ops: Ops<A, O, I, G>,
+    pub(crate) defuzz: Defuzz,
+    pub(crate) no_fire: [NoFire<T>; NO],
+    pub(crate) math: PhantomData<fn() -> M>,
+}
+
+impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
+    Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>
+{
+    /// Puts the parts together without checking them.
+    #[expect(clippy::too_many_arguments, reason = "the parts of an engine")]
+    pub(crate) const fn assemble(
+        inputs: [Variable<T, NT>; NI],
+        n_inputs: usize,
+        outputs: [Variable<T, NT>; NO],
+        n_outputs: usize,
+        rules: [Rule<T, NI, NO>; NR],
+        n_rules: usize,
+        ops: Ops<A, O, I, G>,
+        options: Options<T, NO>,
+    ) -> Self {
+        Self {
+            base: RuleBase { inputs, n_inputs, rules, n_rules, input_policy: options.inputs },
+            outputs,
+            n_outputs,
+            ops,
+            defuzz: options.defuzz,
+            no_fire: options.no_fire,
+            math: PhantomData,
+        }
+    }
+
+    /// The input variables.
+    pub fn inputs(&self) -> &[Variable<T, NT>] {
+        self.base.inputs.split_at(self.base.n_inputs.min(NI)).0
+    }
+    /// The output variables.
+    pub fn outputs(&self) -> &[Variable<T, NT>] {
+        self.outputs.split_at(self.n_outputs.min(NO)).0
+    }
+    /// The rules.
+    pub fn rules(&self) -> &[Rule<T, NI, NO>] {
+        self.base.rules.split_at(self.base.n_rules.min(NR)).0
+    }
+    /// The defuzzifier.
+    pub const fn defuzz(&self) -> Defuzz {
+        self.defuzz
+    }
+    /// The operators.
+    pub const fn ops(&self) -> &Ops<A, O, I, G> {
+        &self.ops
+    }
+    /// The input policy.
+    pub const fn input_policy(&self) -> InputPolicy {
+        self.base.input_policy
+    }
+    /// The no-fire policy of each output.
+    pub const fn no_fire(&self) -> &[NoFire<T>; NO] {
+        &self.no_fire
+    }
+    /// The options the engine runs with.
+    pub const fn options(&self) -> Options<T, NO> {
+        Options { defuzz: self.defuzz, inputs: self.base.input_policy, no_fire: self.no_fire }
+    }
+}
+
+impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
+    Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>
+where
+    T: Real,
+    A: TNorm<T>,
+    O: SNorm<T>,
+    I: Implication<T>,
+    G: Aggregation<T>,
+    M: Math<T>,
+{
+    /// The crisp outputs for inputs `x` (stateless; [`NoFire::Hold`] gives the midpoint).
+    #[inline]
+    pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
+        self.run(x, None).outputs
+    }
+
+    /// Outputs, their status and every rule's firing strength for inputs `x` (stateless;
+    /// [`NoFire::Hold`] gives the midpoint).
+    #[inline]
+    pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
+        self.run(x, None)
+    }
+
+    /// As [`Mamdani::infer`], holding outputs in `state` for [`NoFire::Hold`].
+    #[inline]
+    pub fn step(&self, state: &mut State<T, NO>, x: &[T; NI]) -> Inference<T, NO, NR> {
+        let out = self.run(x, Some(&state.last));
+        state.last = out.outputs;
+        out
+    }
+
+    /// A fresh [`State`]: each output's no-fire value (the midpoint for `Hold`).
+    pub fn state(&self) -> State<T, NO> {
+        let mut last = [T::ZERO; NO];
+        for ((v, var), nf) in last.iter_mut().zip(&self.outputs).zip(&self.no_fire) {
+            *v = fallback(*nf, var.lo, var.hi, None);
+        }
+        State { last }
+    }
+
+    fn run(&self, x: &[T; NI], previous: Option<&[T; NO]>) -> Inference<T, NO, NR> {
+        let x = self.base.prepare(x);
+        let strengths = self.base.strengths::<A, O, M>(&self.ops.and, &self.ops.or, &x);
+        let mut outputs = [T::ZERO; NO];
+        let mut status = [Status::NoRuleFired; NO];
+        for o in 0..self.n_outputs.min(NO) {
+            let var = &self.outputs[o];
+            let prev = previous.map(|p| p[o]);
+            (outputs[o], status[o]) = settle(self.output(o, &strengths), || {
+                fallback(self.no_fire[o], var.lo, var.hi, prev)
+            });
+        }
+        Inference { outputs, status, strengths }
+    }
+
+    /// The defuzzified output `o`, or `None` if no rule contributes to it.
+    fn output(&self, o: usize, w: &[T; NR]) -> Option<T> {
+        let var = &self.outputs[o];
+        let zero = T::ZERO;
+        let mut sets = [Implied { term: 0, negated: false, w: zero }; NR];
+        let mut k = 0;
+        let rules = self.base.rules.iter().zip(w).take(self.base.n_rules);
+        if self.ops.agg.shape() == AggShape::Envelope {
+            // max(imp(w1, μ), imp(w2, μ)) = imp(max(w1, w2), μ): one set per term.
+            let mut is = [zero; NT];
+            let mut not = [zero; NT];
+            for (rule, &wr) in rules {
+                match rule.consequent[o] {
+                    Literal::Is(t) => raise(&mut is, t, wr),
+                    Literal::Not(t) => raise(&mut not, t, wr),
+                    Literal::Any => {}
+                }
+            }
+            for t in 0..var.n_terms.min(NT) {
+                for (strength, negated) in [(is[t], false), (not[t], true)] {
+                    if strength > zero && k < NR {
+                        sets[k] = Implied { term: t, negated, w: strength };
+                        k += 1;
+                    }
+                }
+            }
+        } else {
+            for (rule, &wr) in rules {
+                let (term, negated) = match rule.consequent[o] {
+                    Literal::Is(t) => (t, false),
+                    Literal::Not(t) => (t, true),
+                    Literal::Any => continue,
+                };
+                if wr > zero && k < NR {
+                    sets[k] = Implied { term: usize::from(term), negated, w: wr };
+                    k += 1;
+                }
+            }
+        }
+        if k == 0 {
+            return None;
+        }
+        match self.defuzz {
+            Defuzz::ExactCentroid => exact_centroid(var, &sets, k, &self.ops.imp, &self.ops.agg),
+            method => sampled::<T, I, G, M, NT, NR>(method, var, &sets, k, &self.ops.imp, &self.ops.agg),
+        }
+    }
+}
+
+/// `strengths[t] = max(strengths[t], w)`.
+#[inline]
+fn raise<T: Real>(strengths: &mut [T], t: u8, w: T) {
+    if let Some(s) = strengths.get_mut(usize::from(t)) {
+        *s = s.max(w);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mf::Mf;
+    use crate::ops::{ProbOr, Product, Sum};
+    use crate::variable::Term;
+    use crate::{Connective, ErrorKind, Place};
+
+    type One<const NR: usize, I = Min, G = Max> = Mamdani<f64, 1, 1, 3, NR, Min, Max, I, G>;
+
+    /// One input `x` on [0, 1] with a single term that is 1 everywhere, so rule strengths are
+    /// exactly the rule weights; one output on [0, 10] with the terms `out`.
+    fn single<const NR: usize, I: Copy, G: Copy>(
+        out: [Mf<f64>; 3],
+        rules: [(u8, bool, f64); NR],
+        ops: Ops<Min, Max, I, G>,
+        defuzz: Defuzz,
+    ) -> Mamdani<f64, 1, 1, 3, NR, Min, Max, I, G> {
+        let input = Variable::with_terms("x", 0.0, 1.0, &[Term::new("all", Mf::rectangle(-1e9, 1e9))]);
+        let output = Variable::new(
+            "y",
+            0.0,
+            10.0,
+            [Term::new("a", out[0]), Term::new("b", out[1]), Term::new("c", out[2])],
+        );
+        let mut rs = [Rule::new([Literal::Is(0)], [Literal::Any]); NR];
+        for (r, (t, neg, w)) in rs.iter_mut().zip(rules) {
+            let lit = if neg { Literal::Not(t) } else { Literal::Is(t) };
+            *r = Rule::new([Literal::Is(0)], [lit]).with_weight(w);
+        }
+        Mamdani::<f64, 1, 1, 3, NR, Min, Max, I, G>::try_new([input], [output], rs, ops, Options::new(defuzz))
+            .unwrap()
+    }
+
+    const SETS: [Mf<f64>; 3] =
+        [Mf::triangle(0.0, 0.0, 3.0), Mf::triangle(2.0, 5.0, 8.0), Mf::triangle(6.0, 10.0, 10.0)];
+
+    #[test]
+    fn exact_centroid_hand_computed() {
+        // A symmetric triangle fully fired: its apex.
+        let e: One<1> = single(SETS, [(1, false, 1.0)], Ops::MIN_MAX, Defuzz::ExactCentroid);
+        assert!((e.eval(&[0.5])[0] - 5.0).abs() < 1e-12);
+        // (0, 0, 3) clipped at 0.5: area 9/8, moment 21/16, centroid 7/6.
+        let e: One<1> = single(SETS, [(0, false, 0.5)], Ops::MIN_MAX, Defuzz::ExactCentroid);
+        assert!((e.eval(&[0.5])[0] - 7.0 / 6.0).abs() < 1e-12, "{}", e.eval(&[0.5])[0]);
+        // Scaled sets summed: the area-weighted mean of the centroids.
+        let ops = Ops { and: Min, or: Max, imp: Product, agg: Sum };
+        let out = [Mf::triangle(0.0, 2.0, 4.0), Mf::triangle(3.0, 5.0, 7.0), SETS[2]];
+        let e: One<2, Product, Sum> =
+            single(out, [(0, false, 0.5), (1, false, 1.0)], ops, Defuzz::ExactCentroid);
+        assert!((e.eval(&[0.5])[0] - 4.0).abs() < 1e-12);
+    }
+
+    /// The exact centroid against a fine sampled one, for every operator combination,
+    /// negated consequents included (where μ is 0 at both range ends, a sampled centroid
+    /// converges as h²).
+    #[test]
+    fn exact_matches_fine_sampling() {
+        let fine = Defuzz::Centroid { points: 60001 };
+        let sets = [Mf::triangle(1.0, 2.0, 4.0), SETS[1], Mf::trapezoid(6.0, 8.0, 9.0, 9.5)];
+        let rules = [(0, false, 0.7), (1, false, 0.4), (2, false, 0.9), (1, false, 0.6)];
+        macro_rules! check {
+            ($imp:expr, $agg:expr) => {{
+                let ops = Ops { and: Min, or: Max, imp: $imp, agg: $agg };
+                let a = single(sets, rules, ops, Defuzz::ExactCentroid).eval(&[0.5])[0];
+                let b = single(sets, rules, ops, fine).eval(&[0.5])[0];
+                assert!((a - b).abs() < 1e-7, "{:?}: exact {a} sampled {b}", ops);
+            }};
+        }
+        check!(Min, Max);
+        check!(Min, Sum);
+        check!(Min, ProbOr);
+        check!(Product, Max);
+        check!(Product, Sum);
+        check!(Product, ProbOr);
+        // A negated consequent is 1 at the range ends: compare with a rectangle-rule error bound.
+        let neg = [(1, true, 0.3), (2, false, 0.8)];
+        let a = single(sets, neg, Ops::MIN_MAX, Defuzz::ExactCentroid).eval(&[0.5])[0];
+        let b = single(sets, neg, Ops::MIN_MAX, fine).eval(&[0.5])[0];
+        assert!((a - b).abs() < 1e-4, "exact {a} sampled {b}");
+    }
+
+    #[test]
+    fn sampled_defuzzifiers_follow_matlab() {
+        // Output (2, 5, 8) clipped at 0.5 on [0, 10] with 11 points (x = 0, 1, ..., 10):
+        // μ = 0 0 0 1/3 0.5 0.5 0.5 1/3 0 0 0.
+        let run = |d| single(SETS, [(1, false, 0.5)], Ops::MIN_MAX, d).eval(&[0.5])[0];
+        assert!((run(Defuzz::Centroid { points: 11 }) - 5.0).abs() < 1e-12);
+        assert!((run(Defuzz::Bisector { points: 11 }) - 5.0).abs() < 1e-12);
+        assert!((run(Defuzz::MeanOfMaximum { points: 11 }) - 5.0).abs() < 1e-12);
+        assert!((run(Defuzz::SmallestOfMaximum { points: 11 }) - 4.0).abs() < 1e-12);
+        assert!((run(Defuzz::LargestOfMaximum { points: 11 }) - 6.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn no_fire_policies_and_status() {
+        let mk = |nf| {
+            let input = Variable::new("x", 0.0, 1.0, [Term::new("lo", Mf::triangle(0.0, 0.0, 0.5))]);
+            let output = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
+            Mamdani::<f64, 1, 1, 1, 1>::try_new(
+                [input],
+                [output],
+                [Rule::new([Literal::Is(0)], [Literal::Is(0)])],
+                Ops::MIN_MAX,
+                Options::exact().with_no_fire(0, nf),
+            )
+            .unwrap()
+        };
+        let e = mk(NoFire::Midpoint);
+        let out = e.infer(&[0.9]);
+        assert_eq!((out.outputs[0], out.status[0]), (5.0, Status::NoRuleFired));
+        assert_eq!(out.strengths, [0.0]);
+        assert_eq!(mk(NoFire::Value(0.0)).eval(&[0.9]), [0.0]);
+        let e = mk(NoFire::Hold);
+        let mut s = e.state();
+        assert_eq!(s.last, [5.0]);
+        let fired = e.step(&mut s, &[0.2]);
+        assert_eq!(fired.status[0], Status::Fired);
+        let held = e.step(&mut s, &[0.9]);
+        assert_eq!(held.outputs, fired.outputs);
+        assert_eq!(held.status[0], Status::NoRuleFired);
+        // NaN matches no term: the policy applies, never a NaN output.
+        assert_eq!(mk(NoFire::Value(1.5)).eval(&[f64::NAN]), [1.5]);
+    }
+
+    #[test]
+    fn input_policy_clamp() {
+        let input = Variable::new("x", 0.0, 1.0, [Term::new("hi", Mf::triangle(0.5, 1.0, 1.5))]);
+        let output = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
+        let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)])];
+        let e = |p| {
+            Mamdani::<f64, 1, 1, 1, 1>::try_new([input], [output], rules, Ops::MIN_MAX, Options::exact().with_inputs(p))
+                .unwrap()
+        };
+        // 1.4 is outside the range: MATLAB evaluates it as is (μ = 0.2), Clamp uses 1.0 (μ = 1).
+        assert!((e(InputPolicy::AsIs).infer(&[1.4]).strengths[0] - 0.2).abs() < 1e-12);
+        assert_eq!(e(InputPolicy::Clamp).infer(&[1.4]).strengths[0], 1.0);
+        assert_eq!(e(InputPolicy::Clamp).infer(&[f64::INFINITY]).strengths[0], 1.0);
+    }
+
+    /// MATLAB's tipper (`mamdani/matlab/tipper.fis`): OR rules, don't care, gaussmf inputs.
+    /// `evalfis` documentation values: 7.0169, 14.4585, 20.3414.
+    #[cfg(feature = "libm")]
+    #[test]
+    fn matlab_tipper_documentation_values() {
+        let service = Variable::new(
+            "service",
+            0.0,
+            10.0,
+            [
+                Term::new("poor", Mf::gauss(1.5, 0.0)),
+                Term::new("good", Mf::gauss(1.5, 5.0)),
+                Term::new("excellent", Mf::gauss(1.5, 10.0)),
+            ],
+        );
+        let food = Variable::with_terms(
+            "food",
+            0.0,
+            10.0,
+            &[
+                Term::new("rancid", Mf::trapezoid(0.0, 0.0, 1.0, 3.0)),
+                Term::new("delicious", Mf::trapezoid(7.0, 9.0, 10.0, 10.0)),
+            ],
+        );
+        let tip = Variable::new(
+            "tip",
+            0.0,
+            30.0,
+            [
+                Term::new("cheap", Mf::triangle(0.0, 5.0, 10.0)),
+                Term::new("average", Mf::triangle(10.0, 15.0, 20.0)),
+                Term::new("generous", Mf::triangle(20.0, 25.0, 30.0)),
+            ],
+        );
+        let rules = [
+            Rule::new([Literal::Is(0), Literal::Is(0)], [Literal::Is(0)]).with_connective(Connective::Or),
+            Rule::new([Literal::Is(1), Literal::Any], [Literal::Is(1)]),
+            Rule::new([Literal::Is(2), Literal::Is(1)], [Literal::Is(2)]).with_connective(Connective::Or),
+        ];
+        let e = Mamdani::<f64, 2, 1, 3, 3>::try_new([service, food], [tip], rules, Ops::MIN_MAX, Options::matlab()).unwrap();
+        for (x, want) in [([2.0, 1.0], 7.0169), ([4.0, 5.0], 14.4585), ([7.0, 8.0], 20.3414)] {
+            let got = e.eval(&x)[0];
+            assert!((got - want).abs() < 5e-5, "{x:?}: {got}");
+        }
+    }
+
+    #[test]
+    fn errors_name_the_place() {
+        let good = Variable::new("x", 0.0, 1.0, [Term::new("t", Mf::triangle(0.0, 0.5, 1.0))]);
+        let bad = Variable::new("y", 0.0, 10.0, [Term::new("oops", Mf::triangle(5.0, 2.0, 8.0))]);
+        let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)])];
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([good], [bad], rules, Ops::MIN_MAX, Options::exact())
+            .unwrap_err();
+        assert_eq!(err.place, Place::Output { index: 0, term: Some(0) });
+        assert_eq!(err.kind, ErrorKind::Unordered);
+        assert_eq!(err.term.as_str(), "oops");
+
+        let gauss_out = Variable::new("y", 0.0, 10.0, [Term::new("g", Mf::gauss(1.0, 5.0))]);
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([good], [gauss_out], rules, Ops::MIN_MAX, Options::exact())
+            .unwrap_err();
+        assert_eq!(err.kind, ErrorKind::NotPiecewiseLinear);
+
+        let out = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
+        let bad_rule = [Rule::new([Literal::Is(3)], [Literal::Is(0)])];
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([good], [out], bad_rule, Ops::MIN_MAX, Options::exact())
+            .unwrap_err();
+        assert_eq!((err.place, err.kind), (Place::Rule { index: 0 }, ErrorKind::NoSuchTerm));
+
+        let heavy = [Rule::new([Literal::Is(0)], [Literal::Is(0)]).with_weight(1.5)];
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([good], [out], heavy, Ops::MIN_MAX, Options::exact())
+            .unwrap_err();
+        assert_eq!(err.kind, ErrorKind::WeightOutOfRange);
+
+        let nan_range = Variable::new("x", f64::NAN, 1.0, [Term::new("t", Mf::triangle(0.0, 0.5, 1.0))]);
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([nan_range], [out], rules, Ops::MIN_MAX, Options::exact())
+            .unwrap_err();
+        assert_eq!((err.place, err.kind), (Place::Input { index: 0, term: None }, ErrorKind::NonFinite));
+
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new(
+            [good],
+            [out],
+            rules,
+            Ops::MIN_MAX,
+            Options::new(Defuzz::Centroid { points: 1 }),
+        )
+        .unwrap_err();
+        assert_eq!(err.kind, ErrorKind::TooFewPoints);
+
+        let err = Mamdani::<f64, 1, 1, 1, 1, Min, Max, Min, Max, crate::NoMath>::try_new(
+            [Variable::new("x", 0.0, 1.0, [Term::new("g", Mf::gauss(1.0, 0.0))])],
+            [out],
+            rules,
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap_err();
+        assert_eq!(err.kind, ErrorKind::NeedsMathBackend);
+    }
+}

@@ -1,0 +1,541 @@
+//! Membership functions: piecewise-linear shapes and MATLAB's smooth ones.
+//!
+//! Every shape follows MATLAB's Fuzzy Logic Toolbox definition exactly, degenerate parameters
+//! included (`trimf` with `a == b` is 1 at `x == a`; `smf` with `a >= b` is a step at
+//! `(a + b) / 2`; ...). Parameters are in MATLAB's order, so `Mf::gauss(sigma, c)` is
+//! `gaussmf(x, [sigma c])`.
+
+use crate::num::{Math, Real};
+
+/// A membership function μ(x) with its parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Mf<T> {
+    /// `trimf [a b c]`: 0 outside (a, c), rising to 1 at `b`, falling to 0 at `c`.
+    Triangle {
+        /// Left foot.
+        a: T,
+        /// Peak.
+        b: T,
+        /// Right foot.
+        c: T,
+    },
+    /// `trapmf [a b c d]`: rises on [a, b], 1 on [b, c], falls on [c, d].
+    Trapezoid {
+        /// Left foot.
+        a: T,
+        /// Left shoulder.
+        b: T,
+        /// Right shoulder.
+        c: T,
+        /// Right foot.
+        d: T,
+    },
+    /// 1 for x ≤ b, falling linearly to 0 at c, 0 beyond (an open left shoulder).
+    LeftShoulder {
+        /// End of the plateau.
+        b: T,
+        /// Foot.
+        c: T,
+    },
+    /// 0 for x ≤ a, rising linearly to 1 at b, 1 beyond (an open right shoulder).
+    RightShoulder {
+        /// Foot.
+        a: T,
+        /// Start of the plateau.
+        b: T,
+    },
+    /// 1 on [a, b], 0 elsewhere.
+    Rectangle {
+        /// Left edge.
+        a: T,
+        /// Right edge.
+        b: T,
+    },
+    /// 1 at exactly `c`, 0 elsewhere.
+    Singleton {
+        /// The point.
+        c: T,
+    },
+    /// `gaussmf [sigma c]`: exp(−(x−c)²/(2σ²)).
+    Gauss {
+        /// Standard deviation (non-zero).
+        sigma: T,
+        /// Centre.
+        c: T,
+    },
+    /// `gauss2mf [sigma1 c1 sigma2 c2]`: left Gaussian for x < c1, right one for x > c2, 1 between.
+    Gauss2 {
+        /// Left standard deviation.
+        sigma1: T,
+        /// Left centre.
+        c1: T,
+        /// Right standard deviation.
+        sigma2: T,
+        /// Right centre.
+        c2: T,
+    },
+    /// `gbellmf [a b c]`: 1/(1 + |(x−c)/a|^(2b)).
+    Bell {
+        /// Width (non-zero).
+        a: T,
+        /// Slope exponent.
+        b: T,
+        /// Centre.
+        c: T,
+    },
+    /// `sigmf [a c]`: 1/(1 + exp(−a(x−c))).
+    Sigmoid {
+        /// Slope.
+        a: T,
+        /// Crossover point.
+        c: T,
+    },
+    /// `dsigmf [a1 c1 a2 c2]`: |sigmf(a1, c1) − sigmf(a2, c2)|.
+    DiffSigmoid {
+        /// First slope.
+        a1: T,
+        /// First crossover.
+        c1: T,
+        /// Second slope.
+        a2: T,
+        /// Second crossover.
+        c2: T,
+    },
+    /// `psigmf [a1 c1 a2 c2]`: sigmf(a1, c1) · sigmf(a2, c2).
+    ProdSigmoid {
+        /// First slope.
+        a1: T,
+        /// First crossover.
+        c1: T,
+        /// Second slope.
+        a2: T,
+        /// Second crossover.
+        c2: T,
+    },
+    /// `pimf [a b c d]`: smf(a, b) · zmf(c, d).
+    Pi {
+        /// Foot of the rising spline.
+        a: T,
+        /// Top of the rising spline.
+        b: T,
+        /// Top of the falling spline.
+        c: T,
+        /// Foot of the falling spline.
+        d: T,
+    },
+    /// `smf [a b]`: quadratic spline from 0 at a to 1 at b (a step at (a+b)/2 when a ≥ b).
+    S {
+        /// Foot.
+        a: T,
+        /// Top.
+        b: T,
+    },
+    /// `zmf [a b]`: quadratic spline from 1 at a to 0 at b (a step at (a+b)/2 when a ≥ b).
+    Z {
+        /// Top.
+        a: T,
+        /// Foot.
+        b: T,
+    },
+}
+
+impl<T> Mf<T> {
+    /// `trimf [a b c]`.
+    pub const fn triangle(a: T, b: T, c: T) -> Self {
+        Self::Triangle { a, b, c }
+    }
+    /// `trapmf [a b c d]`.
+    pub const fn trapezoid(a: T, b: T, c: T, d: T) -> Self {
+        Self::Trapezoid { a, b, c, d }
+    }
+    /// 1 for x ≤ b, linear to 0 at c.
+    pub const fn left_shoulder(b: T, c: T) -> Self {
+        Self::LeftShoulder { b, c }
+    }
+    /// 0 for x ≤ a, linear to 1 at b.
+    pub const fn right_shoulder(a: T, b: T) -> Self {
+        Self::RightShoulder { a, b }
+    }
+    /// 1 on [a, b].
+    pub const fn rectangle(a: T, b: T) -> Self {
+        Self::Rectangle { a, b }
+    }
+    /// 1 at `c` only.
+    pub const fn singleton(c: T) -> Self {
+        Self::Singleton { c }
+    }
+    /// `gaussmf [sigma c]`.
+    pub const fn gauss(sigma: T, c: T) -> Self {
+        Self::Gauss { sigma, c }
+    }
+    /// `gauss2mf [sigma1 c1 sigma2 c2]`.
+    pub const fn gauss2(sigma1: T, c1: T, sigma2: T, c2: T) -> Self {
+        Self::Gauss2 { sigma1, c1, sigma2, c2 }
+    }
+    /// `gbellmf [a b c]`.
+    pub const fn bell(a: T, b: T, c: T) -> Self {
+        Self::Bell { a, b, c }
+    }
+    /// `sigmf [a c]`.
+    pub const fn sigmoid(a: T, c: T) -> Self {
+        Self::Sigmoid { a, c }
+    }
+    /// `dsigmf [a1 c1 a2 c2]`.
+    pub const fn diff_sigmoid(a1: T, c1: T, a2: T, c2: T) -> Self {
+        Self::DiffSigmoid { a1, c1, a2, c2 }
+    }
+    /// `psigmf [a1 c1 a2 c2]`.
+    pub const fn prod_sigmoid(a1: T, c1: T, a2: T, c2: T) -> Self {
+        Self::ProdSigmoid { a1, c1, a2, c2 }
+    }
+    /// `pimf [a b c d]`.
+    pub const fn pi(a: T, b: T, c: T, d: T) -> Self {
+        Self::Pi { a, b, c, d }
+    }
+    /// `smf [a b]`.
+    pub const fn s(a: T, b: T) -> Self {
+        Self::S { a, b }
+    }
+    /// `zmf [a b]`.
+    pub const fn z(a: T, b: T) -> Self {
+        Self::Z { a, b }
+    }
+
+    /// Whether the shape is piecewise linear (needs no math backend, has an exact centroid).
+    pub const fn is_piecewise_linear(&self) -> bool {
+        matches!(
+            self,
+            Self::Triangle { .. }
+                | Self::Trapezoid { .. }
+                | Self::LeftShoulder { .. }
+                | Self::RightShoulder { .. }
+                | Self::Rectangle { .. }
+                | Self::Singleton { .. }
+        )
+    }
+
+    /// The MATLAB type name (`"trimf"`, `"gaussmf"`, ...) or ours for shapes MATLAB lacks.
+    pub const fn kind_name(&self) -> &'static str {
+        match self {
+            Self::Triangle { .. } => "trimf",
+            Self::Trapezoid { .. } => "trapmf",
+            Self::LeftShoulder { .. } => "left shoulder",
+            Self::RightShoulder { .. } => "right shoulder",
+            Self::Rectangle { .. } => "rectangle",
+            Self::Singleton { .. } => "singleton",
+            Self::Gauss { .. } => "gaussmf",
+            Self::Gauss2 { .. } => "gauss2mf",
+            Self::Bell { .. } => "gbellmf",
+            Self::Sigmoid { .. } => "sigmf",
+            Self::DiffSigmoid { .. } => "dsigmf",
+            Self::ProdSigmoid { .. } => "psigmf",
+            Self::Pi { .. } => "pimf",
+            Self::S { .. } => "smf",
+            Self::Z { .. } => "zmf",
+        }
+    }
+}
+
+impl<T: Real> Mf<T> {
+    /// The membership degree of `x`, in [0, 1].
+    ///
+    /// Exactly MATLAB's formula for finite `x`; infinite `x` gives the shape's limit; NaN gives 0.
+    #[inline]
+    pub fn eval<M: Math<T>>(&self, x: T) -> T {
+        if x.is_nan() {
+            return T::ZERO;
+        }
+        let y = self.raw::<M>(x);
+        // One guard for every shape: NaN (from a NaN input) becomes 0, rounding stays in range.
+        if y.is_nan() { T::ZERO } else { y.clamp_to(T::ZERO, T::ONE) }
+    }
+
+    fn raw<M: Math<T>>(&self, x: T) -> T {
+        let zero = T::ZERO;
+        let one = T::ONE;
+        match *self {
+            Self::Triangle { a, b, c } => {
+                // trimf.m, in its order: feet, slopes, then the peak.
+                if x == b {
+                    one
+                } else if x <= a || x >= c {
+                    zero
+                } else if x < b {
+                    (x - a) / (b - a)
+                } else {
+                    (c - x) / (c - b)
+                }
+            }
+            Self::Trapezoid { a, b, c, d } => {
+                let left = if x >= b {
+                    one
+                } else if x < a {
+                    zero
+                } else {
+                    (x - a) / (b - a)
+                };
+                let right = if x <= c {
+                    one
+                } else if x > d {
+                    zero
+                } else {
+                    (d - x) / (d - c)
+                };
+                left.min(right)
+            }
+            Self::LeftShoulder { b, c } => {
+                if x <= b {
+                    one
+                } else if x >= c {
+                    zero
+                } else {
+                    (c - x) / (c - b)
+                }
+            }
+            Self::RightShoulder { a, b } => {
+                if x >= b {
+                    one
+                } else if x <= a {
+                    zero
+                } else {
+                    (x - a) / (b - a)
+                }
+            }
+            Self::Rectangle { a, b } => {
+                if x >= a && x <= b {
+                    one
+                } else {
+                    zero
+                }
+            }
+            Self::Singleton { c } => {
+                if x == c {
+                    one
+                } else {
+                    zero
+                }
+            }
+            Self::Gauss { sigma, c } => gauss::<T, M>(x, sigma, c),
+            Self::Gauss2 { sigma1, c1, sigma2, c2 } => {
+                let left = if x <= c1 { gauss::<T, M>(x, sigma1, c1) } else { one };
+                let right = if x >= c2 { gauss::<T, M>(x, sigma2, c2) } else { one };
+                left * right
+            }
+            Self::Bell { a, b, c } => {
+                // gbellmf.m / fis.c, including the b == 0 and b < 0 special cases at x == c.
+                let t = (x - c) / a;
+                let t2 = t * t;
+                if t2 == zero && b == zero {
+                    T::HALF
+                } else if t2 == zero && b < zero {
+                    zero
+                } else {
+                    one / (one + M::powf(t2, b))
+                }
+            }
+            Self::Sigmoid { a, c } => sigmoid::<T, M>(x, a, c),
+            Self::DiffSigmoid { a1, c1, a2, c2 } => {
+                (sigmoid::<T, M>(x, a1, c1) - sigmoid::<T, M>(x, a2, c2)).abs()
+            }
+            Self::ProdSigmoid { a1, c1, a2, c2 } => {
+                sigmoid::<T, M>(x, a1, c1) * sigmoid::<T, M>(x, a2, c2)
+            }
+            Self::Pi { a, b, c, d } => s_spline(x, a, b) * z_spline(x, c, d),
+            Self::S { a, b } => s_spline(x, a, b),
+            Self::Z { a, b } => z_spline(x, a, b),
+        }
+    }
+
+    /// The shape as vertices for exact integration, or `None` for smooth shapes.
+    pub(crate) fn piecewise_linear(&self) -> Option<Pl<T>> {
+        let (z, o) = (T::ZERO, T::ONE);
+        let pl = match *self {
+            Self::Triangle { a, b, c } => Pl::new([a, b, c, c], [z, o, z, z], 3),
+            Self::Trapezoid { a, b, c, d } => Pl::new([a, b, c, d], [z, o, o, z], 4),
+            Self::LeftShoulder { b, c } => Pl::new([b, c, c, c], [o, z, z, z], 2),
+            Self::RightShoulder { a, b } => Pl::new([a, b, b, b], [z, o, o, o], 2),
+            Self::Rectangle { a, b } => Pl::new([a, a, b, b], [z, o, o, z], 4),
+            Self::Singleton { c } => Pl::new([c, c, c, c], [z, z, z, z], 1),
+            _ => return None,
+        };
+        Some(pl)
+    }
+}
+
+fn gauss<T: Real, M: Math<T>>(x: T, sigma: T, c: T) -> T {
+    let d = x - c;
+    M::exp(-(d * d) / ((sigma + sigma) * sigma))
+}
+
+fn sigmoid<T: Real, M: Math<T>>(x: T, a: T, c: T) -> T {
+    T::ONE / (T::ONE + M::exp(-(a * (x - c))))
+}
+
+/// smf.m: 0 up to a, 2((x−a)/(b−a))² up to the middle, 1 − 2((x−b)/(b−a))² up to b, then 1.
+fn s_spline<T: Real>(x: T, a: T, b: T) -> T {
+    let (zero, one) = (T::ZERO, T::ONE);
+    let mid = (a + b) * T::HALF;
+    if a >= b {
+        return if x >= mid { one } else { zero };
+    }
+    if x <= a {
+        zero
+    } else if x <= mid {
+        let t = (x - a) / (b - a);
+        (t + t) * t
+    } else if x <= b {
+        let t = (x - b) / (b - a);
+        one - (t + t) * t
+    } else {
+        one
+    }
+}
+
+/// zmf.m: the mirror image of [`s_spline`].
+fn z_spline<T: Real>(x: T, a: T, b: T) -> T {
+    let (zero, one) = (T::ZERO, T::ONE);
+    let mid = (a + b) * T::HALF;
+    if a >= b {
+        return if x <= mid { one } else { zero };
+    }
+    if x <= a {
+        one
+    } else if x <= mid {
+        let t = (x - a) / (b - a);
+        one - (t + t) * t
+    } else if x <= b {
+        let t = (x - b) / (b - a);
+        (t + t) * t
+    } else {
+        zero
+    }
+}
+
+/// A piecewise-linear function given by up to four vertices (x ascending, repeated x for a
+/// jump); constant at the first vertex's value to the left and the last one's to the right.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Pl<T> {
+    pub(crate) xs: [T; 4],
+    pub(crate) ys: [T; 4],
+    pub(crate) n: usize,
+}
+
+impl<T: Real> Pl<T> {
+    const fn new(xs: [T; 4], ys: [T; 4], n: usize) -> Self {
+        Self { xs, ys, n }
+    }
+
+    /// `1 − μ` (MATLAB's NOT).
+    pub(crate) fn complement(mut self) -> Self {
+        for y in &mut self.ys {
+            *y = T::ONE - *y;
+        }
+        self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::num::Libm;
+
+    fn mu(mf: Mf<f64>, x: f64) -> f64 {
+        mf.eval::<Libm>(x)
+    }
+
+    /// (shape, x, expected) computed by hand from MATLAB's m-files.
+    #[test]
+    fn matlab_vectors() {
+        let cases: &[(Mf<f64>, f64, f64)] = &[
+            (Mf::triangle(0.0, 1.0, 2.0), 0.5, 0.5),
+            (Mf::triangle(0.0, 1.0, 2.0), 1.0, 1.0),
+            (Mf::triangle(0.0, 1.0, 2.0), 1.5, 0.5),
+            (Mf::triangle(0.0, 1.0, 2.0), 2.0, 0.0),
+            (Mf::triangle(0.0, 1.0, 2.0), -1.0, 0.0),
+            // a == b: 1 at the vertical edge, 0 left of it.
+            (Mf::triangle(0.0, 0.0, 2.0), 0.0, 1.0),
+            (Mf::triangle(0.0, 0.0, 2.0), -1e-9, 0.0),
+            (Mf::triangle(0.0, 0.0, 2.0), 1.0, 0.5),
+            (Mf::triangle(0.0, 2.0, 2.0), 2.0, 1.0),
+            (Mf::triangle(1.0, 1.0, 1.0), 1.0, 1.0),
+            (Mf::trapezoid(0.0, 1.0, 2.0, 4.0), 0.5, 0.5),
+            (Mf::trapezoid(0.0, 1.0, 2.0, 4.0), 1.5, 1.0),
+            (Mf::trapezoid(0.0, 1.0, 2.0, 4.0), 3.0, 0.5),
+            (Mf::trapezoid(0.0, 1.0, 2.0, 4.0), 4.0, 0.0),
+            (Mf::trapezoid(0.0, 0.0, 2.0, 4.0), 0.0, 1.0),
+            (Mf::trapezoid(0.0, 1.0, 4.0, 4.0), 4.0, 1.0),
+            (Mf::left_shoulder(1.0, 3.0), -100.0, 1.0),
+            (Mf::left_shoulder(1.0, 3.0), 2.0, 0.5),
+            (Mf::right_shoulder(1.0, 3.0), 2.5, 0.75),
+            (Mf::right_shoulder(1.0, 3.0), 100.0, 1.0),
+            (Mf::rectangle(1.0, 2.0), 1.0, 1.0),
+            (Mf::rectangle(1.0, 2.0), 2.0, 1.0),
+            (Mf::rectangle(1.0, 2.0), 2.1, 0.0),
+            (Mf::singleton(1.0), 1.0, 1.0),
+            (Mf::singleton(1.0), 1.1, 0.0),
+            (Mf::gauss(2.0, 5.0), 5.0, 1.0),
+            (Mf::gauss(2.0, 5.0), 7.0, 0.606_530_659_712_633_4),
+            (Mf::gauss(-2.0, 5.0), 3.0, 0.606_530_659_712_633_4),
+            (Mf::gauss2(1.0, 3.0, 2.0, 5.0), 4.0, 1.0),
+            (Mf::gauss2(1.0, 3.0, 2.0, 5.0), 2.0, 0.606_530_659_712_633_4),
+            (Mf::gauss2(1.0, 3.0, 2.0, 5.0), 7.0, 0.606_530_659_712_633_4),
+            // gauss2mf with c1 > c2: both Gaussians apply in between.
+            (Mf::gauss2(1.0, 5.0, 1.0, 3.0), 4.0, 0.367_879_441_171_442_33),
+            (Mf::bell(2.0, 4.0, 6.0), 6.0, 1.0),
+            (Mf::bell(2.0, 4.0, 6.0), 8.0, 0.5),
+            (Mf::bell(2.0, 1.0, 6.0), 10.0, 0.2),
+            (Mf::bell(2.0, 0.0, 6.0), 6.0, 0.5),
+            (Mf::bell(2.0, 0.0, 6.0), 7.0, 0.5),
+            (Mf::bell(2.0, -1.0, 6.0), 6.0, 0.0),
+            (Mf::sigmoid(2.0, 4.0), 4.0, 0.5),
+            (Mf::sigmoid(2.0, 4.0), 5.0, 0.880_797_077_977_882_3),
+            (Mf::diff_sigmoid(5.0, 2.0, 5.0, 7.0), 4.5, 0.999_992_546_721_431_7),
+            (Mf::prod_sigmoid(2.0, 3.0, -5.0, 8.0), 3.0, 0.499_999_999_993_056),
+            (Mf::s(1.0, 8.0), 1.0, 0.0),
+            (Mf::s(1.0, 8.0), 2.75, 0.125),
+            (Mf::s(1.0, 8.0), 4.5, 0.5),
+            (Mf::s(1.0, 8.0), 6.25, 0.875),
+            (Mf::s(1.0, 8.0), 8.0, 1.0),
+            (Mf::s(3.0, 3.0), 2.9, 0.0),
+            (Mf::s(3.0, 3.0), 3.0, 1.0),
+            (Mf::s(5.0, 1.0), 3.0, 1.0),
+            (Mf::s(5.0, 1.0), 2.9, 0.0),
+            (Mf::z(1.0, 8.0), 2.75, 0.875),
+            (Mf::z(1.0, 8.0), 6.25, 0.125),
+            (Mf::z(3.0, 3.0), 3.0, 1.0),
+            (Mf::z(3.0, 3.0), 3.1, 0.0),
+            (Mf::pi(1.0, 4.0, 5.0, 10.0), 4.5, 1.0),
+            (Mf::pi(1.0, 4.0, 5.0, 10.0), 2.5, 0.5),
+            (Mf::pi(1.0, 4.0, 5.0, 10.0), 7.5, 0.5),
+        ];
+        for &(mf, x, want) in cases {
+            let got = mu(mf, x);
+            assert!((got - want).abs() <= 1e-12, "{mf:?} at {x}: got {got}, want {want}");
+        }
+    }
+
+    #[test]
+    fn non_finite_inputs() {
+        let shapes = [
+            Mf::triangle(0.0, 1.0, 2.0),
+            Mf::trapezoid(0.0, 1.0, 2.0, 3.0),
+            Mf::left_shoulder(0.0, 1.0),
+            Mf::right_shoulder(0.0, 1.0),
+            Mf::gauss(1.0, 0.0),
+            Mf::bell(1.0, 2.0, 0.0),
+            Mf::sigmoid(1.0, 0.0),
+            Mf::s(0.0, 1.0),
+            Mf::pi(0.0, 1.0, 2.0, 3.0),
+        ];
+        for mf in shapes {
+            assert_eq!(mu(mf, f64::NAN), 0.0, "{mf:?}");
+            for x in [f64::INFINITY, f64::NEG_INFINITY] {
+                let y = mu(mf, x);
+                assert!((0.0..=1.0).contains(&y), "{mf:?} at {x}: {y}");
+            }
+        }
+        assert_eq!(mu(Mf::left_shoulder(0.0, 1.0), f64::NEG_INFINITY), 1.0);
+        assert_eq!(mu(Mf::right_shoulder(0.0, 1.0), f64::INFINITY), 1.0);
+        assert_eq!(mu(Mf::sigmoid(1.0, 0.0), f64::INFINITY), 1.0);
+    }
+}

@@ -1,0 +1,82 @@
+//! Fixed-capacity names for variables and terms (no heap, `const`-constructible).
+
+use core::fmt;
+
+/// The longest name, in bytes, that a [`Name`] holds.
+pub const NAME_CAPACITY: usize = 32;
+
+/// A short UTF-8 name (at most [`NAME_CAPACITY`] bytes) stored inline.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Name {
+    bytes: [u8; NAME_CAPACITY],
+    len: u8,
+}
+
+impl Name {
+    /// The empty name.
+    pub const EMPTY: Self = Self { bytes: [0; NAME_CAPACITY], len: 0 };
+
+    /// A name from `s`; `None` if it is longer than [`NAME_CAPACITY`] bytes.
+    pub const fn try_new(s: &str) -> Option<Self> {
+        let src = s.as_bytes();
+        if src.len() > NAME_CAPACITY {
+            return None;
+        }
+        let mut bytes = [0u8; NAME_CAPACITY];
+        let mut i = 0;
+        while i < src.len() {
+            bytes[i] = src[i];
+            i += 1;
+        }
+        Some(Self { bytes, len: src.len() as u8 })
+    }
+
+    /// A name from `s`.
+    ///
+    /// # Panics
+    /// If `s` is longer than [`NAME_CAPACITY`] bytes; in a `const` this is a compile error.
+    pub const fn new(s: &str) -> Self {
+        match Self::try_new(s) {
+            Some(n) => n,
+            None => panic!("name longer than NAME_CAPACITY (32 bytes)"),
+        }
+    }
+
+    /// The name as a string slice.
+    pub fn as_str(&self) -> &str {
+        let (used, _) = self.bytes.split_at(usize::from(self.len).min(NAME_CAPACITY));
+        core::str::from_utf8(used).unwrap_or("")
+    }
+}
+
+impl Default for Name {
+    fn default() -> Self {
+        Self::EMPTY
+    }
+}
+
+impl fmt::Debug for Name {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self.as_str(), f)
+    }
+}
+
+impl fmt::Display for Name {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_and_capacity() {
+        assert_eq!(Name::new("angle_error").as_str(), "angle_error");
+        assert_eq!(Name::EMPTY.as_str(), "");
+        assert!(Name::try_new(&"x".repeat(NAME_CAPACITY)).is_some());
+        assert!(Name::try_new(&"x".repeat(NAME_CAPACITY + 1)).is_none());
+        assert_eq!(Name::new("ä").as_str(), "ä");
+    }
+}

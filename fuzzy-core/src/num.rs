@@ -1,0 +1,227 @@
+//! The number type the engine computes in, and the math backend for smooth shapes.
+//!
+//! The engine itself needs only `+ − × ÷`, comparisons and a few constants ([`Real`]): that is
+//! all that piecewise-linear shapes, the operators, the exact and sampled centroid and the
+//! Sugeno weighted average use, so a fixed-point type fits without touching the engine.
+//! Shapes that need `exp` or `pow` (gaussmf, gbellmf, sigmf, ...) go through a separate,
+//! explicit [`Math`] backend chosen as a type parameter of the engine. Nothing is chosen by
+//! method-name shadowing: host tests run exactly the maths the firmware runs.
+
+use core::fmt::Debug;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A number the fuzzy engine can compute with.
+///
+/// Implemented for `f32` and `f64`. Every operation the engine's hot path performs is listed
+/// here; none of them needs `exp`, `pow` or square roots.
+pub trait Real:
+    Copy
+    + PartialOrd
+    + Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// 0.5.
+    const HALF: Self;
+
+    /// The nearest representable value (saturating for bounded types). Used for constants
+    /// such as quadrature nodes, never on values that came from the caller.
+    fn from_f64(x: f64) -> Self;
+    /// The value as `f64` (for logging, tests and error reports).
+    fn to_f64(self) -> f64;
+    /// `n` as this type (saturating for bounded types).
+    fn from_u32(n: u32) -> Self;
+    /// Whether the value is NaN. Always `false` for types without NaN.
+    fn is_nan(self) -> bool;
+    /// Whether the value is neither NaN nor infinite.
+    fn is_finite(self) -> bool;
+
+    /// The smaller of the two; if exactly one is NaN, the other.
+    #[inline]
+    fn min(self, other: Self) -> Self {
+        if other < self || self.is_nan() { other } else { self }
+    }
+    /// The larger of the two; if exactly one is NaN, the other.
+    #[inline]
+    fn max(self, other: Self) -> Self {
+        if other > self || self.is_nan() { other } else { self }
+    }
+    /// The absolute value.
+    #[inline]
+    fn abs(self) -> Self {
+        if self < Self::ZERO { -self } else { self }
+    }
+    /// `self` limited to `[lo, hi]`; NaN gives `lo`.
+    #[inline]
+    fn clamp_to(self, lo: Self, hi: Self) -> Self {
+        if self >= lo {
+            if self > hi { hi } else { self }
+        } else {
+            lo
+        }
+    }
+}
+
+macro_rules! impl_real_float {
+    ($t:ty) => {
+        impl Real for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const HALF: Self = 0.5;
+            #[inline]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline]
+            fn from_u32(n: u32) -> Self {
+                n as $t
+            }
+            #[inline]
+            fn is_nan(self) -> bool {
+                <$t>::is_nan(self)
+            }
+            #[inline]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+        }
+    };
+}
+impl_real_float!(f32);
+impl_real_float!(f64);
+
+/// The transcendental functions that smooth membership functions need.
+///
+/// A backend is a zero-sized type chosen explicitly as the engine's `M` parameter:
+/// [`Libm`] (feature `libm`, the default), [`Micromath`] (feature `micromath`, `f32` only, fast
+/// approximations) or [`NoMath`] (no smooth shapes; an engine that uses one fails to build).
+pub trait Math<T> {
+    /// `false` only for [`NoMath`]: configurations with smooth shapes are then rejected.
+    const AVAILABLE: bool = true;
+    /// eˣ.
+    fn exp(x: T) -> T;
+    /// xʸ for x ≥ 0.
+    fn powf(x: T, y: T) -> T;
+}
+
+/// No transcendental functions: only piecewise-linear shapes can be used.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct NoMath;
+
+impl<T: Real> Math<T> for NoMath {
+    const AVAILABLE: bool = false;
+    /// Never called: configurations that would need it are rejected. Returns 0.
+    #[inline]
+    fn exp(_: T) -> T {
+        T::ZERO
+    }
+    /// Never called: configurations that would need it are rejected. Returns 0.
+    #[inline]
+    fn powf(_: T, _: T) -> T {
+        T::ZERO
+    }
+}
+
+/// The `libm` crate: correctly rounded to within 1 ulp, pure Rust, identical on every target.
+#[cfg(feature = "libm")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Libm;
+
+#[cfg(feature = "libm")]
+impl Math<f64> for Libm {
+    #[inline]
+    fn exp(x: f64) -> f64 {
+        libm::exp(x)
+    }
+    #[inline]
+    fn powf(x: f64, y: f64) -> f64 {
+        libm::pow(x, y)
+    }
+}
+
+#[cfg(feature = "libm")]
+impl Math<f32> for Libm {
+    #[inline]
+    fn exp(x: f32) -> f32 {
+        libm::expf(x)
+    }
+    #[inline]
+    fn powf(x: f32, y: f32) -> f32 {
+        libm::powf(x, y)
+    }
+}
+
+/// The `micromath` crate: fast `f32` approximations (relative error of `exp` and `powf` about
+/// 1e-3 to 1e-2, see micromath's docs); much cheaper than `libm` on cores without an FPU for
+/// `f64`.
+#[cfg(feature = "micromath")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Micromath;
+
+#[cfg(feature = "micromath")]
+impl Math<f32> for Micromath {
+    #[inline]
+    fn exp(x: f32) -> f32 {
+        micromath::F32(x).exp().0
+    }
+    #[inline]
+    fn powf(x: f32, y: f32) -> f32 {
+        micromath::F32(x).powf(micromath::F32(y)).0
+    }
+}
+
+/// The backend an engine uses when none is named: [`Libm`] with feature `libm` (the default),
+/// else [`Micromath`] with feature `micromath`, else [`NoMath`].
+#[cfg(feature = "libm")]
+pub type DefaultMath = Libm;
+/// The backend an engine uses when none is named: [`Libm`] with feature `libm` (the default),
+/// else [`Micromath`] with feature `micromath`, else [`NoMath`].
+#[cfg(all(not(feature = "libm"), feature = "micromath"))]
+pub type DefaultMath = Micromath;
+/// The backend an engine uses when none is named: [`Libm`] with feature `libm` (the default),
+/// else [`Micromath`] with feature `micromath`, else [`NoMath`].
+#[cfg(not(any(feature = "libm", feature = "micromath")))]
+pub type DefaultMath = NoMath;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_max_ignore_a_single_nan() {
+        assert_eq!(Real::min(f64::NAN, 1.0), 1.0);
+        assert_eq!(Real::min(1.0, f64::NAN), 1.0);
+        assert_eq!(Real::max(f32::NAN, -1.0), -1.0);
+        assert_eq!(Real::max(2.0f32, 3.0), 3.0);
+        assert_eq!(Real::clamp_to(f64::NAN, 0.0, 1.0), 0.0);
+        assert_eq!(Real::clamp_to(f64::INFINITY, 0.0, 1.0), 1.0);
+        assert_eq!(Real::abs(-2.5f64), 2.5);
+    }
+
+    #[cfg(feature = "libm")]
+    #[test]
+    fn libm_backend() {
+        assert!((<Libm as Math<f64>>::exp(1.0) - core::f64::consts::E).abs() < 1e-15);
+        assert!((<Libm as Math<f32>>::powf(2.0, 10.0) - 1024.0).abs() < 1e-3);
+    }
+
+    #[cfg(feature = "micromath")]
+    #[test]
+    fn micromath_backend() {
+        let e = <Micromath as Math<f32>>::exp(1.0);
+        assert!((e - core::f32::consts::E).abs() < 0.02, "{e}");
+        let p = <Micromath as Math<f32>>::powf(2.0, 3.0);
+        assert!((p - 8.0).abs() < 0.1, "{p}");
+    }
+}

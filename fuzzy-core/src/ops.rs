@@ -1,0 +1,274 @@
+//! Fuzzy operators, chosen at compile time.
+//!
+//! Each operator is a zero-sized type ([`Min`], [`Product`], [`Max`], [`ProbOr`],
+//! [`BoundedSum`], [`Sum`]) that the engine takes as a type parameter, so the hot path has no
+//! dispatch at all. For configurations read at run time (a `.fis` file) the enums
+//! [`AndMethod`], [`OrMethod`], [`ImpMethod`] and [`AggMethod`] implement the same traits with
+//! one `match`.
+
+use crate::num::Real;
+
+/// A t-norm: the AND of two membership degrees.
+pub trait TNorm<T>: Copy {
+    /// `a AND b`.
+    fn and(&self, a: T, b: T) -> T;
+}
+
+/// An s-norm: the OR of two membership degrees.
+pub trait SNorm<T>: Copy {
+    /// `a OR b`.
+    fn or(&self, a: T, b: T) -> T;
+}
+
+/// Mamdani implication: shapes a consequent's membership `mu` by the rule's strength `w`.
+///
+/// Implementations must be non-decreasing in `w` (both of ours are): the engine relies on it to
+/// merge rules that share a consequent under max aggregation.
+pub trait Implication<T>: Copy {
+    /// The implied membership.
+    fn imply(&self, w: T, mu: T) -> T;
+    /// Where, as a fraction `t ∈ (0, 1)` of a segment on which μ runs linearly from `mu0` to
+    /// `mu1`, the implied membership has a kink; `None` if it is linear there.
+    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<T>;
+}
+
+/// How an aggregated set behaves between the kinks of its members (for the exact centroid).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AggShape {
+    /// The upper envelope (max): piecewise linear, with kinks where members cross.
+    Envelope,
+    /// A linear combination (sum): linear wherever every member is.
+    Linear,
+    /// A polynomial in the members (probabilistic sum): degree = number of members.
+    Polynomial,
+}
+
+/// Mamdani aggregation of the implied sets of several rules.
+pub trait Aggregation<T>: Copy {
+    /// Combines the running aggregate `acc` with one more implied membership `mu`.
+    fn aggregate(&self, acc: T, mu: T) -> T;
+    /// The shape class of the result.
+    fn shape(&self) -> AggShape;
+}
+
+/// Minimum: AND (t-norm) and clipping implication.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Min;
+/// Algebraic product: AND (t-norm) and scaling implication.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Product;
+/// Maximum: OR (s-norm) and aggregation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Max;
+/// Probabilistic OR `a + b − ab`: OR (s-norm) and aggregation (MATLAB `probor`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ProbOr;
+/// Bounded sum `min(1, a + b)`: OR (s-norm).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BoundedSum;
+/// Plain sum, not clipped (MATLAB's `sum` aggregation): aggregation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Sum;
+
+impl<T: Real> TNorm<T> for Min {
+    #[inline]
+    fn and(&self, a: T, b: T) -> T {
+        a.min(b)
+    }
+}
+impl<T: Real> TNorm<T> for Product {
+    #[inline]
+    fn and(&self, a: T, b: T) -> T {
+        a * b
+    }
+}
+impl<T: Real> SNorm<T> for Max {
+    #[inline]
+    fn or(&self, a: T, b: T) -> T {
+        a.max(b)
+    }
+}
+impl<T: Real> SNorm<T> for ProbOr {
+    #[inline]
+    fn or(&self, a: T, b: T) -> T {
+        a + b - a * b
+    }
+}
+impl<T: Real> SNorm<T> for BoundedSum {
+    #[inline]
+    fn or(&self, a: T, b: T) -> T {
+        (a + b).min(T::ONE)
+    }
+}
+
+impl<T: Real> Implication<T> for Min {
+    #[inline]
+    fn imply(&self, w: T, mu: T) -> T {
+        w.min(mu)
+    }
+    #[inline]
+    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<T> {
+        let (d0, d1) = (mu0 - w, mu1 - w);
+        if (d0 < T::ZERO && d1 > T::ZERO) || (d0 > T::ZERO && d1 < T::ZERO) {
+            Some(d0 / (d0 - d1))
+        } else {
+            None
+        }
+    }
+}
+impl<T: Real> Implication<T> for Product {
+    #[inline]
+    fn imply(&self, w: T, mu: T) -> T {
+        w * mu
+    }
+    #[inline]
+    fn kink(&self, _: T, _: T, _: T) -> Option<T> {
+        None
+    }
+}
+
+impl<T: Real> Aggregation<T> for Max {
+    #[inline]
+    fn aggregate(&self, acc: T, mu: T) -> T {
+        acc.max(mu)
+    }
+    #[inline]
+    fn shape(&self) -> AggShape {
+        AggShape::Envelope
+    }
+}
+impl<T: Real> Aggregation<T> for Sum {
+    #[inline]
+    fn aggregate(&self, acc: T, mu: T) -> T {
+        acc + mu
+    }
+    #[inline]
+    fn shape(&self) -> AggShape {
+        AggShape::Linear
+    }
+}
+impl<T: Real> Aggregation<T> for ProbOr {
+    #[inline]
+    fn aggregate(&self, acc: T, mu: T) -> T {
+        acc + mu - acc * mu
+    }
+    #[inline]
+    fn shape(&self) -> AggShape {
+        AggShape::Polynomial
+    }
+}
+
+/// AND chosen at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AndMethod {
+    /// [`Min`].
+    Min,
+    /// [`Product`].
+    Product,
+}
+/// OR chosen at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OrMethod {
+    /// [`Max`].
+    Max,
+    /// [`ProbOr`].
+    ProbOr,
+    /// [`BoundedSum`].
+    BoundedSum,
+}
+/// Implication chosen at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImpMethod {
+    /// [`Min`] (clip).
+    Min,
+    /// [`Product`] (scale).
+    Product,
+}
+/// Aggregation chosen at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AggMethod {
+    /// [`Max`].
+    Max,
+    /// [`Sum`].
+    Sum,
+    /// [`ProbOr`].
+    ProbOr,
+}
+
+impl<T: Real> TNorm<T> for AndMethod {
+    #[inline]
+    fn and(&self, a: T, b: T) -> T {
+        match self {
+            Self::Min => Min.and(a, b),
+            Self::Product => Product.and(a, b),
+        }
+    }
+}
+impl<T: Real> SNorm<T> for OrMethod {
+    #[inline]
+    fn or(&self, a: T, b: T) -> T {
+        match self {
+            Self::Max => Max.or(a, b),
+            Self::ProbOr => ProbOr.or(a, b),
+            Self::BoundedSum => BoundedSum.or(a, b),
+        }
+    }
+}
+impl<T: Real> Implication<T> for ImpMethod {
+    #[inline]
+    fn imply(&self, w: T, mu: T) -> T {
+        match self {
+            Self::Min => Min.imply(w, mu),
+            Self::Product => Product.imply(w, mu),
+        }
+    }
+    #[inline]
+    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<T> {
+        match self {
+            Self::Min => Implication::kink(&Min, w, mu0, mu1),
+            Self::Product => Implication::kink(&Product, w, mu0, mu1),
+        }
+    }
+}
+impl<T: Real> Aggregation<T> for AggMethod {
+    #[inline]
+    fn aggregate(&self, acc: T, mu: T) -> T {
+        match self {
+            Self::Max => Max.aggregate(acc, mu),
+            Self::Sum => Sum.aggregate(acc, mu),
+            Self::ProbOr => ProbOr.aggregate(acc, mu),
+        }
+    }
+    #[inline]
+    fn shape(&self) -> AggShape {
+        match self {
+            Self::Max => AggShape::Envelope,
+            Self::Sum => AggShape::Linear,
+            Self::ProbOr => AggShape::Polynomial,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn vectors() {
+        let (a, b) = (0.25f64, 0.5f64);
+        assert_eq!(Min.and(a, b), 0.25);
+        assert_eq!(Product.and(a, b), 0.125);
+        assert_eq!(Max.or(a, b), 0.5);
+        assert_eq!(ProbOr.or(a, b), 0.625);
+        assert_eq!(BoundedSum.or(0.75, 0.5), 1.0);
+        assert_eq!(Sum.aggregate(0.75, 0.5), 1.25);
+        assert_eq!(Min.imply(0.3, 0.8), 0.3);
+        assert_eq!(Product.imply(0.5, 0.8), 0.4);
+        assert_eq!(Implication::kink(&Min, 0.5, 0.0, 1.0), Some(0.5));
+        assert_eq!(Implication::kink(&Min, 0.5, 0.6, 1.0), None);
+        assert_eq!(AndMethod::Product.and(a, b), 0.125);
+        assert_eq!(OrMethod::ProbOr.or(a, b), 0.625);
+        assert_eq!(AggMethod::Sum.aggregate(a, b), 0.75);
+        assert_eq!(Aggregation::<f64>::shape(&AggMethod::ProbOr), AggShape::Polynomial);
+    }
+}

@@ -1,0 +1,126 @@
+//! Rules: per input a term, its negation or "don't care"; per output a term, its negation or
+//! nothing; AND/OR connective; a weight.
+
+use crate::num::Real;
+
+/// One side of a rule for one variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Literal {
+    /// Don't care (antecedent) or no contribution (consequent). MATLAB's index 0.
+    Any,
+    /// "is term `i`" (0-based term index). MATLAB's index `i + 1`.
+    Is(u8),
+    /// "is not term `i`": 1 − μ. MATLAB's index `−(i + 1)`.
+    Not(u8),
+}
+
+/// How a rule combines its antecedents.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Connective {
+    /// The engine's t-norm; don't-care inputs count as 1.
+    And,
+    /// The engine's s-norm; don't-care inputs count as 0.
+    Or,
+}
+
+/// `IF x₁ is A₁ AND/OR … THEN y₁ is B₁, …` with a weight in [0, 1].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rule<T, const NI: usize, const NO: usize> {
+    pub(crate) antecedent: [Literal; NI],
+    pub(crate) consequent: [Literal; NO],
+    pub(crate) connective: Connective,
+    pub(crate) weight: T,
+}
+
+impl<T: Real, const NI: usize, const NO: usize> Rule<T, NI, NO> {
+    /// An AND rule of weight 1.
+    pub const fn new(antecedent: [Literal; NI], consequent: [Literal; NO]) -> Self {
+        Self { antecedent, consequent, connective: Connective::And, weight: T::ONE }
+    }
+
+    /// The same rule with connective `c`.
+    pub const fn with_connective(mut self, c: Connective) -> Self {
+        self.connective = c;
+        self
+    }
+
+    /// The same rule with weight `w` (checked to be in [0, 1] when the engine is built).
+    pub const fn with_weight(mut self, w: T) -> Self {
+        self.weight = w;
+        self
+    }
+
+    /// The antecedent literals, one per input.
+    pub const fn antecedent(&self) -> &[Literal; NI] {
+        &self.antecedent
+    }
+    /// The consequent literals, one per output.
+    pub const fn consequent(&self) -> &[Literal; NO] {
+        &self.consequent
+    }
+    /// The connective.
+    pub const fn connective(&self) -> Connective {
+        self.connective
+    }
+    /// The weight.
+    pub const fn weight(&self) -> T {
+        self.weight
+    }
+}
+
+/// Rules from two-input tables written like the paper's Tables II and III.
+///
+/// Rows are the terms `row_terms` of input `row_input`, columns the terms `col_terms` of input
+/// `col_input` (in the order the table prints them); `tables[o][r][c]` is the term of output
+/// `o` for that cell. Rule `r * C + c` is the cell in row `r`, column `c`; other inputs are
+/// "don't care". `NR` must equal `R * C`.
+///
+/// # Panics
+/// If `NR != R * C` or an input index is out of bounds (compile errors in a `const`).
+pub const fn grid<T: Real, const NI: usize, const NO: usize, const R: usize, const C: usize, const NR: usize>(
+    row_input: usize,
+    row_terms: [u8; R],
+    col_input: usize,
+    col_terms: [u8; C],
+    tables: [[[u8; C]; R]; NO],
+) -> [Rule<T, NI, NO>; NR] {
+    assert!(NR == R * C, "grid: NR must equal rows × columns");
+    assert!(row_input < NI && col_input < NI && row_input != col_input, "grid: bad input index");
+    let mut rules = [Rule::new([Literal::Any; NI], [Literal::Any; NO]); NR];
+    let mut r = 0;
+    while r < R {
+        let mut c = 0;
+        while c < C {
+            let rule = &mut rules[r * C + c];
+            rule.antecedent[row_input] = Literal::Is(row_terms[r]);
+            rule.antecedent[col_input] = Literal::Is(col_terms[c]);
+            let mut o = 0;
+            while o < NO {
+                rule.consequent[o] = Literal::Is(tables[o][r][c]);
+                o += 1;
+            }
+            c += 1;
+        }
+        r += 1;
+    }
+    rules
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_layout() {
+        // 2 rows (input 0 terms 0, 1) × 3 columns (input 1 terms 2, 1, 0), one output.
+        let rules: [Rule<f64, 2, 1>; 6] = grid(0, [0, 1], 1, [2, 1, 0], [[[5, 6, 7], [8, 9, 10]]]);
+        assert_eq!(rules[0].antecedent(), &[Literal::Is(0), Literal::Is(2)]);
+        assert_eq!(rules[2].antecedent(), &[Literal::Is(0), Literal::Is(0)]);
+        assert_eq!(rules[4].antecedent(), &[Literal::Is(1), Literal::Is(1)]);
+        assert_eq!(rules[4].consequent(), &[Literal::Is(9)]);
+        assert_eq!(rules[5].weight(), 1.0);
+        assert_eq!(rules[5].connective(), Connective::And);
+        let r = rules[0].with_weight(0.5).with_connective(Connective::Or);
+        assert_eq!((r.weight(), r.connective()), (0.5, Connective::Or));
+    }
+}

@@ -1,0 +1,286 @@
+//! The Sugeno (Takagi–Sugeno–Kang) engine, zero- and first-order.
+
+use core::marker::PhantomData;
+
+use crate::engine::{Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, settle};
+use crate::name::Name;
+use crate::num::{DefaultMath, Math, Real};
+use crate::ops::{ProbOr, Product, SNorm, TNorm};
+use crate::rule::{Literal, Rule};
+use crate::variable::Variable;
+
+/// A Sugeno rule output: a constant (zero order) or linear in the inputs (first order).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Crisp<T, const NI: usize> {
+    /// `z = c`.
+    Constant(T),
+    /// `z = Σ coeffs[i]·x[i] + offset` (MATLAB's `linear [p₁ … pₙ c]`).
+    Linear {
+        /// One coefficient per input.
+        coeffs: [T; NI],
+        /// The constant term.
+        offset: T,
+    },
+}
+
+/// A named Sugeno output term.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SugenoTerm<T, const NI: usize> {
+    /// The term's name.
+    pub name: Name,
+    /// Its function of the inputs.
+    pub f: Crisp<T, NI>,
+}
+
+impl<T, const NI: usize> SugenoTerm<T, NI> {
+    /// A term.
+    ///
+    /// # Panics
+    /// If `name` is too long (a compile error in a `const`).
+    pub const fn new(name: &str, f: Crisp<T, NI>) -> Self {
+        Self { name: Name::new(name), f }
+    }
+}
+
+/// A Sugeno output: a name, a range (for the no-fire midpoint; outputs are not clipped to it,
+/// as in MATLAB) and up to `NT` terms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SugenoOutput<T, const NI: usize, const NT: usize> {
+    pub(crate) name: Name,
+    pub(crate) lo: T,
+    pub(crate) hi: T,
+    pub(crate) terms: [SugenoTerm<T, NI>; NT],
+    pub(crate) n_terms: usize,
+}
+
+impl<T: Copy, const NI: usize, const NT: usize> SugenoOutput<T, NI, NT> {
+    /// An output with exactly `NT` terms.
+    ///
+    /// # Panics
+    /// If `name` is too long (a compile error in a `const`).
+    pub const fn new(name: &str, lo: T, hi: T, terms: [SugenoTerm<T, NI>; NT]) -> Self {
+        Self { name: Name::new(name), lo, hi, terms, n_terms: NT }
+    }
+
+    /// An output with `terms.len()` terms (fewer than `NT` is fine; more is reported when the
+    /// engine is built).
+    ///
+    /// # Panics
+    /// If `name` is too long (a compile error in a `const`).
+    pub const fn with_terms(name: &str, lo: T, hi: T, terms: &[SugenoTerm<T, NI>]) -> Self {
+        let filler = SugenoTerm { name: Name::EMPTY, f: Crisp::Constant(lo) };
+        let mut arr = [filler; NT];
+        let mut i = 0;
+        while i < terms.len() && i < NT {
+            arr[i] = terms[i];
+            i += 1;
+        }
+        Self { name: Name::new(name), lo, hi, terms: arr, n_terms: terms.len() }
+    }
+
+    /// The output's name.
+    pub const fn name(&self) -> &Name {
+        &self.name
+    }
+    /// The range `(lo, hi)`.
+    pub const fn range(&self) -> (T, T) {
+        (self.lo, self.hi)
+    }
+    /// The terms in use.
+    pub fn terms(&self) -> &[SugenoTerm<T, NI>] {
+        self.terms.split_at(self.n_terms.min(NT)).0
+    }
+}
+
+/// How rule outputs combine.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SugenoMethod {
+    /// `Σ wᵣ·zᵣ / Σ wᵣ` (MATLAB's `wtaver`, the default).
+    #[default]
+    WeightedAverage,
+    /// `Σ wᵣ·zᵣ` (MATLAB's `wtsum`).
+    WeightedSum,
+}
+
+/// Run-time options of a Sugeno engine.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SugenoOptions<T, const NO: usize> {
+    /// How rule outputs combine.
+    pub method: SugenoMethod,
+    /// What to do with inputs outside their range.
+    pub inputs: InputPolicy,
+    /// Per output, what to do when no rule fires.
+    pub no_fire: [NoFire<T>; NO],
+}
+
+impl<T: Copy, const NO: usize> SugenoOptions<T, NO> {
+    /// MATLAB `evalfis`: weighted average, inputs not clipped, midpoint when no rule fires.
+    pub const fn matlab() -> Self {
+        Self {
+            method: SugenoMethod::WeightedAverage,
+            inputs: InputPolicy::AsIs,
+            no_fire: [NoFire::Midpoint; NO],
+        }
+    }
+    /// The same options with method `m`.
+    pub const fn with_method(mut self, m: SugenoMethod) -> Self {
+        self.method = m;
+        self
+    }
+    /// The same options with input policy `p`.
+    pub const fn with_inputs(mut self, p: InputPolicy) -> Self {
+        self.inputs = p;
+        self
+    }
+    /// The same options with no-fire policy `nf` for every output.
+    pub const fn with_no_fire_all(mut self, nf: NoFire<T>) -> Self {
+        self.no_fire = [nf; NO];
+        self
+    }
+}
+
+/// A Sugeno fuzzy inference system: `NI` inputs, `NO` outputs, up to `NT` terms per variable,
+/// `NR` rules; AND `A` and OR `O` (MATLAB's `sugfis` defaults: product and probabilistic OR).
+///
+/// Built with `new`/`try_new` for `f32` and `f64` like [`crate::Mamdani`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sugeno<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    A = Product,
+    O = ProbOr,
+    M = DefaultMath,
+> {
+    pub(crate) base: RuleBase<T, NI, NO, NT, NR>,
+    pub(crate) outputs: [SugenoOutput<T, NI, NT>; NO],
+    pub(crate) n_outputs: usize,
+    pub(crate) and: A,
+    pub(crate) or: O,
+    pub(crate) method: SugenoMethod,
+    pub(crate) no_fire: [NoFire<T>; NO],
+    pub(crate) math: PhantomData<fn() -> M>,
+}
+
+impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A: Copy, O: Copy, M>
+    Sugeno<T, NI, NO, NT, NR, A, O, M>
+{
+    #[expect(clippy::too_many_arguments, reason = "the parts of an engine")]
+    pub(crate) const fn assemble(
+        inputs: [Variable<T, NT>; NI],
+        n_inputs: usize,
+        outputs: [SugenoOutput<T, NI, NT>; NO],
+        n_outputs: usize,
+        rules: [Rule<T, NI, NO>; NR],
+        n_rules: usize,
+        (and, or): (A, O),
+        options: SugenoOptions<T, NO>,
+    ) -> Self {
+        Self {
+            base: RuleBase { inputs, n_inputs, rules, n_rules, input_policy: options.inputs },
+            outputs,
+            n_outputs,
+            and,
+            or,
+            method: options.method,
+            no_fire: options.no_fire,
+            math: PhantomData,
+        }
+    }
+
+    /// The input variables.
+    pub fn inputs(&self) -> &[Variable<T, NT>] {
+        self.base.inputs.split_at(self.base.n_inputs.min(NI)).0
+    }
+    /// The outputs.
+    pub fn outputs(&self) -> &[SugenoOutput<T, NI, NT>] {
+        self.outputs.split_at(self.n_outputs.min(NO)).0
+    }
+    /// The rules.
+    pub fn rules(&self) -> &[Rule<T, NI, NO>] {
+        self.base.rules.split_at(self.base.n_rules.min(NR)).0
+    }
+    /// How rule outputs combine.
+    pub const fn method(&self) -> SugenoMethod {
+        self.method
+    }
+}
+
+impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>
+    Sugeno<T, NI, NO, NT, NR, A, O, M>
+where
+    T: Real,
+    A: TNorm<T>,
+    O: SNorm<T>,
+    M: Math<T>,
+{
+    /// The crisp outputs for inputs `x` (stateless).
+    #[inline]
+    pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
+        self.run(x, None).outputs
+    }
+
+    /// Outputs, their status and every rule's firing strength (stateless).
+    #[inline]
+    pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
+        self.run(x, None)
+    }
+
+    /// As [`Sugeno::infer`], holding outputs in `state` for [`NoFire::Hold`].
+    #[inline]
+    pub fn step(&self, state: &mut State<T, NO>, x: &[T; NI]) -> Inference<T, NO, NR> {
+        let out = self.run(x, Some(&state.last));
+        state.last = out.outputs;
+        out
+    }
+
+    /// A fresh [`State`].
+    pub fn state(&self) -> State<T, NO> {
+        let mut last = [T::ZERO; NO];
+        for ((v, var), nf) in last.iter_mut().zip(&self.outputs).zip(&self.no_fire) {
+            *v = fallback(*nf, var.lo, var.hi, None);
+        }
+        State { last }
+    }
+
+    fn run(&self, x: &[T; NI], previous: Option<&[T; NO]>) -> Inference<T, NO, NR> {
+        let x = &self.base.prepare(x);
+        let strengths = self.base.strengths::<A, O, M>(&self.and, &self.or, x);
+        let mut outputs = [T::ZERO; NO];
+        let mut status = [Status::NoRuleFired; NO];
+        let n_inputs = self.base.n_inputs;
+        for o in 0..self.n_outputs.min(NO) {
+            let var = &self.outputs[o];
+            let (mut num, mut den) = (T::ZERO, T::ZERO);
+            for (rule, &w) in self.base.rules.iter().zip(&strengths).take(self.base.n_rules) {
+                let Literal::Is(t) = rule.consequent[o] else { continue };
+                let Some(term) = var.terms().get(usize::from(t)) else { continue };
+                if w <= T::ZERO {
+                    continue;
+                }
+                let z = match term.f {
+                    Crisp::Constant(c) => c,
+                    Crisp::Linear { coeffs, offset } => {
+                        let mut z = offset;
+                        for (c, &xi) in coeffs.iter().zip(x).take(n_inputs) {
+                            z = z + *c * xi;
+                        }
+                        z
+                    }
+                };
+                num = num + w * z;
+                den = den + w;
+            }
+            let raw = (den > T::ZERO).then(|| match self.method {
+                SugenoMethod::WeightedAverage => num / den,
+                SugenoMethod::WeightedSum => num,
+            });
+            let prev = previous.map(|p| p[o]);
+            (outputs[o], status[o]) =
+                settle(raw, || fallback(self.no_fire[o], var.lo, var.hi, prev));
+        }
+        Inference { outputs, status, strengths }
+    }
+}

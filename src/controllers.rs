@@ -1,0 +1,237 @@
+//! Ready-made controllers: the paper's, and the one of `conformance/exact/seed.fis`.
+//!
+//! # The paper's controller
+//!
+//! Inputs: angle error (rad, wrapped to (−π, π]) with terms N/Z/P, distance to the goal (m)
+//! with Z/M/F. Outputs: right and left wheel angular speed (rad/s) with S/M/F. Rules: exactly
+//! the 9 + 9 of the paper's Tables II and III (rows = angle error N, Z, P; columns = distance
+//! F, M, Z, as printed):
+//!
+//! | right wheel | F | M | Z |     | left wheel | F | M | Z |
+//! |---|---|---|---|---|---|---|---|---|
+//! | **N** | M | M | S | | **N** | F | F | M |
+//! | **Z** | F | M | S | | **Z** | F | M | S |
+//! | **P** | F | F | F | | **P** | M | M | S |
+//!
+//! The paper gives no numbers for the sets; ours, and why:
+//!
+//! * **Angle error** on [−π, π]: N = `trimf(−π, −π, 0)`, Z = `trimf(−0.8, 0, 0.8)`,
+//!   P = `trimf(0, π, π)`. Triangles, as the paper says. N and P span the whole half-range so
+//!   that some rule fires for every heading (a robot facing away from the goal still turns);
+//!   Z is narrower so that a heading error of a few tenths of a radian already steers.
+//! * **Distance** on [0, 30] m: Z = `trimf(0, 0, 1)`, M = `trimf(0, 2, 8)`, F an open right
+//!   shoulder from 2 m to 8 m (1 beyond, so the goal may be any distance away; a triangle would
+//!   fall to 0 and nothing would fire far from the goal). At the goal only Z is 1.
+//! * **Wheel speeds** on [−2.5, 10] rad/s: S = `trimf(−2.5, 0, 2.5)`, M = `trimf(2.5, 5, 7.5)`,
+//!   F = `trimf(6, 10, 10)`. S is symmetric about 0, so when only S fires the centroid is
+//!   exactly 0: **the commanded wheel speeds go to zero at the goal** (the paper's Fig. 17).
+//!   The range reaches below 0 only to hold that half of S; the outputs are never negative
+//!   (every set other than S lies right of 0). F alone gives 8.67 rad/s, below a 10 rad/s
+//!   wheel limit.
+//! * Operators: min AND, max OR, min implication, max aggregation (MATLAB's defaults, as the
+//!   paper used MATLAB), **exact centroid**. When no rule fires (only possible for a NaN input)
+//!   both wheels get 0: stop.
+
+use fuzzy_core::{Defuzz, Literal, Mamdani, Mf, NoFire, Ops, Options, Rule, Term, Variable, grid};
+
+/// Term indices of the paper's angle-error input.
+pub mod angle {
+    /// Negative.
+    pub const N: u8 = 0;
+    /// Zero.
+    pub const Z: u8 = 1;
+    /// Positive.
+    pub const P: u8 = 2;
+}
+/// Term indices of the paper's distance input.
+pub mod distance {
+    /// Zero.
+    pub const Z: u8 = 0;
+    /// Middle.
+    pub const M: u8 = 1;
+    /// Far.
+    pub const F: u8 = 2;
+}
+/// Term indices of the paper's wheel-speed outputs.
+pub mod speed {
+    /// Slow.
+    pub const S: u8 = 0;
+    /// Medium.
+    pub const M: u8 = 1;
+    /// Fast.
+    pub const F: u8 = 2;
+}
+
+/// The shape of the paper's controller: 2 inputs, 2 outputs, 3 terms each, 9 rules; min/max
+/// operators.
+pub type PaperController<T> = Mamdani<T, 2, 2, 3, 9>;
+
+/// Input 0 of [`PaperController`]: angle error (rad).
+pub const ANGLE_ERROR: usize = 0;
+/// Input 1 of [`PaperController`]: distance to the goal (m).
+pub const DISTANCE: usize = 1;
+/// Output 0 of [`PaperController`]: right wheel angular speed (rad/s).
+pub const RIGHT: usize = 0;
+/// Output 1 of [`PaperController`]: left wheel angular speed (rad/s).
+pub const LEFT: usize = 1;
+
+/// Tables II (right wheel) and III (left wheel): rows N, Z, P; columns F, M, Z.
+pub const TABLES: [[[u8; 3]; 3]; 2] = {
+    use speed::{F, M, S};
+    [[[M, M, S], [F, M, S], [F, F, F]], [[F, F, M], [F, M, S], [M, M, S]]]
+};
+
+macro_rules! paper_controller {
+    ($t:ty, $pi:expr) => {{
+        const PI: $t = $pi;
+        macro_rules! wheel {
+            ($name:literal) => {
+                Variable::new(
+                    $name,
+                    -2.5,
+                    10.0,
+                    [
+                        Term::new("S", Mf::triangle(-2.5, 0.0, 2.5)),
+                        Term::new("M", Mf::triangle(2.5, 5.0, 7.5)),
+                        Term::new("F", Mf::triangle(6.0, 10.0, 10.0)),
+                    ],
+                )
+            };
+        }
+        PaperController::<$t>::new(
+            [
+                Variable::new(
+                    "angle_error",
+                    -PI,
+                    PI,
+                    [
+                        Term::new("N", Mf::triangle(-PI, -PI, 0.0)),
+                        Term::new("Z", Mf::triangle(-0.8, 0.0, 0.8)),
+                        Term::new("P", Mf::triangle(0.0, PI, PI)),
+                    ],
+                ),
+                Variable::new(
+                    "distance",
+                    0.0,
+                    30.0,
+                    [
+                        Term::new("Z", Mf::triangle(0.0, 0.0, 1.0)),
+                        Term::new("M", Mf::triangle(0.0, 2.0, 8.0)),
+                        Term::new("F", Mf::right_shoulder(2.0, 8.0)),
+                    ],
+                ),
+            ],
+            [wheel!("right_speed"), wheel!("left_speed")],
+            grid(
+                ANGLE_ERROR,
+                [angle::N, angle::Z, angle::P],
+                DISTANCE,
+                [distance::F, distance::M, distance::Z],
+                TABLES,
+            ),
+            Ops::MIN_MAX,
+            Options::new(Defuzz::ExactCentroid).with_no_fire_all(NoFire::Value(0.0)),
+        )
+    }};
+}
+
+/// The paper's controller in `f64` (see the [module docs](self) for the sets).
+pub const PAPER: PaperController<f64> = paper_controller!(f64, core::f64::consts::PI);
+
+/// The paper's controller in `f32`.
+pub const PAPER_F32: PaperController<f32> = paper_controller!(f32, core::f32::consts::PI);
+
+/// The controller of `conformance/exact/seed.fis`: the paper's structure with that file's
+/// numbers (π rounded to 3.1416 as in the file), min/max operators, exact centroid, MATLAB's
+/// midpoint when no rule fires. Its rule list is the file's, in the file's order.
+macro_rules! seed_controller {
+    ($t:ty) => {{
+        macro_rules! wheel {
+            ($name:literal) => {
+                Variable::new(
+                    $name,
+                    0.0,
+                    10.0,
+                    [
+                        Term::new("S", Mf::triangle(0.0, 0.0, 3.0)),
+                        Term::new("M", Mf::triangle(2.0, 5.0, 8.0)),
+                        Term::new("F", Mf::triangle(6.0, 10.0, 10.0)),
+                    ],
+                )
+            };
+        }
+        const fn rule(a: u8, d: u8, r: u8, l: u8) -> Rule<$t, 2, 2> {
+            Rule::new([Literal::Is(a - 1), Literal::Is(d - 1)], [Literal::Is(r - 1), Literal::Is(l - 1)])
+        }
+        PaperController::<$t>::new(
+            [
+                Variable::new(
+                    "angle_error",
+                    -3.1416,
+                    3.1416,
+                    [
+                        Term::new("N", Mf::triangle(-3.1416, -3.1416, 0.0)),
+                        Term::new("Z", Mf::triangle(-1.0, 0.0, 1.0)),
+                        Term::new("P", Mf::triangle(0.0, 3.1416, 3.1416)),
+                    ],
+                ),
+                Variable::new(
+                    "distance",
+                    0.0,
+                    25.0,
+                    [
+                        Term::new("Z", Mf::triangle(0.0, 0.0, 1.5)),
+                        Term::new("M", Mf::triangle(0.5, 3.0, 6.0)),
+                        Term::new("F", Mf::trapezoid(3.0, 8.0, 25.0, 25.0)),
+                    ],
+                ),
+            ],
+            [wheel!("right_speed"), wheel!("left_speed")],
+            // `seed.fis` [Rules], verbatim (1-based indices).
+            [
+                rule(1, 3, 2, 3),
+                rule(1, 2, 2, 3),
+                rule(1, 1, 1, 2),
+                rule(2, 3, 3, 3),
+                rule(2, 2, 2, 2),
+                rule(2, 1, 1, 1),
+                rule(3, 3, 3, 2),
+                rule(3, 2, 3, 2),
+                rule(3, 1, 3, 1),
+            ],
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+    }};
+}
+
+/// The `seed.fis` controller in `f64`.
+pub const SEED: PaperController<f64> = seed_controller!(f64);
+
+/// The `seed.fis` controller in `f32`.
+pub const SEED_F32: PaperController<f32> = seed_controller!(f32);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `seed.fis` encodes Tables II and III too: its rules equal the grid's, up to order.
+    #[test]
+    fn seed_rules_are_the_paper_tables() {
+        for rule in PAPER.rules() {
+            assert!(SEED.rules().contains(rule), "{rule:?}");
+        }
+    }
+
+    #[test]
+    fn speeds_go_to_zero_at_the_goal() {
+        let [r, l] = PAPER.eval(&[0.0, 0.0]);
+        assert!(r.abs() < 1e-12 && l.abs() < 1e-12, "{r} {l}");
+        // Far away and on course: both wheels fast and equal.
+        let [r, l] = PAPER.eval(&[0.0, 25.0]);
+        assert!((r - l).abs() < 1e-12 && r > 8.0, "{r} {l}");
+        // Goal to the left (positive angle error): the right wheel is faster.
+        let [r, l] = PAPER.eval(&[0.5, 10.0]);
+        assert!(r > l, "{r} {l}");
+    }
+}

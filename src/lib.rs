@@ -1,0 +1,8 @@
+#![doc = include_str!("../README.md")]
+#![no_std]
+#![forbid(unsafe_code)]
+
+pub use diffdrive;
+pub use fuzzy_core;
+
+pub mod controllers;
