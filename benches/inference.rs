@@ -1,5 +1,9 @@
 //! Per-step inference time of the paper's controller (both outputs): exact and 101-point
 //! centroid, f32 and f64. Run: `cargo bench --bench inference`.
+#![allow(
+    missing_docs,
+    reason = "criterion's macros generate undocumented items"
+)]
 
 use std::hint::black_box;
 
@@ -9,12 +13,15 @@ use fuzzydrive::controllers::{PAPER, PAPER_F32};
 
 /// 1024 fixed inputs spread over the input space (a deterministic low-discrepancy sequence),
 /// so that branch prediction sees the mix of rule patterns a real run sees.
-pub fn inputs<T: Real>() -> Vec<[T; 2]> {
+fn inputs<T: Real>() -> Vec<[T; 2]> {
     (0..1024u32)
         .map(|i| {
             let u = (f64::from(i) * 0.618_033_988_749_894_9).fract();
             let v = (f64::from(i) * 0.754_877_666_246_692_8).fract();
-            [T::from_f64((u * 2.0 - 1.0) * std::f64::consts::PI), T::from_f64(v * 30.0)]
+            [
+                T::from_f64((u * 2.0 - 1.0) * std::f64::consts::PI),
+                T::from_f64(v * 30.0),
+            ]
         })
         .collect()
 }
@@ -34,12 +41,26 @@ fn paper(c: &mut Criterion) {
             });
         }};
     }
-    let sampled = |d| Options { defuzz: d, ..PAPER.options() };
-    let sampled32 = |d| Options { defuzz: d, ..PAPER_F32.options() };
+    let sampled = |d| Options {
+        defuzz: d,
+        ..PAPER.options()
+    };
+    let sampled32 = |d| Options {
+        defuzz: d,
+        ..PAPER_F32.options()
+    };
     bench!("exact_f64", PAPER, f64);
     bench!("exact_f32", PAPER_F32, f32);
-    bench!("centroid101_f64", PAPER.with_options(sampled(Defuzz::MATLAB)).unwrap(), f64);
-    bench!("centroid101_f32", PAPER_F32.with_options(sampled32(Defuzz::MATLAB)).unwrap(), f32);
+    bench!(
+        "centroid101_f64",
+        PAPER.with_options(sampled(Defuzz::MATLAB)).unwrap(),
+        f64
+    );
+    bench!(
+        "centroid101_f32",
+        PAPER_F32.with_options(sampled32(Defuzz::MATLAB)).unwrap(),
+        f32
+    );
     g.finish();
 }
 

@@ -78,7 +78,10 @@ pub const LEFT: usize = 1;
 /// Tables II (right wheel) and III (left wheel): rows N, Z, P; columns F, M, Z.
 pub const TABLES: [[[u8; 3]; 3]; 2] = {
     use speed::{F, M, S};
-    [[[M, M, S], [F, M, S], [F, F, F]], [[F, F, M], [F, M, S], [M, M, S]]]
+    [
+        [[M, M, S], [F, M, S], [F, F, F]],
+        [[F, F, M], [F, M, S], [M, M, S]],
+    ]
 };
 
 macro_rules! paper_controller {
@@ -146,6 +149,8 @@ pub const PAPER_F32: PaperController<f32> = paper_controller!(f32, core::f32::co
 /// midpoint when no rule fires. Its rule list is the file's, in the file's order.
 macro_rules! seed_controller {
     ($t:ty) => {{
+        #[expect(clippy::approx_constant, reason = "seed.fis rounds π to 3.1416")]
+        const PI_4: $t = 3.1416;
         macro_rules! wheel {
             ($name:literal) => {
                 Variable::new(
@@ -161,18 +166,21 @@ macro_rules! seed_controller {
             };
         }
         const fn rule(a: u8, d: u8, r: u8, l: u8) -> Rule<$t, 2, 2> {
-            Rule::new([Literal::Is(a - 1), Literal::Is(d - 1)], [Literal::Is(r - 1), Literal::Is(l - 1)])
+            Rule::new(
+                [Literal::Is(a - 1), Literal::Is(d - 1)],
+                [Literal::Is(r - 1), Literal::Is(l - 1)],
+            )
         }
         PaperController::<$t>::new(
             [
                 Variable::new(
                     "angle_error",
-                    -3.1416,
-                    3.1416,
+                    -PI_4,
+                    PI_4,
                     [
-                        Term::new("N", Mf::triangle(-3.1416, -3.1416, 0.0)),
+                        Term::new("N", Mf::triangle(-PI_4, -PI_4, 0.0)),
                         Term::new("Z", Mf::triangle(-1.0, 0.0, 1.0)),
-                        Term::new("P", Mf::triangle(0.0, 3.1416, 3.1416)),
+                        Term::new("P", Mf::triangle(0.0, PI_4, PI_4)),
                     ],
                 ),
                 Variable::new(

@@ -5,4 +5,6 @@
 pub use diffdrive;
 pub use fuzzy_core;
 
+pub mod baselines;
 pub mod controllers;
+pub mod sim;

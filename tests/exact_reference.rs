@@ -22,7 +22,9 @@ fn max_err(rows: &[[f64; 4]], f: impl Fn(f64, f64) -> [f64; 2]) -> (f64, [f64; 2
 
 #[test]
 fn exact_centroid_f64_within_1e_9() {
-    let Some(rows) = common::reference_grid() else { return };
+    let Some(rows) = common::reference_grid() else {
+        return;
+    };
     let (err, at) = max_err(&rows, |a, d| SEED.eval(&[a, d]));
     println!("exact centroid f64: max abs error {err:.3e} at {at:?}");
     assert!(err <= 1e-9, "max error {err:e} at {at:?}");
@@ -30,7 +32,9 @@ fn exact_centroid_f64_within_1e_9() {
 
 #[test]
 fn exact_centroid_f32_within_1e_4() {
-    let Some(rows) = common::reference_grid() else { return };
+    let Some(rows) = common::reference_grid() else {
+        return;
+    };
     let (err, at) = max_err(&rows, |a, d| {
         let [r, l] = SEED_F32.eval(&[a as f32, d as f32]);
         [f64::from(r), f64::from(l)]
@@ -51,7 +55,9 @@ fn exact_centroid_f32_within_1e_4() {
 /// an error of 2.9e-2, so that figure cannot hold at distance 0.)
 #[test]
 fn sampled_101_within_discretisation() {
-    let Some(rows) = common::reference_grid() else { return };
+    let Some(rows) = common::reference_grid() else {
+        return;
+    };
     let sampled: Mamdani<f64, 2, 2, 3, 9> = rebuild_with(Defuzz::MATLAB);
     let (err, at) = max_err(&rows, |a, d| sampled.eval(&[a, d]));
     println!("101-point centroid f64: max abs error {err:.3e} at {at:?}");
@@ -67,5 +73,9 @@ fn sampled_101_within_discretisation() {
 }
 
 fn rebuild_with(defuzz: Defuzz) -> Mamdani<f64, 2, 2, 3, 9> {
-    SEED.with_options(Options { defuzz, ..SEED.options() }).expect("valid")
+    SEED.with_options(Options {
+        defuzz,
+        ..SEED.options()
+    })
+    .expect("valid")
 }

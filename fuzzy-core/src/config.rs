@@ -33,9 +33,24 @@ const fn check_mf(mf: &Mf<f64>, math: bool) -> Result<(), ErrorKind> {
         | Mf::S { a, b }
         | Mf::Z { a, b } => ([a, b, 0.0, 0.0], 2),
         Mf::Singleton { c } => ([c, 0.0, 0.0, 0.0], 1),
-        Mf::Gauss2 { sigma1: a, c1: b, sigma2: c, c2: d }
-        | Mf::DiffSigmoid { a1: a, c1: b, a2: c, c2: d }
-        | Mf::ProdSigmoid { a1: a, c1: b, a2: c, c2: d } => ([a, b, c, d], 4),
+        Mf::Gauss2 {
+            sigma1: a,
+            c1: b,
+            sigma2: c,
+            c2: d,
+        }
+        | Mf::DiffSigmoid {
+            a1: a,
+            c1: b,
+            a2: c,
+            c2: d,
+        }
+        | Mf::ProdSigmoid {
+            a1: a,
+            c1: b,
+            a2: c,
+            c2: d,
+        } => ([a, b, c, d], 4),
     };
     let mut i = 0;
     while i < n {
@@ -80,7 +95,23 @@ const fn check_range(lo: f64, hi: f64) -> Result<(), ErrorKind> {
 }
 
 const fn check_count(n: usize, capacity: usize) -> Result<(), ErrorKind> {
-    if n == 0 || n > capacity { Err(ErrorKind::BadCount) } else { Ok(()) }
+    if n == 0 || n > capacity {
+        Err(ErrorKind::BadCount)
+    } else {
+        Ok(())
+    }
+}
+
+/// A Sugeno output's range only gives the no-fire value (its midpoint; outputs are not clipped),
+/// so `lo == hi` is allowed there: MATLAB evaluates such files (its `juggler` demo has `[0 0]`).
+const fn check_sugeno_range(lo: f64, hi: f64) -> Result<(), ErrorKind> {
+    if !finite(lo) || !finite(hi) {
+        Err(ErrorKind::NonFinite)
+    } else if lo > hi {
+        Err(ErrorKind::EmptyRange)
+    } else {
+        Ok(())
+    }
 }
 
 const fn check_terms(n: usize, capacity: usize) -> Result<(), ErrorKind> {
@@ -131,15 +162,41 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
         any = any || !matches!(lit, Literal::Any);
         o += 1;
     }
-    if any { Ok(()) } else { Err(ErrorKind::NoConsequent) }
+    if any {
+        Ok(())
+    } else {
+        Err(ErrorKind::NoConsequent)
+    }
 }
 
-const fn at_input(index: usize, term: Option<usize>, variable: Name, term_name: Name, kind: ErrorKind) -> ConfigError {
-    ConfigError { place: Place::Input { index, term }, variable, term: term_name, kind }
+const fn at_input(
+    index: usize,
+    term: Option<usize>,
+    variable: Name,
+    term_name: Name,
+    kind: ErrorKind,
+) -> ConfigError {
+    ConfigError {
+        place: Place::Input { index, term },
+        variable,
+        term: term_name,
+        kind,
+    }
 }
 
-const fn at_output(index: usize, term: Option<usize>, variable: Name, term_name: Name, kind: ErrorKind) -> ConfigError {
-    ConfigError { place: Place::Output { index, term }, variable, term: term_name, kind }
+const fn at_output(
+    index: usize,
+    term: Option<usize>,
+    variable: Name,
+    term_name: Name,
+    kind: ErrorKind,
+) -> ConfigError {
+    ConfigError {
+        place: Place::Output { index, term },
+        variable,
+        term: term_name,
+        kind,
+    }
 }
 
 /// The constructors and checks of every engine for one number type; `$key` converts a value
@@ -149,44 +206,101 @@ macro_rules! impl_config {
         impl Mf<$t> {
             const fn key(&self) -> Mf<f64> {
                 match *self {
-                    Mf::Triangle { a, b, c } => Mf::Triangle { a: $key(a), b: $key(b), c: $key(c) },
-                    Mf::Trapezoid { a, b, c, d } => {
-                        Mf::Trapezoid { a: $key(a), b: $key(b), c: $key(c), d: $key(d) }
-                    }
-                    Mf::LeftShoulder { b, c } => Mf::LeftShoulder { b: $key(b), c: $key(c) },
-                    Mf::RightShoulder { a, b } => Mf::RightShoulder { a: $key(a), b: $key(b) },
-                    Mf::Rectangle { a, b } => Mf::Rectangle { a: $key(a), b: $key(b) },
+                    Mf::Triangle { a, b, c } => Mf::Triangle {
+                        a: $key(a),
+                        b: $key(b),
+                        c: $key(c),
+                    },
+                    Mf::Trapezoid { a, b, c, d } => Mf::Trapezoid {
+                        a: $key(a),
+                        b: $key(b),
+                        c: $key(c),
+                        d: $key(d),
+                    },
+                    Mf::LeftShoulder { b, c } => Mf::LeftShoulder {
+                        b: $key(b),
+                        c: $key(c),
+                    },
+                    Mf::RightShoulder { a, b } => Mf::RightShoulder {
+                        a: $key(a),
+                        b: $key(b),
+                    },
+                    Mf::Rectangle { a, b } => Mf::Rectangle {
+                        a: $key(a),
+                        b: $key(b),
+                    },
                     Mf::Singleton { c } => Mf::Singleton { c: $key(c) },
-                    Mf::Gauss { sigma, c } => Mf::Gauss { sigma: $key(sigma), c: $key(c) },
-                    Mf::Gauss2 { sigma1, c1, sigma2, c2 } => Mf::Gauss2 {
+                    Mf::Gauss { sigma, c } => Mf::Gauss {
+                        sigma: $key(sigma),
+                        c: $key(c),
+                    },
+                    Mf::Gauss2 {
+                        sigma1,
+                        c1,
+                        sigma2,
+                        c2,
+                    } => Mf::Gauss2 {
                         sigma1: $key(sigma1),
                         c1: $key(c1),
                         sigma2: $key(sigma2),
                         c2: $key(c2),
                     },
-                    Mf::Bell { a, b, c } => Mf::Bell { a: $key(a), b: $key(b), c: $key(c) },
-                    Mf::Sigmoid { a, c } => Mf::Sigmoid { a: $key(a), c: $key(c) },
-                    Mf::DiffSigmoid { a1, c1, a2, c2 } => {
-                        Mf::DiffSigmoid { a1: $key(a1), c1: $key(c1), a2: $key(a2), c2: $key(c2) }
-                    }
-                    Mf::ProdSigmoid { a1, c1, a2, c2 } => {
-                        Mf::ProdSigmoid { a1: $key(a1), c1: $key(c1), a2: $key(a2), c2: $key(c2) }
-                    }
-                    Mf::Pi { a, b, c, d } => Mf::Pi { a: $key(a), b: $key(b), c: $key(c), d: $key(d) },
-                    Mf::S { a, b } => Mf::S { a: $key(a), b: $key(b) },
-                    Mf::Z { a, b } => Mf::Z { a: $key(a), b: $key(b) },
+                    Mf::Bell { a, b, c } => Mf::Bell {
+                        a: $key(a),
+                        b: $key(b),
+                        c: $key(c),
+                    },
+                    Mf::Sigmoid { a, c } => Mf::Sigmoid {
+                        a: $key(a),
+                        c: $key(c),
+                    },
+                    Mf::DiffSigmoid { a1, c1, a2, c2 } => Mf::DiffSigmoid {
+                        a1: $key(a1),
+                        c1: $key(c1),
+                        a2: $key(a2),
+                        c2: $key(c2),
+                    },
+                    Mf::ProdSigmoid { a1, c1, a2, c2 } => Mf::ProdSigmoid {
+                        a1: $key(a1),
+                        c1: $key(c1),
+                        a2: $key(a2),
+                        c2: $key(c2),
+                    },
+                    Mf::Pi { a, b, c, d } => Mf::Pi {
+                        a: $key(a),
+                        b: $key(b),
+                        c: $key(c),
+                        d: $key(d),
+                    },
+                    Mf::S { a, b } => Mf::S {
+                        a: $key(a),
+                        b: $key(b),
+                    },
+                    Mf::Z { a, b } => Mf::Z {
+                        a: $key(a),
+                        b: $key(b),
+                    },
                 }
             }
         }
 
         impl<const NT: usize> Variable<$t, NT> {
             /// Range, term count and shapes; with `exact`, shapes the exact centroid can use.
-            const fn check(&self, math: bool, exact: bool) -> Result<(), (Option<usize>, ErrorKind)> {
+            /// With `may_be_empty`, no terms at all is allowed (a Sugeno input that only linear
+            /// consequents use, as MATLAB allows: `NumMFs=0`).
+            const fn check(
+                &self,
+                math: bool,
+                exact: bool,
+                may_be_empty: bool,
+            ) -> Result<(), (Option<usize>, ErrorKind)> {
                 if let Err(k) = check_range($key(self.lo), $key(self.hi)) {
                     return Err((None, k));
                 }
-                if let Err(k) = check_terms(self.n_terms, NT) {
-                    return Err((None, k));
+                if !(may_be_empty && self.n_terms == 0) {
+                    if let Err(k) = check_terms(self.n_terms, NT) {
+                        return Err((None, k));
+                    }
                 }
                 let mut i = 0;
                 while i < self.n_terms {
@@ -208,7 +322,7 @@ macro_rules! impl_config {
 
         impl<const NI: usize, const NT: usize> SugenoOutput<$t, NI, NT> {
             const fn check(&self) -> Result<(), (Option<usize>, ErrorKind)> {
-                if let Err(k) = check_range($key(self.lo), $key(self.hi)) {
+                if let Err(k) = check_sugeno_range($key(self.lo), $key(self.hi)) {
                     return Err((None, k));
                 }
                 if let Err(k) = check_terms(self.n_terms, NT) {
@@ -256,7 +370,7 @@ macro_rules! impl_config {
                 let mut i = 0;
                 while i < self.n_inputs {
                     let var = &self.inputs[i];
-                    if let Err((term, k)) = var.check(math, false) {
+                    if let Err((term, k)) = var.check(math, false, sugeno) {
                         let tn = match term {
                             Some(t) => var.terms[t].name,
                             None => Name::EMPTY,
@@ -297,7 +411,13 @@ macro_rules! impl_config {
             while o < n_outputs && o < NO {
                 if let NoFire::Value(v) = no_fire[o] {
                     if !finite($key(v)) {
-                        return Err(at_output(o, None, names[o], Name::EMPTY, ErrorKind::NonFinite));
+                        return Err(at_output(
+                            o,
+                            None,
+                            names[o],
+                            Name::EMPTY,
+                            ErrorKind::NonFinite,
+                        ));
                     }
                 }
                 o += 1;
@@ -349,7 +469,10 @@ macro_rules! impl_config {
 
             /// The same engine with other options (defuzzifier, input and no-fire policies),
             /// checked again.
-            pub const fn with_options(mut self, options: Options<$t, NO>) -> Result<Self, ConfigError> {
+            pub const fn with_options(
+                mut self,
+                options: Options<$t, NO>,
+            ) -> Result<Self, ConfigError> {
                 self.defuzz = options.defuzz;
                 self.base.input_policy = options.inputs;
                 self.no_fire = options.no_fire;
@@ -376,7 +499,7 @@ macro_rules! impl_config {
                 let mut o = 0;
                 while o < self.n_outputs {
                     let var = &self.outputs[o];
-                    if let Err((term, k)) = var.check(math, exact) {
+                    if let Err((term, k)) = var.check(math, exact, false) {
                         let tn = match term {
                             Some(t) => var.terms[t].name,
                             None => Name::EMPTY,

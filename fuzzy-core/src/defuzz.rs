@@ -1,6 +1,6 @@
 //! Defuzzification of a Mamdani output: exact centroid and MATLAB's sampled methods.
 
-use crate::mf::Pl;
+use crate::mf::{Mf, Pl};
 use crate::num::{Math, Real};
 use crate::ops::{AggShape, Aggregation, Implication};
 use crate::variable::Variable;
@@ -69,8 +69,18 @@ pub(crate) struct Implied<T> {
 
 /// 8-point Gauss–Legendre nodes and weights on [0, 1]: exact for polynomials of degree ≤ 15.
 const GAUSS_LEGENDRE_8: [(f64, f64); 8] = {
-    const X: [f64; 4] = [0.1834346424956498, 0.525532409916329, 0.7966664774136268, 0.9602898564975363];
-    const W: [f64; 4] = [0.362683783378362, 0.3137066458778874, 0.22238103445337445, 0.10122853629037618];
+    const X: [f64; 4] = [
+        0.1834346424956498,
+        0.525532409916329,
+        0.7966664774136268,
+        0.9602898564975363,
+    ];
+    const W: [f64; 4] = [
+        0.362683783378362,
+        0.3137066458778874,
+        0.22238103445337445,
+        0.10122853629037618,
+    ];
     let mut out = [(0.0, 0.0); 8];
     let mut i = 0;
     while i < 4 {
@@ -104,23 +114,57 @@ impl<T: Real> Moments<T> {
     }
 }
 
-impl<T: Real> Pl<T> {
-    /// The (linear) values at `p` and `q` of the piece between vertices `c − 1` and `c`, where
-    /// `xs[c−1] ≤ p < q ≤ xs[c]`; outside the vertices, the constant end value.
+/// The linear function `y0 + slope·(x − x0)` of one piece of a [`Pl`].
+#[derive(Clone, Copy, Debug)]
+struct Segment<T> {
+    x0: T,
+    y0: T,
+    slope: T,
+}
+
+impl<T: Real> Segment<T> {
     #[inline]
-    fn line(&self, c: usize, p: T, q: T) -> (T, T) {
-        if c == 0 {
-            (self.ys[0], self.ys[0])
-        } else if c >= self.n {
-            let y = self.ys[self.n - 1];
-            (y, y)
-        } else {
-            let (x0, y0, x1, y1) = (self.xs[c - 1], self.ys[c - 1], self.xs[c], self.ys[c]);
-            let dy = y1 - y0;
-            let dx = x1 - x0;
-            (y0 + dy * ((p - x0) / dx), y0 + dy * ((q - x0) / dx))
-        }
+    fn at(&self, x: T) -> T {
+        self.y0 + self.slope * (x - self.x0)
     }
+}
+
+impl<T: Real> Pl<T> {
+    /// The piece between vertices `c − 1` and `c` (outside the vertices: the constant end
+    /// value). Only called where `xs[c − 1] < xs[c]` or `c` is 0 or `n`.
+    #[inline]
+    fn segment(&self, c: usize) -> Segment<T> {
+        let n = self.n.clamp(1, 4);
+        let constant = |y| Segment {
+            x0: T::ZERO,
+            y0: y,
+            slope: T::ZERO,
+        };
+        if c == 0 {
+            return constant(self.ys[0]);
+        }
+        if c >= n {
+            return constant(self.ys[n - 1]);
+        }
+        let (x0, y0, x1, y1) = (self.xs[c - 1], self.ys[c - 1], self.xs[c], self.ys[c]);
+        let dx = x1 - x0;
+        let slope = if dx > T::ZERO {
+            (y1 - y0) / dx
+        } else {
+            T::ZERO
+        };
+        Segment { x0, y0, slope }
+    }
+}
+
+/// Per-output working memory of the exact centroid: at most `K` sets are live at once.
+struct Scratch<T, const K: usize> {
+    mu0: [T; K],
+    mu1: [T; K],
+    w: [T; K],
+    kinks: [T; K],
+    ga: [T; K],
+    gb: [T; K],
 }
 
 /// The exact centroid of the aggregate of `sets[..k]` over the range of `var`, or `None` if
@@ -139,24 +183,47 @@ where
 {
     let (lo, hi) = (var.lo, var.hi);
     let zero = T::ZERO;
-    let empty = Pl { xs: [zero; 4], ys: [zero; 4], n: 1 };
+    let empty = Pl {
+        xs: [zero; 4],
+        ys: [zero; 4],
+        n: 1,
+    };
     let mut pls = [empty; K];
+    let mut seg = [Segment {
+        x0: zero,
+        y0: zero,
+        slope: zero,
+    }; K];
     let mut w = [zero; K];
     let mut cursor = [0usize; K];
     let k = k.min(K);
     for j in 0..k {
         let set = sets[j];
-        let pl = var.terms.get(set.term).and_then(|t| t.mf.piecewise_linear()).unwrap_or(empty);
-        pls[j] = if set.negated { pl.complement() } else { pl };
-        w[j] = set.w;
-        while cursor[j] < pls[j].n && pls[j].xs[cursor[j]] <= lo {
-            cursor[j] += 1;
+        let pl = var
+            .terms
+            .get(set.term)
+            .and_then(|t| t.mf.piecewise_linear())
+            .unwrap_or(empty);
+        let pl = if set.negated { pl.complement() } else { pl };
+        let mut c = 0;
+        while c < pl.n && pl.xs[c] <= lo {
+            c += 1;
         }
+        (pls[j], cursor[j], seg[j], w[j]) = (pl, c, pl.segment(c), set.w);
     }
 
-    let mut acc = Moments { area2: zero, moment6: zero };
-    let mut mu0 = [zero; K];
-    let mut mu1 = [zero; K];
+    let mut acc = Moments {
+        area2: zero,
+        moment6: zero,
+    };
+    let mut s = Scratch {
+        mu0: [zero; K],
+        mu1: [zero; K],
+        w: [zero; K],
+        kinks: [zero; K],
+        ga: [zero; K],
+        gb: [zero; K],
+    };
     let mut p = lo;
     loop {
         // The next vertex of any set (or the range end) closes the interval [p, q].
@@ -167,80 +234,75 @@ where
             }
         }
         if q > p {
+            // Only sets that are non-zero somewhere here matter: 0 is neutral for max, sum
+            // and probor.
+            let mut n = 0;
             for j in 0..k {
-                (mu0[j], mu1[j]) = pls[j].line(cursor[j], p, q);
+                let (a, b) = (seg[j].at(p), seg[j].at(q));
+                if a > zero || b > zero {
+                    (s.mu0[n], s.mu1[n], s.w[n]) = (a, b, w[j]);
+                    n += 1;
+                }
             }
-            interval(p, q, &mu0, &mu1, &w, k, imp, agg, &mut acc);
+            if n > 0 {
+                interval(p, q, n, &mut s, imp, agg, &mut acc);
+            }
         }
         if q >= hi {
             break;
         }
         p = q;
         for j in 0..k {
+            let c0 = cursor[j];
             while cursor[j] < pls[j].n && pls[j].xs[cursor[j]] <= p {
                 cursor[j] += 1;
+            }
+            if cursor[j] != c0 {
+                seg[j] = pls[j].segment(cursor[j]);
             }
         }
     }
     acc.centroid(lo, hi)
 }
 
-/// Adds ∫ over [p, q], on which every set's term is linear (from `mu0` to `mu1`).
-#[expect(clippy::too_many_arguments, reason = "an internal step of one algorithm")]
+/// Adds ∫ over [p, q], on which live set `j < n` runs linearly from `s.mu0[j]` to `s.mu1[j]`.
 #[inline]
 fn interval<T: Real, I: Implication<T>, G: Aggregation<T>, const K: usize>(
     p: T,
     q: T,
-    mu0: &[T; K],
-    mu1: &[T; K],
-    w: &[T; K],
-    k: usize,
+    n: usize,
+    s: &mut Scratch<T, K>,
     imp: &I,
     agg: &G,
     acc: &mut Moments<T>,
 ) {
     let zero = T::ZERO;
-    // Only sets that are non-zero somewhere here matter: 0 is neutral for max, sum and probor.
-    let mut live = [0usize; K];
-    let mut n_live = 0;
-    for j in 0..k {
-        if mu0[j] > zero || mu1[j] > zero {
-            live[n_live] = j;
-            n_live += 1;
-        }
-    }
-    if n_live == 0 {
-        return;
-    }
     // Implication kinks (clip points), sorted, split the interval into linear pieces.
-    let mut kinks = [zero; K];
     let mut n_kinks = 0;
-    for &j in &live[..n_live] {
-        if let Some(t) = imp.kink(w[j], mu0[j], mu1[j]) {
+    for j in 0..n {
+        if let Some(t) = imp.kink(s.w[j], s.mu0[j], s.mu1[j]) {
             let mut i = n_kinks;
-            while i > 0 && kinks[i - 1] > t {
-                kinks[i] = kinks[i - 1];
+            while i > 0 && s.kinks[i - 1] > t {
+                s.kinks[i] = s.kinks[i - 1];
                 i -= 1;
             }
-            kinks[i] = t;
+            s.kinks[i] = t;
             n_kinks += 1;
         }
     }
     let h = q - p;
-    let mut ga = [zero; K];
-    let mut gb = [zero; K];
     let mut ta = zero;
     for i in 0..=n_kinks {
-        let tb = if i < n_kinks { kinks[i] } else { T::ONE };
+        let tb = if i < n_kinks { s.kinks[i] } else { T::ONE };
         if tb > ta {
             let xa = p + h * ta;
             let xb = if i < n_kinks { p + h * tb } else { q };
-            for (n, &j) in live[..n_live].iter().enumerate() {
-                let d = mu1[j] - mu0[j];
-                ga[n] = imp.imply(w[j], mu0[j] + d * ta);
-                gb[n] = imp.imply(w[j], mu0[j] + d * tb);
+            for j in 0..n {
+                let d = s.mu1[j] - s.mu0[j];
+                s.ga[j] = imp.imply(s.w[j], s.mu0[j] + d * ta);
+                s.gb[j] = imp.imply(s.w[j], s.mu0[j] + d * tb);
             }
-            piece(xa, xb, &ga, &gb, n_live, agg, acc);
+            piece(xa, xb, &s.ga, &s.gb, n, agg, acc);
         }
         ta = tb;
     }
@@ -258,6 +320,11 @@ fn piece<T: Real, G: Aggregation<T>, const K: usize>(
     acc: &mut Moments<T>,
 ) {
     let zero = T::ZERO;
+    if n == 1 {
+        // One live set: every aggregation is the identity on it.
+        acc.linear(xa, xb, ga[0], gb[0]);
+        return;
+    }
     match agg.shape() {
         AggShape::Linear => {
             let (mut ya, mut yb) = (zero, zero);
@@ -346,13 +413,34 @@ where
     let (lo, hi) = (var.lo, var.hi);
     let step = (hi - lo) / T::from_u32(points - 1);
     let k = k.min(K);
+    // Per set: its shape, strength, negation and where it can be non-zero. A piecewise-linear
+    // term that is 0 at both ends is 0 outside its first and last vertex, and 0 is neutral for
+    // every aggregation, so those samples need no evaluation.
+    let filler = (Mf::Singleton { c: lo }, T::ZERO, false, lo, hi);
+    let mut live = [filler; K];
+    for (l, set) in live.iter_mut().zip(&sets[..k]) {
+        let Some(term) = var.terms.get(set.term) else {
+            continue;
+        };
+        let (mut s0, mut s1) = (lo, hi);
+        if let Some(pl) = term.mf.piecewise_linear() {
+            if !set.negated && pl.ys[0] <= T::ZERO && pl.ys[pl.n - 1] <= T::ZERO {
+                (s0, s1) = (pl.xs[0], pl.xs[pl.n - 1]);
+            }
+        }
+        *l = (term.mf, set.w, set.negated, s0, s1);
+    }
+    let live = &live[..k];
     let mu = |i: u32| {
         let x = lo + step * T::from_u32(i);
         let mut y = T::ZERO;
-        for set in &sets[..k] {
-            let m = var.terms.get(set.term).map_or(T::ZERO, |t| t.mf.eval::<M>(x));
-            let m = if set.negated { T::ONE - m } else { m };
-            y = agg.aggregate(y, imp.imply(set.w, m));
+        for &(mf, w, negated, s0, s1) in live {
+            if x < s0 || x > s1 {
+                continue;
+            }
+            let m = mf.eval::<M>(x);
+            let m = if negated { T::ONE - m } else { m };
+            y = agg.aggregate(y, imp.imply(w, m));
         }
         (x, y)
     };

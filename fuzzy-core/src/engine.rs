@@ -99,22 +99,21 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
             *m = var.fuzzify::<M>(xi);
         }
         let mut w = [T::ZERO; NR];
+        let degree = |lit: Literal, mu_i: &[T; NT]| match lit {
+            Literal::Any => None,
+            Literal::Is(t) => Some(mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)),
+            Literal::Not(t) => Some(T::ONE - mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)),
+        };
         for (wr, rule) in w.iter_mut().zip(&self.rules).take(self.n_rules) {
-            let mut acc = match rule.connective {
-                Connective::And => T::ONE,
-                Connective::Or => T::ZERO,
+            let literals = rule.antecedent.iter().zip(&mu);
+            let acc = match rule.connective {
+                Connective::And => literals
+                    .filter_map(|(&lit, m)| degree(lit, m))
+                    .fold(T::ONE, |acc, d| and.and(acc, d)),
+                Connective::Or => literals
+                    .filter_map(|(&lit, m)| degree(lit, m))
+                    .fold(T::ZERO, |acc, d| or.or(acc, d)),
             };
-            for (lit, mu_i) in rule.antecedent.iter().zip(&mu) {
-                let degree = match *lit {
-                    Literal::Any => continue,
-                    Literal::Is(t) => mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO),
-                    Literal::Not(t) => T::ONE - mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO),
-                };
-                acc = match rule.connective {
-                    Connective::And => and.and(acc, degree),
-                    Connective::Or => or.or(acc, degree),
-                };
-            }
             *wr = acc * rule.weight;
         }
         w

@@ -113,10 +113,20 @@ pub struct ConfigError {
 
 impl ConfigError {
     pub(crate) const fn engine(kind: ErrorKind) -> Self {
-        Self { place: Place::Engine, variable: Name::EMPTY, term: Name::EMPTY, kind }
+        Self {
+            place: Place::Engine,
+            variable: Name::EMPTY,
+            term: Name::EMPTY,
+            kind,
+        }
     }
     pub(crate) const fn rule(index: usize, kind: ErrorKind) -> Self {
-        Self { place: Place::Rule { index }, variable: Name::EMPTY, term: Name::EMPTY, kind }
+        Self {
+            place: Place::Rule { index },
+            variable: Name::EMPTY,
+            term: Name::EMPTY,
+            kind,
+        }
     }
 }
 
@@ -150,13 +160,19 @@ mod tests {
     #[test]
     fn display_names_place_and_problem() {
         let e = ConfigError {
-            place: Place::Input { index: 0, term: Some(1) },
+            place: Place::Input {
+                index: 0,
+                term: Some(1),
+            },
             variable: Name::new("angle_error"),
             term: Name::new("Z"),
             kind: ErrorKind::Unordered,
         };
         let s = e.to_string();
-        assert!(s.starts_with("input 1 'angle_error', term 2 'Z': shape parameters"), "{s}");
+        assert!(
+            s.starts_with("input 1 'angle_error', term 2 'Z': shape parameters"),
+            "{s}"
+        );
         assert_eq!(
             ConfigError::rule(2, ErrorKind::NoSuchTerm).to_string(),
             "rule 3: a rule refers to a term the variable does not have"

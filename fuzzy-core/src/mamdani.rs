@@ -24,7 +24,12 @@ pub struct Ops<A, O, I, G> {
 
 impl Ops<Min, Max, Min, Max> {
     /// min AND, max OR, min implication, max aggregation: MATLAB's `mamfis` defaults.
-    pub const MIN_MAX: Self = Self { and: Min, or: Max, imp: Min, agg: Max };
+    pub const MIN_MAX: Self = Self {
+        and: Min,
+        or: Max,
+        imp: Min,
+        agg: Max,
+    };
 }
 
 /// Run-time options of a Mamdani engine.
@@ -41,7 +46,11 @@ pub struct Options<T, const NO: usize> {
 impl<T: Copy, const NO: usize> Options<T, NO> {
     /// `defuzz`, inputs as they are, midpoint when no rule fires.
     pub const fn new(defuzz: Defuzz) -> Self {
-        Self { defuzz, inputs: InputPolicy::AsIs, no_fire: [NoFire::Midpoint; NO] }
+        Self {
+            defuzz,
+            inputs: InputPolicy::AsIs,
+            no_fire: [NoFire::Midpoint; NO],
+        }
     }
     /// MATLAB `evalfis`: 101-point centroid, inputs not clipped, midpoint when no rule fires.
     pub const fn matlab() -> Self {
@@ -116,7 +125,13 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         options: Options<T, NO>,
     ) -> Self {
         Self {
-            base: RuleBase { inputs, n_inputs, rules, n_rules, input_policy: options.inputs },
+            base: RuleBase {
+                inputs,
+                n_inputs,
+                rules,
+                n_rules,
+                input_policy: options.inputs,
+            },
             outputs,
             n_outputs,
             ops,
@@ -156,7 +171,11 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     }
     /// The options the engine runs with.
     pub const fn options(&self) -> Options<T, NO> {
-        Options { defuzz: self.defuzz, inputs: self.base.input_policy, no_fire: self.no_fire }
+        Options {
+            defuzz: self.defuzz,
+            inputs: self.base.input_policy,
+            no_fire: self.no_fire,
+        }
     }
 }
 
@@ -202,7 +221,9 @@ where
 
     fn run(&self, x: &[T; NI], previous: Option<&[T; NO]>) -> Inference<T, NO, NR> {
         let x = self.base.prepare(x);
-        let strengths = self.base.strengths::<A, O, M>(&self.ops.and, &self.ops.or, &x);
+        let strengths = self
+            .base
+            .strengths::<A, O, M>(&self.ops.and, &self.ops.or, &x);
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];
         for o in 0..self.n_outputs.min(NO) {
@@ -212,14 +233,22 @@ where
                 fallback(self.no_fire[o], var.lo, var.hi, prev)
             });
         }
-        Inference { outputs, status, strengths }
+        Inference {
+            outputs,
+            status,
+            strengths,
+        }
     }
 
     /// The defuzzified output `o`, or `None` if no rule contributes to it.
     fn output(&self, o: usize, w: &[T; NR]) -> Option<T> {
         let var = &self.outputs[o];
         let zero = T::ZERO;
-        let mut sets = [Implied { term: 0, negated: false, w: zero }; NR];
+        let mut sets = [Implied {
+            term: 0,
+            negated: false,
+            w: zero,
+        }; NR];
         let mut k = 0;
         let rules = self.base.rules.iter().zip(w).take(self.base.n_rules);
         if self.ops.agg.shape() == AggShape::Envelope {
@@ -236,7 +265,11 @@ where
             for t in 0..var.n_terms.min(NT) {
                 for (strength, negated) in [(is[t], false), (not[t], true)] {
                     if strength > zero && k < NR {
-                        sets[k] = Implied { term: t, negated, w: strength };
+                        sets[k] = Implied {
+                            term: t,
+                            negated,
+                            w: strength,
+                        };
                         k += 1;
                     }
                 }
@@ -249,7 +282,11 @@ where
                     Literal::Any => continue,
                 };
                 if wr > zero && k < NR {
-                    sets[k] = Implied { term: usize::from(term), negated, w: wr };
+                    sets[k] = Implied {
+                        term: usize::from(term),
+                        negated,
+                        w: wr,
+                    };
                     k += 1;
                 }
             }
@@ -258,11 +295,22 @@ where
             return None;
         }
         match self.defuzz {
+            // Few sets (the usual case): smaller working arrays, measurably faster.
+            Defuzz::ExactCentroid if k <= SMALL => {
+                let mut small = [sets[0]; SMALL];
+                small[..k].copy_from_slice(&sets[..k]);
+                exact_centroid(var, &small, k, &self.ops.imp, &self.ops.agg)
+            }
             Defuzz::ExactCentroid => exact_centroid(var, &sets, k, &self.ops.imp, &self.ops.agg),
-            method => sampled::<T, I, G, M, NT, NR>(method, var, &sets, k, &self.ops.imp, &self.ops.agg),
+            method => {
+                sampled::<T, I, G, M, NT, NR>(method, var, &sets, k, &self.ops.imp, &self.ops.agg)
+            }
         }
     }
 }
+
+/// The working-array size of the exact centroid when at most this many sets are implied.
+const SMALL: usize = 4;
 
 /// `strengths[t] = max(strengths[t], w)`.
 #[inline]
@@ -273,6 +321,7 @@ fn raise<T: Real>(strengths: &mut [T], t: u8, w: T) {
 }
 
 #[cfg(test)]
+#[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
     use super::*;
     use crate::mf::Mf;
@@ -290,24 +339,38 @@ mod tests {
         ops: Ops<Min, Max, I, G>,
         defuzz: Defuzz,
     ) -> Mamdani<f64, 1, 1, 3, NR, Min, Max, I, G> {
-        let input = Variable::with_terms("x", 0.0, 1.0, &[Term::new("all", Mf::rectangle(-1e9, 1e9))]);
+        let input =
+            Variable::with_terms("x", 0.0, 1.0, &[Term::new("all", Mf::rectangle(-1e9, 1e9))]);
         let output = Variable::new(
             "y",
             0.0,
             10.0,
-            [Term::new("a", out[0]), Term::new("b", out[1]), Term::new("c", out[2])],
+            [
+                Term::new("a", out[0]),
+                Term::new("b", out[1]),
+                Term::new("c", out[2]),
+            ],
         );
         let mut rs = [Rule::new([Literal::Is(0)], [Literal::Any]); NR];
         for (r, (t, neg, w)) in rs.iter_mut().zip(rules) {
             let lit = if neg { Literal::Not(t) } else { Literal::Is(t) };
             *r = Rule::new([Literal::Is(0)], [lit]).with_weight(w);
         }
-        Mamdani::<f64, 1, 1, 3, NR, Min, Max, I, G>::try_new([input], [output], rs, ops, Options::new(defuzz))
-            .unwrap()
+        Mamdani::<f64, 1, 1, 3, NR, Min, Max, I, G>::try_new(
+            [input],
+            [output],
+            rs,
+            ops,
+            Options::new(defuzz),
+        )
+        .unwrap()
     }
 
-    const SETS: [Mf<f64>; 3] =
-        [Mf::triangle(0.0, 0.0, 3.0), Mf::triangle(2.0, 5.0, 8.0), Mf::triangle(6.0, 10.0, 10.0)];
+    const SETS: [Mf<f64>; 3] = [
+        Mf::triangle(0.0, 0.0, 3.0),
+        Mf::triangle(2.0, 5.0, 8.0),
+        Mf::triangle(6.0, 10.0, 10.0),
+    ];
 
     #[test]
     fn exact_centroid_hand_computed() {
@@ -316,12 +379,29 @@ mod tests {
         assert!((e.eval(&[0.5])[0] - 5.0).abs() < 1e-12);
         // (0, 0, 3) clipped at 0.5: area 9/8, moment 21/16, centroid 7/6.
         let e: One<1> = single(SETS, [(0, false, 0.5)], Ops::MIN_MAX, Defuzz::ExactCentroid);
-        assert!((e.eval(&[0.5])[0] - 7.0 / 6.0).abs() < 1e-12, "{}", e.eval(&[0.5])[0]);
+        assert!(
+            (e.eval(&[0.5])[0] - 7.0 / 6.0).abs() < 1e-12,
+            "{}",
+            e.eval(&[0.5])[0]
+        );
         // Scaled sets summed: the area-weighted mean of the centroids.
-        let ops = Ops { and: Min, or: Max, imp: Product, agg: Sum };
-        let out = [Mf::triangle(0.0, 2.0, 4.0), Mf::triangle(3.0, 5.0, 7.0), SETS[2]];
-        let e: One<2, Product, Sum> =
-            single(out, [(0, false, 0.5), (1, false, 1.0)], ops, Defuzz::ExactCentroid);
+        let ops = Ops {
+            and: Min,
+            or: Max,
+            imp: Product,
+            agg: Sum,
+        };
+        let out = [
+            Mf::triangle(0.0, 2.0, 4.0),
+            Mf::triangle(3.0, 5.0, 7.0),
+            SETS[2],
+        ];
+        let e: One<2, Product, Sum> = single(
+            out,
+            [(0, false, 0.5), (1, false, 1.0)],
+            ops,
+            Defuzz::ExactCentroid,
+        );
         assert!((e.eval(&[0.5])[0] - 4.0).abs() < 1e-12);
     }
 
@@ -331,11 +411,25 @@ mod tests {
     #[test]
     fn exact_matches_fine_sampling() {
         let fine = Defuzz::Centroid { points: 60001 };
-        let sets = [Mf::triangle(1.0, 2.0, 4.0), SETS[1], Mf::trapezoid(6.0, 8.0, 9.0, 9.5)];
-        let rules = [(0, false, 0.7), (1, false, 0.4), (2, false, 0.9), (1, false, 0.6)];
+        let sets = [
+            Mf::triangle(1.0, 2.0, 4.0),
+            SETS[1],
+            Mf::trapezoid(6.0, 8.0, 9.0, 9.5),
+        ];
+        let rules = [
+            (0, false, 0.7),
+            (1, false, 0.4),
+            (2, false, 0.9),
+            (1, false, 0.6),
+        ];
         macro_rules! check {
             ($imp:expr, $agg:expr) => {{
-                let ops = Ops { and: Min, or: Max, imp: $imp, agg: $agg };
+                let ops = Ops {
+                    and: Min,
+                    or: Max,
+                    imp: $imp,
+                    agg: $agg,
+                };
                 let a = single(sets, rules, ops, Defuzz::ExactCentroid).eval(&[0.5])[0];
                 let b = single(sets, rules, ops, fine).eval(&[0.5])[0];
                 assert!((a - b).abs() < 1e-7, "{:?}: exact {a} sampled {b}", ops);
@@ -369,7 +463,12 @@ mod tests {
     #[test]
     fn no_fire_policies_and_status() {
         let mk = |nf| {
-            let input = Variable::new("x", 0.0, 1.0, [Term::new("lo", Mf::triangle(0.0, 0.0, 0.5))]);
+            let input = Variable::new(
+                "x",
+                0.0,
+                1.0,
+                [Term::new("lo", Mf::triangle(0.0, 0.0, 0.5))],
+            );
             let output = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
             Mamdani::<f64, 1, 1, 1, 1>::try_new(
                 [input],
@@ -399,17 +498,31 @@ mod tests {
 
     #[test]
     fn input_policy_clamp() {
-        let input = Variable::new("x", 0.0, 1.0, [Term::new("hi", Mf::triangle(0.5, 1.0, 1.5))]);
+        let input = Variable::new(
+            "x",
+            0.0,
+            1.0,
+            [Term::new("hi", Mf::triangle(0.5, 1.0, 1.5))],
+        );
         let output = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
         let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)])];
         let e = |p| {
-            Mamdani::<f64, 1, 1, 1, 1>::try_new([input], [output], rules, Ops::MIN_MAX, Options::exact().with_inputs(p))
-                .unwrap()
+            Mamdani::<f64, 1, 1, 1, 1>::try_new(
+                [input],
+                [output],
+                rules,
+                Ops::MIN_MAX,
+                Options::exact().with_inputs(p),
+            )
+            .unwrap()
         };
         // 1.4 is outside the range: MATLAB evaluates it as is (μ = 0.2), Clamp uses 1.0 (μ = 1).
         assert!((e(InputPolicy::AsIs).infer(&[1.4]).strengths[0] - 0.2).abs() < 1e-12);
         assert_eq!(e(InputPolicy::Clamp).infer(&[1.4]).strengths[0], 1.0);
-        assert_eq!(e(InputPolicy::Clamp).infer(&[f64::INFINITY]).strengths[0], 1.0);
+        assert_eq!(
+            e(InputPolicy::Clamp).infer(&[f64::INFINITY]).strengths[0],
+            1.0
+        );
     }
 
     /// MATLAB's tipper (`mamdani/matlab/tipper.fis`): OR rules, don't care, gaussmf inputs.
@@ -447,12 +560,25 @@ mod tests {
             ],
         );
         let rules = [
-            Rule::new([Literal::Is(0), Literal::Is(0)], [Literal::Is(0)]).with_connective(Connective::Or),
+            Rule::new([Literal::Is(0), Literal::Is(0)], [Literal::Is(0)])
+                .with_connective(Connective::Or),
             Rule::new([Literal::Is(1), Literal::Any], [Literal::Is(1)]),
-            Rule::new([Literal::Is(2), Literal::Is(1)], [Literal::Is(2)]).with_connective(Connective::Or),
+            Rule::new([Literal::Is(2), Literal::Is(1)], [Literal::Is(2)])
+                .with_connective(Connective::Or),
         ];
-        let e = Mamdani::<f64, 2, 1, 3, 3>::try_new([service, food], [tip], rules, Ops::MIN_MAX, Options::matlab()).unwrap();
-        for (x, want) in [([2.0, 1.0], 7.0169), ([4.0, 5.0], 14.4585), ([7.0, 8.0], 20.3414)] {
+        let e = Mamdani::<f64, 2, 1, 3, 3>::try_new(
+            [service, food],
+            [tip],
+            rules,
+            Ops::MIN_MAX,
+            Options::matlab(),
+        )
+        .unwrap();
+        for (x, want) in [
+            ([2.0, 1.0], 7.0169),
+            ([4.0, 5.0], 14.4585),
+            ([7.0, 8.0], 20.3414),
+        ] {
             let got = e.eval(&x)[0];
             assert!((got - want).abs() < 5e-5, "{x:?}: {got}");
         }
@@ -461,34 +587,97 @@ mod tests {
     #[test]
     fn errors_name_the_place() {
         let good = Variable::new("x", 0.0, 1.0, [Term::new("t", Mf::triangle(0.0, 0.5, 1.0))]);
-        let bad = Variable::new("y", 0.0, 10.0, [Term::new("oops", Mf::triangle(5.0, 2.0, 8.0))]);
+        let bad = Variable::new(
+            "y",
+            0.0,
+            10.0,
+            [Term::new("oops", Mf::triangle(5.0, 2.0, 8.0))],
+        );
         let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)])];
-        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([good], [bad], rules, Ops::MIN_MAX, Options::exact())
-            .unwrap_err();
-        assert_eq!(err.place, Place::Output { index: 0, term: Some(0) });
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new(
+            [good],
+            [bad],
+            rules,
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap_err();
+        assert_eq!(
+            err.place,
+            Place::Output {
+                index: 0,
+                term: Some(0)
+            }
+        );
         assert_eq!(err.kind, ErrorKind::Unordered);
         assert_eq!(err.term.as_str(), "oops");
 
         let gauss_out = Variable::new("y", 0.0, 10.0, [Term::new("g", Mf::gauss(1.0, 5.0))]);
-        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([good], [gauss_out], rules, Ops::MIN_MAX, Options::exact())
-            .unwrap_err();
-        assert_eq!(err.kind, ErrorKind::NotPiecewiseLinear);
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new(
+            [good],
+            [gauss_out],
+            rules,
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap_err();
+        let expected = if <crate::DefaultMath as crate::Math<f64>>::AVAILABLE {
+            ErrorKind::NotPiecewiseLinear
+        } else {
+            ErrorKind::NeedsMathBackend
+        };
+        assert_eq!(err.kind, expected);
 
         let out = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
         let bad_rule = [Rule::new([Literal::Is(3)], [Literal::Is(0)])];
-        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([good], [out], bad_rule, Ops::MIN_MAX, Options::exact())
-            .unwrap_err();
-        assert_eq!((err.place, err.kind), (Place::Rule { index: 0 }, ErrorKind::NoSuchTerm));
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new(
+            [good],
+            [out],
+            bad_rule,
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap_err();
+        assert_eq!(
+            (err.place, err.kind),
+            (Place::Rule { index: 0 }, ErrorKind::NoSuchTerm)
+        );
 
         let heavy = [Rule::new([Literal::Is(0)], [Literal::Is(0)]).with_weight(1.5)];
-        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([good], [out], heavy, Ops::MIN_MAX, Options::exact())
-            .unwrap_err();
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new(
+            [good],
+            [out],
+            heavy,
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap_err();
         assert_eq!(err.kind, ErrorKind::WeightOutOfRange);
 
-        let nan_range = Variable::new("x", f64::NAN, 1.0, [Term::new("t", Mf::triangle(0.0, 0.5, 1.0))]);
-        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new([nan_range], [out], rules, Ops::MIN_MAX, Options::exact())
-            .unwrap_err();
-        assert_eq!((err.place, err.kind), (Place::Input { index: 0, term: None }, ErrorKind::NonFinite));
+        let nan_range = Variable::new(
+            "x",
+            f64::NAN,
+            1.0,
+            [Term::new("t", Mf::triangle(0.0, 0.5, 1.0))],
+        );
+        let err = Mamdani::<f64, 1, 1, 1, 1>::try_new(
+            [nan_range],
+            [out],
+            rules,
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap_err();
+        assert_eq!(
+            (err.place, err.kind),
+            (
+                Place::Input {
+                    index: 0,
+                    term: None
+                },
+                ErrorKind::NonFinite
+            )
+        );
 
         let err = Mamdani::<f64, 1, 1, 1, 1>::try_new(
             [good],
@@ -501,7 +690,12 @@ mod tests {
         assert_eq!(err.kind, ErrorKind::TooFewPoints);
 
         let err = Mamdani::<f64, 1, 1, 1, 1, Min, Max, Min, Max, crate::NoMath>::try_new(
-            [Variable::new("x", 0.0, 1.0, [Term::new("g", Mf::gauss(1.0, 0.0))])],
+            [Variable::new(
+                "x",
+                0.0,
+                1.0,
+                [Term::new("g", Mf::gauss(1.0, 0.0))],
+            )],
             [out],
             rules,
             Ops::MIN_MAX,

@@ -170,7 +170,12 @@ impl<T> Mf<T> {
     }
     /// `gauss2mf [sigma1 c1 sigma2 c2]`.
     pub const fn gauss2(sigma1: T, c1: T, sigma2: T, c2: T) -> Self {
-        Self::Gauss2 { sigma1, c1, sigma2, c2 }
+        Self::Gauss2 {
+            sigma1,
+            c1,
+            sigma2,
+            c2,
+        }
     }
     /// `gbellmf [a b c]`.
     pub const fn bell(a: T, b: T, c: T) -> Self {
@@ -247,7 +252,11 @@ impl<T: Real> Mf<T> {
         }
         let y = self.raw::<M>(x);
         // One guard for every shape: NaN (from a NaN input) becomes 0, rounding stays in range.
-        if y.is_nan() { T::ZERO } else { y.clamp_to(T::ZERO, T::ONE) }
+        if y.is_nan() {
+            T::ZERO
+        } else {
+            y.clamp_to(T::ZERO, T::ONE)
+        }
     }
 
     fn raw<M: Math<T>>(&self, x: T) -> T {
@@ -316,9 +325,22 @@ impl<T: Real> Mf<T> {
                 }
             }
             Self::Gauss { sigma, c } => gauss::<T, M>(x, sigma, c),
-            Self::Gauss2 { sigma1, c1, sigma2, c2 } => {
-                let left = if x <= c1 { gauss::<T, M>(x, sigma1, c1) } else { one };
-                let right = if x >= c2 { gauss::<T, M>(x, sigma2, c2) } else { one };
+            Self::Gauss2 {
+                sigma1,
+                c1,
+                sigma2,
+                c2,
+            } => {
+                let left = if x <= c1 {
+                    gauss::<T, M>(x, sigma1, c1)
+                } else {
+                    one
+                };
+                let right = if x >= c2 {
+                    gauss::<T, M>(x, sigma2, c2)
+                } else {
+                    one
+                };
                 left * right
             }
             Self::Bell { a, b, c } => {
@@ -434,7 +456,8 @@ impl<T: Real> Pl<T> {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))]
+#[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
     use super::*;
     use crate::num::Libm;
@@ -480,7 +503,11 @@ mod tests {
             (Mf::gauss2(1.0, 3.0, 2.0, 5.0), 2.0, 0.606_530_659_712_633_4),
             (Mf::gauss2(1.0, 3.0, 2.0, 5.0), 7.0, 0.606_530_659_712_633_4),
             // gauss2mf with c1 > c2: both Gaussians apply in between.
-            (Mf::gauss2(1.0, 5.0, 1.0, 3.0), 4.0, 0.367_879_441_171_442_33),
+            (
+                Mf::gauss2(1.0, 5.0, 1.0, 3.0),
+                4.0,
+                0.367_879_441_171_442_33,
+            ),
             (Mf::bell(2.0, 4.0, 6.0), 6.0, 1.0),
             (Mf::bell(2.0, 4.0, 6.0), 8.0, 0.5),
             (Mf::bell(2.0, 1.0, 6.0), 10.0, 0.2),
@@ -489,8 +516,16 @@ mod tests {
             (Mf::bell(2.0, -1.0, 6.0), 6.0, 0.0),
             (Mf::sigmoid(2.0, 4.0), 4.0, 0.5),
             (Mf::sigmoid(2.0, 4.0), 5.0, 0.880_797_077_977_882_3),
-            (Mf::diff_sigmoid(5.0, 2.0, 5.0, 7.0), 4.5, 0.999_992_546_721_431_7),
-            (Mf::prod_sigmoid(2.0, 3.0, -5.0, 8.0), 3.0, 0.499_999_999_993_056),
+            (
+                Mf::diff_sigmoid(5.0, 2.0, 5.0, 7.0),
+                4.5,
+                0.999_992_546_721_431_7,
+            ),
+            (
+                Mf::prod_sigmoid(2.0, 3.0, -5.0, 8.0),
+                3.0,
+                0.499_999_999_993_056,
+            ),
             (Mf::s(1.0, 8.0), 1.0, 0.0),
             (Mf::s(1.0, 8.0), 2.75, 0.125),
             (Mf::s(1.0, 8.0), 4.5, 0.5),
@@ -510,7 +545,10 @@ mod tests {
         ];
         for &(mf, x, want) in cases {
             let got = mu(mf, x);
-            assert!((got - want).abs() <= 1e-12, "{mf:?} at {x}: got {got}, want {want}");
+            assert!(
+                (got - want).abs() <= 1e-12,
+                "{mf:?} at {x}: got {got}, want {want}"
+            );
         }
     }
 

@@ -14,7 +14,10 @@ pub struct Name {
 
 impl Name {
     /// The empty name.
-    pub const EMPTY: Self = Self { bytes: [0; NAME_CAPACITY], len: 0 };
+    pub const EMPTY: Self = Self {
+        bytes: [0; NAME_CAPACITY],
+        len: 0,
+    };
 
     /// A name from `s`; `None` if it is longer than [`NAME_CAPACITY`] bytes.
     pub const fn try_new(s: &str) -> Option<Self> {
@@ -28,7 +31,10 @@ impl Name {
             bytes[i] = src[i];
             i += 1;
         }
-        Some(Self { bytes, len: src.len() as u8 })
+        Some(Self {
+            bytes,
+            len: src.len() as u8,
+        })
     }
 
     /// A name from `s`.
@@ -44,7 +50,9 @@ impl Name {
 
     /// The name as a string slice.
     pub fn as_str(&self) -> &str {
-        let (used, _) = self.bytes.split_at(usize::from(self.len).min(NAME_CAPACITY));
+        let (used, _) = self
+            .bytes
+            .split_at(usize::from(self.len).min(NAME_CAPACITY));
         core::str::from_utf8(used).unwrap_or("")
     }
 }

@@ -43,15 +43,17 @@ pub trait Real:
     /// Whether the value is neither NaN nor infinite.
     fn is_finite(self) -> bool;
 
-    /// The smaller of the two; if exactly one is NaN, the other.
+    /// The smaller of the two (`self` if they compare equal or either is NaN; the engine
+    /// never passes NaN here).
     #[inline]
     fn min(self, other: Self) -> Self {
-        if other < self || self.is_nan() { other } else { self }
+        if other < self { other } else { self }
     }
-    /// The larger of the two; if exactly one is NaN, the other.
+    /// The larger of the two (`self` if they compare equal or either is NaN; the engine never
+    /// passes NaN here).
     #[inline]
     fn max(self, other: Self) -> Self {
-        if other > self || self.is_nan() { other } else { self }
+        if other > self { other } else { self }
     }
     /// The absolute value.
     #[inline]
@@ -104,7 +106,7 @@ impl_real_float!(f64);
 /// The transcendental functions that smooth membership functions need.
 ///
 /// A backend is a zero-sized type chosen explicitly as the engine's `M` parameter:
-/// [`Libm`] (feature `libm`, the default), [`Micromath`] (feature `micromath`, `f32` only, fast
+/// [`Libm`] (feature `libm`, the default), `Micromath` (feature `micromath`, `f32` only, fast
 /// approximations) or [`NoMath`] (no smooth shapes; an engine that uses one fails to build).
 pub trait Math<T> {
     /// `false` only for [`NoMath`]: configurations with smooth shapes are then rejected.
@@ -164,10 +166,23 @@ impl Math<f32> for Libm {
 
 /// The `micromath` crate: fast `f32` approximations (relative error of `exp` and `powf` about
 /// 1e-3 to 1e-2, see micromath's docs); much cheaper than `libm` on cores without an FPU for
-/// `f64`.
+/// `f64`. For `f64` it computes in `f32`.
 #[cfg(feature = "micromath")]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Micromath;
+
+/// `f64` through `f32`: the smooth shapes then have `f32` (micromath) accuracy.
+#[cfg(feature = "micromath")]
+impl Math<f64> for Micromath {
+    #[inline]
+    fn exp(x: f64) -> f64 {
+        f64::from(<Self as Math<f32>>::exp(x as f32))
+    }
+    #[inline]
+    fn powf(x: f64, y: f64) -> f64 {
+        f64::from(<Self as Math<f32>>::powf(x as f32, y as f32))
+    }
+}
 
 #[cfg(feature = "micromath")]
 impl Math<f32> for Micromath {
@@ -182,27 +197,26 @@ impl Math<f32> for Micromath {
 }
 
 /// The backend an engine uses when none is named: [`Libm`] with feature `libm` (the default),
-/// else [`Micromath`] with feature `micromath`, else [`NoMath`].
+/// else `Micromath` with feature `micromath`, else [`NoMath`].
 #[cfg(feature = "libm")]
 pub type DefaultMath = Libm;
 /// The backend an engine uses when none is named: [`Libm`] with feature `libm` (the default),
-/// else [`Micromath`] with feature `micromath`, else [`NoMath`].
+/// else `Micromath` with feature `micromath`, else [`NoMath`].
 #[cfg(all(not(feature = "libm"), feature = "micromath"))]
 pub type DefaultMath = Micromath;
 /// The backend an engine uses when none is named: [`Libm`] with feature `libm` (the default),
-/// else [`Micromath`] with feature `micromath`, else [`NoMath`].
+/// else `Micromath` with feature `micromath`, else [`NoMath`].
 #[cfg(not(any(feature = "libm", feature = "micromath")))]
 pub type DefaultMath = NoMath;
 
 #[cfg(test)]
+#[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
     use super::*;
 
     #[test]
-    fn min_max_ignore_a_single_nan() {
-        assert_eq!(Real::min(f64::NAN, 1.0), 1.0);
-        assert_eq!(Real::min(1.0, f64::NAN), 1.0);
-        assert_eq!(Real::max(f32::NAN, -1.0), -1.0);
+    fn min_max_clamp() {
+        assert_eq!(Real::min(2.0f64, 1.0), 1.0);
         assert_eq!(Real::max(2.0f32, 3.0), 3.0);
         assert_eq!(Real::clamp_to(f64::NAN, 0.0, 1.0), 0.0);
         assert_eq!(Real::clamp_to(f64::INFINITY, 0.0, 1.0), 1.0);

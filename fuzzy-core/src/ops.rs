@@ -250,6 +250,7 @@ impl<T: Real> Aggregation<T> for AggMethod {
 }
 
 #[cfg(test)]
+#[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
     use super::*;
 
@@ -269,6 +270,9 @@ mod tests {
         assert_eq!(AndMethod::Product.and(a, b), 0.125);
         assert_eq!(OrMethod::ProbOr.or(a, b), 0.625);
         assert_eq!(AggMethod::Sum.aggregate(a, b), 0.75);
-        assert_eq!(Aggregation::<f64>::shape(&AggMethod::ProbOr), AggShape::Polynomial);
+        assert_eq!(
+            Aggregation::<f64>::shape(&AggMethod::ProbOr),
+            AggShape::Polynomial
+        );
     }
 }

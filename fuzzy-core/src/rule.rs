@@ -35,7 +35,12 @@ pub struct Rule<T, const NI: usize, const NO: usize> {
 impl<T: Real, const NI: usize, const NO: usize> Rule<T, NI, NO> {
     /// An AND rule of weight 1.
     pub const fn new(antecedent: [Literal; NI], consequent: [Literal; NO]) -> Self {
-        Self { antecedent, consequent, connective: Connective::And, weight: T::ONE }
+        Self {
+            antecedent,
+            consequent,
+            connective: Connective::And,
+            weight: T::ONE,
+        }
     }
 
     /// The same rule with connective `c`.
@@ -77,7 +82,14 @@ impl<T: Real, const NI: usize, const NO: usize> Rule<T, NI, NO> {
 ///
 /// # Panics
 /// If `NR != R * C` or an input index is out of bounds (compile errors in a `const`).
-pub const fn grid<T: Real, const NI: usize, const NO: usize, const R: usize, const C: usize, const NR: usize>(
+pub const fn grid<
+    T: Real,
+    const NI: usize,
+    const NO: usize,
+    const R: usize,
+    const C: usize,
+    const NR: usize,
+>(
     row_input: usize,
     row_terms: [u8; R],
     col_input: usize,
@@ -85,7 +97,10 @@ pub const fn grid<T: Real, const NI: usize, const NO: usize, const R: usize, con
     tables: [[[u8; C]; R]; NO],
 ) -> [Rule<T, NI, NO>; NR] {
     assert!(NR == R * C, "grid: NR must equal rows × columns");
-    assert!(row_input < NI && col_input < NI && row_input != col_input, "grid: bad input index");
+    assert!(
+        row_input < NI && col_input < NI && row_input != col_input,
+        "grid: bad input index"
+    );
     let mut rules = [Rule::new([Literal::Any; NI], [Literal::Any; NO]); NR];
     let mut r = 0;
     while r < R {
@@ -107,6 +122,7 @@ pub const fn grid<T: Real, const NI: usize, const NO: usize, const R: usize, con
 }
 
 #[cfg(test)]
+#[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
     use super::*;
 

@@ -38,7 +38,10 @@ impl<T, const NI: usize> SugenoTerm<T, NI> {
     /// # Panics
     /// If `name` is too long (a compile error in a `const`).
     pub const fn new(name: &str, f: Crisp<T, NI>) -> Self {
-        Self { name: Name::new(name), f }
+        Self {
+            name: Name::new(name),
+            f,
+        }
     }
 }
 
@@ -59,7 +62,13 @@ impl<T: Copy, const NI: usize, const NT: usize> SugenoOutput<T, NI, NT> {
     /// # Panics
     /// If `name` is too long (a compile error in a `const`).
     pub const fn new(name: &str, lo: T, hi: T, terms: [SugenoTerm<T, NI>; NT]) -> Self {
-        Self { name: Name::new(name), lo, hi, terms, n_terms: NT }
+        Self {
+            name: Name::new(name),
+            lo,
+            hi,
+            terms,
+            n_terms: NT,
+        }
     }
 
     /// An output with `terms.len()` terms (fewer than `NT` is fine; more is reported when the
@@ -68,14 +77,23 @@ impl<T: Copy, const NI: usize, const NT: usize> SugenoOutput<T, NI, NT> {
     /// # Panics
     /// If `name` is too long (a compile error in a `const`).
     pub const fn with_terms(name: &str, lo: T, hi: T, terms: &[SugenoTerm<T, NI>]) -> Self {
-        let filler = SugenoTerm { name: Name::EMPTY, f: Crisp::Constant(lo) };
+        let filler = SugenoTerm {
+            name: Name::EMPTY,
+            f: Crisp::Constant(lo),
+        };
         let mut arr = [filler; NT];
         let mut i = 0;
         while i < terms.len() && i < NT {
             arr[i] = terms[i];
             i += 1;
         }
-        Self { name: Name::new(name), lo, hi, terms: arr, n_terms: terms.len() }
+        Self {
+            name: Name::new(name),
+            lo,
+            hi,
+            terms: arr,
+            n_terms: terms.len(),
+        }
     }
 
     /// The output's name.
@@ -164,8 +182,16 @@ pub struct Sugeno<
     pub(crate) math: PhantomData<fn() -> M>,
 }
 
-impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A: Copy, O: Copy, M>
-    Sugeno<T, NI, NO, NT, NR, A, O, M>
+impl<
+    T: Copy,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    A: Copy,
+    O: Copy,
+    M,
+> Sugeno<T, NI, NO, NT, NR, A, O, M>
 {
     #[expect(clippy::too_many_arguments, reason = "the parts of an engine")]
     pub(crate) const fn assemble(
@@ -179,7 +205,13 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         options: SugenoOptions<T, NO>,
     ) -> Self {
         Self {
-            base: RuleBase { inputs, n_inputs, rules, n_rules, input_policy: options.inputs },
+            base: RuleBase {
+                inputs,
+                n_inputs,
+                rules,
+                n_rules,
+                input_policy: options.inputs,
+            },
             outputs,
             n_outputs,
             and,
@@ -254,9 +286,19 @@ where
         for o in 0..self.n_outputs.min(NO) {
             let var = &self.outputs[o];
             let (mut num, mut den) = (T::ZERO, T::ZERO);
-            for (rule, &w) in self.base.rules.iter().zip(&strengths).take(self.base.n_rules) {
-                let Literal::Is(t) = rule.consequent[o] else { continue };
-                let Some(term) = var.terms().get(usize::from(t)) else { continue };
+            for (rule, &w) in self
+                .base
+                .rules
+                .iter()
+                .zip(&strengths)
+                .take(self.base.n_rules)
+            {
+                let Literal::Is(t) = rule.consequent[o] else {
+                    continue;
+                };
+                let Some(term) = var.terms().get(usize::from(t)) else {
+                    continue;
+                };
                 if w <= T::ZERO {
                     continue;
                 }
@@ -281,6 +323,10 @@ where
             (outputs[o], status[o]) =
                 settle(raw, || fallback(self.no_fire[o], var.lo, var.hi, prev));
         }
-        Inference { outputs, status, strengths }
+        Inference {
+            outputs,
+            status,
+            strengths,
+        }
     }
 }

@@ -19,7 +19,10 @@ impl<T> Term<T> {
     /// # Panics
     /// If `name` is longer than [`crate::NAME_CAPACITY`] bytes (a compile error in a `const`).
     pub const fn new(name: &str, mf: Mf<T>) -> Self {
-        Self { name: Name::new(name), mf }
+        Self {
+            name: Name::new(name),
+            mf,
+        }
     }
 }
 
@@ -42,7 +45,13 @@ impl<T: Copy, const NT: usize> Variable<T, NT> {
     /// # Panics
     /// If `name` is too long (a compile error in a `const`).
     pub const fn new(name: &str, lo: T, hi: T, terms: [Term<T>; NT]) -> Self {
-        Self { name: Name::new(name), lo, hi, terms, n_terms: NT }
+        Self {
+            name: Name::new(name),
+            lo,
+            hi,
+            terms,
+            n_terms: NT,
+        }
     }
 
     /// A variable with `terms.len()` terms, which may be fewer than the capacity `NT`. More
@@ -51,14 +60,23 @@ impl<T: Copy, const NT: usize> Variable<T, NT> {
     /// # Panics
     /// If `name` is too long (a compile error in a `const`).
     pub const fn with_terms(name: &str, lo: T, hi: T, terms: &[Term<T>]) -> Self {
-        let filler = Term { name: Name::EMPTY, mf: Mf::Singleton { c: lo } };
+        let filler = Term {
+            name: Name::EMPTY,
+            mf: Mf::Singleton { c: lo },
+        };
         let mut arr = [filler; NT];
         let mut i = 0;
         while i < terms.len() && i < NT {
             arr[i] = terms[i];
             i += 1;
         }
-        Self { name: Name::new(name), lo, hi, terms: arr, n_terms: terms.len() }
+        Self {
+            name: Name::new(name),
+            lo,
+            hi,
+            terms: arr,
+            n_terms: terms.len(),
+        }
     }
 
     /// The variable's name.
@@ -91,9 +109,10 @@ impl<T: Real, const NT: usize> Variable<T, NT> {
 }
 
 #[cfg(test)]
+#[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
     use super::*;
-    use crate::num::Libm;
+    use crate::num::DefaultMath;
 
     #[test]
     fn fuzzify_into_fixed_array() {
@@ -101,10 +120,13 @@ mod tests {
             "d",
             0.0,
             10.0,
-            &[Term::new("near", Mf::left_shoulder(0.0, 5.0)), Term::new("far", Mf::right_shoulder(0.0, 5.0))],
+            &[
+                Term::new("near", Mf::left_shoulder(0.0, 5.0)),
+                Term::new("far", Mf::right_shoulder(0.0, 5.0)),
+            ],
         );
         assert_eq!(v.terms().len(), 2);
-        assert_eq!(v.fuzzify::<Libm>(2.5), [0.5, 0.5, 0.0, 0.0]);
+        assert_eq!(v.fuzzify::<DefaultMath>(2.5), [0.5, 0.5, 0.0, 0.0]);
         assert_eq!(v.range(), (0.0, 10.0));
         assert_eq!(v.name().as_str(), "d");
     }

@@ -5,11 +5,16 @@ use std::path::PathBuf;
 
 /// `../shared/<rel>` beside the checkout, or `None` (with a message saying the test skips).
 pub fn shared(rel: &str) -> Option<PathBuf> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared").join(rel);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared")
+        .join(rel);
     if path.exists() {
         Some(path)
     } else {
-        eprintln!("SKIPPED: {} is absent (the shared conformance data lives beside the checkout)", path.display());
+        eprintln!(
+            "SKIPPED: {} is absent (the shared conformance data lives beside the checkout)",
+            path.display()
+        );
         None
     }
 }
@@ -23,7 +28,10 @@ pub fn reference_grid() -> Option<Vec<[f64; 4]>> {
         .skip(1)
         .filter(|l| !l.trim().is_empty())
         .map(|l| {
-            let v: Vec<f64> = l.split(',').map(|s| s.trim().parse().expect("a number")).collect();
+            let v: Vec<f64> = l
+                .split(',')
+                .map(|s| s.trim().parse().expect("a number"))
+                .collect();
             [v[0], v[1], v[2], v[3]]
         })
         .collect::<Vec<_>>();
