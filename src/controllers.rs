@@ -15,10 +15,18 @@
 //!
 //! The paper gives no numbers for the sets; ours, and why:
 //!
-//! * **Angle error** on [−π, π]: N = `trimf(−π, −π, 0)`, Z = `trimf(−0.8, 0, 0.8)`,
+//! * **Angle error** on [−π, π]: N = `trimf(−π, −π, 0)`, Z = `trimf(−0.2, 0, 0.2)`,
 //!   P = `trimf(0, π, π)`. Triangles, as the paper says. N and P span the whole half-range so
 //!   that some rule fires for every heading (a robot facing away from the goal still turns);
-//!   Z is narrower so that a heading error of a few tenths of a radian already steers.
+//!   Z is narrow so that a heading error of a few hundredths of a radian already steers.
+//!   *Why 0.2 (it was 0.8):* in closed loop (`sim`, 1000 seeds of the noisy case B) a wide Z
+//!   dilutes the steering of the N/P rules near the goal, where the Z-angle rules ask for
+//!   equal wheels: a robot arriving with a small lateral offset cannot turn fast enough, the
+//!   goal drifts abeam, and there the tightest turn the tables allow (a pivot about one
+//!   wheel, radius = half the track) circles it for good. Measured success rates (case B,
+//!   300 or 1000 seeds): Z half-width 0.8 → 94.2 %, 0.6 → 94 %, 0.4 → 99.7 %, 0.3 and
+//!   0.2 → 100 %; at three times the default noise 0.8 → 53 %, 0.2 → 99.6 %. Case A's path
+//!   gets straighter too. The rules are untouched.
 //! * **Distance** on [0, 30] m: Z = `trimf(0, 0, 1)`, M = `trimf(0, 2, 8)`, F an open right
 //!   shoulder from 2 m to 8 m (1 beyond, so the goal may be any distance away; a triangle would
 //!   fall to 0 and nothing would fire far from the goal). At the goal only Z is 1.
@@ -32,7 +40,9 @@
 //!   paper used MATLAB), **exact centroid**. When no rule fires (only possible for a NaN input)
 //!   both wheels get 0: stop.
 
-use fuzzy_core::{Defuzz, Literal, Mamdani, Mf, NoFire, Ops, Options, Rule, Term, Variable, grid};
+use fuzzy_core::{
+    Defuzz, Literal, Mamdani, Max, Mf, NoFire, Ops, Options, Product, Rule, Sum, Term, Variable, grid,
+};
 
 /// Term indices of the paper's angle-error input.
 pub mod angle {
@@ -109,7 +119,7 @@ macro_rules! paper_controller {
                     PI,
                     [
                         Term::new("N", Mf::triangle(-PI, -PI, 0.0)),
-                        Term::new("Z", Mf::triangle(-0.8, 0.0, 0.8)),
+                        Term::new("Z", Mf::triangle(-0.2, 0.0, 0.2)),
                         Term::new("P", Mf::triangle(0.0, PI, PI)),
                     ],
                 ),
@@ -218,6 +228,70 @@ pub const SEED: PaperController<f64> = seed_controller!(f64);
 
 /// The `seed.fis` controller in `f32`.
 pub const SEED_F32: PaperController<f32> = seed_controller!(f32);
+
+/// The paper's rules with a configuration that is **guaranteed monotone**: strong (Ruspini)
+/// triangular partitions on both inputs (memberships sum to 1), product AND, product
+/// implication, sum aggregation, exact centroid, and output sets of equal area (S, M, F centred
+/// on 0, 5 and 10 rad/s).
+///
+/// With those choices the centroid is Σ wᵣ cᵣ / Σ wᵣ with Σ wᵣ = 1, i.e. the bilinear
+/// interpolation of the rule table's centroids between neighbouring terms, which is monotone
+/// along every input along which the table is (see the README's "Monotonicity" section).
+/// F reaches 10 rad/s, the wheel limit of the simulated robot.
+pub type MonotoneController<T> = Mamdani<T, 2, 2, 3, 9, Product, Max, Product, Sum>;
+
+/// See [`MonotoneController`].
+pub const PAPER_MONOTONE: MonotoneController<f64> = {
+    use core::f64::consts::PI;
+    macro_rules! wheel {
+        ($name:literal) => {
+            Variable::new(
+                $name,
+                -2.5,
+                12.5,
+                [
+                    Term::new("S", Mf::triangle(-2.5, 0.0, 2.5)),
+                    Term::new("M", Mf::triangle(2.5, 5.0, 7.5)),
+                    Term::new("F", Mf::triangle(7.5, 10.0, 12.5)),
+                ],
+            )
+        };
+    }
+    MonotoneController::<f64>::new(
+        [
+            Variable::new(
+                "angle_error",
+                -PI,
+                PI,
+                [
+                    Term::new("N", Mf::triangle(-PI, -PI, 0.0)),
+                    Term::new("Z", Mf::triangle(-PI, 0.0, PI)),
+                    Term::new("P", Mf::triangle(0.0, PI, PI)),
+                ],
+            ),
+            Variable::new(
+                "distance",
+                0.0,
+                30.0,
+                [
+                    Term::new("Z", Mf::triangle(0.0, 0.0, 2.0)),
+                    Term::new("M", Mf::triangle(0.0, 2.0, 8.0)),
+                    Term::new("F", Mf::right_shoulder(2.0, 8.0)),
+                ],
+            ),
+        ],
+        [wheel!("right_speed"), wheel!("left_speed")],
+        grid(
+            ANGLE_ERROR,
+            [angle::N, angle::Z, angle::P],
+            DISTANCE,
+            [distance::F, distance::M, distance::Z],
+            TABLES,
+        ),
+        Ops { and: Product, or: Max, imp: Product, agg: Sum },
+        Options::new(Defuzz::ExactCentroid).with_no_fire_all(NoFire::Value(0.0)),
+    )
+};
 
 #[cfg(test)]
 mod tests {

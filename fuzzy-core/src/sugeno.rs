@@ -330,3 +330,58 @@ where
         }
     }
 }
+
+#[cfg(test)]
+#[expect(clippy::float_cmp, reason = "these tests check exact values")]
+mod tests {
+    use super::*;
+    use crate::mf::Mf;
+    use crate::ops::{Max, Min};
+    use crate::variable::Term;
+
+    type E = Sugeno<f64, 1, 1, 2, 2, Min, Max>;
+
+    fn engine(method: SugenoMethod, first_order: bool) -> E {
+        let x = Variable::new(
+            "x",
+            0.0,
+            10.0,
+            [Term::new("lo", Mf::triangle(0.0, 0.0, 10.0)), Term::new("hi", Mf::right_shoulder(0.0, 10.0))],
+        );
+        let f = |c: f64| if first_order { Crisp::Linear { coeffs: [2.0], offset: c } } else { Crisp::Constant(c) };
+        let y = SugenoOutput::new("y", 0.0, 100.0, [SugenoTerm::new("a", f(1.0)), SugenoTerm::new("b", f(5.0))]);
+        let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)]), Rule::new([Literal::Is(1)], [Literal::Is(1)])];
+        E::try_new([x], [y], rules, (Min, Max), SugenoOptions::matlab().with_method(method)).unwrap()
+    }
+
+    #[test]
+    fn zero_and_first_order() {
+        // x = 2.5: w = (0.75, 0.25).
+        let e = engine(SugenoMethod::WeightedAverage, false);
+        assert_eq!(e.eval(&[2.5]), [0.75 * 1.0 + 0.25 * 5.0]);
+        let e = engine(SugenoMethod::WeightedAverage, true);
+        assert_eq!(e.eval(&[2.5]), [0.75 * 6.0 + 0.25 * 10.0]);
+        let e = engine(SugenoMethod::WeightedSum, true);
+        assert_eq!(e.eval(&[5.0]), [0.5 * 11.0 + 0.5 * 15.0]);
+        let out = e.infer(&[5.0]);
+        assert_eq!(out.strengths, [0.5, 0.5]);
+        assert_eq!(out.status, [Status::Fired]);
+    }
+
+    #[test]
+    fn no_fire_and_non_finite() {
+        let e = engine(SugenoMethod::WeightedAverage, true);
+        // Outside the supports nothing fires: MATLAB's midpoint (50).
+        let out = e.infer(&[-5.0]);
+        assert_eq!((out.outputs, out.status), ([50.0], [Status::NoRuleFired]));
+        // NaN matches no term.
+        assert_eq!(e.infer(&[f64::NAN]).status, [Status::NoRuleFired]);
+        // A huge input overflows the linear consequent (2·x): the policy applies.
+        let big = e.infer(&[f64::MAX]);
+        assert_eq!((big.outputs, big.status), ([50.0], [Status::NonFinite]));
+        let mut state = e.state();
+        assert_eq!(state.last, [50.0]);
+        let _ = e.step(&mut state, &[2.5]);
+        assert_eq!(state.last, [7.0]);
+    }
+}

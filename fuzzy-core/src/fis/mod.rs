@@ -1,0 +1,585 @@
+//! MATLAB Fuzzy Logic Toolbox `.fis` files: a heap-free parser and a writer.
+//!
+//! [`parse`] reads the text of a `.fis` file into a [`Fis`]: the system's name and a
+//! [`FisEngine`], a [`Mamdani`] or [`Sugeno`] engine with run-time operators ([`AndMethod`],
+//! [`OrMethod`], [`ImpMethod`], [`AggMethod`]) and capacities `NI` inputs, `NO` outputs, `NT`
+//! terms per variable and `NR` rules. Nothing is allocated: the engine is built in place, and
+//! a file that exceeds a capacity, or is malformed in any way, gives a [`FisError`] with the
+//! line number and what is wrong. [`write`] (or `Display` of a [`Fis`]) turns an engine back
+//! into `.fis` text; parse → write → parse gives the same engine.
+//!
+//! # What is read, and how
+//!
+//! * Layout: `[System]` first, then `[Input1]…`, `[Output1]…` and `[Rules]` in any order.
+//!   `key=value` lines with or without spaces around `=`, blank lines and indentation
+//!   anywhere, comment lines starting with `%` or `#` (Octave's `##`), and a trailing `%`/`#`
+//!   comment after a value or rule. Names in `'single'` (with `''` for a quote) or `"double"`
+//!   quotes, at most [`crate::NAME_CAPACITY`] bytes. Parameters as `[a b c]` or `[a, b, c]`.
+//!   Every key MATLAB's `writefis` writes is required (except `Version`, which is optional and
+//!   not checked); unknown keys are errors, not ignored, so that nothing changes the numbers
+//!   silently.
+//! * `Type`: `mamdani` or `sugeno`.
+//! * Methods: `AndMethod` `min`/`prod`; `OrMethod` `max`/`probor`/`sum`; `ImpMethod`
+//!   `min`/`prod`; `AggMethod` `max`/`sum`/`probor`; `DefuzzMethod`
+//!   `centroid`/`bisector`/`mom`/`som`/`lom` (Mamdani) or `wtaver`/`wtsum` (Sugeno).
+//!   * `OrMethod='sum'` is not a built-in MATLAB OR: MATLAB calls its `sum` on the operands,
+//!     i.e. `a + b`. It is read as [`OrMethod::BoundedSum`] `min(1, a + b)`, which is MATLAB's
+//!     value whenever that is a degree (≤ 1), and written back as `sum`.
+//!   * Sugeno systems ignore `ImpMethod` and `AggMethod` (as MATLAB's `fis.c` does); the
+//!     names are still checked, and the writer emits MATLAB's `prod` and `sum`.
+//! * Mamdani defuzzification samples the output range at 101 points, as MATLAB's `evalfis`
+//!   does by default ([`crate::Defuzz::MATLAB`]). The number of points is an argument of
+//!   `evalfis`, not part of the file; use [`Fis::with_defuzz`] for another count or for the
+//!   exact centroid.
+//! * Inputs and outputs are not clipped to their ranges and an output whose rules do not fire
+//!   takes its range midpoint (MATLAB's behaviour: [`crate::Options::matlab`]).
+//! * Membership functions: `trimf`, `trapmf`, `gaussmf`, `gauss2mf`, `gbellmf`, `sigmf`,
+//!   `dsigmf`, `psigmf`, `pimf`, `smf`, `zmf`; Sugeno outputs `constant` and `linear`. As in
+//!   MATLAB, only the first 3 (`trimf`, `gbellmf`), 2 (`gaussmf`, `sigmf`, `smf`, `zmf`) or 4
+//!   (the others) parameters are used and extra ones are accepted; `constant` uses its first
+//!   parameter. `linear` needs exactly one coefficient per input plus the constant term.
+//!   Shapes fuzzy-core has and MATLAB lacks are written as `fuzzydrive_leftshoulder [b c]`,
+//!   `fuzzydrive_rightshoulder [a b]`, `fuzzydrive_rectangle [a b]` and
+//!   `fuzzydrive_singleton [c]` (exactly that many parameters); the parser reads them back.
+//!   MATLAB does not know these names (a user could supply m-files of that name).
+//! * Rules: `a1 … an, c1 … cm (weight) : connection`, connection 1 = AND, 2 = OR; index 0 is
+//!   "don't care" (antecedent) or "no contribution" (consequent), a negative index is NOT.
+//!   Octave's spacing variants are accepted; without the comma the first `n` indices are the
+//!   antecedent.
+//! * Variables with `NumMFs=0` are allowed where fuzzy-core allows them: Sugeno inputs (used
+//!   only by `linear` consequents). Sugeno outputs may have an empty range `[c c]` (its only use
+//!   is the no-fire value `c`).
+//!
+//! Shape parameters, ranges and weights are then validated by the engine's own checks (for
+//! example `trimf` needs `a <= b <= c`, as MATLAB's `trimf.m` does); such errors carry the
+//! line of the membership function, range or rule at fault.
+
+mod parse;
+mod write;
+
+use core::fmt;
+
+use crate::defuzz::Defuzz;
+use crate::engine::Inference;
+use crate::error::ConfigError;
+use crate::mamdani::Mamdani;
+use crate::name::Name;
+use crate::num::{DefaultMath, Math, Real};
+use crate::ops::{
+    AggMethod, AndMethod, BoundedSum, ImpMethod, Max, Min, OrMethod, ProbOr, Product, Sum,
+};
+use crate::sugeno::Sugeno;
+use crate::variable::Variable;
+
+pub use write::{write, write_mamdani, write_sugeno};
+
+/// The Mamdani engine a `.fis` file becomes: operators chosen at run time.
+pub type FisMamdani<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M = DefaultMath> =
+    Mamdani<T, NI, NO, NT, NR, AndMethod, OrMethod, ImpMethod, AggMethod, M>;
+
+/// The Sugeno engine a `.fis` file becomes: AND and OR chosen at run time.
+pub type FisSugeno<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M = DefaultMath> =
+    Sugeno<T, NI, NO, NT, NR, AndMethod, OrMethod, M>;
+
+/// The engine of a `.fis` file: Mamdani or Sugeno.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FisEngine<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    M = DefaultMath,
+> {
+    /// `Type='mamdani'`.
+    Mamdani(FisMamdani<T, NI, NO, NT, NR, M>),
+    /// `Type='sugeno'`.
+    Sugeno(FisSugeno<T, NI, NO, NT, NR, M>),
+}
+
+/// A fuzzy inference system read from (or to be written as) a `.fis` file: its name and its
+/// engine.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fis<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M = DefaultMath>
+{
+    /// `[System] Name=`.
+    pub name: Name,
+    /// The engine.
+    pub engine: FisEngine<T, NI, NO, NT, NR, M>,
+}
+
+/// Reads `.fis` text into a [`Fis`] with the default math backend (see [`Fis::parse`]).
+///
+/// # Errors
+/// A [`FisError`] with the line and what is wrong if the text is not a valid `.fis` file or
+/// exceeds a capacity.
+pub fn parse<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    text: &str,
+) -> Result<Fis<T, NI, NO, NT, NR>, FisError>
+where
+    DefaultMath: Math<T>,
+{
+    Fis::parse(text)
+}
+
+impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M>
+    Fis<T, NI, NO, NT, NR, M>
+where
+    T: FisReal,
+    M: Math<T>,
+{
+    /// Reads `.fis` text (the whole file) into an engine with math backend `M`.
+    ///
+    /// # Errors
+    /// A [`FisError`] with the 1-based line number and what is wrong: bad syntax, unknown
+    /// keys, methods or shapes, counts that disagree with the sections, a capacity exceeded,
+    /// or a configuration the engine's checks reject.
+    pub fn parse(text: &str) -> Result<Self, FisError> {
+        parse::parse(text)
+    }
+
+    /// The same system with Mamdani defuzzifier `defuzz` (for example
+    /// [`Defuzz::ExactCentroid`] or `Defuzz::Centroid { points: 1001 }`), checked again.
+    /// Sugeno systems have no defuzzifier and are returned unchanged.
+    ///
+    /// # Errors
+    /// If the engine's checks reject the defuzzifier (fewer than 2 points, or the exact
+    /// centroid with smooth output shapes).
+    pub fn with_defuzz(mut self, defuzz: Defuzz) -> Result<Self, ConfigError> {
+        if let FisEngine::Mamdani(m) = &mut self.engine {
+            let old = m.defuzz;
+            m.defuzz = defuzz;
+            if let Err(e) = T::check_mamdani(m) {
+                m.defuzz = old;
+                return Err(e);
+            }
+        }
+        Ok(self)
+    }
+
+    /// The crisp outputs for inputs `x` (entries past the input count are ignored, outputs
+    /// past the output count are 0).
+    pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.eval(x),
+            FisEngine::Sugeno(e) => e.eval(x),
+        }
+    }
+
+    /// Outputs, their status and every rule's firing strength for inputs `x`.
+    pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.infer(x),
+            FisEngine::Sugeno(e) => e.infer(x),
+        }
+    }
+}
+
+impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M>
+    Fis<T, NI, NO, NT, NR, M>
+{
+    /// Whether the engine is Mamdani.
+    pub const fn is_mamdani(&self) -> bool {
+        matches!(self.engine, FisEngine::Mamdani(_))
+    }
+
+    /// The input variables.
+    pub fn inputs(&self) -> &[Variable<T, NT>] {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.inputs(),
+            FisEngine::Sugeno(e) => e.inputs(),
+        }
+    }
+
+    /// The number of outputs.
+    pub fn n_outputs(&self) -> usize {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.outputs().len(),
+            FisEngine::Sugeno(e) => e.outputs().len(),
+        }
+    }
+
+    /// The name and range of output `o`, if there is one.
+    pub fn output(&self, o: usize) -> Option<(&Name, (T, T))> {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.outputs().get(o).map(|v| (v.name(), v.range())),
+            FisEngine::Sugeno(e) => e.outputs().get(o).map(|v| (v.name(), v.range())),
+        }
+    }
+
+    /// The number of rules.
+    pub fn n_rules(&self) -> usize {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.rules().len(),
+            FisEngine::Sugeno(e) => e.rules().len(),
+        }
+    }
+}
+
+impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M> fmt::Display
+    for Fis<T, NI, NO, NT, NR, M>
+where
+    T: FisReal,
+{
+    /// The `.fis` text of the system (see [`write`]).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write(self, f)
+    }
+}
+
+impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A: Copy, O: Copy, M>
+    Sugeno<T, NI, NO, NT, NR, A, O, M>
+{
+    /// The AND and OR operators (for writers and code generators; [`Mamdani::ops`] is the
+    /// Mamdani counterpart).
+    pub const fn connectives(&self) -> (A, O) {
+        (self.and, self.or)
+    }
+}
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// A number type `.fis` files can be read into and written from: `f32` and `f64`.
+///
+/// Sealed: the parser needs exact decimal conversion and the engines' configuration checks,
+/// which exist for these two types.
+pub trait FisReal: Real + sealed::Sealed {
+    /// The number written in `s` (Rust's float syntax, which covers MATLAB's), correctly
+    /// rounded to this type; `None` if `s` is not a number.
+    fn parse_decimal(s: &str) -> Option<Self>;
+
+    /// Writes the shortest decimal that reads back as exactly this value, without a
+    /// trailing `.0` (`1`, `0.25`, `1e-7`).
+    ///
+    /// # Errors
+    /// If `out` fails.
+    fn write_decimal(self, out: &mut dyn fmt::Write) -> fmt::Result;
+
+    /// The configuration checks of a Mamdani engine of this number type.
+    ///
+    /// # Errors
+    /// What `try_new` would report.
+    fn check_mamdani<const NI: usize, const NO: usize, const NT: usize, const NR: usize, M: Math<Self>>(
+        engine: &FisMamdani<Self, NI, NO, NT, NR, M>,
+    ) -> Result<(), ConfigError>;
+
+    /// The configuration checks of a Sugeno engine of this number type.
+    ///
+    /// # Errors
+    /// What `try_new` would report.
+    fn check_sugeno<const NI: usize, const NO: usize, const NT: usize, const NR: usize, M: Math<Self>>(
+        engine: &FisSugeno<Self, NI, NO, NT, NR, M>,
+    ) -> Result<(), ConfigError>;
+}
+
+/// A fixed buffer that collects `Debug` output of a float (at most 32 bytes are needed).
+struct NumBuf {
+    bytes: [u8; 48],
+    len: usize,
+}
+
+impl fmt::Write for NumBuf {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        let end = self.len.checked_add(s.len()).ok_or(fmt::Error)?;
+        let dst = self.bytes.get_mut(self.len..end).ok_or(fmt::Error)?;
+        dst.copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
+}
+
+/// Writes `x`'s `Debug` form (shortest round-trip) without a trailing `.0`.
+fn write_float(x: impl fmt::Debug, out: &mut dyn fmt::Write) -> fmt::Result {
+    let mut buf = NumBuf { bytes: [0; 48], len: 0 };
+    fmt::write(&mut buf, format_args!("{x:?}"))?;
+    let text = buf.bytes.get(..buf.len).and_then(|b| core::str::from_utf8(b).ok()).ok_or(fmt::Error)?;
+    out.write_str(text.strip_suffix(".0").unwrap_or(text))
+}
+
+macro_rules! impl_fis_real {
+    ($t:ty) => {
+        impl FisReal for $t {
+            fn parse_decimal(s: &str) -> Option<Self> {
+                s.parse::<$t>().ok()
+            }
+            fn write_decimal(self, out: &mut dyn fmt::Write) -> fmt::Result {
+                write_float(self, out)
+            }
+            fn check_mamdani<
+                const NI: usize,
+                const NO: usize,
+                const NT: usize,
+                const NR: usize,
+                M: Math<Self>,
+            >(
+                engine: &FisMamdani<Self, NI, NO, NT, NR, M>,
+            ) -> Result<(), ConfigError> {
+                engine.check()
+            }
+            fn check_sugeno<
+                const NI: usize,
+                const NO: usize,
+                const NT: usize,
+                const NR: usize,
+                M: Math<Self>,
+            >(
+                engine: &FisSugeno<Self, NI, NO, NT, NR, M>,
+            ) -> Result<(), ConfigError> {
+                engine.check()
+            }
+        }
+    };
+}
+impl_fis_real!(f32);
+impl_fis_real!(f64);
+
+/// The MATLAB name of an operator (`"min"`, `"prod"`, `"max"`, `"probor"`, `"sum"`), for
+/// the writer. Implemented by the zero-sized operators and the run-time enums.
+pub trait MatlabName {
+    /// The name as it appears in a `.fis` file.
+    fn matlab_name(&self) -> &'static str;
+}
+
+macro_rules! matlab_name {
+    ($($t:ty => $n:literal),* $(,)?) => {
+        $(impl MatlabName for $t {
+            fn matlab_name(&self) -> &'static str {
+                $n
+            }
+        })*
+    };
+}
+matlab_name!(Min => "min", Product => "prod", Max => "max", ProbOr => "probor", BoundedSum => "sum", Sum => "sum");
+
+impl MatlabName for AndMethod {
+    fn matlab_name(&self) -> &'static str {
+        match self {
+            Self::Min => "min",
+            Self::Product => "prod",
+        }
+    }
+}
+impl MatlabName for OrMethod {
+    fn matlab_name(&self) -> &'static str {
+        match self {
+            Self::Max => "max",
+            Self::ProbOr => "probor",
+            Self::BoundedSum => "sum",
+        }
+    }
+}
+impl MatlabName for ImpMethod {
+    fn matlab_name(&self) -> &'static str {
+        match self {
+            Self::Min => "min",
+            Self::Product => "prod",
+        }
+    }
+}
+impl MatlabName for AggMethod {
+    fn matlab_name(&self) -> &'static str {
+        match self {
+            Self::Max => "max",
+            Self::Sum => "sum",
+            Self::ProbOr => "probor",
+        }
+    }
+}
+
+/// A `.fis` file that cannot be read: the 1-based line and what is wrong there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FisError {
+    /// The line (1-based) the problem is on, or the line of the section or key it concerns.
+    pub line: usize,
+    /// What is wrong.
+    pub kind: FisErrorKind,
+}
+
+/// What is wrong with a `.fis` file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum FisErrorKind {
+    /// There is no `[System]` section.
+    NoSystem,
+    /// Something other than a comment or blank line comes before `[System]`.
+    BeforeSystem,
+    /// `[System]` did not give `Type`, `NumInputs` and `NumOutputs` before the next section.
+    SystemIncomplete,
+    /// A section name other than `[System]`, `[InputN]`, `[OutputN]` and `[Rules]`.
+    UnknownSection,
+    /// A section appears twice.
+    DuplicateSection,
+    /// `[InputN]`/`[OutputN]` with `N` = 0 or beyond `NumInputs`/`NumOutputs`.
+    SectionIndex {
+        /// The `N` of the section.
+        index: usize,
+        /// `NumInputs` or `NumOutputs`.
+        count: usize,
+    },
+    /// A section the file needs is missing (`what` is `"Input"`, `"Output"` or `"Rules"`).
+    MissingSection {
+        /// Which kind of section.
+        what: &'static str,
+        /// Its 1-based index (0 for `[Rules]`).
+        index: usize,
+    },
+    /// A key this section does not have.
+    UnknownKey,
+    /// A key given twice in one section.
+    DuplicateKey,
+    /// A required key is missing from the section that starts on this line.
+    MissingKey(&'static str),
+    /// The line does not have the expected form; the text says what was expected.
+    Syntax(&'static str),
+    /// Not a number.
+    BadNumber,
+    /// Not a whole number (or too large).
+    BadInteger,
+    /// A name longer than [`crate::NAME_CAPACITY`] bytes.
+    NameTooLong,
+    /// `Type` is neither `mamdani` nor `sugeno`.
+    UnknownType,
+    /// A method name this key does not know (the key is given).
+    UnknownMethod(&'static str),
+    /// A method that exists but not for this type of system (the key is given).
+    MethodForOtherType(&'static str),
+    /// A membership function type this parser does not know.
+    UnknownMf,
+    /// A membership function type that is not allowed here (e.g. `linear` on an input, or
+    /// `trimf` on a Sugeno output).
+    MfForOtherType,
+    /// Too few parameters (or, for `linear` and fuzzydrive's own shapes, a wrong number).
+    ParamCount {
+        /// How many the shape needs.
+        expected: usize,
+        /// How many the line has.
+        found: usize,
+    },
+    /// More of something than the engine's capacity (`what`: `"inputs"`, `"outputs"`,
+    /// `"membership functions"`, `"rules"`).
+    TooMany {
+        /// What.
+        what: &'static str,
+        /// How many the file has or declares.
+        found: usize,
+        /// The capacity.
+        capacity: usize,
+    },
+    /// A count (`NumInputs`, `NumMFs`, `NumRules`, …) is zero where it cannot be.
+    ZeroCount(&'static str),
+    /// A declared count disagrees with what the file contains.
+    CountMismatch {
+        /// The key (`"NumRules"`, …).
+        what: &'static str,
+        /// The declared value.
+        declared: usize,
+        /// What the file contains.
+        found: usize,
+    },
+    /// An `MFk` line with `k` = 0 or beyond `NumMFs`.
+    MfIndex {
+        /// The `k`.
+        index: usize,
+        /// `NumMFs`.
+        count: usize,
+    },
+    /// A membership function `MFk` is missing from the section that starts on this line.
+    MissingMf(usize),
+    /// A rule with the wrong number of antecedent or consequent indices.
+    RuleLength {
+        /// `"antecedent"` or `"consequent"`.
+        part: &'static str,
+        /// `NumInputs` or `NumOutputs`.
+        expected: usize,
+        /// How many the rule has.
+        found: usize,
+    },
+    /// A rule connection other than 1 (AND) or 2 (OR).
+    BadConnection,
+    /// A rule refers to a membership function its variable does not have.
+    NoSuchTerm {
+        /// Whether the variable is an input (else an output).
+        input: bool,
+        /// The variable's 1-based index.
+        variable: usize,
+        /// The (absolute) 1-based index the rule gives.
+        term: usize,
+        /// The variable's `NumMFs`.
+        terms: usize,
+    },
+    /// The engine's configuration checks reject the system.
+    Config(ConfigError),
+}
+
+impl fmt::Display for FisErrorKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::NoSystem => f.write_str("no [System] section"),
+            Self::BeforeSystem => f.write_str("expected [System] first (only comments may come before it)"),
+            Self::SystemIncomplete => {
+                f.write_str("[System] must give Type, NumInputs and NumOutputs before the other sections")
+            }
+            Self::UnknownSection => {
+                f.write_str("unknown section (expected [System], [InputN], [OutputN] or [Rules])")
+            }
+            Self::DuplicateSection => f.write_str("this section appears twice"),
+            Self::SectionIndex { index, count } => {
+                write!(f, "section number {index} is not in 1..={count}")
+            }
+            Self::MissingSection { what: "Rules", .. } => f.write_str("no [Rules] section"),
+            Self::MissingSection { what, index } => write!(f, "no [{what}{index}] section"),
+            Self::UnknownKey => f.write_str("unknown key for this section"),
+            Self::DuplicateKey => f.write_str("this key appears twice in the section"),
+            Self::MissingKey(k) => write!(f, "the section starting here has no {k}="),
+            Self::Syntax(expected) => write!(f, "expected {expected}"),
+            Self::BadNumber => f.write_str("not a number"),
+            Self::BadInteger => f.write_str("not a whole number in range"),
+            Self::NameTooLong => {
+                write!(f, "name longer than {} bytes", crate::name::NAME_CAPACITY)
+            }
+            Self::UnknownType => f.write_str("Type must be 'mamdani' or 'sugeno'"),
+            Self::UnknownMethod(key) => write!(f, "unknown {key}"),
+            Self::MethodForOtherType(key) => {
+                write!(f, "this {key} belongs to the other system type (mamdani/sugeno)")
+            }
+            Self::UnknownMf => f.write_str("unknown membership function type"),
+            Self::MfForOtherType => f.write_str(
+                "membership function type not allowed here (Sugeno outputs are 'constant' or 'linear', inputs and Mamdani outputs are shapes)",
+            ),
+            Self::ParamCount { expected, found } => {
+                write!(f, "{found} parameter(s) where {expected} are needed")
+            }
+            Self::TooMany { what, found, capacity } => {
+                write!(f, "{found} {what}: more than this engine's capacity of {capacity}")
+            }
+            Self::ZeroCount(what) => write!(f, "{what} must be at least 1"),
+            Self::CountMismatch { what, declared, found } => {
+                write!(f, "{what}={declared} but the file has {found}")
+            }
+            Self::MfIndex { index, count } => write!(f, "MF{index} is not in MF1..MF{count}"),
+            Self::MissingMf(k) => write!(f, "the section starting here has no MF{k}"),
+            Self::RuleLength { part, expected, found } => {
+                write!(f, "rule has {found} {part} index(es) where {expected} are needed")
+            }
+            Self::BadConnection => f.write_str("rule connection must be 1 (AND) or 2 (OR)"),
+            Self::NoSuchTerm { input, variable, term, terms } => write!(
+                f,
+                "rule refers to MF {term} of {} {variable}, which has {terms}",
+                if input { "input" } else { "output" }
+            ),
+            Self::Config(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl fmt::Display for FisError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "line {}: {}", self.line, self.kind)
+    }
+}
+
+impl core::error::Error for FisError {}

@@ -1,0 +1,702 @@
+//! [`Q16`]: a saturating Q16.16 fixed-point number for cores without an FPU (feature `fixed`).
+//!
+//! The engine needs only `+ − × ÷` and comparisons ([`Real`]), so piecewise-linear shapes, every
+//! operator, the exact and sampled centroid and the Sugeno weighted average run in `Q16`
+//! unchanged. Smooth shapes work too with [`Libm`](crate::Libm) (through `f64`, slowly); on a
+//! microcontroller use [`NoMath`](crate::NoMath), which rejects them when the engine is built.
+//!
+//! # Arithmetic
+//!
+//! A `Q16` is an `i32` counting 2⁻¹⁶: range [−32768, 32768 − 2⁻¹⁶], resolution 2⁻¹⁶ ≈ 1.5·10⁻⁵.
+//!
+//! * `+`, `−` and negation are exact unless the result leaves the range;
+//! * `×` and `÷` round to the nearest representable value (ties away from zero);
+//! * every result outside the range **saturates** to [`Q16::MAX`] or [`Q16::MIN`]; `x ÷ 0` is
+//!   `MAX` for x > 0, `MIN` for x < 0 and 0 for x = 0.
+//!
+//! No operation panics or wraps around, for any operands.
+//!
+//! # Why our own type
+//!
+//! The `fixed` crate's `I16F16` has the same representation. We keep a 60-line type of our own
+//! because the engine's constructors must be `const fn` on stable Rust (which needs `const`
+//! conversions from `f64` we control), because the saturating division we need (by zero
+//! included) is not one operator there, and because the code stays dependency-free and
+//! auditable for panics (the firmware check links the control loop without a panic handler).
+//!
+//! # Building engines
+//!
+//! The `const` constructors (`Mamdani::<Q16, ..>::new`, `try_new`, ...) exist as for `f32` and
+//! `f64`, with parameters written as `Q16::from_f64(..)`. Simpler: build the engine in `f64`
+//! and convert it with [`Mamdani::quantize`] or [`Sugeno::quantize`] (both `const fn`): every
+//! parameter is rounded to the nearest `Q16`, and the result is checked again.
+
+use core::fmt;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+use crate::engine::{NoFire, RuleBase};
+use crate::error::ConfigError;
+use crate::mamdani::Mamdani;
+use crate::mf::Mf;
+use crate::num::{Math, Real};
+use crate::rule::Rule;
+use crate::sugeno::{Crisp, Sugeno, SugenoOutput, SugenoTerm};
+use crate::variable::{Term, Variable};
+
+/// A saturating Q16.16 fixed-point number (see the [module docs](self)).
+#[derive(Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[repr(transparent)]
+pub struct Q16(i32);
+
+/// 2¹⁶, the value of one in raw bits.
+const SCALE: f64 = 65536.0;
+
+impl Q16 {
+    /// Number of fractional bits.
+    pub const FRAC_BITS: u32 = 16;
+    /// 0.
+    pub const ZERO: Self = Self(0);
+    /// 1.
+    pub const ONE: Self = Self(1 << 16);
+    /// The largest value, 32768 − 2⁻¹⁶.
+    pub const MAX: Self = Self(i32::MAX);
+    /// The smallest value, −32768.
+    pub const MIN: Self = Self(i32::MIN);
+    /// The resolution, 2⁻¹⁶.
+    pub const DELTA: Self = Self(1);
+    /// π, rounded to nearest.
+    pub const PI: Self = Self::from_f64(core::f64::consts::PI);
+
+    /// The number whose raw representation is `bits` (value `bits`·2⁻¹⁶).
+    pub const fn from_bits(bits: i32) -> Self {
+        Self(bits)
+    }
+
+    /// The raw representation (value·2¹⁶).
+    pub const fn to_bits(self) -> i32 {
+        self.0
+    }
+
+    /// The nearest `Q16` to `x` (ties away from zero); saturates outside the range; NaN is 0.
+    pub const fn from_f64(x: f64) -> Self {
+        let y = x * SCALE;
+        if y.is_nan() {
+            return Self::ZERO;
+        }
+        if y >= 2_147_483_647.5 {
+            return Self::MAX;
+        }
+        if y <= -2_147_483_648.5 {
+            return Self::MIN;
+        }
+        // |y| < 2³¹ here, so the truncation and the remainder are exact.
+        let t = y as i64;
+        let frac = y - t as f64;
+        let r = if frac >= 0.5 {
+            t + 1
+        } else if frac <= -0.5 {
+            t - 1
+        } else {
+            t
+        };
+        Self::saturate(r)
+    }
+
+    /// The exact value as `f64`.
+    pub const fn to_f64(self) -> f64 {
+        self.0 as f64 / SCALE
+    }
+
+    /// The exact value of an `f32` (rounded to nearest, saturating; NaN is 0).
+    pub const fn from_f32(x: f32) -> Self {
+        Self::from_f64(x as f64)
+    }
+
+    /// The value rounded to the nearest `f32`.
+    pub const fn to_f32(self) -> f32 {
+        self.to_f64() as f32
+    }
+
+    /// `n`, saturating.
+    pub const fn from_int(n: i32) -> Self {
+        Self::saturate((n as i64) << 16)
+    }
+
+    /// Raw bits from an `i64`, saturating to the `i32` range.
+    const fn saturate(bits: i64) -> Self {
+        if bits > i32::MAX as i64 {
+            Self::MAX
+        } else if bits < i32::MIN as i64 {
+            Self::MIN
+        } else {
+            Self(bits as i32)
+        }
+    }
+
+    /// `self + rhs`, saturating.
+    pub const fn saturating_add(self, rhs: Self) -> Self {
+        Self(self.0.saturating_add(rhs.0))
+    }
+
+    /// `self − rhs`, saturating.
+    pub const fn saturating_sub(self, rhs: Self) -> Self {
+        Self(self.0.saturating_sub(rhs.0))
+    }
+
+    /// `−self`, saturating (−[`Q16::MIN`] is [`Q16::MAX`]).
+    pub const fn saturating_neg(self) -> Self {
+        Self(self.0.saturating_neg())
+    }
+
+    /// `self × rhs`, rounded to nearest (ties away from zero), saturating.
+    pub const fn saturating_mul(self, rhs: Self) -> Self {
+        let p = self.0 as i64 * rhs.0 as i64;
+        // |p| ≤ 2⁶², so adding half an LSB cannot overflow.
+        let half = 1 << 15;
+        let r = if p >= 0 {
+            (p + half) >> 16
+        } else {
+            -((half - p) >> 16)
+        };
+        Self::saturate(r)
+    }
+
+    /// `self ÷ rhs`, rounded to nearest (ties away from zero), saturating; `x ÷ 0` is `MAX`,
+    /// `MIN` or 0 by the sign of `x`.
+    pub const fn saturating_div(self, rhs: Self) -> Self {
+        let (a, b) = (self.0, rhs.0);
+        if b == 0 {
+            return if a > 0 {
+                Self::MAX
+            } else if a < 0 {
+                Self::MIN
+            } else {
+                Self::ZERO
+            };
+        }
+        let negative = (a < 0) != (b < 0);
+        let (n, d) = ((a.unsigned_abs() as u64) << 16, b.unsigned_abs());
+        let q = div_u48_u32(n + (d >> 1) as u64, d);
+        // q < 2⁴⁸: the sign is applied in i64 without overflow.
+        Self::saturate(if negative { -(q as i64) } else { q as i64 })
+    }
+}
+
+/// `n / d` for `n < 2⁴⁸ + 2³¹` and `d ≥ 1`, as `u64`.
+///
+/// A 64-bit division is a library call on Cortex-M; the quotient's high part is often 0 here,
+/// and LLVM does not know that `d ≠ 0` from a caller's check across the call, so the guard is
+/// repeated (and compiled away) to keep the division panic-free.
+#[inline]
+const fn div_u48_u32(n: u64, d: u32) -> u64 {
+    if d == 0 {
+        return u64::MAX;
+    }
+    n / d as u64
+}
+
+impl Add for Q16 {
+    type Output = Self;
+    #[inline]
+    fn add(self, rhs: Self) -> Self {
+        self.saturating_add(rhs)
+    }
+}
+impl Sub for Q16 {
+    type Output = Self;
+    #[inline]
+    fn sub(self, rhs: Self) -> Self {
+        self.saturating_sub(rhs)
+    }
+}
+impl Mul for Q16 {
+    type Output = Self;
+    #[inline]
+    fn mul(self, rhs: Self) -> Self {
+        self.saturating_mul(rhs)
+    }
+}
+impl Div for Q16 {
+    type Output = Self;
+    #[inline]
+    fn div(self, rhs: Self) -> Self {
+        self.saturating_div(rhs)
+    }
+}
+impl Neg for Q16 {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        self.saturating_neg()
+    }
+}
+
+impl fmt::Debug for Q16 {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Q16({})", self.to_f64())
+    }
+}
+
+impl fmt::Display for Q16 {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(&self.to_f64(), f)
+    }
+}
+
+impl Real for Q16 {
+    const ZERO: Self = Self::ZERO;
+    const ONE: Self = Self::ONE;
+    const HALF: Self = Self(1 << 15);
+
+    #[inline]
+    fn from_f64(x: f64) -> Self {
+        Self::from_f64(x)
+    }
+    #[inline]
+    fn to_f64(self) -> f64 {
+        Self::to_f64(self)
+    }
+    #[inline]
+    fn from_u32(n: u32) -> Self {
+        Self::from_int(i32::try_from(n).unwrap_or(i32::MAX))
+    }
+    /// Always `false`: a `Q16` is never NaN.
+    #[inline]
+    fn is_nan(self) -> bool {
+        false
+    }
+    /// Always `true`: a `Q16` saturates instead of becoming infinite.
+    #[inline]
+    fn is_finite(self) -> bool {
+        true
+    }
+}
+
+/// Smooth shapes in `Q16` through `f64` `libm` (correct, but far from fast on a small core).
+#[cfg(feature = "libm")]
+impl Math<Q16> for crate::num::Libm {
+    fn exp(x: Q16) -> Q16 {
+        Q16::from_f64(libm::exp(x.to_f64()))
+    }
+    fn powf(x: Q16, y: Q16) -> Q16 {
+        Q16::from_f64(libm::pow(x.to_f64(), y.to_f64()))
+    }
+}
+
+/// Smooth shapes in `Q16` through `micromath`'s `f32` approximations.
+#[cfg(feature = "micromath")]
+impl Math<Q16> for crate::num::Micromath {
+    fn exp(x: Q16) -> Q16 {
+        Q16::from_f32(<Self as Math<f32>>::exp(x.to_f32()))
+    }
+    fn powf(x: Q16, y: Q16) -> Q16 {
+        Q16::from_f32(<Self as Math<f32>>::powf(x.to_f32(), y.to_f32()))
+    }
+}
+
+/// The `f64` value of a `Q16` (the key of the configuration checks).
+pub(crate) const fn q16_key(x: Q16) -> f64 {
+    x.to_f64()
+}
+
+const fn q(x: f64) -> Q16 {
+    Q16::from_f64(x)
+}
+
+const fn quantize_mf(mf: Mf<f64>) -> Mf<Q16> {
+    match mf {
+        Mf::Triangle { a, b, c } => Mf::Triangle {
+            a: q(a),
+            b: q(b),
+            c: q(c),
+        },
+        Mf::Trapezoid { a, b, c, d } => Mf::Trapezoid {
+            a: q(a),
+            b: q(b),
+            c: q(c),
+            d: q(d),
+        },
+        Mf::LeftShoulder { b, c } => Mf::LeftShoulder { b: q(b), c: q(c) },
+        Mf::RightShoulder { a, b } => Mf::RightShoulder { a: q(a), b: q(b) },
+        Mf::Rectangle { a, b } => Mf::Rectangle { a: q(a), b: q(b) },
+        Mf::Singleton { c } => Mf::Singleton { c: q(c) },
+        Mf::Gauss { sigma, c } => Mf::Gauss {
+            sigma: q(sigma),
+            c: q(c),
+        },
+        Mf::Gauss2 {
+            sigma1,
+            c1,
+            sigma2,
+            c2,
+        } => Mf::Gauss2 {
+            sigma1: q(sigma1),
+            c1: q(c1),
+            sigma2: q(sigma2),
+            c2: q(c2),
+        },
+        Mf::Bell { a, b, c } => Mf::Bell {
+            a: q(a),
+            b: q(b),
+            c: q(c),
+        },
+        Mf::Sigmoid { a, c } => Mf::Sigmoid { a: q(a), c: q(c) },
+        Mf::DiffSigmoid { a1, c1, a2, c2 } => Mf::DiffSigmoid {
+            a1: q(a1),
+            c1: q(c1),
+            a2: q(a2),
+            c2: q(c2),
+        },
+        Mf::ProdSigmoid { a1, c1, a2, c2 } => Mf::ProdSigmoid {
+            a1: q(a1),
+            c1: q(c1),
+            a2: q(a2),
+            c2: q(c2),
+        },
+        Mf::Pi { a, b, c, d } => Mf::Pi {
+            a: q(a),
+            b: q(b),
+            c: q(c),
+            d: q(d),
+        },
+        Mf::S { a, b } => Mf::S { a: q(a), b: q(b) },
+        Mf::Z { a, b } => Mf::Z { a: q(a), b: q(b) },
+    }
+}
+
+const fn quantize_variable<const NT: usize>(v: &Variable<f64, NT>) -> Variable<Q16, NT> {
+    let filler = Term {
+        name: v.name,
+        mf: Mf::Singleton { c: Q16::ZERO },
+    };
+    let mut terms = [filler; NT];
+    let mut i = 0;
+    while i < NT {
+        terms[i] = Term {
+            name: v.terms[i].name,
+            mf: quantize_mf(v.terms[i].mf),
+        };
+        i += 1;
+    }
+    Variable {
+        name: v.name,
+        lo: q(v.lo),
+        hi: q(v.hi),
+        terms,
+        n_terms: v.n_terms,
+    }
+}
+
+const fn quantize_no_fire<const NO: usize>(nf: &[NoFire<f64>; NO]) -> [NoFire<Q16>; NO] {
+    let mut out = [NoFire::Midpoint; NO];
+    let mut o = 0;
+    while o < NO {
+        out[o] = match nf[o] {
+            NoFire::Midpoint => NoFire::Midpoint,
+            NoFire::Hold => NoFire::Hold,
+            NoFire::Value(v) => NoFire::Value(q(v)),
+        };
+        o += 1;
+    }
+    out
+}
+
+const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    b: &RuleBase<f64, NI, NO, NT, NR>,
+) -> RuleBase<Q16, NI, NO, NT, NR> {
+    let empty = Variable {
+        name: crate::name::Name::EMPTY,
+        lo: Q16::ZERO,
+        hi: Q16::ZERO,
+        terms: [Term {
+            name: crate::name::Name::EMPTY,
+            mf: Mf::Singleton { c: Q16::ZERO },
+        }; NT],
+        n_terms: 0,
+    };
+    let mut inputs = [empty; NI];
+    let mut i = 0;
+    while i < NI {
+        inputs[i] = quantize_variable(&b.inputs[i]);
+        i += 1;
+    }
+    let mut rules = [Rule {
+        antecedent: [crate::rule::Literal::Any; NI],
+        consequent: [crate::rule::Literal::Any; NO],
+        connective: crate::rule::Connective::And,
+        weight: Q16::ONE,
+    }; NR];
+    let mut r = 0;
+    while r < NR {
+        let src = &b.rules[r];
+        rules[r] = Rule {
+            antecedent: src.antecedent,
+            consequent: src.consequent,
+            connective: src.connective,
+            weight: q(src.weight),
+        };
+        r += 1;
+    }
+    RuleBase {
+        inputs,
+        n_inputs: b.n_inputs,
+        rules,
+        n_rules: b.n_rules,
+        input_policy: b.input_policy,
+    }
+}
+
+impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
+    Mamdani<Q16, NI, NO, NT, NR, A, O, I, G, M>
+where
+    A: Copy,
+    O: Copy,
+    I: Copy,
+    G: Copy,
+    M: Math<Q16>,
+{
+    /// `engine` with every parameter rounded to the nearest [`Q16`] (any math backend `M`),
+    /// checked again; an error names what the rounding broke (a range that became empty, ...).
+    pub const fn try_quantize<M2>(
+        engine: &Mamdani<f64, NI, NO, NT, NR, A, O, I, G, M2>,
+    ) -> Result<Self, ConfigError> {
+        let mut outputs = [quantize_variable(&engine.outputs[0]); NO];
+        let mut o = 1;
+        while o < NO {
+            outputs[o] = quantize_variable(&engine.outputs[o]);
+            o += 1;
+        }
+        let e = Self {
+            base: quantize_base(&engine.base),
+            outputs,
+            n_outputs: engine.n_outputs,
+            ops: engine.ops,
+            defuzz: engine.defuzz,
+            no_fire: quantize_no_fire(&engine.no_fire),
+            math: core::marker::PhantomData,
+        };
+        match e.check() {
+            Ok(()) => Ok(e),
+            Err(err) => Err(err),
+        }
+    }
+
+    /// As [`Mamdani::try_quantize`].
+    ///
+    /// # Panics
+    /// If the rounded configuration is invalid; in a `const` item that is a compile error.
+    pub const fn quantize<M2>(engine: &Mamdani<f64, NI, NO, NT, NR, A, O, I, G, M2>) -> Self {
+        match Self::try_quantize(engine) {
+            Ok(e) => e,
+            Err(e) => panic!("{}", e.kind.message()),
+        }
+    }
+}
+
+const fn quantize_crisp<const NI: usize>(c: Crisp<f64, NI>) -> Crisp<Q16, NI> {
+    match c {
+        Crisp::Constant(v) => Crisp::Constant(q(v)),
+        Crisp::Linear { coeffs, offset } => {
+            let mut out = [Q16::ZERO; NI];
+            let mut i = 0;
+            while i < NI {
+                out[i] = q(coeffs[i]);
+                i += 1;
+            }
+            Crisp::Linear {
+                coeffs: out,
+                offset: q(offset),
+            }
+        }
+    }
+}
+
+const fn quantize_sugeno_output<const NI: usize, const NT: usize>(
+    v: &SugenoOutput<f64, NI, NT>,
+) -> SugenoOutput<Q16, NI, NT> {
+    let mut terms = [SugenoTerm {
+        name: v.name,
+        f: Crisp::Constant(Q16::ZERO),
+    }; NT];
+    let mut i = 0;
+    while i < NT {
+        terms[i] = SugenoTerm {
+            name: v.terms[i].name,
+            f: quantize_crisp(v.terms[i].f),
+        };
+        i += 1;
+    }
+    SugenoOutput {
+        name: v.name,
+        lo: q(v.lo),
+        hi: q(v.hi),
+        terms,
+        n_terms: v.n_terms,
+    }
+}
+
+impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>
+    Sugeno<Q16, NI, NO, NT, NR, A, O, M>
+where
+    A: Copy,
+    O: Copy,
+    M: Math<Q16>,
+{
+    /// `engine` with every parameter rounded to the nearest [`Q16`] (any math backend `M`),
+    /// checked again.
+    pub const fn try_quantize<M2>(
+        engine: &Sugeno<f64, NI, NO, NT, NR, A, O, M2>,
+    ) -> Result<Self, ConfigError> {
+        let mut outputs = [quantize_sugeno_output(&engine.outputs[0]); NO];
+        let mut o = 1;
+        while o < NO {
+            outputs[o] = quantize_sugeno_output(&engine.outputs[o]);
+            o += 1;
+        }
+        let e = Self {
+            base: quantize_base(&engine.base),
+            outputs,
+            n_outputs: engine.n_outputs,
+            and: engine.and,
+            or: engine.or,
+            method: engine.method,
+            no_fire: quantize_no_fire(&engine.no_fire),
+            math: core::marker::PhantomData,
+        };
+        match e.check() {
+            Ok(()) => Ok(e),
+            Err(err) => Err(err),
+        }
+    }
+
+    /// As [`Sugeno::try_quantize`].
+    ///
+    /// # Panics
+    /// If the rounded configuration is invalid; in a `const` item that is a compile error.
+    pub const fn quantize<M2>(engine: &Sugeno<f64, NI, NO, NT, NR, A, O, M2>) -> Self {
+        match Self::try_quantize(engine) {
+            Ok(e) => e,
+            Err(e) => panic!("{}", e.kind.message()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bits(b: i32) -> Q16 {
+        Q16::from_bits(b)
+    }
+
+    #[test]
+    fn conversions_round_to_nearest_and_saturate() {
+        assert_eq!(Q16::from_f64(1.0), Q16::ONE);
+        assert_eq!(Q16::from_f64(-2.5).to_bits(), -(5 << 15));
+        assert_eq!(Q16::from_f64(0.4 / SCALE), Q16::ZERO);
+        assert_eq!(Q16::from_f64(0.6 / SCALE), Q16::DELTA);
+        assert_eq!(Q16::from_f64(-0.5 / SCALE), -Q16::DELTA);
+        assert_eq!(Q16::from_f64(1e9), Q16::MAX);
+        assert_eq!(Q16::from_f64(-1e9), Q16::MIN);
+        assert_eq!(Q16::from_f64(f64::INFINITY), Q16::MAX);
+        assert_eq!(Q16::from_f64(f64::NEG_INFINITY), Q16::MIN);
+        assert_eq!(Q16::from_f64(f64::NAN), Q16::ZERO);
+        assert_eq!(Q16::from_int(40000), Q16::MAX);
+        assert_eq!(<Q16 as Real>::from_u32(u32::MAX), Q16::MAX);
+        assert_eq!(<Q16 as Real>::from_u32(3).to_f64(), 3.0);
+        assert!((Q16::PI.to_f64() - core::f64::consts::PI).abs() <= 0.5 / SCALE);
+    }
+
+    #[test]
+    fn arithmetic_rounds_and_saturates() {
+        let (one, half) = (Q16::ONE, <Q16 as Real>::HALF);
+        assert_eq!(half * half, Q16::from_f64(0.25));
+        assert_eq!(one / Q16::from_int(3), Q16::from_f64(1.0 / 3.0));
+        assert_eq!(-one / Q16::from_int(3), Q16::from_f64(-1.0 / 3.0));
+        assert_eq!(Q16::from_int(2) / Q16::from_int(-3), Q16::from_f64(-2.0 / 3.0));
+        // 1 LSB × 0.5 = 0.5 LSB: ties away from zero.
+        assert_eq!(Q16::DELTA * half, Q16::DELTA);
+        assert_eq!(-Q16::DELTA * half, -Q16::DELTA);
+        assert_eq!(Q16::MAX + one, Q16::MAX);
+        assert_eq!(Q16::MIN - one, Q16::MIN);
+        assert_eq!(-Q16::MIN, Q16::MAX);
+        assert_eq!(Q16::MAX * Q16::MAX, Q16::MAX);
+        assert_eq!(Q16::MIN * Q16::MAX, Q16::MIN);
+        assert_eq!(Q16::MIN * Q16::MIN, Q16::MAX);
+        assert_eq!(Q16::MAX / Q16::DELTA, Q16::MAX);
+        assert_eq!(Q16::MIN / Q16::DELTA, Q16::MIN);
+        assert_eq!(Q16::MIN / -Q16::DELTA, Q16::MAX);
+        assert_eq!(one / Q16::ZERO, Q16::MAX);
+        assert_eq!(-one / Q16::ZERO, Q16::MIN);
+        assert_eq!(Q16::ZERO / Q16::ZERO, Q16::ZERO);
+        assert_eq!(bits(3) / bits(2), Q16::from_f64(1.5));
+    }
+
+    /// `×` and `÷` against the exact `f64` result, rounded and saturated, on awkward operands.
+    #[test]
+    fn mul_div_match_rounded_f64() {
+        let vals = [
+            i32::MIN,
+            i32::MIN + 1,
+            -(1 << 20) - 7,
+            -65536,
+            -65535,
+            -3,
+            -1,
+            0,
+            1,
+            2,
+            3,
+            32768,
+            65535,
+            65536,
+            65537,
+            123_456_789,
+            i32::MAX - 1,
+            i32::MAX,
+        ];
+        let round = |x: f64| {
+            // Exact reference in f64: |x|·2¹⁶ < 2⁵³ for these operands.
+            let y = x * SCALE;
+            let r = if y >= 0.0 {
+                (y + 0.5).floor()
+            } else {
+                -((-y + 0.5).floor())
+            };
+            r.clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as i32
+        };
+        for &a in &vals {
+            for &b in &vals {
+                let (x, y) = (bits(a).to_f64(), bits(b).to_f64());
+                let p = bits(a) * bits(b);
+                // The f64 product of two 31-bit values can be inexact: compare in i128.
+                let exact = i128::from(a) * i128::from(b);
+                let half = 1i128 << 15;
+                let want = if exact >= 0 {
+                    (exact + half) >> 16
+                } else {
+                    -((half - exact) >> 16)
+                };
+                let want = want.clamp(i128::from(i32::MIN), i128::from(i32::MAX));
+                assert_eq!(i128::from(p.to_bits()), want, "{x} × {y}");
+                if b != 0 {
+                    let d = bits(a) / bits(b);
+                    let exact = (i128::from(a) << 16) as f64 / f64::from(b);
+                    let want = round(exact / SCALE);
+                    assert!(
+                        (i64::from(d.to_bits()) - i64::from(want)).abs() <= 1,
+                        "{x} ÷ {y}: {d:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn formatting() {
+        extern crate std;
+        use std::format;
+        assert_eq!(format!("{}", Q16::from_f64(-2.5)), "-2.5");
+        assert_eq!(format!("{:?}", <Q16 as Real>::HALF), "Q16(0.5)");
+    }
+}
