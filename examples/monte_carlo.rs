@@ -55,7 +55,7 @@ fn scenario(seed: u64, scale: f64, random: bool) -> Scenario<f64> {
     s.disturbance = case_b_disturbance_scaled(scale);
     if random {
         use std::f64::consts::PI;
-        let mut st = seed ^ 0x5eed_0f_5a_f7_a11e;
+        let mut st = seed ^ 0x5eed_0f5a_f7a1_1e55;
         let mut u = || splitmix(&mut st);
         let (x, y) = (20.0 * u() - 10.0, 20.0 * u() - 10.0);
         let theta = PI - 2.0 * PI * u(); // (−π, π]

@@ -106,24 +106,25 @@ impl<T: Float> MoveToPose<T> {
         k_beta: T,
         goal_theta_rad: T,
     ) -> Result<Self, ConfigError> {
+        // Finite first, so the comparisons below are total.
         let finite = k_rho.is_finite() && k_alpha.is_finite() && k_beta.is_finite();
         if !finite {
             return Err(ConfigError::invalid("k_rho, k_alpha, k_beta", "finite"));
         }
-        if !(k_rho > T::ZERO) {
+        if k_rho <= T::ZERO {
             return Err(ConfigError::invalid("k_rho", "k_rho > 0 (stability)"));
         }
-        if !(k_beta < T::ZERO) {
+        if k_beta >= T::ZERO {
             return Err(ConfigError::invalid("k_beta", "k_beta < 0 (stability)"));
         }
-        if !(k_alpha - k_rho > T::ZERO) {
+        if k_alpha - k_rho <= T::ZERO {
             return Err(ConfigError::invalid(
                 "k_alpha",
                 "k_alpha − k_rho > 0 (stability)",
             ));
         }
         let strong = k_alpha + T::from_f32(5.0 / 3.0) * k_beta - T::TWO / T::PI * k_rho;
-        if !(strong > T::ZERO) {
+        if strong <= T::ZERO {
             return Err(ConfigError::invalid(
                 "k_alpha",
                 "k_alpha + 5/3·k_beta − 2/π·k_rho > 0 (strong stability)",

@@ -41,7 +41,8 @@
 //!   both wheels get 0: stop.
 
 use fuzzy_core::{
-    Defuzz, Literal, Mamdani, Max, Mf, NoFire, Ops, Options, Product, Rule, Sum, Term, Variable, grid,
+    Defuzz, Literal, Mamdani, Max, Mf, NoFire, Ops, Options, Product, Rule, Sum, Term, Variable,
+    grid,
 };
 
 /// Term indices of the paper's angle-error input.
@@ -92,6 +93,28 @@ pub const TABLES: [[[u8; 3]; 3]; 2] = {
         [[M, M, S], [F, M, S], [F, F, F]],
         [[F, F, M], [F, M, S], [M, M, S]],
     ]
+};
+
+// Tables II and III are monotone: checked when this crate compiles. Rows are angle error N→P,
+// columns distance F→Z as printed.
+const _: () = {
+    use fuzzy_core::monotone::{Axis, Direction, grid_direction};
+    assert!(matches!(
+        grid_direction(&TABLES[RIGHT], Axis::Rows),
+        Direction::NonDecreasing
+    ));
+    assert!(matches!(
+        grid_direction(&TABLES[LEFT], Axis::Rows),
+        Direction::NonIncreasing
+    ));
+    assert!(matches!(
+        grid_direction(&TABLES[RIGHT], Axis::Columns),
+        Direction::NonIncreasing
+    ));
+    assert!(matches!(
+        grid_direction(&TABLES[LEFT], Axis::Columns),
+        Direction::NonIncreasing
+    ));
 };
 
 macro_rules! paper_controller {
@@ -288,7 +311,12 @@ pub const PAPER_MONOTONE: MonotoneController<f64> = {
             [distance::F, distance::M, distance::Z],
             TABLES,
         ),
-        Ops { and: Product, or: Max, imp: Product, agg: Sum },
+        Ops {
+            and: Product,
+            or: Max,
+            imp: Product,
+            agg: Sum,
+        },
         Options::new(Defuzz::ExactCentroid).with_no_fire_all(NoFire::Value(0.0)),
     )
 };

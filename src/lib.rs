@@ -7,4 +7,7 @@ pub use fuzzy_core;
 
 pub mod baselines;
 pub mod controllers;
+#[cfg(feature = "fixed")]
+pub mod fixed_point;
+pub mod motor_driver;
 pub mod sim;

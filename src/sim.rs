@@ -271,6 +271,23 @@ impl<T: Float> Scenario<T> {
 }
 
 impl<T: Float, const P: usize> Scenario<T, P> {
+    /// The same scenario with `disturbance` (which may have another number of pushes).
+    pub fn with_disturbance<const Q: usize>(
+        self,
+        disturbance: DisturbanceConfig<T, Q>,
+    ) -> Scenario<T, Q> {
+        Scenario {
+            start: self.start,
+            goal_x_m: self.goal_x_m,
+            goal_y_m: self.goal_y_m,
+            disturbance,
+            seed: self.seed,
+            tolerance_m: self.tolerance_m,
+            dwell_s: self.dwell_s,
+            max_time_s: self.max_time_s,
+        }
+    }
+
     /// Length of the straight line from the start to the goal, m.
     pub fn straight_line_m(&self) -> T {
         (self.goal_x_m - self.start.x_m).hypot(self.goal_y_m - self.start.y_m)
@@ -378,13 +395,45 @@ where
     M: fuzzy_core::Math<T>,
 {
     fn command(&mut self, errors: &GoalErrors<T>, _: &Pose<T>, _: T, _: T) -> WheelSpeeds<T> {
-        use crate::controllers::{ANGLE_ERROR, DISTANCE, LEFT, RIGHT};
-        let mut x = [errors.angle_error_rad; 2];
-        x[ANGLE_ERROR] = errors.angle_error_rad;
-        x[DISTANCE] = errors.distance_m;
-        let y = self.engine.eval(&x);
-        WheelSpeeds::new(y[RIGHT], y[LEFT])
+        fuzzy_command(&self.engine, errors)
     }
+}
+
+/// By reference: a `static` engine in flash, without a copy.
+impl<T, const NT: usize, const NR: usize, A, O, I, G, M> GoToGoal<T>
+    for Fuzzy<&fuzzy_core::Mamdani<T, 2, 2, NT, NR, A, O, I, G, M>>
+where
+    T: Float + fuzzy_core::Real,
+    A: fuzzy_core::TNorm<T>,
+    O: fuzzy_core::SNorm<T>,
+    I: fuzzy_core::Implication<T>,
+    G: fuzzy_core::Aggregation<T>,
+    M: fuzzy_core::Math<T>,
+{
+    fn command(&mut self, errors: &GoalErrors<T>, _: &Pose<T>, _: T, _: T) -> WheelSpeeds<T> {
+        fuzzy_command(self.engine, errors)
+    }
+}
+
+/// `[angle error, distance]` in, `[right, left]` out.
+fn fuzzy_command<T, const NT: usize, const NR: usize, A, O, I, G, M>(
+    engine: &fuzzy_core::Mamdani<T, 2, 2, NT, NR, A, O, I, G, M>,
+    errors: &GoalErrors<T>,
+) -> WheelSpeeds<T>
+where
+    T: Float + fuzzy_core::Real,
+    A: fuzzy_core::TNorm<T>,
+    O: fuzzy_core::SNorm<T>,
+    I: fuzzy_core::Implication<T>,
+    G: fuzzy_core::Aggregation<T>,
+    M: fuzzy_core::Math<T>,
+{
+    use crate::controllers::{ANGLE_ERROR, DISTANCE, LEFT, RIGHT};
+    let mut x = [errors.distance_m; 2];
+    x[ANGLE_ERROR] = errors.angle_error_rad;
+    x[DISTANCE] = errors.distance_m;
+    let y = engine.eval(&x);
+    WheelSpeeds::new(y[RIGHT], y[LEFT])
 }
 
 /// How the navigator turns measurements into the pose it controls on.

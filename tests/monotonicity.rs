@@ -26,7 +26,8 @@ fn tables_ii_and_iii_are_monotone() {
     for engine in [&PAPER, &SEED] {
         for (output, input, direction) in expect {
             let mut offending = Vec::new();
-            let report = check_rule_table(engine, output, input, None, |a, b| offending.push((a, b)));
+            let report =
+                check_rule_table(engine, output, input, None, |a, b| offending.push((a, b)));
             assert_eq!(report.direction, direction, "output {output} input {input}");
             assert!(report.is_monotone(), "offending rule pairs: {offending:?}");
             assert_eq!(report.pairs, 9, "3 rows × 3 pairs per row");
@@ -41,7 +42,10 @@ fn static_check_names_offending_rules() {
     // Rule 5 is row Z (angle), column Z (distance): right wheel S. Make it F: then going from
     // distance Z (rule 5, F) to distance M (rule 4, M) the right wheel slows down.
     let r5 = rules[5];
-    rules[5] = fuzzy_core::Rule::new(*r5.antecedent(), [fuzzy_core::Literal::Is(2), r5.consequent()[1]]);
+    rules[5] = fuzzy_core::Rule::new(
+        *r5.antecedent(),
+        [fuzzy_core::Literal::Is(2), r5.consequent()[1]],
+    );
     let engine = Mamdani::<f64, 2, 2, 3, 9>::try_new(
         [PAPER.inputs()[0], PAPER.inputs()[1]],
         [PAPER.outputs()[0], PAPER.outputs()[1]],
@@ -51,7 +55,9 @@ fn static_check_names_offending_rules() {
     )
     .unwrap();
     let mut offending = Vec::new();
-    let report = check_rule_table(&engine, RIGHT, DISTANCE, None, |a, b| offending.push((a, b)));
+    let report = check_rule_table(&engine, RIGHT, DISTANCE, None, |a, b| {
+        offending.push((a, b))
+    });
     assert_eq!(report.direction, Direction::Mixed);
     assert_eq!(offending, [(4, 5)]);
     assert_eq!(report.first_violation, Some((4, 5)));
@@ -63,9 +69,19 @@ fn static_check_names_offending_rules() {
 #[test]
 fn paper_controller_surface() {
     let cases = [
-        ("right vs angle", RIGHT, ANGLE_ERROR, Direction::NonDecreasing),
+        (
+            "right vs angle",
+            RIGHT,
+            ANGLE_ERROR,
+            Direction::NonDecreasing,
+        ),
         ("left vs angle", LEFT, ANGLE_ERROR, Direction::NonIncreasing),
-        ("right vs distance", RIGHT, DISTANCE, Direction::NonDecreasing),
+        (
+            "right vs distance",
+            RIGHT,
+            DISTANCE,
+            Direction::NonDecreasing,
+        ),
         ("left vs distance", LEFT, DISTANCE, Direction::NonDecreasing),
     ];
     for (name, output, input, direction) in cases {
@@ -77,8 +93,16 @@ fn paper_controller_surface() {
         let mut after = r.at;
         after[input] = r.to;
         let step = PAPER.eval(&after)[output] - PAPER.eval(&r.at)[output];
-        let against = if direction == Direction::NonDecreasing { -step } else { step };
-        assert!((against.max(0.0) - r.worst).abs() < 1e-12, "{name}: reported {} found {against}", r.worst);
+        let against = if direction == Direction::NonDecreasing {
+            -step
+        } else {
+            step
+        };
+        assert!(
+            (against.max(0.0) - r.worst).abs() < 1e-12,
+            "{name}: reported {} found {against}",
+            r.worst
+        );
         let m = check_surface(&PAPER_MONOTONE, output, input, direction, 301);
         println!("PAPER_MONOTONE {name}: worst {:.2e}", m.worst);
         assert!(m.is_monotone(1e-9), "{name}: {m:?}");
@@ -90,7 +114,11 @@ fn paper_controller_surface() {
 /// the test checks is genuine.
 #[test]
 fn paper_controller_counterexample() {
-    let mut runner = TestRunner::new(Config { cases: 20_000, failure_persistence: None, ..Config::default() });
+    let mut runner = TestRunner::new(Config {
+        cases: 20_000,
+        failure_persistence: None,
+        ..Config::default()
+    });
     let strategy = (-PI..=PI, 0.0f64..0.5, 0.0f64..30.0);
     let rises = |a: f64, da: f64, d: f64| {
         let (base, turned) = (PAPER.eval(&[a, d]), PAPER.eval(&[(a + da).min(PI), d]));
@@ -101,7 +129,10 @@ fn paper_controller_counterexample() {
         Ok(())
     }) {
         Err(TestError::Fail(_, (a, da, d))) => {
-            println!("PAPER is not monotone in angle error: from ({a}, {d}) to ({}, {d})", a + da);
+            println!(
+                "PAPER is not monotone in angle error: from ({a}, {d}) to ({}, {d})",
+                a + da
+            );
             assert!(!rises(a, da, d));
         }
         Ok(()) => println!("PAPER: no counter-example in 20 000 random pairs"),
@@ -141,9 +172,20 @@ struct Monotone {
 type Runtime = Mamdani<f64, 2, 1, 3, 9, AndMethod, OrMethod, ImpMethod, AggMethod>;
 
 fn monotone_case() -> impl Strategy<Value = Monotone> {
-    (0.05f64..0.95, 0.05f64..0.95, 0.5f64..5.0, 0.5f64..5.0, 0u8..3, 0u8..3, 0u8..2).prop_map(
-        |(p0, p1, g1, g2, a, b, c)| Monotone { peaks: [p0, p1], centres: [g1, g1 + g2], slope: (a, b, c) },
+    (
+        0.05f64..0.95,
+        0.05f64..0.95,
+        0.5f64..5.0,
+        0.5f64..5.0,
+        0u8..3,
+        0u8..3,
+        0u8..2,
     )
+        .prop_map(|(p0, p1, g1, g2, a, b, c)| Monotone {
+            peaks: [p0, p1],
+            centres: [g1, g1 + g2],
+            slope: (a, b, c),
+        })
 }
 
 fn engine(m: &Monotone, ops: Ops<AndMethod, OrMethod, ImpMethod, AggMethod>) -> Runtime {
@@ -195,10 +237,18 @@ fn monotone_at(e: &Runtime, x: f64, dx: f64, z: f64, dz: f64) -> bool {
     f(x + dx, z) >= base - 1e-9 && f(x, z + dz) >= base - 1e-9
 }
 
-const SUM_PROD: Ops<AndMethod, OrMethod, ImpMethod, AggMethod> =
-    Ops { and: AndMethod::Product, or: OrMethod::Max, imp: ImpMethod::Product, agg: AggMethod::Sum };
-const MIN_MAX: Ops<AndMethod, OrMethod, ImpMethod, AggMethod> =
-    Ops { and: AndMethod::Min, or: OrMethod::Max, imp: ImpMethod::Min, agg: AggMethod::Max };
+const SUM_PROD: Ops<AndMethod, OrMethod, ImpMethod, AggMethod> = Ops {
+    and: AndMethod::Product,
+    or: OrMethod::Max,
+    imp: ImpMethod::Product,
+    agg: AggMethod::Sum,
+};
+const MIN_MAX: Ops<AndMethod, OrMethod, ImpMethod, AggMethod> = Ops {
+    and: AndMethod::Min,
+    or: OrMethod::Max,
+    imp: ImpMethod::Min,
+    agg: AggMethod::Max,
+};
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(3000))]
@@ -217,8 +267,18 @@ proptest! {
 /// counter-example, which this test prints (and checks really is one).
 #[test]
 fn min_max_counterexample_shrinks() {
-    let mut runner = TestRunner::new(Config { cases: 5000, failure_persistence: None, ..Config::default() });
-    let strategy = (monotone_case(), 0.0f64..=1.0, 0.0f64..0.5, 0.0f64..=1.0, 0.0f64..0.5);
+    let mut runner = TestRunner::new(Config {
+        cases: 5000,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    let strategy = (
+        monotone_case(),
+        0.0f64..=1.0,
+        0.0f64..0.5,
+        0.0f64..=1.0,
+        0.0f64..0.5,
+    );
     let result = runner.run(&strategy, |(m, x, dx, z, dz)| {
         prop_assert!(monotone_at(&engine(&m, MIN_MAX), x, dx, z, dz));
         Ok(())
@@ -227,7 +287,10 @@ fn min_max_counterexample_shrinks() {
         Err(TestError::Fail(_, (m, x, dx, z, dz))) => {
             println!("minimal min–max counter-example: {m:?} at x={x} dx={dx} z={z} dz={dz}");
             assert!(!monotone_at(&engine(&m, MIN_MAX), x, dx, z, dz));
-            assert!(monotone_at(&engine(&m, SUM_PROD), x, dx, z, dz), "sum–product is monotone there");
+            assert!(
+                monotone_at(&engine(&m, SUM_PROD), x, dx, z, dz),
+                "sum–product is monotone there"
+            );
         }
         other => panic!("expected min–max to break monotonicity somewhere, got {other:?}"),
     }

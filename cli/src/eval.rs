@@ -14,8 +14,8 @@ pub fn run(model: &Model, input: impl BufRead, mut output: impl Write) -> Result
     let n_in = model.inputs().len();
     let n_out = model.n_outputs();
     for (i, line) in input.lines().enumerate() {
-        let line = line.map_err(|e| Error(format!("cannot read stdin: {e}")))?;
-        let x = parse_row(&line, n_in).map_err(|e| Error(format!("input line {}: {e}", i + 1)))?;
+        let line = line.map_err(|e| Error::new(format!("cannot read stdin: {e}")))?;
+        let x = parse_row(&line, n_in).map_err(|e| Error::new(format!("input line {}: {e}", i + 1)))?;
         let Some(x) = x else { continue };
         let y = model.eval(&x);
         let mut text = String::new();

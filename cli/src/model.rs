@@ -20,11 +20,27 @@ pub type Model<T = f64> = Fis<T, MAX_INPUTS, MAX_OUTPUTS, MAX_TERMS, MAX_RULES>;
 
 /// A failure with a message for the user (printed as `fuzzydrive: <message>`).
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Error(pub String);
+pub struct Error {
+    message: String,
+    io: Option<std::io::ErrorKind>,
+}
+
+impl Error {
+    /// A failure described by `message`.
+    pub fn new(message: impl Into<String>) -> Self {
+        Self { message: message.into(), io: None }
+    }
+
+    /// Whether this is a write to a closed pipe (`fuzzydrive eval … | head`), which is not
+    /// a failure.
+    pub fn is_broken_pipe(&self) -> bool {
+        self.io == Some(std::io::ErrorKind::BrokenPipe)
+    }
+}
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+        f.write_str(&self.message)
     }
 }
 
@@ -32,7 +48,7 @@ impl std::error::Error for Error {}
 
 impl From<std::io::Error> for Error {
     fn from(e: std::io::Error) -> Self {
-        Self(e.to_string())
+        Self { message: e.to_string(), io: Some(e.kind()) }
     }
 }
 
@@ -58,7 +74,7 @@ where
     DefaultMath: Math<T>,
 {
     let text = std::fs::read_to_string(path)
-        .map_err(|e| Error(format!("cannot read {}: {e}", path.display())))?;
+        .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))?;
     parse_text(&text, &path.display().to_string())
 }
 
@@ -81,7 +97,7 @@ where
             } else {
                 String::new()
             };
-            Err(Error(format!("{origin}:{}: {}{hint}", e.line, e.kind)))
+            Err(Error::new(format!("{origin}:{}: {}{hint}", e.line, e.kind)))
         }
     }
 }
@@ -92,11 +108,14 @@ where
 /// `--points`/`--exact` on a Sugeno model, `--exact` on a method other than `centroid`, or a
 /// defuzzifier the model's shapes do not allow (the exact centroid needs piecewise-linear
 /// output shapes).
-pub fn with_defuzz<T: FisReal>(model: Box<Model<T>>, choice: DefuzzChoice) -> Result<Box<Model<T>>, Error> {
+pub fn with_defuzz<T: FisReal>(model: Box<Model<T>>, choice: DefuzzChoice) -> Result<Box<Model<T>>, Error>
+where
+    DefaultMath: Math<T>,
+{
     let FisEngine::Mamdani(m) = &model.engine else {
         return match choice {
             DefuzzChoice::Matlab => Ok(model),
-            _ => Err(Error(format!(
+            _ => Err(Error::new(format!(
                 "'{}' is a Sugeno system, which has no defuzzifier: --points and --exact apply to Mamdani systems",
                 model.name
             ))),
@@ -107,7 +126,7 @@ pub fn with_defuzz<T: FisReal>(model: Box<Model<T>>, choice: DefuzzChoice) -> Re
         DefuzzChoice::Matlab => return Ok(model),
         DefuzzChoice::Exact if matches!(current, Defuzz::Centroid { .. }) => Defuzz::ExactCentroid,
         DefuzzChoice::Exact => {
-            return Err(Error(format!(
+            return Err(Error::new(format!(
                 "--exact needs DefuzzMethod='centroid'; '{}' uses {}",
                 model.name,
                 defuzz_name(current)
@@ -122,10 +141,10 @@ pub fn with_defuzz<T: FisReal>(model: Box<Model<T>>, choice: DefuzzChoice) -> Re
         },
     };
     let name = model.name;
-    model
+    (*model)
         .with_defuzz(defuzz)
         .map(Box::new)
-        .map_err(|e| Error(format!("'{name}' cannot use {}: {e}", defuzz_name(defuzz))))
+        .map_err(|e| Error::new(format!("'{name}' cannot use {}: {e}", defuzz_name(defuzz))))
 }
 
 /// The MATLAB name of a defuzzifier (`exact centroid` for ours).
@@ -146,7 +165,7 @@ pub fn defuzz_name(d: Defuzz) -> &'static str {
 /// No such input.
 pub fn input_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Error> {
     let names: Vec<&str> = model.inputs().iter().map(|v| v.name().as_str()).collect();
-    find(&names, spec).ok_or_else(|| Error(format!("no input '{spec}' (inputs: {})", names.join(", "))))
+    find(&names, spec).ok_or_else(|| Error::new(format!("no input '{spec}' (inputs: {})", names.join(", "))))
 }
 
 /// The index of the output named `spec`, or given by its 1-based number.
@@ -156,7 +175,7 @@ pub fn input_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Er
 pub fn output_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Error> {
     let names: Vec<&str> =
         (0..model.n_outputs()).filter_map(|o| model.output(o)).map(|(n, _)| n.as_str()).collect();
-    find(&names, spec).ok_or_else(|| Error(format!("no output '{spec}' (outputs: {})", names.join(", "))))
+    find(&names, spec).ok_or_else(|| Error::new(format!("no output '{spec}' (outputs: {})", names.join(", "))))
 }
 
 fn find(names: &[&str], spec: &str) -> Option<usize> {

@@ -40,14 +40,14 @@ pub fn compute(
     fixed: &[f64; MAX_INPUTS],
 ) -> Result<Surface, Error> {
     if x == y {
-        return Err(Error("the two inputs of a surface must differ".into()));
+        return Err(Error::new("the two inputs of a surface must differ"));
     }
     let inputs = model.inputs();
     let (Some(vx), Some(vy)) = (inputs.get(x), inputs.get(y)) else {
-        return Err(Error("no such input".into()));
+        return Err(Error::new("no such input"));
     };
     let Some((out_name, _)) = model.output(output) else {
-        return Err(Error("no such output".into()));
+        return Err(Error::new("no such output"));
     };
     let (xs, ys) = (linspace(vx.range().0, vx.range().1, grid), linspace(vy.range().0, vy.range().1, grid));
     let mut point = *fixed;
@@ -113,7 +113,7 @@ fn edges(v: &[f64]) -> Vec<f64> {
 /// # Errors
 /// If the file cannot be written.
 pub fn plot_svg(s: &Surface, title: &str, path: &Path) -> Result<(), Error> {
-    draw(s, title, path).map_err(|e| Error(format!("cannot draw {}: {e}", path.display())))
+    draw(s, title, path).map_err(|e| Error::new(format!("cannot draw {}: {e}", path.display())))
 }
 
 fn draw(s: &Surface, title: &str, path: &Path) -> Result<(), Box<dyn std::error::Error>> {

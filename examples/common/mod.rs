@@ -55,7 +55,7 @@ impl Kind {
     /// The controller for `scenario` (move-to-pose aims at the heading of the straight line).
     pub fn build(self, scenario: &Scenario<f64>) -> Controller {
         match self {
-            Kind::Fuzzy => Controller::Fuzzy(Fuzzy::new(PAPER)),
+            Kind::Fuzzy => Controller::Fuzzy(Box::new(Fuzzy::new(PAPER))),
             Kind::Point => Controller::Point(MoveToPoint::corke(ROBOT.geometry)),
             Kind::Pose => {
                 let heading = (scenario.goal_y_m - scenario.start.y_m)
@@ -68,7 +68,7 @@ impl Kind {
 
 /// Any of the three controllers.
 pub enum Controller {
-    Fuzzy(Fuzzy<PaperController<f64>>),
+    Fuzzy(Box<Fuzzy<PaperController<f64>>>),
     Point(MoveToPoint<f64>),
     Pose(MoveToPose<f64>),
 }

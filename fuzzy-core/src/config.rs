@@ -604,3 +604,9 @@ mod for_f64 {
     use super::*;
     impl_config!(f64, f64_key);
 }
+#[cfg(feature = "fixed")]
+mod for_q16 {
+    use super::*;
+    use crate::fixed::{Q16, q16_key};
+    impl_config!(Q16, q16_key);
+}

@@ -106,11 +106,53 @@ impl<T: Real> Moments<T> {
         self.moment6 = self.moment6 + h * (x0 * (y0 + y0 + y1) + x1 * (y0 + y1 + y1));
     }
 
-    fn centroid(&self, lo: T, hi: T) -> Option<T> {
-        (self.area2 > T::ZERO).then(|| {
-            let three = T::from_u32(3);
-            (self.moment6 / (three * self.area2)).clamp_to(lo, hi)
-        })
+    /// ∫xμ / ∫μ, or `None` for a zero area.
+    fn centroid(&self) -> Option<T> {
+        (self.area2 > T::ZERO).then(|| self.moment6 / (T::from_u32(3) * self.area2))
+    }
+}
+
+/// The coordinate the exact centroid integrates in: u = (x − mid)·scale, with `mid` the middle
+/// of the output range and `scale` a power of two that brings the half-range to at most 8.
+///
+/// The moments then stay small for every number type: |6∫uμ| ≤ 12·8²·(max μ) and
+/// |2∫μ| ≤ 32·(max μ), far inside the ±32768 of [`Q16`](crate::Q16), whatever the output
+/// range. For floats the shift only reduces cancellation, and a power-of-two scale is exact.
+#[derive(Clone, Copy, Debug)]
+struct Frame<T> {
+    mid: T,
+    scale: T,
+    inverse: T,
+}
+
+impl<T: Real> Frame<T> {
+    fn new(lo: T, hi: T) -> Self {
+        // Halves first: `hi − lo` may not be representable in a bounded type.
+        let (a, b) = (lo * T::HALF, hi * T::HALF);
+        let mut half = b - a;
+        let (mut scale, mut inverse) = (T::ONE, T::ONE);
+        let eight = T::from_u32(8);
+        // At most ~1000 halvings for f64 (a finite range), ~12 for Q16.
+        while half > eight {
+            half = half * T::HALF;
+            scale = scale * T::HALF;
+            inverse = inverse + inverse;
+        }
+        Self {
+            mid: a + b,
+            scale,
+            inverse,
+        }
+    }
+
+    #[inline]
+    fn to(&self, x: T) -> T {
+        (x - self.mid) * self.scale
+    }
+
+    #[inline]
+    fn back(&self, u: T) -> T {
+        self.mid + u * self.inverse
     }
 }
 
@@ -181,7 +223,8 @@ where
     I: Implication<T>,
     G: Aggregation<T>,
 {
-    let (lo, hi) = (var.lo, var.hi);
+    let frame = Frame::new(var.lo, var.hi);
+    let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
     let zero = T::ZERO;
     let empty = Pl {
         xs: [zero; 4],
@@ -204,7 +247,10 @@ where
             .get(set.term)
             .and_then(|t| t.mf.piecewise_linear())
             .unwrap_or(empty);
-        let pl = if set.negated { pl.complement() } else { pl };
+        let mut pl = if set.negated { pl.complement() } else { pl };
+        for x in &mut pl.xs {
+            *x = frame.to(*x);
+        }
         let mut c = 0;
         while c < pl.n && pl.xs[c] <= lo {
             c += 1;
@@ -262,7 +308,8 @@ where
             }
         }
     }
-    acc.centroid(lo, hi)
+    acc.centroid()
+        .map(|u| frame.back(u).clamp_to(var.lo, var.hi))
 }
 
 /// Adds ∫ over [p, q], on which live set `j < n` runs linearly from `s.mu0[j]` to `s.mu1[j]`.

@@ -107,14 +107,36 @@ impl Q16 {
         self.0 as f64 / SCALE
     }
 
-    /// The exact value of an `f32` (rounded to nearest, saturating; NaN is 0).
+    /// The nearest `Q16` to `x` (ties away from zero); saturates outside the range; NaN is 0.
+    /// The same result as `from_f64(x as f64)`, computed in `f32` (cheaper without an FPU).
     pub const fn from_f32(x: f32) -> Self {
-        Self::from_f64(x as f64)
+        let y = x * 65536.0;
+        if y.is_nan() {
+            return Self::ZERO;
+        }
+        // 2³¹ is an f32; every f32 below it in magnitude converts exactly to i64.
+        if y >= 2_147_483_648.0 {
+            return Self::MAX;
+        }
+        if y < -2_147_483_648.0 {
+            return Self::MIN;
+        }
+        let t = y as i32;
+        // Exact: below 2²⁴ the truncation is an f32; above, y is already an integer.
+        let frac = y - t as f32;
+        if frac >= 0.5 {
+            Self(t.saturating_add(1))
+        } else if frac <= -0.5 {
+            Self(t.saturating_sub(1))
+        } else {
+            Self(t)
+        }
     }
 
     /// The value rounded to the nearest `f32`.
     pub const fn to_f32(self) -> f32 {
-        self.to_f64() as f32
+        // One rounding (i32 → f32); the scaling by 2⁻¹⁶ is exact.
+        self.0 as f32 / 65536.0
     }
 
     /// `n`, saturating.
@@ -387,6 +409,34 @@ const fn quantize_variable<const NT: usize>(v: &Variable<f64, NT>) -> Variable<Q
     }
 }
 
+/// A filler for arrays that are then overwritten element by element.
+const fn empty_variable<const NT: usize>() -> Variable<Q16, NT> {
+        Variable {
+            name: crate::name::Name::EMPTY,
+            lo: Q16::ZERO,
+            hi: Q16::ZERO,
+            terms: [Term {
+                name: crate::name::Name::EMPTY,
+                mf: Mf::Singleton { c: Q16::ZERO },
+            }; NT],
+            n_terms: 0,
+        }
+}
+
+/// A filler for arrays that are then overwritten element by element.
+const fn empty_sugeno_output<const NI: usize, const NT: usize>() -> SugenoOutput<Q16, NI, NT> {
+        SugenoOutput {
+            name: crate::name::Name::EMPTY,
+            lo: Q16::ZERO,
+            hi: Q16::ZERO,
+            terms: [SugenoTerm {
+                name: crate::name::Name::EMPTY,
+                f: Crisp::Constant(Q16::ZERO),
+            }; NT],
+            n_terms: 0,
+        }
+}
+
 const fn quantize_no_fire<const NO: usize>(nf: &[NoFire<f64>; NO]) -> [NoFire<Q16>; NO] {
     let mut out = [NoFire::Midpoint; NO];
     let mut o = 0;
@@ -404,17 +454,7 @@ const fn quantize_no_fire<const NO: usize>(nf: &[NoFire<f64>; NO]) -> [NoFire<Q1
 const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     b: &RuleBase<f64, NI, NO, NT, NR>,
 ) -> RuleBase<Q16, NI, NO, NT, NR> {
-    let empty = Variable {
-        name: crate::name::Name::EMPTY,
-        lo: Q16::ZERO,
-        hi: Q16::ZERO,
-        terms: [Term {
-            name: crate::name::Name::EMPTY,
-            mf: Mf::Singleton { c: Q16::ZERO },
-        }; NT],
-        n_terms: 0,
-    };
-    let mut inputs = [empty; NI];
+    let mut inputs = [empty_variable(); NI];
     let mut i = 0;
     while i < NI {
         inputs[i] = quantize_variable(&b.inputs[i]);
@@ -460,8 +500,8 @@ where
     pub const fn try_quantize<M2>(
         engine: &Mamdani<f64, NI, NO, NT, NR, A, O, I, G, M2>,
     ) -> Result<Self, ConfigError> {
-        let mut outputs = [quantize_variable(&engine.outputs[0]); NO];
-        let mut o = 1;
+        let mut outputs = [empty_variable(); NO];
+        let mut o = 0;
         while o < NO {
             outputs[o] = quantize_variable(&engine.outputs[o]);
             o += 1;
@@ -547,8 +587,8 @@ where
     pub const fn try_quantize<M2>(
         engine: &Sugeno<f64, NI, NO, NT, NR, A, O, M2>,
     ) -> Result<Self, ConfigError> {
-        let mut outputs = [quantize_sugeno_output(&engine.outputs[0]); NO];
-        let mut o = 1;
+        let mut outputs = [empty_sugeno_output(); NO];
+        let mut o = 0;
         while o < NO {
             outputs[o] = quantize_sugeno_output(&engine.outputs[o]);
             o += 1;
@@ -689,6 +729,39 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn f32_conversions_agree_with_f64() {
+        let xs = [
+            0.0f32,
+            -0.0,
+            1.0,
+            -2.5,
+            0.3,
+            -0.3,
+            7.629_394_5e-6,
+            -7.629_394_5e-6,
+            1.1e-5,
+            12_345.678,
+            32_767.998,
+            32_768.0,
+            -32_768.0,
+            -32_768.01,
+            1e30,
+            -1e30,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            f32::MIN_POSITIVE,
+        ];
+        for x in xs {
+            assert_eq!(Q16::from_f32(x), Q16::from_f64(f64::from(x)), "{x}");
+        }
+        for b in [0, 1, -1, 12345, i32::MAX, i32::MIN, 1 << 24, (1 << 24) + 1] {
+            let v = Q16::from_bits(b);
+            assert_eq!(v.to_f32(), v.to_f64() as f32, "{b}");
         }
     }
 

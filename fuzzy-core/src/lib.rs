@@ -6,6 +6,8 @@ mod config;
 mod defuzz;
 mod engine;
 mod error;
+#[cfg(feature = "fixed")]
+mod fixed;
 pub mod fis;
 mod mamdani;
 mod mf;
@@ -20,6 +22,8 @@ mod variable;
 pub use defuzz::Defuzz;
 pub use engine::{Inference, InputPolicy, NoFire, State, Status};
 pub use error::{ConfigError, ErrorKind, Place};
+#[cfg(feature = "fixed")]
+pub use fixed::Q16;
 pub use mamdani::{Mamdani, Ops, Options};
 pub use mf::Mf;
 pub use name::{NAME_CAPACITY, Name};

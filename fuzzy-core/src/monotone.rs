@@ -1,6 +1,7 @@
 //! Monotonicity analysis: is an output non-decreasing or non-increasing along an input?
 //!
-//! Two checks, both `no_std` and allocation-free:
+//! Two checks, both `no_std` and allocation-free (and [`grid_direction`], a `const fn` for
+//! tables written like the paper's, usable in a compile-time assertion):
 //!
 //! * [`check_rule_table`] — the **static** check of a rule base. Input terms are ordered by
 //!   position ([`position`]: the middle of the plateau or the centre), output terms by centroid.
@@ -85,6 +86,55 @@ pub enum Direction {
     Constant,
     /// Changes both ways.
     Mixed,
+}
+
+/// Which way a table is read by [`grid_direction`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// Down the rows (the row input varies), in every column.
+    Rows,
+    /// Along the columns (the column input varies), in every row.
+    Columns,
+}
+
+/// The direction of a two-input rule table written like the paper's Tables II and III
+/// (`cells[row][column]` = output term index), **at compile time**: rows and columns are taken
+/// in the order given and output terms in index order, so list them in order of position.
+///
+/// ```
+/// use fuzzy_core::monotone::{grid_direction, Axis, Direction};
+/// // Rows N, Z, P; columns F, M, Z (as printed in the paper); cells S = 0, M = 1, F = 2.
+/// const RIGHT: [[u8; 3]; 3] = [[1, 1, 0], [2, 1, 0], [2, 2, 2]];
+/// const _: () = assert!(matches!(grid_direction(&RIGHT, Axis::Rows), Direction::NonDecreasing));
+/// // Columns run from far to near: the right wheel slows down as the goal comes nearer.
+/// const _: () = assert!(matches!(grid_direction(&RIGHT, Axis::Columns), Direction::NonIncreasing));
+/// ```
+pub const fn grid_direction<const R: usize, const C: usize>(cells: &[[u8; C]; R], axis: Axis) -> Direction {
+    let (mut up, mut down) = (false, false);
+    let (outer, inner) = match axis {
+        Axis::Rows => (C, R),
+        Axis::Columns => (R, C),
+    };
+    let mut o = 0;
+    while o < outer {
+        let mut i = 1;
+        while i < inner {
+            let (a, b) = match axis {
+                Axis::Rows => (cells[i - 1][o], cells[i][o]),
+                Axis::Columns => (cells[o][i - 1], cells[o][i]),
+            };
+            up = up || b > a;
+            down = down || b < a;
+            i += 1;
+        }
+        o += 1;
+    }
+    match (up, down) {
+        (false, false) => Direction::Constant,
+        (true, false) => Direction::NonDecreasing,
+        (false, true) => Direction::NonIncreasing,
+        (true, true) => Direction::Mixed,
+    }
 }
 
 /// Where a term sits on its variable's axis: the middle of its plateau (piecewise-linear and

@@ -147,6 +147,9 @@ fn quoted(s: &str, line: usize) -> Res<(Name, &str)> {
                 break;
             }
         }
+        if b.is_ascii_control() {
+            return fail(line, FisErrorKind::Syntax("a name without control characters"));
+        }
         let Some(slot) = buf.get_mut(len) else {
             return fail(line, FisErrorKind::NameTooLong);
         };

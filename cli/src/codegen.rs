@@ -1,0 +1,302 @@
+//! `fuzzydrive codegen`: Rust source of a `const` controller, so firmware needs no parser.
+//!
+//! The generated item uses fuzzy-core's public `const fn` constructors with the zero-sized
+//! operator types (`Min`, `Product`, …) instead of the run-time method enums, and capacities
+//! that fit the file exactly. Because the item is a `const`, the compiler runs the engine's
+//! configuration checks: generated code that compiles is a valid controller.
+
+use std::fmt::{Debug, Write};
+
+use fuzzy_core::fis::{Fis, FisEngine, FisReal};
+use fuzzy_core::{
+    AggMethod, AndMethod, Connective, Crisp, Defuzz, ImpMethod, Literal, Mf, OrMethod, Rule,
+    SugenoMethod, Variable,
+};
+
+use crate::model::Error;
+
+/// A Rust identifier for a `const` made from `name` (upper case, `_` for other characters).
+pub fn const_name(name: &str) -> String {
+    let mut s: String =
+        name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_uppercase() } else { '_' }).collect();
+    if s.trim_matches('_').is_empty() {
+        s = "CONTROLLER".into();
+    }
+    if s.starts_with(|c: char| c.is_ascii_digit()) {
+        s.insert(0, '_');
+    }
+    s
+}
+
+/// Whether `s` can name a `const` item.
+pub fn is_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    let first_ok = chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
+    first_ok && chars.all(|c| c.is_ascii_alphanumeric() || c == '_') && s != "_" && !KEYWORDS.contains(&s)
+}
+
+const KEYWORDS: &[&str] = &[
+    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
+    "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self",
+    "Self", "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where", "while",
+];
+
+/// The number type's name in Rust.
+fn type_name<T: 'static>() -> &'static str {
+    if std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>() { "f32" } else { "f64" }
+}
+
+fn num<T: Debug>(x: T) -> String {
+    format!("{x:?}")
+}
+
+fn mf<T: Debug + Copy>(m: &Mf<T>) -> String {
+    let n = num::<T>;
+    match *m {
+        Mf::Triangle { a, b, c } => format!("Mf::triangle({}, {}, {})", n(a), n(b), n(c)),
+        Mf::Trapezoid { a, b, c, d } => format!("Mf::trapezoid({}, {}, {}, {})", n(a), n(b), n(c), n(d)),
+        Mf::LeftShoulder { b, c } => format!("Mf::left_shoulder({}, {})", n(b), n(c)),
+        Mf::RightShoulder { a, b } => format!("Mf::right_shoulder({}, {})", n(a), n(b)),
+        Mf::Rectangle { a, b } => format!("Mf::rectangle({}, {})", n(a), n(b)),
+        Mf::Singleton { c } => format!("Mf::singleton({})", n(c)),
+        Mf::Gauss { sigma, c } => format!("Mf::gauss({}, {})", n(sigma), n(c)),
+        Mf::Gauss2 { sigma1, c1, sigma2, c2 } => {
+            format!("Mf::gauss2({}, {}, {}, {})", n(sigma1), n(c1), n(sigma2), n(c2))
+        }
+        Mf::Bell { a, b, c } => format!("Mf::bell({}, {}, {})", n(a), n(b), n(c)),
+        Mf::Sigmoid { a, c } => format!("Mf::sigmoid({}, {})", n(a), n(c)),
+        Mf::DiffSigmoid { a1, c1, a2, c2 } => {
+            format!("Mf::diff_sigmoid({}, {}, {}, {})", n(a1), n(c1), n(a2), n(c2))
+        }
+        Mf::ProdSigmoid { a1, c1, a2, c2 } => {
+            format!("Mf::prod_sigmoid({}, {}, {}, {})", n(a1), n(c1), n(a2), n(c2))
+        }
+        Mf::Pi { a, b, c, d } => format!("Mf::pi({}, {}, {}, {})", n(a), n(b), n(c), n(d)),
+        Mf::S { a, b } => format!("Mf::s({}, {})", n(a), n(b)),
+        Mf::Z { a, b } => format!("Mf::z({}, {})", n(a), n(b)),
+    }
+}
+
+fn variable<T: Debug + Copy, const NT: usize>(v: &Variable<T, NT>, out: &mut String) {
+    let (lo, hi) = v.range();
+    let _ = write!(out, "            Variable::with_terms({:?}, {}, {}, &[", v.name().as_str(), num(lo), num(hi));
+    if v.terms().is_empty() {
+        out.push_str("]),\n");
+        return;
+    }
+    out.push('\n');
+    for t in v.terms() {
+        let _ = writeln!(out, "                Term::new({:?}, {}),", t.name.as_str(), mf(&t.mf));
+    }
+    out.push_str("            ]),\n");
+}
+
+fn literals(lits: &[Literal]) -> String {
+    let parts: Vec<String> = lits
+        .iter()
+        .map(|l| match l {
+            Literal::Any => "Literal::Any".to_string(),
+            Literal::Is(t) => format!("Literal::Is({t})"),
+            Literal::Not(t) => format!("Literal::Not({t})"),
+        })
+        .collect();
+    format!("[{}]", parts.join(", "))
+}
+
+fn rules<T: FisReal, const NI: usize, const NO: usize>(rs: &[Rule<T, NI, NO>], n_in: usize, n_out: usize, out: &mut String) {
+    out.push_str("        [\n");
+    for r in rs {
+        let _ = write!(
+            out,
+            "            Rule::new({}, {})",
+            literals(&r.antecedent()[..n_in]),
+            literals(&r.consequent()[..n_out])
+        );
+        if r.connective() == Connective::Or {
+            out.push_str(".with_connective(Connective::Or)");
+        }
+        if r.weight() != T::ONE {
+            let _ = write!(out, ".with_weight({})", num(r.weight()));
+        }
+        out.push_str(",\n");
+    }
+    out.push_str("        ],\n");
+}
+
+fn and_name(a: AndMethod) -> &'static str {
+    match a {
+        AndMethod::Min => "Min",
+        AndMethod::Product => "Product",
+    }
+}
+fn or_name(o: OrMethod) -> &'static str {
+    match o {
+        OrMethod::Max => "Max",
+        OrMethod::ProbOr => "ProbOr",
+        OrMethod::BoundedSum => "BoundedSum",
+    }
+}
+fn imp_name(i: ImpMethod) -> &'static str {
+    match i {
+        ImpMethod::Min => "Min",
+        ImpMethod::Product => "Product",
+    }
+}
+fn agg_name(g: AggMethod) -> &'static str {
+    match g {
+        AggMethod::Max => "Max",
+        AggMethod::Sum => "Sum",
+        AggMethod::ProbOr => "ProbOr",
+    }
+}
+
+fn defuzz(d: Defuzz) -> String {
+    match d {
+        Defuzz::ExactCentroid => "Defuzz::ExactCentroid".into(),
+        Defuzz::Centroid { points } => format!("Defuzz::Centroid {{ points: {points} }}"),
+        Defuzz::Bisector { points } => format!("Defuzz::Bisector {{ points: {points} }}"),
+        Defuzz::MeanOfMaximum { points } => format!("Defuzz::MeanOfMaximum {{ points: {points} }}"),
+        Defuzz::SmallestOfMaximum { points } => format!("Defuzz::SmallestOfMaximum {{ points: {points} }}"),
+        Defuzz::LargestOfMaximum { points } => format!("Defuzz::LargestOfMaximum {{ points: {points} }}"),
+    }
+}
+
+/// Rust source of `pub const <ident>: …` equal to `fis` (the same engine with zero-sized
+/// operators), with a header that names `source`.
+///
+/// # Errors
+/// If `ident` is not a Rust identifier.
+pub fn generate<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    fis: &Fis<T, NI, NO, NT, NR>,
+    ident: &str,
+    source: &str,
+) -> Result<String, Error>
+where
+    T: FisReal + 'static,
+{
+    if !is_identifier(ident) {
+        return Err(Error::new(format!("'{ident}' is not a Rust identifier for the const item")));
+    }
+    let ty = type_name::<T>();
+    let n_in = fis.inputs().len();
+    let n_out = fis.n_outputs();
+    let n_rules = fis.n_rules();
+    let max_terms = |counts: &mut dyn Iterator<Item = usize>| counts.max().unwrap_or(1);
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "// Generated by `fuzzydrive codegen` from {source} (FIS '{}'); regenerate rather than edit.",
+        fis.name.as_str().replace(['\n', '\r'], " ")
+    );
+    s.push_str("// The item is a `const`: the compiler runs fuzzy-core's configuration checks, so an\n");
+    s.push_str("// invalid controller fails to build. Needs the `fuzzy-core` crate (no_std, no heap).\n\n");
+    let inputs_doc: Vec<String> = fis
+        .inputs()
+        .iter()
+        .map(|v| format!("`{}` [{:?}, {:?}]", v.name(), v.range().0, v.range().1))
+        .collect();
+    match &fis.engine {
+        FisEngine::Mamdani(m) => {
+            let nt = max_terms(&mut m.inputs().iter().chain(m.outputs()).map(|v| v.terms().len())).max(1);
+            let ops = m.ops();
+            let (a, o, i, g) = (and_name(ops.and), or_name(ops.or), imp_name(ops.imp), agg_name(ops.agg));
+            let outputs_doc: Vec<String> = m
+                .outputs()
+                .iter()
+                .map(|v| format!("`{}` [{:?}, {:?}]", v.name(), v.range().0, v.range().1))
+                .collect();
+            let _ = writeln!(
+                s,
+                "/// Mamdani controller `{}`: inputs {}; outputs {}; {n_rules} rules; {}.",
+                fis.name,
+                inputs_doc.join(", "),
+                outputs_doc.join(", "),
+                crate::model::defuzz_name(m.defuzz())
+            );
+            let _ = writeln!(
+                s,
+                "pub const {ident}: ::fuzzy_core::Mamdani<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::{a}, ::fuzzy_core::{o}, ::fuzzy_core::{i}, ::fuzzy_core::{g}> = {{"
+            );
+            let _ = write!(
+                s,
+                "    use ::fuzzy_core::*;\n    Mamdani::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, {a}, {o}, {i}, {g}>::new(\n        [\n"
+            );
+            for v in m.inputs() {
+                variable(v, &mut s);
+            }
+            s.push_str("        ],\n        [\n");
+            for v in m.outputs() {
+                variable(v, &mut s);
+            }
+            s.push_str("        ],\n");
+            rules(m.rules(), n_in, n_out, &mut s);
+            let _ = writeln!(s, "        Ops {{ and: {a}, or: {o}, imp: {i}, agg: {g} }},");
+            let _ = writeln!(s, "        Options::new({}),", defuzz(m.defuzz()));
+            s.push_str("    )\n};\n");
+        }
+        FisEngine::Sugeno(e) => {
+            let nt = max_terms(
+                &mut e.inputs().iter().map(|v| v.terms().len()).chain(e.outputs().iter().map(|v| v.terms().len())),
+            )
+            .max(1);
+            let (and, or) = e.connectives();
+            let (a, o) = (and_name(and), or_name(or));
+            let outputs_doc: Vec<String> = e
+                .outputs()
+                .iter()
+                .map(|v| format!("`{}` [{:?}, {:?}]", v.name(), v.range().0, v.range().1))
+                .collect();
+            let _ = writeln!(
+                s,
+                "/// Sugeno controller `{}`: inputs {}; outputs {}; {n_rules} rules; {:?}.",
+                fis.name,
+                inputs_doc.join(", "),
+                outputs_doc.join(", "),
+                e.method()
+            );
+            let _ = writeln!(
+                s,
+                "pub const {ident}: ::fuzzy_core::Sugeno<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::{a}, ::fuzzy_core::{o}> = {{"
+            );
+            let _ = write!(
+                s,
+                "    use ::fuzzy_core::*;\n    Sugeno::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, {a}, {o}>::new(\n        [\n"
+            );
+            for v in e.inputs() {
+                variable(v, &mut s);
+            }
+            s.push_str("        ],\n        [\n");
+            for v in e.outputs() {
+                let (lo, hi) = v.range();
+                let _ = writeln!(
+                    s,
+                    "            SugenoOutput::with_terms({:?}, {}, {}, &[",
+                    v.name().as_str(),
+                    num(lo),
+                    num(hi)
+                );
+                for t in v.terms() {
+                    let f = match t.f {
+                        Crisp::Constant(c) => format!("Crisp::Constant({})", num(c)),
+                        Crisp::Linear { coeffs, offset } => {
+                            let cs: Vec<String> = coeffs[..n_in].iter().map(|&c| num(c)).collect();
+                            format!("Crisp::Linear {{ coeffs: [{}], offset: {} }}", cs.join(", "), num(offset))
+                        }
+                    };
+                    let _ = writeln!(s, "                SugenoTerm::new({:?}, {f}),", t.name.as_str());
+                }
+                s.push_str("            ]),\n");
+            }
+            s.push_str("        ],\n");
+            rules(e.rules(), n_in, n_out, &mut s);
+            let _ = writeln!(s, "        ({a}, {o}),");
+            let method = match e.method() {
+                SugenoMethod::WeightedAverage => "SugenoMethod::WeightedAverage",
+                SugenoMethod::WeightedSum => "SugenoMethod::WeightedSum",
+            };
+            let _ = writeln!(s, "        SugenoOptions::matlab().with_method({method}),");
+            s.push_str("    )\n};\n");
+        }
+    }
+    Ok(s)
+}

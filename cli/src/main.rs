@@ -1,0 +1,211 @@
+//! `fuzzydrive`: evaluate, plot, check and compile MATLAB `.fis` fuzzy inference systems.
+
+use std::io::{self, BufWriter, IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+use fuzzydrive_cli::model::{self, MAX_INPUTS};
+use fuzzydrive_cli::{DefuzzChoice, Error, check, codegen, eval, surface};
+
+/// Evaluate, plot, check and compile MATLAB Fuzzy Logic Toolbox `.fis` files.
+///
+/// Numbers follow MATLAB's `evalfis`: inputs are not clipped, Mamdani outputs use a 101-point
+/// discretisation of the output range, an output whose rules do not fire takes its range
+/// midpoint.
+#[derive(Parser, Debug)]
+#[command(name = "fuzzydrive", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Evaluate MODEL on rows of input values read from stdin (blank- or comma-separated, one
+    /// row per line); print each row's outputs separated by spaces.
+    Eval {
+        /// The `.fis` file.
+        model: PathBuf,
+        #[command(flatten)]
+        defuzz: DefuzzArgs,
+    },
+    /// Sample one output over a grid of two inputs; write CSV (`x,y,z` rows) and/or an SVG plot.
+    Surface {
+        /// The `.fis` file.
+        model: PathBuf,
+        /// The input along x (name or 1-based number).
+        #[arg(long, default_value = "1")]
+        x: String,
+        /// The input along y (name or 1-based number).
+        #[arg(long, default_value = "2")]
+        y: String,
+        /// The output (name or 1-based number).
+        #[arg(long, default_value = "1")]
+        output: String,
+        /// Grid points per input (range ends included).
+        #[arg(long, default_value_t = 31, value_parser = clap::value_parser!(u16).range(2..=2000))]
+        grid: u16,
+        /// Value of another input (default: the middle of its range). Repeatable.
+        #[arg(long = "at", value_name = "INPUT=VALUE")]
+        at: Vec<String>,
+        /// Write the CSV here (`-` for stdout). Without --csv and --plot, CSV goes to stdout.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Write an SVG heat map here.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<PathBuf>,
+        #[command(flatten)]
+        defuzz: DefuzzArgs,
+    },
+    /// Print Rust source of a `const` controller equal to MODEL, for no_std firmware (needs
+    /// only the `fuzzy-core` crate; the compiler validates it).
+    Codegen {
+        /// The `.fis` file.
+        model: PathBuf,
+        /// Name of the const item (default: the FIS name in upper case).
+        #[arg(long, value_name = "IDENT")]
+        name: Option<String>,
+        /// Generate an `f32` controller (default `f64`).
+        #[arg(long)]
+        f32: bool,
+        #[command(flatten)]
+        defuzz: DefuzzArgs,
+    },
+    /// Validate MODEL and report input regions where no rule fires and whether the rule table
+    /// is monotone.
+    Check {
+        /// The `.fis` file.
+        model: PathBuf,
+        /// Grid points per input for the coverage scan (default: up to 1001, at most 20 000
+        /// points in all).
+        #[arg(long, value_parser = clap::value_parser!(u16).range(2..))]
+        grid: Option<u16>,
+        /// Exit with status 1 if there are warnings.
+        #[arg(long)]
+        strict: bool,
+    },
+}
+
+/// The Mamdani defuzzifier (MATLAB's 101-point method by default).
+#[derive(Args, Debug, Clone, Copy)]
+struct DefuzzArgs {
+    /// Discretise the output range with N points instead of MATLAB's 101.
+    #[arg(long, value_name = "N", conflicts_with = "exact", value_parser = clap::value_parser!(u16).range(2..))]
+    points: Option<u16>,
+    /// Use the exact centroid (piecewise-linear output shapes, DefuzzMethod='centroid').
+    #[arg(long)]
+    exact: bool,
+}
+
+impl DefuzzArgs {
+    fn choice(self) -> DefuzzChoice {
+        match (self.points, self.exact) {
+            (Some(n), _) => DefuzzChoice::Points(n),
+            (None, true) => DefuzzChoice::Exact,
+            (None, false) => DefuzzChoice::Matlab,
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli.command) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("fuzzydrive: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// `r`, except that writing to a closed pipe (`| head`) is not a failure.
+fn ok_if_closed(r: Result<(), Error>) -> Result<(), Error> {
+    match r {
+        Err(e) if e.is_broken_pipe() => Ok(()),
+        other => other,
+    }
+}
+
+fn run(command: Command) -> Result<ExitCode, Error> {
+    match command {
+        Command::Eval { model, defuzz } => {
+            let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
+            if io::stdin().is_terminal() {
+                eprintln!(
+                    "fuzzydrive: reading rows of {} value(s) from stdin ({}); end with Ctrl-D",
+                    m.inputs().len(),
+                    m.inputs().iter().map(|v| v.name().as_str()).collect::<Vec<_>>().join(" ")
+                );
+            }
+            let stdout = io::stdout();
+            ok_if_closed(eval::run(&m, io::stdin().lock(), BufWriter::new(stdout.lock())))?;
+        }
+        Command::Surface { model, x, y, output, grid, at, csv, plot, defuzz } => {
+            let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
+            if m.inputs().len() < 2 {
+                return Err(Error::new(format!("a surface needs two inputs; '{}' has one", m.name)));
+            }
+            let (xi, yi) = (model::input_index(&m, &x)?, model::input_index(&m, &y)?);
+            let oi = model::output_index(&m, &output)?;
+            let mut fixed = [0.0; MAX_INPUTS];
+            for (slot, v) in fixed.iter_mut().zip(m.inputs()) {
+                *slot = (v.range().0 + v.range().1) / 2.0;
+            }
+            for spec in &at {
+                let Some((name, value)) = spec.split_once('=') else {
+                    return Err(Error::new(format!("--at '{spec}': expected INPUT=VALUE")));
+                };
+                let i = model::input_index(&m, name.trim())?;
+                fixed[i] = value
+                    .trim()
+                    .parse()
+                    .map_err(|_| Error::new(format!("--at '{spec}': '{value}' is not a number")))?;
+            }
+            let s = surface::compute(&m, xi, yi, oi, usize::from(grid), &fixed)?;
+            if let Some(path) = &plot {
+                let title = format!("{}: {} over {} and {}", m.name, s.names[2], s.names[0], s.names[1]);
+                surface::plot_svg(&s, &title, path)?;
+            }
+            match csv.as_deref() {
+                Some(p) if p != Path::new("-") => {
+                    let file = std::fs::File::create(p)
+                        .map_err(|e| Error::new(format!("cannot write {}: {e}", p.display())))?;
+                    surface::write_csv(&s, BufWriter::new(file))?;
+                }
+                None if plot.is_some() => {}
+                _ => {
+                    ok_if_closed(surface::write_csv(&s, BufWriter::new(io::stdout().lock())))?;
+                }
+            }
+        }
+        Command::Codegen { model, name, f32, defuzz } => {
+            let source = format!("`{}`", model.file_name().map_or(model.display().to_string(), |n| n.to_string_lossy().into()));
+            let text = if f32 {
+                let m = model::with_defuzz(model::load::<f32>(&model)?, defuzz.choice())?;
+                let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
+                codegen::generate(&*m, &ident, &source)?
+            } else {
+                let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
+                let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
+                codegen::generate(&*m, &ident, &source)?
+            };
+            let mut out = io::stdout().lock();
+            if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+                if e.kind() != io::ErrorKind::BrokenPipe {
+                    return Err(e.into());
+                }
+            }
+        }
+        Command::Check { model, grid, strict } => {
+            let m = model::load::<f64>(&model)?;
+            let mut out = io::stdout().lock();
+            let mut warnings = 0;
+            ok_if_closed(check::run(&m, grid.map(usize::from), &mut out).map(|w| warnings = w))?;
+            if strict && warnings > 0 {
+                return Err(Error::new(format!("{warnings} warning(s) (--strict)")));
+            }
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,87 @@
+//! The paper's controller in Q16.16 fixed point (feature `fixed`, on by default), for cores
+//! without an FPU.
+//!
+//! [`PAPER_Q16`] is [`PAPER`] with every parameter rounded to the nearest [`Q16`]
+//! ([`Mamdani::quantize`]), so it follows any change to the `f64` controller. Its math backend
+//! is [`NoMath`]: the controller has piecewise-linear shapes only, and nothing that needs
+//! `exp` can be linked in.
+//!
+//! # Accuracy
+//!
+//! Against [`PAPER`] in `f64`, over a 401 × 401 grid of the input ranges (and beyond them), the
+//! wheel speeds of [`PAPER_Q16`] differ by at most **3.0·10⁻⁴ rad/s**, 2.4·10⁻⁵ of the
+//! 12.5 rad/s output range, with the exact centroid, and by at most the same with the
+//! 101-point centroid of [`PAPER_Q16_SAMPLED`] against its `f64` twin (test
+//! `tests/fixed_point.rs`, which asserts 1·10⁻³ of the range). Inputs are rounded to 2⁻¹⁶
+//! (1.5·10⁻⁵ rad, 1.5·10⁻⁵ m) first.
+//!
+//! # In the closed loop
+//!
+//! [`Fuzzy`]`<PaperControllerQ16>` is a [`GoToGoal`] for `f32` and `f64` plants: the goal
+//! errors are rounded to `Q16` ([`Q16::from_f32`], [`Q16::from_f64`]), the wheel speeds come
+//! back as floats. The firmware runs it on a Cortex-M0 (see `examples/firmware`).
+
+use diffdrive::{GoalErrors, Pose, WheelSpeeds};
+use fuzzy_core::{Aggregation, Defuzz, Implication, Mamdani, Math, Max, Min, NoMath, Options};
+use fuzzy_core::{Q16, SNorm, TNorm};
+
+use crate::controllers::{ANGLE_ERROR, DISTANCE, LEFT, PAPER, RIGHT};
+use crate::sim::{Fuzzy, GoToGoal};
+
+/// The shape of [`PAPER_Q16`]: as [`PaperController`](crate::controllers::PaperController),
+/// in [`Q16`], without a math backend.
+pub type PaperControllerQ16 = Mamdani<Q16, 2, 2, 3, 9, Min, Max, Min, Max, NoMath>;
+
+/// The paper's controller in [`Q16`] with the exact centroid.
+pub const PAPER_Q16: PaperControllerQ16 = PaperControllerQ16::quantize(&PAPER);
+
+/// [`PAPER_Q16`] with MATLAB's 101-point centroid instead of the exact one.
+pub const PAPER_Q16_SAMPLED: PaperControllerQ16 = match PAPER_Q16.with_options(Options {
+    defuzz: Defuzz::MATLAB,
+    ..PAPER_Q16.options()
+}) {
+    Ok(e) => e,
+    Err(_) => panic!("the sampled options are valid"),
+};
+
+macro_rules! go_to_goal_q16 {
+    ($f:ty, $from:ident, $to:ident) => {
+        /// Goal errors rounded to [`Q16`], wheel speeds back in floating point.
+        impl<const NT: usize, const NR: usize, A, O, I, G, M> GoToGoal<$f>
+            for Fuzzy<Mamdani<Q16, 2, 2, NT, NR, A, O, I, G, M>>
+        where
+            A: TNorm<Q16>,
+            O: SNorm<Q16>,
+            I: Implication<Q16>,
+            G: Aggregation<Q16>,
+            M: Math<Q16>,
+        {
+            fn command(
+                &mut self,
+                errors: &GoalErrors<$f>,
+                _: &Pose<$f>,
+                _: $f,
+                _: $f,
+            ) -> WheelSpeeds<$f> {
+                let mut x = [Q16::ZERO; 2];
+                x[ANGLE_ERROR] = Q16::$from(errors.angle_error_rad);
+                x[DISTANCE] = Q16::$from(errors.distance_m);
+                let y = self.engine.eval(&x);
+                WheelSpeeds::new(y[RIGHT].$to(), y[LEFT].$to())
+            }
+        }
+    };
+}
+go_to_goal_q16!(f32, from_f32, to_f32);
+go_to_goal_q16!(f64, from_f64, to_f64);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn speeds_go_to_zero_at_the_goal() {
+        let [r, l] = PAPER_Q16.eval(&[Q16::ZERO, Q16::ZERO]);
+        assert!(r.to_f64().abs() < 1e-4 && l.to_f64().abs() < 1e-4, "{r} {l}");
+    }
+}
