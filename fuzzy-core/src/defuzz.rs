@@ -479,7 +479,7 @@ where
     }
     let live = &live[..k];
     let mu = |i: u32| {
-        let x = lo + step * T::from_u32(i);
+        let x = T::grid_point(lo, hi, step, i, points - 1);
         let mut y = T::ZERO;
         for &(mf, w, negated, s0, s1) in live {
             if x < s0 || x > s1 {

@@ -282,6 +282,19 @@ impl Real for Q16 {
     fn from_u32(n: u32) -> Self {
         Self::from_int(i32::try_from(n).unwrap_or(i32::MAX))
     }
+    /// Rounded once from the exact position `lo + (hi − lo)·i/n` (ties away from zero), so
+    /// both ends are exact and no sample drifts by more than 2⁻¹⁷.
+    #[inline]
+    fn grid_point(lo: Self, hi: Self, _step: Self, i: u32, n: u32) -> Self {
+        if n == 0 {
+            return lo;
+        }
+        let (span, i, n) = (i64::from(hi.0) - i64::from(lo.0), i64::from(i), i64::from(n));
+        // `span` ≥ 0 in a validated variable; |2·span·i| < 2⁵⁰, so nothing overflows.
+        let offset = (2 * span * i + n) / (2 * n);
+        let bits = (i64::from(lo.0) + offset).clamp(i64::from(i32::MIN), i64::from(i32::MAX));
+        Self(bits as i32)
+    }
     /// Always `false`: a `Q16` is never NaN.
     #[inline]
     fn is_nan(self) -> bool {

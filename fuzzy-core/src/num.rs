@@ -60,6 +60,15 @@ pub trait Real:
     fn abs(self) -> Self {
         if self < Self::ZERO { -self } else { self }
     }
+    /// Sample `i` of `n + 1` equally spaced points from `lo` to `hi` (`step` = (hi − lo)/n):
+    /// `lo + step·i`, the way MATLAB places a sampled defuzzifier's points. Fixed-point types
+    /// override it to round once from the exact position, so a rounded `step` does not drift
+    /// across the range (the last sample is then `hi` exactly).
+    #[inline]
+    fn grid_point(lo: Self, hi: Self, step: Self, i: u32, n: u32) -> Self {
+        let _ = (hi, n);
+        lo + step * Self::from_u32(i)
+    }
     /// `self` limited to `[lo, hi]`; NaN gives `lo`.
     #[inline]
     fn clamp_to(self, lo: Self, hi: Self) -> Self {

@@ -1,0 +1,363 @@
+//! Q16.16 fixed point against `f64`: the paper's controller on a dense grid, every operator and
+//! defuzzifier, the Sugeno weighted average, and no panic for any input bit pattern.
+//!
+//! Run with `--nocapture` to see the measured errors.
+
+use fuzzy_core::{
+    Crisp, Defuzz, Literal, Mamdani, Max, Min, Mf, NoMath, Ops, Options, ProbOr, Product, Q16,
+    Rule, Status, Sugeno, SugenoOptions, SugenoOutput, SugenoTerm, Sum, Term, Variable,
+};
+use fuzzydrive::controllers::{PAPER, PaperController, SEED};
+use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
+use proptest::prelude::*;
+
+/// The accuracy the issue asks for: 1e-3 of the output range.
+const TOLERANCE_OF_RANGE: f64 = 1e-3;
+
+/// Largest |Q16 − f64| over an `n` × `n` grid that extends 10 % beyond each input range; the
+/// `f64` engine sees the same (rounded) inputs as the Q16 one.
+///
+/// `n` must be odd and not a multiple of 3: then no grid point falls on a range end or the
+/// middle of a range. There the controllers' shoulder sets (`trimf(a, a, b)`) jump from 0 to 1,
+/// and rounding the set's vertex to Q16 moves the jump by up to 2⁻¹⁷, so on that measure-zero
+/// set of inputs the two engines disagree by a whole rule (tested separately below).
+fn grid_error<const NT: usize, const NR: usize, A, O, I, G, M, M2>(
+    f: &Mamdani<f64, 2, 2, NT, NR, A, O, I, G, M>,
+    q: &Mamdani<Q16, 2, 2, NT, NR, A, O, I, G, M2>,
+    n: u32,
+) -> f64
+where
+    A: fuzzy_core::TNorm<f64> + fuzzy_core::TNorm<Q16>,
+    O: fuzzy_core::SNorm<f64> + fuzzy_core::SNorm<Q16>,
+    I: fuzzy_core::Implication<f64> + fuzzy_core::Implication<Q16>,
+    G: fuzzy_core::Aggregation<f64> + fuzzy_core::Aggregation<Q16>,
+    M: fuzzy_core::Math<f64>,
+    M2: fuzzy_core::Math<Q16>,
+{
+    grid_errors(f, q, n).into_iter().fold(0.0, f64::max)
+}
+
+/// |Q16 − f64| at every point and output of the grid of [`grid_error`].
+fn grid_errors<const NT: usize, const NR: usize, A, O, I, G, M, M2>(
+    f: &Mamdani<f64, 2, 2, NT, NR, A, O, I, G, M>,
+    q: &Mamdani<Q16, 2, 2, NT, NR, A, O, I, G, M2>,
+    n: u32,
+) -> Vec<f64>
+where
+    A: fuzzy_core::TNorm<f64> + fuzzy_core::TNorm<Q16>,
+    O: fuzzy_core::SNorm<f64> + fuzzy_core::SNorm<Q16>,
+    I: fuzzy_core::Implication<f64> + fuzzy_core::Implication<Q16>,
+    G: fuzzy_core::Aggregation<f64> + fuzzy_core::Aggregation<Q16>,
+    M: fuzzy_core::Math<f64>,
+    M2: fuzzy_core::Math<Q16>,
+{
+    let range = |i: usize| {
+        let (lo, hi) = f.inputs()[i].range();
+        let m = 0.1 * (hi - lo);
+        (lo - m, hi + m)
+    };
+    assert!(n % 2 == 1 && n % 3 != 0, "see the doc comment");
+    let ((a0, a1), (d0, d1)) = (range(0), range(1));
+    let mut errors = Vec::new();
+    for i in 0..=n {
+        for j in 0..=n {
+            let a = Q16::from_f64(a0 + (a1 - a0) * f64::from(i) / f64::from(n));
+            let d = Q16::from_f64(d0 + (d1 - d0) * f64::from(j) / f64::from(n));
+            let yq = q.eval(&[a, d]);
+            let yf = f.eval(&[a.to_f64(), d.to_f64()]);
+            for (o, (yq, yf)) in yq.iter().zip(yf).enumerate() {
+                let err = (yq.to_f64() - yf).abs();
+                assert!(
+                    err.is_finite(),
+                    "output {o} at ({a}, {d}): q16 {yq} f64 {yf}"
+                );
+                errors.push(err);
+            }
+        }
+    }
+    errors
+}
+
+fn output_range<T: Copy, const NT: usize>(v: &Variable<T, NT>) -> (T, T) {
+    v.range()
+}
+
+#[test]
+fn paper_controller_within_1e_3_of_the_range() {
+    let (lo, hi) = output_range(&PAPER.outputs()[0]);
+    let range = hi - lo;
+    let exact = grid_error(&PAPER, &PAPER_Q16, 401);
+    let sampled_f64 = PAPER.with_options(Options {
+        defuzz: Defuzz::MATLAB,
+        ..PAPER.options()
+    });
+    let sampled = grid_error(&sampled_f64.unwrap(), &PAPER_Q16_SAMPLED, 401);
+    println!(
+        "paper controller, 402 x 402 grid: max |Q16 - f64| exact {exact:.3e} rad/s ({:.1e} of the \
+         range), 101-point centroid {sampled:.3e} rad/s ({:.1e} of the range)",
+        exact / range,
+        sampled / range
+    );
+    assert!(exact <= TOLERANCE_OF_RANGE * range, "{exact}");
+    assert!(sampled <= TOLERANCE_OF_RANGE * range, "{sampled}");
+}
+
+/// Inputs not pre-rounded: the f64 controller on the exact grid values; the difference then
+/// includes the input quantisation (≤ 2⁻¹⁷ per input).
+#[test]
+fn paper_controller_with_input_rounding() {
+    let mut worst: f64 = 0.0;
+    let n = 200;
+    for i in 0..=n {
+        for j in 0..=n {
+            let a = -3.5 + 7.0 * f64::from(i) / f64::from(n);
+            let d = -1.0 + 35.0 * f64::from(j) / f64::from(n);
+            let yq = PAPER_Q16.eval(&[Q16::from_f64(a), Q16::from_f64(d)]);
+            let yf = PAPER.eval(&[a, d]);
+            for (yq, yf) in yq.iter().zip(yf) {
+                worst = worst.max((yq.to_f64() - yf).abs());
+            }
+        }
+    }
+    println!("paper controller, inputs rounded to Q16: max error {worst:.3e} rad/s");
+    assert!(worst <= TOLERANCE_OF_RANGE * 12.5, "{worst}");
+}
+
+/// Every implication × aggregation pair, exact and sampled (all five sampled methods), on the
+/// `seed.fis` controller.
+#[test]
+fn every_operator_and_defuzzifier() {
+    macro_rules! check {
+        ($imp:ty, $agg:ty, $impv:expr, $aggv:expr) => {{
+            for defuzz in [
+                Defuzz::ExactCentroid,
+                Defuzz::Centroid { points: 101 },
+                Defuzz::Bisector { points: 101 },
+                Defuzz::MeanOfMaximum { points: 101 },
+                Defuzz::SmallestOfMaximum { points: 101 },
+                Defuzz::LargestOfMaximum { points: 101 },
+            ] {
+                type F<I, G> = Mamdani<f64, 2, 2, 3, 9, Min, Max, I, G>;
+                type Q<I, G> = Mamdani<Q16, 2, 2, 3, 9, Min, Max, I, G, NoMath>;
+                let f = F::<$imp, $agg>::try_new(
+                    SEED.inputs().try_into().unwrap(),
+                    SEED.outputs().try_into().unwrap(),
+                    SEED.rules().try_into().unwrap(),
+                    Ops {
+                        and: Min,
+                        or: Max,
+                        imp: $impv,
+                        agg: $aggv,
+                    },
+                    Options::new(defuzz),
+                )
+                .unwrap();
+                let q = Q::<$imp, $agg>::try_quantize(&f).unwrap();
+                let mut errors = grid_errors(&f, &q, 121);
+                errors.sort_by(f64::total_cmp);
+                let err = errors[errors.len() - 1];
+                let p99 = errors[errors.len() * 99 / 100];
+                println!(
+                    "{:>7} {:>7} {defuzz:?}: max error {err:.3e}, 99th percentile {p99:.3e}",
+                    stringify!($imp),
+                    stringify!($agg)
+                );
+                match defuzz {
+                    Defuzz::ExactCentroid | Defuzz::Centroid { .. } | Defuzz::Bisector { .. } => {
+                        assert!(err <= TOLERANCE_OF_RANGE * 10.0, "{defuzz:?}: {err}");
+                    }
+                    // The maximum-based methods are discontinuous in μ: where two samples tie
+                    // for the maximum in one type and not in the other (flat tops of clipped or
+                    // summed sets), the result jumps between them. Require agreement on 99 %
+                    // of the grid and no jump beyond a fifth of the range.
+                    _ => {
+                        assert!(p99 <= TOLERANCE_OF_RANGE * 10.0, "{defuzz:?}: p99 {p99}");
+                        assert!(err <= 2.0, "{defuzz:?}: {err}");
+                    }
+                }
+            }
+        }};
+    }
+    check!(Min, Max, Min, Max);
+    check!(Min, Sum, Min, Sum);
+    check!(Min, ProbOr, Min, ProbOr);
+    check!(Product, Max, Product, Max);
+    check!(Product, Sum, Product, Sum);
+    check!(Product, ProbOr, Product, ProbOr);
+}
+
+/// An output range far beyond what Q16 moments could hold unscaled ([0, 20000]): the exact
+/// centroid works in a rescaled coordinate, so it stays accurate.
+#[test]
+fn wide_output_range() {
+    type E<T, M> = Mamdani<T, 1, 1, 2, 2, Min, Max, Min, Max, M>;
+    let f = E::<f64, NoMath>::try_new(
+        [Variable::new(
+            "x",
+            0.0,
+            1.0,
+            [
+                Term::new("lo", Mf::left_shoulder(0.0, 1.0)),
+                Term::new("hi", Mf::right_shoulder(0.0, 1.0)),
+            ],
+        )],
+        [Variable::new(
+            "y",
+            0.0,
+            20000.0,
+            [
+                Term::new("small", Mf::triangle(0.0, 0.0, 12000.0)),
+                Term::new("large", Mf::trapezoid(8000.0, 15000.0, 20000.0, 20000.0)),
+            ],
+        )],
+        [
+            Rule::new([Literal::Is(0)], [Literal::Is(0)]),
+            Rule::new([Literal::Is(1)], [Literal::Is(1)]),
+        ],
+        Ops::MIN_MAX,
+        Options::exact(),
+    )
+    .unwrap();
+    let q = E::<Q16, NoMath>::quantize(&f);
+    let mut worst: f64 = 0.0;
+    for i in 0..=1000 {
+        let x = Q16::from_f64(f64::from(i) / 1000.0);
+        let err = (q.eval(&[x])[0].to_f64() - f.eval(&[x.to_f64()])[0]).abs();
+        worst = worst.max(err);
+    }
+    println!("output range [0, 20000]: max error {worst:.3e} ({:.1e} of the range)", worst / 2e4);
+    assert!(worst <= TOLERANCE_OF_RANGE * 20000.0, "{worst}");
+}
+
+/// Zero- and first-order Sugeno, weighted average and weighted sum.
+#[test]
+fn sugeno_weighted_average() {
+    type S<T> = Sugeno<f64, 2, 1, 3, 9, Product, ProbOr, T>;
+    let paper: PaperController<f64> = PAPER;
+    let consequents = |first_order: bool| {
+        let c = |z: f64, k: f64| {
+            if first_order {
+                Crisp::Linear {
+                    coeffs: [k, 0.1],
+                    offset: z,
+                }
+            } else {
+                Crisp::Constant(z)
+            }
+        };
+        SugenoOutput::new(
+            "speed",
+            0.0,
+            10.0,
+            [
+                SugenoTerm::new("S", c(0.0, 0.5)),
+                SugenoTerm::new("M", c(5.0, -0.3)),
+                SugenoTerm::new("F", c(8.7, 0.2)),
+            ],
+        )
+    };
+    for first_order in [false, true] {
+        for method in [
+            fuzzy_core::SugenoMethod::WeightedAverage,
+            fuzzy_core::SugenoMethod::WeightedSum,
+        ] {
+            let rules: [Rule<f64, 2, 1>; 9] = core::array::from_fn(|r| {
+                let rule = paper.rules()[r];
+                Rule::new(*rule.antecedent(), [rule.consequent()[0]])
+            });
+            let f = S::<fuzzy_core::DefaultMath>::try_new(
+                paper.inputs().try_into().unwrap(),
+                [consequents(first_order)],
+                rules,
+                (Product, ProbOr),
+                SugenoOptions::matlab().with_method(method),
+            )
+            .unwrap();
+            let q = Sugeno::<Q16, 2, 1, 3, 9, Product, ProbOr, NoMath>::try_quantize(&f).unwrap();
+            let mut worst: f64 = 0.0;
+            for i in 0..=100 {
+                for j in 0..=100 {
+                    let a = Q16::from_f64(-3.5 + 7.0 * f64::from(i) / 100.0);
+                    let d = Q16::from_f64(-1.0 + 35.0 * f64::from(j) / 100.0);
+                    let yq = q.eval(&[a, d])[0].to_f64();
+                    let yf = f.eval(&[a.to_f64(), d.to_f64()])[0];
+                    worst = worst.max((yq - yf).abs());
+                }
+            }
+            println!("Sugeno first order {first_order} {method:?}: max error {worst:.3e}");
+            assert!(worst <= 1e-2, "{worst}");
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(50_000))]
+
+    /// Any bit patterns of both inputs (−32768 ..= 32768 − 2⁻¹⁶): no panic, outputs inside the
+    /// output range, never `NonFinite`, and the same status and (within 1e-3 of the range) the
+    /// same outputs as the `f64` controller on the same values. A distance below 0 fires no
+    /// rule in either type (output `NoFire::Value(0)`); the comparison leaves out inputs within
+    /// 2⁻¹⁵ of the shoulder sets' jumps (angle ±π, distance 0), where rounding the jump's
+    /// vertex to Q16 decides whether a rule fires at all.
+    #[test]
+    fn any_q16_inputs(a in any::<i32>(), d in any::<i32>()) {
+        let x = [Q16::from_bits(a), Q16::from_bits(d)];
+        let near_jump = {
+            let (a, d) = (x[0].to_f64(), x[1].to_f64());
+            (a.abs() - core::f64::consts::PI).abs() < 1.0 / 32768.0 || d.abs() < 1.0 / 32768.0
+        };
+        for e in [&PAPER_Q16, &PAPER_Q16_SAMPLED] {
+            let out = e.infer(&x);
+            for (v, var) in out.outputs.iter().zip(e.outputs()) {
+                let (lo, hi) = var.range();
+                prop_assert!(*v >= lo && *v <= hi, "{x:?} -> {v}");
+            }
+            prop_assert!(!out.status.contains(&Status::NonFinite), "{x:?}");
+            if core::ptr::eq(e, &PAPER_Q16) && !near_jump {
+                let f = PAPER.infer(&[x[0].to_f64(), x[1].to_f64()]);
+                prop_assert_eq!(out.status, f.status, "{:?}", x);
+                for (q, f) in out.outputs.iter().zip(f.outputs) {
+                    prop_assert!((q.to_f64() - f).abs() <= 1.25e-2, "{x:?}: {q} vs {f}");
+                }
+            }
+        }
+    }
+
+    /// Inputs near the shoulder jumps: outputs stay in range and finite (the one place where
+    /// Q16 and f64 may disagree by a rule, see [`any_q16_inputs`]).
+    #[test]
+    fn q16_inputs_near_jumps(da in -4i32..=4, dd in -4i32..=4, d in any::<u16>(), a in any::<u16>()) {
+        let pi = Q16::PI.to_bits();
+        for x in [
+            [Q16::from_bits(pi + da), Q16::from_bits(i32::from(d))],
+            [Q16::from_bits(-pi + da), Q16::from_bits(i32::from(d))],
+            [Q16::from_bits(i32::from(a as i16)), Q16::from_bits(dd)],
+        ] {
+            let out = PAPER_Q16.infer(&x);
+            for (v, var) in out.outputs.iter().zip(PAPER_Q16.outputs()) {
+                let (lo, hi) = var.range();
+                prop_assert!(*v >= lo && *v <= hi, "{x:?} -> {v}");
+            }
+            prop_assert!(!out.status.contains(&Status::NonFinite), "{x:?}");
+        }
+    }
+
+    /// Arithmetic on any operands: saturating, rounded to nearest, never panicking.
+    #[test]
+    fn q16_arithmetic_matches_i128(a in any::<i32>(), b in any::<i32>()) {
+        let (x, y) = (Q16::from_bits(a), Q16::from_bits(b));
+        let sat = |v: i128| v.clamp(i128::from(i32::MIN), i128::from(i32::MAX)) as i32;
+        let (a, b) = (i128::from(a), i128::from(b));
+        prop_assert_eq!((x + y).to_bits(), sat(a + b));
+        prop_assert_eq!((x - y).to_bits(), sat(a - b));
+        prop_assert_eq!((-x).to_bits(), sat(-a));
+        let round_div = |n: i128, d: i128| {
+            // Nearest, ties away from zero.
+            let q = (2 * n.abs() + d.abs()) / (2 * d.abs());
+            if (n < 0) != (d < 0) { -q } else { q }
+        };
+        prop_assert_eq!((x * y).to_bits(), sat(round_div(a * b, 1 << 16)));
+        let want = if b == 0 { sat(a.signum() * i128::from(i32::MAX) + i128::from(a < 0) * -1) } else { sat(round_div(a << 16, b)) };
+        prop_assert_eq!((x / y).to_bits(), want);
+    }
+}
