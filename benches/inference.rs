@@ -1,6 +1,6 @@
 //! Per-step inference time of the paper's controller (both outputs): exact and 101-point
-//! centroid, f32 and f64; fuzzification alone; a Sugeno controller; and the cost against the
-//! number of terms and rules. Run: `cargo bench --bench inference`.
+//! centroid, f32, f64 and Q16.16 fixed point; fuzzification alone; a Sugeno controller; and the
+//! cost against the number of terms and rules. Run: `cargo bench --bench inference`.
 #![allow(
     missing_docs,
     reason = "criterion's macros generate undocumented items"
@@ -9,11 +9,13 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use fuzzy_core::Q16;
 use fuzzy_core::{
     Crisp, DefaultMath, Defuzz, Mamdani, Max, Mf, Min, Ops, Options, Real, Sugeno, SugenoOptions,
     SugenoOutput, SugenoTerm, Term, Variable, grid,
 };
 use fuzzydrive::controllers::{PAPER, PAPER_F32};
+use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
 
 /// 1024 fixed inputs spread over the input space (a deterministic low-discrepancy sequence),
 /// so that branch prediction sees the mix of rule patterns a real run sees.
@@ -65,6 +67,8 @@ fn paper(c: &mut Criterion) {
         PAPER_F32.with_options(sampled32(Defuzz::MATLAB)).unwrap(),
         f32
     );
+    bench!("exact_q16", PAPER_Q16, Q16);
+    bench!("centroid101_q16", PAPER_Q16_SAMPLED, Q16);
     g.finish();
 }
 
@@ -77,7 +81,10 @@ fn fuzzification(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & 1023;
             let x = black_box(&xs[i]);
-            black_box((angle.fuzzify::<DefaultMath>(x[0]), distance.fuzzify::<DefaultMath>(x[1])))
+            black_box((
+                angle.fuzzify::<DefaultMath>(x[0]),
+                distance.fuzzify::<DefaultMath>(x[1]),
+            ))
         })
     });
 }
@@ -129,7 +136,12 @@ fn sizes(c: &mut Criterion) {
                 Mf::triangle(p - step, p, p + step)
             };
             let var = |name, lo, hi| {
-                Variable::<f64, N>::new(name, lo, hi, core::array::from_fn(|k| Term::new("t", tri(lo, hi, k))))
+                Variable::<f64, N>::new(
+                    name,
+                    lo,
+                    hi,
+                    core::array::from_fn(|k| Term::new("t", tri(lo, hi, k))),
+                )
             };
             let mut table = [[[0u8; N]; N]; 1];
             for (r, row) in table[0].iter_mut().enumerate() {
@@ -137,7 +149,13 @@ fn sizes(c: &mut Criterion) {
                     *cell = ((r + col) / 2) as u8;
                 }
             }
-            let rules = grid::<f64, 2, 1, N, N, $nr>(0, core::array::from_fn(|k| k as u8), 1, core::array::from_fn(|k| k as u8), table);
+            let rules = grid::<f64, 2, 1, N, N, $nr>(
+                0,
+                core::array::from_fn(|k| k as u8),
+                1,
+                core::array::from_fn(|k| k as u8),
+                table,
+            );
             let engine = Mamdani::<f64, 2, 1, N, $nr>::try_new(
                 [var("x", -1.0, 1.0), var("y", 0.0, 30.0)],
                 [var("z", 0.0, 10.0)],
@@ -146,7 +164,10 @@ fn sizes(c: &mut Criterion) {
                 Options::exact(),
             )
             .unwrap();
-            let xs: Vec<[f64; 2]> = inputs::<f64>().iter().map(|x| [x[0] / std::f64::consts::PI, x[1]]).collect();
+            let xs: Vec<[f64; 2]> = inputs::<f64>()
+                .iter()
+                .map(|x| [x[0] / std::f64::consts::PI, x[1]])
+                .collect();
             let mut i = 0;
             g.bench_function(concat!("exact_", $n, "_terms_", $nr, "_rules"), |b| {
                 b.iter(|| {

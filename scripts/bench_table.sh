@@ -14,6 +14,8 @@ rows = [
     ("paper_controller/exact_f32", "paper controller, exact centroid, f32"),
     ("paper_controller/centroid101_f64", "paper controller, 101-point centroid (MATLAB), f64"),
     ("paper_controller/centroid101_f32", "paper controller, 101-point centroid (MATLAB), f32"),
+    ("paper_controller/exact_q16", "paper controller, exact centroid, Q16.16 fixed point"),
+    ("paper_controller/centroid101_q16", "paper controller, 101-point centroid, Q16.16 fixed point"),
     ("fuzzification_f64", "fuzzification of both inputs alone, f64"),
     ("sugeno_f64", "zero-order Sugeno with the paper's rules, f64"),
     ("size/exact_3_terms_9_rules", "exact centroid, 3 terms per input, 9 rules"),

@@ -8,12 +8,13 @@
 //!
 //! # Accuracy
 //!
-//! Against [`PAPER`] in `f64`, over a 401 × 401 grid of the input ranges (and beyond them), the
-//! wheel speeds of [`PAPER_Q16`] differ by at most **3.0·10⁻⁴ rad/s**, 2.4·10⁻⁵ of the
-//! 12.5 rad/s output range, with the exact centroid, and by at most the same with the
-//! 101-point centroid of [`PAPER_Q16_SAMPLED`] against its `f64` twin (test
-//! `tests/fixed_point.rs`, which asserts 1·10⁻³ of the range). Inputs are rounded to 2⁻¹⁶
-//! (1.5·10⁻⁵ rad, 1.5·10⁻⁵ m) first.
+//! Against [`PAPER`] in `f64`, over a 402 × 402 grid of the input ranges (and 10 % beyond
+//! them), the wheel speeds of [`PAPER_Q16`] differ by at most **1.8·10⁻³ rad/s**, 1.4·10⁻⁴ of
+//! the 12.5 rad/s output range, with the exact centroid, and by at most 1.7·10⁻³ rad/s with
+//! the 101-point centroid of [`PAPER_Q16_SAMPLED`] against its `f64` twin (test
+//! `tests/fixed_point.rs`, which asserts 1·10⁻³ of the range). The largest differences are
+//! where the narrow angle-Zero set (±0.2 rad) makes the output steep, so that rounding its
+//! vertices to 2⁻¹⁶ shows. Inputs are rounded to 2⁻¹⁶ (1.5·10⁻⁵ rad, 1.5·10⁻⁵ m) first.
 //!
 //! # In the closed loop
 //!
@@ -59,6 +60,28 @@ macro_rules! go_to_goal_q16 {
             fn command(
                 &mut self,
                 errors: &GoalErrors<$f>,
+                pose: &Pose<$f>,
+                goal_x_m: $f,
+                goal_y_m: $f,
+            ) -> WheelSpeeds<$f> {
+                Fuzzy::new(&self.engine).command(errors, pose, goal_x_m, goal_y_m)
+            }
+        }
+
+        /// By reference: a `static` engine in flash, without a copy. Goal errors rounded to
+        /// [`Q16`], wheel speeds back in floating point.
+        impl<const NT: usize, const NR: usize, A, O, I, G, M> GoToGoal<$f>
+            for Fuzzy<&Mamdani<Q16, 2, 2, NT, NR, A, O, I, G, M>>
+        where
+            A: TNorm<Q16>,
+            O: SNorm<Q16>,
+            I: Implication<Q16>,
+            G: Aggregation<Q16>,
+            M: Math<Q16>,
+        {
+            fn command(
+                &mut self,
+                errors: &GoalErrors<$f>,
                 _: &Pose<$f>,
                 _: $f,
                 _: $f,
@@ -82,6 +105,9 @@ mod tests {
     #[test]
     fn speeds_go_to_zero_at_the_goal() {
         let [r, l] = PAPER_Q16.eval(&[Q16::ZERO, Q16::ZERO]);
-        assert!(r.to_f64().abs() < 1e-4 && l.to_f64().abs() < 1e-4, "{r} {l}");
+        assert!(
+            r.to_f64().abs() < 1e-4 && l.to_f64().abs() < 1e-4,
+            "{r} {l}"
+        );
     }
 }

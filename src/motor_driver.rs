@@ -94,7 +94,8 @@ impl MotorCommand {
     /// The command for wheel speed `speed_radps` when `full_scale_radps` (> 0) gives duty
     /// `max_duty`: duty rounded to nearest, capped at `max_duty`; NaN gives 0 (forward).
     pub fn for_speed<T: Float>(speed_radps: T, full_scale_radps: T, max_duty: u16) -> Self {
-        let forward = !(speed_radps < T::ZERO);
+        // NaN is not less than 0: forward (and duty 0 below).
+        let forward = speed_radps.partial_cmp(&T::ZERO) != Some(core::cmp::Ordering::Less);
         let magnitude = speed_radps.abs() / full_scale_radps;
         // NaN fails the comparison: stop.
         let fraction = if magnitude >= T::ZERO {
@@ -224,8 +225,14 @@ pub struct Drive<T, PR, DR, PL, DL> {
 
 /// The error of [`Drive::apply`] for these parts.
 pub type ApplyError<PR, DR, PL, DL> = DriveError<
-    MotorError<<PR as embedded_hal::pwm::ErrorType>::Error, <DR as embedded_hal::digital::ErrorType>::Error>,
-    MotorError<<PL as embedded_hal::pwm::ErrorType>::Error, <DL as embedded_hal::digital::ErrorType>::Error>,
+    MotorError<
+        <PR as embedded_hal::pwm::ErrorType>::Error,
+        <DR as embedded_hal::digital::ErrorType>::Error,
+    >,
+    MotorError<
+        <PL as embedded_hal::pwm::ErrorType>::Error,
+        <DL as embedded_hal::digital::ErrorType>::Error,
+    >,
 >;
 
 impl<T, PR, DR, PL, DL> Drive<T, PR, DR, PL, DL>
@@ -299,14 +306,41 @@ mod tests {
     #[test]
     fn duty_rounds_caps_and_stops_on_nan() {
         let c = |w: f32| MotorCommand::for_speed(w, 10.0, 1000);
-        assert_eq!(c(5.0), MotorCommand { duty: 500, forward: true });
-        assert_eq!(c(-5.0), MotorCommand { duty: 500, forward: false });
+        assert_eq!(
+            c(5.0),
+            MotorCommand {
+                duty: 500,
+                forward: true
+            }
+        );
+        assert_eq!(
+            c(-5.0),
+            MotorCommand {
+                duty: 500,
+                forward: false
+            }
+        );
         assert_eq!(c(0.00049).duty, 0);
         assert_eq!(c(0.0051).duty, 1);
         assert_eq!(c(25.0).duty, 1000);
-        assert_eq!(c(f32::NEG_INFINITY), MotorCommand { duty: 1000, forward: false });
-        assert_eq!(c(f32::NAN), MotorCommand { duty: 0, forward: true });
+        assert_eq!(
+            c(f32::NEG_INFINITY),
+            MotorCommand {
+                duty: 1000,
+                forward: false
+            }
+        );
+        assert_eq!(
+            c(f32::NAN),
+            MotorCommand {
+                duty: 0,
+                forward: true
+            }
+        );
         assert_eq!(MotorCommand::for_speed(9.99, 10.0, u16::MAX).duty, 65469);
-        assert_eq!(MotorCommand::for_speed(1e9_f64, 10.0, u16::MAX).duty, u16::MAX);
+        assert_eq!(
+            MotorCommand::for_speed(1e9_f64, 10.0, u16::MAX).duty,
+            u16::MAX
+        );
     }
 }

@@ -4,7 +4,7 @@
 //! Run with `--nocapture` to see the measured errors.
 
 use fuzzy_core::{
-    Crisp, Defuzz, Literal, Mamdani, Max, Min, Mf, NoMath, Ops, Options, ProbOr, Product, Q16,
+    Crisp, Defuzz, Literal, Mamdani, Max, Mf, Min, NoMath, Ops, Options, ProbOr, Product, Q16,
     Rule, Status, Sugeno, SugenoOptions, SugenoOutput, SugenoTerm, Sum, Term, Variable,
 };
 use fuzzydrive::controllers::{PAPER, PaperController, SEED};
@@ -225,7 +225,10 @@ fn wide_output_range() {
         let err = (q.eval(&[x])[0].to_f64() - f.eval(&[x.to_f64()])[0]).abs();
         worst = worst.max(err);
     }
-    println!("output range [0, 20000]: max error {worst:.3e} ({:.1e} of the range)", worst / 2e4);
+    println!(
+        "output range [0, 20000]: max error {worst:.3e} ({:.1e} of the range)",
+        worst / 2e4
+    );
     assert!(worst <= TOLERANCE_OF_RANGE * 20000.0, "{worst}");
 }
 
@@ -357,7 +360,13 @@ proptest! {
             if (n < 0) != (d < 0) { -q } else { q }
         };
         prop_assert_eq!((x * y).to_bits(), sat(round_div(a * b, 1 << 16)));
-        let want = if b == 0 { sat(a.signum() * i128::from(i32::MAX) + i128::from(a < 0) * -1) } else { sat(round_div(a << 16, b)) };
+        // x ÷ 0: MAX for x > 0, MIN for x < 0, 0 for 0.
+        let want = match (b, a.signum()) {
+            (0, 1) => i32::MAX,
+            (0, -1) => i32::MIN,
+            (0, _) => 0,
+            _ => sat(round_div(a << 16, b)),
+        };
         prop_assert_eq!((x / y).to_bits(), want);
     }
 }

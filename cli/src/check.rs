@@ -99,7 +99,7 @@ pub fn gaps(model: &Model, grid: usize) -> Vec<Vec<Gap>> {
                 }
                 regions.push(Gap { bounds, points });
             }
-            regions.sort_by(|a, b| b.points.cmp(&a.points));
+            regions.sort_by_key(|r| std::cmp::Reverse(r.points));
             regions
         })
         .collect()

@@ -14,8 +14,10 @@ pub fn run(model: &Model, input: impl BufRead, mut output: impl Write) -> Result
     let n_in = model.inputs().len();
     let n_out = model.n_outputs();
     for (i, line) in input.lines().enumerate() {
-        let line = line.map_err(|e| Error::new(format!("cannot read stdin: {e}")))?;
-        let x = parse_row(&line, n_in).map_err(|e| Error::new(format!("input line {}: {e}", i + 1)))?;
+        let line =
+            line.map_err(|e| Error::new(format!("input line {}: cannot read stdin: {e}", i + 1)))?;
+        let x =
+            parse_row(&line, n_in).map_err(|e| Error::new(format!("input line {}: {e}", i + 1)))?;
         let Some(x) = x else { continue };
         let y = model.eval(&x);
         let mut text = String::new();
@@ -36,17 +38,24 @@ pub fn run(model: &Model, input: impl BufRead, mut output: impl Write) -> Result
 /// # Errors
 /// A value that is not a number, or not exactly `n` values.
 pub fn parse_row(line: &str, n: usize) -> Result<Option<[f64; MAX_INPUTS]>, String> {
-    let tokens: Vec<&str> =
-        line.split(|c: char| c.is_whitespace() || c == ',').filter(|t| !t.is_empty()).collect();
+    let tokens: Vec<&str> = line
+        .split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|t| !t.is_empty())
+        .collect();
     if tokens.is_empty() {
         return Ok(None);
     }
     if tokens.len() != n {
-        return Err(format!("expected {n} input value(s), found {}", tokens.len()));
+        return Err(format!(
+            "expected {n} input value(s), found {}",
+            tokens.len()
+        ));
     }
     let mut x = [0.0; MAX_INPUTS];
     for (slot, tok) in x.iter_mut().zip(&tokens) {
-        *slot = tok.parse::<f64>().map_err(|_| format!("'{tok}' is not a number"))?;
+        *slot = tok
+            .parse::<f64>()
+            .map_err(|_| format!("'{tok}' is not a number"))?;
     }
     Ok(Some(x))
 }

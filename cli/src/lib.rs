@@ -5,6 +5,7 @@
 //! Each subcommand is a module with a `run`/`generate` function that the binary calls, so
 //! the same code is tested without starting a process.
 
+pub mod bench;
 pub mod check;
 pub mod codegen;
 pub mod eval;

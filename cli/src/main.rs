@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 use fuzzydrive_cli::model::{self, MAX_INPUTS};
-use fuzzydrive_cli::{DefuzzChoice, Error, check, codegen, eval, surface};
+use fuzzydrive_cli::{DefuzzChoice, Error, bench, check, codegen, eval, surface};
 
 /// Evaluate, plot, check and compile MATLAB Fuzzy Logic Toolbox `.fis` files.
 ///
@@ -85,6 +85,29 @@ enum Command {
         #[arg(long)]
         strict: bool,
     },
+    /// Time inference of MODEL over a fixed pseudo-random set of inputs in its ranges (the
+    /// same on every run and machine) and print nanoseconds per inference.
+    Bench {
+        /// The `.fis` file.
+        model: PathBuf,
+        /// Inferences per timed round.
+        #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+        iterations: u64,
+        /// Timed rounds (after one warm-up round); the median is reported.
+        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u64).range(1..=1000))]
+        rounds: u64,
+        /// Distinct input vectors, cycled through.
+        #[arg(long, default_value_t = 1024, value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
+        inputs: u64,
+        /// Run the engine in `f32` (default `f64`).
+        #[arg(long)]
+        f32: bool,
+        /// Print one JSON object instead of a sentence.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        defuzz: DefuzzArgs,
+    },
 }
 
 /// The Mamdani defuzzifier (MATLAB's 101-point method by default).
@@ -135,16 +158,37 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                 eprintln!(
                     "fuzzydrive: reading rows of {} value(s) from stdin ({}); end with Ctrl-D",
                     m.inputs().len(),
-                    m.inputs().iter().map(|v| v.name().as_str()).collect::<Vec<_>>().join(" ")
+                    m.inputs()
+                        .iter()
+                        .map(|v| v.name().as_str())
+                        .collect::<Vec<_>>()
+                        .join(" ")
                 );
             }
             let stdout = io::stdout();
-            ok_if_closed(eval::run(&m, io::stdin().lock(), BufWriter::new(stdout.lock())))?;
+            ok_if_closed(eval::run(
+                &m,
+                io::stdin().lock(),
+                BufWriter::new(stdout.lock()),
+            ))?;
         }
-        Command::Surface { model, x, y, output, grid, at, csv, plot, defuzz } => {
+        Command::Surface {
+            model,
+            x,
+            y,
+            output,
+            grid,
+            at,
+            csv,
+            plot,
+            defuzz,
+        } => {
             let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
             if m.inputs().len() < 2 {
-                return Err(Error::new(format!("a surface needs two inputs; '{}' has one", m.name)));
+                return Err(Error::new(format!(
+                    "a surface needs two inputs; '{}' has one",
+                    m.name
+                )));
             }
             let (xi, yi) = (model::input_index(&m, &x)?, model::input_index(&m, &y)?);
             let oi = model::output_index(&m, &output)?;
@@ -157,6 +201,12 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                     return Err(Error::new(format!("--at '{spec}': expected INPUT=VALUE")));
                 };
                 let i = model::input_index(&m, name.trim())?;
+                if i == xi || i == yi {
+                    return Err(Error::new(format!(
+                        "--at '{spec}': '{}' is an axis of the surface (--x/--y), not a fixed input",
+                        name.trim()
+                    )));
+                }
                 fixed[i] = value
                     .trim()
                     .parse()
@@ -164,7 +214,10 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             }
             let s = surface::compute(&m, xi, yi, oi, usize::from(grid), &fixed)?;
             if let Some(path) = &plot {
-                let title = format!("{}: {} over {} and {}", m.name, s.names[2], s.names[0], s.names[1]);
+                let title = format!(
+                    "{}: {} over {} and {}",
+                    m.name, s.names[2], s.names[0], s.names[1]
+                );
                 surface::plot_svg(&s, &title, path)?;
             }
             match csv.as_deref() {
@@ -179,8 +232,18 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                 }
             }
         }
-        Command::Codegen { model, name, f32, defuzz } => {
-            let source = format!("`{}`", model.file_name().map_or(model.display().to_string(), |n| n.to_string_lossy().into()));
+        Command::Codegen {
+            model,
+            name,
+            f32,
+            defuzz,
+        } => {
+            let source = format!(
+                "`{}`",
+                model
+                    .file_name()
+                    .map_or(model.display().to_string(), |n| n.to_string_lossy().into())
+            );
             let text = if f32 {
                 let m = model::with_defuzz(model::load::<f32>(&model)?, defuzz.choice())?;
                 let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
@@ -197,7 +260,11 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                 }
             }
         }
-        Command::Check { model, grid, strict } => {
+        Command::Check {
+            model,
+            grid,
+            strict,
+        } => {
             let m = model::load::<f64>(&model)?;
             let mut out = io::stdout().lock();
             let mut warnings = 0;
@@ -206,6 +273,77 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                 return Err(Error::new(format!("{warnings} warning(s) (--strict)")));
             }
         }
+        Command::Bench {
+            model,
+            iterations,
+            rounds,
+            inputs,
+            f32,
+            json,
+            defuzz,
+        } => {
+            let (n_inputs, rounds) = (inputs as usize, rounds as usize);
+            let ((sentence, summary), report) = if f32 {
+                let m = model::with_defuzz(model::load::<f32>(&model)?, defuzz.choice())?;
+                (
+                    bench_summary(&m, "f32"),
+                    bench::run(&m, n_inputs, iterations, rounds),
+                )
+            } else {
+                let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
+                (
+                    bench_summary(&m, "f64"),
+                    bench::run(&m, n_inputs, iterations, rounds),
+                )
+            };
+            let (median, min, max) = (
+                report.median_ns(),
+                report.rounds_ns[0],
+                report.rounds_ns[report.rounds_ns.len() - 1],
+            );
+            let file = model.display().to_string();
+            if json {
+                println!(
+                    "{{\"model\":{file:?},{summary},\"inputs\":{},\"iterations\":{},\"rounds\":{},\"ns_per_inference\":{median:.2},\"min_ns\":{min:.2},\"max_ns\":{max:.2}}}",
+                    report.inputs,
+                    report.iterations,
+                    report.rounds_ns.len()
+                );
+            } else {
+                println!(
+                    "{file}: {median:.1} ns per inference (median of {} rounds of {} over {} fixed inputs; min {min:.1}, max {max:.1})",
+                    report.rounds_ns.len(),
+                    report.iterations,
+                    report.inputs
+                );
+                println!("  ({sentence})");
+            }
+        }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The model's kind, number type, defuzzifier and size, as a sentence and as JSON members.
+fn bench_summary<T: fuzzy_core::fis::FisReal>(
+    m: &model::Model<T>,
+    number: &str,
+) -> (String, String) {
+    let defuzz = match &m.engine {
+        fuzzy_core::fis::FisEngine::Mamdani(e) => {
+            let d = e.options().defuzz;
+            match d.points() {
+                Some(n) => format!("{} with {n} points", model::defuzz_name(d)),
+                None => model::defuzz_name(d).to_owned(),
+            }
+        }
+        fuzzy_core::fis::FisEngine::Sugeno(_) => "Sugeno weighted output".to_owned(),
+    };
+    let kind = if m.is_mamdani() { "mamdani" } else { "sugeno" };
+    let (ni, no, nr) = (m.inputs().len(), m.n_outputs(), m.n_rules());
+    (
+        format!("{kind}, {ni} input(s), {no} output(s), {nr} rule(s), {number}, {defuzz}"),
+        format!(
+            "\"type\":\"{kind}\",\"number\":\"{number}\",\"defuzz\":\"{defuzz}\",\"n_inputs\":{ni},\"n_outputs\":{no},\"n_rules\":{nr}"
+        ),
+    )
 }

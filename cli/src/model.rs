@@ -28,7 +28,10 @@ pub struct Error {
 impl Error {
     /// A failure described by `message`.
     pub fn new(message: impl Into<String>) -> Self {
-        Self { message: message.into(), io: None }
+        Self {
+            message: message.into(),
+            io: None,
+        }
     }
 
     /// Whether this is a write to a closed pipe (`fuzzydrive eval … | head`), which is not
@@ -48,7 +51,10 @@ impl std::error::Error for Error {}
 
 impl From<std::io::Error> for Error {
     fn from(e: std::io::Error) -> Self {
-        Self { message: e.to_string(), io: Some(e.kind()) }
+        Self {
+            message: e.to_string(),
+            io: Some(e.kind()),
+        }
     }
 }
 
@@ -73,8 +79,19 @@ pub fn load<T: FisReal>(path: &Path) -> Result<Box<Model<T>>, Error>
 where
     DefaultMath: Math<T>,
 {
-    let text = std::fs::read_to_string(path)
+    let bytes = std::fs::read(path)
         .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        // Name the line: a file saved in a legacy encoding (names with `ä` in Latin-1) fails here.
+        let bytes = e.as_bytes();
+        let at = e.utf8_error().valid_up_to();
+        let line = bytes[..at].iter().filter(|&&b| b == b'\n').count() + 1;
+        Error::new(format!(
+            "{}:{line}: not UTF-8 text (byte 0x{:02X}); save the file as UTF-8",
+            path.display(),
+            bytes.get(at).copied().unwrap_or(0)
+        ))
+    })?;
     parse_text(&text, &path.display().to_string())
 }
 
@@ -108,7 +125,10 @@ where
 /// `--points`/`--exact` on a Sugeno model, `--exact` on a method other than `centroid`, or a
 /// defuzzifier the model's shapes do not allow (the exact centroid needs piecewise-linear
 /// output shapes).
-pub fn with_defuzz<T: FisReal>(model: Box<Model<T>>, choice: DefuzzChoice) -> Result<Box<Model<T>>, Error>
+pub fn with_defuzz<T: FisReal>(
+    model: Box<Model<T>>,
+    choice: DefuzzChoice,
+) -> Result<Box<Model<T>>, Error>
 where
     DefaultMath: Math<T>,
 {
@@ -165,7 +185,8 @@ pub fn defuzz_name(d: Defuzz) -> &'static str {
 /// No such input.
 pub fn input_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Error> {
     let names: Vec<&str> = model.inputs().iter().map(|v| v.name().as_str()).collect();
-    find(&names, spec).ok_or_else(|| Error::new(format!("no input '{spec}' (inputs: {})", names.join(", "))))
+    find(&names, spec)
+        .ok_or_else(|| Error::new(format!("no input '{spec}' (inputs: {})", names.join(", "))))
 }
 
 /// The index of the output named `spec`, or given by its 1-based number.
@@ -173,9 +194,16 @@ pub fn input_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Er
 /// # Errors
 /// No such output.
 pub fn output_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Error> {
-    let names: Vec<&str> =
-        (0..model.n_outputs()).filter_map(|o| model.output(o)).map(|(n, _)| n.as_str()).collect();
-    find(&names, spec).ok_or_else(|| Error::new(format!("no output '{spec}' (outputs: {})", names.join(", "))))
+    let names: Vec<&str> = (0..model.n_outputs())
+        .filter_map(|o| model.output(o))
+        .map(|(n, _)| n.as_str())
+        .collect();
+    find(&names, spec).ok_or_else(|| {
+        Error::new(format!(
+            "no output '{spec}' (outputs: {})",
+            names.join(", ")
+        ))
+    })
 }
 
 fn find(names: &[&str], spec: &str) -> Option<usize> {
@@ -183,5 +211,10 @@ fn find(names: &[&str], spec: &str) -> Option<usize> {
         .iter()
         .position(|n| *n == spec)
         .or_else(|| names.iter().position(|n| n.eq_ignore_ascii_case(spec)))
-        .or_else(|| spec.parse::<usize>().ok().filter(|&k| k >= 1 && k <= names.len()).map(|k| k - 1))
+        .or_else(|| {
+            spec.parse::<usize>()
+                .ok()
+                .filter(|&k| k >= 1 && k <= names.len())
+                .map(|k| k - 1)
+        })
 }

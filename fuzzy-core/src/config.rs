@@ -84,11 +84,15 @@ const fn check_mf(mf: &Mf<f64>, math: bool) -> Result<(), ErrorKind> {
     Ok(())
 }
 
-const fn check_range(lo: f64, hi: f64) -> Result<(), ErrorKind> {
+/// `max` is the number type's largest value (as `f64`): the width `hi − lo` must not exceed
+/// it, or sample positions and moments would overflow.
+const fn check_range(lo: f64, hi: f64, max: f64) -> Result<(), ErrorKind> {
     if !finite(lo) || !finite(hi) {
         Err(ErrorKind::NonFinite)
     } else if lo >= hi {
         Err(ErrorKind::EmptyRange)
+    } else if hi - lo > max {
+        Err(ErrorKind::RangeTooWide)
     } else {
         Ok(())
     }
@@ -104,11 +108,13 @@ const fn check_count(n: usize, capacity: usize) -> Result<(), ErrorKind> {
 
 /// A Sugeno output's range only gives the no-fire value (its midpoint; outputs are not clipped),
 /// so `lo == hi` is allowed there: MATLAB evaluates such files (its `juggler` demo has `[0 0]`).
-const fn check_sugeno_range(lo: f64, hi: f64) -> Result<(), ErrorKind> {
+const fn check_sugeno_range(lo: f64, hi: f64, max: f64) -> Result<(), ErrorKind> {
     if !finite(lo) || !finite(hi) {
         Err(ErrorKind::NonFinite)
     } else if lo > hi {
         Err(ErrorKind::EmptyRange)
+    } else if hi - lo > max {
+        Err(ErrorKind::RangeTooWide)
     } else {
         Ok(())
     }
@@ -200,9 +206,9 @@ const fn at_output(
 }
 
 /// The constructors and checks of every engine for one number type; `$key` converts a value
-/// of it to `f64` in a `const fn`.
+/// of it to `f64` in a `const fn`; `$max` is its largest finite value as `f64`.
 macro_rules! impl_config {
-    ($t:ty, $key:path) => {
+    ($t:ty, $key:path, $max:expr) => {
         impl Mf<$t> {
             const fn key(&self) -> Mf<f64> {
                 match *self {
@@ -294,7 +300,7 @@ macro_rules! impl_config {
                 exact: bool,
                 may_be_empty: bool,
             ) -> Result<(), (Option<usize>, ErrorKind)> {
-                if let Err(k) = check_range($key(self.lo), $key(self.hi)) {
+                if let Err(k) = check_range($key(self.lo), $key(self.hi), $max) {
                     return Err((None, k));
                 }
                 if !(may_be_empty && self.n_terms == 0) {
@@ -322,7 +328,7 @@ macro_rules! impl_config {
 
         impl<const NI: usize, const NT: usize> SugenoOutput<$t, NI, NT> {
             const fn check(&self) -> Result<(), (Option<usize>, ErrorKind)> {
-                if let Err(k) = check_sugeno_range($key(self.lo), $key(self.hi)) {
+                if let Err(k) = check_sugeno_range($key(self.lo), $key(self.hi), $max) {
                     return Err((None, k));
                 }
                 if let Err(k) = check_terms(self.n_terms, NT) {
@@ -491,6 +497,11 @@ macro_rules! impl_config {
                     if points < 2 {
                         return Err(ConfigError::engine(ErrorKind::TooFewPoints));
                     }
+                    // The sampled centroid sums μ·u over the points with |u| ≤ 8 (see
+                    // `defuzz::Frame`), so the sum stays below 8·points.
+                    if 8.0 * points as f64 > $max {
+                        return Err(ConfigError::engine(ErrorKind::TooManyPoints));
+                    }
                 }
                 let math = <M as Math<$t>>::AVAILABLE;
                 let exact = matches!(self.defuzz, Defuzz::ExactCentroid);
@@ -598,15 +609,15 @@ const fn f64_key(x: f64) -> f64 {
 
 mod for_f32 {
     use super::*;
-    impl_config!(f32, f32_key);
+    impl_config!(f32, f32_key, f32::MAX as f64);
 }
 mod for_f64 {
     use super::*;
-    impl_config!(f64, f64_key);
+    impl_config!(f64, f64_key, f64::MAX);
 }
 #[cfg(feature = "fixed")]
 mod for_q16 {
     use super::*;
     use crate::fixed::{Q16, q16_key};
-    impl_config!(Q16, q16_key);
+    impl_config!(Q16, q16_key, Q16::MAX.to_f64());
 }

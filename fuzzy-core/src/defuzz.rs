@@ -172,6 +172,17 @@ impl<T: Real> Segment<T> {
 }
 
 impl<T: Real> Pl<T> {
+    /// Vertex `c`'s x, or `None` past the last vertex.
+    #[inline]
+    fn vertex(&self, c: usize) -> Option<T> {
+        // `get`, not indexing: no bounds check to panic on, whatever `n` says.
+        if c < self.n {
+            self.xs.get(c).copied()
+        } else {
+            None
+        }
+    }
+
     /// The piece between vertices `c − 1` and `c` (outside the vertices: the constant end
     /// value). Only called where `xs[c − 1] < xs[c]` or `c` is 0 or `n`.
     #[inline]
@@ -252,7 +263,7 @@ where
             *x = frame.to(*x);
         }
         let mut c = 0;
-        while c < pl.n && pl.xs[c] <= lo {
+        while pl.vertex(c).is_some_and(|x| x <= lo) {
             c += 1;
         }
         (pls[j], cursor[j], seg[j], w[j]) = (pl, c, pl.segment(c), set.w);
@@ -275,8 +286,8 @@ where
         // The next vertex of any set (or the range end) closes the interval [p, q].
         let mut q = hi;
         for j in 0..k {
-            if cursor[j] < pls[j].n {
-                q = q.min(pls[j].xs[cursor[j]]);
+            if let Some(x) = pls[j].vertex(cursor[j]) {
+                q = q.min(x);
             }
         }
         if q > p {
@@ -285,7 +296,8 @@ where
             let mut n = 0;
             for j in 0..k {
                 let (a, b) = (seg[j].at(p), seg[j].at(q));
-                if a > zero || b > zero {
+                // n ≤ j < K always; `n < K` only lets the compiler see it.
+                if (a > zero || b > zero) && n < K {
                     (s.mu0[n], s.mu1[n], s.w[n]) = (a, b, w[j]);
                     n += 1;
                 }
@@ -300,7 +312,7 @@ where
         p = q;
         for j in 0..k {
             let c0 = cursor[j];
-            while cursor[j] < pls[j].n && pls[j].xs[cursor[j]] <= p {
+            while pls[j].vertex(cursor[j]).is_some_and(|x| x <= p) {
                 cursor[j] += 1;
             }
             if cursor[j] != c0 {
@@ -324,26 +336,35 @@ fn interval<T: Real, I: Implication<T>, G: Aggregation<T>, const K: usize>(
     acc: &mut Moments<T>,
 ) {
     let zero = T::ZERO;
+    // n ≤ K and n_kinks ≤ n always; the bounds below only let the compiler see it (the control
+    // step links without a panic handler: examples/firmware).
+    let n = n.min(K);
     // Implication kinks (clip points), sorted, split the interval into linear pieces.
     let mut n_kinks = 0;
     for j in 0..n {
         if let Some(t) = imp.kink(s.w[j], s.mu0[j], s.mu1[j]) {
-            let mut i = n_kinks;
-            while i > 0 && s.kinks[i - 1] > t {
-                s.kinks[i] = s.kinks[i - 1];
-                i -= 1;
+            if let Some(kinks) = s.kinks.get_mut(..=n_kinks) {
+                // Append t, then move it down past every larger kink.
+                kinks[n_kinks] = t;
+                for i in (1..kinks.len()).rev() {
+                    if kinks[i - 1] > kinks[i] {
+                        kinks.swap(i - 1, i);
+                    } else {
+                        break;
+                    }
+                }
+                n_kinks += 1;
             }
-            s.kinks[i] = t;
-            n_kinks += 1;
         }
     }
     let h = q - p;
     let mut ta = zero;
     for i in 0..=n_kinks {
-        let tb = if i < n_kinks { s.kinks[i] } else { T::ONE };
+        let kink = s.kinks.get(i).copied().filter(|_| i < n_kinks);
+        let tb = kink.unwrap_or(T::ONE);
         if tb > ta {
             let xa = p + h * ta;
-            let xb = if i < n_kinks { p + h * tb } else { q };
+            let xb = if kink.is_some() { p + h * tb } else { q };
             for j in 0..n {
                 let d = s.mu1[j] - s.mu0[j];
                 s.ga[j] = imp.imply(s.w[j], s.mu0[j] + d * ta);
@@ -367,6 +388,7 @@ fn piece<T: Real, G: Aggregation<T>, const K: usize>(
     acc: &mut Moments<T>,
 ) {
     let zero = T::ZERO;
+    let n = n.min(K);
     if n == 1 {
         // One live set: every aggregation is the identity on it.
         acc.linear(xa, xb, ga[0], gb[0]);
@@ -384,10 +406,12 @@ fn piece<T: Real, G: Aggregation<T>, const K: usize>(
         AggShape::Envelope => {
             // Walk the upper envelope of n lines: start on the top line (ties: the steeper),
             // switch at each crossing by a steeper line.
-            let slope = |i: usize| gb[i] - ga[i];
+            // `top` and `next` are always < n; `at` reads them without a bounds check that
+            // could panic.
+            let slope = |i: usize| at(gb, i) - at(ga, i);
             let mut top = 0;
             for i in 1..n {
-                if ga[i] > ga[top] || (ga[i] >= ga[top] && slope(i) > slope(top)) {
+                if ga[i] > at(ga, top) || (ga[i] >= at(ga, top) && slope(i) > slope(top)) {
                     top = i;
                 }
             }
@@ -400,7 +424,7 @@ fn piece<T: Real, G: Aggregation<T>, const K: usize>(
                     if i == top || m <= zero {
                         continue;
                     }
-                    let t = (ga[top] - ga[i]) / m;
+                    let t = (at(ga, top) - ga[i]) / m;
                     let steeper = next.is_none_or(|b| slope(i) > slope(b));
                     if t > s && (t < t_next || (t <= t_next && steeper)) {
                         t_next = t;
@@ -411,7 +435,8 @@ fn piece<T: Real, G: Aggregation<T>, const K: usize>(
                 let x0 = xa + h * s;
                 let x1 = if next.is_some() { xa + h * t_next } else { xb };
                 let st = slope(top);
-                acc.linear(x0, x1, ga[top] + st * s, ga[top] + st * t_next);
+                let g = at(ga, top);
+                acc.linear(x0, x1, g + st * s, g + st * t_next);
                 match next {
                     Some(i) => {
                         top = i;
@@ -438,6 +463,12 @@ fn piece<T: Real, G: Aggregation<T>, const K: usize>(
             }
         }
     }
+}
+
+/// `v[i]`, or 0 if `i` is out of range (callers keep it in range).
+#[inline]
+fn at<T: Real, const K: usize>(v: &[T; K], i: usize) -> T {
+    v.get(i).copied().unwrap_or(T::ZERO)
 }
 
 /// A sampled defuzzifier (MATLAB's `fis.c` semantics) of the aggregate of `sets[..k]`, or
@@ -493,13 +524,16 @@ where
     };
     match method {
         Defuzz::ExactCentroid | Defuzz::Centroid { .. } => {
+            // Σμx/Σμ as MATLAB sums it, but in the exact centroid's frame (x − mid, scaled to
+            // at most ±8), so that no range, in no number type, overflows the sum.
+            let frame = Frame::new(lo, hi);
             let (mut total, mut sum) = (T::ZERO, T::ZERO);
             for i in 0..points {
                 let (x, y) = mu(i);
                 total = total + y;
-                sum = sum + y * x;
+                sum = sum + y * frame.to(x);
             }
-            (total > T::ZERO).then(|| (sum / total).clamp_to(lo, hi))
+            (total > T::ZERO).then(|| frame.back(sum / total).clamp_to(lo, hi))
         }
         Defuzz::Bisector { .. } => {
             let mut total = T::ZERO;

@@ -63,6 +63,11 @@ pub enum ErrorKind {
     ZeroArea,
     /// A sampled defuzzifier needs at least 2 points.
     TooFewPoints,
+    /// The range's width `hi − lo` is beyond the largest value of the number type (for
+    /// `Q16`: 32768).
+    RangeTooWide,
+    /// More defuzzifier points than the number type can sum (`Q16`: at most 4095).
+    TooManyPoints,
     /// A Sugeno rule negates its consequent, which has no meaning for a crisp rule output.
     NegatedSugenoConsequent,
 }
@@ -73,6 +78,10 @@ impl ErrorKind {
         match self {
             Self::NonFinite => "a parameter or range end is NaN or infinite",
             Self::EmptyRange => "the range is empty or reversed (lo < hi is required)",
+            Self::RangeTooWide => {
+                "the range is wider than the number type can represent (hi - lo overflows)"
+            }
+            Self::TooManyPoints => "more defuzzifier points than the number type can sum",
             Self::Unordered => {
                 "shape parameters are out of order (trimf needs a <= b <= c, trapmf a <= b <= c <= d, shoulders and rectangles a <= b)"
             }

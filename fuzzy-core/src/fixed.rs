@@ -289,7 +289,11 @@ impl Real for Q16 {
         if n == 0 {
             return lo;
         }
-        let (span, i, n) = (i64::from(hi.0) - i64::from(lo.0), i64::from(i), i64::from(n));
+        let (span, i, n) = (
+            i64::from(hi.0) - i64::from(lo.0),
+            i64::from(i),
+            i64::from(n),
+        );
         // `span` ≥ 0 in a validated variable; |2·span·i| < 2⁵⁰, so nothing overflows.
         let offset = (2 * span * i + n) / (2 * n);
         let bits = (i64::from(lo.0) + offset).clamp(i64::from(i32::MIN), i64::from(i32::MAX));
@@ -424,30 +428,30 @@ const fn quantize_variable<const NT: usize>(v: &Variable<f64, NT>) -> Variable<Q
 
 /// A filler for arrays that are then overwritten element by element.
 const fn empty_variable<const NT: usize>() -> Variable<Q16, NT> {
-        Variable {
+    Variable {
+        name: crate::name::Name::EMPTY,
+        lo: Q16::ZERO,
+        hi: Q16::ZERO,
+        terms: [Term {
             name: crate::name::Name::EMPTY,
-            lo: Q16::ZERO,
-            hi: Q16::ZERO,
-            terms: [Term {
-                name: crate::name::Name::EMPTY,
-                mf: Mf::Singleton { c: Q16::ZERO },
-            }; NT],
-            n_terms: 0,
-        }
+            mf: Mf::Singleton { c: Q16::ZERO },
+        }; NT],
+        n_terms: 0,
+    }
 }
 
 /// A filler for arrays that are then overwritten element by element.
 const fn empty_sugeno_output<const NI: usize, const NT: usize>() -> SugenoOutput<Q16, NI, NT> {
-        SugenoOutput {
+    SugenoOutput {
+        name: crate::name::Name::EMPTY,
+        lo: Q16::ZERO,
+        hi: Q16::ZERO,
+        terms: [SugenoTerm {
             name: crate::name::Name::EMPTY,
-            lo: Q16::ZERO,
-            hi: Q16::ZERO,
-            terms: [SugenoTerm {
-                name: crate::name::Name::EMPTY,
-                f: Crisp::Constant(Q16::ZERO),
-            }; NT],
-            n_terms: 0,
-        }
+            f: Crisp::Constant(Q16::ZERO),
+        }; NT],
+        n_terms: 0,
+    }
 }
 
 const fn quantize_no_fire<const NO: usize>(nf: &[NoFire<f64>; NO]) -> [NoFire<Q16>; NO] {
@@ -635,6 +639,7 @@ where
 }
 
 #[cfg(test)]
+#[expect(clippy::float_cmp, reason = "conversions are checked for exact values")]
 mod tests {
     use super::*;
 
@@ -666,7 +671,10 @@ mod tests {
         assert_eq!(half * half, Q16::from_f64(0.25));
         assert_eq!(one / Q16::from_int(3), Q16::from_f64(1.0 / 3.0));
         assert_eq!(-one / Q16::from_int(3), Q16::from_f64(-1.0 / 3.0));
-        assert_eq!(Q16::from_int(2) / Q16::from_int(-3), Q16::from_f64(-2.0 / 3.0));
+        assert_eq!(
+            Q16::from_int(2) / Q16::from_int(-3),
+            Q16::from_f64(-2.0 / 3.0)
+        );
         // 1 LSB × 0.5 = 0.5 LSB: ties away from zero.
         assert_eq!(Q16::DELTA * half, Q16::DELTA);
         assert_eq!(-Q16::DELTA * half, -Q16::DELTA);

@@ -327,7 +327,9 @@ mod tests {
     use crate::mf::Mf;
     use crate::ops::{ProbOr, Product, Sum};
     use crate::variable::Term;
-    use crate::{Connective, ErrorKind, Place};
+    #[cfg(feature = "libm")]
+    use crate::Connective;
+    use crate::{ErrorKind, Place};
 
     type One<const NR: usize, I = Min, G = Max> = Mamdani<f64, 1, 1, 3, NR, Min, Max, I, G>;
 
@@ -703,5 +705,86 @@ mod tests {
         )
         .unwrap_err();
         assert_eq!(err.kind, ErrorKind::NeedsMathBackend);
+    }
+
+    #[test]
+    fn ranges_and_points_the_number_type_cannot_hold() {
+        let term = [Term::new("t", Mf::triangle(-1.0, 0.0, 1.0))];
+        fn rules<T: crate::Real>() -> [Rule<T, 1, 1>; 1] {
+            [Rule::new([Literal::Is(0)], [Literal::Is(0)])]
+        }
+        // f32: both ends finite, the width is not.
+        let wide = Variable::<f32, 1>::with_terms(
+            "y",
+            -3e38,
+            3e38,
+            &[Term::new("t", Mf::triangle(-1.0, 0.0, 1.0))],
+        );
+        let x = Variable::<f32, 1>::with_terms(
+            "x",
+            -1.0,
+            1.0,
+            &[Term::new("t", Mf::triangle(-1.0, 0.0, 1.0))],
+        );
+        let err = Mamdani::<f32, 1, 1, 1, 1>::try_new(
+            [x],
+            [wide],
+            rules(),
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap_err();
+        assert_eq!(
+            (err.kind, err.place),
+            (
+                ErrorKind::RangeTooWide,
+                Place::Output {
+                    index: 0,
+                    term: None
+                }
+            )
+        );
+        // The same range is fine in f64.
+        let wide = Variable::<f64, 1>::with_terms("y", -3e38, 3e38, &term);
+        let x = Variable::<f64, 1>::with_terms("x", -1.0, 1.0, &term);
+        assert!(
+            Mamdani::<f64, 1, 1, 1, 1>::try_new(
+                [x],
+                [wide],
+                rules(),
+                Ops::MIN_MAX,
+                Options::exact()
+            )
+            .is_ok()
+        );
+        #[cfg(feature = "fixed")]
+        {
+            use crate::Q16;
+            let q = |v: f64| Q16::from_f64(v);
+            let t = [Term::new("t", Mf::triangle(q(-1.0), q(0.0), q(1.0)))];
+            let x = Variable::<Q16, 1>::with_terms("x", q(-1.0), q(1.0), &t);
+            let wide = Variable::<Q16, 1>::with_terms("y", q(-20000.0), q(20000.0), &t);
+            type E = Mamdani<Q16, 1, 1, 1, 1, Min, Max, Min, Max, crate::NoMath>;
+            let err = E::try_new([x], [wide], rules(), Ops::MIN_MAX, Options::exact()).unwrap_err();
+            assert_eq!(err.kind, ErrorKind::RangeTooWide);
+            let y = Variable::<Q16, 1>::with_terms("y", q(0.0), q(20000.0), &t);
+            let ok = E::try_new(
+                [x],
+                [y],
+                rules(),
+                Ops::MIN_MAX,
+                Options::new(Defuzz::Centroid { points: 4095 }),
+            );
+            assert!(ok.is_ok());
+            let err = E::try_new(
+                [x],
+                [y],
+                rules(),
+                Ops::MIN_MAX,
+                Options::new(Defuzz::Centroid { points: 4096 }),
+            )
+            .unwrap_err();
+            assert_eq!(err.kind, ErrorKind::TooManyPoints);
+        }
     }
 }

@@ -193,15 +193,42 @@ impl Math<f64> for Micromath {
     }
 }
 
+/// micromath's `exp` sets the result's exponent bits directly and does not handle results
+/// near the ends of the `f32` range (a debug assertion fires, and a release build returns a
+/// wrong value, NaN included, for arguments near 88.7). The arguments are therefore limited:
+/// beyond ±87 the result is `∞` or 0 (e⁸⁷ ≈ 6·10³⁷; every membership function then has
+/// its limit value to far better than micromath's accuracy).
 #[cfg(feature = "micromath")]
 impl Math<f32> for Micromath {
     #[inline]
     fn exp(x: f32) -> f32 {
-        micromath::F32(x).exp().0
+        if x > 87.0 {
+            f32::INFINITY
+        } else if x < -87.0 {
+            0.0
+        } else if x.is_nan() {
+            x
+        } else {
+            micromath::F32(x).exp().0
+        }
     }
+    /// xʸ = e^(y·ln x) (as micromath computes it), with the same limits as [`Self::exp`];
+    /// 0ʸ is 0 for y > 0, 1 for y = 0 and ∞ for y < 0.
     #[inline]
     fn powf(x: f32, y: f32) -> f32 {
-        micromath::F32(x).powf(micromath::F32(y)).0
+        if x > 0.0 {
+            <Self as Math<f32>>::exp(y * micromath::F32(x).ln().0)
+        } else if x == 0.0 {
+            if y > 0.0 {
+                0.0
+            } else if y == 0.0 {
+                1.0
+            } else {
+                f32::INFINITY
+            }
+        } else {
+            f32::NAN
+        }
     }
 }
 
@@ -246,5 +273,19 @@ mod tests {
         assert!((e - core::f32::consts::E).abs() < 0.02, "{e}");
         let p = <Micromath as Math<f32>>::powf(2.0, 3.0);
         assert!((p - 8.0).abs() < 0.1, "{p}");
+        // Over the whole argument range: no assertion, no NaN, never decreasing.
+        let mut last = 0.0f32;
+        for i in -40_000..=40_000 {
+            let x = i as f32 * 0.005;
+            let e = <Micromath as Math<f32>>::exp(x);
+            assert!(!e.is_nan() && e >= last, "exp({x}) = {e} after {last}");
+            last = e;
+        }
+        assert_eq!(<Micromath as Math<f32>>::exp(f32::INFINITY), f32::INFINITY);
+        assert_eq!(<Micromath as Math<f32>>::exp(f32::NEG_INFINITY), 0.0);
+        assert_eq!(<Micromath as Math<f32>>::powf(0.0, 2.0), 0.0);
+        assert_eq!(<Micromath as Math<f32>>::powf(0.0, 0.0), 1.0);
+        assert_eq!(<Micromath as Math<f32>>::powf(1e30, 10.0), f32::INFINITY);
+        assert_eq!(<Micromath as Math<f32>>::powf(1e-30, 10.0), 0.0);
     }
 }

@@ -6,6 +6,7 @@
 //! (`trimf.m`, `gauss2mf.m`, `sigmf.m`, `dsigmf.m`, `psigmf.m`, `defuzz.m`, `evalfis`'s
 //! 101-point discretisation; `std` maths, no fuzzy-core code) evaluates the same systems that
 //! the `.fis` parser reads, for every combination of methods, on a grid of inputs.
+#![allow(clippy::float_cmp, reason = "laws and MATLAB definitions are checked for exact values")]
 #![cfg(feature = "libm")]
 
 use std::fmt::Write as _;

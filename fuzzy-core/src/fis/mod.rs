@@ -5,15 +5,17 @@
 //! [`OrMethod`], [`ImpMethod`], [`AggMethod`]) and capacities `NI` inputs, `NO` outputs, `NT`
 //! terms per variable and `NR` rules. Nothing is allocated: the engine is built in place, and
 //! a file that exceeds a capacity, or is malformed in any way, gives a [`FisError`] with the
-//! line number and what is wrong. [`write`] (or `Display` of a [`Fis`]) turns an engine back
-//! into `.fis` text; parse → write → parse gives the same engine.
+//! line number and what is wrong. [`write()`] (or `Display` of a [`Fis`]) turns an engine back
+//! into `.fis` text; parse → write → parse gives the same engine. A parsed engine is `==` to
+//! the same system built in Rust (`try_new` with `Variable::with_terms`, MATLAB's options).
 //!
 //! # What is read, and how
 //!
 //! * Layout: `[System]` first, then `[Input1]…`, `[Output1]…` and `[Rules]` in any order.
 //!   `key=value` lines with or without spaces around `=`, blank lines and indentation
 //!   anywhere, comment lines starting with `%` or `#` (Octave's `##`), and a trailing `%`/`#`
-//!   comment after a value or rule. Names in `'single'` (with `''` for a quote) or `"double"`
+//!   comment after a value or rule; `\n` or `\r\n` line ends and an optional UTF-8 byte
+//!   order mark. Names in `'single'` (with `''` for a quote) or `"double"`
 //!   quotes, at most [`crate::NAME_CAPACITY`] bytes. Parameters as `[a b c]` or `[a, b, c]`.
 //!   Every key MATLAB's `writefis` writes is required (except `Version`, which is optional and
 //!   not checked); unknown keys are errors, not ignored, so that nothing changes the numbers
@@ -74,12 +76,24 @@ use crate::variable::Variable;
 pub use write::{write, write_mamdani, write_sugeno};
 
 /// The Mamdani engine a `.fis` file becomes: operators chosen at run time.
-pub type FisMamdani<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M = DefaultMath> =
-    Mamdani<T, NI, NO, NT, NR, AndMethod, OrMethod, ImpMethod, AggMethod, M>;
+pub type FisMamdani<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    M = DefaultMath,
+> = Mamdani<T, NI, NO, NT, NR, AndMethod, OrMethod, ImpMethod, AggMethod, M>;
 
 /// The Sugeno engine a `.fis` file becomes: AND and OR chosen at run time.
-pub type FisSugeno<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M = DefaultMath> =
-    Sugeno<T, NI, NO, NT, NR, AndMethod, OrMethod, M>;
+pub type FisSugeno<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    M = DefaultMath,
+> = Sugeno<T, NI, NO, NT, NR, AndMethod, OrMethod, M>;
 
 /// The engine of a `.fis` file: Mamdani or Sugeno.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -100,8 +114,14 @@ pub enum FisEngine<
 /// A fuzzy inference system read from (or to be written as) a `.fis` file: its name and its
 /// engine.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Fis<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M = DefaultMath>
-{
+pub struct Fis<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    M = DefaultMath,
+> {
     /// `[System] Name=`.
     pub name: Name,
     /// The engine.
@@ -221,7 +241,7 @@ impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M> f
 where
     T: FisReal,
 {
-    /// The `.fis` text of the system (see [`write`]).
+    /// The `.fis` text of the system (see [`write()`]).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write(self, f)
     }
@@ -263,7 +283,13 @@ pub trait FisReal: Real + sealed::Sealed {
     ///
     /// # Errors
     /// What `try_new` would report.
-    fn check_mamdani<const NI: usize, const NO: usize, const NT: usize, const NR: usize, M: Math<Self>>(
+    fn check_mamdani<
+        const NI: usize,
+        const NO: usize,
+        const NT: usize,
+        const NR: usize,
+        M: Math<Self>,
+    >(
         engine: &FisMamdani<Self, NI, NO, NT, NR, M>,
     ) -> Result<(), ConfigError>;
 
@@ -271,7 +297,13 @@ pub trait FisReal: Real + sealed::Sealed {
     ///
     /// # Errors
     /// What `try_new` would report.
-    fn check_sugeno<const NI: usize, const NO: usize, const NT: usize, const NR: usize, M: Math<Self>>(
+    fn check_sugeno<
+        const NI: usize,
+        const NO: usize,
+        const NT: usize,
+        const NR: usize,
+        M: Math<Self>,
+    >(
         engine: &FisSugeno<Self, NI, NO, NT, NR, M>,
     ) -> Result<(), ConfigError>;
 }
@@ -294,9 +326,16 @@ impl fmt::Write for NumBuf {
 
 /// Writes `x`'s `Debug` form (shortest round-trip) without a trailing `.0`.
 fn write_float(x: impl fmt::Debug, out: &mut dyn fmt::Write) -> fmt::Result {
-    let mut buf = NumBuf { bytes: [0; 48], len: 0 };
+    let mut buf = NumBuf {
+        bytes: [0; 48],
+        len: 0,
+    };
     fmt::write(&mut buf, format_args!("{x:?}"))?;
-    let text = buf.bytes.get(..buf.len).and_then(|b| core::str::from_utf8(b).ok()).ok_or(fmt::Error)?;
+    let text = buf
+        .bytes
+        .get(..buf.len)
+        .and_then(|b| core::str::from_utf8(b).ok())
+        .ok_or(fmt::Error)?;
     out.write_str(text.strip_suffix(".0").unwrap_or(text))
 }
 
@@ -583,3 +622,244 @@ impl fmt::Display for FisError {
 }
 
 impl core::error::Error for FisError {}
+
+#[cfg(test)]
+#[expect(clippy::float_cmp, reason = "the outputs compared are exact")]
+mod tests {
+    //! The error texts say what is wrong; `with_defuzz` and the accessors.
+
+    extern crate std;
+
+    use std::string::ToString;
+
+    use super::*;
+    use crate::error::{ErrorKind, Place};
+
+    #[test]
+    fn every_error_kind_says_what_is_wrong() {
+        use FisErrorKind as K;
+        let config = ConfigError {
+            place: Place::Input {
+                index: 1,
+                term: Some(0),
+            },
+            variable: Name::new("food"),
+            term: Name::new("rancid"),
+            kind: ErrorKind::Unordered,
+        };
+        let cases = [
+            (K::NoSystem, "no [System] section"),
+            (
+                K::BeforeSystem,
+                "expected [System] first (only comments may come before it)",
+            ),
+            (
+                K::SystemIncomplete,
+                "[System] must give Type, NumInputs and NumOutputs before the other sections",
+            ),
+            (
+                K::UnknownSection,
+                "unknown section (expected [System], [InputN], [OutputN] or [Rules])",
+            ),
+            (K::DuplicateSection, "this section appears twice"),
+            (
+                K::SectionIndex { index: 3, count: 2 },
+                "section number 3 is not in 1..=2",
+            ),
+            (
+                K::MissingSection {
+                    what: "Rules",
+                    index: 0,
+                },
+                "no [Rules] section",
+            ),
+            (
+                K::MissingSection {
+                    what: "Input",
+                    index: 2,
+                },
+                "no [Input2] section",
+            ),
+            (K::UnknownKey, "unknown key for this section"),
+            (K::DuplicateKey, "this key appears twice in the section"),
+            (
+                K::MissingKey("NumMFs"),
+                "the section starting here has no NumMFs=",
+            ),
+            (K::Syntax("a quoted name"), "expected a quoted name"),
+            (K::BadNumber, "not a number"),
+            (K::BadInteger, "not a whole number in range"),
+            (K::NameTooLong, "name longer than 32 bytes"),
+            (K::UnknownType, "Type must be 'mamdani' or 'sugeno'"),
+            (K::UnknownMethod("ImpMethod"), "unknown ImpMethod"),
+            (
+                K::MethodForOtherType("DefuzzMethod"),
+                "this DefuzzMethod belongs to the other system type (mamdani/sugeno)",
+            ),
+            (K::UnknownMf, "unknown membership function type"),
+            (
+                K::ParamCount {
+                    expected: 3,
+                    found: 2,
+                },
+                "2 parameter(s) where 3 are needed",
+            ),
+            (
+                K::TooMany {
+                    what: "rules",
+                    found: 300,
+                    capacity: 256,
+                },
+                "300 rules: more than this engine's capacity of 256",
+            ),
+            (K::ZeroCount("inputs"), "inputs must be at least 1"),
+            (
+                K::CountMismatch {
+                    what: "NumRules",
+                    declared: 3,
+                    found: 4,
+                },
+                "NumRules=3 but the file has 4",
+            ),
+            (K::MfIndex { index: 4, count: 3 }, "MF4 is not in MF1..MF3"),
+            (K::MissingMf(2), "the section starting here has no MF2"),
+            (
+                K::RuleLength {
+                    part: "antecedent",
+                    expected: 2,
+                    found: 3,
+                },
+                "rule has 3 antecedent index(es) where 2 are needed",
+            ),
+            (
+                K::BadConnection,
+                "rule connection must be 1 (AND) or 2 (OR)",
+            ),
+            (
+                K::NoSuchTerm {
+                    input: true,
+                    variable: 2,
+                    term: 4,
+                    terms: 3,
+                },
+                "rule refers to MF 4 of input 2, which has 3",
+            ),
+            (
+                K::NoSuchTerm {
+                    input: false,
+                    variable: 1,
+                    term: 1,
+                    terms: 0,
+                },
+                "rule refers to MF 1 of output 1, which has 0",
+            ),
+            (
+                K::Config(config),
+                "input 2 'food', term 1 'rancid': shape parameters are out of order (trimf needs a <= b <= c, trapmf a <= b <= c <= d, shoulders and rectangles a <= b)",
+            ),
+        ];
+        for (kind, text) in cases {
+            assert_eq!(kind.to_string(), text, "{kind:?}");
+        }
+        assert!(
+            K::MfForOtherType
+                .to_string()
+                .starts_with("membership function type not allowed here")
+        );
+        let e = FisError {
+            line: 17,
+            kind: K::MissingMf(2),
+        };
+        assert_eq!(
+            e.to_string(),
+            "line 17: the section starting here has no MF2"
+        );
+        let _: &dyn core::error::Error = &e;
+    }
+
+    const TWO_OUT: &str = "\
+[System]
+Name='two'
+Type='mamdani'
+NumInputs=1
+NumOutputs=2
+NumRules=1
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+[Input1]
+Name='x'
+Range=[0 1]
+NumMFs=1
+MF1='a':'trimf',[0 0.5 1]
+[Output1]
+Name='y'
+Range=[0 2]
+NumMFs=1
+MF1='a':'trimf',[0 1 2]
+[Output2]
+Name='z'
+Range=[-1 1]
+NumMFs=1
+MF1='g':'gaussmf',[0.5 0]
+[Rules]
+1, 1 1 (1) : 1
+";
+
+    #[test]
+    #[cfg(any(feature = "libm", feature = "micromath"))]
+    fn accessors_and_defuzzifier() {
+        let f = Fis::<f64, 2, 3, 2, 2>::parse(TWO_OUT).unwrap();
+        assert!(f.is_mamdani());
+        assert_eq!((f.inputs().len(), f.n_outputs(), f.n_rules()), (1, 2, 1));
+        assert_eq!(
+            f.output(1).map(|(n, r)| (n.as_str(), r)),
+            Some(("z", (-1.0, 1.0)))
+        );
+        assert!(f.output(2).is_none());
+        let y = f.eval(&[0.5, 0.0]);
+        assert!(
+            (y[0] - 1.0).abs() < 1e-12 && y[1].abs() < 1e-12 && y[2] == 0.0,
+            "{y:?}"
+        );
+        assert_eq!(f.infer(&[0.5, 0.0]).outputs, y);
+        // A smooth output shape has no exact centroid: refused, the engine unchanged.
+        let e = f.with_defuzz(Defuzz::ExactCentroid).unwrap_err();
+        assert_eq!(
+            (e.kind, e.place),
+            (
+                ErrorKind::NotPiecewiseLinear,
+                Place::Output {
+                    index: 1,
+                    term: Some(0)
+                }
+            )
+        );
+        assert_eq!(
+            f.with_defuzz(Defuzz::Centroid { points: 1 })
+                .unwrap_err()
+                .kind,
+            ErrorKind::TooFewPoints
+        );
+        let g = f.with_defuzz(Defuzz::Bisector { points: 1001 }).unwrap();
+        let FisEngine::Mamdani(m) = &g.engine else {
+            panic!("Mamdani")
+        };
+        assert_eq!(m.defuzz(), Defuzz::Bisector { points: 1001 });
+    }
+
+    #[test]
+    fn sugeno_has_no_defuzzifier() {
+        let text = TWO_OUT
+            .replace("Type='mamdani'", "Type='sugeno'")
+            .replace("DefuzzMethod='centroid'", "DefuzzMethod='wtaver'")
+            .replace("MF1='a':'trimf',[0 1 2]", "MF1='a':'constant',[1.5]")
+            .replace("MF1='g':'gaussmf',[0.5 0]", "MF1='g':'linear',[2 -1]");
+        let f = Fis::<f32, 1, 2, 1, 1>::parse(&text).unwrap();
+        assert!(!f.is_mamdani());
+        assert_eq!(f.with_defuzz(Defuzz::ExactCentroid).unwrap(), f);
+        assert_eq!(f.eval(&[0.5]), [1.5, 0.0]);
+    }
+}

@@ -14,7 +14,8 @@ use crate::variable::Variable;
 /// Writes `fis` as `.fis` text (see [`write_mamdani`] and [`write_sugeno`]).
 ///
 /// # Errors
-/// If `out` fails, or a name contains a line break (which the format cannot hold).
+/// If `out` fails, or a name contains a control character such as a line break (which the
+/// format cannot hold, and the parser rejects).
 pub fn write<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M>(
     fis: &Fis<T, NI, NO, NT, NR, M>,
     out: &mut impl Write,
@@ -37,8 +38,19 @@ pub fn write<T: FisReal, const NI: usize, const NO: usize, const NT: usize, cons
 /// MATLAB does not know. [`crate::OrMethod::BoundedSum`] is written as `sum`.
 ///
 /// # Errors
-/// If `out` fails, or a name contains a line break.
-pub fn write_mamdani<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>(
+/// If `out` fails, or a name contains a control character (see [`write()`]).
+pub fn write_mamdani<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    A,
+    O,
+    I,
+    G,
+    M,
+>(
     name: &Name,
     e: &Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>,
     out: &mut impl Write,
@@ -66,7 +78,14 @@ where
         ops.agg.matlab_name(),
         defuzz,
     ];
-    w.system(name, "mamdani", e.inputs().len(), e.outputs().len(), e.rules().len(), methods)?;
+    w.system(
+        name,
+        "mamdani",
+        e.inputs().len(),
+        e.outputs().len(),
+        e.rules().len(),
+        methods,
+    )?;
     for (i, v) in e.inputs().iter().enumerate() {
         w.variable("Input", i, v)?;
     }
@@ -81,8 +100,17 @@ where
 /// no-fire policies are not written (see [`write_mamdani`]).
 ///
 /// # Errors
-/// If `out` fails, or a name contains a line break.
-pub fn write_sugeno<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>(
+/// If `out` fails, or a name contains a control character (see [`write()`]).
+pub fn write_sugeno<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    A,
+    O,
+    M,
+>(
     name: &Name,
     e: &Sugeno<T, NI, NO, NT, NR, A, O, M>,
     out: &mut impl Write,
@@ -97,9 +125,22 @@ where
         SugenoMethod::WeightedAverage => "wtaver",
         SugenoMethod::WeightedSum => "wtsum",
     };
-    let methods = [e.and.matlab_name(), e.or.matlab_name(), "prod", "sum", method];
+    let methods = [
+        e.and.matlab_name(),
+        e.or.matlab_name(),
+        "prod",
+        "sum",
+        method,
+    ];
     let n_in = e.inputs().len();
-    w.system(name, "sugeno", n_in, e.outputs().len(), e.rules().len(), methods)?;
+    w.system(
+        name,
+        "sugeno",
+        n_in,
+        e.outputs().len(),
+        e.rules().len(),
+        methods,
+    )?;
     for (i, v) in e.inputs().iter().enumerate() {
         w.variable("Input", i, v)?;
     }
@@ -137,7 +178,12 @@ fn shape<T: Copy>(mf: &Mf<T>) -> (&'static str, [T; 4], usize) {
         Mf::Rectangle { a, b } => ("fuzzydrive_rectangle", [a, b, b, b], 2),
         Mf::Singleton { c } => ("fuzzydrive_singleton", [c, c, c, c], 1),
         Mf::Gauss { sigma, c } => ("gaussmf", [sigma, c, c, c], 2),
-        Mf::Gauss2 { sigma1, c1, sigma2, c2 } => ("gauss2mf", [sigma1, c1, sigma2, c2], 4),
+        Mf::Gauss2 {
+            sigma1,
+            c1,
+            sigma2,
+            c2,
+        } => ("gauss2mf", [sigma1, c1, sigma2, c2], 4),
         Mf::Bell { a, b, c } => ("gbellmf", [a, b, c, c], 3),
         Mf::Sigmoid { a, c } => ("sigmf", [a, c, c, c], 2),
         Mf::DiffSigmoid { a1, c1, a2, c2 } => ("dsigmf", [a1, c1, a2, c2], 4),
@@ -159,7 +205,9 @@ impl<W: Write + ?Sized> Out<'_, W> {
     /// `'name'` with `''` for a quote.
     fn name(&mut self, name: &Name) -> fmt::Result {
         let s = name.as_str();
-        if s.contains(['\n', '\r']) {
+        // What the parser reads back: a line break ends the line, and other control
+        // characters (a tab, NUL) are refused there too.
+        if s.chars().any(|c| c.is_ascii_control()) {
             return Err(fmt::Error);
         }
         self.0.write_char('\'')?;
@@ -183,14 +231,25 @@ impl<W: Write + ?Sized> Out<'_, W> {
     ) -> fmt::Result {
         self.0.write_str("[System]\nName=")?;
         self.name(name)?;
-        write!(self.0, "\nType='{ty}'\nVersion=2.0\nNumInputs={n_in}\nNumOutputs={n_out}\nNumRules={n_rules}\n")?;
+        write!(
+            self.0,
+            "\nType='{ty}'\nVersion=2.0\nNumInputs={n_in}\nNumOutputs={n_out}\nNumRules={n_rules}\n"
+        )?;
         write!(
             self.0,
             "AndMethod='{and}'\nOrMethod='{or}'\nImpMethod='{imp}'\nAggMethod='{agg}'\nDefuzzMethod='{defuzz}'\n"
         )
     }
 
-    fn section<T: FisReal>(&mut self, what: &str, index: usize, name: &Name, lo: T, hi: T, n: usize) -> fmt::Result {
+    fn section<T: FisReal>(
+        &mut self,
+        what: &str,
+        index: usize,
+        name: &Name,
+        lo: T,
+        hi: T,
+        n: usize,
+    ) -> fmt::Result {
         write!(self.0, "\n[{what}{}]\nName=", index + 1)?;
         self.name(name)?;
         self.0.write_str("\nRange=[")?;
@@ -206,7 +265,12 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.0.write_char(':')
     }
 
-    fn variable<T: FisReal, const NT: usize>(&mut self, what: &str, index: usize, v: &Variable<T, NT>) -> fmt::Result {
+    fn variable<T: FisReal, const NT: usize>(
+        &mut self,
+        what: &str,
+        index: usize,
+        v: &Variable<T, NT>,
+    ) -> fmt::Result {
         self.section(what, index, &v.name, v.lo, v.hi, v.terms().len())?;
         for (k, term) in v.terms().iter().enumerate() {
             self.mf_head(k, &term.name)?;
@@ -264,5 +328,428 @@ struct Adapter<'a, W: ?Sized>(&'a mut W);
 impl<W: Write + ?Sized> Write for Adapter<'_, W> {
     fn write_str(&mut self, s: &str) -> fmt::Result {
         self.0.write_str(s)
+    }
+}
+
+#[cfg(all(test, any(feature = "libm", feature = "micromath")))]
+#[expect(clippy::float_cmp, reason = "round trips are exact")]
+mod tests {
+    //! parse → write → parse gives the same engine; the text has MATLAB's layout.
+
+    extern crate std;
+
+    use std::string::String;
+
+    use super::super::{Fis, FisEngine, FisMamdani, FisSugeno};
+    use crate::defuzz::Defuzz;
+    use crate::mamdani::{Ops, Options};
+    use crate::mf::Mf;
+    use crate::name::Name;
+    use crate::ops::{AggMethod, AndMethod, ImpMethod, OrMethod};
+    use crate::rule::{Connective, Literal, Rule};
+    use crate::sugeno::{Crisp, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm};
+    use crate::variable::{Term, Variable};
+
+    /// Every membership function type, NOT and don't care on both sides, weights, AND and OR,
+    /// awkward numbers and names.
+    const ALL_FEATURES: &str = "\
+[System]
+Name='every ''feature'''
+Type='mamdani'
+NumInputs=2
+NumOutputs=2
+NumRules=5
+AndMethod='prod'
+OrMethod='sum'
+ImpMethod='prod'
+AggMethod='probor'
+DefuzzMethod='lom'
+
+[Input1]
+Name='a'
+Range=[-1 1]
+NumMFs=5
+MF1='tri':'trimf',[-1 -0.5 0]
+MF2='trap':'trapmf',[-0.75 -0.25 0.25 0.75]
+MF3='gauss':'gaussmf',[0.3 0]
+MF4='gauss2':'gauss2mf',[0.1 -0.2 0.2 0.2]
+MF5='bell':'gbellmf',[0.25 2.5 0.5]
+
+[Input2]
+Name='b % not a comment'
+Range=[0 0.30000000000000004]
+NumMFs=5
+MF1='sig':'sigmf',[40 0.1]
+MF2='dsig':'dsigmf',[50 0.05 50 0.2]
+MF3='psig':'psigmf',[60 0.05 -60 0.25]
+MF4='pi':'pimf',[0 0.1 0.2 0.3]
+MF5='s':'smf',[1e-300 0.2]
+
+[Output1]
+Name='u'
+Range=[-10 10]
+NumMFs=5
+MF1='z':'zmf',[-10 0]
+MF2='left':'fuzzydrive_leftshoulder',[-5 0]
+MF3='right':'fuzzydrive_rightshoulder',[0 5]
+MF4='rect':'fuzzydrive_rectangle',[-1 1]
+MF5='one':'fuzzydrive_singleton',[2.5]
+
+[Output2]
+Name='v'
+Range=[0 1]
+NumMFs=1
+MF1='all':'trapmf',[0 0 1 1]
+
+[Rules]
+1 1, 1 0 (1) : 1
+-2 0, -2 1 (0.5) : 1
+3 -3, 3 -1 (0.25) : 2
+0 4, 4 0 (0.1) : 2
+5 5, 5 1 (0) : 1
+";
+
+    type M5 = Fis<f64, 2, 2, 5, 5>;
+
+    fn text_of<
+        T: crate::fis::FisReal,
+        const NI: usize,
+        const NO: usize,
+        const NT: usize,
+        const NR: usize,
+    >(
+        f: &Fis<T, NI, NO, NT, NR>,
+    ) -> String {
+        let mut s = String::new();
+        super::write(f, &mut s).unwrap();
+        s
+    }
+
+    #[test]
+    fn every_feature_round_trips() {
+        let a = M5::parse(ALL_FEATURES).unwrap();
+        let text = text_of(&a);
+        let b = M5::parse(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        assert_eq!(a, b);
+        // The writer's own text is a fixed point, and `Display` is the writer.
+        assert_eq!(text_of(&b), text);
+        assert_eq!(std::format!("{b}"), text);
+        // What was read is what was written.
+        assert_eq!(b.name.as_str(), "every 'feature'");
+        assert_eq!(b.inputs()[1].name().as_str(), "b % not a comment");
+        assert_eq!(b.inputs()[1].range().1, 0.1 + 0.2);
+        assert_eq!(b.inputs()[1].terms()[4].mf, Mf::s(1e-300, 0.2));
+        let FisEngine::Mamdani(m) = &b.engine else {
+            panic!("Mamdani")
+        };
+        assert_eq!(
+            *m.ops(),
+            Ops {
+                and: AndMethod::Product,
+                or: OrMethod::BoundedSum,
+                imp: ImpMethod::Product,
+                agg: AggMethod::ProbOr
+            }
+        );
+        assert_eq!(m.defuzz(), Defuzz::LargestOfMaximum { points: 101 });
+        let r = m.rules();
+        assert_eq!(r[1].antecedent(), &[Literal::Not(1), Literal::Any]);
+        assert_eq!(r[1].consequent(), &[Literal::Not(1), Literal::Is(0)]);
+        assert_eq!(
+            (r[1].weight(), r[2].connective(), r[4].weight()),
+            (0.5, Connective::Or, 0.0)
+        );
+        // Every shape name appears.
+        for ty in [
+            "trimf",
+            "trapmf",
+            "gaussmf",
+            "gauss2mf",
+            "gbellmf",
+            "sigmf",
+            "dsigmf",
+            "psigmf",
+            "pimf",
+            "smf",
+            "zmf",
+            "fuzzydrive_leftshoulder",
+            "fuzzydrive_rightshoulder",
+            "fuzzydrive_rectangle",
+            "fuzzydrive_singleton",
+        ] {
+            assert!(
+                text.contains(&["'", ty, "',["].concat()),
+                "{ty} missing:\n{text}"
+            );
+        }
+        assert!(text.contains("\n-2 0, -2 1 (0.5) : 1\n"), "{text}");
+        assert!(text.contains("OrMethod='sum'\n"), "{text}");
+    }
+
+    #[test]
+    fn every_feature_round_trips_in_f32() {
+        let a = Fis::<f32, 2, 2, 5, 5>::parse(ALL_FEATURES).unwrap();
+        let b = Fis::<f32, 2, 2, 5, 5>::parse(&text_of(&a)).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(b.inputs()[1].range().1, 0.3f32);
+    }
+
+    #[test]
+    fn layout_is_matlabs() {
+        let f = Fis::<f64, 1, 1, 2, 2>::parse(
+            "[System]\nName='t'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\nNumRules=2\nAndMethod='min'\n\
+             OrMethod='max'\nImpMethod='min'\nAggMethod='max'\nDefuzzMethod='centroid'\n[Input1]\nName='x'\n\
+             Range=[0,1]\nNumMFs=2\nMF1='lo':'trimf',[0,0,1]\nMF2='hi':'trimf',[0,1,1]\n[Output1]\nName='y'\n\
+             Range=[0.0 1e1]\nNumMFs=2\nMF1='lo':'trimf',[0 0 10]\nMF2='hi':'trimf',[0 10 10]\n[Rules]\n\
+             1, 1 (1) : 1\n-2, 2 (0.5) : 2\n",
+        )
+        .unwrap();
+        let want = "\
+[System]
+Name='t'
+Type='mamdani'
+Version=2.0
+NumInputs=1
+NumOutputs=1
+NumRules=2
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+
+[Input1]
+Name='x'
+Range=[0 1]
+NumMFs=2
+MF1='lo':'trimf',[0 0 1]
+MF2='hi':'trimf',[0 1 1]
+
+[Output1]
+Name='y'
+Range=[0 10]
+NumMFs=2
+MF1='lo':'trimf',[0 0 10]
+MF2='hi':'trimf',[0 10 10]
+
+[Rules]
+1, 1 (1) : 1
+-2, 2 (0.5) : 2
+";
+        assert_eq!(text_of(&f), want);
+    }
+
+    const SUGENO: &str = "\
+[System]
+Name='s'
+Type='sugeno'
+NumInputs=3
+NumOutputs=2
+NumRules=3
+AndMethod='min'
+OrMethod='probor'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='wtsum'
+
+[Input1]
+Name='x'
+Range=[-1 1]
+NumMFs=2
+MF1='n':'trimf',[-1 -1 1]
+MF2='p':'gaussmf',[0.5 1]
+
+[Input2]
+Name='unused'
+Range=[0 1]
+NumMFs=0
+
+[Input3]
+Name='z'
+Range=[0 2]
+NumMFs=1
+MF1='any':'trapmf',[0 0 2 2]
+
+[Output1]
+Name='y'
+Range=[3 3]
+NumMFs=2
+MF1='c':'constant',[0.1]
+MF2='l':'linear',[1.5 -2 0.125 7]
+
+[Output2]
+Name='w'
+Range=[0 1]
+NumMFs=1
+MF1='k':'constant',[-0]
+
+[Rules]
+1 0 1, 1 1 (1) : 1
+-2 0 0, 2 0 (0.75) : 2
+0 0 -1, 0 1 (1) : 1
+";
+
+    #[test]
+    fn sugeno_round_trips() {
+        type S = Fis<f64, 3, 2, 2, 3>;
+        let a = S::parse(SUGENO).unwrap();
+        let text = text_of(&a);
+        let b = S::parse(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        assert_eq!(a, b);
+        assert_eq!(text_of(&b), text);
+        // MATLAB's `prod`/`sum` for the methods Sugeno systems ignore.
+        assert!(
+            text.contains("ImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtsum'\n"),
+            "{text}"
+        );
+        assert!(
+            text.contains("MF2='l':'linear',[1.5 -2 0.125 7]\n"),
+            "{text}"
+        );
+        assert!(
+            text.contains("[Input2]\nName='unused'\nRange=[0 1]\nNumMFs=0\n\n"),
+            "{text}"
+        );
+        assert!(text.contains("Range=[3 3]"), "{text}");
+        let FisEngine::Sugeno(s) = &b.engine else {
+            panic!("Sugeno")
+        };
+        assert_eq!(s.method(), SugenoMethod::WeightedSum);
+        assert_eq!(s.connectives(), (AndMethod::Min, OrMethod::ProbOr));
+        assert_eq!(
+            s.outputs()[0].terms()[1].f,
+            Crisp::Linear {
+                coeffs: [1.5, -2.0, 0.125],
+                offset: 7.0
+            }
+        );
+        let Crisp::Constant(c) = s.outputs()[1].terms()[0].f else {
+            panic!("constant")
+        };
+        assert!(c == 0.0 && c.is_sign_negative());
+    }
+
+    #[test]
+    fn numbers_round_trip_bit_for_bit() {
+        for x in [
+            0.1,
+            1.0 / 3.0,
+            1e-300,
+            5e-324,
+            123_456_789.012_345_68,
+            1e21,
+            -2.5e-8,
+            f64::MAX / 4.0,
+        ] {
+            let mut s = String::new();
+            crate::fis::FisReal::write_decimal(x, &mut s).unwrap();
+            assert!(!s.ends_with(".0"), "{s}");
+            assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
+        }
+        for x in [0.1f32, 1.0 / 3.0, 1e-45, 3.4e38, 16_777_217.0] {
+            let mut s = String::new();
+            crate::fis::FisReal::write_decimal(x, &mut s).unwrap();
+            assert_eq!(s.parse::<f32>().unwrap().to_bits(), x.to_bits(), "{s}");
+        }
+    }
+
+    #[test]
+    fn engines_built_in_rust_round_trip() {
+        // Fewer terms than the capacity, so that unused slots matter for `==`.
+        let x = Variable::with_terms(
+            "x",
+            -1.0,
+            1.0,
+            &[
+                Term::new("n", Mf::left_shoulder(-1.0, 0.0)),
+                Term::new("p", Mf::right_shoulder(0.0, 1.0)),
+            ],
+        );
+        let y = Variable::with_terms("y", 0.0, 4.0, &[Term::new("m", Mf::gauss(1.0, 2.0))]);
+        let u = Variable::with_terms(
+            "u",
+            0.0,
+            10.0,
+            &[
+                Term::new("lo", Mf::triangle(0.0, 0.0, 10.0)),
+                Term::new("hi", Mf::triangle(0.0, 10.0, 10.0)),
+            ],
+        );
+        let rules = [
+            Rule::new([Literal::Is(0), Literal::Any], [Literal::Is(0)]),
+            Rule::new([Literal::Not(1), Literal::Is(0)], [Literal::Not(1)])
+                .with_connective(Connective::Or),
+            Rule::new([Literal::Is(1), Literal::Not(0)], [Literal::Is(1)]).with_weight(0.375),
+        ];
+        let ops = Ops {
+            and: AndMethod::Min,
+            or: OrMethod::ProbOr,
+            imp: ImpMethod::Min,
+            agg: AggMethod::Sum,
+        };
+        let m = FisMamdani::<f64, 2, 1, 3, 3>::try_new([x, y], [u], rules, ops, Options::matlab())
+            .unwrap();
+        let fis = Fis {
+            name: Name::new("built"),
+            engine: FisEngine::Mamdani(m),
+        };
+        let back = Fis::<f64, 2, 1, 3, 3>::parse(&text_of(&fis)).unwrap();
+        assert_eq!(back, fis);
+        // The exact centroid is written as `centroid` and read back as MATLAB's 101 points.
+        let exact = fis.with_defuzz(Defuzz::ExactCentroid).unwrap();
+        let back = Fis::<f64, 2, 1, 3, 3>::parse(&text_of(&exact)).unwrap();
+        assert_eq!(back, fis);
+
+        let out = SugenoOutput::with_terms(
+            "v",
+            -1.0,
+            1.0,
+            &[
+                SugenoTerm::new("a", Crisp::Constant(0.5)),
+                SugenoTerm::new(
+                    "b",
+                    Crisp::Linear {
+                        coeffs: [2.0, -1.0],
+                        offset: 0.25,
+                    },
+                ),
+            ],
+        );
+        let rules = [
+            Rule::new([Literal::Is(0), Literal::Any], [Literal::Is(0)]),
+            Rule::new([Literal::Is(1), Literal::Not(0)], [Literal::Is(1)]).with_weight(0.5),
+        ];
+        let s = FisSugeno::<f64, 2, 1, 3, 2>::try_new(
+            [x, y],
+            [out],
+            rules,
+            (AndMethod::Product, OrMethod::Max),
+            SugenoOptions::matlab(),
+        )
+        .unwrap();
+        let fis = Fis {
+            name: Name::new("built s"),
+            engine: FisEngine::Sugeno(s),
+        };
+        assert_eq!(Fis::<f64, 2, 1, 3, 2>::parse(&text_of(&fis)).unwrap(), fis);
+    }
+
+    #[test]
+    fn a_control_character_in_a_name_cannot_be_written() {
+        // The parser refuses them, so writing them would break the round trip.
+        for bad in ["two\nlines", "cr\r", "tab\there", "nul\0", "del\x7f"] {
+            let mut f = M5::parse(ALL_FEATURES).unwrap();
+            f.name = Name::new(bad);
+            let mut s = String::new();
+            assert!(super::write(&f, &mut s).is_err(), "{bad:?}");
+            let text =
+                ALL_FEATURES.replace("Name='every ''feature'''", &["Name='", bad, "'"].concat());
+            assert!(M5::parse(&text).is_err(), "{bad:?}");
+        }
+        // Any other character is fine, quotes and non-ASCII included.
+        let mut f = M5::parse(ALL_FEATURES).unwrap();
+        f.name = Name::new("'q' \"d\" %#=[]:, é ∆");
+        let back = M5::parse(&text_of(&f)).unwrap();
+        assert_eq!(back, f);
     }
 }
