@@ -2,7 +2,10 @@
 //! the fuzzy controller, then 10 plant steps with motor lag and wheel noise), and a whole
 //! 1000-seed-style run measured as simulated seconds per wall-clock second.
 //! Run: `cargo bench --bench closed_loop`.
-#![allow(missing_docs, reason = "criterion's macros generate undocumented items")]
+#![allow(
+    missing_docs,
+    reason = "criterion's macros generate undocumented items"
+)]
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -14,8 +17,13 @@ use fuzzydrive::sim::{Fuzzy, NavigatorConfig, ROBOT, Scenario, Simulation};
 fn step(c: &mut Criterion) {
     let mut g = c.benchmark_group("closed_loop");
     let fresh = || {
-        Simulation::try_new(ROBOT, Scenario::paper_case_b(1), NavigatorConfig::default(), Fuzzy::new(PAPER))
-            .expect("valid")
+        Simulation::try_new(
+            ROBOT,
+            Scenario::paper_case_b(1),
+            NavigatorConfig::default(),
+            Fuzzy::new(PAPER),
+        )
+        .expect("valid")
     };
     let mut sim = fresh();
     g.bench_function("step_f64", |b| {
@@ -33,9 +41,14 @@ fn step(c: &mut Criterion) {
     let t0 = Instant::now();
     let mut simulated = 0.0;
     for seed in 0..20 {
-        let s = Simulation::try_new(ROBOT, Scenario::paper_case_b(seed), NavigatorConfig::default(), Fuzzy::new(PAPER))
-            .expect("valid")
-            .run(|_| {});
+        let s = Simulation::try_new(
+            ROBOT,
+            Scenario::paper_case_b(seed),
+            NavigatorConfig::default(),
+            Fuzzy::new(PAPER),
+        )
+        .expect("valid")
+        .run(|_| {});
         simulated += s.duration_s;
     }
     let wall = t0.elapsed().as_secs_f64();

@@ -13,7 +13,10 @@ use crate::monotone::{Trend, rule_table};
 /// The default number of grid points per input: at most 1001 and at most 20 000 points in all.
 pub fn default_grid(n_inputs: usize) -> usize {
     let mut n = 1001usize;
-    while n > 2 && n.checked_pow(u32::try_from(n_inputs).unwrap_or(u32::MAX)).is_none_or(|t| t > 20_000) {
+    while n > 2
+        && n.checked_pow(u32::try_from(n_inputs).unwrap_or(u32::MAX))
+            .is_none_or(|t| t > 20_000)
+    {
         n -= 1;
     }
     n
@@ -37,7 +40,9 @@ pub fn gaps(model: &Model, grid: usize) -> Vec<Vec<Gap>> {
         .iter()
         .map(|v| {
             let (lo, hi) = v.range();
-            (0..grid).map(|k| lo + (hi - lo) * (k as f64 / (grid - 1) as f64)).collect()
+            (0..grid)
+                .map(|k| lo + (hi - lo) * (k as f64 / (grid - 1) as f64))
+                .collect()
         })
         .collect();
     let total = grid.pow(u32::try_from(n).unwrap_or(0));
@@ -115,7 +120,10 @@ pub fn run(model: &Model, grid: Option<usize>, mut out: impl Write) -> Result<us
     let n_out = model.n_outputs();
     let kind = match &model.engine {
         FisEngine::Mamdani(m) => {
-            let points = m.defuzz().points().map_or(String::new(), |p| format!(", {p} points"));
+            let points = m
+                .defuzz()
+                .points()
+                .map_or(String::new(), |p| format!(", {p} points"));
             format!("Mamdani, {}{points}", defuzz_name(m.defuzz()))
         }
         FisEngine::Sugeno(s) => match s.method() {
@@ -134,11 +142,20 @@ pub fn run(model: &Model, grid: Option<usize>, mut out: impl Write) -> Result<us
     let grid = grid.unwrap_or_else(|| default_grid(inputs.len())).max(2);
     let total = grid.checked_pow(u32::try_from(inputs.len()).unwrap_or(u32::MAX));
     let Some(total) = total.filter(|&t| t <= 50_000_000) else {
-        return Err(Error::new(format!("--grid {grid} gives too many points for {} inputs", inputs.len())));
+        return Err(Error::new(format!(
+            "--grid {grid} gives too many points for {} inputs",
+            inputs.len()
+        )));
     };
-    writeln!(out, "coverage: {grid} point(s) per input over the input ranges ({total} points)")?;
+    writeln!(
+        out,
+        "coverage: {grid} point(s) per input over the input ranges ({total} points)"
+    )?;
     for (o, regions) in gaps(model, grid).iter().enumerate() {
-        let name = model.output(o).map(|(n, _)| n.to_string()).unwrap_or_default();
+        let name = model
+            .output(o)
+            .map(|(n, _)| n.to_string())
+            .unwrap_or_default();
         if regions.is_empty() {
             writeln!(out, "  output '{name}': a rule fires at every grid point")?;
             continue;
@@ -164,9 +181,15 @@ pub fn run(model: &Model, grid: Option<usize>, mut out: impl Write) -> Result<us
             writeln!(out, "    … and {} more region(s)", regions.len() - 8)?;
         }
     }
-    writeln!(out, "monotonicity (rule table only: AND rules that differ in one input):")?;
+    writeln!(
+        out,
+        "monotonicity (rule table only: AND rules that differ in one input):"
+    )?;
     for (o, trends) in rule_table(model).iter().enumerate() {
-        let name = model.output(o).map(|(n, _)| n.to_string()).unwrap_or_default();
+        let name = model
+            .output(o)
+            .map(|(n, _)| n.to_string())
+            .unwrap_or_default();
         let parts: Vec<String> = trends
             .iter()
             .zip(inputs)

@@ -17,8 +17,16 @@ use crate::model::Error;
 
 /// A Rust identifier for a `const` made from `name` (upper case, `_` for other characters).
 pub fn const_name(name: &str) -> String {
-    let mut s: String =
-        name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_uppercase() } else { '_' }).collect();
+    let mut s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_uppercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
     if s.trim_matches('_').is_empty() {
         s = "CONTROLLER".into();
     }
@@ -31,19 +39,29 @@ pub fn const_name(name: &str) -> String {
 /// Whether `s` can name a `const` item.
 pub fn is_identifier(s: &str) -> bool {
     let mut chars = s.chars();
-    let first_ok = chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
-    first_ok && chars.all(|c| c.is_ascii_alphanumeric() || c == '_') && s != "_" && !KEYWORDS.contains(&s)
+    let first_ok = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
+    first_ok
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && s != "_"
+        && !KEYWORDS.contains(&s)
 }
 
 const KEYWORDS: &[&str] = &[
-    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
-    "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self",
-    "Self", "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where", "while",
+    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern",
+    "false", "fn", "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut",
+    "pub", "ref", "return", "self", "Self", "static", "struct", "super", "trait", "true", "type",
+    "unsafe", "use", "where", "while",
 ];
 
 /// The number type's name in Rust.
 fn type_name<T: 'static>() -> &'static str {
-    if std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>() { "f32" } else { "f64" }
+    if std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>() {
+        "f32"
+    } else {
+        "f64"
+    }
 }
 
 fn num<T: Debug>(x: T) -> String {
@@ -54,22 +72,47 @@ fn mf<T: Debug + Copy>(m: &Mf<T>) -> String {
     let n = num::<T>;
     match *m {
         Mf::Triangle { a, b, c } => format!("Mf::triangle({}, {}, {})", n(a), n(b), n(c)),
-        Mf::Trapezoid { a, b, c, d } => format!("Mf::trapezoid({}, {}, {}, {})", n(a), n(b), n(c), n(d)),
+        Mf::Trapezoid { a, b, c, d } => {
+            format!("Mf::trapezoid({}, {}, {}, {})", n(a), n(b), n(c), n(d))
+        }
         Mf::LeftShoulder { b, c } => format!("Mf::left_shoulder({}, {})", n(b), n(c)),
         Mf::RightShoulder { a, b } => format!("Mf::right_shoulder({}, {})", n(a), n(b)),
         Mf::Rectangle { a, b } => format!("Mf::rectangle({}, {})", n(a), n(b)),
         Mf::Singleton { c } => format!("Mf::singleton({})", n(c)),
         Mf::Gauss { sigma, c } => format!("Mf::gauss({}, {})", n(sigma), n(c)),
-        Mf::Gauss2 { sigma1, c1, sigma2, c2 } => {
-            format!("Mf::gauss2({}, {}, {}, {})", n(sigma1), n(c1), n(sigma2), n(c2))
+        Mf::Gauss2 {
+            sigma1,
+            c1,
+            sigma2,
+            c2,
+        } => {
+            format!(
+                "Mf::gauss2({}, {}, {}, {})",
+                n(sigma1),
+                n(c1),
+                n(sigma2),
+                n(c2)
+            )
         }
         Mf::Bell { a, b, c } => format!("Mf::bell({}, {}, {})", n(a), n(b), n(c)),
         Mf::Sigmoid { a, c } => format!("Mf::sigmoid({}, {})", n(a), n(c)),
         Mf::DiffSigmoid { a1, c1, a2, c2 } => {
-            format!("Mf::diff_sigmoid({}, {}, {}, {})", n(a1), n(c1), n(a2), n(c2))
+            format!(
+                "Mf::diff_sigmoid({}, {}, {}, {})",
+                n(a1),
+                n(c1),
+                n(a2),
+                n(c2)
+            )
         }
         Mf::ProdSigmoid { a1, c1, a2, c2 } => {
-            format!("Mf::prod_sigmoid({}, {}, {}, {})", n(a1), n(c1), n(a2), n(c2))
+            format!(
+                "Mf::prod_sigmoid({}, {}, {}, {})",
+                n(a1),
+                n(c1),
+                n(a2),
+                n(c2)
+            )
         }
         Mf::Pi { a, b, c, d } => format!("Mf::pi({}, {}, {}, {})", n(a), n(b), n(c), n(d)),
         Mf::S { a, b } => format!("Mf::s({}, {})", n(a), n(b)),
@@ -79,14 +122,25 @@ fn mf<T: Debug + Copy>(m: &Mf<T>) -> String {
 
 fn variable<T: Debug + Copy, const NT: usize>(v: &Variable<T, NT>, out: &mut String) {
     let (lo, hi) = v.range();
-    let _ = write!(out, "            Variable::with_terms({:?}, {}, {}, &[", v.name().as_str(), num(lo), num(hi));
+    let _ = write!(
+        out,
+        "            Variable::with_terms({:?}, {}, {}, &[",
+        v.name().as_str(),
+        num(lo),
+        num(hi)
+    );
     if v.terms().is_empty() {
         out.push_str("]),\n");
         return;
     }
     out.push('\n');
     for t in v.terms() {
-        let _ = writeln!(out, "                Term::new({:?}, {}),", t.name.as_str(), mf(&t.mf));
+        let _ = writeln!(
+            out,
+            "                Term::new({:?}, {}),",
+            t.name.as_str(),
+            mf(&t.mf)
+        );
     }
     out.push_str("            ]),\n");
 }
@@ -103,7 +157,12 @@ fn literals(lits: &[Literal]) -> String {
     format!("[{}]", parts.join(", "))
 }
 
-fn rules<T: FisReal, const NI: usize, const NO: usize>(rs: &[Rule<T, NI, NO>], n_in: usize, n_out: usize, out: &mut String) {
+fn rules<T: FisReal, const NI: usize, const NO: usize>(
+    rs: &[Rule<T, NI, NO>],
+    n_in: usize,
+    n_out: usize,
+    out: &mut String,
+) {
     out.push_str("        [\n");
     for r in rs {
         let _ = write!(
@@ -156,8 +215,12 @@ fn defuzz(d: Defuzz) -> String {
         Defuzz::Centroid { points } => format!("Defuzz::Centroid {{ points: {points} }}"),
         Defuzz::Bisector { points } => format!("Defuzz::Bisector {{ points: {points} }}"),
         Defuzz::MeanOfMaximum { points } => format!("Defuzz::MeanOfMaximum {{ points: {points} }}"),
-        Defuzz::SmallestOfMaximum { points } => format!("Defuzz::SmallestOfMaximum {{ points: {points} }}"),
-        Defuzz::LargestOfMaximum { points } => format!("Defuzz::LargestOfMaximum {{ points: {points} }}"),
+        Defuzz::SmallestOfMaximum { points } => {
+            format!("Defuzz::SmallestOfMaximum {{ points: {points} }}")
+        }
+        Defuzz::LargestOfMaximum { points } => {
+            format!("Defuzz::LargestOfMaximum {{ points: {points} }}")
+        }
     }
 }
 
@@ -175,7 +238,9 @@ where
     T: FisReal + 'static,
 {
     if !is_identifier(ident) {
-        return Err(Error::new(format!("'{ident}' is not a Rust identifier for the const item")));
+        return Err(Error::new(format!(
+            "'{ident}' is not a Rust identifier for the const item"
+        )));
     }
     let ty = type_name::<T>();
     let n_in = fis.inputs().len();
@@ -188,8 +253,12 @@ where
         "// Generated by `fuzzydrive codegen` from {source} (FIS '{}'); regenerate rather than edit.",
         fis.name.as_str().replace(['\n', '\r'], " ")
     );
-    s.push_str("// The item is a `const`: the compiler runs fuzzy-core's configuration checks, so an\n");
-    s.push_str("// invalid controller fails to build. Needs the `fuzzy-core` crate (no_std, no heap).\n\n");
+    s.push_str(
+        "// The item is a `const`: the compiler runs fuzzy-core's configuration checks, so an\n",
+    );
+    s.push_str(
+        "// invalid controller fails to build. Needs the `fuzzy-core` crate (no_std, no heap).\n\n",
+    );
     let inputs_doc: Vec<String> = fis
         .inputs()
         .iter()
@@ -197,9 +266,21 @@ where
         .collect();
     match &fis.engine {
         FisEngine::Mamdani(m) => {
-            let nt = max_terms(&mut m.inputs().iter().chain(m.outputs()).map(|v| v.terms().len())).max(1);
+            let nt = max_terms(
+                &mut m
+                    .inputs()
+                    .iter()
+                    .chain(m.outputs())
+                    .map(|v| v.terms().len()),
+            )
+            .max(1);
             let ops = m.ops();
-            let (a, o, i, g) = (and_name(ops.and), or_name(ops.or), imp_name(ops.imp), agg_name(ops.agg));
+            let (a, o, i, g) = (
+                and_name(ops.and),
+                or_name(ops.or),
+                imp_name(ops.imp),
+                agg_name(ops.agg),
+            );
             let outputs_doc: Vec<String> = m
                 .outputs()
                 .iter()
@@ -230,13 +311,20 @@ where
             }
             s.push_str("        ],\n");
             rules(m.rules(), n_in, n_out, &mut s);
-            let _ = writeln!(s, "        Ops {{ and: {a}, or: {o}, imp: {i}, agg: {g} }},");
+            let _ = writeln!(
+                s,
+                "        Ops {{ and: {a}, or: {o}, imp: {i}, agg: {g} }},"
+            );
             let _ = writeln!(s, "        Options::new({}),", defuzz(m.defuzz()));
             s.push_str("    )\n};\n");
         }
         FisEngine::Sugeno(e) => {
             let nt = max_terms(
-                &mut e.inputs().iter().map(|v| v.terms().len()).chain(e.outputs().iter().map(|v| v.terms().len())),
+                &mut e
+                    .inputs()
+                    .iter()
+                    .map(|v| v.terms().len())
+                    .chain(e.outputs().iter().map(|v| v.terms().len())),
             )
             .max(1);
             let (and, or) = e.connectives();
@@ -280,10 +368,18 @@ where
                         Crisp::Constant(c) => format!("Crisp::Constant({})", num(c)),
                         Crisp::Linear { coeffs, offset } => {
                             let cs: Vec<String> = coeffs[..n_in].iter().map(|&c| num(c)).collect();
-                            format!("Crisp::Linear {{ coeffs: [{}], offset: {} }}", cs.join(", "), num(offset))
+                            format!(
+                                "Crisp::Linear {{ coeffs: [{}], offset: {} }}",
+                                cs.join(", "),
+                                num(offset)
+                            )
                         }
                     };
-                    let _ = writeln!(s, "                SugenoTerm::new({:?}, {f}),", t.name.as_str());
+                    let _ = writeln!(
+                        s,
+                        "                SugenoTerm::new({:?}, {f}),",
+                        t.name.as_str()
+                    );
                 }
                 s.push_str("            ]),\n");
             }

@@ -62,7 +62,11 @@ fn position(mf: &Mf<f64>, lo: f64, hi: f64) -> f64 {
         area += mu;
         moment += mu * x;
     }
-    if area > 0.0 { moment / area } else { (lo + hi) / 2.0 }
+    if area > 0.0 {
+        moment / area
+    } else {
+        (lo + hi) / 2.0
+    }
 }
 
 /// `trend[o][i]`: the trend of output `o` along input `i` by the rule table.
@@ -75,7 +79,10 @@ pub fn rule_table(model: &Model) -> Vec<Vec<Trend>> {
             v.terms().iter().map(|t| position(&t.mf, lo, hi)).collect()
         })
         .collect();
-    let mid: Vec<f64> = inputs.iter().map(|v| (v.range().0 + v.range().1) / 2.0).collect();
+    let mid: Vec<f64> = inputs
+        .iter()
+        .map(|v| (v.range().0 + v.range().1) / 2.0)
+        .collect();
     let out_val: Vec<Vec<f64>> = match &model.engine {
         FisEngine::Mamdani(m) => m
             .outputs()
@@ -116,7 +123,9 @@ pub fn rule_table(model: &Model) -> Vec<Vec<Trend>> {
                     let (mut up, mut down, mut flat) = (None, None, false);
                     for (a, ra) in rules.iter().enumerate() {
                         for (b, rb) in rules.iter().enumerate().skip(a + 1) {
-                            if ra.connective() != Connective::And || rb.connective() != Connective::And {
+                            if ra.connective() != Connective::And
+                                || rb.connective() != Connective::And
+                            {
                                 continue;
                             }
                             let same_elsewhere = (0..inputs.len())
@@ -138,7 +147,11 @@ pub fn rule_table(model: &Model) -> Vec<Vec<Trend>> {
                                 continue;
                             }
                             // Rules ordered so that the input rises from the first to the second.
-                            let pair = if din > 0.0 { (a + 1, b + 1) } else { (b + 1, a + 1) };
+                            let pair = if din > 0.0 {
+                                (a + 1, b + 1)
+                            } else {
+                                (b + 1, a + 1)
+                            };
                             let s = din.signum() * dout;
                             if s > 0.0 {
                                 up.get_or_insert(pair);

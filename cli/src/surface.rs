@@ -23,7 +23,9 @@ pub struct Surface {
 /// `n` evenly spaced points from `lo` to `hi`, both included.
 fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     let steps = (n.max(2) - 1) as f64;
-    (0..n.max(2)).map(|i| lo + (hi - lo) * (i as f64 / steps)).collect()
+    (0..n.max(2))
+        .map(|i| lo + (hi - lo) * (i as f64 / steps))
+        .collect()
 }
 
 /// Samples output `output` of `model` over inputs `x` and `y` on a `grid × grid` grid over
@@ -49,7 +51,10 @@ pub fn compute(
     let Some((out_name, _)) = model.output(output) else {
         return Err(Error::new("no such output"));
     };
-    let (xs, ys) = (linspace(vx.range().0, vx.range().1, grid), linspace(vy.range().0, vy.range().1, grid));
+    let (xs, ys) = (
+        linspace(vx.range().0, vx.range().1, grid),
+        linspace(vy.range().0, vy.range().1, grid),
+    );
     let mut point = *fixed;
     let z = xs
         .iter()
@@ -63,7 +68,11 @@ pub fn compute(
                 .collect()
         })
         .collect();
-    let names = [vx.name().to_string(), vy.name().to_string(), out_name.to_string()];
+    let names = [
+        vx.name().to_string(),
+        vy.name().to_string(),
+        out_name.to_string(),
+    ];
     Ok(Surface { names, xs, ys, z })
 }
 
@@ -72,7 +81,13 @@ pub fn compute(
 /// # Errors
 /// I/O.
 pub fn write_csv(s: &Surface, mut out: impl Write) -> Result<(), Error> {
-    writeln!(out, "{},{},{}", csv_field(&s.names[0]), csv_field(&s.names[1]), csv_field(&s.names[2]))?;
+    writeln!(
+        out,
+        "{},{},{}",
+        csv_field(&s.names[0]),
+        csv_field(&s.names[1]),
+        csv_field(&s.names[2])
+    )?;
     for (xv, row) in s.xs.iter().zip(&s.z) {
         for (yv, zv) in s.ys.iter().zip(row) {
             writeln!(out, "{xv:?},{yv:?},{zv:?}")?;
@@ -83,14 +98,27 @@ pub fn write_csv(s: &Surface, mut out: impl Write) -> Result<(), Error> {
 }
 
 fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_owned() }
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_owned()
+    }
 }
 
 /// A perceptually ordered colour map (viridis, 5 anchors linearly interpolated), t in [0, 1].
 fn colour(t: f64) -> RGBColor {
-    const ANCHORS: [(f64, f64, f64); 5] =
-        [(68.0, 1.0, 84.0), (59.0, 82.0, 139.0), (33.0, 145.0, 140.0), (94.0, 201.0, 98.0), (253.0, 231.0, 37.0)];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
+    const ANCHORS: [(f64, f64, f64); 5] = [
+        (68.0, 1.0, 84.0),
+        (59.0, 82.0, 139.0),
+        (33.0, 145.0, 140.0),
+        (94.0, 201.0, 98.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let pos = t * 4.0;
     let i = (pos.floor() as usize).min(3);
     let f = pos - i as f64;
@@ -118,7 +146,9 @@ pub fn plot_svg(s: &Surface, title: &str, path: &Path) -> Result<(), Error> {
 
 fn draw(s: &Surface, title: &str, path: &Path) -> Result<(), Box<dyn std::error::Error>> {
     let finite = s.z.iter().flatten().copied().filter(|v| v.is_finite());
-    let (mut zmin, mut zmax) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let (mut zmin, mut zmax) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
     if !(zmin.is_finite() && zmax.is_finite()) {
         (zmin, zmax) = (0.0, 1.0);
     }
@@ -136,11 +166,19 @@ fn draw(s: &Surface, title: &str, path: &Path) -> Result<(), Box<dyn std::error:
         .x_label_area_size(45)
         .y_label_area_size(60)
         .build_cartesian_2d(xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])?;
-    chart.configure_mesh().disable_mesh().x_desc(s.names[0].as_str()).y_desc(s.names[1].as_str()).draw()?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(s.names[0].as_str())
+        .y_desc(s.names[1].as_str())
+        .draw()?;
     chart.draw_series(s.z.iter().enumerate().flat_map(|(i, row)| {
         let (xe, ye) = (&xe, &ye);
         row.iter().enumerate().map(move |(j, &v)| {
-            Rectangle::new([(xe[i], ye[j]), (xe[i + 1], ye[j + 1])], colour(norm(v)).filled())
+            Rectangle::new(
+                [(xe[i], ye[j]), (xe[i + 1], ye[j + 1])],
+                colour(norm(v)).filled(),
+            )
         })
     }))?;
     let mut legend = ChartBuilder::on(&bar)
@@ -150,7 +188,11 @@ fn draw(s: &Surface, title: &str, path: &Path) -> Result<(), Box<dyn std::error:
         .y_label_area_size(60)
         .caption(s.names[2].as_str(), ("sans-serif", 16))
         .build_cartesian_2d(0.0..1.0, zmin..zmax)?;
-    legend.configure_mesh().disable_mesh().disable_x_axis().draw()?;
+    legend
+        .configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .draw()?;
     let steps = 100;
     legend.draw_series((0..steps).map(|k| {
         let (a, b) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);

@@ -32,8 +32,10 @@ fn fixtures() -> Vec<PathBuf> {
     let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/conformance/matlab");
     match std::fs::read_dir(&shared) {
         Ok(dir) => {
-            let mut fis: Vec<PathBuf> =
-                dir.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|x| x == "fis")).collect();
+            let mut fis: Vec<PathBuf> = dir
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "fis"))
+                .collect();
             fis.sort();
             v.extend(fis);
         }
@@ -72,7 +74,11 @@ where
     let model = parse_text::<T>(text, source).expect("parse");
     out.push_str(&generate(&*model, ident, source).expect("generate"));
     out.push('\n');
-    let ranges: Vec<(f64, f64)> = model.inputs().iter().map(|v| (v.range().0.into(), v.range().1.into())).collect();
+    let ranges: Vec<(f64, f64)> = model
+        .inputs()
+        .iter()
+        .map(|v| (v.range().0.into(), v.range().1.into()))
+        .collect();
     let rows = grid(&ranges);
     let n_out = model.n_outputs();
     let want = rows
@@ -83,10 +89,21 @@ where
                 *d = s.conv();
             }
             let y = model.eval(&x);
-            y[..n_out].iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(" ")
+            y[..n_out]
+                .iter()
+                .map(|v| format!("{v:?}"))
+                .collect::<Vec<_>>()
+                .join(" ")
         })
         .collect();
-    Case { ident: ident.into(), f32: std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>(), n_in: ranges.len(), n_out, rows, want }
+    Case {
+        ident: ident.into(),
+        f32: std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>(),
+        n_in: ranges.len(),
+        n_out,
+        rows,
+        want,
+    }
 }
 
 /// `f64` to the model's number type.
@@ -111,10 +128,20 @@ fn generated_controllers_compile_and_match() {
     for (k, path) in fixtures().iter().enumerate() {
         let text = std::fs::read_to_string(path).expect("read");
         let source = path.file_name().unwrap().to_string_lossy().to_string();
-        cases.push(case::<f64>(&text, &format!("C{k}"), &source, &mut generated));
+        cases.push(case::<f64>(
+            &text,
+            &format!("C{k}"),
+            &source,
+            &mut generated,
+        ));
         // The f32 variant of the first few (the number type is a flag of the generator).
         if k < 4 {
-            cases.push(case::<f32>(&text, &format!("C{k}_F32"), &source, &mut generated));
+            cases.push(case::<f32>(
+                &text,
+                &format!("C{k}_F32"),
+                &source,
+                &mut generated,
+            ));
         }
     }
 
@@ -123,7 +150,11 @@ fn generated_controllers_compile_and_match() {
         "#![allow(clippy::all)]\nmod generated {\n    include!(\"generated.rs\");\n}\n\nfn main() {\n    use std::io::BufRead;\n    for line in std::io::stdin().lock().lines() {\n        let line = line.unwrap();\n        let mut it = line.split_whitespace();\n        let k: usize = it.next().unwrap().parse().unwrap();\n        let x: Vec<f64> = it.map(|t| t.parse().unwrap()).collect();\n        let out: Vec<String> = match k {\n",
     );
     for (k, c) in cases.iter().enumerate() {
-        let (ty, cast) = if c.f32 { ("f32", " as f32") } else { ("f64", "") };
+        let (ty, cast) = if c.f32 {
+            ("f32", " as f32")
+        } else {
+            ("f64", "")
+        };
         let args: Vec<String> = (0..c.n_in).map(|i| format!("x[{i}]{cast}")).collect();
         let _ = writeln!(
             main,
@@ -138,7 +169,10 @@ fn generated_controllers_compile_and_match() {
     let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
     let dir = tmp.join("codegen-check");
     std::fs::create_dir_all(dir.join("src")).unwrap();
-    let core = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzzy-core").canonicalize().unwrap();
+    let core = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../fuzzy-core")
+        .canonicalize()
+        .unwrap();
     std::fs::write(
         dir.join("Cargo.toml"),
         format!(
@@ -168,7 +202,12 @@ fn generated_controllers_compile_and_match() {
         .stderr(Stdio::piped())
         .spawn()
         .expect("start cargo");
-    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
     let out = child.wait_with_output().unwrap();
     assert!(
         out.status.success(),
@@ -186,5 +225,8 @@ fn generated_controllers_compile_and_match() {
         }
     }
     assert_eq!(lines.next(), None);
-    println!("{} generated controllers, {rows} rows: identical outputs", cases.len());
+    println!(
+        "{} generated controllers, {rows} rows: identical outputs",
+        cases.len()
+    );
 }

@@ -106,6 +106,28 @@ impl<T: Real> Moments<T> {
         self.moment6 = self.moment6 + h * (x0 * (y0 + y0 + y1) + x1 * (y0 + y1 + y1));
     }
 
+    /// Adds the linear piece from (x0, y0) to (x1, y1), cut to `[lo, hi]`; nothing if it is
+    /// empty there or zero.
+    #[inline]
+    fn clipped(&mut self, x0: T, x1: T, y0: T, y1: T, lo: T, hi: T) {
+        let zero = T::ZERO;
+        if x1 <= x0 || x1 <= lo || x0 >= hi || (y0 <= zero && y1 <= zero) {
+            return;
+        }
+        let slope = || (y1 - y0) / (x1 - x0);
+        let (a, ya) = if x0 < lo {
+            (lo, y0 + slope() * (lo - x0))
+        } else {
+            (x0, y0)
+        };
+        let (b, yb) = if x1 > hi {
+            (hi, y1 - slope() * (x1 - hi))
+        } else {
+            (x1, y1)
+        };
+        self.linear(a, b, ya, yb);
+    }
+
     /// ∫xμ / ∫μ, or `None` for a zero area.
     fn centroid(&self) -> Option<T> {
         (self.area2 > T::ZERO).then(|| self.moment6 / (T::from_u32(3) * self.area2))
@@ -210,6 +232,272 @@ impl<T: Real> Pl<T> {
     }
 }
 
+/// The most vertices of one implied set: a shape's 4, and one implication kink (a clip point)
+/// in each of its 3 pieces.
+const IMPLIED_VERTICES: usize = 7;
+
+/// One implied set `imp(w, μ(x))` in the [`Frame`]'s coordinate, as a polyline: vertices
+/// `xs[..n]` (non-decreasing; equal neighbours are a jump), values `ys[..n]`, constant beyond
+/// both ends. Linear between vertices, because the implication's kinks are vertices too.
+#[derive(Clone, Copy, Debug)]
+struct ImpliedSet<T> {
+    xs: [T; IMPLIED_VERTICES],
+    ys: [T; IMPLIED_VERTICES],
+    n: usize,
+}
+
+impl<T: Real> ImpliedSet<T> {
+    /// `imp(w, μ)` for the piecewise-linear `pl`, its vertices moved into `frame`.
+    #[inline]
+    fn new<I: Implication<T>>(pl: &Pl<T>, w: T, imp: &I, frame: &Frame<T>) -> Self {
+        let mut out = Self {
+            xs: [T::ZERO; IMPLIED_VERTICES],
+            ys: [T::ZERO; IMPLIED_VERTICES],
+            n: 0,
+        };
+        let mut push = |x: T, y: T| {
+            if let (Some(px), Some(py)) = (out.xs.get_mut(out.n), out.ys.get_mut(out.n)) {
+                (*px, *py) = (x, y);
+                out.n += 1;
+            }
+        };
+        let n = pl.n.clamp(1, 4);
+        let (mut x0, mut y0) = (frame.to(pl.xs[0]), pl.ys[0]);
+        push(x0, imp.imply(w, y0));
+        for c in 1..n {
+            let (x1, y1) = (frame.to(pl.xs[c]), pl.ys[c]);
+            if x1 > x0 {
+                if let Some(t) = imp.kink(w, y0, y1) {
+                    push(x0 + (x1 - x0) * t, imp.imply(w, y0 + (y1 - y0) * t));
+                }
+            }
+            push(x1, imp.imply(w, y1));
+            (x0, y0) = (x1, y1);
+        }
+        out
+    }
+
+    /// The index of the last vertex (≤ 6, whatever `n` says, so indexing cannot fail).
+    #[inline]
+    fn last(&self) -> usize {
+        self.n.clamp(1, IMPLIED_VERTICES) - 1
+    }
+
+    /// Where the set can be non-zero, within `[lo, hi]`.
+    #[inline]
+    fn support(&self, lo: T, hi: T) -> (T, T) {
+        let last = self.last();
+        let s0 = if self.ys[0] > T::ZERO { lo } else { self.xs[0] };
+        let s1 = if self.ys[last] > T::ZERO {
+            hi
+        } else {
+            self.xs[last]
+        };
+        (s0.max(lo), s1.min(hi))
+    }
+
+    /// Adds ∫ of the set over `[lo, hi]`.
+    #[inline]
+    fn add_to(&self, acc: &mut Moments<T>, lo: T, hi: T) {
+        let (xs, ys, last) = (&self.xs, &self.ys, self.last());
+        acc.clipped(lo, xs[0], ys[0], ys[0], lo, hi);
+        // `c < IMPLIED_VERTICES` bounds the indices for the compiler; `last` ends the loop.
+        if xs[0] >= lo && xs[last] <= hi {
+            // Inside the range (the usual case): no cutting.
+            for c in 1..IMPLIED_VERTICES {
+                if c > last {
+                    break;
+                }
+                acc.linear(xs[c - 1], xs[c], ys[c - 1], ys[c]);
+            }
+        } else {
+            for c in 1..IMPLIED_VERTICES {
+                if c > last {
+                    break;
+                }
+                acc.clipped(xs[c - 1], xs[c], ys[c - 1], ys[c], lo, hi);
+            }
+        }
+        acc.clipped(xs[last], hi, ys[last], ys[last], lo, hi);
+    }
+
+    /// The piece that starts at or after vertex `c − 1` and ends at vertex `c` (before the
+    /// first vertex or after the last: the constant end value).
+    #[inline]
+    fn segment(&self, c: usize) -> Segment<T> {
+        let (xs, ys, last) = (&self.xs, &self.ys, self.last());
+        let constant = |y| Segment {
+            x0: T::ZERO,
+            y0: y,
+            slope: T::ZERO,
+        };
+        if c == 0 {
+            return constant(ys[0]);
+        }
+        if c > last {
+            return constant(ys[last]);
+        }
+        let (x0, y0, x1, y1) = (xs[c - 1], ys[c - 1], xs[c], ys[c]);
+        let dx = x1 - x0;
+        let slope = if dx > T::ZERO {
+            (y1 - y0) / dx
+        } else {
+            T::ZERO
+        };
+        Segment { x0, y0, slope }
+    }
+
+    /// The index of the first vertex right of `x`.
+    #[inline]
+    fn after(&self, x: T) -> usize {
+        let n = self.last() + 1;
+        self.xs.iter().take(n).take_while(|&&v| v <= x).count()
+    }
+
+    /// Vertex `c`'s x, or `None` past the last vertex.
+    #[inline]
+    fn vertex(&self, c: usize) -> Option<T> {
+        if c <= self.last() {
+            self.xs.get(c).copied()
+        } else {
+            None
+        }
+    }
+}
+
+/// Adds ∫ min(a, b) over `[u, v]`, where both sets are non-zero.
+fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>, u: T, v: T) {
+    let (mut ca, mut cb) = (a.after(u), b.after(u));
+    let (mut sa, mut sb) = (a.segment(ca), b.segment(cb));
+    let mut p = u;
+    // At most 14 vertices in all: the bound only makes termination obvious.
+    for _ in 0..2 * IMPLIED_VERTICES + 1 {
+        let mut q = v;
+        for x in [a.vertex(ca), b.vertex(cb)].into_iter().flatten() {
+            q = q.min(x);
+        }
+        if q > p {
+            let (a0, a1, b0, b1) = (sa.at(p), sa.at(q), sb.at(p), sb.at(q));
+            let (d0, d1) = (a0 - b0, a1 - b1);
+            if d0 <= T::ZERO && d1 <= T::ZERO {
+                acc.linear(p, q, a0, a1);
+            } else if d0 >= T::ZERO && d1 >= T::ZERO {
+                acc.linear(p, q, b0, b1);
+            } else {
+                // d0 and d1 have opposite signs: the lines cross at t = d0 / (d0 − d1).
+                let t = d0 / (d0 - d1);
+                let (xc, yc) = (p + (q - p) * t, a0 + (a1 - a0) * t);
+                let (y0, y1) = if d0 < T::ZERO { (a0, b1) } else { (b0, a1) };
+                acc.linear(p, xc, y0, yc);
+                acc.linear(xc, q, yc, y1);
+            }
+        }
+        if q >= v {
+            break;
+        }
+        p = q;
+        let (na, nb) = (a.after(p), b.after(p));
+        if na != ca {
+            (ca, sa) = (na, a.segment(na));
+        }
+        if nb != cb {
+            (cb, sb) = (nb, b.segment(nb));
+        }
+    }
+}
+
+/// The sets of the sparse exact centroid.
+const SPARSE: usize = 4;
+
+/// The exact centroid for sum aggregation, and for max where no three sets overlap: the sum
+/// of each implied set's moments, less, for max, ∫ min of each overlapping pair
+/// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). `None` if max has three
+/// overlapping sets (the sweep handles that); `Some(None)` for a zero area.
+fn sparse_centroid<T, I, G, const NT: usize, const K: usize>(
+    var: &Variable<T, NT>,
+    frame: &Frame<T>,
+    sets: &[Implied<T>; K],
+    k: usize,
+    imp: &I,
+    agg: &G,
+) -> Option<Option<T>>
+where
+    T: Real,
+    I: Implication<T>,
+    G: Aggregation<T>,
+{
+    let zero = T::ZERO;
+    let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
+    let empty = ImpliedSet {
+        xs: [zero; IMPLIED_VERTICES],
+        ys: [zero; IMPLIED_VERTICES],
+        n: 1,
+    };
+    let mut polys = [empty; SPARSE];
+    let mut supports = [(zero, zero); SPARSE];
+    // The sets in order of their support's start.
+    let mut order = [0usize; SPARSE];
+    let mut acc = Moments {
+        area2: zero,
+        moment6: zero,
+    };
+    let mut n = 0;
+    for set in sets.iter().take(k.min(SPARSE)) {
+        let Some(pl) = var
+            .terms
+            .get(set.term)
+            .and_then(|t| t.mf.piecewise_linear())
+        else {
+            continue;
+        };
+        let pl = if set.negated { pl.complement() } else { pl };
+        let poly = ImpliedSet::new(&pl, set.w, imp, frame);
+        let support = poly.support(lo, hi);
+        if support.0 >= support.1 {
+            continue;
+        }
+        poly.add_to(&mut acc, lo, hi);
+        let slot = n.min(SPARSE - 1);
+        (polys[slot], supports[slot]) = (poly, support);
+        let mut i = slot;
+        while i > 0 && supports[order[i - 1] % SPARSE].0 > support.0 {
+            order[i] = order[i - 1];
+            i -= 1;
+        }
+        order[i] = slot;
+        n += 1;
+    }
+    let n = n.min(SPARSE);
+    let supports = order.map(|i| supports[i % SPARSE]);
+    if agg.shape() == AggShape::Envelope {
+        // Sorted by start, a set overlaps only its neighbours, or three overlap somewhere.
+        for j in 2..n {
+            for i in 0..j - 1 {
+                if supports[i].1 > supports[j].0 {
+                    return None;
+                }
+            }
+        }
+        let mut minus = Moments {
+            area2: zero,
+            moment6: zero,
+        };
+        for j in 1..n {
+            let (u, v) = (supports[j].0, supports[j - 1].1.min(supports[j].1));
+            if u < v {
+                let (a, b) = (order[j - 1] % SPARSE, order[j] % SPARSE);
+                add_lower(&mut minus, &polys[a], &polys[b], u, v);
+            }
+        }
+        acc.area2 = acc.area2 - minus.area2;
+        acc.moment6 = acc.moment6 - minus.moment6;
+    }
+    Some(
+        acc.centroid()
+            .map(|u| frame.back(u).clamp_to(var.lo, var.hi)),
+    )
+}
+
 /// Per-output working memory of the exact centroid: at most `K` sets are live at once.
 struct Scratch<T, const K: usize> {
     mu0: [T; K],
@@ -235,6 +523,29 @@ where
     G: Aggregation<T>,
 {
     let frame = Frame::new(var.lo, var.hi);
+    if agg.shape() != AggShape::Polynomial && k <= SPARSE {
+        if let Some(c) = sparse_centroid(var, &frame, sets, k, imp, agg) {
+            return c;
+        }
+    }
+    sweep_centroid(var, &frame, sets, k, imp, agg)
+}
+
+/// The exact centroid by a sweep over every vertex of every set: any aggregation, any number
+/// of overlapping sets.
+fn sweep_centroid<T, I, G, const NT: usize, const K: usize>(
+    var: &Variable<T, NT>,
+    frame: &Frame<T>,
+    sets: &[Implied<T>; K],
+    k: usize,
+    imp: &I,
+    agg: &G,
+) -> Option<T>
+where
+    T: Real,
+    I: Implication<T>,
+    G: Aggregation<T>,
+{
     let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
     let zero = T::ZERO;
     let empty = Pl {
@@ -589,5 +900,102 @@ where
                 _ => chosen,
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mf::Mf;
+    use crate::ops::{Max, Min, Product, Sum};
+    use crate::variable::Term;
+
+    /// A small deterministic generator for the cases (the property tests in `tests/` use
+    /// proptest; this only needs many varied cases without a dependency).
+    struct Lcg(u64);
+    impl Lcg {
+        fn unit(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn shape(r: &mut Lcg) -> Mf<f64> {
+        // Vertices spread over and beyond [0, 10]; equal ones make jumps.
+        let mut v = [0.0; 4];
+        for x in &mut v {
+            *x = (r.unit() * 14.0 - 2.0).round() / 2.0;
+        }
+        v.sort_by(f64::total_cmp);
+        match (r.unit() * 5.0) as u32 {
+            0 => Mf::triangle(v[0], v[1], v[2]),
+            1 => Mf::trapezoid(v[0], v[1], v[2], v[3]),
+            2 => Mf::left_shoulder(v[0], v[1]),
+            3 => Mf::right_shoulder(v[2], v[3]),
+            _ => Mf::rectangle(v[0], v[3].max(v[0] + 0.5)),
+        }
+    }
+
+    /// The sum-of-sets path agrees with the sweep wherever it applies, for clipping and
+    /// scaling, max and sum, negated sets, jumps, and sets reaching beyond the range.
+    #[test]
+    fn sparse_path_matches_sweep() {
+        let mut r = Lcg(7);
+        let (mut sparse_used, mut fallback) = (0, 0);
+        for case in 0..20_000 {
+            let terms = [
+                Term::new("a", shape(&mut r)),
+                Term::new("b", shape(&mut r)),
+                Term::new("c", shape(&mut r)),
+                Term::new("d", shape(&mut r)),
+            ];
+            let var = Variable::<f64, 4>::with_terms("y", 0.0, 10.0, &terms);
+            let k = 1 + (r.unit() * 4.0) as usize;
+            let mut sets = [Implied {
+                term: 0,
+                negated: false,
+                w: 0.0,
+            }; 4];
+            for (j, s) in sets.iter_mut().enumerate().take(k) {
+                *s = Implied {
+                    term: (j + (r.unit() * 2.0) as usize) % 4,
+                    negated: r.unit() < 0.1,
+                    w: 0.05 + 0.95 * r.unit(),
+                };
+            }
+            let frame = Frame::new(var.lo, var.hi);
+            macro_rules! compare {
+                ($imp:expr, $agg:expr) => {{
+                    let sweep = sweep_centroid(&var, &frame, &sets, k, &$imp, &$agg);
+                    match sparse_centroid(&var, &frame, &sets, k, &$imp, &$agg) {
+                        Some(sparse) => {
+                            sparse_used += 1;
+                            match (sparse, sweep) {
+                                (Some(a), Some(b)) => {
+                                    assert!((a - b).abs() < 1e-9, "case {case}: {a} vs {b}")
+                                }
+                                (a, b) => assert!(
+                                    a.is_none() == b.is_none(),
+                                    "case {case}: {a:?} vs {b:?}"
+                                ),
+                            }
+                        }
+                        None => fallback += 1,
+                    }
+                }};
+            }
+            compare!(Min, Max);
+            compare!(Product, Max);
+            compare!(Min, Sum);
+            compare!(Product, Sum);
+        }
+        // Both paths are exercised.
+        assert!(
+            sparse_used > 10_000 && fallback > 1_000,
+            "{sparse_used} {fallback}"
+        );
     }
 }

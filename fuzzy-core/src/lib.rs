@@ -6,9 +6,9 @@ mod config;
 mod defuzz;
 mod engine;
 mod error;
+pub mod fis;
 #[cfg(feature = "fixed")]
 mod fixed;
-pub mod fis;
 mod mamdani;
 mod mf;
 pub mod monotone;

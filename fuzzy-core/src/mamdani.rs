@@ -242,44 +242,47 @@ where
 
     /// The defuzzified output `o`, or `None` if no rule contributes to it.
     fn output(&self, o: usize, w: &[T; NR]) -> Option<T> {
-        let var = &self.outputs[o];
+        let var = self.outputs.get(o)?;
         let zero = T::ZERO;
-        let mut sets = [Implied {
-            term: 0,
-            negated: false,
-            w: zero,
-        }; NR];
-        let mut k = 0;
         let rules = self.base.rules.iter().zip(w).take(self.base.n_rules);
+        let consequent = |rule: &Rule<T, NI, NO>| rule.consequent.get(o).copied();
         if self.ops.agg.shape() == AggShape::Envelope {
             // max(imp(w1, μ), imp(w2, μ)) = imp(max(w1, w2), μ): one set per term.
             let mut is = [zero; NT];
             let mut not = [zero; NT];
             for (rule, &wr) in rules {
-                match rule.consequent[o] {
-                    Literal::Is(t) => raise(&mut is, t, wr),
-                    Literal::Not(t) => raise(&mut not, t, wr),
-                    Literal::Any => {}
+                match consequent(rule) {
+                    Some(Literal::Is(t)) => raise(&mut is, t, wr),
+                    Some(Literal::Not(t)) => raise(&mut not, t, wr),
+                    _ => {}
                 }
             }
-            for t in 0..var.n_terms.min(NT) {
-                for (strength, negated) in [(is[t], false), (not[t], true)] {
-                    if strength > zero && k < NR {
-                        sets[k] = Implied {
-                            term: t,
-                            negated,
-                            w: strength,
-                        };
-                        k += 1;
-                    }
-                }
+            let n_terms = var.n_terms.min(NT);
+            let count = is[..n_terms]
+                .iter()
+                .chain(&not[..n_terms])
+                .filter(|&&s| s > zero)
+                .count();
+            // Few sets (the usual case): smaller working arrays, measurably faster.
+            if count <= SMALL {
+                let (sets, k) = per_term::<T, NT, SMALL>(&is, &not, n_terms);
+                self.defuzz_sets(var, &sets, k)
+            } else {
+                let (sets, k) = per_term::<T, NT, NR>(&is, &not, n_terms);
+                self.defuzz_sets(var, &sets, k)
             }
         } else {
+            let mut sets = [Implied {
+                term: 0,
+                negated: false,
+                w: zero,
+            }; NR];
+            let mut k = 0;
             for (rule, &wr) in rules {
-                let (term, negated) = match rule.consequent[o] {
-                    Literal::Is(t) => (t, false),
-                    Literal::Not(t) => (t, true),
-                    Literal::Any => continue,
+                let (term, negated) = match consequent(rule) {
+                    Some(Literal::Is(t)) => (t, false),
+                    Some(Literal::Not(t)) => (t, true),
+                    _ => continue,
                 };
                 if wr > zero && k < NR {
                     sets[k] = Implied {
@@ -290,23 +293,65 @@ where
                     k += 1;
                 }
             }
+            if k <= SMALL {
+                let mut small = [sets[0]; SMALL];
+                small[..k].copy_from_slice(&sets[..k]);
+                self.defuzz_sets(var, &small, k)
+            } else {
+                self.defuzz_sets(var, &sets, k)
+            }
         }
+    }
+
+    /// The defuzzified aggregate of `sets[..k]`, or `None` if `k` is 0 or its area is.
+    #[inline]
+    fn defuzz_sets<const K: usize>(
+        &self,
+        var: &Variable<T, NT>,
+        sets: &[Implied<T>; K],
+        k: usize,
+    ) -> Option<T> {
         if k == 0 {
             return None;
         }
         match self.defuzz {
-            // Few sets (the usual case): smaller working arrays, measurably faster.
-            Defuzz::ExactCentroid if k <= SMALL => {
-                let mut small = [sets[0]; SMALL];
-                small[..k].copy_from_slice(&sets[..k]);
-                exact_centroid(var, &small, k, &self.ops.imp, &self.ops.agg)
-            }
-            Defuzz::ExactCentroid => exact_centroid(var, &sets, k, &self.ops.imp, &self.ops.agg),
+            Defuzz::ExactCentroid => exact_centroid(var, sets, k, &self.ops.imp, &self.ops.agg),
             method => {
-                sampled::<T, I, G, M, NT, NR>(method, var, &sets, k, &self.ops.imp, &self.ops.agg)
+                sampled::<T, I, G, M, NT, K>(method, var, sets, k, &self.ops.imp, &self.ops.agg)
             }
         }
     }
+}
+
+/// The implied sets of one output under max aggregation: term `t` with strength `is[t]`, and
+/// its complement with `not[t]`, for every non-zero strength (at most `K`), and their number.
+#[inline]
+fn per_term<T: Real, const NT: usize, const K: usize>(
+    is: &[T; NT],
+    not: &[T; NT],
+    n_terms: usize,
+) -> ([Implied<T>; K], usize) {
+    let mut sets = [Implied {
+        term: 0,
+        negated: false,
+        w: T::ZERO,
+    }; K];
+    let mut k = 0;
+    for (t, (&a, &b)) in is.iter().zip(not).enumerate().take(n_terms) {
+        for (strength, negated) in [(a, false), (b, true)] {
+            if strength > T::ZERO {
+                if let Some(s) = sets.get_mut(k) {
+                    *s = Implied {
+                        term: t,
+                        negated,
+                        w: strength,
+                    };
+                    k += 1;
+                }
+            }
+        }
+    }
+    (sets, k)
 }
 
 /// The working-array size of the exact centroid when at most this many sets are implied.
@@ -324,11 +369,11 @@ fn raise<T: Real>(strengths: &mut [T], t: u8, w: T) {
 #[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
     use super::*;
+    #[cfg(feature = "libm")]
+    use crate::Connective;
     use crate::mf::Mf;
     use crate::ops::{ProbOr, Product, Sum};
     use crate::variable::Term;
-    #[cfg(feature = "libm")]
-    use crate::Connective;
     use crate::{ErrorKind, Place};
 
     type One<const NR: usize, I = Min, G = Max> = Mamdani<f64, 1, 1, 3, NR, Min, Max, I, G>;

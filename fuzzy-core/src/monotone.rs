@@ -109,7 +109,10 @@ pub enum Axis {
 /// // Columns run from far to near: the right wheel slows down as the goal comes nearer.
 /// const _: () = assert!(matches!(grid_direction(&RIGHT, Axis::Columns), Direction::NonIncreasing));
 /// ```
-pub const fn grid_direction<const R: usize, const C: usize>(cells: &[[u8; C]; R], axis: Axis) -> Direction {
+pub const fn grid_direction<const R: usize, const C: usize>(
+    cells: &[[u8; C]; R],
+    axis: Axis,
+) -> Direction {
     let (mut up, mut down) = (false, false);
     let (outer, inner) = match axis {
         Axis::Rows => (C, R),
@@ -149,9 +152,9 @@ pub fn position<T: Real>(mf: &Mf<T>) -> T {
         Mf::Rectangle { a, b } => mid(a, b),
         Mf::Z { a, .. } => a,
         Mf::Singleton { c } | Mf::Gauss { c, .. } | Mf::Bell { c, .. } | Mf::Sigmoid { c, .. } => c,
-        Mf::Gauss2 { c1, c2, .. } | Mf::DiffSigmoid { c1, c2, .. } | Mf::ProdSigmoid { c1, c2, .. } => {
-            mid(c1, c2)
-        }
+        Mf::Gauss2 { c1, c2, .. }
+        | Mf::DiffSigmoid { c1, c2, .. }
+        | Mf::ProdSigmoid { c1, c2, .. } => mid(c1, c2),
     }
 }
 
@@ -194,7 +197,12 @@ where
     T: Real,
 {
     let Some(var) = inputs.get(input) else {
-        return TableReport { direction: Direction::Constant, pairs: 0, violations: 0, first_violation: None };
+        return TableReport {
+            direction: Direction::Constant,
+            pairs: 0,
+            violations: 0,
+            first_violation: None,
+        };
     };
     let terms = var.terms();
     let key = |t: u8| terms.get(usize::from(t)).map(|t| position(&t.mf));
@@ -219,10 +227,25 @@ where
         if !same_elsewhere {
             return None;
         }
-        let (cr, cs) = (out_key(r.consequent[output])?, out_key(s.consequent[output])?);
+        let (cr, cs) = (
+            out_key(r.consequent[output])?,
+            out_key(s.consequent[output])?,
+        );
         let (pr, ps) = (key(tr)?, key(ts)?);
-        let dx = if ps > pr { 1 } else if ps < pr { -1 } else { 0 };
-        let dy = if cs > cr { 1 } else if cs < cr { -1 } else { 0 };
+        let dx = if ps > pr {
+            1
+        } else if ps < pr {
+            -1
+        } else {
+            0
+        };
+        let dy = if cs > cr {
+            1
+        } else if cs < cr {
+            -1
+        } else {
+            0
+        };
         Some(dx * dy)
     };
     let (mut pairs, mut up, mut down) = (0, 0, 0);
@@ -267,13 +290,29 @@ where
             }
         }
     }
-    TableReport { direction, pairs, violations, first_violation }
+    TableReport {
+        direction,
+        pairs,
+        violations,
+        first_violation,
+    }
 }
 
 /// The static check of a Mamdani rule base for output `output` along input `input`
 /// (see the [module docs](self)). Output terms are ranked by their own centroid (exact for
 /// piecewise-linear terms, 1001 samples otherwise) over the output range.
-pub fn check_rule_table<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>(
+pub fn check_rule_table<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    A,
+    O,
+    I,
+    G,
+    M,
+>(
     engine: &Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>,
     output: usize,
     input: usize,
@@ -287,22 +326,50 @@ where
     let mut rank = [T::ZERO; NT];
     if let Some(var) = engine.outputs().get(output) {
         for (t, r) in rank.iter_mut().enumerate().take(var.terms().len()) {
-            let set = [Implied { term: t, negated: false, w: T::ONE }];
+            let set = [Implied {
+                term: t,
+                negated: false,
+                w: T::ONE,
+            }];
             let pl = var.terms()[t].mf.is_piecewise_linear();
             let c = if pl {
                 exact_centroid(var, &set, 1, &Min, &Max)
             } else {
-                sampled::<T, Min, Max, M, NT, 1>(Defuzz::Centroid { points: 1001 }, var, &set, 1, &Min, &Max)
+                sampled::<T, Min, Max, M, NT, 1>(
+                    Defuzz::Centroid { points: 1001 },
+                    var,
+                    &set,
+                    1,
+                    &Min,
+                    &Max,
+                )
             };
             *r = c.unwrap_or_else(|| position(&var.terms()[t].mf));
         }
     }
-    check_table(engine.inputs(), engine.rules(), &rank, output, input, expected, on_violation)
+    check_table(
+        engine.inputs(),
+        engine.rules(),
+        &rank,
+        output,
+        input,
+        expected,
+        on_violation,
+    )
 }
 
 /// The static check of a Sugeno rule base: output terms ranked by their constant (linear
 /// terms are ranked by their offset, which is only meaningful if their coefficients agree).
-pub fn check_sugeno_rule_table<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>(
+pub fn check_sugeno_rule_table<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    A,
+    O,
+    M,
+>(
     engine: &Sugeno<T, NI, NO, NT, NR, A, O, M>,
     output: usize,
     input: usize,
@@ -323,7 +390,15 @@ where
             };
         }
     }
-    check_table(engine.inputs(), engine.rules(), &rank, output, input, expected, on_violation)
+    check_table(
+        engine.inputs(),
+        engine.rules(),
+        &rank,
+        output,
+        input,
+        expected,
+        on_violation,
+    )
 }
 
 /// The outcome of [`check_surface`].
@@ -359,7 +434,12 @@ pub fn check_surface<T: Real, const NI: usize, const NO: usize>(
     direction: Direction,
     points: u32,
 ) -> SurfaceReport<T, NI> {
-    let mut report = SurfaceReport { worst: T::ZERO, at: [T::ZERO; NI], to: T::ZERO, steps: 0 };
+    let mut report = SurfaceReport {
+        worst: T::ZERO,
+        at: [T::ZERO; NI],
+        to: T::ZERO,
+        steps: 0,
+    };
     let n = system.input_count().min(NI);
     let sign = match direction {
         Direction::NonDecreasing => T::ONE,

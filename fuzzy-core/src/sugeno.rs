@@ -346,12 +346,39 @@ mod tests {
             "x",
             0.0,
             10.0,
-            [Term::new("lo", Mf::triangle(0.0, 0.0, 10.0)), Term::new("hi", Mf::right_shoulder(0.0, 10.0))],
+            [
+                Term::new("lo", Mf::triangle(0.0, 0.0, 10.0)),
+                Term::new("hi", Mf::right_shoulder(0.0, 10.0)),
+            ],
         );
-        let f = |c: f64| if first_order { Crisp::Linear { coeffs: [2.0], offset: c } } else { Crisp::Constant(c) };
-        let y = SugenoOutput::new("y", 0.0, 100.0, [SugenoTerm::new("a", f(1.0)), SugenoTerm::new("b", f(5.0))]);
-        let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)]), Rule::new([Literal::Is(1)], [Literal::Is(1)])];
-        E::try_new([x], [y], rules, (Min, Max), SugenoOptions::matlab().with_method(method)).unwrap()
+        let f = |c: f64| {
+            if first_order {
+                Crisp::Linear {
+                    coeffs: [2.0],
+                    offset: c,
+                }
+            } else {
+                Crisp::Constant(c)
+            }
+        };
+        let y = SugenoOutput::new(
+            "y",
+            0.0,
+            100.0,
+            [SugenoTerm::new("a", f(1.0)), SugenoTerm::new("b", f(5.0))],
+        );
+        let rules = [
+            Rule::new([Literal::Is(0)], [Literal::Is(0)]),
+            Rule::new([Literal::Is(1)], [Literal::Is(1)]),
+        ];
+        E::try_new(
+            [x],
+            [y],
+            rules,
+            (Min, Max),
+            SugenoOptions::matlab().with_method(method),
+        )
+        .unwrap()
     }
 
     #[test]

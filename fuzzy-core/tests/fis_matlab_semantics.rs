@@ -6,7 +6,10 @@
 //! (`trimf.m`, `gauss2mf.m`, `sigmf.m`, `dsigmf.m`, `psigmf.m`, `defuzz.m`, `evalfis`'s
 //! 101-point discretisation; `std` maths, no fuzzy-core code) evaluates the same systems that
 //! the `.fis` parser reads, for every combination of methods, on a grid of inputs.
-#![allow(clippy::float_cmp, reason = "laws and MATLAB definitions are checked for exact values")]
+#![allow(
+    clippy::float_cmp,
+    reason = "laws and MATLAB definitions are checked for exact values"
+)]
 #![cfg(feature = "libm")]
 
 use std::fmt::Write as _;
@@ -109,7 +112,14 @@ impl System {
         );
         for (what, vars) in [("Input", &self.inputs), ("Output", &self.outputs)] {
             for (i, v) in vars.iter().enumerate() {
-                let _ = write!(s, "\n[{what}{}]\nName='v{i}'\nRange=[{} {}]\nNumMFs={}\n", i + 1, v.lo, v.hi, v.terms.len());
+                let _ = write!(
+                    s,
+                    "\n[{what}{}]\nName='v{i}'\nRange=[{} {}]\nNumMFs={}\n",
+                    i + 1,
+                    v.lo,
+                    v.hi,
+                    v.terms.len()
+                );
                 for (k, t) in v.terms.iter().enumerate() {
                     let body = match t {
                         Out::Shape(sh) => sh.fis(),
@@ -163,7 +173,11 @@ impl System {
                         k if k > 0 => Self::mu(self.inputs[i].terms[k as usize - 1], x[i]),
                         k => 1.0 - Self::mu(self.inputs[i].terms[(-k) as usize - 1], x[i]),
                     };
-                    acc = if and { self.and(acc, d) } else { self.or(acc, d) };
+                    acc = if and {
+                        self.and(acc, d)
+                    } else {
+                        self.or(acc, d)
+                    };
                 }
                 acc * weight
             })
@@ -187,7 +201,13 @@ impl System {
                         num += wr * z;
                         den += wr;
                     }
-                    return if den == 0.0 { mid } else if self.defuzz == "wtsum" { num } else { num / den };
+                    return if den == 0.0 {
+                        mid
+                    } else if self.defuzz == "wtsum" {
+                        num
+                    } else {
+                        num / den
+                    };
                 }
                 // fis.c's sample points: lo + i·step with step = (hi − lo)/(n − 1). (`linspace`
                 // rounds as lo + i·(hi − lo)/(n − 1); the two differ by an ulp, which decides
@@ -220,7 +240,12 @@ impl System {
                     return mid;
                 }
                 let peak = mf.iter().copied().fold(0.0, f64::max);
-                let at_peak: Vec<f64> = xs.iter().zip(&mf).filter(|(_, m)| **m == peak).map(|(x, _)| *x).collect();
+                let at_peak: Vec<f64> = xs
+                    .iter()
+                    .zip(&mf)
+                    .filter(|(_, m)| **m == peak)
+                    .map(|(x, _)| *x)
+                    .collect();
                 match self.defuzz {
                     "centroid" => xs.iter().zip(&mf).map(|(x, m)| x * m).sum::<f64>() / total,
                     "bisector" => {
@@ -235,8 +260,14 @@ impl System {
                     }
                     "mom" => at_peak.iter().sum::<f64>() / at_peak.len() as f64,
                     // defuzz.m of 2014-2017: [~, k] = min(abs(x_max)) / max(abs(x_max)), first k.
-                    "som" => at_peak.iter().copied().fold(at_peak[0], |b, x| if x.abs() < b.abs() { x } else { b }),
-                    _ => at_peak.iter().copied().fold(at_peak[0], |b, x| if x.abs() > b.abs() { x } else { b }),
+                    "som" => at_peak
+                        .iter()
+                        .copied()
+                        .fold(at_peak[0], |b, x| if x.abs() < b.abs() { x } else { b }),
+                    _ => at_peak
+                        .iter()
+                        .copied()
+                        .fold(at_peak[0], |b, x| if x.abs() > b.abs() { x } else { b }),
                 }
             })
             .collect()
@@ -257,7 +288,10 @@ fn inputs() -> Vec<Var> {
         Var {
             lo: -1.0,
             hi: 1.0,
-            terms: vec![Out::Shape(Shape::PSig(8.0, -0.9, -6.0, 0.1)), Out::Shape(Shape::Tri(-0.3, 0.4, 1.0))],
+            terms: vec![
+                Out::Shape(Shape::PSig(8.0, -0.9, -6.0, 0.1)),
+                Out::Shape(Shape::Tri(-0.3, 0.4, 1.0)),
+            ],
         },
     ]
 }
@@ -294,7 +328,11 @@ fn compare(sys: &System, what: &str) -> f64 {
         for (o, w) in want.iter().enumerate() {
             let range = sys.outputs[o].hi - sys.outputs[o].lo;
             let e = (got[o] - w).abs() / range;
-            assert!(e <= 1e-12, "{what} at {x:?}, output {o}: got {} want {w}\n{text}", got[o]);
+            assert!(
+                e <= 1e-12,
+                "{what} at {x:?}, output {o}: got {} want {w}\n{text}",
+                got[o]
+            );
             worst = worst.max(e);
         }
     }
@@ -343,7 +381,8 @@ fn mamdani_every_method_combination_matches_matlab_definitions() {
                             outputs: outputs(),
                             rules: rules(false),
                         };
-                        worst = worst.max(compare(&sys, &format!("{and}/{or}/{imp}/{agg}/{defuzz}")));
+                        worst =
+                            worst.max(compare(&sys, &format!("{and}/{or}/{imp}/{agg}/{defuzz}")));
                         count += 1;
                     }
                 }
@@ -357,8 +396,24 @@ fn mamdani_every_method_combination_matches_matlab_definitions() {
 fn sugeno_wtaver_and_wtsum_match_matlab_definitions() {
     let outputs = || {
         vec![
-            Var { lo: -5.0, hi: 5.0, terms: vec![Out::Constant(-2.0), Out::Linear(0.5, -1.5, 0.25), Out::Constant(3.0)] },
-            Var { lo: 0.0, hi: 0.0, terms: vec![Out::Linear(-0.1, 2.0, 1.0), Out::Constant(0.75), Out::Constant(1.0)] },
+            Var {
+                lo: -5.0,
+                hi: 5.0,
+                terms: vec![
+                    Out::Constant(-2.0),
+                    Out::Linear(0.5, -1.5, 0.25),
+                    Out::Constant(3.0),
+                ],
+            },
+            Var {
+                lo: 0.0,
+                hi: 0.0,
+                terms: vec![
+                    Out::Linear(-0.1, 2.0, 1.0),
+                    Out::Constant(0.75),
+                    Out::Constant(1.0),
+                ],
+            },
         ]
     };
     for and in ["min", "prod"] {
@@ -397,8 +452,19 @@ fn or_method_sum_without_or_rules_is_harmless() {
         agg: "max",
         defuzz: "centroid",
         inputs: inputs(),
-        outputs: vec![Var { lo: 0.0, hi: 1.0, terms: vec![Out::Shape(Shape::Tri(0.0, 0.2, 0.6)), Out::Shape(Shape::Tri(0.4, 0.8, 1.0))] }],
-        rules: vec![(vec![1, 0], vec![1], 1.0, 1), (vec![2, 2], vec![2], 1.0, 1), (vec![-3, 1], vec![2], 0.5, 1)],
+        outputs: vec![Var {
+            lo: 0.0,
+            hi: 1.0,
+            terms: vec![
+                Out::Shape(Shape::Tri(0.0, 0.2, 0.6)),
+                Out::Shape(Shape::Tri(0.4, 0.8, 1.0)),
+            ],
+        }],
+        rules: vec![
+            (vec![1, 0], vec![1], 1.0, 1),
+            (vec![2, 2], vec![2], 1.0, 1),
+            (vec![-3, 1], vec![2], 0.5, 1),
+        ],
     };
     let a: F = fis::parse(&mk("sum").text()).unwrap();
     let b: F = fis::parse(&mk("max").text()).unwrap();

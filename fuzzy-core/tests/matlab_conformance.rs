@@ -21,7 +21,10 @@ fn folder() -> Option<PathBuf> {
     if dir.is_dir() {
         Some(dir)
     } else {
-        println!("SKIPPED: MATLAB conformance data not found at {} (set FUZZYDRIVE_CONFORMANCE_DIR)", dir.display());
+        println!(
+            "SKIPPED: MATLAB conformance data not found at {} (set FUZZYDRIVE_CONFORMANCE_DIR)",
+            dir.display()
+        );
         None
     }
 }
@@ -45,7 +48,11 @@ fn engines(dir: &Path) -> Vec<(String, String, Vec<Vec<f64>>)> {
                 .lines()
                 .skip(1)
                 .filter(|l| !l.trim().is_empty())
-                .map(|l| l.split(',').map(|x| x.trim().parse::<f64>().expect("csv number")).collect())
+                .map(|l| {
+                    l.split(',')
+                        .map(|x| x.trim().parse::<f64>().expect("csv number"))
+                        .collect()
+                })
                 .collect();
             (stem, text, rows)
         })
@@ -53,7 +60,12 @@ fn engines(dir: &Path) -> Vec<(String, String, Vec<Vec<f64>>)> {
 }
 
 /// The largest error of `eval` over `rows`, relative to `scales` (one per output).
-fn worst(fis_in: usize, scales: &[f64], rows: &[Vec<f64>], eval: impl Fn(&[f64]) -> Vec<f64>) -> f64 {
+fn worst(
+    fis_in: usize,
+    scales: &[f64],
+    rows: &[Vec<f64>],
+    eval: impl Fn(&[f64]) -> Vec<f64>,
+) -> f64 {
     let mut worst = 0.0f64;
     for row in rows {
         let (x, want) = row.split_at(fis_in);
@@ -82,7 +94,12 @@ fn range_scales(f: &F64Fis) -> Vec<f64> {
 fn all_27_engines_match_matlab_to_1e_9_of_range() {
     let Some(dir) = folder() else { return };
     let engines = engines(&dir);
-    assert_eq!(engines.len(), 27, "expected the 27 conformance engines in {}", dir.display());
+    assert_eq!(
+        engines.len(),
+        27,
+        "expected the 27 conformance engines in {}",
+        dir.display()
+    );
     let mut failures = Vec::new();
     for (stem, text, rows) in &engines {
         let f: F64Fis = fis::parse(text).unwrap_or_else(|e| panic!("{stem}.fis: {e}"));
@@ -108,7 +125,8 @@ fn all_27_engines_round_trip() {
     for (stem, text, _) in engines(&dir) {
         let a: F64Fis = fis::parse(&text).unwrap_or_else(|e| panic!("{stem}: {e}"));
         let written = a.to_string();
-        let b: F64Fis = fis::parse(&written).unwrap_or_else(|e| panic!("{stem} rewritten: {e}\n{written}"));
+        let b: F64Fis =
+            fis::parse(&written).unwrap_or_else(|e| panic!("{stem} rewritten: {e}\n{written}"));
         assert_eq!(a, b, "{stem}");
         assert_eq!(written, b.to_string(), "{stem}");
     }
@@ -136,7 +154,10 @@ fn all_27_engines_in_f32() {
             for (d, s) in input.iter_mut().zip(x) {
                 *d = *s as f32;
             }
-            f.eval(&input)[..f.n_outputs()].iter().map(|&y| f64::from(y)).collect()
+            f.eval(&input)[..f.n_outputs()]
+                .iter()
+                .map(|&y| f64::from(y))
+                .collect()
         });
         println!("{stem:48} f32 max err/scale {err:.2e}");
         overall = overall.max(err);
@@ -150,7 +171,11 @@ fn tipper_documentation_values() {
     let Some(dir) = folder() else { return };
     let text = std::fs::read_to_string(dir.join("mamdani__matlab__tipper.fis")).expect("tipper");
     let f: F64Fis = fis::parse(&text).expect("parse");
-    for (x, want) in [([2.0, 1.0], 7.0169), ([4.0, 5.0], 14.4585), ([7.0, 8.0], 20.3414)] {
+    for (x, want) in [
+        ([2.0, 1.0], 7.0169),
+        ([4.0, 5.0], 14.4585),
+        ([7.0, 8.0], 20.3414),
+    ] {
         let mut input = [0.0; 8];
         input[..2].copy_from_slice(&x);
         let got = f.eval(&input)[0];

@@ -1,5 +1,8 @@
 //! Property tests of shapes, operators and the engine.
-#![allow(clippy::float_cmp, reason = "laws and MATLAB definitions are checked for exact values")]
+#![allow(
+    clippy::float_cmp,
+    reason = "laws and MATLAB definitions are checked for exact values"
+)]
 
 use fuzzy_core::{
     AggMethod, Aggregation, AndMethod, BoundedSum, Defuzz, ImpMethod, Literal, Mamdani, Max, Mf,

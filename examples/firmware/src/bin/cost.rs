@@ -1,0 +1,281 @@
+//! Instructions per inference of the paper's controller, counted with SysTick under QEMU's
+//! `-icount shift=10` (every instruction advances virtual time by 1024 ns, and SysTick follows
+//! virtual time; see `../shared/EMBEDDED.md`). Run by `scripts/firmware_cost.sh`; the runner of
+//! `cargo run` has no `-icount`, and then this program says so and fails.
+//!
+//! Method: SysTick runs from the core clock over its whole 24-bit range. A measurement reads it,
+//! passes the inputs through `black_box` (so nothing is computed before the first read), calls
+//! the function under test (`#[inline(never)]`, so the call is counted too), passes the result
+//! through `black_box` (so nothing is left for after the second read) and reads it again. The
+//! same window around no call is subtracted. Ticks become instructions by a calibration with
+//! `cortex_m::asm::delay`, whose loop is two instructions per iteration: two loop lengths,
+//! and their difference in ticks over their difference in instructions. These are instruction
+//! counts, not cycles.
+//!
+//! Measured: [`PAPER_F32`] (exact centroid), [`PAPER_Q16`] (exact centroid) and
+//! [`PAPER_Q16_SAMPLED`] (MATLAB's 101-point centroid) on 1024 inputs spread over the input
+//! space (the low-discrepancy sequence of `benches/inference.rs`), and the whole control step
+//! (navigator, controller and motor adapter, as `panic_free` runs it) over the first 1024 control
+//! steps of case B. Output lines: `cost name=... n=... min=... mean=... max=...` (mean with one
+//! decimal), then `calibration ...` and `result PASS`.
+#![no_std]
+#![no_main]
+
+use core::fmt::Write;
+use core::hint::black_box;
+
+use cortex_m::peripheral::{SYST, syst::SystClkSource};
+use cortex_m_rt::{ExceptionFrame, entry, exception};
+use fuzzydrive::controllers::PAPER_F32;
+use fuzzydrive::diffdrive::Pose;
+use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
+use fuzzydrive::fuzzy_core::Q16;
+use fuzzydrive::sim::{
+    Decision, Fuzzy, GoToGoal, Navigator, NavigatorConfig, ROBOT_F32, Scenario, Simulation,
+};
+use fuzzydrive_firmware::board::{self, BOARD, Host};
+use fuzzydrive_firmware::mission::{self, StandInDrive};
+
+/// Inputs (and control steps) measured per function.
+const N: u32 = 1024;
+
+/// SysTick's counter is 24 bits wide.
+const SYST_MASK: u32 = 0x00FF_FFFF;
+
+/// Ticks between two reads of the (down-counting) SysTick, over at most one wrap.
+fn elapsed(t0: u32, t1: u32) -> u32 {
+    t0.wrapping_sub(t1) & SYST_MASK
+}
+
+/// Ticks taken by `f(x)` (the window of the module docs).
+#[inline(always)]
+fn ticks<X, Y>(x: X, f: impl FnOnce(X) -> Y) -> u32 {
+    let t0 = SYST::get_current();
+    let y = f(black_box(x));
+    black_box(y);
+    let t1 = SYST::get_current();
+    elapsed(t0, t1)
+}
+
+/// Input `i` of the 1024-point low-discrepancy sequence over angle [−π, π) and distance
+/// [0, 30) m (fractional parts of i·(golden ratio − 1) and of i·0.7549, in 32-bit fixed point).
+fn input(i: u32) -> [f32; 2] {
+    let frac = |k: u32| f64::from(k) / 4_294_967_296.0;
+    let u = frac(i.wrapping_mul(2_654_435_769));
+    let v = frac(i.wrapping_mul(3_242_174_889));
+    [
+        ((u * 2.0 - 1.0) * core::f64::consts::PI) as f32,
+        (v * 30.0) as f32,
+    ]
+}
+
+#[inline(never)]
+fn infer_f32(x: [f32; 2]) -> [f32; 2] {
+    PAPER_F32.eval(&x)
+}
+
+#[inline(never)]
+fn infer_q16(x: [Q16; 2]) -> [Q16; 2] {
+    PAPER_Q16.eval(&x)
+}
+
+#[inline(never)]
+fn infer_q16_sampled(x: [Q16; 2]) -> [Q16; 2] {
+    PAPER_Q16_SAMPLED.eval(&x)
+}
+
+/// Minimum, sum and maximum of instruction counts.
+#[derive(Clone, Copy)]
+struct Stats {
+    n: u32,
+    min: u32,
+    sum: u64,
+    max: u32,
+}
+
+impl Stats {
+    const EMPTY: Self = Self {
+        n: 0,
+        min: u32::MAX,
+        sum: 0,
+        max: 0,
+    };
+
+    fn add(&mut self, x: u32) {
+        self.n += 1;
+        self.min = self.min.min(x);
+        self.max = self.max.max(x);
+        self.sum += u64::from(x);
+    }
+}
+
+/// Ticks → instructions: `ticks` × `instructions` / `per` (the calibration), rounded.
+#[derive(Clone, Copy)]
+struct Calibration {
+    ticks: u64,
+    instructions: u64,
+}
+
+impl Calibration {
+    fn instructions(&self, ticks: u32) -> u32 {
+        let i = (u64::from(ticks) * self.instructions + self.ticks / 2) / self.ticks.max(1);
+        u32::try_from(i).unwrap_or(u32::MAX)
+    }
+}
+
+/// Ticks of `delay(c)`: 2·(c + 1) loop instructions plus a fixed overhead.
+fn delay_ticks(c: u32) -> u32 {
+    ticks(c, cortex_m::asm::delay)
+}
+
+/// Instruction counts of `f` over the 1024 inputs, net of the empty window.
+fn measure<X: Copy>(
+    cal: &Calibration,
+    empty: u32,
+    x: impl Fn(u32) -> X,
+    f: impl Fn(X) -> X,
+) -> Stats {
+    let mut s = Stats::EMPTY;
+    for i in 0..N {
+        let xi = x(i);
+        s.add(cal.instructions(ticks(xi, &f).saturating_sub(empty)));
+    }
+    s
+}
+
+#[inline(never)]
+fn control_step<C: GoToGoal<f32>>(
+    navigator: &mut Navigator<f32, C>,
+    drive: &mut StandInDrive,
+    measured: Pose<f32>,
+) -> Decision<f32> {
+    let decision = navigator.update(measured, 20.0, 15.0);
+    let Ok(_) = drive.apply(decision.command);
+    decision
+}
+
+/// Instruction counts of the control step over the first 1024 control steps of case B.
+fn measure_step<C: GoToGoal<f32> + Copy>(cal: &Calibration, empty: u32, controller: C) -> Stats {
+    let mut s = Stats::EMPTY;
+    let scenario = Scenario::<f32>::paper_case_b(mission::SEED);
+    let config = NavigatorConfig::default();
+    let (Ok(sim), Ok(mut navigator)) = (
+        Simulation::try_new(ROBOT_F32, scenario, config, controller),
+        Navigator::new(ROBOT_F32, config, controller),
+    ) else {
+        return s;
+    };
+    let mut drive = mission::stand_in_drive();
+    for record in sim.take(N as usize) {
+        let t = ticks(record.measured, |m| {
+            control_step(&mut navigator, &mut drive, m)
+        });
+        s.add(cal.instructions(t.saturating_sub(empty)));
+    }
+    s
+}
+
+fn report(out: &mut Host, name: &str, s: Stats) -> core::fmt::Result {
+    let n = u64::from(s.n.max(1));
+    let mean10 = (s.sum * 10 + n / 2) / n;
+    writeln!(
+        out,
+        "cost name={name} n={} min={} mean={}.{} max={}",
+        s.n,
+        s.min,
+        mean10 / 10,
+        mean10 % 10,
+        s.max
+    )
+}
+
+fn run(out: &mut Host, syst: &mut SYST) -> Result<bool, core::fmt::Error> {
+    syst.set_clock_source(SystClkSource::Core);
+    syst.set_reload(SYST_MASK);
+    syst.clear_current();
+    syst.enable_counter();
+
+    // Calibration: 2 instructions per loop iteration; check that the counts are linear (they
+    // are not without -icount).
+    let (c1, c2, c3) = (1_000, 11_000, 21_000);
+    let (t1, t2, t3) = (delay_ticks(c1), delay_ticks(c2), delay_ticks(c3));
+    let cal = Calibration {
+        ticks: u64::from(t3.saturating_sub(t1)),
+        instructions: 2 * u64::from(c3 - c1),
+    };
+    let half = u64::from(t2.saturating_sub(t1)) * 2;
+    let linear = t3 > t2 && t2 > t1 && half.abs_diff(cal.ticks) * 1000 <= cal.ticks;
+    // ×1000 ticks per instruction, for the report.
+    let tpi1000 = (cal.ticks * 1000 + cal.instructions / 2) / cal.instructions;
+    writeln!(out, "# board {BOARD}")?;
+    if !linear {
+        writeln!(
+            out,
+            "calibration FAILED: delay ticks {t1}, {t2}, {t3} are not linear: run QEMU with \
+             -icount shift=10 (scripts/firmware_cost.sh)"
+        )?;
+        return Ok(false);
+    }
+    let empty = ticks([0.0_f32; 2], |x| x);
+    let empty_q = ticks([Q16::ZERO; 2], |x| x);
+    let q16 = |i| input(i).map(Q16::from_f32);
+    report(out, "f32_exact", measure(&cal, empty, input, infer_f32))?;
+    report(out, "q16_exact", measure(&cal, empty_q, q16, infer_q16))?;
+    report(
+        out,
+        "q16_101",
+        measure(&cal, empty_q, q16, infer_q16_sampled),
+    )?;
+    let empty_step = ticks(Pose::new(0.0_f32, 0.0, 0.0), |p| p);
+    report(
+        out,
+        "step_f32",
+        measure_step(&cal, empty_step, Fuzzy::new(&PAPER_F32)),
+    )?;
+    report(
+        out,
+        "step_q16",
+        measure_step(&cal, empty_step, Fuzzy::new(&PAPER_Q16)),
+    )?;
+    writeln!(
+        out,
+        "calibration ticks_per_instruction={}.{:03} (delay loops of {}, {} and {} instructions: \
+         {t1}, {t2}, {t3} ticks) empty_window_ticks={empty}",
+        tpi1000 / 1000,
+        tpi1000 % 1000,
+        2 * (c1 + 1),
+        2 * (c2 + 1),
+        2 * (c3 + 1)
+    )?;
+    Ok(true)
+}
+
+#[entry]
+fn main() -> ! {
+    let Some(mut out) = Host::stdout() else {
+        board::exit(false)
+    };
+    let Some(mut p) = cortex_m::Peripherals::take() else {
+        board::exit(false)
+    };
+    let passed = run(&mut out, &mut p.SYST).unwrap_or(false);
+    let _ = writeln!(out, "result {}", if passed { "PASS" } else { "FAIL" });
+    let _ = out.flush();
+    board::exit(passed)
+}
+
+#[panic_handler]
+fn panic(info: &core::panic::PanicInfo<'_>) -> ! {
+    board::print_now(format_args!("panic: {info}\n"));
+    board::exit(false)
+}
+
+#[exception]
+#[allow(
+    unsafe_code,
+    reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
+)]
+unsafe fn HardFault(frame: &ExceptionFrame) -> ! {
+    board::print_now(format_args!("HardFault at pc {:#010x}\n", frame.pc()));
+    board::exit(false)
+}

@@ -1,0 +1,31 @@
+//! The baseline of `footprint`: the same program without the inference, so that the difference of
+//! their section sizes is what the controller costs in flash and RAM (`scripts/firmware_cost.sh`).
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+
+use cortex_m_rt::{ExceptionFrame, entry, exception};
+use fuzzydrive_firmware::board;
+
+#[entry]
+fn main() -> ! {
+    let x = [0.3_f32, 12.0];
+    let y = black_box(x);
+    black_box(y);
+    board::exit(true)
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
+    board::exit(false)
+}
+
+#[exception]
+#[allow(
+    unsafe_code,
+    reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
+)]
+unsafe fn HardFault(_: &ExceptionFrame) -> ! {
+    board::exit(false)
+}

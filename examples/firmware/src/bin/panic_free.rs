@@ -1,0 +1,98 @@
+//! The control step linked without a reachable panic: `scripts/firmware.sh` checks that this
+//! binary's symbol table has no panic handler (`rust_begin_unwind`) and no
+//! `core::panicking::*` function, while `control_step` is there.
+//!
+//! `control_step` is what the robot runs every 10 ms: the [`Navigator`] (pose estimate, goal
+//! errors, arrival latch, the paper's controller, saturation) and the motor adapter into the
+//! PWM stand-ins. `main` feeds it the measurements of the closed loop of case B (the
+//! [`Simulation`]'s plant and disturbances, also linked) until the goal is reached, so the
+//! whole loop is covered. Nothing is formatted (the formatting machinery has panic paths of its
+//! own); the verdict is the exit status and a fixed line.
+//!
+//! The linker removes every function that nothing calls, so if any path of the loop could
+//! panic, the handler would be in the binary. It is not: the optimiser proved every bounds
+//! check, division and `unwrap` on the way unreachable.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+
+use cortex_m_rt::{ExceptionFrame, entry, exception};
+use cortex_m_semihosting::hio;
+use fuzzydrive::controllers::PAPER_F32;
+use fuzzydrive::diffdrive::Pose;
+use fuzzydrive::fixed_point::PAPER_Q16;
+use fuzzydrive::sim::{
+    Decision, Fuzzy, GoToGoal, Navigator, NavigatorConfig, ROBOT_F32, Scenario, Simulation,
+};
+use fuzzydrive_firmware::mission::{self, StandInDrive};
+use fuzzydrive_firmware::{CONTROLLER, Controller, board};
+
+/// One control step of the robot: decide, then set both motors.
+#[inline(never)]
+fn control_step<C: GoToGoal<f32>>(
+    navigator: &mut Navigator<f32, C>,
+    drive: &mut StandInDrive,
+    measured: Pose<f32>,
+    goal_x_m: f32,
+    goal_y_m: f32,
+) -> Decision<f32> {
+    let decision = navigator.update(measured, goal_x_m, goal_y_m);
+    let Ok(_) = drive.apply(decision.command);
+    decision
+}
+
+/// Case B to the end, the robot's side through [`control_step`]; `true` if the goal was
+/// reached and the motors are at rest.
+fn run<C: GoToGoal<f32> + Copy>(controller: C) -> bool {
+    let scenario = Scenario::<f32>::paper_case_b(black_box(mission::SEED));
+    let config = NavigatorConfig::default();
+    let Ok(mut sim) = Simulation::try_new(ROBOT_F32, scenario, config, controller) else {
+        return false;
+    };
+    let Ok(mut navigator) = Navigator::new(ROBOT_F32, config, controller) else {
+        return false;
+    };
+    let mut drive = mission::stand_in_drive();
+    let (gx, gy) = (scenario.goal_x_m, scenario.goal_y_m);
+    let mut same = true;
+    while let Some(record) = sim.step() {
+        // The robot's own navigator sees the same measurement and must decide the same.
+        let decision = control_step(&mut navigator, &mut drive, record.measured, gx, gy);
+        same &= decision.command == record.decision.command;
+    }
+    let (right, left) = drive.release();
+    let at_rest = right.release().0.duty == 0 && left.release().0.duty == 0;
+    same && at_rest && sim.summary().reached
+}
+
+#[entry]
+fn main() -> ! {
+    let passed = match black_box(CONTROLLER) {
+        Controller::F32 => run(Fuzzy::new(&PAPER_F32)),
+        Controller::Q16 => run(Fuzzy::new(&PAPER_Q16)),
+    };
+    if let Ok(mut out) = hio::hstdout() {
+        let _ = out.write_all(if passed {
+            b"panic_free: case B reached through control_step, motors at rest\n"
+        } else {
+            b"panic_free: FAILED\n"
+        });
+    }
+    board::exit(passed)
+}
+
+/// Unreachable: the check is that the linker dropped it.
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
+    board::exit(false)
+}
+
+#[exception]
+#[allow(
+    unsafe_code,
+    reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
+)]
+unsafe fn HardFault(_: &ExceptionFrame) -> ! {
+    board::exit(false)
+}

@@ -1,0 +1,28 @@
+//! The paper's go-to-goal controller on emulated Cortex-M boards: the closed loop of case B,
+//! the cost of one inference and the panic-freedom of the control step. See `README.md`.
+//!
+//! | target | QEMU board | core | controller |
+//! |---|---|---|---|
+//! | `thumbv7em-none-eabihf` (default) | `mps2-an386` | Cortex-M4F | `f32` ([`Controller::F32`]) |
+//! | `thumbv6m-none-eabi` | `microbit` | Cortex-M0, no FPU | Q16.16 ([`Controller::Q16`]) |
+//!
+//! The features `f32` and `q16` force a controller on either target.
+#![no_std]
+
+pub mod board;
+pub mod mission;
+
+pub use mission::Controller;
+
+/// The controller of this build: the `f32` or `q16` feature, else `f32` with an FPU and Q16
+/// without.
+pub const CONTROLLER: Controller = if cfg!(feature = "q16") {
+    Controller::Q16
+} else if cfg!(feature = "f32") || cfg!(target_abi = "eabihf") {
+    Controller::F32
+} else {
+    Controller::Q16
+};
+
+#[cfg(all(feature = "f32", feature = "q16"))]
+compile_error!("choose one controller: the features `f32` and `q16` exclude each other");

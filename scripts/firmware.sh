@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# The device check of issue 6 (see examples/firmware/README.md), from anywhere:
+# `bash scripts/firmware.sh`. Installs what it needs (thumb targets, QEMU), then:
+#
+#  1. builds the firmware for thumbv7em-none-eabihf (Cortex-M4F) and thumbv6m-none-eabi (Cortex-M0);
+#  2. runs the paper's case B under QEMU: f32 controller on mps2-an386, Q16 on microbit, and the
+#     other two pairings (Q16 on the M4F, f32 in soft float on the M0); each must exit 0
+#     (goal reached, motors at 0 % duty);
+#  3. runs the same mission on the host (`examples/device_trajectory.rs`) and compares: Q16 bit
+#     for bit, f32 within 1e-4 m (and says whether it is bit-identical);
+#  4. checks the control step is panic-free: `panic_free` runs case B through the navigator,
+#     controller and motor adapter, and its linked binary has no panic handler and no
+#     `core::panicking` function; no binary links an allocator.
+#
+# Exits non-zero on the first failure. Traces go to out/firmware/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+out="$root/out/firmware"
+mkdir -p "$out"
+targets=(thumbv7em-none-eabihf thumbv6m-none-eabi)
+
+rustup target add "${targets[@]}" >/dev/null
+if ! command -v qemu-system-arm >/dev/null; then
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends qemu-system-arm >/dev/null
+fi
+if command -v llvm-nm >/dev/null; then
+  nm=llvm-nm
+else
+  command -v arm-none-eabi-nm >/dev/null || {
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends binutils-arm-none-eabi >/dev/null
+  }
+  nm=arm-none-eabi-nm
+fi
+
+fail() {
+  echo "firmware.sh: FAILED: $*" >&2
+  exit 1
+}
+
+cd "$root/examples/firmware"
+for t in "${targets[@]}"; do
+  cargo build --release --locked --target "$t" --bins
+done
+
+# run TARGET LOG [FEATURES...]: the closed loop under QEMU (the runner of .cargo/config.toml).
+run() {
+  local target=$1 log=$2
+  shift 2
+  local start=$SECONDS
+  if ! timeout 600 cargo run --release --locked -q --target "$target" "$@" >"$log"; then
+    tail -n 5 "$log" >&2 || true
+    fail "the firmware on $target $* did not reach the goal (trace: $log)"
+  fi
+  echo "  $target ${*:-(default controller)}: $(grep '^summary' "$log" | cut -d' ' -f2-3), QEMU run $((SECONDS - start)) s"
+}
+echo "==> case B under QEMU"
+run thumbv7em-none-eabihf "$out/m4f-f32.log"
+run thumbv6m-none-eabi "$out/m0-q16.log"
+run thumbv7em-none-eabihf "$out/m4f-q16.log" --features q16
+run thumbv6m-none-eabi "$out/m0-f32.log" --features f32
+
+echo "==> panic-freedom of the control step"
+# The feature runs above rebuilt the default binaries' dependencies only; rebuild the default set.
+for t in "${targets[@]}"; do
+  cargo build --release --locked --target "$t" --bins
+  elf="target/$t/release/panic_free"
+  symbols=$("$nm" -C "$elf")
+  grep -q 'control_step' <<<"$symbols" || fail "$t: control_step is not in $elf"
+  if grep -E 'rust_begin_unwind|core::panicking' <<<"$symbols"; then
+    fail "$t: the control loop can panic: $elf links the panic machinery (above)"
+  fi
+  timeout 600 cargo run --release --locked -q --target "$t" --bin panic_free ||
+    fail "$t: panic_free did not reach the goal"
+  for bin in target/"$t"/release/{fuzzydrive-firmware,cost,panic_free,footprint}; do
+    if "$nm" -C "$bin" | grep -E '__rust_alloc|__rg_alloc|__rust_no_alloc'; then
+      fail "$bin links an allocator"
+    fi
+  done
+  echo "  $t: panic_free links control_step and no panic handler, no core::panicking; no allocator in any binary"
+done
+
+echo "==> host against device"
+cd "$root"
+cargo build --release --locked --example device_trajectory -q
+host=target/release/examples/device_trajectory
+"$host" --controller q16 >"$out/host-q16.log"
+"$host" --controller f32 >"$out/host-f32.log"
+status=0
+for pair in m0-q16:q16 m4f-q16:q16 m4f-f32:f32 m0-f32:f32; do
+  log=${pair%%:*}
+  "$host" --controller "${pair##*:}" --compare "$out/$log.log" || status=1
+done
+if [ "$status" -ne 0 ]; then
+  fail "a device trajectory differs from the host's (diff -u $out/host-q16.log $out/m0-q16.log)"
+fi
+echo "firmware.sh: all checks passed"

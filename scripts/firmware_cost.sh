@@ -1,0 +1,161 @@
+#!/usr/bin/env bash
+# Cost of the paper's controller on the emulated Cortex-M boards (issue 6), as a markdown table:
+# `bash scripts/firmware_cost.sh` (about 2 minutes from cold; installs the thumb targets and QEMU).
+#
+# * Instructions per inference: the `cost` binary under QEMU with `-icount shift=10`, counted with
+#   SysTick and calibrated against a delay loop (method in examples/firmware/src/bin/cost.rs and
+#   ../shared/EMBEDDED.md); 1024 inputs spread over the input space. Instruction counts, not
+#   cycles.
+# * Flash and static RAM of the controller: section sizes of `footprint` (one inference, on
+#   opaque inputs) minus `footprint_baseline` (the same program without it).
+# * Heap: whether any firmware binary links an allocator.
+#
+# Both for the measured `release` profile (opt-level 3, fat LTO) and, for comparison, the
+# `size` profile (opt-level "z"). Exits non-zero only if a measurement fails, not when a target
+# is missed: the table says which targets are met.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+out="$root/out/firmware"
+mkdir -p "$out"
+
+rustup target add thumbv6m-none-eabi thumbv7em-none-eabihf >/dev/null
+if ! command -v qemu-system-arm >/dev/null; then
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends qemu-system-arm >/dev/null
+fi
+if command -v llvm-size >/dev/null && command -v llvm-nm >/dev/null; then
+  size=llvm-size nm=llvm-nm
+else
+  command -v arm-none-eabi-size >/dev/null || {
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends binutils-arm-none-eabi >/dev/null
+  }
+  size=arm-none-eabi-size nm=arm-none-eabi-nm
+fi
+
+cd "$root/examples/firmware"
+m4f=thumbv7em-none-eabihf
+m0=thumbv6m-none-eabi
+qemu_args() {
+  case $1 in
+    "$m4f") echo "-cpu cortex-m4 -machine mps2-an386" ;;
+    "$m0") echo "-cpu cortex-m0 -machine microbit" ;;
+  esac
+}
+
+# cost TARGET PROFILE: run the `cost` binary with instruction counting; its output to a log.
+cost() {
+  local log="$out/cost-$1-$2.log"
+  cargo build --locked -q --profile "$2" --target "$1" --bin cost
+  # shellcheck disable=SC2046
+  if ! timeout 600 qemu-system-arm $(qemu_args "$1") -nographic \
+    -semihosting-config enable=on,target=native -icount shift=10 \
+    -kernel "target/$1/$2/cost" >"$log"; then
+    cat "$log" >&2
+    echo "firmware_cost.sh: the measurement failed on $1 ($2)" >&2
+    exit 1
+  fi
+}
+
+# field LOG NAME KEY: the value of KEY on the `cost name=NAME` line.
+field() {
+  awk -v n="name=$2" -v k="$3" '$1 == "cost" && $2 == n {
+    for (i = 3; i <= NF; i++) { split($i, kv, "="); if (kv[1] == k) print kv[2] } }' "$1"
+}
+
+# Sum of the sizes of the named sections of an ELF.
+sections() {
+  local elf=$1
+  shift
+  "$size" -A "$elf" | awk -v want=" $* " 'index(want, " " $1 " ") { s += $2 } END { print s + 0 }'
+}
+
+# footprint TARGET PROFILE [FEATURES...]: "flash ram" of the controller, in bytes.
+footprint() {
+  local target=$1 profile=$2
+  shift 2
+  cargo build --locked -q --profile "$profile" --target "$target" \
+    --bin footprint --bin footprint_baseline "$@"
+  local dir="target/$target/$profile"
+  local flash=$(($(sections "$dir/footprint" .text .rodata) - $(sections "$dir/footprint_baseline" .text .rodata)))
+  local ram=$(($(sections "$dir/footprint" .data .bss) - $(sections "$dir/footprint_baseline" .data .bss)))
+  echo "$flash $ram"
+}
+
+for p in release size; do
+  cost "$m4f" "$p"
+  cost "$m0" "$p"
+done
+read -r flash_m4f_f32 ram_m4f_f32 < <(footprint "$m4f" release --features f32)
+read -r flash_m4f_q16 ram_m4f_q16 < <(footprint "$m4f" release --features q16)
+read -r flash_m0_q16 ram_m0_q16 < <(footprint "$m0" release --features q16)
+read -r flash_m0_f32 ram_m0_f32 < <(footprint "$m0" release --features f32)
+read -r zflash_m4f zram_m4f < <(footprint "$m4f" size --features f32)
+read -r zflash_m0 zram_m0 < <(footprint "$m0" size --features q16)
+
+cargo build --locked -q --release --target "$m4f" --bins
+cargo build --locked -q --release --target "$m0" --bins
+heap="none: no allocator symbol in any binary"
+for t in "$m4f" "$m0"; do
+  for b in fuzzydrive-firmware cost panic_free footprint; do
+    if "$nm" "target/$t/release/$b" | grep -qE '__rust_alloc|__rg_alloc|__rust_no_alloc'; then
+      heap="**an allocator is linked** (target/$t/release/$b)"
+    fi
+  done
+done
+
+kib() { awk -v b="$1" 'BEGIN { printf "%.1f KiB", b / 1024 }'; }
+yes_no() { awk -v x="$1" -v lim="$2" 'BEGIN { print (x <= lim) ? "yes" : "**no**" }'; }
+# row LOG NAME: "mean | min – max" of one measurement.
+row() {
+  echo "$(field "$1" "$2" mean) | $(field "$1" "$2" min) – $(field "$1" "$2" max)"
+}
+r4="$out/cost-$m4f-release.log"
+r0="$out/cost-$m0-release.log"
+z4="$out/cost-$m4f-size.log"
+z0="$out/cost-$m0-size.log"
+tpi4=$(sed -n 's/^calibration ticks_per_instruction=\([0-9.]*\).*/\1/p' "$r4")
+tpi0=$(sed -n 's/^calibration ticks_per_instruction=\([0-9.]*\).*/\1/p' "$r0")
+
+cat <<EOF
+Measured $(date -u +%Y-%m-%d) with $(rustc --version | cut -d' ' -f1-2), $(qemu-system-arm --version | head -1 | sed 's/ (.*//'), by \`bash scripts/firmware_cost.sh\`.
+
+**Instructions per inference** of the paper's controller (both wheels), QEMU \`-icount shift=10\`
+with SysTick (calibrated: $tpi4 ticks per instruction on mps2-an386, $tpi0 on microbit), over 1024
+inputs spread over the input space; release profile (opt-level 3, fat LTO):
+
+| core (QEMU board) | controller | mean | min – max | target | met |
+|---|---|---|---|---|---|
+| Cortex-M4F (mps2-an386) | f32, exact centroid | $(row "$r4" f32_exact) | ≤ 1,500 | $(yes_no "$(field "$r4" f32_exact mean)" 1500) |
+| Cortex-M0 (microbit) | Q16.16, exact centroid | $(row "$r0" q16_exact) | ≤ 5,000 | $(yes_no "$(field "$r0" q16_exact mean)" 5000) |
+| Cortex-M4F (mps2-an386) | Q16.16, exact centroid | $(row "$r4" q16_exact) | | |
+| Cortex-M0 (microbit) | f32 (soft float), exact centroid | $(row "$r0" f32_exact) | | |
+| Cortex-M4F (mps2-an386) | Q16.16, 101-point centroid | $(row "$r4" q16_101) | | |
+| Cortex-M0 (microbit) | Q16.16, 101-point centroid | $(row "$r0" q16_101) | | |
+| Cortex-M4F (mps2-an386) | whole control step, f32 | $(row "$r4" step_f32) | | |
+| Cortex-M0 (microbit) | whole control step, Q16.16 | $(row "$r0" step_q16) | | |
+
+The control step is what the robot runs every 10 ms: pose estimate (complementary filter with
+the kinematics), goal errors, arrival latch, the controller, saturation and the motor adapter,
+over the first 1024 steps of case B.
+
+**Flash and RAM of the controller** (\`footprint\` − \`footprint_baseline\`: one inference on
+opaque inputs, with its share of the runtime library, against the same program without it):
+
+| core | controller | flash (.text + .rodata) | static RAM (.data + .bss) | target | met |
+|---|---|---|---|---|---|
+| Cortex-M4F | f32, exact centroid | $(kib "$flash_m4f_f32") ($flash_m4f_f32 B) | $ram_m4f_f32 B | ≤ 8 KiB flash, ≤ 1 KiB RAM | $(yes_no "$flash_m4f_f32" 8192) / $(yes_no "$ram_m4f_f32" 1024) |
+| Cortex-M0 | Q16.16, exact centroid | $(kib "$flash_m0_q16") ($flash_m0_q16 B) | $ram_m0_q16 B | ≤ 8 KiB flash, ≤ 1 KiB RAM | $(yes_no "$flash_m0_q16" 8192) / $(yes_no "$ram_m0_q16" 1024) |
+| Cortex-M4F | Q16.16, exact centroid | $(kib "$flash_m4f_q16") | $ram_m4f_q16 B | | |
+| Cortex-M0 | f32 (soft float), exact centroid | $(kib "$flash_m0_f32") | $ram_m0_f32 B | | |
+
+Heap: $heap (the firmware has no global allocator and does not link \`alloc\`).
+
+**Optimised for size instead** (profile \`size\`, opt-level "z"; for comparison):
+
+| core | controller | instructions per inference, mean | min – max | flash | static RAM |
+|---|---|---|---|---|---|
+| Cortex-M4F | f32, exact centroid | $(row "$z4" f32_exact) | $(kib "$zflash_m4f") | $zram_m4f B |
+| Cortex-M0 | Q16.16, exact centroid | $(row "$z0" q16_exact) | $(kib "$zflash_m0") | $zram_m0 B |
+EOF
