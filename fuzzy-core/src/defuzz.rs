@@ -406,13 +406,11 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
     }
 }
 
-/// The sets of the sparse exact centroid.
-const SPARSE: usize = 4;
-
-/// The exact centroid for sum aggregation, and for max where no three sets overlap: the sum
-/// of each implied set's moments, less, for max, ∫ min of each overlapping pair
-/// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). `None` if max has three
-/// overlapping sets (the sweep handles that); `Some(None)` for a zero area.
+/// The exact centroid for sum aggregation, and for max where the sets come in order of where
+/// they start and no set overlaps any but its neighbours (as the terms of a partition do): the
+/// sum of each implied set's moments, less, for max, ∫ min of each overlapping pair
+/// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). `None` where that does
+/// not hold (the sweep handles it); `Some(None)` for a zero area.
 fn sparse_centroid<T, I, G, const NT: usize, const K: usize>(
     var: &Variable<T, NT>,
     frame: &Frame<T>,
@@ -428,21 +426,19 @@ where
 {
     let zero = T::ZERO;
     let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
-    let empty = ImpliedSet {
-        xs: [zero; IMPLIED_VERTICES],
-        ys: [zero; IMPLIED_VERTICES],
-        n: 1,
-    };
-    let mut polys = [empty; SPARSE];
-    let mut supports = [(zero, zero); SPARSE];
-    // The sets in order of their support's start.
-    let mut order = [0usize; SPARSE];
+    let envelope = agg.shape() == AggShape::Envelope;
     let mut acc = Moments {
         area2: zero,
         moment6: zero,
     };
-    let mut n = 0;
-    for set in sets.iter().take(k.min(SPARSE)) {
+    let mut minus = Moments {
+        area2: zero,
+        moment6: zero,
+    };
+    // The previous set and its support; the furthest end of the supports before it.
+    let mut prev: Option<(ImpliedSet<T>, (T, T))> = None;
+    let mut reach = lo;
+    for set in sets.iter().take(k) {
         let Some(pl) = var
             .terms
             .get(set.term)
@@ -457,41 +453,22 @@ where
             continue;
         }
         poly.add_to(&mut acc, lo, hi);
-        let slot = n.min(SPARSE - 1);
-        (polys[slot], supports[slot]) = (poly, support);
-        let mut i = slot;
-        while i > 0 && supports[order[i - 1] % SPARSE].0 > support.0 {
-            order[i] = order[i - 1];
-            i -= 1;
-        }
-        order[i] = slot;
-        n += 1;
-    }
-    let n = n.min(SPARSE);
-    let supports = order.map(|i| supports[i % SPARSE]);
-    if agg.shape() == AggShape::Envelope {
-        // Sorted by start, a set overlaps only its neighbours, or three overlap somewhere.
-        for j in 2..n {
-            for i in 0..j - 1 {
-                if supports[i].1 > supports[j].0 {
+        if envelope {
+            if let Some((p, ps)) = &prev {
+                if support.0 < ps.0 || support.0 < reach {
                     return None;
                 }
+                let v = ps.1.min(support.1);
+                if support.0 < v {
+                    add_lower(&mut minus, p, &poly, support.0, v);
+                }
+                reach = reach.max(ps.1);
             }
+            prev = Some((poly, support));
         }
-        let mut minus = Moments {
-            area2: zero,
-            moment6: zero,
-        };
-        for j in 1..n {
-            let (u, v) = (supports[j].0, supports[j - 1].1.min(supports[j].1));
-            if u < v {
-                let (a, b) = (order[j - 1] % SPARSE, order[j] % SPARSE);
-                add_lower(&mut minus, &polys[a], &polys[b], u, v);
-            }
-        }
-        acc.area2 = acc.area2 - minus.area2;
-        acc.moment6 = acc.moment6 - minus.moment6;
     }
+    acc.area2 = acc.area2 - minus.area2;
+    acc.moment6 = acc.moment6 - minus.moment6;
     Some(
         acc.centroid()
             .map(|u| frame.back(u).clamp_to(var.lo, var.hi)),
@@ -523,7 +500,7 @@ where
     G: Aggregation<T>,
 {
     let frame = Frame::new(var.lo, var.hi);
-    if agg.shape() != AggShape::Polynomial && k <= SPARSE {
+    if agg.shape() != AggShape::Polynomial {
         if let Some(c) = sparse_centroid(var, &frame, sets, k, imp, agg) {
             return c;
         }

@@ -171,16 +171,35 @@ impl Q16 {
     }
 
     /// `self × rhs`, rounded to nearest (ties away from zero), saturating.
+    ///
+    /// In 32-bit arithmetic on the magnitudes' 16-bit halves: a core without a 32 × 32 → 64
+    /// multiply (Cortex-M0) then needs four `MULS` instead of a 64-bit library call, and every
+    /// core gets the same bits.
     pub const fn saturating_mul(self, rhs: Self) -> Self {
-        let p = self.0 as i64 * rhs.0 as i64;
-        // |p| ≤ 2⁶², so adding half an LSB cannot overflow.
-        let half = 1 << 15;
-        let r = if p >= 0 {
-            (p + half) >> 16
+        let negative = (self.0 < 0) != (rhs.0 < 0);
+        let (a, b) = (self.0.unsigned_abs(), rhs.0.unsigned_abs());
+        let (ah, al, bh, bl) = (a >> 16, a & 0xFFFF, b >> 16, b & 0xFFFF);
+        // |a·b| / 2¹⁶ = ah·bh·2¹⁶ + (ah·bl + al·bh) + al·bl / 2¹⁶, rounded; ah, bh ≤ 2¹⁵.
+        let top = ah * bh;
+        let magnitude = if top >= 1 << 15 {
+            None
         } else {
-            -((half - p) >> 16)
+            let low = (al * bl + (1 << 15)) >> 16;
+            // ah·bl, al·bh < 2³¹ each.
+            match (ah * bl).checked_add(al * bh) {
+                Some(mid) => match (top << 16).checked_add(mid) {
+                    Some(m) => m.checked_add(low),
+                    None => None,
+                },
+                None => None,
+            }
         };
-        Self::saturate(r)
+        match magnitude {
+            Some(m) if negative && m <= 1 << 31 => Self(0i32.wrapping_sub_unsigned(m)),
+            Some(m) if !negative && m < 1 << 31 => Self(m as i32),
+            _ if negative => Self::MIN,
+            _ => Self::MAX,
+        }
     }
 
     /// `self ÷ rhs`, rounded to nearest (ties away from zero), saturating; `x ÷ 0` is `MAX`,
