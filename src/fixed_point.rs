@@ -9,8 +9,8 @@
 //! # Accuracy
 //!
 //! Against [`PAPER`] in `f64`, over a 402 × 402 grid of the input ranges (and 10 % beyond
-//! them), the wheel speeds of [`PAPER_Q16`] differ by at most **1.8·10⁻³ rad/s**, 1.4·10⁻⁴ of
-//! the 12.5 rad/s output range, with the exact centroid, and by at most 1.7·10⁻³ rad/s with
+//! them), the wheel speeds of [`PAPER_Q16`] differ by at most **1.7·10⁻³ rad/s**, 1.4·10⁻⁴ of
+//! the 12.5 rad/s output range, with the exact centroid, and by at most as much with
 //! the 101-point centroid of [`PAPER_Q16_SAMPLED`] against its `f64` twin (test
 //! `tests/fixed_point.rs`, which asserts 1·10⁻³ of the range). The largest differences are
 //! where the narrow angle-Zero set (±0.2 rad) makes the output steep, so that rounding its

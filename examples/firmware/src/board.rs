@@ -77,3 +77,43 @@ pub fn print_now(args: fmt::Arguments<'_>) {
         let _ = fmt::Write::write_fmt(&mut out, args);
     }
 }
+
+/// Defines the binary's panic handler and HardFault handler: both end the run with failure
+/// (exit status 1). `fault_handlers!(report)` prints what happened first; `fault_handlers!(quiet)`
+/// formats nothing, for the binaries whose linked code is measured or checked for panics
+/// (printing would link `core::fmt`).
+#[macro_export]
+macro_rules! fault_handlers {
+    (report) => {
+        #[panic_handler]
+        fn panic(info: &core::panic::PanicInfo<'_>) -> ! {
+            $crate::board::print_now(format_args!("panic: {info}\n"));
+            $crate::board::exit(false)
+        }
+
+        #[cortex_m_rt::exception]
+        #[allow(
+            unsafe_code,
+            reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
+        )]
+        unsafe fn HardFault(frame: &cortex_m_rt::ExceptionFrame) -> ! {
+            $crate::board::print_now(format_args!("HardFault at pc {:#010x}\n", frame.pc()));
+            $crate::board::exit(false)
+        }
+    };
+    (quiet) => {
+        #[panic_handler]
+        fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
+            $crate::board::exit(false)
+        }
+
+        #[cortex_m_rt::exception]
+        #[allow(
+            unsafe_code,
+            reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
+        )]
+        unsafe fn HardFault(_: &cortex_m_rt::ExceptionFrame) -> ! {
+            $crate::board::exit(false)
+        }
+    };
+}

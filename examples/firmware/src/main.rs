@@ -8,7 +8,7 @@
 
 use core::fmt::Write;
 
-use cortex_m_rt::{ExceptionFrame, entry, exception};
+use cortex_m_rt::entry;
 use fuzzydrive_firmware::board::{self, BOARD, Host};
 use fuzzydrive_firmware::{CONTROLLER, mission};
 
@@ -29,18 +29,4 @@ fn main() -> ! {
     board::exit(passed)
 }
 
-#[panic_handler]
-fn panic(info: &core::panic::PanicInfo<'_>) -> ! {
-    board::print_now(format_args!("panic: {info}\n"));
-    board::exit(false)
-}
-
-#[exception]
-#[allow(
-    unsafe_code,
-    reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
-)]
-unsafe fn HardFault(frame: &ExceptionFrame) -> ! {
-    board::print_now(format_args!("HardFault at pc {:#010x}\n", frame.pc()));
-    board::exit(false)
-}
+fuzzydrive_firmware::fault_handlers!(report);

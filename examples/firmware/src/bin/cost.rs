@@ -25,7 +25,7 @@ use core::fmt::Write;
 use core::hint::black_box;
 
 use cortex_m::peripheral::{SYST, syst::SystClkSource};
-use cortex_m_rt::{ExceptionFrame, entry, exception};
+use cortex_m_rt::entry;
 use fuzzydrive::controllers::PAPER_F32;
 use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
@@ -264,18 +264,4 @@ fn main() -> ! {
     board::exit(passed)
 }
 
-#[panic_handler]
-fn panic(info: &core::panic::PanicInfo<'_>) -> ! {
-    board::print_now(format_args!("panic: {info}\n"));
-    board::exit(false)
-}
-
-#[exception]
-#[allow(
-    unsafe_code,
-    reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
-)]
-unsafe fn HardFault(frame: &ExceptionFrame) -> ! {
-    board::print_now(format_args!("HardFault at pc {:#010x}\n", frame.pc()));
-    board::exit(false)
-}
+fuzzydrive_firmware::fault_handlers!(report);

@@ -6,7 +6,7 @@
 
 use core::hint::black_box;
 
-use cortex_m_rt::{ExceptionFrame, entry, exception};
+use cortex_m_rt::entry;
 use fuzzydrive::controllers::PAPER_F32;
 use fuzzydrive::fixed_point::PAPER_Q16;
 use fuzzydrive::fuzzy_core::Q16;
@@ -36,16 +36,4 @@ fn main() -> ! {
     board::exit(true)
 }
 
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
-    board::exit(false)
-}
-
-#[exception]
-#[allow(
-    unsafe_code,
-    reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
-)]
-unsafe fn HardFault(_: &ExceptionFrame) -> ! {
-    board::exit(false)
-}
+fuzzydrive_firmware::fault_handlers!(quiet);

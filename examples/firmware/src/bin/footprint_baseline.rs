@@ -5,7 +5,7 @@
 
 use core::hint::black_box;
 
-use cortex_m_rt::{ExceptionFrame, entry, exception};
+use cortex_m_rt::entry;
 use fuzzydrive_firmware::board;
 
 #[entry]
@@ -16,16 +16,4 @@ fn main() -> ! {
     board::exit(true)
 }
 
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
-    board::exit(false)
-}
-
-#[exception]
-#[allow(
-    unsafe_code,
-    reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
-)]
-unsafe fn HardFault(_: &ExceptionFrame) -> ! {
-    board::exit(false)
-}
+fuzzydrive_firmware::fault_handlers!(quiet);

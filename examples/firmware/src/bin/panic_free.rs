@@ -17,7 +17,7 @@
 
 use core::hint::black_box;
 
-use cortex_m_rt::{ExceptionFrame, entry, exception};
+use cortex_m_rt::entry;
 use cortex_m_semihosting::hio;
 use fuzzydrive::controllers::PAPER_F32;
 use fuzzydrive::diffdrive::Pose;
@@ -82,17 +82,5 @@ fn main() -> ! {
     board::exit(passed)
 }
 
-/// Unreachable: the check is that the linker dropped it.
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
-    board::exit(false)
-}
-
-#[exception]
-#[allow(
-    unsafe_code,
-    reason = "cortex-m-rt requires the HardFault handler to be `unsafe`"
-)]
-unsafe fn HardFault(_: &ExceptionFrame) -> ! {
-    board::exit(false)
-}
+// Unreachable: the check is that the linker dropped them.
+fuzzydrive_firmware::fault_handlers!(quiet);
