@@ -1,35 +1,4 @@
-//! [`Q16`]: a saturating Q16.16 fixed-point number for cores without an FPU (feature `fixed`).
-//!
-//! The engine needs only `+ − × ÷` and comparisons ([`Real`]), so piecewise-linear shapes, every
-//! operator, the exact and sampled centroid and the Sugeno weighted average run in `Q16`
-//! unchanged. Smooth shapes work too with [`Libm`](crate::Libm) (through `f64`, slowly); on a
-//! microcontroller use [`NoMath`](crate::NoMath), which rejects them when the engine is built.
-//!
-//! # Arithmetic
-//!
-//! A `Q16` is an `i32` counting 2⁻¹⁶: range [−32768, 32768 − 2⁻¹⁶], resolution 2⁻¹⁶ ≈ 1.5·10⁻⁵.
-//!
-//! * `+`, `−` and negation are exact unless the result leaves the range;
-//! * `×` and `÷` round to the nearest representable value (ties away from zero);
-//! * every result outside the range **saturates** to [`Q16::MAX`] or [`Q16::MIN`]; `x ÷ 0` is
-//!   `MAX` for x > 0, `MIN` for x < 0 and 0 for x = 0.
-//!
-//! No operation panics or wraps around, for any operands.
-//!
-//! # Why our own type
-//!
-//! The `fixed` crate's `I16F16` has the same representation. We keep a 60-line type of our own
-//! because the engine's constructors must be `const fn` on stable Rust (which needs `const`
-//! conversions from `f64` we control), because the saturating division we need (by zero
-//! included) is not one operator there, and because the code stays dependency-free and
-//! auditable for panics (the firmware check links the control loop without a panic handler).
-//!
-//! # Building engines
-//!
-//! The `const` constructors (`Mamdani::<Q16, ..>::new`, `try_new`, ...) exist as for `f32` and
-//! `f64`, with parameters written as `Q16::from_f64(..)`. Simpler: build the engine in `f64`
-//! and convert it with [`Mamdani::quantize`] or [`Sugeno::quantize`] (both `const fn`): every
-//! parameter is rounded to the nearest `Q16`, and the result is checked again.
+//! The saturating Q16.16 fixed-point number type [`Q16`] (feature `fixed`).
 
 use core::fmt;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -43,7 +12,38 @@ use crate::rule::Rule;
 use crate::sugeno::{Crisp, Sugeno, SugenoOutput, SugenoTerm};
 use crate::variable::{Term, Variable};
 
-/// A saturating Q16.16 fixed-point number (see the [module docs](self)).
+/// A saturating Q16.16 fixed-point number for cores without an FPU (feature `fixed`).
+///
+/// The engine needs only `+ − × ÷` and comparisons ([`Real`]), so piecewise-linear shapes, every
+/// operator, the exact and sampled centroid and the Sugeno weighted average run in `Q16`
+/// unchanged. Smooth shapes work too with [`Libm`](crate::Libm) (through `f64`, slowly); on a
+/// microcontroller use [`NoMath`](crate::NoMath), which rejects them when the engine is built.
+///
+/// # Arithmetic
+///
+/// A `Q16` is an `i32` counting 2⁻¹⁶: range [−32768, 32768 − 2⁻¹⁶], resolution 2⁻¹⁶ ≈ 1.5·10⁻⁵.
+///
+/// * `+`, `−` and negation are exact unless the result leaves the range;
+/// * `×` and `÷` round to the nearest representable value (ties away from zero);
+/// * every result outside the range **saturates** to [`Q16::MAX`] or [`Q16::MIN`]; `x ÷ 0` is
+///   `MAX` for x > 0, `MIN` for x < 0 and 0 for x = 0.
+///
+/// No operation panics or wraps around, for any operands.
+///
+/// # Why our own type
+///
+/// The `fixed` crate's `I16F16` has the same representation. We keep a 60-line type of our own
+/// because the engine's constructors must be `const fn` on stable Rust (which needs `const`
+/// conversions from `f64` we control), because the saturating division we need (by zero
+/// included) is not one operator there, and because the code stays dependency-free and
+/// auditable for panics (the firmware check links the control loop without a panic handler).
+///
+/// # Building engines
+///
+/// The `const` constructors (`Mamdani::<Q16, ..>::new`, `try_new`, ...) exist as for `f32` and
+/// `f64`, with parameters written as `Q16::from_f64(..)`. Simpler: build the engine in `f64`
+/// and convert it with [`Mamdani::quantize`] or [`Sugeno::quantize`] (both `const fn`): every
+/// parameter is rounded to the nearest `Q16`, and the result is checked again.
 #[derive(Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
 #[repr(transparent)]
 pub struct Q16(i32);
