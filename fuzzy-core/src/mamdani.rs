@@ -226,12 +226,19 @@ where
             .strengths::<A, O, M>(&self.ops.and, &self.ops.or, &x);
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];
+        // Under max aggregation, max(imp(w1, μ), imp(w2, μ)) = imp(max(w1, w2), μ): one set per
+        // term and output, gathered for all outputs in one pass over the rules.
+        let per_term =
+            (self.ops.agg.shape() == AggShape::Envelope).then(|| self.per_term(&strengths));
         for o in 0..self.n_outputs.min(NO) {
             let var = &self.outputs[o];
             let prev = previous.map(|p| p[o]);
-            (outputs[o], status[o]) = settle(self.output(o, &strengths), || {
-                fallback(self.no_fire[o], var.lo, var.hi, prev)
-            });
+            let raw = match &per_term {
+                Some((is, not)) => self.output_per_term(var, &is[o], &not[o]),
+                None => self.output(o, &strengths),
+            };
+            (outputs[o], status[o]) =
+                settle(raw, || fallback(self.no_fire[o], var.lo, var.hi, prev));
         }
         Inference {
             outputs,
@@ -240,66 +247,83 @@ where
         }
     }
 
-    /// The defuzzified output `o`, or `None` if no rule contributes to it.
+    /// Per output and term, the largest strength of the rules that conclude the term (`is`)
+    /// or its complement (`not`).
+    #[inline]
+    fn per_term(&self, w: &[T; NR]) -> ([[T; NT]; NO], [[T; NT]; NO]) {
+        let zero = T::ZERO;
+        let mut is = [[zero; NT]; NO];
+        let mut not = [[zero; NT]; NO];
+        for (rule, &wr) in self.base.rules.iter().zip(w).take(self.base.n_rules) {
+            // Most rules do not fire (a partition's terms overlap only neighbours).
+            if wr <= zero {
+                continue;
+            }
+            for ((lit, is), not) in rule.consequent.iter().zip(&mut is).zip(&mut not) {
+                match *lit {
+                    Literal::Is(t) => raise(is, t, wr),
+                    Literal::Not(t) => raise(not, t, wr),
+                    Literal::Any => {}
+                }
+            }
+        }
+        (is, not)
+    }
+
+    /// The defuzzified output over `var` whose terms have strengths `is` (and complements
+    /// `not`), or `None` if none is non-zero.
+    #[inline]
+    fn output_per_term(&self, var: &Variable<T, NT>, is: &[T; NT], not: &[T; NT]) -> Option<T> {
+        let n_terms = var.n_terms.min(NT);
+        let count = is[..n_terms]
+            .iter()
+            .chain(&not[..n_terms])
+            .filter(|&&s| s > T::ZERO)
+            .count();
+        // Few sets (the usual case): smaller working arrays, measurably faster.
+        if count <= SMALL {
+            let (sets, k) = per_term::<T, NT, SMALL>(is, not, n_terms);
+            self.defuzz_sets(var, &sets, k)
+        } else {
+            let (sets, k) = per_term::<T, NT, NR>(is, not, n_terms);
+            self.defuzz_sets(var, &sets, k)
+        }
+    }
+
+    /// The defuzzified output `o` under sum or probabilistic-sum aggregation (one implied set
+    /// per rule), or `None` if no rule contributes to it.
     fn output(&self, o: usize, w: &[T; NR]) -> Option<T> {
         let var = self.outputs.get(o)?;
         let zero = T::ZERO;
         let rules = self.base.rules.iter().zip(w).take(self.base.n_rules);
         let consequent = |rule: &Rule<T, NI, NO>| rule.consequent.get(o).copied();
-        if self.ops.agg.shape() == AggShape::Envelope {
-            // max(imp(w1, μ), imp(w2, μ)) = imp(max(w1, w2), μ): one set per term.
-            let mut is = [zero; NT];
-            let mut not = [zero; NT];
-            for (rule, &wr) in rules {
-                match consequent(rule) {
-                    Some(Literal::Is(t)) => raise(&mut is, t, wr),
-                    Some(Literal::Not(t)) => raise(&mut not, t, wr),
-                    _ => {}
-                }
-            }
-            let n_terms = var.n_terms.min(NT);
-            let count = is[..n_terms]
-                .iter()
-                .chain(&not[..n_terms])
-                .filter(|&&s| s > zero)
-                .count();
-            // Few sets (the usual case): smaller working arrays, measurably faster.
-            if count <= SMALL {
-                let (sets, k) = per_term::<T, NT, SMALL>(&is, &not, n_terms);
-                self.defuzz_sets(var, &sets, k)
-            } else {
-                let (sets, k) = per_term::<T, NT, NR>(&is, &not, n_terms);
-                self.defuzz_sets(var, &sets, k)
-            }
-        } else {
-            let mut sets = [Implied {
-                term: 0,
-                negated: false,
-                w: zero,
-            }; NR];
-            let mut k = 0;
-            for (rule, &wr) in rules {
-                let (term, negated) = match consequent(rule) {
-                    Some(Literal::Is(t)) => (t, false),
-                    Some(Literal::Not(t)) => (t, true),
-                    _ => continue,
+        let mut sets = [Implied {
+            term: 0,
+            negated: false,
+            w: zero,
+        }; NR];
+        let mut k = 0;
+        for (rule, &wr) in rules {
+            let (term, negated) = match consequent(rule) {
+                Some(Literal::Is(t)) => (t, false),
+                Some(Literal::Not(t)) => (t, true),
+                _ => continue,
+            };
+            if wr > zero && k < NR {
+                sets[k] = Implied {
+                    term: usize::from(term),
+                    negated,
+                    w: wr,
                 };
-                if wr > zero && k < NR {
-                    sets[k] = Implied {
-                        term: usize::from(term),
-                        negated,
-                        w: wr,
-                    };
-                    k += 1;
-                }
+                k += 1;
             }
-            if k <= SMALL {
-                let mut small = [sets[0]; SMALL];
-                small[..k].copy_from_slice(&sets[..k]);
-                self.defuzz_sets(var, &small, k)
-            } else {
-                self.defuzz_sets(var, &sets, k)
-            }
+        }
+        if k <= SMALL {
+            let mut small = [sets[0]; SMALL];
+            small[..k].copy_from_slice(&sets[..k]);
+            self.defuzz_sets(var, &small, k)
+        } else {
+            self.defuzz_sets(var, &sets, k)
         }
     }
 
