@@ -14,6 +14,7 @@
 //! identical), the `f32` controller within 1e-4 m in x and y at every sample (it reports
 //! whether they are bit-identical too), and the device reported `result PASS`.
 
+mod common;
 #[path = "firmware/src/mission.rs"]
 #[allow(
     dead_code,
@@ -52,12 +53,7 @@ fn main() -> ExitCode {
     let mut seed = mission::SEED;
     let mut compare: Option<PathBuf> = None;
     let mut parser = lexopt::Parser::from_env();
-    let value = |p: &mut lexopt::Parser, what: &str| -> String {
-        p.value()
-            .ok()
-            .and_then(|v| v.into_string().ok())
-            .unwrap_or_else(|| fail(&format!("{what} needs a value")))
-    };
+    let value = |p: &mut lexopt::Parser, what: &str| common::option_value(p, what, fail);
     while let Some(arg) = parser.next().unwrap_or_else(|e| fail(&e.to_string())) {
         use lexopt::Arg::{Long, Short};
         match arg {

@@ -42,12 +42,7 @@ fn main() {
     let mut out = PathBuf::from("out/go_to_goal");
 
     let mut parser = lexopt::Parser::from_env();
-    let value = |p: &mut lexopt::Parser, what: &str| -> String {
-        p.value()
-            .ok()
-            .and_then(|v| v.into_string().ok())
-            .unwrap_or_else(|| fail(&format!("{what} needs a value")))
-    };
+    let value = |p: &mut lexopt::Parser, what: &str| common::option_value(p, what, fail);
     while let Some(arg) = parser.next().unwrap_or_else(|e| fail(&e.to_string())) {
         use lexopt::Arg::{Long, Short};
         match arg {

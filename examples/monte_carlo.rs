@@ -75,12 +75,7 @@ fn main() {
     let mut threads = 0usize;
     let mut out = PathBuf::from("out/monte_carlo");
     let mut parser = lexopt::Parser::from_env();
-    let value = |p: &mut lexopt::Parser, what: &str| -> String {
-        p.value()
-            .ok()
-            .and_then(|v| v.into_string().ok())
-            .unwrap_or_else(|| fail(&format!("{what} needs a value")))
-    };
+    let value = |p: &mut lexopt::Parser, what: &str| common::option_value(p, what, fail);
     fn parse<T: std::str::FromStr>(s: &str, what: &str) -> T {
         s.parse()
             .unwrap_or_else(|_| fail(&format!("{what}: bad value {s:?}")))

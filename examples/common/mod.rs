@@ -119,6 +119,15 @@ pub fn fail(msg: &str) -> ! {
     std::process::exit(2)
 }
 
+/// The value of the option `what` just read by `parser`, as a string; `fail` if it has none.
+pub fn option_value(parser: &mut lexopt::Parser, what: &str, fail: fn(&str) -> !) -> String {
+    parser
+        .value()
+        .ok()
+        .and_then(|v| v.into_string().ok())
+        .unwrap_or_else(|| fail(&format!("{what} needs a value")))
+}
+
 /// Parses "a,b" or "a,b,c" into numbers.
 pub fn numbers<const N: usize>(s: &str, what: &str) -> [f64; N] {
     let v: Vec<f64> = s

@@ -98,6 +98,12 @@ struct Moments<T> {
 }
 
 impl<T: Real> Moments<T> {
+    /// No area, no moment.
+    const ZERO: Self = Self {
+        area2: T::ZERO,
+        moment6: T::ZERO,
+    };
+
     /// Adds the linear piece from (x0, y0) to (x1, y1).
     #[inline]
     fn linear(&mut self, x0: T, x1: T, y0: T, y1: T) {
@@ -193,23 +199,36 @@ impl<T: Real> Segment<T> {
     }
 }
 
-impl<T: Real> Pl<T> {
+impl<T: Real, const V: usize> Pl<T, V> {
+    /// The index of the last vertex (below `V` whatever `n` says, so indexing cannot fail).
+    #[inline]
+    fn last(&self) -> usize {
+        self.n.clamp(1, V) - 1
+    }
+
+    /// The index of the first vertex right of `x`.
+    #[inline]
+    fn after(&self, x: T) -> usize {
+        let n = self.last() + 1;
+        self.xs.iter().take(n).take_while(|&&v| v <= x).count()
+    }
+
     /// Vertex `c`'s x, or `None` past the last vertex.
     #[inline]
     fn vertex(&self, c: usize) -> Option<T> {
         // `get`, not indexing: no bounds check to panic on, whatever `n` says.
-        if c < self.n {
+        if c <= self.last() {
             self.xs.get(c).copied()
         } else {
             None
         }
     }
 
-    /// The piece between vertices `c − 1` and `c` (outside the vertices: the constant end
-    /// value). Only called where `xs[c − 1] < xs[c]` or `c` is 0 or `n`.
+    /// The piece between vertices `c − 1` and `c` (before the first vertex or after the last:
+    /// the constant end value). Only called where `xs[c − 1] < xs[c]` or `c` is 0 or `n`.
     #[inline]
     fn segment(&self, c: usize) -> Segment<T> {
-        let n = self.n.clamp(1, 4);
+        let n = self.n.clamp(1, V);
         let constant = |y| Segment {
             x0: T::ZERO,
             y0: y,
@@ -236,20 +255,14 @@ impl<T: Real> Pl<T> {
 /// in each of its 3 pieces.
 const IMPLIED_VERTICES: usize = 7;
 
-/// One implied set `imp(w, μ(x))` in the [`Frame`]'s coordinate, as a polyline: vertices
-/// `xs[..n]` (non-decreasing; equal neighbours are a jump), values `ys[..n]`, constant beyond
-/// both ends. Linear between vertices, because the implication's kinks are vertices too.
-#[derive(Clone, Copy, Debug)]
-struct ImpliedSet<T> {
-    xs: [T; IMPLIED_VERTICES],
-    ys: [T; IMPLIED_VERTICES],
-    n: usize,
-}
+/// One implied set `imp(w, μ(x))` in the [`Frame`]'s coordinate, as a polyline: a shape's
+/// vertices and its implication kinks, so that it is linear between vertices.
+type ImpliedSet<T> = Pl<T, IMPLIED_VERTICES>;
 
 impl<T: Real> ImpliedSet<T> {
     /// `imp(w, μ)` for the piecewise-linear `pl`, its vertices moved into `frame`.
     #[inline]
-    fn new<I: Implication<T>>(pl: &Pl<T>, w: T, imp: &I, frame: &Frame<T>) -> Self {
+    fn implied<I: Implication<T>>(pl: &Pl<T>, w: T, imp: &I, frame: &Frame<T>) -> Self {
         let mut out = Self {
             xs: [T::ZERO; IMPLIED_VERTICES],
             ys: [T::ZERO; IMPLIED_VERTICES],
@@ -275,12 +288,6 @@ impl<T: Real> ImpliedSet<T> {
             (x0, y0) = (x1, y1);
         }
         out
-    }
-
-    /// The index of the last vertex (≤ 6, whatever `n` says, so indexing cannot fail).
-    #[inline]
-    fn last(&self) -> usize {
-        self.n.clamp(1, IMPLIED_VERTICES) - 1
     }
 
     /// Where the set can be non-zero, within `[lo, hi]`.
@@ -319,49 +326,6 @@ impl<T: Real> ImpliedSet<T> {
             }
         }
         acc.clipped(xs[last], hi, ys[last], ys[last], lo, hi);
-    }
-
-    /// The piece that starts at or after vertex `c − 1` and ends at vertex `c` (before the
-    /// first vertex or after the last: the constant end value).
-    #[inline]
-    fn segment(&self, c: usize) -> Segment<T> {
-        let (xs, ys, last) = (&self.xs, &self.ys, self.last());
-        let constant = |y| Segment {
-            x0: T::ZERO,
-            y0: y,
-            slope: T::ZERO,
-        };
-        if c == 0 {
-            return constant(ys[0]);
-        }
-        if c > last {
-            return constant(ys[last]);
-        }
-        let (x0, y0, x1, y1) = (xs[c - 1], ys[c - 1], xs[c], ys[c]);
-        let dx = x1 - x0;
-        let slope = if dx > T::ZERO {
-            (y1 - y0) / dx
-        } else {
-            T::ZERO
-        };
-        Segment { x0, y0, slope }
-    }
-
-    /// The index of the first vertex right of `x`.
-    #[inline]
-    fn after(&self, x: T) -> usize {
-        let n = self.last() + 1;
-        self.xs.iter().take(n).take_while(|&&v| v <= x).count()
-    }
-
-    /// Vertex `c`'s x, or `None` past the last vertex.
-    #[inline]
-    fn vertex(&self, c: usize) -> Option<T> {
-        if c <= self.last() {
-            self.xs.get(c).copied()
-        } else {
-            None
-        }
     }
 }
 
@@ -424,17 +388,10 @@ where
     I: Implication<T>,
     G: Aggregation<T>,
 {
-    let zero = T::ZERO;
     let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
     let envelope = agg.shape() == AggShape::Envelope;
-    let mut acc = Moments {
-        area2: zero,
-        moment6: zero,
-    };
-    let mut minus = Moments {
-        area2: zero,
-        moment6: zero,
-    };
+    let mut acc = Moments::ZERO;
+    let mut minus = Moments::ZERO;
     // The previous set and its support; the furthest end of the supports before it.
     let mut prev: Option<(ImpliedSet<T>, (T, T))> = None;
     let mut reach = lo;
@@ -447,7 +404,7 @@ where
             continue;
         };
         let pl = if set.negated { pl.complement() } else { pl };
-        let poly = ImpliedSet::new(&pl, set.w, imp, frame);
+        let poly = ImpliedSet::implied(&pl, set.w, imp, frame);
         let support = poly.support(lo, hi);
         if support.0 >= support.1 {
             continue;
@@ -550,17 +507,11 @@ where
         for x in &mut pl.xs {
             *x = frame.to(*x);
         }
-        let mut c = 0;
-        while pl.vertex(c).is_some_and(|x| x <= lo) {
-            c += 1;
-        }
+        let c = pl.after(lo);
         (pls[j], cursor[j], seg[j], w[j]) = (pl, c, pl.segment(c), set.w);
     }
 
-    let mut acc = Moments {
-        area2: zero,
-        moment6: zero,
-    };
+    let mut acc = Moments::ZERO;
     let mut s = Scratch {
         mu0: [zero; K],
         mu1: [zero; K],

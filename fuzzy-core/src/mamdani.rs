@@ -228,12 +228,12 @@ where
         let mut status = [Status::NoRuleFired; NO];
         // Under max aggregation, max(imp(w1, μ), imp(w2, μ)) = imp(max(w1, w2), μ): one set per
         // term and output, gathered for all outputs in one pass over the rules.
-        let per_term =
-            (self.ops.agg.shape() == AggShape::Envelope).then(|| self.per_term(&strengths));
+        let term_strengths =
+            (self.ops.agg.shape() == AggShape::Envelope).then(|| self.term_strengths(&strengths));
         for o in 0..self.n_outputs.min(NO) {
             let var = &self.outputs[o];
             let prev = previous.map(|p| p[o]);
-            let raw = match &per_term {
+            let raw = match &term_strengths {
                 Some((is, not)) => self.output_per_term(var, &is[o], &not[o]),
                 None => self.output(o, &strengths),
             };
@@ -250,7 +250,7 @@ where
     /// Per output and term, the largest strength of the rules that conclude the term (`is`)
     /// or its complement (`not`).
     #[inline]
-    fn per_term(&self, w: &[T; NR]) -> ([[T; NT]; NO], [[T; NT]; NO]) {
+    fn term_strengths(&self, w: &[T; NR]) -> ([[T; NT]; NO], [[T; NT]; NO]) {
         let zero = T::ZERO;
         let mut is = [[zero; NT]; NO];
         let mut not = [[zero; NT]; NO];
@@ -282,10 +282,10 @@ where
             .count();
         // Few sets (the usual case): smaller working arrays, measurably faster.
         if count <= SMALL {
-            let (sets, k) = per_term::<T, NT, SMALL>(is, not, n_terms);
+            let (sets, k) = implied_sets::<T, NT, SMALL>(is, not, n_terms);
             self.defuzz_sets(var, &sets, k)
         } else {
-            let (sets, k) = per_term::<T, NT, NR>(is, not, n_terms);
+            let (sets, k) = implied_sets::<T, NT, NR>(is, not, n_terms);
             self.defuzz_sets(var, &sets, k)
         }
     }
@@ -350,7 +350,7 @@ where
 /// The implied sets of one output under max aggregation: term `t` with strength `is[t]`, and
 /// its complement with `not[t]`, for every non-zero strength (at most `K`), and their number.
 #[inline]
-fn per_term<T: Real, const NT: usize, const K: usize>(
+fn implied_sets<T: Real, const NT: usize, const K: usize>(
     is: &[T; NT],
     not: &[T; NT],
     n_terms: usize,

@@ -433,12 +433,14 @@ fn z_spline<T: Real>(x: T, a: T, b: T) -> T {
     }
 }
 
-/// A piecewise-linear function given by up to four vertices (x ascending, repeated x for a
+/// A piecewise-linear function given by up to `V` vertices (x ascending, repeated x for a
 /// jump); constant at the first vertex's value to the left and the last one's to the right.
+/// A shape has at most 4; the exact centroid's implied sets (a shape with its clip points)
+/// use more.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Pl<T> {
-    pub(crate) xs: [T; 4],
-    pub(crate) ys: [T; 4],
+pub(crate) struct Pl<T, const V: usize = 4> {
+    pub(crate) xs: [T; V],
+    pub(crate) ys: [T; V],
     pub(crate) n: usize,
 }
 
@@ -446,7 +448,9 @@ impl<T: Real> Pl<T> {
     const fn new(xs: [T; 4], ys: [T; 4], n: usize) -> Self {
         Self { xs, ys, n }
     }
+}
 
+impl<T: Real, const V: usize> Pl<T, V> {
     /// `1 − μ` (MATLAB's NOT).
     pub(crate) fn complement(mut self) -> Self {
         for y in &mut self.ys {
