@@ -41,8 +41,8 @@
 //!   both wheels get 0: stop.
 
 use fuzzy_core::{
-    Defuzz, Literal, Mamdani, Max, Mf, NoFire, Ops, Options, Product, Rule, Sum, Term, Variable,
-    grid,
+    Defuzz, Literal, Mamdani, Max, Mf, Min, NoFire, NoMath, Ops, Options, Product, Rule, Sum, Term,
+    Variable, grid,
 };
 
 /// Term indices of the paper's angle-error input.
@@ -74,8 +74,9 @@ pub mod speed {
 }
 
 /// The shape of the paper's controller: 2 inputs, 2 outputs, 3 terms each, 9 rules; min/max
-/// operators.
-pub type PaperController<T> = Mamdani<T, 2, 2, 3, 9>;
+/// operators; no math backend ([`NoMath`]): its shapes are piecewise linear, so no `exp` or
+/// `pow` can be linked into a program that uses it.
+pub type PaperController<T> = Mamdani<T, 2, 2, 3, 9, Min, Max, Min, Max, NoMath>;
 
 /// Input 0 of [`PaperController`]: angle error (rad).
 pub const ANGLE_ERROR: usize = 0;

@@ -3,8 +3,8 @@
 
 mod common;
 
-use fuzzy_core::{Defuzz, Mamdani, Options};
-use fuzzydrive::controllers::{SEED, SEED_F32};
+use fuzzy_core::{Defuzz, Options};
+use fuzzydrive::controllers::{PaperController, SEED, SEED_F32};
 
 fn max_err(rows: &[[f64; 4]], f: impl Fn(f64, f64) -> [f64; 2]) -> (f64, [f64; 2]) {
     let mut worst = (0.0, [0.0; 2]);
@@ -58,7 +58,7 @@ fn sampled_101_within_discretisation() {
     let Some(rows) = common::reference_grid() else {
         return;
     };
-    let sampled: Mamdani<f64, 2, 2, 3, 9> = rebuild_with(Defuzz::MATLAB);
+    let sampled: PaperController<f64> = rebuild_with(Defuzz::MATLAB);
     let (err, at) = max_err(&rows, |a, d| sampled.eval(&[a, d]));
     println!("101-point centroid f64: max abs error {err:.3e} at {at:?}");
     assert!(err <= 0.05, "max error {err:e} at {at:?}");
@@ -66,13 +66,13 @@ fn sampled_101_within_discretisation() {
     let v = sampled.eval(&[-0.1570800000000001, 0.0])[0];
     assert!((v - 0.9919138397742328).abs() < 1e-12, "{v}");
     // Ten times the points: ten times less end bias.
-    let fine: Mamdani<f64, 2, 2, 3, 9> = rebuild_with(Defuzz::Centroid { points: 1001 });
+    let fine: PaperController<f64> = rebuild_with(Defuzz::Centroid { points: 1001 });
     let (err_fine, _) = max_err(&rows, |a, d| fine.eval(&[a, d]));
     println!("1001-point centroid f64: max abs error {err_fine:.3e}");
     assert!(err_fine <= 0.005 && err_fine < err / 5.0, "{err_fine:e}");
 }
 
-fn rebuild_with(defuzz: Defuzz) -> Mamdani<f64, 2, 2, 3, 9> {
+fn rebuild_with(defuzz: Defuzz) -> PaperController<f64> {
     SEED.with_options(Options {
         defuzz,
         ..SEED.options()

@@ -84,6 +84,51 @@ const fn check_mf(mf: &Mf<f64>, math: bool) -> Result<(), ErrorKind> {
     Ok(())
 }
 
+/// Where a piecewise-linear shape is non-zero within `[lo, hi]` (as the exact centroid's
+/// implied sets see it: from the first to the last vertex, or to the range end if the shape is
+/// non-zero there); `None` for a smooth shape.
+const fn support(mf: &Mf<f64>, lo: f64, hi: f64) -> Option<(f64, f64)> {
+    let (s0, s1) = match *mf {
+        Mf::Triangle { a, c, .. } => (a, c),
+        Mf::Trapezoid { a, d, .. } => (a, d),
+        Mf::LeftShoulder { c, .. } => (lo, c),
+        Mf::RightShoulder { a, .. } => (a, hi),
+        Mf::Rectangle { a, b } => (a, b),
+        Mf::Singleton { c } => (c, c),
+        _ => return None,
+    };
+    Some((if s0 > lo { s0 } else { lo }, if s1 < hi { s1 } else { hi }))
+}
+
+/// Whether the shapes `mfs` form a chain over `[lo, hi]`: piecewise linear, in order of where
+/// their supports start, and each overlapping no term but its neighbours (terms without
+/// support in the range aside). The terms of a strong partition do.
+///
+/// Under max aggregation the exact centroid then subtracts the overlap of neighbouring sets
+/// from the sum of the sets (`defuzz::sparse_centroid`), and never needs its general sweep.
+/// Its run-time checks compare the same supports after a monotone map (into its frame and
+/// the number type), so they cannot fail where this holds: non-strict orderings stay.
+pub(crate) const fn chained(mfs: &[Mf<f64>], lo: f64, hi: f64) -> bool {
+    let (mut start, mut end, mut reach) = (lo, lo, lo);
+    let mut i = 0;
+    while i < mfs.len() {
+        let Some((s0, s1)) = support(&mfs[i], lo, hi) else {
+            return false;
+        };
+        if s0 < s1 {
+            if s0 < start || s0 < reach {
+                return false;
+            }
+            if end > reach {
+                reach = end;
+            }
+            (start, end) = (s0, s1);
+        }
+        i += 1;
+    }
+    true
+}
+
 /// `max` is the number type's largest value (as `f64`): the width `hi − lo` must not exceed
 /// it, or sample positions and moments would overflow.
 const fn check_range(lo: f64, hi: f64, max: f64) -> Result<(), ErrorKind> {
@@ -291,6 +336,17 @@ macro_rules! impl_config {
         }
 
         impl<const NT: usize> Variable<$t, NT> {
+            /// Whether the terms form a chain ([`chained`]).
+            const fn chained(&self) -> bool {
+                let mut mfs = [Mf::Singleton { c: 0.0 }; NT];
+                let mut i = 0;
+                while i < self.n_terms && i < NT {
+                    mfs[i] = self.terms[i].mf.key();
+                    i += 1;
+                }
+                chained(mfs.split_at(i).0, $key(self.lo), $key(self.hi))
+            }
+
             /// Range, term count and shapes; with `exact`, shapes the exact centroid can use.
             /// With `may_be_empty`, no terms at all is allowed (a Sugeno input that only linear
             /// consequents use, as MATLAB allows: `NumMFs=0`).
@@ -448,11 +504,7 @@ macro_rules! impl_config {
                 ops: Ops<A, O, I, G>,
                 options: Options<$t, NO>,
             ) -> Result<Self, ConfigError> {
-                let engine = Self::assemble(inputs, NI, outputs, NO, rules, NR, ops, options);
-                match engine.check() {
-                    Ok(()) => Ok(engine),
-                    Err(e) => Err(e),
-                }
+                Self::assemble(inputs, NI, outputs, NO, rules, NR, ops, options).checked()
             }
 
             /// A checked engine.
@@ -482,14 +534,35 @@ macro_rules! impl_config {
                 self.defuzz = options.defuzz;
                 self.base.input_policy = options.inputs;
                 self.no_fire = options.no_fire;
-                match self.check() {
-                    Ok(()) => Ok(self),
-                    Err(e) => Err(e),
+                self.checked()
+            }
+
+            /// The engine after every check, with what the checks prove recorded in it
+            /// (whether every output's terms are [`chained`]).
+            pub(crate) const fn checked(mut self) -> Result<Self, ConfigError> {
+                if let Err(e) = self.check() {
+                    return Err(e);
                 }
+                let mut chained = true;
+                let mut o = 0;
+                while o < self.n_outputs && o < NO {
+                    chained = chained && self.outputs[o].chained();
+                    let mut r = 0;
+                    while r < self.base.n_rules && r < NR {
+                        // A complement is non-zero almost everywhere.
+                        if matches!(self.base.rules[r].consequent[o], Literal::Not(_)) {
+                            chained = false;
+                        }
+                        r += 1;
+                    }
+                    o += 1;
+                }
+                self.chained = chained;
+                Ok(self)
             }
 
             /// Every check, on an assembled engine.
-            pub(crate) const fn check(&self) -> Result<(), ConfigError> {
+            const fn check(&self) -> Result<(), ConfigError> {
                 if let Err(k) = check_count(self.n_outputs, NO) {
                     return Err(ConfigError::engine(k));
                 }

@@ -375,11 +375,10 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
 /// sum of each implied set's moments, less, for max, ∫ min of each overlapping pair
 /// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). `None` where that does
 /// not hold (the sweep handles it); `Some(None)` for a zero area.
-fn sparse_centroid<T, I, G, const NT: usize, const K: usize>(
+fn sparse_centroid<T, I, G, const NT: usize>(
     var: &Variable<T, NT>,
     frame: &Frame<T>,
-    sets: &[Implied<T>; K],
-    k: usize,
+    sets: impl IntoIterator<Item = Implied<T>>,
     imp: &I,
     agg: &G,
 ) -> Option<Option<T>>
@@ -395,7 +394,7 @@ where
     // The previous set and its support; the furthest end of the supports before it.
     let mut prev: Option<(ImpliedSet<T>, (T, T))> = None;
     let mut reach = lo;
-    for set in sets.iter().take(k) {
+    for set in sets {
         let Some(pl) = var
             .terms
             .get(set.term)
@@ -444,10 +443,43 @@ struct Scratch<T, const K: usize> {
 
 /// The exact centroid of the aggregate of `sets[..k]` over the range of `var`, or `None` if
 /// its area is zero. Every set's term must be piecewise linear (checked at configuration).
+///
+/// `chained`: the configuration guarantees that `sparse_centroid` applies (the output's terms
+/// form a chain, see `config::chained`), so the sweep is not needed. For a `const` engine the
+/// optimiser then leaves the sweep out of the program.
 pub(crate) fn exact_centroid<T, I, G, const NT: usize, const K: usize>(
     var: &Variable<T, NT>,
     sets: &[Implied<T>; K],
     k: usize,
+    imp: &I,
+    agg: &G,
+    chained: bool,
+) -> Option<T>
+where
+    T: Real,
+    I: Implication<T>,
+    G: Aggregation<T>,
+{
+    let frame = Frame::new(var.lo, var.hi);
+    if agg.shape() != AggShape::Polynomial {
+        match sparse_centroid(var, &frame, sets.iter().take(k).copied(), imp, agg) {
+            Some(c) => return c,
+            // Not reached: the configuration check proved the sets ordered and overlapping
+            // only in pairs (`config::chained`). Nothing is the safe answer if it were.
+            None if chained => return None,
+            None => {}
+        }
+    }
+    sweep_centroid(var, &frame, sets, k, imp, agg)
+}
+
+/// The exact centroid of the aggregate of `sets` (in order of their terms, none negated) for
+/// an output whose terms are chained (`config::chained`) under max or sum aggregation: the
+/// sum-of-sets path alone, streaming, without a working array. `None` if the area is zero.
+#[inline]
+pub(crate) fn chained_centroid<T, I, G, const NT: usize>(
+    var: &Variable<T, NT>,
+    sets: impl IntoIterator<Item = Implied<T>>,
     imp: &I,
     agg: &G,
 ) -> Option<T>
@@ -457,12 +489,8 @@ where
     G: Aggregation<T>,
 {
     let frame = Frame::new(var.lo, var.hi);
-    if agg.shape() != AggShape::Polynomial {
-        if let Some(c) = sparse_centroid(var, &frame, sets, k, imp, agg) {
-            return c;
-        }
-    }
-    sweep_centroid(var, &frame, sets, k, imp, agg)
+    // `None` is not reached for chained terms; nothing is the safe answer if it were.
+    sparse_centroid(var, &frame, sets, imp, agg).flatten()
 }
 
 /// The exact centroid by a sweep over every vertex of every set: any aggregation, any number
@@ -898,7 +926,8 @@ mod tests {
             macro_rules! compare {
                 ($imp:expr, $agg:expr) => {{
                     let sweep = sweep_centroid(&var, &frame, &sets, k, &$imp, &$agg);
-                    match sparse_centroid(&var, &frame, &sets, k, &$imp, &$agg) {
+                    match sparse_centroid(&var, &frame, sets.iter().take(k).copied(), &$imp, &$agg)
+                    {
                         Some(sparse) => {
                             sparse_used += 1;
                             match (sparse, sweep) {
@@ -924,6 +953,78 @@ mod tests {
         assert!(
             sparse_used > 10_000 && fallback > 1_000,
             "{sparse_used} {fallback}"
+        );
+    }
+
+    /// Where the configuration finds an output's terms chained, the sum-of-sets path always
+    /// applies to the sets the engine gathers (distinct terms in order, not negated): the
+    /// sweep is never needed. Over strong partitions (chained by construction) and arbitrary
+    /// shapes (sometimes chained).
+    #[test]
+    fn chained_outputs_never_need_the_sweep() {
+        let mut r = Lcg(11);
+        let (mut chained_cases, mut partitions) = (0, 0);
+        for case in 0..20_000 {
+            let partition = case % 2 == 0;
+            let mfs: [Mf<f64>; 4] = if partition {
+                let mut q = [0.0; 6];
+                for x in &mut q {
+                    *x = (r.unit() * 28.0 - 4.0).round() / 2.0;
+                }
+                q.sort_by(f64::total_cmp);
+                core::array::from_fn(|i| match (i, (r.unit() * 3.0) as u32) {
+                    (0, 0) => Mf::left_shoulder(q[1], q[2]),
+                    (3, 0) => Mf::right_shoulder(q[3], q[4]),
+                    (_, 1) => Mf::trapezoid(q[i], q[i + 1], q[i + 1], q[i + 2]),
+                    _ => Mf::triangle(q[i], q[i + 1], q[i + 2]),
+                })
+            } else {
+                core::array::from_fn(|_| shape(&mut r))
+            };
+            let is_chained = crate::config::chained(&mfs, 0.0, 10.0);
+            if partition {
+                assert!(is_chained, "case {case}: a partition is chained: {mfs:?}");
+                partitions += 1;
+            }
+            if !is_chained {
+                continue;
+            }
+            chained_cases += 1;
+            let terms = mfs.map(|mf| Term::new("t", mf));
+            let var = Variable::<f64, 4>::with_terms("y", 0.0, 10.0, &terms);
+            let mut sets = [Implied {
+                term: 0,
+                negated: false,
+                w: 0.0,
+            }; 4];
+            let mut k = 0;
+            for term in 0..4 {
+                if r.unit() < 0.6 {
+                    sets[k] = Implied {
+                        term,
+                        negated: false,
+                        w: 0.05 + 0.95 * r.unit(),
+                    };
+                    k += 1;
+                }
+            }
+            let frame = Frame::new(var.lo, var.hi);
+            for (imp, sparse) in [
+                (
+                    "min",
+                    sparse_centroid(&var, &frame, sets.iter().take(k).copied(), &Min, &Max),
+                ),
+                (
+                    "product",
+                    sparse_centroid(&var, &frame, sets.iter().take(k).copied(), &Product, &Max),
+                ),
+            ] {
+                assert!(sparse.is_some(), "case {case} ({imp}): {mfs:?} {sets:?}");
+            }
+        }
+        assert!(
+            chained_cases > partitions + 100,
+            "{chained_cases} {partitions}"
         );
     }
 }

@@ -549,12 +549,10 @@ where
             ops: engine.ops,
             defuzz: engine.defuzz,
             no_fire: quantize_no_fire(&engine.no_fire),
+            chained: false,
             math: core::marker::PhantomData,
         };
-        match e.check() {
-            Ok(()) => Ok(e),
-            Err(err) => Err(err),
-        }
+        e.checked()
     }
 
     /// As [`Mamdani::try_quantize`].

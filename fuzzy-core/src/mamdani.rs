@@ -2,7 +2,7 @@
 
 use core::marker::PhantomData;
 
-use crate::defuzz::{Defuzz, Implied, exact_centroid, sampled};
+use crate::defuzz::{Defuzz, Implied, chained_centroid, exact_centroid, sampled};
 use crate::engine::{Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, settle};
 use crate::num::{DefaultMath, Math, Real};
 use crate::ops::{AggShape, Aggregation, Implication, Max, Min, SNorm, TNorm};
@@ -106,6 +106,10 @@ pub struct Mamdani<
     pub(crate) ops: Ops<A, O, I, G>,
     pub(crate) defuzz: Defuzz,
     pub(crate) no_fire: [NoFire<T>; NO],
+    /// Whether every output's terms form a chain (see `config::chained`), set when the
+    /// configuration is checked: the exact centroid then never needs its general sweep. One
+    /// flag, not one per output, so that the optimiser can fold it for a `const` engine.
+    pub(crate) chained: bool,
     pub(crate) math: PhantomData<fn() -> M>,
 }
 
@@ -137,6 +141,7 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
             ops,
             defuzz: options.defuzz,
             no_fire: options.no_fire,
+            chained: false,
             math: PhantomData,
         }
     }
@@ -234,7 +239,7 @@ where
             let var = &self.outputs[o];
             let prev = previous.map(|p| p[o]);
             let raw = match &term_strengths {
-                Some((is, not)) => self.output_per_term(var, &is[o], &not[o]),
+                Some((is, not)) => self.output_per_term(o, &is[o], &not[o]),
                 None => self.output(o, &strengths),
             };
             (outputs[o], status[o]) =
@@ -273,8 +278,23 @@ where
     /// The defuzzified output over `var` whose terms have strengths `is` (and complements
     /// `not`), or `None` if none is non-zero.
     #[inline]
-    fn output_per_term(&self, var: &Variable<T, NT>, is: &[T; NT], not: &[T; NT]) -> Option<T> {
+    fn output_per_term(&self, o: usize, is: &[T; NT], not: &[T; NT]) -> Option<T> {
+        let var = self.outputs.get(o)?;
         let n_terms = var.n_terms.min(NT);
+        if self.chained && self.defuzz == Defuzz::ExactCentroid {
+            // No rule negates a term of a chained output: `not` is all zero.
+            let sets = is
+                .iter()
+                .take(n_terms)
+                .enumerate()
+                .filter(|(_, w)| **w > T::ZERO);
+            let sets = sets.map(|(term, &w)| Implied {
+                term,
+                negated: false,
+                w,
+            });
+            return chained_centroid(var, sets, &self.ops.imp, &self.ops.agg);
+        }
         let count = is[..n_terms]
             .iter()
             .chain(&not[..n_terms])
@@ -283,17 +303,16 @@ where
         // Few sets (the usual case): smaller working arrays, measurably faster.
         if count <= SMALL {
             let (sets, k) = implied_sets::<T, NT, SMALL>(is, not, n_terms);
-            self.defuzz_sets(var, &sets, k)
+            self.defuzz_sets(o, &sets, k)
         } else {
             let (sets, k) = implied_sets::<T, NT, NR>(is, not, n_terms);
-            self.defuzz_sets(var, &sets, k)
+            self.defuzz_sets(o, &sets, k)
         }
     }
 
     /// The defuzzified output `o` under sum or probabilistic-sum aggregation (one implied set
     /// per rule), or `None` if no rule contributes to it.
     fn output(&self, o: usize, w: &[T; NR]) -> Option<T> {
-        let var = self.outputs.get(o)?;
         let zero = T::ZERO;
         let rules = self.base.rules.iter().zip(w).take(self.base.n_rules);
         let consequent = |rule: &Rule<T, NI, NO>| rule.consequent.get(o).copied();
@@ -321,25 +340,24 @@ where
         if k <= SMALL {
             let mut small = [sets[0]; SMALL];
             small[..k].copy_from_slice(&sets[..k]);
-            self.defuzz_sets(var, &small, k)
+            self.defuzz_sets(o, &small, k)
         } else {
-            self.defuzz_sets(var, &sets, k)
+            self.defuzz_sets(o, &sets, k)
         }
     }
 
-    /// The defuzzified aggregate of `sets[..k]`, or `None` if `k` is 0 or its area is.
+    /// The defuzzified aggregate of `sets[..k]` of output `o`, or `None` if `k` is 0 or its
+    /// area is.
     #[inline]
-    fn defuzz_sets<const K: usize>(
-        &self,
-        var: &Variable<T, NT>,
-        sets: &[Implied<T>; K],
-        k: usize,
-    ) -> Option<T> {
+    fn defuzz_sets<const K: usize>(&self, o: usize, sets: &[Implied<T>; K], k: usize) -> Option<T> {
+        let var = self.outputs.get(o)?;
         if k == 0 {
             return None;
         }
         match self.defuzz {
-            Defuzz::ExactCentroid => exact_centroid(var, sets, k, &self.ops.imp, &self.ops.agg),
+            Defuzz::ExactCentroid => {
+                exact_centroid(var, sets, k, &self.ops.imp, &self.ops.agg, self.chained)
+            }
             method => {
                 sampled::<T, I, G, M, NT, K>(method, var, sets, k, &self.ops.imp, &self.ops.agg)
             }

@@ -22,8 +22,9 @@ pub trait SNorm<T>: Copy {
 
 /// Mamdani implication: shapes a consequent's membership `mu` by the rule's strength `w`.
 ///
-/// Implementations must be non-decreasing in `w` (both of ours are): the engine relies on it to
-/// merge rules that share a consequent under max aggregation.
+/// Implementations must be non-decreasing in `w` and give 0 where `mu` is 0 (both of ours do):
+/// the engine relies on the first to merge rules that share a consequent under max
+/// aggregation, and on the second for where an implied set is non-zero (the exact centroid).
 pub trait Implication<T>: Copy {
     /// The implied membership.
     fn imply(&self, w: T, mu: T) -> T;

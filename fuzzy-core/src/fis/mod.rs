@@ -166,13 +166,8 @@ where
     /// If the engine's checks reject the defuzzifier (fewer than 2 points, or the exact
     /// centroid with smooth output shapes).
     pub fn with_defuzz(mut self, defuzz: Defuzz) -> Result<Self, ConfigError> {
-        if let FisEngine::Mamdani(m) = &mut self.engine {
-            let old = m.defuzz;
-            m.defuzz = defuzz;
-            if let Err(e) = T::check_mamdani(m) {
-                m.defuzz = old;
-                return Err(e);
-            }
+        if let FisEngine::Mamdani(m) = self.engine {
+            self.engine = FisEngine::Mamdani(T::check_mamdani(Mamdani { defuzz, ..m })?);
         }
         Ok(self)
     }
@@ -279,7 +274,8 @@ pub trait FisReal: Real + sealed::Sealed {
     /// If `out` fails.
     fn write_decimal(self, out: &mut dyn fmt::Write) -> fmt::Result;
 
-    /// The configuration checks of a Mamdani engine of this number type.
+    /// The configuration checks of a Mamdani engine of this number type: the engine with
+    /// what they prove recorded in it.
     ///
     /// # Errors
     /// What `try_new` would report.
@@ -290,8 +286,8 @@ pub trait FisReal: Real + sealed::Sealed {
         const NR: usize,
         M: Math<Self>,
     >(
-        engine: &FisMamdani<Self, NI, NO, NT, NR, M>,
-    ) -> Result<(), ConfigError>;
+        engine: FisMamdani<Self, NI, NO, NT, NR, M>,
+    ) -> Result<FisMamdani<Self, NI, NO, NT, NR, M>, ConfigError>;
 
     /// The configuration checks of a Sugeno engine of this number type.
     ///
@@ -355,9 +351,9 @@ macro_rules! impl_fis_real {
                 const NR: usize,
                 M: Math<Self>,
             >(
-                engine: &FisMamdani<Self, NI, NO, NT, NR, M>,
-            ) -> Result<(), ConfigError> {
-                engine.check()
+                engine: FisMamdani<Self, NI, NO, NT, NR, M>,
+            ) -> Result<FisMamdani<Self, NI, NO, NT, NR, M>, ConfigError> {
+                engine.checked()
             }
             fn check_sugeno<
                 const NI: usize,

@@ -1136,8 +1136,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     Ops { and, or, imp, agg },
                     Options::new(d),
                 );
-                T::check_mamdani(&e).map_err(config)?;
-                FisEngine::Mamdani(e)
+                FisEngine::Mamdani(T::check_mamdani(e).map_err(config)?)
             }
             FisType::Sugeno => {
                 let method = match defuzz {
