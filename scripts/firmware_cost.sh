@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Cost of the paper's controller on the emulated Cortex-M boards (issue 6), as a markdown table:
-# `bash scripts/firmware_cost.sh` (about 2 minutes from cold; installs the thumb targets and QEMU).
+# `bash scripts/firmware_cost.sh` (about 3 minutes from cold; installs the thumb targets and QEMU).
 #
 # * Instructions per inference: the `cost` binary under QEMU with `-icount shift=10`, counted with
 #   SysTick and calibrated against a delay loop (method in examples/firmware/src/bin/cost.rs and
 #   ../shared/EMBEDDED.md); 1024 inputs spread over the input space. Instruction counts, not
-#   cycles.
+#   cycles. One build per measurement (`FUZZYDRIVE_COST`), and one with all of them.
 # * Flash and static RAM of the controller: section sizes of `footprint` (one inference, on
 #   opaque inputs) minus `footprint_baseline` (the same program without it).
 # * Heap: whether any firmware binary links an allocator.
@@ -44,18 +44,38 @@ qemu_args() {
   esac
 }
 
-# cost TARGET PROFILE: run the `cost` binary with instruction counting; its output to a log.
-cost() {
-  local log="$out/cost-$1-$2.log"
-  cargo build --locked -q --profile "$2" --target "$1" --bin cost
+# run_cost TARGET PROFILE LOG [MEASUREMENT]: build the `cost` binary for one measurement
+# (FUZZYDRIVE_COST; none: all five in one program) and run it with instruction counting,
+# appending its output to LOG.
+run_cost() {
+  local target=$1 profile=$2 log=$3
+  FUZZYDRIVE_COST=${4:-} cargo build --locked -q --profile "$profile" --target "$target" --bin cost
+  local part
+  part=$(mktemp)
   # shellcheck disable=SC2046
-  if ! timeout 600 qemu-system-arm $(qemu_args "$1") -nographic \
+  if ! timeout 600 qemu-system-arm $(qemu_args "$target") -nographic \
     -semihosting-config enable=on,target=native -icount shift=10 \
-    -kernel "target/$1/$2/cost" >"$log"; then
-    cat "$log" >&2
-    echo "firmware_cost.sh: the measurement failed on $1 ($2)" >&2
+    -kernel "target/$target/$profile/cost" >"$part" || ! grep -q '^result PASS' "$part"; then
+    cat "$part" >&2
+    echo "firmware_cost.sh: the measurement ${4:-(all)} failed on $target ($profile)" >&2
     exit 1
   fi
+  cat "$part" >>"$log"
+  rm -f "$part"
+}
+
+# cost TARGET PROFILE MEASUREMENTS...: each measurement in its own build (its controller has one
+# call site, as in a firmware that flashes one controller), then all of them in one program
+# (the engines' code shared by several call sites: the `shared_` lines); one log.
+cost() {
+  local target=$1 profile=$2
+  shift 2
+  local log="$out/cost-$target-$profile.log"
+  : >"$log"
+  for m in "$@"; do
+    run_cost "$target" "$profile" "$log" "$m"
+  done
+  run_cost "$target" "$profile" "$log"
 }
 
 # field LOG NAME KEY: the value of KEY on the `cost name=NAME` line.
@@ -83,10 +103,13 @@ footprint() {
   echo "$flash $ram"
 }
 
-for p in release size; do
-  cost "$m4f" "$p"
-  cost "$m0" "$p"
-done
+all="f32_exact q16_exact q16_101 step_f32 step_q16"
+# shellcheck disable=SC2086
+cost "$m4f" release $all
+# shellcheck disable=SC2086
+cost "$m0" release $all
+cost "$m4f" size f32_exact
+cost "$m0" size q16_exact
 read -r flash_m4f_f32 ram_m4f_f32 < <(footprint "$m4f" release --features f32)
 read -r flash_m4f_q16 ram_m4f_q16 < <(footprint "$m4f" release --features q16)
 read -r flash_m0_q16 ram_m0_q16 < <(footprint "$m0" release --features q16)
@@ -115,33 +138,38 @@ r4="$out/cost-$m4f-release.log"
 r0="$out/cost-$m0-release.log"
 z4="$out/cost-$m4f-size.log"
 z0="$out/cost-$m0-size.log"
-tpi4=$(sed -n 's/^calibration ticks_per_instruction=\([0-9.]*\).*/\1/p' "$r4")
-tpi0=$(sed -n 's/^calibration ticks_per_instruction=\([0-9.]*\).*/\1/p' "$r0")
+tpi4=$(sed -n 's/^calibration ticks_per_instruction=\([0-9.]*\).*/\1/p' "$r4" | head -1)
+tpi0=$(sed -n 's/^calibration ticks_per_instruction=\([0-9.]*\).*/\1/p' "$r0" | head -1)
 
 cat <<EOF
 Measured $(date -u +%Y-%m-%d) with $(rustc --version | cut -d' ' -f1-2), $(qemu-system-arm --version | head -1 | sed 's/ (.*//'), by \`bash scripts/firmware_cost.sh\`.
 
 **Instructions per inference** of the paper's controller (both wheels), QEMU \`-icount shift=10\`
 with SysTick (calibrated: $tpi4 ticks per instruction on mps2-an386, $tpi0 on microbit), over 1024
-inputs spread over the input space; release profile (opt-level 3, fat LTO):
+inputs spread over the input space; release profile (opt-level 3, fat LTO). Each measurement is
+its own build, with the controller at one call site as in a firmware that flashes one
+controller: the optimiser folds the \`const\` configuration into the code. "Shared" is the
+same measurement in a program that uses several engines, whose code then runs on the
+configuration as data.
 
-| core (QEMU board) | controller | mean | min – max | target | met |
-|---|---|---|---|---|---|
-| Cortex-M4F (mps2-an386) | f32, exact centroid | $(row "$r4" f32_exact) | ≤ 1,500 | $(yes_no "$(field "$r4" f32_exact mean)" 1500) |
-| Cortex-M0 (microbit) | Q16.16, exact centroid | $(row "$r0" q16_exact) | ≤ 5,000 | $(yes_no "$(field "$r0" q16_exact mean)" 5000) |
-| Cortex-M4F (mps2-an386) | Q16.16, exact centroid | $(row "$r4" q16_exact) | | |
-| Cortex-M0 (microbit) | f32 (soft float), exact centroid | $(row "$r0" f32_exact) | | |
-| Cortex-M4F (mps2-an386) | Q16.16, 101-point centroid | $(row "$r4" q16_101) | | |
-| Cortex-M0 (microbit) | Q16.16, 101-point centroid | $(row "$r0" q16_101) | | |
-| Cortex-M4F (mps2-an386) | whole control step, f32 | $(row "$r4" step_f32) | | |
-| Cortex-M0 (microbit) | whole control step, Q16.16 | $(row "$r0" step_q16) | | |
+| core (QEMU board) | controller | mean | min – max | shared, mean | target | met |
+|---|---|---|---|---|---|---|
+| Cortex-M4F (mps2-an386) | f32, exact centroid | $(row "$r4" f32_exact) | $(field "$r4" shared_f32_exact mean) | ≤ 1,500 | $(yes_no "$(field "$r4" f32_exact mean)" 1500) |
+| Cortex-M0 (microbit) | Q16.16, exact centroid | $(row "$r0" q16_exact) | $(field "$r0" shared_q16_exact mean) | ≤ 5,000 | $(yes_no "$(field "$r0" q16_exact mean)" 5000) |
+| Cortex-M4F (mps2-an386) | Q16.16, exact centroid | $(row "$r4" q16_exact) | $(field "$r4" shared_q16_exact mean) | | |
+| Cortex-M0 (microbit) | f32 (soft float), exact centroid | $(row "$r0" f32_exact) | $(field "$r0" shared_f32_exact mean) | | |
+| Cortex-M4F (mps2-an386) | Q16.16, 101-point centroid | $(row "$r4" q16_101) | $(field "$r4" shared_q16_101 mean) | | |
+| Cortex-M0 (microbit) | Q16.16, 101-point centroid | $(row "$r0" q16_101) | $(field "$r0" shared_q16_101 mean) | | |
+| Cortex-M4F (mps2-an386) | whole control step, f32 | $(row "$r4" step_f32) | $(field "$r4" shared_step_f32 mean) | | |
+| Cortex-M0 (microbit) | whole control step, Q16.16 | $(row "$r0" step_q16) | $(field "$r0" shared_step_q16 mean) | | |
 
 The control step is what the robot runs every 10 ms: pose estimate (complementary filter with
 the kinematics), goal errors, arrival latch, the controller, saturation and the motor adapter,
 over the first 1024 steps of case B.
 
 **Flash and RAM of the controller** (\`footprint\` − \`footprint_baseline\`: one inference on
-opaque inputs, with its share of the runtime library, against the same program without it):
+opaque inputs, in the controller's number type as the cost is measured, with its share of the
+runtime library and its \`const\` configuration, against the same program without it):
 
 | core | controller | flash (.text + .rodata) | static RAM (.data + .bss) | target | met |
 |---|---|---|---|---|---|

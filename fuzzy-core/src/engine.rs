@@ -96,7 +96,7 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     ) -> [T; NR] {
         let mut mu = [[T::ZERO; NT]; NI];
         for ((m, var), &xi) in mu.iter_mut().zip(&self.inputs).zip(x).take(self.n_inputs) {
-            *m = var.fuzzify::<M>(xi);
+            *m = var.degrees::<M>(xi);
         }
         let mut w = [T::ZERO; NR];
         let degree = |lit: Literal, mu_i: &[T; NT]| match lit {

@@ -179,26 +179,23 @@ impl Q16 {
         let negative = (self.0 < 0) != (rhs.0 < 0);
         let (a, b) = (self.0.unsigned_abs(), rhs.0.unsigned_abs());
         let (ah, al, bh, bl) = (a >> 16, a & 0xFFFF, b >> 16, b & 0xFFFF);
-        // |a·b| / 2¹⁶ = ah·bh·2¹⁶ + (ah·bl + al·bh) + al·bl / 2¹⁶, rounded; ah, bh ≤ 2¹⁵.
+        // |a·b| / 2¹⁶ = ah·bh·2¹⁶ + (ah·bl + al·bh) + al·bl / 2¹⁶, rounded. With ah, bh ≤ 2¹⁵
+        // and al, bl < 2¹⁶, no product and no partial sum below overflows its type (the
+        // 64-bit additions are two instructions even on a Cortex-M0).
         let top = ah * bh;
-        let magnitude = if top >= 1 << 15 {
-            None
-        } else {
-            let low = (al * bl + (1 << 15)) >> 16;
-            // ah·bl, al·bh < 2³¹ each.
-            match (ah * bl).checked_add(al * bh) {
-                Some(mid) => match (top << 16).checked_add(mid) {
-                    Some(m) => m.checked_add(low),
-                    None => None,
-                },
-                None => None,
+        let mid = ah * bl + al * bh;
+        let low = (al * bl + (1 << 15)) >> 16;
+        let m = ((top as u64) << 16) + mid as u64 + low as u64;
+        if negative {
+            if m <= 1 << 31 {
+                Self(0i32.wrapping_sub_unsigned(m as u32))
+            } else {
+                Self::MIN
             }
-        };
-        match magnitude {
-            Some(m) if negative && m <= 1 << 31 => Self(0i32.wrapping_sub_unsigned(m)),
-            Some(m) if !negative && m < 1 << 31 => Self(m as i32),
-            _ if negative => Self::MIN,
-            _ => Self::MAX,
+        } else if m < 1 << 31 {
+            Self(m as i32)
+        } else {
+            Self::MAX
         }
     }
 
@@ -216,24 +213,73 @@ impl Q16 {
             };
         }
         let negative = (a < 0) != (b < 0);
-        let (n, d) = ((a.unsigned_abs() as u64) << 16, b.unsigned_abs());
-        let q = div_u48_u32(n + (d >> 1) as u64, d);
-        // q < 2⁴⁸: the sign is applied in i64 without overflow.
+        let q = div_magnitude(a.unsigned_abs(), b.unsigned_abs());
         Self::saturate(if negative { -(q as i64) } else { q as i64 })
     }
 }
 
-/// `n / d` for `n < 2⁴⁸ + 2³¹` and `d ≥ 1`, as `u64`.
+/// `(n·2¹⁶ + ⌊d/2⌋) / d` rounded down (the magnitude of a Q16 quotient, rounded to nearest),
+/// for `n ≤ 2³¹` and `d ≤ 2³¹`; `d == 0` gives `u64::MAX`. Any result of 2³¹ or more means
+/// "saturate": on 32-bit targets it is then not exact.
 ///
-/// A 64-bit division is a library call on Cortex-M; the quotient's high part is often 0 here,
-/// and LLVM does not know that `d ≠ 0` from a caller's check across the call, so the guard is
-/// repeated (and compiled away) to keep the division panic-free.
+/// A 64-bit division is native on 64-bit targets. On 32-bit ones it is a library call of some
+/// 350 instructions on a Cortex-M0 (which has no divide instruction at all), so there the
+/// quotient is formed from one 32-bit division (the integer part, usually 0) and 16 steps of
+/// shift-and-subtract (the fraction bits): about a third of the cost, the same bits.
+#[cfg(target_pointer_width = "64")]
 #[inline]
-const fn div_u48_u32(n: u64, d: u32) -> u64 {
+const fn div_magnitude(n: u32, d: u32) -> u64 {
+    div_magnitude_wide(n, d)
+}
+
+/// [`div_magnitude`] with a 64-bit division.
+#[cfg_attr(
+    not(target_pointer_width = "64"),
+    expect(dead_code, reason = "the reference of a test on 32-bit targets")
+)]
+const fn div_magnitude_wide(n: u32, d: u32) -> u64 {
     if d == 0 {
         return u64::MAX;
     }
-    n / d as u64
+    (((n as u64) << 16) + (d >> 1) as u64) / d as u64
+}
+
+#[cfg(not(target_pointer_width = "64"))]
+#[inline]
+const fn div_magnitude(n: u32, d: u32) -> u64 {
+    div_magnitude_narrow(n, d)
+}
+
+/// [`div_magnitude`] in 32-bit arithmetic. Not inlined: every division of the engine shares it.
+#[cfg_attr(not(target_pointer_width = "64"), inline(never))]
+#[cfg_attr(
+    all(target_pointer_width = "64", not(test)),
+    expect(dead_code, reason = "tested on 64-bit targets, used on 32-bit ones")
+)]
+const fn div_magnitude_narrow(n: u32, d: u32) -> u64 {
+    if d == 0 {
+        return u64::MAX;
+    }
+    let (int, mut r) = (n / d, n % d);
+    if int >= 1 << 15 {
+        // The quotient is at least 2³¹: saturated whatever its fraction.
+        return (int as u64) << 16;
+    }
+    // n·2¹⁶ = (int·2¹⁶ + frac)·d + r after 16 steps, with r < d ≤ 2³¹ so 2r fits in a u32.
+    let mut frac = 0u32;
+    let mut i = 0;
+    while i < 16 {
+        r <<= 1;
+        let step = r >= d;
+        if step {
+            r -= d;
+        }
+        frac = (frac << 1) | step as u32;
+        i += 1;
+    }
+    // ⌊(q·d + r + ⌊d/2⌋) / d⌋ = q + [r + ⌊d/2⌋ ≥ d]; r + d/2 < 1.5·2³¹ fits.
+    let round = (r + (d >> 1) >= d) as u32;
+    (((int << 16) | frac) + round) as u64
 }
 
 impl Add for Q16 {
@@ -767,6 +813,49 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// The 32-bit division gives the 64-bit one's bits (both are compiled on every target).
+    #[test]
+    fn narrow_division_matches_wide() {
+        let edges = [
+            0u32,
+            1,
+            2,
+            3,
+            0x7FFF,
+            0x8000,
+            0xFFFF,
+            0x1_0000,
+            0x1_0001,
+            12_345_678,
+            0x7FFF_FFFE,
+            0x7FFF_FFFF,
+            1 << 31,
+        ];
+        let check = |n: u32, d: u32| {
+            let (wide, narrow) = (div_magnitude_wide(n, d), div_magnitude_narrow(n, d));
+            // Beyond 2³¹ both only mean "saturate".
+            assert!(
+                wide == narrow || (wide >= 1 << 31 && narrow >= 1 << 31),
+                "{n} / {d}: {wide} vs {narrow}"
+            );
+        };
+        for &n in &edges {
+            for &d in &edges {
+                check(n, d);
+            }
+        }
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..200_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            // Magnitudes of every size: shift each operand right by a random amount.
+            let n = ((x as u32) >> ((x >> 32) % 32)).min(1 << 31);
+            let d = (((x >> 40) as u32) << 8 >> ((x >> 36) % 32)).min(1 << 31);
+            check(n, d);
         }
     }
 

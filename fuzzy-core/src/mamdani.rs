@@ -461,6 +461,41 @@ mod tests {
         Mf::triangle(6.0, 10.0, 10.0),
     ];
 
+    /// The configuration records whether the output's terms are chained; a negated consequent
+    /// or terms out of order or overlapping beyond their neighbours clear it, and either way
+    /// the exact centroid is the same.
+    #[test]
+    fn chained_outputs_are_recognised() {
+        let ops = Ops::MIN_MAX;
+        let exact = Defuzz::ExactCentroid;
+        let rules = [(0, false, 0.7), (1, false, 0.4), (2, false, 0.2)];
+        assert!(single(SETS, rules, ops, exact).chained);
+        let negated = [(0, false, 0.7), (1, true, 0.4), (2, false, 0.2)];
+        assert!(!single(SETS, negated, ops, exact).chained);
+        let unordered = [SETS[1], SETS[0], SETS[2]];
+        assert!(!single(unordered, rules, ops, exact).chained);
+        let wide = [SETS[0], SETS[1], Mf::triangle(1.0, 10.0, 10.0)];
+        assert!(!single(wide, rules, ops, exact).chained);
+        // Shoulders and a trapezoid that touch at a point are still a chain.
+        let touching = [
+            Mf::left_shoulder(2.0, 4.0),
+            Mf::trapezoid(2.0, 4.0, 5.0, 7.0),
+            Mf::right_shoulder(4.0, 7.0),
+        ];
+        assert!(single(touching, rules, ops, exact).chained);
+        for (out, chained) in [(SETS, true), (unordered, false), (wide, false)] {
+            let e = single(out, rules, ops, exact);
+            assert_eq!(e.chained, chained);
+            // The sweep gives the same centroid where the flag is cleared by hand.
+            let general = Mamdani {
+                chained: false,
+                ..e
+            };
+            let (a, b) = (e.eval(&[0.5])[0], general.eval(&[0.5])[0]);
+            assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+        }
+    }
+
     #[test]
     fn exact_centroid_hand_computed() {
         // A symmetric triangle fully fired: its apex.

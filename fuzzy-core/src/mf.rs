@@ -259,6 +259,21 @@ impl<T: Real> Mf<T> {
         }
     }
 
+    /// As [`Mf::eval`], for a shape that passed the configuration checks (finite, ordered
+    /// parameters). Piecewise-linear shapes then give a degree in [0, 1] by construction
+    /// (rounding is monotone, so `(x − a)/(b − a)` with `a < x < b` stays in it, and an
+    /// infinite `x` takes a constant branch): only smooth shapes need the guard.
+    #[inline]
+    pub(crate) fn degree<M: Math<T>>(&self, x: T) -> T {
+        if x.is_nan() {
+            T::ZERO
+        } else if self.is_piecewise_linear() {
+            self.raw::<M>(x)
+        } else {
+            self.eval::<M>(x)
+        }
+    }
+
     fn raw<M: Math<T>>(&self, x: T) -> T {
         let zero = T::ZERO;
         let one = T::ONE;
@@ -324,6 +339,9 @@ impl<T: Real> Mf<T> {
                     zero
                 }
             }
+            // Without a math backend the configuration rejects every other shape, and none
+            // of their code need be in the program.
+            _ if !M::AVAILABLE => zero,
             Self::Gauss { sigma, c } => gauss::<T, M>(x, sigma, c),
             Self::Gauss2 {
                 sigma1,
@@ -464,10 +482,60 @@ impl<T: Real, const V: usize> Pl<T, V> {
 #[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
     use super::*;
-    use crate::num::Libm;
+    use crate::num::{Libm, NoMath};
 
     fn mu(mf: Mf<f64>, x: f64) -> f64 {
         mf.eval::<Libm>(x)
+    }
+
+    /// For checked piecewise-linear shapes the unguarded degree is the guarded one, at every
+    /// kind of point: vertices, between them, beyond them, infinite and NaN.
+    #[test]
+    fn degree_needs_no_guard_for_checked_shapes() {
+        let shapes = [
+            Mf::triangle(0.0, 1.0, 2.0),
+            Mf::triangle(0.0, 0.0, 3.0),
+            Mf::triangle(6.0, 10.0, 10.0),
+            Mf::triangle(1.0, 1.0, 1.0),
+            Mf::trapezoid(-1.0, 0.0, 0.5, 4.0),
+            Mf::trapezoid(0.0, 0.0, 1.0, 1.0),
+            Mf::left_shoulder(0.2, 0.3),
+            Mf::right_shoulder(-3.0, 1e-9),
+            Mf::rectangle(0.0, 2.0),
+            Mf::singleton(0.5),
+        ];
+        let xs = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e-300,
+            -0.0,
+            1e300,
+        ];
+        let mut r = 0x2545_F491_4F6C_DD1Du64;
+        for mf in shapes {
+            for i in 0..2000 {
+                r ^= r << 13;
+                r ^= r >> 7;
+                r ^= r << 17;
+                let x = if i < xs.len() {
+                    xs[i]
+                } else {
+                    (r >> 11) as f64 / (1u64 << 53) as f64 * 14.0 - 5.0
+                };
+                let (d, e) = (mf.degree::<NoMath>(x), mf.eval::<NoMath>(x));
+                assert!(d.to_bits() == e.to_bits(), "{mf:?} at {x}: {d} vs {e}");
+            }
+            // The vertices themselves.
+            if let Some(pl) = mf.piecewise_linear() {
+                for x in pl.xs {
+                    assert_eq!(
+                        mf.degree::<NoMath>(x).to_bits(),
+                        mf.eval::<NoMath>(x).to_bits()
+                    );
+                }
+            }
+        }
     }
 
     /// (shape, x, expected) computed by hand from MATLAB's m-files.

@@ -106,6 +106,17 @@ impl<T: Real, const NT: usize> Variable<T, NT> {
         }
         mu
     }
+
+    /// As [`Variable::fuzzify`], for a variable that passed the configuration checks
+    /// ([`Mf::degree`](crate::mf::Mf)).
+    #[inline]
+    pub(crate) fn degrees<M: Math<T>>(&self, x: T) -> [T; NT] {
+        let mut mu = [T::ZERO; NT];
+        for (m, term) in mu.iter_mut().zip(self.terms()) {
+            *m = term.mf.degree::<M>(x);
+        }
+        mu
+    }
 }
 
 #[cfg(test)]

@@ -12,6 +12,15 @@
 //! and their difference in ticks over their difference in instructions. These are instruction
 //! counts, not cycles.
 //!
+//! One measurement per build: set `FUZZYDRIVE_COST` to its name when building (`f32_exact`,
+//! `q16_exact`, `q16_101`, `step_f32` or `step_q16`), and the program measures only that. Its
+//! controller then has one call site, as in a firmware that flashes one controller, and the
+//! optimiser folds the `const` configuration into the code (which rules there are, which
+//! defuzzifier, which outputs are chained): that is the cost the README quotes. Without
+//! `FUZZYDRIVE_COST` it measures all five in one program, where each engine's code is shared by
+//! several call sites and runs on the configuration as data (`name=...` lines prefixed
+//! `shared_`).
+//!
 //! Measured: [`PAPER_F32`] (exact centroid), [`PAPER_Q16`] (exact centroid) and
 //! [`PAPER_Q16_SAMPLED`] (MATLAB's 101-point centroid) on 1024 inputs spread over the input
 //! space (the low-discrepancy sequence of `benches/inference.rs`), and the whole control step
@@ -38,6 +47,34 @@ use fuzzydrive_firmware::mission::{self, StandInDrive};
 
 /// Inputs (and control steps) measured per function.
 const N: u32 = 1024;
+
+/// The measurement of this build (`FUZZYDRIVE_COST`), or `None` (unset or empty) for all.
+const ONLY: Option<&str> = match option_env!("FUZZYDRIVE_COST") {
+    Some(name) if !name.is_empty() => Some(name),
+    _ => None,
+};
+
+/// Whether this build measures `name`.
+const fn wanted(name: &str) -> bool {
+    let Some(only) = ONLY else {
+        return true;
+    };
+    let (a, b) = (only.as_bytes(), name.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The names of the measurements, in the order they run.
+const NAMES: [&str; 5] = ["f32_exact", "q16_exact", "q16_101", "step_f32", "step_q16"];
 
 /// SysTick's counter is 24 bits wide.
 const SYST_MASK: u32 = 0x00FF_FFFF;
@@ -178,9 +215,10 @@ fn measure_step<C: GoToGoal<f32> + Copy>(cal: &Calibration, empty: u32, controll
 fn report(out: &mut Host, name: &str, s: Stats) -> core::fmt::Result {
     let n = u64::from(s.n.max(1));
     let mean10 = (s.sum * 10 + n / 2) / n;
+    let shared = if ONLY.is_none() { "shared_" } else { "" };
     writeln!(
         out,
-        "cost name={name} n={} min={} mean={}.{} max={}",
+        "cost name={shared}{name} n={} min={} mean={}.{} max={}",
         s.n,
         s.min,
         mean10 / 10,
@@ -219,24 +257,33 @@ fn run(out: &mut Host, syst: &mut SYST) -> Result<bool, core::fmt::Error> {
     let empty = ticks([0.0_f32; 2], |x| x);
     let empty_q = ticks([Q16::ZERO; 2], |x| x);
     let q16 = |i| input(i).map(Q16::from_f32);
-    report(out, "f32_exact", measure(&cal, empty, input, infer_f32))?;
-    report(out, "q16_exact", measure(&cal, empty_q, q16, infer_q16))?;
-    report(
-        out,
-        "q16_101",
-        measure(&cal, empty_q, q16, infer_q16_sampled),
-    )?;
     let empty_step = ticks(Pose::new(0.0_f32, 0.0, 0.0), |p| p);
-    report(
-        out,
-        "step_f32",
-        measure_step(&cal, empty_step, Fuzzy::new(&PAPER_F32)),
-    )?;
-    report(
-        out,
-        "step_q16",
-        measure_step(&cal, empty_step, Fuzzy::new(&PAPER_Q16)),
-    )?;
+    if ONLY.is_some_and(|_| !NAMES.iter().any(|n| wanted(n))) {
+        writeln!(
+            out,
+            "FUZZYDRIVE_COST names no measurement: use one of {NAMES:?}"
+        )?;
+        return Ok(false);
+    }
+    // `wanted` is evaluated at compile time: the measurements not wanted are not in the program.
+    if const { wanted("f32_exact") } {
+        report(out, "f32_exact", measure(&cal, empty, input, infer_f32))?;
+    }
+    if const { wanted("q16_exact") } {
+        report(out, "q16_exact", measure(&cal, empty_q, q16, infer_q16))?;
+    }
+    if const { wanted("q16_101") } {
+        let s = measure(&cal, empty_q, q16, infer_q16_sampled);
+        report(out, "q16_101", s)?;
+    }
+    if const { wanted("step_f32") } {
+        let s = measure_step(&cal, empty_step, Fuzzy::new(&PAPER_F32));
+        report(out, "step_f32", s)?;
+    }
+    if const { wanted("step_q16") } {
+        let s = measure_step(&cal, empty_step, Fuzzy::new(&PAPER_Q16));
+        report(out, "step_q16", s)?;
+    }
     writeln!(
         out,
         "calibration ticks_per_instruction={}.{:03} (delay loops of {}, {} and {} instructions: \

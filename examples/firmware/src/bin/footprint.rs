@@ -18,21 +18,26 @@ fn infer_f32(x: [f32; 2]) -> [f32; 2] {
     PAPER_F32.eval(&x)
 }
 
-/// One inference of [`PAPER_Q16`], inputs and outputs converted from and to `f32` as in the
-/// closed loop.
+/// One inference of [`PAPER_Q16`], as the `cost` binary measures it: `Q16` in, `Q16` out
+/// (the closed loop's conversions from and to `f32` are the plant's side, not the controller's).
 #[inline(never)]
-fn infer_q16(x: [f32; 2]) -> [f32; 2] {
-    PAPER_Q16.eval(&x.map(Q16::from_f32)).map(Q16::to_f32)
+fn infer_q16(x: [Q16; 2]) -> [Q16; 2] {
+    PAPER_Q16.eval(&x)
 }
 
 #[entry]
 fn main() -> ! {
-    let x = [0.3_f32, 12.0];
-    let y = match CONTROLLER {
-        Controller::F32 => infer_f32(black_box(x)),
-        Controller::Q16 => infer_q16(black_box(x)),
-    };
-    black_box(y);
+    match CONTROLLER {
+        Controller::F32 => {
+            black_box(infer_f32(black_box([0.3, 12.0])));
+        }
+        Controller::Q16 => {
+            black_box(infer_q16(black_box([
+                Q16::from_bits(19_661),
+                Q16::from_int(12),
+            ])));
+        }
+    }
     board::exit(true)
 }
 
