@@ -443,17 +443,13 @@ struct Scratch<T, const K: usize> {
 
 /// The exact centroid of the aggregate of `sets[..k]` over the range of `var`, or `None` if
 /// its area is zero. Every set's term must be piecewise linear (checked at configuration).
-///
-/// `chained`: the configuration guarantees that `sparse_centroid` applies (the output's terms
-/// form a chain, see `config::chained`), so the sweep is not needed. For a `const` engine the
-/// optimiser then leaves the sweep out of the program.
+/// (Chained outputs under max aggregation take [`chained_centroid`] instead.)
 pub(crate) fn exact_centroid<T, I, G, const NT: usize, const K: usize>(
     var: &Variable<T, NT>,
     sets: &[Implied<T>; K],
     k: usize,
     imp: &I,
     agg: &G,
-    chained: bool,
 ) -> Option<T>
 where
     T: Real,
@@ -462,12 +458,8 @@ where
 {
     let frame = Frame::new(var.lo, var.hi);
     if agg.shape() != AggShape::Polynomial {
-        match sparse_centroid(var, &frame, sets.iter().take(k).copied(), imp, agg) {
-            Some(c) => return c,
-            // Not reached: the configuration check proved the sets ordered and overlapping
-            // only in pairs (`config::chained`). Nothing is the safe answer if it were.
-            None if chained => return None,
-            None => {}
+        if let Some(c) = sparse_centroid(var, &frame, sets.iter().take(k).copied(), imp, agg) {
+            return c;
         }
     }
     sweep_centroid(var, &frame, sets, k, imp, agg)

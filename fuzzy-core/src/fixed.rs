@@ -226,17 +226,16 @@ impl Q16 {
 /// 350 instructions on a Cortex-M0 (which has no divide instruction at all), so there the
 /// quotient is formed from one 32-bit division (the integer part, usually 0) and 16 steps of
 /// shift-and-subtract (the fraction bits): about a third of the cost, the same bits.
-#[cfg(target_pointer_width = "64")]
 #[inline]
 const fn div_magnitude(n: u32, d: u32) -> u64 {
-    div_magnitude_wide(n, d)
+    if cfg!(target_pointer_width = "64") {
+        div_magnitude_wide(n, d)
+    } else {
+        div_magnitude_narrow(n, d)
+    }
 }
 
 /// [`div_magnitude`] with a 64-bit division.
-#[cfg_attr(
-    not(target_pointer_width = "64"),
-    expect(dead_code, reason = "the reference of a test on 32-bit targets")
-)]
 const fn div_magnitude_wide(n: u32, d: u32) -> u64 {
     if d == 0 {
         return u64::MAX;
@@ -244,18 +243,9 @@ const fn div_magnitude_wide(n: u32, d: u32) -> u64 {
     (((n as u64) << 16) + (d >> 1) as u64) / d as u64
 }
 
-#[cfg(not(target_pointer_width = "64"))]
-#[inline]
-const fn div_magnitude(n: u32, d: u32) -> u64 {
-    div_magnitude_narrow(n, d)
-}
-
-/// [`div_magnitude`] in 32-bit arithmetic. Not inlined: every division of the engine shares it.
+/// [`div_magnitude`] in 32-bit arithmetic. Not inlined there: every division of the engine
+/// shares it.
 #[cfg_attr(not(target_pointer_width = "64"), inline(never))]
-#[cfg_attr(
-    all(target_pointer_width = "64", not(test)),
-    expect(dead_code, reason = "tested on 64-bit targets, used on 32-bit ones")
-)]
 const fn div_magnitude_narrow(n: u32, d: u32) -> u64 {
     if d == 0 {
         return u64::MAX;

@@ -355,9 +355,7 @@ where
             return None;
         }
         match self.defuzz {
-            Defuzz::ExactCentroid => {
-                exact_centroid(var, sets, k, &self.ops.imp, &self.ops.agg, self.chained)
-            }
+            Defuzz::ExactCentroid => exact_centroid(var, sets, k, &self.ops.imp, &self.ops.agg),
             method => {
                 sampled::<T, I, G, M, NT, K>(method, var, sets, k, &self.ops.imp, &self.ops.agg)
             }

@@ -333,7 +333,7 @@ where
             }];
             let pl = var.terms()[t].mf.is_piecewise_linear();
             let c = if pl {
-                exact_centroid(var, &set, 1, &Min, &Max, false)
+                exact_centroid(var, &set, 1, &Min, &Max)
             } else {
                 sampled::<T, Min, Max, M, NT, 1>(
                     Defuzz::Centroid { points: 1001 },

@@ -100,20 +100,22 @@ impl<T: Real, const NT: usize> Variable<T, NT> {
     /// The membership degree of `x` in each term (entries past the term count are 0).
     #[inline]
     pub fn fuzzify<M: Math<T>>(&self, x: T) -> [T; NT] {
-        let mut mu = [T::ZERO; NT];
-        for (m, term) in mu.iter_mut().zip(self.terms()) {
-            *m = term.mf.eval::<M>(x);
-        }
-        mu
+        self.per_term(|mf| mf.eval::<M>(x))
     }
 
     /// As [`Variable::fuzzify`], for a variable that passed the configuration checks
     /// ([`Mf::degree`](crate::mf::Mf)).
     #[inline]
     pub(crate) fn degrees<M: Math<T>>(&self, x: T) -> [T; NT] {
+        self.per_term(|mf| mf.degree::<M>(x))
+    }
+
+    /// `f` of each term's shape (entries past the term count are 0).
+    #[inline]
+    fn per_term(&self, f: impl Fn(&Mf<T>) -> T) -> [T; NT] {
         let mut mu = [T::ZERO; NT];
         for (m, term) in mu.iter_mut().zip(self.terms()) {
-            *m = term.mf.degree::<M>(x);
+            *m = f(&term.mf);
         }
         mu
     }
