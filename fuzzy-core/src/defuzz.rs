@@ -92,6 +92,14 @@ const GAUSS_LEGENDRE_8: [(f64, f64); 8] = {
 };
 
 /// Running ∫μ and ∫xμ (kept as 2∫μ and 6∫xμ so that linear pieces need no division).
+///
+/// A polyline is added point by point ([`Polyline`]): summed over its pieces, the moments of
+/// a piecewise-linear μ through (x₀, y₀) … (xₙ, yₙ) regroup by vertex as
+///
+/// 2∫μ = Σₖ yₖ·(xₖ₊₁ − xₖ₋₁) and 6∫xμ = Σₖ yₖ·(xₖ₊₁ − xₖ₋₁)·(xₖ₋₁ + xₖ + xₖ₊₁)
+///
+/// (x₋₁ = x₀ and xₙ₊₁ = xₙ; a jump is two points at one x). That is two multiplications per
+/// vertex, none where μ is 0 (a set's feet), instead of four per piece.
 struct Moments<T> {
     area2: T,
     moment6: T,
@@ -104,39 +112,60 @@ impl<T: Real> Moments<T> {
         moment6: T::ZERO,
     };
 
+    /// Adds vertex `x` at height `y` between its neighbours `before` and `after`.
+    #[inline]
+    fn vertex(&mut self, before: T, x: T, after: T, y: T) {
+        if y == T::ZERO {
+            return;
+        }
+        let w = y * (after - before);
+        self.area2 = self.area2 + w;
+        self.moment6 = self.moment6 + w * (before + x + after);
+    }
+
     /// Adds the linear piece from (x0, y0) to (x1, y1).
     #[inline]
     fn linear(&mut self, x0: T, x1: T, y0: T, y1: T) {
-        let h = x1 - x0;
-        self.area2 = self.area2 + h * (y0 + y1);
-        self.moment6 = self.moment6 + h * (x0 * (y0 + y0 + y1) + x1 * (y0 + y1 + y1));
-    }
-
-    /// Adds the linear piece from (x0, y0) to (x1, y1), cut to `[lo, hi]`; nothing if it is
-    /// empty there or zero.
-    #[inline]
-    fn clipped(&mut self, x0: T, x1: T, y0: T, y1: T, lo: T, hi: T) {
-        let zero = T::ZERO;
-        if x1 <= x0 || x1 <= lo || x0 >= hi || (y0 <= zero && y1 <= zero) {
-            return;
-        }
-        let slope = || (y1 - y0) / (x1 - x0);
-        let (a, ya) = if x0 < lo {
-            (lo, y0 + slope() * (lo - x0))
-        } else {
-            (x0, y0)
-        };
-        let (b, yb) = if x1 > hi {
-            (hi, y1 - slope() * (x1 - hi))
-        } else {
-            (x1, y1)
-        };
-        self.linear(a, b, ya, yb);
+        let mut line = Polyline::start(x0, y0);
+        line.to(self, x1, y1);
+        line.end(self);
     }
 
     /// ∫xμ / ∫μ, or `None` for a zero area.
     fn centroid(&self) -> Option<T> {
-        (self.area2 > T::ZERO).then(|| self.moment6 / (T::from_u32(3) * self.area2))
+        (self.area2 > T::ZERO).then(|| self.moment6 / (self.area2 + self.area2 + self.area2))
+    }
+}
+
+/// A polyline being added to [`Moments`], left to right: its last point and the one before.
+/// A point's share is added once its right neighbour is known ([`Polyline::to`]) or the line
+/// ends ([`Polyline::end`]).
+#[derive(Clone, Copy)]
+struct Polyline<T> {
+    before: T,
+    x: T,
+    y: T,
+}
+
+impl<T: Real> Polyline<T> {
+    /// A polyline from (x, y).
+    #[inline]
+    fn start(x: T, y: T) -> Self {
+        Self { before: x, x, y }
+    }
+
+    /// Continues the line to (x, y), at or right of its last point (at it: a jump, or a
+    /// repeated point, which adds nothing).
+    #[inline]
+    fn to(&mut self, acc: &mut Moments<T>, x: T, y: T) {
+        acc.vertex(self.before, self.x, x, self.y);
+        (self.before, self.x, self.y) = (self.x, x, y);
+    }
+
+    /// Ends the line at its last point.
+    #[inline]
+    fn end(self, acc: &mut Moments<T>) {
+        acc.vertex(self.before, self.x, self.x, self.y);
     }
 }
 
@@ -156,14 +185,14 @@ struct Frame<T> {
 impl<T: Real> Frame<T> {
     fn new(lo: T, hi: T) -> Self {
         // Halves first: `hi − lo` may not be representable in a bounded type.
-        let (a, b) = (lo * T::HALF, hi * T::HALF);
+        let (a, b) = (lo.half(), hi.half());
         let mut half = b - a;
         let (mut scale, mut inverse) = (T::ONE, T::ONE);
         let eight = T::from_u32(8);
         // At most ~1000 halvings for f64 (a finite range), ~12 for Q16.
         while half > eight {
-            half = half * T::HALF;
-            scale = scale * T::HALF;
+            half = half.half();
+            scale = scale.half();
             inverse = inverse + inverse;
         }
         Self {
@@ -175,11 +204,20 @@ impl<T: Real> Frame<T> {
 
     #[inline]
     fn to(&self, x: T) -> T {
-        (x - self.mid) * self.scale
+        // A scale of 1 (a half-range of at most 8) is common: no multiplication then.
+        let u = x - self.mid;
+        if self.scale == T::ONE {
+            u
+        } else {
+            u * self.scale
+        }
     }
 
     #[inline]
     fn back(&self, u: T) -> T {
+        if self.inverse == T::ONE {
+            return self.mid + u;
+        }
         self.mid + u * self.inverse
     }
 }
@@ -209,8 +247,11 @@ impl<T: Real, const V: usize> Pl<T, V> {
     /// The index of the first vertex right of `x`.
     #[inline]
     fn after(&self, x: T) -> usize {
-        let n = self.last() + 1;
-        self.xs.iter().take(n).take_while(|&&v| v <= x).count()
+        let mut c = 0;
+        while self.vertex(c).is_some_and(|v| v <= x) {
+            c += 1;
+        }
+        c
     }
 
     /// Vertex `c`'s x, or `None` past the last vertex.
@@ -226,7 +267,9 @@ impl<T: Real, const V: usize> Pl<T, V> {
 
     /// The piece between vertices `c − 1` and `c` (before the first vertex or after the last:
     /// the constant end value). Only called where `xs[c − 1] < xs[c]` or `c` is 0 or `n`.
-    #[inline]
+    /// Not inlined: it is needed where sets overlap or cross an end of the range, not on
+    /// every inference, and each copy would carry a division.
+    #[inline(never)]
     fn segment(&self, c: usize) -> Segment<T> {
         let n = self.n.clamp(1, V);
         let constant = |y| Segment {
@@ -280,8 +323,8 @@ impl<T: Real> ImpliedSet<T> {
         for c in 1..n {
             let (x1, y1) = (frame.to(pl.xs[c]), pl.ys[c]);
             if x1 > x0 {
-                if let Some(t) = imp.kink(w, y0, y1) {
-                    push(x0 + (x1 - x0) * t, imp.imply(w, y0 + (y1 - y0) * t));
+                if let Some((t, y)) = imp.kink(w, y0, y1) {
+                    push(x0 + (x1 - x0) * t, y);
                 }
             }
             push(x1, imp.imply(w, y1));
@@ -303,29 +346,36 @@ impl<T: Real> ImpliedSet<T> {
         (s0.max(lo), s1.min(hi))
     }
 
-    /// Adds ∫ of the set over `[lo, hi]`.
+    /// Adds ∫ of the set over `[lo, hi]`: one polyline from `lo` through the vertices in
+    /// `[lo, hi]` to `hi`.
     #[inline]
     fn add_to(&self, acc: &mut Moments<T>, lo: T, hi: T) {
         let (xs, ys, last) = (&self.xs, &self.ys, self.last());
-        acc.clipped(lo, xs[0], ys[0], ys[0], lo, hi);
-        // `c < IMPLIED_VERTICES` bounds the indices for the compiler; `last` ends the loop.
-        if xs[0] >= lo && xs[last] <= hi {
-            // Inside the range (the usual case): no cutting.
-            for c in 1..IMPLIED_VERTICES {
-                if c > last {
-                    break;
-                }
-                acc.linear(xs[c - 1], xs[c], ys[c - 1], ys[c]);
-            }
+        // The values at the ends. A set inside the range (the usual case) is constant beyond
+        // its first and last vertex. Otherwise an end cuts a piece (the vertices at the end
+        // itself follow or precede it, so the value there may be either side's).
+        let start = if xs[0] >= lo {
+            ys[0]
         } else {
-            for c in 1..IMPLIED_VERTICES {
-                if c > last {
-                    break;
-                }
-                acc.clipped(xs[c - 1], xs[c], ys[c - 1], ys[c], lo, hi);
+            self.segment(self.after(lo)).at(lo)
+        };
+        let end = if xs[last] <= hi {
+            ys[last]
+        } else {
+            self.segment(self.after(hi)).at(hi)
+        };
+        let mut line = Polyline::start(lo, start);
+        // `c < IMPLIED_VERTICES` bounds the indices for the compiler; `last` ends the loop.
+        for c in 0..IMPLIED_VERTICES {
+            if c > last {
+                break;
+            }
+            if xs[c] >= lo && xs[c] <= hi {
+                line.to(acc, xs[c], ys[c]);
             }
         }
-        acc.clipped(xs[last], hi, ys[last], ys[last], lo, hi);
+        line.to(acc, hi, end);
+        line.end(acc);
     }
 }
 
@@ -334,6 +384,8 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
     let (mut ca, mut cb) = (a.after(u), b.after(u));
     let (mut sa, mut sb) = (a.segment(ca), b.segment(cb));
     let mut p = u;
+    // From 0 at u: a jump of no width if min(a, b) is not 0 there.
+    let mut line = Polyline::start(u, T::ZERO);
     // At most 14 vertices in all: the bound only makes termination obvious.
     for _ in 0..2 * IMPLIED_VERTICES + 1 {
         let mut q = v;
@@ -343,31 +395,34 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
         if q > p {
             let (a0, a1, b0, b1) = (sa.at(p), sa.at(q), sb.at(p), sb.at(q));
             let (d0, d1) = (a0 - b0, a1 - b1);
-            if d0 <= T::ZERO && d1 <= T::ZERO {
-                acc.linear(p, q, a0, a1);
-            } else if d0 >= T::ZERO && d1 >= T::ZERO {
-                acc.linear(p, q, b0, b1);
-            } else {
-                // d0 and d1 have opposite signs: the lines cross at t = d0 / (d0 − d1).
+            line.to(acc, p, a0.min(b0));
+            if (d0 < T::ZERO && d1 > T::ZERO) || (d0 > T::ZERO && d1 < T::ZERO) {
+                // The lines cross at t = d0 / (d0 − d1).
                 let t = d0 / (d0 - d1);
-                let (xc, yc) = (p + (q - p) * t, a0 + (a1 - a0) * t);
-                let (y0, y1) = if d0 < T::ZERO { (a0, b1) } else { (b0, a1) };
-                acc.linear(p, xc, y0, yc);
-                acc.linear(xc, q, yc, y1);
+                line.to(acc, p + (q - p) * t, a0 + (a1 - a0) * t);
             }
+            line.to(acc, q, a1.min(b1));
         }
         if q >= v {
             break;
         }
         p = q;
-        let (na, nb) = (a.after(p), b.after(p));
-        if na != ca {
-            (ca, sa) = (na, a.segment(na));
+        // Past the vertices at p (at least one of them).
+        let (ca0, cb0) = (ca, cb);
+        while a.vertex(ca).is_some_and(|x| x <= p) {
+            ca += 1;
         }
-        if nb != cb {
-            (cb, sb) = (nb, b.segment(nb));
+        while b.vertex(cb).is_some_and(|x| x <= p) {
+            cb += 1;
+        }
+        if ca != ca0 {
+            sa = a.segment(ca);
+        }
+        if cb != cb0 {
+            sb = b.segment(cb);
         }
     }
+    line.end(acc);
 }
 
 /// The exact centroid for sum aggregation, and for max where the sets come in order of where
@@ -375,6 +430,7 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
 /// sum of each implied set's moments, less, for max, ∫ min of each overlapping pair
 /// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). `None` where that does
 /// not hold (the sweep handles it); `Some(None)` for a zero area.
+#[inline(never)]
 fn sparse_centroid<T, I, G, const NT: usize>(
     var: &Variable<T, NT>,
     frame: &Frame<T>,
@@ -601,7 +657,7 @@ fn interval<T: Real, I: Implication<T>, G: Aggregation<T>, const K: usize>(
     // Implication kinks (clip points), sorted, split the interval into linear pieces.
     let mut n_kinks = 0;
     for j in 0..n {
-        if let Some(t) = imp.kink(s.w[j], s.mu0[j], s.mu1[j]) {
+        if let Some((t, _)) = imp.kink(s.w[j], s.mu0[j], s.mu1[j]) {
             if let Some(kinks) = s.kinks.get_mut(..=n_kinks) {
                 // Append t, then move it down past every larger kink.
                 kinks[n_kinks] = t;
@@ -802,7 +858,7 @@ where
             if total <= T::ZERO {
                 return None;
             }
-            let half = total * T::HALF;
+            let half = total.half();
             let mut run = T::ZERO;
             for i in 0..points {
                 let (x, y) = mu(i);
@@ -868,6 +924,42 @@ mod tests {
                 .wrapping_mul(6_364_136_223_846_793_005)
                 .wrapping_add(1_442_695_040_888_963_407);
             (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// The vertex form of [`Moments`] (two products per vertex) against the moments of each
+    /// piece, summed (2∫μ = h·(y0 + y1), 6∫xμ = h·(x0·(2y0 + y1) + x1·(y0 + 2y1))), on
+    /// polylines with jumps, repeated points and zero stretches.
+    #[test]
+    fn vertex_form_matches_per_piece_moments() {
+        let mut r = Lcg(11);
+        for _ in 0..20_000 {
+            let n = 1 + (r.unit() * 9.0) as usize;
+            let mut x = r.unit() * 4.0 - 8.0;
+            let mut pts = [(0.0, 0.0); 10];
+            for p in pts.iter_mut().take(n) {
+                // Steps of 0 (jumps, repeats) a third of the time; heights 0 a third.
+                if r.unit() > 0.33 {
+                    x += r.unit() * 3.0;
+                }
+                let y = if r.unit() > 0.33 { r.unit() } else { 0.0 };
+                *p = (x, y);
+            }
+            let mut acc = Moments::ZERO;
+            let mut line = Polyline::start(pts[0].0, pts[0].1);
+            for &(x, y) in &pts[1..n] {
+                line.to(&mut acc, x, y);
+            }
+            line.end(&mut acc);
+            let (mut area2, mut moment6) = (0.0, 0.0);
+            for w in pts[..n].windows(2) {
+                let ((x0, y0), (x1, y1)) = (w[0], w[1]);
+                let h = x1 - x0;
+                area2 += h * (y0 + y1);
+                moment6 += h * (x0 * (2.0 * y0 + y1) + x1 * (y0 + 2.0 * y1));
+            }
+            assert!((acc.area2 - area2).abs() <= 1e-12, "{pts:?}");
+            assert!((acc.moment6 - moment6).abs() <= 1e-11, "{pts:?}");
         }
     }
 

@@ -114,7 +114,12 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                     .filter_map(|(&lit, m)| degree(lit, m))
                     .fold(T::ZERO, |acc, d| or.or(acc, d)),
             };
-            *wr = acc * rule.weight;
+            // Weights are usually 1: no multiplication then.
+            *wr = if rule.weight == T::ONE {
+                acc
+            } else {
+                acc * rule.weight
+            };
         }
         w
     }
@@ -123,7 +128,7 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
 /// The fallback value of an output with range `(lo, hi)` under policy `nf`.
 #[inline]
 pub(crate) fn fallback<T: Real>(nf: NoFire<T>, lo: T, hi: T, previous: Option<T>) -> T {
-    let mid = lo + (hi - lo) * T::HALF;
+    let mid = lo + (hi - lo).half();
     match nf {
         NoFire::Midpoint => mid,
         NoFire::Value(v) => v,

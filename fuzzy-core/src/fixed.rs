@@ -174,25 +174,30 @@ impl Q16 {
     ///
     /// In 32-bit arithmetic on the magnitudes' 16-bit halves: a core without a 32 × 32 → 64
     /// multiply (Cortex-M0) then needs four `MULS` instead of a 64-bit library call, and every
-    /// core gets the same bits.
+    /// core gets the same bits. Out of line on 32-bit targets, where it is some 40
+    /// instructions: every multiplication of the engine shares one copy.
+    #[cfg_attr(not(target_pointer_width = "64"), inline(never))]
     pub const fn saturating_mul(self, rhs: Self) -> Self {
         let negative = (self.0 < 0) != (rhs.0 < 0);
         let (a, b) = (self.0.unsigned_abs(), rhs.0.unsigned_abs());
         let (ah, al, bh, bl) = (a >> 16, a & 0xFFFF, b >> 16, b & 0xFFFF);
-        // |a·b| / 2¹⁶ = ah·bh·2¹⁶ + (ah·bl + al·bh) + al·bl / 2¹⁶, rounded. With ah, bh ≤ 2¹⁵
-        // and al, bl < 2¹⁶, no product and no partial sum below overflows its type (the
-        // 64-bit additions are two instructions even on a Cortex-M0).
+        // |a·b| / 2¹⁶ = ah·bh·2¹⁶ + (ah·bl + al·bh) + al·bl / 2¹⁶, rounded, in u32 with the
+        // carries checked. With ah, bh ≤ 2¹⁵ and al, bl < 2¹⁶, neither the products nor
+        // ah·bl + al·bh (< 2³²) nor al·bl + 2¹⁵ overflow; the magnitude is at most 2³¹ (MIN)
+        // unless top ≥ 2¹⁵ or a sum carries.
         let top = ah * bh;
         let mid = ah * bl + al * bh;
         let low = (al * bl + (1 << 15)) >> 16;
-        let m = ((top as u64) << 16) + mid as u64 + low as u64;
+        let (m, c1) = (top << 16).overflowing_add(mid);
+        let (m, c2) = m.overflowing_add(low);
+        let fits = top < 1 << 15 && !c1 && !c2;
         if negative {
-            if m <= 1 << 31 {
-                Self(0i32.wrapping_sub_unsigned(m as u32))
+            if fits && m <= 1 << 31 {
+                Self(0i32.wrapping_sub_unsigned(m))
             } else {
                 Self::MIN
             }
-        } else if m < 1 << 31 {
+        } else if fits && m < 1 << 31 {
             Self(m as i32)
         } else {
             Self::MAX
@@ -200,7 +205,9 @@ impl Q16 {
     }
 
     /// `self ÷ rhs`, rounded to nearest (ties away from zero), saturating; `x ÷ 0` is `MAX`,
-    /// `MIN` or 0 by the sign of `x`.
+    /// `MIN` or 0 by the sign of `x`. Out of line on 32-bit targets: every division of the
+    /// engine shares one copy.
+    #[cfg_attr(not(target_pointer_width = "64"), inline(never))]
     pub const fn saturating_div(self, rhs: Self) -> Self {
         let (a, b) = (self.0, rhs.0);
         if b == 0 {
@@ -224,8 +231,7 @@ impl Q16 {
 ///
 /// A 64-bit division is native on 64-bit targets. On 32-bit ones it is a library call of some
 /// 350 instructions on a Cortex-M0 (which has no divide instruction at all), so there the
-/// quotient is formed from one 32-bit division (the integer part, usually 0) and 16 steps of
-/// shift-and-subtract (the fraction bits): about a third of the cost, the same bits.
+/// quotient is formed in 32-bit arithmetic by shift-and-subtract: the same bits.
 #[inline]
 const fn div_magnitude(n: u32, d: u32) -> u64 {
     if cfg!(target_pointer_width = "64") {
@@ -243,33 +249,60 @@ const fn div_magnitude_wide(n: u32, d: u32) -> u64 {
     (((n as u64) << 16) + (d >> 1) as u64) / d as u64
 }
 
-/// [`div_magnitude`] in 32-bit arithmetic. Not inlined there: every division of the engine
-/// shares it.
-#[cfg_attr(not(target_pointer_width = "64"), inline(never))]
+/// [`div_magnitude`] in 32-bit arithmetic.
 const fn div_magnitude_narrow(n: u32, d: u32) -> u64 {
+    const SATURATED: u64 = 1 << 31;
     if d == 0 {
         return u64::MAX;
     }
-    let (int, mut r) = (n / d, n % d);
-    if int >= 1 << 15 {
-        // The quotient is at least 2³¹: saturated whatever its fraction.
-        return (int as u64) << 16;
+    if n >> 15 >= d {
+        // n ≥ d·2¹⁵: the quotient is at least 2³¹.
+        return SATURATED;
     }
-    // n·2¹⁶ = (int·2¹⁶ + frac)·d + r after 16 steps, with r < d ≤ 2³¹ so 2r fits in a u32.
-    let mut frac = 0u32;
-    let mut i = 0;
-    while i < 16 {
+    if d & (d - 1) == 0 {
+        // d = 2ᵏ (1.0 and 0.5 are common divisors: slopes of unit-height shapes): a shift.
+        // For k ≤ 16 the quotient n·2¹⁶⁻ᵏ is exact (n < 2¹⁵⁺ᵏ from above: it fits); beyond,
+        // ⌊(n + 2ᵏ⁻¹⁷) / 2ᵏ⁻¹⁶⌋ rounds as the general case (n + 2¹⁴ fits).
+        let k = d.trailing_zeros();
+        return if k <= 16 {
+            (n << (16 - k)) as u64
+        } else {
+            ((n + (1 << (k - 17))) >> (k - 16)) as u64
+        };
+    }
+    // The integer part, below 2¹⁵, and usually 0: its bits from the highest, d·2ˢ ≤ n.
+    let (mut int, mut r) = (0u32, n);
+    if n >= d {
+        let mut s = 0;
+        while n >> (s + 1) >= d {
+            s += 1;
+        }
+        let mut step = d << s;
+        let mut bit = 1 << s;
+        while bit != 0 {
+            if r >= step {
+                r -= step;
+                int |= bit;
+            }
+            step >>= 1;
+            bit >>= 1;
+        }
+    }
+    // 16 fraction bits, with r < d ≤ 2³¹ so 2r fits in a u32. The loop ends when the marker
+    // bit reaches bit 16: a count the optimiser does not unroll (16 copies of the step would
+    // cost flash, not time).
+    let mut frac = 1u32;
+    while frac < 1 << 16 {
         r <<= 1;
         let step = r >= d;
         if step {
             r -= d;
         }
         frac = (frac << 1) | step as u32;
-        i += 1;
     }
     // ⌊(q·d + r + ⌊d/2⌋) / d⌋ = q + [r + ⌊d/2⌋ ≥ d]; r + d/2 < 1.5·2³¹ fits.
     let round = (r + (d >> 1) >= d) as u32;
-    (((int << 16) | frac) + round) as u64
+    (((int << 16) | (frac & 0xFFFF)) + round) as u64
 }
 
 impl Add for Q16 {
@@ -325,6 +358,13 @@ impl Real for Q16 {
     const ONE: Self = Self::ONE;
     const HALF: Self = Self(1 << 15);
 
+    /// A shift: the bits of `self × 0.5`, without a multiplication.
+    #[inline]
+    fn half(self) -> Self {
+        // |x|·2¹⁵/2¹⁶ rounded to nearest, ties away from zero; |x| ≤ 2³¹, so + 1 fits.
+        let m = ((self.0.unsigned_abs() + 1) >> 1) as i32;
+        Self(if self.0 < 0 { -m } else { m })
+    }
     #[inline]
     fn from_f64(x: f64) -> Self {
         Self::from_f64(x)
@@ -746,6 +786,36 @@ mod tests {
         assert_eq!(bits(3) / bits(2), Q16::from_f64(1.5));
     }
 
+    /// `half` is a shift with the bits of `× 0.5`.
+    #[test]
+    fn half_is_multiplication_by_one_half() {
+        let half = <Q16 as Real>::HALF;
+        let mut x = 0x2545_F491_4F6C_DD1Du64;
+        let edges = [
+            0,
+            1,
+            -1,
+            2,
+            -2,
+            3,
+            -3,
+            i32::MAX,
+            i32::MIN,
+            i32::MAX - 1,
+            i32::MIN + 1,
+        ];
+        let randoms = (0..100_000).map(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x as i32) >> ((x >> 59) as u32)
+        });
+        for b in edges.into_iter().chain(randoms) {
+            let v = bits(b);
+            assert_eq!(Real::half(v), v * half, "{b}");
+        }
+    }
+
     /// `×` and `÷` against the exact `f64` result, rounded and saturated, on awkward operands.
     #[test]
     fn mul_div_match_rounded_f64() {
@@ -836,6 +906,12 @@ mod tests {
             for &d in &edges {
                 check(n, d);
             }
+            // Every power of two (the shift), and its neighbours.
+            for k in 0..32 {
+                for d in [(1u32 << k) - 1, 1 << k, (1 << k) + 1] {
+                    check(n, d.min(1 << 31));
+                }
+            }
         }
         let mut x = 0x9E37_79B9_7F4A_7C15u64;
         for _ in 0..200_000 {
@@ -846,6 +922,7 @@ mod tests {
             let n = ((x as u32) >> ((x >> 32) % 32)).min(1 << 31);
             let d = (((x >> 40) as u32) << 8 >> ((x >> 36) % 32)).min(1 << 31);
             check(n, d);
+            check(n, 1 << ((x >> 58) % 32));
         }
     }
 

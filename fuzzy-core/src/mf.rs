@@ -414,7 +414,7 @@ fn sigmoid<T: Real, M: Math<T>>(x: T, a: T, c: T) -> T {
 /// smf.m: 0 up to a, 2((x−a)/(b−a))² up to the middle, 1 − 2((x−b)/(b−a))² up to b, then 1.
 fn s_spline<T: Real>(x: T, a: T, b: T) -> T {
     let (zero, one) = (T::ZERO, T::ONE);
-    let mid = (a + b) * T::HALF;
+    let mid = (a + b).half();
     if a >= b {
         return if x >= mid { one } else { zero };
     }
@@ -434,7 +434,7 @@ fn s_spline<T: Real>(x: T, a: T, b: T) -> T {
 /// zmf.m: the mirror image of [`s_spline`].
 fn z_spline<T: Real>(x: T, a: T, b: T) -> T {
     let (zero, one) = (T::ZERO, T::ONE);
-    let mid = (a + b) * T::HALF;
+    let mid = (a + b).half();
     if a >= b {
         return if x <= mid { one } else { zero };
     }

@@ -144,7 +144,7 @@ pub const fn grid_direction<const R: usize, const C: usize>(
 /// `pimf`), its centre (`gaussmf`, `gbellmf`, ...), the crossover point (`sigmf`), the end of the
 /// plateau for shoulders and splines. Used to order input terms.
 pub fn position<T: Real>(mf: &Mf<T>) -> T {
-    let mid = |a: T, b: T| a + (b - a) * T::HALF;
+    let mid = |a: T, b: T| a + (b - a).half();
     match *mf {
         Mf::Triangle { b, .. } => b,
         Mf::Trapezoid { b, c, .. } | Mf::Pi { b, c, .. } => mid(b, c),

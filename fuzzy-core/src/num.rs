@@ -43,6 +43,11 @@ pub trait Real:
     /// Whether the value is neither NaN nor infinite.
     fn is_finite(self) -> bool;
 
+    /// `self × 0.5`.
+    #[inline]
+    fn half(self) -> Self {
+        self * Self::HALF
+    }
     /// The smaller of the two (`self` if they compare equal or either is NaN; the engine
     /// never passes NaN here).
     #[inline]

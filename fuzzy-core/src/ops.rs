@@ -29,8 +29,9 @@ pub trait Implication<T>: Copy {
     /// The implied membership.
     fn imply(&self, w: T, mu: T) -> T;
     /// Where, as a fraction `t ∈ (0, 1)` of a segment on which μ runs linearly from `mu0` to
-    /// `mu1`, the implied membership has a kink; `None` if it is linear there.
-    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<T>;
+    /// `mu1`, the implied membership has a kink, and its value there; `None` if it is linear
+    /// there.
+    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<(T, T)>;
 }
 
 /// How an aggregated set behaves between the kinks of its members (for the exact centroid).
@@ -108,10 +109,11 @@ impl<T: Real> Implication<T> for Min {
         w.min(mu)
     }
     #[inline]
-    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<T> {
+    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<(T, T)> {
         let (d0, d1) = (mu0 - w, mu1 - w);
         if (d0 < T::ZERO && d1 > T::ZERO) || (d0 > T::ZERO && d1 < T::ZERO) {
-            Some(d0 / (d0 - d1))
+            // μ crosses w: the clip point, at height w.
+            Some((d0 / (d0 - d1), w))
         } else {
             None
         }
@@ -123,7 +125,7 @@ impl<T: Real> Implication<T> for Product {
         w * mu
     }
     #[inline]
-    fn kink(&self, _: T, _: T, _: T) -> Option<T> {
+    fn kink(&self, _: T, _: T, _: T) -> Option<(T, T)> {
         None
     }
 }
@@ -224,7 +226,7 @@ impl<T: Real> Implication<T> for ImpMethod {
         }
     }
     #[inline]
-    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<T> {
+    fn kink(&self, w: T, mu0: T, mu1: T) -> Option<(T, T)> {
         match self {
             Self::Min => Implication::kink(&Min, w, mu0, mu1),
             Self::Product => Implication::kink(&Product, w, mu0, mu1),
@@ -266,7 +268,7 @@ mod tests {
         assert_eq!(Sum.aggregate(0.75, 0.5), 1.25);
         assert_eq!(Min.imply(0.3, 0.8), 0.3);
         assert_eq!(Product.imply(0.5, 0.8), 0.4);
-        assert_eq!(Implication::kink(&Min, 0.5, 0.0, 1.0), Some(0.5));
+        assert_eq!(Implication::kink(&Min, 0.5, 0.0, 1.0), Some((0.5, 0.5)));
         assert_eq!(Implication::kink(&Min, 0.5, 0.6, 1.0), None);
         assert_eq!(AndMethod::Product.and(a, b), 0.125);
         assert_eq!(OrMethod::ProbOr.or(a, b), 0.625);
