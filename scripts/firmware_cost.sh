@@ -24,14 +24,14 @@ if ! command -v qemu-system-arm >/dev/null; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends qemu-system-arm >/dev/null
 fi
-if command -v llvm-size >/dev/null && command -v llvm-nm >/dev/null; then
-  size=llvm-size nm=llvm-nm
+if command -v llvm-size >/dev/null && command -v llvm-nm >/dev/null && command -v llvm-objdump >/dev/null; then
+  size=llvm-size nm=llvm-nm objdump=llvm-objdump
 else
-  command -v arm-none-eabi-size >/dev/null || {
+  command -v arm-none-eabi-objdump >/dev/null || {
     apt-get update -qq
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends binutils-arm-none-eabi >/dev/null
   }
-  size=arm-none-eabi-size nm=arm-none-eabi-nm
+  size=arm-none-eabi-size nm=arm-none-eabi-nm objdump=arm-none-eabi-objdump
 fi
 
 cd "$root/examples/firmware"
@@ -91,7 +91,18 @@ sections() {
   "$size" -A "$elf" | awk -v want=" $* " 'index(want, " " $1 " ") { s += $2 } END { print s + 0 }'
 }
 
-# footprint TARGET PROFILE [FEATURES...]: "flash ram" of the controller, in bytes.
+# stack ELF FUNCTION: worst-case stack depth of the call tree under FUNCTION (a substring of
+# its mangled name), from the linked binary's code (scripts/stack.awk): "N B", or why not.
+stack() {
+  local depth
+  depth=$("$objdump" -d --no-show-raw-insn "$1" | awk -v root="$2" -f "$root/scripts/stack.awk" 2>/dev/null | cut -d' ' -f1) || true
+  case $depth in
+    [0-9]*) echo "$depth B" ;;
+    *) echo "not bounded (calls through a register)" ;;
+  esac
+}
+
+# footprint TARGET PROFILE [FEATURES...]: "flash ram stack" of the controller, in bytes.
 footprint() {
   local target=$1 profile=$2
   shift 2
@@ -100,7 +111,7 @@ footprint() {
   local dir="target/$target/$profile"
   local flash=$(($(sections "$dir/footprint" .text .rodata) - $(sections "$dir/footprint_baseline" .text .rodata)))
   local ram=$(($(sections "$dir/footprint" .data .bss) - $(sections "$dir/footprint_baseline" .data .bss)))
-  echo "$flash $ram"
+  echo "$flash $ram $(stack "$dir/footprint" 9footprint9infer_)"
 }
 
 all="f32_exact q16_exact q16_101 step_f32 step_q16"
@@ -110,15 +121,17 @@ cost "$m4f" release $all
 cost "$m0" release $all
 cost "$m4f" size f32_exact
 cost "$m0" size q16_exact
-read -r flash_m4f_f32 ram_m4f_f32 < <(footprint "$m4f" release --features f32)
-read -r flash_m4f_q16 ram_m4f_q16 < <(footprint "$m4f" release --features q16)
-read -r flash_m0_q16 ram_m0_q16 < <(footprint "$m0" release --features q16)
-read -r flash_m0_f32 ram_m0_f32 < <(footprint "$m0" release --features f32)
-read -r zflash_m4f zram_m4f < <(footprint "$m4f" size --features f32)
-read -r zflash_m0 zram_m0 < <(footprint "$m0" size --features q16)
+read -r flash_m4f_f32 ram_m4f_f32 stack_m4f_f32 < <(footprint "$m4f" release --features f32)
+read -r flash_m4f_q16 ram_m4f_q16 stack_m4f_q16 < <(footprint "$m4f" release --features q16)
+read -r flash_m0_q16 ram_m0_q16 stack_m0_q16 < <(footprint "$m0" release --features q16)
+read -r flash_m0_f32 ram_m0_f32 stack_m0_f32 < <(footprint "$m0" release --features f32)
+read -r zflash_m4f zram_m4f zstack_m4f < <(footprint "$m4f" size --features f32)
+read -r zflash_m0 zram_m0 zstack_m0 < <(footprint "$m0" size --features q16)
 
 cargo build --locked -q --release --target "$m4f" --bins
 cargo build --locked -q --release --target "$m0" --bins
+step_stack_m4f=$(stack "target/$m4f/release/panic_free" 10panic_free12control_step)
+step_stack_m0=$(stack "target/$m0/release/panic_free" 10panic_free12control_step)
 heap="none: no allocator symbol in any binary"
 for t in "$m4f" "$m0"; do
   for b in fuzzydrive-firmware cost panic_free footprint; do
@@ -171,19 +184,28 @@ over the first 1024 steps of case B.
 opaque inputs, in the controller's number type as the cost is measured, with its share of the
 runtime library and its \`const\` configuration, against the same program without it):
 
-| core | controller | flash (.text + .rodata) | static RAM (.data + .bss) | target | met |
-|---|---|---|---|---|---|
-| Cortex-M4F | f32, exact centroid | $(kib "$flash_m4f_f32") ($flash_m4f_f32 B) | $ram_m4f_f32 B | ≤ 8 KiB flash, ≤ 1 KiB RAM | $(yes_no "$flash_m4f_f32" 8192) / $(yes_no "$ram_m4f_f32" 1024) |
-| Cortex-M0 | Q16.16, exact centroid | $(kib "$flash_m0_q16") ($flash_m0_q16 B) | $ram_m0_q16 B | ≤ 8 KiB flash, ≤ 1 KiB RAM | $(yes_no "$flash_m0_q16" 8192) / $(yes_no "$ram_m0_q16" 1024) |
-| Cortex-M4F | Q16.16, exact centroid | $(kib "$flash_m4f_q16") | $ram_m4f_q16 B | | |
-| Cortex-M0 | f32 (soft float), exact centroid | $(kib "$flash_m0_f32") | $ram_m0_f32 B | | |
+| core | controller | flash (.text + .rodata) | static RAM (.data + .bss) | stack, worst case | target | met |
+|---|---|---|---|---|---|---|
+| Cortex-M4F | f32, exact centroid | $(kib "$flash_m4f_f32") ($flash_m4f_f32 B) | $ram_m4f_f32 B | $stack_m4f_f32 | ≤ 8 KiB flash, ≤ 1 KiB RAM | $(yes_no "$flash_m4f_f32" 8192) / $(yes_no "$ram_m4f_f32" 1024) |
+| Cortex-M0 | Q16.16, exact centroid | $(kib "$flash_m0_q16") ($flash_m0_q16 B) | $ram_m0_q16 B | $stack_m0_q16 | ≤ 8 KiB flash, ≤ 1 KiB RAM | $(yes_no "$flash_m0_q16" 8192) / $(yes_no "$ram_m0_q16" 1024) |
+| Cortex-M4F | Q16.16, exact centroid | $(kib "$flash_m4f_q16") | $ram_m4f_q16 B | $stack_m4f_q16 | | |
+| Cortex-M0 | f32 (soft float), exact centroid | $(kib "$flash_m0_f32") | $ram_m0_f32 B | $stack_m0_f32 | | |
+
+Stack: the deepest call path under the inference function in the linked binary
+(\`scripts/stack.awk\`: each function's prologue, \`push\` and \`sub sp\`, plus its deepest
+callee; no recursion and no indirect call, so the bound is sound), not counting the 32 bytes the
+core pushes on an exception. The whole control step (\`control_step\` of \`panic_free\`, with
+the pose estimate's \`sin\`/\`cos\`): $step_stack_m4f on the Cortex-M4F, $step_stack_m0 on
+the Cortex-M0. That step reaches the engine through a reference, so its code also links the
+general sweep of the exact centroid, which the paper's (chained) outputs never run; the bound
+counts its frame.
 
 Heap: $heap (the firmware has no global allocator and does not link \`alloc\`).
 
 **Optimised for size instead** (profile \`size\`, opt-level "z"; for comparison):
 
-| core | controller | instructions per inference, mean | min – max | flash | static RAM |
-|---|---|---|---|---|---|
-| Cortex-M4F | f32, exact centroid | $(row "$z4" f32_exact) | $(kib "$zflash_m4f") | $zram_m4f B |
-| Cortex-M0 | Q16.16, exact centroid | $(row "$z0" q16_exact) | $(kib "$zflash_m0") | $zram_m0 B |
+| core | controller | instructions per inference, mean | min – max | flash | static RAM | stack |
+|---|---|---|---|---|---|---|
+| Cortex-M4F | f32, exact centroid | $(row "$z4" f32_exact) | $(kib "$zflash_m4f") | $zram_m4f B | $zstack_m4f |
+| Cortex-M0 | Q16.16, exact centroid | $(row "$z0" q16_exact) | $(kib "$zflash_m0") | $zram_m0 B | $zstack_m0 |
 EOF

@@ -267,9 +267,9 @@ impl<T: Real, const V: usize> Pl<T, V> {
 
     /// The piece between vertices `c − 1` and `c` (before the first vertex or after the last:
     /// the constant end value). Only called where `xs[c − 1] < xs[c]` or `c` is 0 or `n`.
-    /// Not inlined: it is needed where sets overlap or cross an end of the range, not on
-    /// every inference, and each copy would carry a division.
-    #[inline(never)]
+    /// Not inlined on 32-bit targets: it is needed where sets overlap or cross an end of the
+    /// range, not on every inference, and each copy would carry a division.
+    #[cfg_attr(not(target_pointer_width = "64"), inline(never))]
     fn segment(&self, c: usize) -> Segment<T> {
         let n = self.n.clamp(1, V);
         let constant = |y| Segment {
@@ -430,7 +430,10 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
 /// sum of each implied set's moments, less, for max, ∫ min of each overlapping pair
 /// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). `None` where that does
 /// not hold (the sweep handles it); `Some(None)` for a zero area.
-#[inline(never)]
+///
+/// Not inlined on 32-bit targets: one copy serves every output (on a Cortex-M0 each inlined
+/// copy is some 4 KiB of flash, for the cost of a call).
+#[cfg_attr(not(target_pointer_width = "64"), inline(never))]
 fn sparse_centroid<T, I, G, const NT: usize>(
     var: &Variable<T, NT>,
     frame: &Frame<T>,

@@ -1,0 +1,115 @@
+# Worst-case stack depth, in bytes, of the call tree under one function of a linked Thumb
+# binary, from its disassembly (`llvm-objdump -d --no-show-raw-insn` or GNU objdump with the
+# same flag, mangled names): `awk -v root=SUBSTRING -f scripts/stack.awk DISASSEMBLY`.
+#
+# A function's frame is what its prologue reserves: `push`/`vpush` (4 bytes per core
+# register, 8 per double, 4 per single register) and `sub sp, #n`. The depth of a function
+# is its frame plus the deepest of its callees (`bl`/`blx` to another function; a `b` to
+# another function, a tail call, is counted as a call, which can only overestimate). The
+# exception entry the core itself pushes is not included. Prints the depth and the deepest
+# path; "unbounded" and exit status 1 on a call through a register or recursion, where no
+# bound follows from the code this way.
+
+function regs(list, n, parts, i, r, lohi) {
+  # "{r4, r5, lr}" or "{d8-d9}" -> register count
+  gsub(/[{} ]/, "", list)
+  n = 0
+  split(list, parts, ",")
+  for (i in parts) {
+    r = parts[i]
+    if (r ~ /-/) {
+      split(r, lohi, "-")
+      gsub(/[a-z]/, "", lohi[1])
+      gsub(/[a-z]/, "", lohi[2])
+      n += lohi[2] - lohi[1] + 1
+    } else if (r != "") {
+      n++
+    }
+  }
+  return n
+}
+
+# The depth of f (memoised), with the path in `via`.
+function depth(f, i, c, d, best, next_f) {
+  if (f in memo) return memo[f]
+  if (f in active) {
+    print "stack.awk: recursion through " f > "/dev/stderr"
+    failed = 1
+    return 0
+  }
+  active[f] = 1
+  best = 0
+  next_f = ""
+  for (i = 1; i <= ncalls[f]; i++) {
+    c = calls[f, i]
+    d = depth(c)
+    if (d > best) {
+      best = d
+      next_f = c
+    }
+  }
+  delete active[f]
+  via[f] = next_f
+  memo[f] = frame[f] + best
+  return memo[f]
+}
+
+/^[0-9a-f]+ <[^>]+>:$/ {
+  name = $2
+  sub(/^</, "", name)
+  sub(/>:$/, "", name)
+  if (name ~ /^\$/) next
+  cur = name
+  frame[cur] += 0
+  ncalls[cur] += 0
+  next
+}
+
+cur != "" && /^ *[0-9a-f]+:/ {
+  # Fields: address, mnemonic, operands...
+  op = $2
+  rest = $0
+  sub(/^ *[0-9a-f]+:[ \t]+[^ \t]+[ \t]*/, "", rest)
+  if (op == "push" || op == "push.w" || op == "stmdb") {
+    frame[cur] += 4 * regs(substr(rest, index(rest, "{"), index(rest, "}") - index(rest, "{") + 1))
+  } else if (op == "vpush" || op == "vpush.64" || op == "vpush.32") {
+    list = substr(rest, index(rest, "{"), index(rest, "}") - index(rest, "{") + 1)
+    frame[cur] += (list ~ /d[0-9]/ ? 8 : 4) * regs(list)
+  } else if ((op == "sub" || op == "sub.w" || op == "subw") && rest ~ /^sp, (sp, )?#/) {
+    n = rest
+    sub(/.*#/, "", n)
+    sub(/[^0-9].*/, "", n)
+    frame[cur] += n + 0
+  } else if (op == "blx" && rest ~ /^r[0-9]|^lr|^ip/) {
+    print "stack.awk: indirect call in " cur ": " $0 > "/dev/stderr"
+    failed = 1
+  } else if (op ~ /^(bl|blx|b|b\.w)$/ && rest ~ /</) {
+    t = rest
+    sub(/.*</, "", t)
+    sub(/>.*/, "", t)
+    # A branch within the function (or to a local label) is not a call.
+    if (t ~ /^\$/ || t == cur || index(t, cur "+") == 1) next
+    sub(/\+0x[0-9a-f]+$/, "", t)
+    if (t == cur) next
+    if (!((cur, t) in seen)) {
+      seen[cur, t] = 1
+      calls[cur, ++ncalls[cur]] = t
+    }
+  }
+}
+
+END {
+  for (f in frame) if (index(f, root)) r = f
+  if (r == "") {
+    print "stack.awk: no function matches " root > "/dev/stderr"
+    exit 1
+  }
+  total = depth(r)
+  if (failed) {
+    print "unbounded (a call through a register)"
+    exit 1
+  }
+  path = ""
+  for (f = r; f != ""; f = via[f]) path = path (path == "" ? "" : " > ") f " (" frame[f] ")"
+  print total, path
+}
