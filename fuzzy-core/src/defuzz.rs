@@ -447,7 +447,7 @@ where
     G: Aggregation<T>,
 {
     let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
-    let envelope = agg.shape() == AggShape::Envelope;
+    let envelope = matches!(agg.shape(), AggShape::Envelope);
     let mut acc = Moments::ZERO;
     let mut minus = Moments::ZERO;
     // The previous set and its support; the furthest end of the supports before it.
@@ -516,7 +516,7 @@ where
     G: Aggregation<T>,
 {
     let frame = Frame::new(var.lo, var.hi);
-    if agg.shape() != AggShape::Polynomial {
+    if !matches!(agg.shape(), AggShape::Polynomial) {
         if let Some(c) = sparse_centroid(var, &frame, sets.iter().take(k).copied(), imp, agg) {
             return c;
         }

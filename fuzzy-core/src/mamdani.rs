@@ -233,8 +233,13 @@ where
         let mut status = [Status::NoRuleFired; NO];
         // Under max aggregation, max(imp(w1, μ), imp(w2, μ)) = imp(max(w1, w2), μ): one set per
         // term and output, gathered for all outputs in one pass over the rules.
-        let term_strengths =
-            (self.ops.agg.shape() == AggShape::Envelope).then(|| self.term_strengths(&strengths));
+        // Plain `if` and `matches!` (no `then`, no `PartialEq` call): the optimiser folds a
+        // `const` engine's choices at every opt-level, "z" included.
+        let term_strengths = if matches!(self.ops.agg.shape(), AggShape::Envelope) {
+            Some(self.term_strengths(&strengths))
+        } else {
+            None
+        };
         for o in 0..self.n_outputs.min(NO) {
             let var = &self.outputs[o];
             let prev = previous.map(|p| p[o]);
@@ -281,7 +286,7 @@ where
     fn output_per_term(&self, o: usize, is: &[T; NT], not: &[T; NT]) -> Option<T> {
         let var = self.outputs.get(o)?;
         let n_terms = var.n_terms.min(NT);
-        if self.chained && self.defuzz == Defuzz::ExactCentroid {
+        if self.chained && matches!(self.defuzz, Defuzz::ExactCentroid) {
             // No rule negates a term of a chained output: `not` is all zero.
             let sets = is
                 .iter()
