@@ -98,7 +98,7 @@ stack() {
   depth=$("$objdump" -d --no-show-raw-insn "$1" | awk -v root="$2" -f "$root/scripts/stack.awk" 2>/dev/null | cut -d' ' -f1) || true
   case $depth in
     [0-9]*) echo "$depth B" ;;
-    *) echo "not bounded (calls through a register)" ;;
+    *) echo "not bounded (scripts/stack.awk says why)" ;;
   esac
 }
 
@@ -193,8 +193,8 @@ runtime library and its \`const\` configuration, against the same program withou
 
 Stack: the deepest call path under the inference function in the linked binary
 (\`scripts/stack.awk\`: each function's prologue, \`push\` and \`sub sp\`, plus its deepest
-callee; no recursion and no indirect call, so the bound is sound), not counting the 32 bytes the
-core pushes on an exception. The whole control step (\`control_step\` of \`panic_free\`, with
+callee; there is no recursion, and a call through a register goes to a function whose address
+the caller loads), not counting the 32 bytes the core pushes on an exception. The whole control step (\`control_step\` of \`panic_free\`, with
 the pose estimate's \`sin\`/\`cos\`): $step_stack_m4f on the Cortex-M4F, $step_stack_m0 on
 the Cortex-M0. That step reaches the engine through a reference, so its code also links the
 general sweep of the exact centroid, which the paper's (chained) outputs never run; the bound

@@ -5,10 +5,12 @@
 # A function's frame is what its prologue reserves: `push`/`vpush` (4 bytes per core
 # register, 8 per double, 4 per single register) and `sub sp, #n`. The depth of a function
 # is its frame plus the deepest of its callees (`bl`/`blx` to another function; a `b` to
-# another function, a tail call, is counted as a call, which can only overestimate). The
-# exception entry the core itself pushes is not included. Prints the depth and the deepest
-# path; "unbounded" and exit status 1 on a call through a register or recursion, where no
-# bound follows from the code this way.
+# another function, a tail call, is counted as a call, which can only overestimate). A call
+# through a register (`blx rN`, as code optimised for size emits) is taken to go to any of the
+# functions whose addresses the calling function loads from its literal pool: the engine passes
+# no function pointers, so that is where such an address comes from. The exception entry the
+# core itself pushes is not included. Prints the depth and the deepest path; "unbounded" and
+# exit status 1 on recursion or on a call through a register with no such address.
 
 function regs(list, n, parts, i, r, lohi) {
   # "{r4, r5, lr}" or "{d8-d9}" -> register count
@@ -27,6 +29,22 @@ function regs(list, n, parts, i, r, lohi) {
     }
   }
   return n
+}
+
+# A hexadecimal string (with or without 0x) as a number (mawk has no strtonum).
+function hex(h, i, v) {
+  sub(/^0x/, "", h)
+  h = tolower(h)
+  v = 0
+  for (i = 1; i <= length(h); i++) v = v * 16 + index("0123456789abcdef", substr(h, i, 1)) - 1
+  return v
+}
+
+function add_call(f, t) {
+  if (!((f, t) in seen)) {
+    seen[f, t] = 1
+    calls[f, ++ncalls[f]] = t
+  }
 }
 
 # The depth of f (memoised), with the path in `via`.
@@ -62,6 +80,18 @@ function depth(f, i, c, d, best, next_f) {
   cur = name
   frame[cur] += 0
   ncalls[cur] += 0
+  at[hex($1)] = cur
+  next
+}
+
+# Literal-pool data: remember every word by its address.
+cur != "" && /\.word/ {
+  a = $1
+  sub(/:$/, "", a)
+  w = $0
+  sub(/.*\.word[ \t]+/, "", w)
+  sub(/[ \t].*/, "", w)
+  word[hex(a)] = hex(w)
   next
 }
 
@@ -80,9 +110,14 @@ cur != "" && /^ *[0-9a-f]+:/ {
     sub(/.*#/, "", n)
     sub(/[^0-9].*/, "", n)
     frame[cur] += n + 0
-  } else if (op == "blx" && rest ~ /^r[0-9]|^lr|^ip/) {
-    print "stack.awk: indirect call in " cur ": " $0 > "/dev/stderr"
-    failed = 1
+  } else if (op == "ldr" && rest ~ /\[pc, #[0-9]+\]/ && rest ~ /@/) {
+    # ldr rN, [pc, #k] @ 0xADDR (LLVM) or @ (ADDR <...>) (GNU): a literal-pool load.
+    a = rest
+    sub(/.*@[ \t(]*/, "", a)
+    sub(/[^0-9a-fx].*/, "", a)
+    pool[cur, ++npool[cur]] = hex(a)
+  } else if (op == "blx" && rest ~ /^(r[0-9]|lr|ip)/) {
+    by_register[cur] = $0
   } else if (op ~ /^(bl|blx|b|b\.w)$/ && rest ~ /</) {
     t = rest
     sub(/.*</, "", t)
@@ -91,14 +126,26 @@ cur != "" && /^ *[0-9a-f]+:/ {
     if (t ~ /^\$/ || t == cur || index(t, cur "+") == 1) next
     sub(/\+0x[0-9a-f]+$/, "", t)
     if (t == cur) next
-    if (!((cur, t) in seen)) {
-      seen[cur, t] = 1
-      calls[cur, ++ncalls[cur]] = t
-    }
+    add_call(cur, t)
   }
 }
 
 END {
+  for (f in by_register) {
+    found = 0
+    for (i = 1; i <= npool[f]; i++) {
+      v = word[pool[f, i]]
+      # A Thumb function's address has bit 0 set.
+      if (v % 2 == 1 && ((v - 1) in at)) {
+        add_call(f, at[v - 1])
+        found = 1
+      }
+    }
+    if (!found) {
+      print "stack.awk: a call through a register in " f " to no function it loads: " by_register[f] > "/dev/stderr"
+      failed = 1
+    }
+  }
   for (f in frame) if (index(f, root)) r = f
   if (r == "") {
     print "stack.awk: no function matches " root > "/dev/stderr"
@@ -106,7 +153,7 @@ END {
   }
   total = depth(r)
   if (failed) {
-    print "unbounded (a call through a register)"
+    print "unbounded"
     exit 1
   }
   path = ""
