@@ -194,11 +194,12 @@ runtime library and its \`const\` configuration, against the same program withou
 Stack: the deepest call path under the inference function in the linked binary
 (\`scripts/stack.awk\`: each function's prologue, \`push\` and \`sub sp\`, plus its deepest
 callee; there is no recursion, and a call through a register goes to a function whose address
-the caller loads), not counting the 32 bytes the core pushes on an exception. The whole control step (\`control_step\` of \`panic_free\`, with
-the pose estimate's \`sin\`/\`cos\`): $step_stack_m4f on the Cortex-M4F, $step_stack_m0 on
-the Cortex-M0. That step reaches the engine through a reference, so its code also links the
-general sweep of the exact centroid, which the paper's (chained) outputs never run; the bound
-counts its frame.
+the caller loads), not counting the 32 bytes the core pushes on an exception. The whole control
+step (\`control_step\` of \`panic_free\`, with the pose estimate's \`sin\`/\`cos\`; the
+deeper of its two instances, \`f32\` and Q16, which \`panic_free\` both links):
+$step_stack_m4f on the Cortex-M4F, $step_stack_m0 on the Cortex-M0. That step reaches the
+engine through a reference, so its code also links the general sweep of the exact centroid,
+which the paper's (chained) outputs never run; the bound counts its frame.
 
 Heap: $heap (the firmware has no global allocator and does not link \`alloc\`).
 

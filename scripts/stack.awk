@@ -1,6 +1,7 @@
-# Worst-case stack depth, in bytes, of the call tree under one function of a linked Thumb
+# Worst-case stack depth, in bytes, of the call tree under a function of a linked Thumb
 # binary, from its disassembly (`llvm-objdump -d --no-show-raw-insn` or GNU objdump with the
-# same flag, mangled names): `awk -v root=SUBSTRING -f scripts/stack.awk DISASSEMBLY`.
+# same flag, mangled names): `awk -v root=SUBSTRING -f scripts/stack.awk DISASSEMBLY`, the
+# deepest of the functions whose names contain SUBSTRING.
 #
 # A function's frame is what its prologue reserves: `push`/`vpush` (4 bytes per core
 # register, 8 per double, 4 per single register) and `sub sp, #n`. The depth of a function
@@ -146,12 +147,21 @@ END {
       failed = 1
     }
   }
-  for (f in frame) if (index(f, root)) r = f
-  if (r == "") {
+  # Several functions may match (instances of a generic function): the deepest of them.
+  total = -1
+  for (f in frame) {
+    if (index(f, root)) {
+      d = depth(f)
+      if (d > total) {
+        total = d
+        r = f
+      }
+    }
+  }
+  if (total < 0) {
     print "stack.awk: no function matches " root > "/dev/stderr"
     exit 1
   }
-  total = depth(r)
   if (failed) {
     print "unbounded"
     exit 1
