@@ -174,7 +174,7 @@ impl Q16 {
     ///
     /// In 32-bit arithmetic on the magnitudes' 16-bit halves: a core without a 32 × 32 → 64
     /// multiply (Cortex-M0) then needs four `MULS` instead of a 64-bit library call, and every
-    /// core gets the same bits. Out of line on 32-bit targets, where it is some 40
+    /// core gets the same bits. Out of line on 32-bit targets, where it is some 35
     /// instructions: every multiplication of the engine shares one copy.
     #[cfg_attr(not(target_pointer_width = "64"), inline(never))]
     pub const fn saturating_mul(self, rhs: Self) -> Self {
@@ -290,7 +290,7 @@ const fn div_magnitude_narrow(n: u32, d: u32) -> u64 {
     }
     // 16 fraction bits, with r < d ≤ 2³¹ so 2r fits in a u32. The loop ends when the marker
     // bit reaches bit 16: a count the optimiser does not unroll (16 copies of the step would
-    // cost flash, not time).
+    // cost some 200 bytes of flash to save a few instructions of loop overhead).
     let mut frac = 1u32;
     while frac < 1 << 16 {
         r <<= 1;
