@@ -124,9 +124,8 @@ cur != "" && /^ *[0-9a-f]+:/ {
     sub(/.*</, "", t)
     sub(/>.*/, "", t)
     # A branch within the function (or to a local label) is not a call.
-    if (t ~ /^\$/ || t == cur || index(t, cur "+") == 1) next
     sub(/\+0x[0-9a-f]+$/, "", t)
-    if (t == cur) next
+    if (t ~ /^\$/ || t == cur) next
     add_call(cur, t)
   }
 }

@@ -247,7 +247,13 @@ impl<T: Real, const V: usize> Pl<T, V> {
     /// The index of the first vertex right of `x`.
     #[inline]
     fn after(&self, x: T) -> usize {
-        let mut c = 0;
+        self.after_from(0, x)
+    }
+
+    /// The index of the first vertex right of `x`, searching from vertex `c` (at or left of
+    /// it): a cursor moved on as `x` grows.
+    #[inline]
+    fn after_from(&self, mut c: usize, x: T) -> usize {
         while self.vertex(c).is_some_and(|v| v <= x) {
             c += 1;
         }
@@ -408,18 +414,12 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
         }
         p = q;
         // Past the vertices at p (at least one of them).
-        let (ca0, cb0) = (ca, cb);
-        while a.vertex(ca).is_some_and(|x| x <= p) {
-            ca += 1;
+        let (na, nb) = (a.after_from(ca, p), b.after_from(cb, p));
+        if na != ca {
+            (ca, sa) = (na, a.segment(na));
         }
-        while b.vertex(cb).is_some_and(|x| x <= p) {
-            cb += 1;
-        }
-        if ca != ca0 {
-            sa = a.segment(ca);
-        }
-        if cb != cb0 {
-            sb = b.segment(cb);
+        if nb != cb {
+            (cb, sb) = (nb, b.segment(nb));
         }
     }
     line.end(acc);
@@ -629,12 +629,9 @@ where
         }
         p = q;
         for j in 0..k {
-            let c0 = cursor[j];
-            while pls[j].vertex(cursor[j]).is_some_and(|x| x <= p) {
-                cursor[j] += 1;
-            }
-            if cursor[j] != c0 {
-                seg[j] = pls[j].segment(cursor[j]);
+            let c = pls[j].after_from(cursor[j], p);
+            if c != cursor[j] {
+                (cursor[j], seg[j]) = (c, pls[j].segment(c));
             }
         }
     }
