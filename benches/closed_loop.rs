@@ -11,8 +11,9 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use fuzzydrive::controllers::Fuzzy;
 use fuzzydrive::controllers::PAPER;
-use fuzzydrive::sim::{Fuzzy, NavigatorConfig, ROBOT, Scenario, Simulation};
+use fuzzydrive::sim::{NavigatorConfig, ROBOT, Scenario, Simulation};
 
 fn step(c: &mut Criterion) {
     let mut g = c.benchmark_group("closed_loop");

@@ -11,8 +11,8 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use fuzzy_core::Q16;
 use fuzzy_core::{
-    Crisp, DefaultMath, Defuzz, Mamdani, Max, Mf, Min, Ops, Options, Real, Sugeno, SugenoOptions,
-    SugenoOutput, SugenoTerm, Term, Variable, grid,
+    AndOr, Crisp, DefaultMath, Defuzz, Mamdani, Max, Mf, Min, Ops, Options, Real, Sugeno,
+    SugenoOptions, SugenoOutput, SugenoTerm, Term, Variable, grid,
 };
 use fuzzydrive::controllers::{PAPER, PAPER_F32};
 use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
@@ -92,7 +92,7 @@ fn fuzzification(c: &mut Criterion) {
 /// A zero-order Sugeno controller with the paper's inputs and rules; each wheel term is the
 /// constant its Mamdani set's centroid would give alone (S 0, M 5, F 8.67 rad/s).
 fn sugeno(c: &mut Criterion) {
-    type Paper = Sugeno<f64, 2, 2, 3, 9, Min, Max>;
+    type Paper = Sugeno<f64, 2, 2, 3, 9, AndOr<Min, Max>>;
     let wheel = |name| {
         SugenoOutput::new(
             name,
@@ -109,7 +109,7 @@ fn sugeno(c: &mut Criterion) {
         [PAPER.inputs()[0], PAPER.inputs()[1]],
         [wheel("right"), wheel("left")],
         PAPER.rules().try_into().unwrap(),
-        (Min, Max),
+        AndOr { and: Min, or: Max },
         SugenoOptions::matlab(),
     )
     .unwrap();

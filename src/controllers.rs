@@ -40,10 +40,13 @@
 //!   paper used MATLAB), **exact centroid**. When no rule fires (only possible for a NaN input)
 //!   both wheels get 0: stop.
 
+use diffdrive::{GoalErrors, Pose, WheelSpeeds};
 use fuzzy_core::{
-    Defuzz, Literal, Mamdani, Max, Mf, Min, NoFire, NoMath, Ops, Options, Product, Rule, Sum, Term,
-    Variable, grid,
+    Defuzz, Engine, Literal, Mamdani, Max, Mf, NoFire, NoMath, Ops, Options, Product, Real, Rule,
+    Sum, Term, Variable, grid,
 };
+
+use crate::sim::GoToGoal;
 
 /// Term indices of the paper's angle-error input.
 pub mod angle {
@@ -76,7 +79,7 @@ pub mod speed {
 /// The shape of the paper's controller: 2 inputs, 2 outputs, 3 terms each, 9 rules; min/max
 /// operators; no math backend ([`NoMath`]): its shapes are piecewise linear, so no `exp` or
 /// `pow` can be linked into a program that uses it.
-pub type PaperController<T> = Mamdani<T, 2, 2, 3, 9, Min, Max, Min, Max, NoMath>;
+pub type PaperController<T> = Mamdani<T, 2, 2, 3, 9, Ops, NoMath>;
 
 /// Input 0 of [`PaperController`]: angle error (rad).
 pub const ANGLE_ERROR: usize = 0;
@@ -262,7 +265,7 @@ pub const SEED_F32: PaperController<f32> = seed_controller!(f32);
 /// interpolation of the rule table's centroids between neighbouring terms, which is monotone
 /// along every input along which the table is (see the README's "Monotonicity" section).
 /// F reaches 10 rad/s, the wheel limit of the simulated robot.
-pub type MonotoneController<T> = Mamdani<T, 2, 2, 3, 9, Product, Max, Product, Sum>;
+pub type MonotoneController<T> = Mamdani<T, 2, 2, 3, 9, Ops<Product, Max, Product, Sum>>;
 
 /// See [`MonotoneController`].
 pub const PAPER_MONOTONE: MonotoneController<f64> = {
@@ -321,6 +324,107 @@ pub const PAPER_MONOTONE: MonotoneController<f64> = {
         Options::new(Defuzz::ExactCentroid).with_no_fire_all(NoFire::Value(0.0)),
     )
 };
+
+/// A fuzzy engine as a go-to-goal controller: `[angle_error_rad, distance_m]` in
+/// ([`ANGLE_ERROR`], [`DISTANCE`]), `[right, left]` wheel speeds out ([`RIGHT`], [`LEFT`]).
+///
+/// Any two-input, two-output [`Engine`] shaped like [`PaperController`] serves, in the plant's
+/// number type or another one ([`EngineNum`]: a [`Q16`](fuzzy_core::Q16) engine on an `f32`
+/// plant); `Fuzzy<&E>` uses a `static` engine in flash without a copy.
+///
+/// ```
+/// use fuzzydrive::controllers::{Fuzzy, PAPER};
+/// use fuzzydrive::sim::{NavigatorConfig, ROBOT, Scenario, Simulation};
+/// let summary = Simulation::try_new(
+///     ROBOT,
+///     Scenario::paper_case_a(),
+///     NavigatorConfig::default(),
+///     Fuzzy::new(&PAPER),
+/// )
+/// .unwrap()
+/// .run(|_record| {});
+/// assert!(summary.reached && summary.final_error_m < 0.1);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fuzzy<E> {
+    /// The engine.
+    pub engine: E,
+}
+
+impl<E> Fuzzy<E> {
+    /// Wraps `engine`.
+    pub const fn new(engine: E) -> Self {
+        Self { engine }
+    }
+}
+
+impl<E: Engine<2, 2>> Fuzzy<E> {
+    /// The wheel speeds for goal errors `errors` of a plant working in `T`.
+    #[inline]
+    pub fn wheel_speeds<T>(&self, errors: &GoalErrors<T>) -> WheelSpeeds<T>
+    where
+        T: Copy,
+        E::Num: EngineNum<T>,
+    {
+        let mut x = [E::Num::from_plant(errors.distance_m); 2];
+        x[ANGLE_ERROR] = E::Num::from_plant(errors.angle_error_rad);
+        x[DISTANCE] = E::Num::from_plant(errors.distance_m);
+        let y = self.engine.eval(&x);
+        WheelSpeeds::new(y[RIGHT].to_plant(), y[LEFT].to_plant())
+    }
+}
+
+impl<T, E> GoToGoal<T> for Fuzzy<E>
+where
+    T: Copy,
+    E: Engine<2, 2>,
+    E::Num: EngineNum<T>,
+{
+    fn command(&mut self, errors: &GoalErrors<T>, _: &Pose<T>, _: T, _: T) -> WheelSpeeds<T> {
+        self.wheel_speeds(errors)
+    }
+}
+
+/// An engine's number type as seen from a plant working in `T`: how a plant value goes in and
+/// an output comes back. The same type passes unchanged; [`Q16`](fuzzy_core::Q16) rounds to
+/// the nearest step on the way in.
+pub trait EngineNum<T>: Real {
+    /// The plant value `x` as an engine input.
+    fn from_plant(x: T) -> Self;
+    /// The engine output as a plant value.
+    fn to_plant(self) -> T;
+}
+
+impl<T: Real> EngineNum<T> for T {
+    #[inline]
+    fn from_plant(x: T) -> Self {
+        x
+    }
+    #[inline]
+    fn to_plant(self) -> T {
+        self
+    }
+}
+
+#[cfg(feature = "fixed")]
+macro_rules! q16_from_plant {
+    ($f:ty, $from:ident, $to:ident) => {
+        impl EngineNum<$f> for fuzzy_core::Q16 {
+            #[inline]
+            fn from_plant(x: $f) -> Self {
+                fuzzy_core::Q16::$from(x)
+            }
+            #[inline]
+            fn to_plant(self) -> $f {
+                self.$to()
+            }
+        }
+    };
+}
+#[cfg(feature = "fixed")]
+q16_from_plant!(f32, from_f32, to_f32);
+#[cfg(feature = "fixed")]
+q16_from_plant!(f64, from_f64, to_f64);
 
 #[cfg(test)]
 mod tests {

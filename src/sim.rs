@@ -317,7 +317,7 @@ impl<T: Float, const P: usize> Scenario<T, P> {
 /// A go-to-goal controller: goal errors in, wheel speeds out.
 ///
 /// Called once per control step with the errors of the navigator's pose estimate; the result
-/// is saturated by the navigator. Implemented by [`Fuzzy`] and by the classical
+/// is saturated by the navigator. Implemented by [`Fuzzy`](crate::controllers::Fuzzy) and by the classical
 /// [`baselines`](crate::baselines). Implementations must not panic and should return finite
 /// values (a non-finite command is stopped by the saturation).
 pub trait GoToGoal<T> {
@@ -349,91 +349,6 @@ impl<T, C: GoToGoal<T> + ?Sized> GoToGoal<T> for &mut C {
     fn reset(&mut self) {
         (**self).reset();
     }
-}
-
-/// The fuzzy controller adapter: feeds `[angle_error_rad, distance_m]` to a two-input,
-/// two-output Mamdani engine shaped like [`PaperController`](crate::controllers::PaperController)
-/// (inputs [`ANGLE_ERROR`](crate::controllers::ANGLE_ERROR),
-/// [`DISTANCE`](crate::controllers::DISTANCE); outputs
-/// [`RIGHT`](crate::controllers::RIGHT), [`LEFT`](crate::controllers::LEFT)).
-///
-/// ```
-/// use fuzzydrive::controllers::PAPER;
-/// use fuzzydrive::sim::{Fuzzy, Navigator, NavigatorConfig, ROBOT, Scenario, Simulation};
-/// let summary = Simulation::try_new(
-///     ROBOT,
-///     Scenario::paper_case_a(),
-///     NavigatorConfig::default(),
-///     Fuzzy::new(PAPER),
-/// )
-/// .unwrap()
-/// .run(|_record| {});
-/// assert!(summary.reached && summary.final_error_m < 0.1);
-/// # let _ = Navigator::<f64, Fuzzy<fuzzydrive::controllers::PaperController<f64>>>::new;
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Fuzzy<E> {
-    /// The engine.
-    pub engine: E,
-}
-
-impl<E> Fuzzy<E> {
-    /// Wraps `engine`.
-    pub const fn new(engine: E) -> Self {
-        Self { engine }
-    }
-}
-
-impl<T, const NT: usize, const NR: usize, A, O, I, G, M> GoToGoal<T>
-    for Fuzzy<fuzzy_core::Mamdani<T, 2, 2, NT, NR, A, O, I, G, M>>
-where
-    T: Float + fuzzy_core::Real,
-    A: fuzzy_core::TNorm<T>,
-    O: fuzzy_core::SNorm<T>,
-    I: fuzzy_core::Implication<T>,
-    G: fuzzy_core::Aggregation<T>,
-    M: fuzzy_core::Math<T>,
-{
-    fn command(&mut self, errors: &GoalErrors<T>, _: &Pose<T>, _: T, _: T) -> WheelSpeeds<T> {
-        fuzzy_command(&self.engine, errors)
-    }
-}
-
-/// By reference: a `static` engine in flash, without a copy.
-impl<T, const NT: usize, const NR: usize, A, O, I, G, M> GoToGoal<T>
-    for Fuzzy<&fuzzy_core::Mamdani<T, 2, 2, NT, NR, A, O, I, G, M>>
-where
-    T: Float + fuzzy_core::Real,
-    A: fuzzy_core::TNorm<T>,
-    O: fuzzy_core::SNorm<T>,
-    I: fuzzy_core::Implication<T>,
-    G: fuzzy_core::Aggregation<T>,
-    M: fuzzy_core::Math<T>,
-{
-    fn command(&mut self, errors: &GoalErrors<T>, _: &Pose<T>, _: T, _: T) -> WheelSpeeds<T> {
-        fuzzy_command(self.engine, errors)
-    }
-}
-
-/// `[angle error, distance]` in, `[right, left]` out.
-fn fuzzy_command<T, const NT: usize, const NR: usize, A, O, I, G, M>(
-    engine: &fuzzy_core::Mamdani<T, 2, 2, NT, NR, A, O, I, G, M>,
-    errors: &GoalErrors<T>,
-) -> WheelSpeeds<T>
-where
-    T: Float + fuzzy_core::Real,
-    A: fuzzy_core::TNorm<T>,
-    O: fuzzy_core::SNorm<T>,
-    I: fuzzy_core::Implication<T>,
-    G: fuzzy_core::Aggregation<T>,
-    M: fuzzy_core::Math<T>,
-{
-    use crate::controllers::{ANGLE_ERROR, DISTANCE, LEFT, RIGHT};
-    let mut x = [errors.distance_m; 2];
-    x[ANGLE_ERROR] = errors.angle_error_rad;
-    x[DISTANCE] = errors.distance_m;
-    let y = engine.eval(&x);
-    WheelSpeeds::new(y[RIGHT], y[LEFT])
 }
 
 /// How the navigator turns measurements into the pose it controls on.
@@ -889,7 +804,7 @@ impl<T: Float, C: GoToGoal<T>, const P: usize> Iterator for Simulation<T, C, P> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::controllers::{PAPER, PAPER_F32};
+    use crate::controllers::{Fuzzy, PAPER, PAPER_F32};
 
     #[test]
     fn case_a_in_both_float_types() {

@@ -5,11 +5,10 @@
 use std::f64::consts::PI;
 
 use fuzzydrive::baselines::{MoveToPoint, MoveToPose};
+use fuzzydrive::controllers::Fuzzy;
 use fuzzydrive::controllers::PAPER;
 use fuzzydrive::diffdrive::{Pose, Push};
-use fuzzydrive::sim::{
-    Fuzzy, GoToGoal, NavigatorConfig, ROBOT, Record, Scenario, Simulation, Summary,
-};
+use fuzzydrive::sim::{GoToGoal, NavigatorConfig, ROBOT, Record, Scenario, Simulation, Summary};
 
 fn run<C: GoToGoal<f64>, const P: usize>(
     scenario: Scenario<f64, P>,

@@ -4,8 +4,9 @@
 //! Run with `--nocapture` to see the measured errors.
 
 use fuzzy_core::{
-    Crisp, Defuzz, Literal, Mamdani, Max, Mf, Min, NoMath, Ops, Options, ProbOr, Product, Q16,
-    Rule, Status, Sugeno, SugenoOptions, SugenoOutput, SugenoTerm, Sum, Term, Variable,
+    AndOr, Crisp, Defuzz, Engine, Literal, Mamdani, Max, Mf, Min, NoMath, Ops, Options, ProbOr,
+    Product, Q16, Rule, Status, Sugeno, SugenoOptions, SugenoOutput, SugenoTerm, Sum, Term,
+    Variable,
 };
 use fuzzydrive::controllers::{PAPER, PaperController, SEED};
 use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
@@ -21,38 +22,18 @@ const TOLERANCE_OF_RANGE: f64 = 1e-3;
 /// middle of a range. There the controllers' shoulder sets (`trimf(a, a, b)`) jump from 0 to 1,
 /// and rounding the set's vertex to Q16 moves the jump by up to 2⁻¹⁷, so on that measure-zero
 /// set of inputs the two engines disagree by a whole rule (tested separately below).
-fn grid_error<const NT: usize, const NR: usize, A, O, I, G, M, M2>(
-    f: &Mamdani<f64, 2, 2, NT, NR, A, O, I, G, M>,
-    q: &Mamdani<Q16, 2, 2, NT, NR, A, O, I, G, M2>,
-    n: u32,
-) -> f64
-where
-    A: fuzzy_core::TNorm<f64> + fuzzy_core::TNorm<Q16>,
-    O: fuzzy_core::SNorm<f64> + fuzzy_core::SNorm<Q16>,
-    I: fuzzy_core::Implication<f64> + fuzzy_core::Implication<Q16>,
-    G: fuzzy_core::Aggregation<f64> + fuzzy_core::Aggregation<Q16>,
-    M: fuzzy_core::Math<f64>,
-    M2: fuzzy_core::Math<Q16>,
-{
+fn grid_error(f: &impl Engine<2, 2, Num = f64>, q: &impl Engine<2, 2, Num = Q16>, n: u32) -> f64 {
     grid_errors(f, q, n).into_iter().fold(0.0, f64::max)
 }
 
 /// |Q16 − f64| at every point and output of the grid of [`grid_error`].
-fn grid_errors<const NT: usize, const NR: usize, A, O, I, G, M, M2>(
-    f: &Mamdani<f64, 2, 2, NT, NR, A, O, I, G, M>,
-    q: &Mamdani<Q16, 2, 2, NT, NR, A, O, I, G, M2>,
+fn grid_errors(
+    f: &impl Engine<2, 2, Num = f64>,
+    q: &impl Engine<2, 2, Num = Q16>,
     n: u32,
-) -> Vec<f64>
-where
-    A: fuzzy_core::TNorm<f64> + fuzzy_core::TNorm<Q16>,
-    O: fuzzy_core::SNorm<f64> + fuzzy_core::SNorm<Q16>,
-    I: fuzzy_core::Implication<f64> + fuzzy_core::Implication<Q16>,
-    G: fuzzy_core::Aggregation<f64> + fuzzy_core::Aggregation<Q16>,
-    M: fuzzy_core::Math<f64>,
-    M2: fuzzy_core::Math<Q16>,
-{
+) -> Vec<f64> {
     let range = |i: usize| {
-        let (lo, hi) = f.inputs()[i].range();
+        let (lo, hi) = f.input_range(i).unwrap();
         let m = 0.1 * (hi - lo);
         (lo - m, hi + m)
     };
@@ -137,8 +118,8 @@ fn every_operator_and_defuzzifier() {
                 Defuzz::SmallestOfMaximum { points: 101 },
                 Defuzz::LargestOfMaximum { points: 101 },
             ] {
-                type F<I, G> = Mamdani<f64, 2, 2, 3, 9, Min, Max, I, G>;
-                type Q<I, G> = Mamdani<Q16, 2, 2, 3, 9, Min, Max, I, G, NoMath>;
+                type F<I, G> = Mamdani<f64, 2, 2, 3, 9, Ops<Min, Max, I, G>>;
+                type Q<I, G> = Mamdani<Q16, 2, 2, 3, 9, Ops<Min, Max, I, G>, NoMath>;
                 let f = F::<$imp, $agg>::try_new(
                     SEED.inputs().try_into().unwrap(),
                     SEED.outputs().try_into().unwrap(),
@@ -190,7 +171,7 @@ fn every_operator_and_defuzzifier() {
 /// centroid works in a rescaled coordinate, so it stays accurate.
 #[test]
 fn wide_output_range() {
-    type E<T, M> = Mamdani<T, 1, 1, 2, 2, Min, Max, Min, Max, M>;
+    type E<T, M> = Mamdani<T, 1, 1, 2, 2, Ops, M>;
     let f = E::<f64, NoMath>::try_new(
         [Variable::new(
             "x",
@@ -235,7 +216,7 @@ fn wide_output_range() {
 /// Zero- and first-order Sugeno, weighted average and weighted sum.
 #[test]
 fn sugeno_weighted_average() {
-    type S<T> = Sugeno<f64, 2, 1, 3, 9, Product, ProbOr, T>;
+    type S<T> = Sugeno<f64, 2, 1, 3, 9, AndOr<Product, ProbOr>, T>;
     let paper: PaperController<f64> = PAPER;
     let consequents = |first_order: bool| {
         let c = |z: f64, k: f64| {
@@ -272,11 +253,15 @@ fn sugeno_weighted_average() {
                 paper.inputs().try_into().unwrap(),
                 [consequents(first_order)],
                 rules,
-                (Product, ProbOr),
+                AndOr {
+                    and: Product,
+                    or: ProbOr,
+                },
                 SugenoOptions::matlab().with_method(method),
             )
             .unwrap();
-            let q = Sugeno::<Q16, 2, 1, 3, 9, Product, ProbOr, NoMath>::try_quantize(&f).unwrap();
+            let q = Sugeno::<Q16, 2, 1, 3, 9, AndOr<Product, ProbOr>, NoMath>::try_quantize(&f)
+                .unwrap();
             let mut worst: f64 = 0.0;
             for i in 0..=100 {
                 for j in 0..=100 {

@@ -169,7 +169,7 @@ struct Monotone {
     slope: (u8, u8, u8),
 }
 
-type Runtime = Mamdani<f64, 2, 1, 3, 9, AndMethod, OrMethod, ImpMethod, AggMethod>;
+type Runtime = Mamdani<f64, 2, 1, 3, 9, Ops<AndMethod, OrMethod, ImpMethod, AggMethod>>;
 
 fn monotone_case() -> impl Strategy<Value = Monotone> {
     (

@@ -3,12 +3,11 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use fuzzy_core::fis::FisReal;
-use fuzzy_core::{DefaultMath, Math};
+use fuzzy_core::{Engine, Real};
 use rand_core::{Rng as _, SeedableRng as _};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use crate::model::{MAX_INPUTS, Model};
+use crate::model::{MAX_INPUTS, MAX_OUTPUTS};
 
 /// The seed of the benchmark's inputs: every run, on every machine, times the same inputs.
 pub const SEED: u64 = 0x5EED_F022_D21E;
@@ -40,16 +39,19 @@ impl Report {
 }
 
 /// `count` input vectors drawn uniformly from each input's range with the fixed [`SEED`]
-/// (entries past the model's inputs are 0).
-pub fn inputs<T: FisReal>(model: &Model<T>, count: usize) -> Vec<[T; MAX_INPUTS]> {
+/// (entries past the engine's inputs are 0).
+pub fn inputs<T: Real, E>(engine: &E, count: usize) -> Vec<[T; MAX_INPUTS]>
+where
+    E: Engine<MAX_INPUTS, MAX_OUTPUTS, Num = T>,
+{
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(SEED);
     (0..count)
         .map(|_| {
             let mut x = [T::ZERO; MAX_INPUTS];
-            for (xi, v) in x.iter_mut().zip(model.inputs()) {
+            for (i, xi) in x.iter_mut().enumerate().take(engine.input_count()) {
                 // 53 random bits → [0, 1).
                 let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-                let (lo, hi) = v.range();
+                let (lo, hi) = engine.input_range(i).unwrap_or((T::ZERO, T::ZERO));
                 *xi = T::from_f64(lo.to_f64() + (hi.to_f64() - lo.to_f64()) * u);
             }
             x
@@ -57,20 +59,20 @@ pub fn inputs<T: FisReal>(model: &Model<T>, count: usize) -> Vec<[T; MAX_INPUTS]
         .collect()
 }
 
-/// Times `iterations` inferences of `model` over [`inputs`]`(model, n_inputs)`, `rounds`
+/// Times `iterations` inferences of `engine` over [`inputs`]`(engine, n_inputs)`, `rounds`
 /// times after one warm-up round. Every output is fed to [`black_box`], so nothing is
 /// optimised away.
-pub fn run<T: FisReal>(model: &Model<T>, n_inputs: usize, iterations: u64, rounds: usize) -> Report
+pub fn run<T: Real, E>(engine: &E, n_inputs: usize, iterations: u64, rounds: usize) -> Report
 where
-    DefaultMath: Math<T>,
+    E: Engine<MAX_INPUTS, MAX_OUTPUTS, Num = T>,
 {
-    let xs = inputs(model, n_inputs.max(1));
+    let xs = inputs(engine, n_inputs.max(1));
     let round = || {
         let start = Instant::now();
         let mut left = iterations;
         while left > 0 {
             for x in xs.iter().take(usize::try_from(left).unwrap_or(usize::MAX)) {
-                black_box(model.eval(black_box(x)));
+                black_box(engine.eval(black_box(x)));
             }
             left = left.saturating_sub(xs.len() as u64);
         }
@@ -101,8 +103,8 @@ mod tests {
     #[test]
     fn inputs_are_fixed_and_in_range() {
         let m = parse_text::<f64>(TWO_IN, "test").unwrap();
-        let a = inputs(&m, 500);
-        assert_eq!(a, inputs(&m, 500), "same seed, same inputs");
+        let a = inputs(&*m, 500);
+        assert_eq!(a, inputs(&*m, 500), "same seed, same inputs");
         for x in &a {
             assert!(
                 (-2.0..3.0).contains(&x[0]) && (10.0..20.0).contains(&x[1]),
@@ -118,7 +120,7 @@ mod tests {
     #[test]
     fn report_counts_and_median() {
         let m = parse_text::<f64>(TWO_IN, "test").unwrap();
-        let r = run(&m, 7, 20, 3);
+        let r = run(&*m, 7, 20, 3);
         assert_eq!((r.inputs, r.iterations, r.rounds_ns.len()), (7, 20, 3));
         assert!(r.rounds_ns.windows(2).all(|w| w[0] <= w[1]));
         assert!(r.median_ns() > 0.0 && r.median_ns().is_finite());

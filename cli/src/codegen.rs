@@ -296,11 +296,11 @@ where
             );
             let _ = writeln!(
                 s,
-                "pub const {ident}: ::fuzzy_core::Mamdani<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::{a}, ::fuzzy_core::{o}, ::fuzzy_core::{i}, ::fuzzy_core::{g}> = {{"
+                "pub const {ident}: ::fuzzy_core::Mamdani<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::Ops<::fuzzy_core::{a}, ::fuzzy_core::{o}, ::fuzzy_core::{i}, ::fuzzy_core::{g}>> = {{"
             );
             let _ = write!(
                 s,
-                "    use ::fuzzy_core::*;\n    Mamdani::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, {a}, {o}, {i}, {g}>::new(\n        [\n"
+                "    use ::fuzzy_core::*;\n    Mamdani::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, Ops<{a}, {o}, {i}, {g}>>::new(\n        [\n"
             );
             for v in m.inputs() {
                 variable(v, &mut s);
@@ -327,8 +327,7 @@ where
                     .chain(e.outputs().iter().map(|v| v.terms().len())),
             )
             .max(1);
-            let (and, or) = e.connectives();
-            let (a, o) = (and_name(and), or_name(or));
+            let (a, o) = (and_name(e.ops().and), or_name(e.ops().or));
             let outputs_doc: Vec<String> = e
                 .outputs()
                 .iter()
@@ -344,11 +343,11 @@ where
             );
             let _ = writeln!(
                 s,
-                "pub const {ident}: ::fuzzy_core::Sugeno<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::{a}, ::fuzzy_core::{o}> = {{"
+                "pub const {ident}: ::fuzzy_core::Sugeno<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::AndOr<::fuzzy_core::{a}, ::fuzzy_core::{o}>> = {{"
             );
             let _ = write!(
                 s,
-                "    use ::fuzzy_core::*;\n    Sugeno::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, {a}, {o}>::new(\n        [\n"
+                "    use ::fuzzy_core::*;\n    Sugeno::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, AndOr<{a}, {o}>>::new(\n        [\n"
             );
             for v in e.inputs() {
                 variable(v, &mut s);
@@ -385,7 +384,7 @@ where
             }
             s.push_str("        ],\n");
             rules(e.rules(), n_in, n_out, &mut s);
-            let _ = writeln!(s, "        ({a}, {o}),");
+            let _ = writeln!(s, "        AndOr {{ and: {a}, or: {o} }},");
             let method = match e.method() {
                 SugenoMethod::WeightedAverage => "SugenoMethod::WeightedAverage",
                 SugenoMethod::WeightedSum => "SugenoMethod::WeightedSum",

@@ -287,13 +287,13 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                 let m = model::with_defuzz(model::load::<f32>(&model)?, defuzz.choice())?;
                 (
                     bench_summary(&m, "f32"),
-                    bench::run(&m, n_inputs, iterations, rounds),
+                    bench::run(&*m, n_inputs, iterations, rounds),
                 )
             } else {
                 let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
                 (
                     bench_summary(&m, "f64"),
-                    bench::run(&m, n_inputs, iterations, rounds),
+                    bench::run(&*m, n_inputs, iterations, rounds),
                 )
             };
             let (median, min, max) = (

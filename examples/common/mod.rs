@@ -6,11 +6,10 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use fuzzydrive::baselines::{MoveToPoint, MoveToPose};
+use fuzzydrive::controllers::Fuzzy;
 use fuzzydrive::controllers::{PAPER, PaperController};
 use fuzzydrive::diffdrive::{GoalErrors, Pose, WheelSpeeds};
-use fuzzydrive::sim::{
-    Fuzzy, GoToGoal, NavigatorConfig, ROBOT, Record, Scenario, Simulation, Summary,
-};
+use fuzzydrive::sim::{GoToGoal, NavigatorConfig, ROBOT, Record, Scenario, Simulation, Summary};
 use plotters::prelude::*;
 
 /// Which controller drives.

@@ -8,7 +8,7 @@
 use crate::defuzz::Defuzz;
 use crate::engine::{NoFire, RuleBase};
 use crate::error::{ConfigError, ErrorKind, Place};
-use crate::mamdani::{Mamdani, Ops, Options};
+use crate::mamdani::{Mamdani, Options};
 use crate::mf::Mf;
 use crate::name::Name;
 use crate::num::Math;
@@ -487,13 +487,10 @@ macro_rules! impl_config {
             Ok(())
         }
 
-        impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
-            Mamdani<$t, NI, NO, NT, NR, A, O, I, G, M>
+        impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
+            Mamdani<$t, NI, NO, NT, NR, P, M>
         where
-            A: Copy,
-            O: Copy,
-            I: Copy,
-            G: Copy,
+            P: Copy,
             M: Math<$t>,
         {
             /// A checked engine, or an error that names the variable, term or rule at fault.
@@ -501,7 +498,7 @@ macro_rules! impl_config {
                 inputs: [Variable<$t, NT>; NI],
                 outputs: [Variable<$t, NT>; NO],
                 rules: [Rule<$t, NI, NO>; NR],
-                ops: Ops<A, O, I, G>,
+                ops: P,
                 options: Options<$t, NO>,
             ) -> Result<Self, ConfigError> {
                 Self::assemble(inputs, NI, outputs, NO, rules, NR, ops, options).checked()
@@ -516,7 +513,7 @@ macro_rules! impl_config {
                 inputs: [Variable<$t, NT>; NI],
                 outputs: [Variable<$t, NT>; NO],
                 rules: [Rule<$t, NI, NO>; NR],
-                ops: Ops<A, O, I, G>,
+                ops: P,
                 options: Options<$t, NO>,
             ) -> Self {
                 match Self::try_new(inputs, outputs, rules, ops, options) {
@@ -601,11 +598,10 @@ macro_rules! impl_config {
             }
         }
 
-        impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>
-            Sugeno<$t, NI, NO, NT, NR, A, O, M>
+        impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
+            Sugeno<$t, NI, NO, NT, NR, P, M>
         where
-            A: Copy,
-            O: Copy,
+            P: Copy,
             M: Math<$t>,
         {
             /// A checked engine, or an error that names the variable, term or rule at fault.
@@ -613,11 +609,10 @@ macro_rules! impl_config {
                 inputs: [Variable<$t, NT>; NI],
                 outputs: [SugenoOutput<$t, NI, NT>; NO],
                 rules: [Rule<$t, NI, NO>; NR],
-                connectives: (A, O),
+                ops: P,
                 options: SugenoOptions<$t, NO>,
             ) -> Result<Self, ConfigError> {
-                let engine =
-                    Self::assemble(inputs, NI, outputs, NO, rules, NR, connectives, options);
+                let engine = Self::assemble(inputs, NI, outputs, NO, rules, NR, ops, options);
                 match engine.check() {
                     Ok(()) => Ok(engine),
                     Err(e) => Err(e),
@@ -633,10 +628,10 @@ macro_rules! impl_config {
                 inputs: [Variable<$t, NT>; NI],
                 outputs: [SugenoOutput<$t, NI, NT>; NO],
                 rules: [Rule<$t, NI, NO>; NR],
-                connectives: (A, O),
+                ops: P,
                 options: SugenoOptions<$t, NO>,
             ) -> Self {
-                match Self::try_new(inputs, outputs, rules, connectives, options) {
+                match Self::try_new(inputs, outputs, rules, ops, options) {
                     Ok(e) => e,
                     Err(e) => panic!("{}", e.kind.message()),
                 }

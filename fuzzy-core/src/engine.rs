@@ -1,9 +1,151 @@
-//! What Mamdani and Sugeno engines share: inputs, rules, policies and the inference result.
+//! What Mamdani and Sugeno engines share: the [`Engine`] trait, inputs, rules, policies and the
+//! inference result.
+
+use core::fmt;
 
 use crate::num::{Math, Real};
 use crate::ops::{SNorm, TNorm};
 use crate::rule::{Connective, Literal, Rule};
 use crate::variable::Variable;
+
+/// A fuzzy inference engine with `NI` inputs and `NO` outputs: what analyses
+/// ([`crate::monotone::check_surface`]), adapters (a robot controller), tools and generic code
+/// need of one. Implemented by [`crate::Mamdani`], [`crate::Sugeno`], the run-time
+/// [`crate::fis::Fis`] and by references to any of them (so a `static` engine in flash is used
+/// without a copy).
+///
+/// Every method is infallible and never panics; `eval`, `infer` and `step` are the per-step
+/// hot path. The engines also have these methods inherently (no import needed); the trait is
+/// for code that is generic over the engine.
+///
+/// ```
+/// use fuzzy_core::{Engine, Mamdani, Mf, Ops, Options, Rule, Literal, Term, Variable};
+/// /// The output at the middle of every input's range, for any engine.
+/// fn at_middle<E: Engine<1, 1, Num = f64>>(e: &E) -> f64 {
+///     let (lo, hi) = e.input_range(0).unwrap();
+///     e.eval(&[(lo + hi) / 2.0])[0]
+/// }
+/// let term = |n, a, b, c| Term::new(n, Mf::triangle(a, b, c));
+/// let x = Variable::new("x", 0.0, 1.0, [term("lo", -1.0, 0.0, 1.0), term("hi", 0.0, 1.0, 2.0)]);
+/// let y = Variable::new("y", 0.0, 1.0, [term("lo", -1.0, 0.0, 1.0), term("hi", 0.0, 1.0, 2.0)]);
+/// let rules = [
+///     Rule::new([Literal::Is(0)], [Literal::Is(0)]),
+///     Rule::new([Literal::Is(1)], [Literal::Is(1)]),
+/// ];
+/// type Ramp = Mamdani<f64, 1, 1, 2, 2>; // min/max operators, the default math backend
+/// let e = Ramp::new([x], [y], rules, Ops::MIN_MAX, Options::exact());
+/// assert!((at_middle(&e) - 0.5).abs() < 1e-12);
+/// assert_eq!((e.input_count(), e.output_count(), e.rule_count()), (1, 1, 2));
+/// ```
+pub trait Engine<const NI: usize, const NO: usize> {
+    /// The number type of inputs and outputs.
+    type Num: Real;
+    /// What [`Engine::infer`] returns: an [`Inference`]`<Self::Num, NO, NR>` with the engine's
+    /// rule capacity `NR`.
+    type Inference: Copy + fmt::Debug;
+
+    /// The crisp outputs for inputs `x` (stateless; [`NoFire::Hold`] gives the midpoint).
+    #[must_use]
+    fn eval(&self, x: &[Self::Num; NI]) -> [Self::Num; NO];
+    /// Outputs, their status and every rule's firing strength for inputs `x` (stateless).
+    #[must_use]
+    fn infer(&self, x: &[Self::Num; NI]) -> Self::Inference;
+    /// As [`Engine::infer`], holding outputs in `state` for [`NoFire::Hold`].
+    fn step(&self, state: &mut State<Self::Num, NO>, x: &[Self::Num; NI]) -> Self::Inference;
+    /// A fresh [`State`]: each output's no-fire value (the midpoint for `Hold`).
+    #[must_use]
+    fn state(&self) -> State<Self::Num, NO>;
+    /// The number of inputs in use (≤ `NI`).
+    fn input_count(&self) -> usize;
+    /// The number of outputs in use (≤ `NO`).
+    fn output_count(&self) -> usize;
+    /// The number of rules.
+    fn rule_count(&self) -> usize;
+    /// The range `(lo, hi)` of input `i`, if it exists.
+    fn input_range(&self, i: usize) -> Option<(Self::Num, Self::Num)>;
+    /// The range `(lo, hi)` of output `o`, if it exists.
+    fn output_range(&self, o: usize) -> Option<(Self::Num, Self::Num)>;
+}
+
+impl<E: Engine<NI, NO> + ?Sized, const NI: usize, const NO: usize> Engine<NI, NO> for &E {
+    type Num = E::Num;
+    type Inference = E::Inference;
+    #[inline]
+    fn eval(&self, x: &[Self::Num; NI]) -> [Self::Num; NO] {
+        (**self).eval(x)
+    }
+    #[inline]
+    fn infer(&self, x: &[Self::Num; NI]) -> Self::Inference {
+        (**self).infer(x)
+    }
+    #[inline]
+    fn step(&self, state: &mut State<Self::Num, NO>, x: &[Self::Num; NI]) -> Self::Inference {
+        (**self).step(state, x)
+    }
+    fn state(&self) -> State<Self::Num, NO> {
+        (**self).state()
+    }
+    fn input_count(&self) -> usize {
+        (**self).input_count()
+    }
+    fn output_count(&self) -> usize {
+        (**self).output_count()
+    }
+    fn rule_count(&self) -> usize {
+        (**self).rule_count()
+    }
+    fn input_range(&self, i: usize) -> Option<(Self::Num, Self::Num)> {
+        (**self).input_range(i)
+    }
+    fn output_range(&self, o: usize) -> Option<(Self::Num, Self::Num)> {
+        (**self).output_range(o)
+    }
+}
+
+/// Implements [`Engine`] for an engine type whose inherent methods have the trait's names
+/// (`eval`, `infer`, `step`, `state`, `inputs`, `outputs`, `rules`; outputs with `range`).
+macro_rules! impl_engine {
+    ([$($generics:tt)*] $ty:ty where $($bounds:tt)*) => {
+        impl<$($generics)*> $crate::Engine<NI, NO> for $ty
+        where
+            $($bounds)*
+        {
+            type Num = T;
+            type Inference = $crate::Inference<T, NO, NR>;
+            #[inline]
+            fn eval(&self, x: &[T; NI]) -> [T; NO] {
+                Self::eval(self, x)
+            }
+            #[inline]
+            fn infer(&self, x: &[T; NI]) -> Self::Inference {
+                Self::infer(self, x)
+            }
+            #[inline]
+            fn step(&self, state: &mut $crate::State<T, NO>, x: &[T; NI]) -> Self::Inference {
+                Self::step(self, state, x)
+            }
+            fn state(&self) -> $crate::State<T, NO> {
+                Self::state(self)
+            }
+            fn input_count(&self) -> usize {
+                self.inputs().len()
+            }
+            fn output_count(&self) -> usize {
+                self.outputs().len()
+            }
+            fn rule_count(&self) -> usize {
+                self.rules().len()
+            }
+            fn input_range(&self, i: usize) -> Option<(T, T)> {
+                self.inputs().get(i).map(|v| v.range())
+            }
+            fn output_range(&self, o: usize) -> Option<(T, T)> {
+                self.outputs().get(o).map(|v| v.range())
+            }
+        }
+    };
+}
+pub(crate) use impl_engine;
 
 /// What the engine does with an input value outside its variable's range.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -598,19 +598,16 @@ const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const 
     }
 }
 
-impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
-    Mamdani<Q16, NI, NO, NT, NR, A, O, I, G, M>
+impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
+    Mamdani<Q16, NI, NO, NT, NR, P, M>
 where
-    A: Copy,
-    O: Copy,
-    I: Copy,
-    G: Copy,
+    P: Copy,
     M: Math<Q16>,
 {
     /// `engine` with every parameter rounded to the nearest [`Q16`] (any math backend `M`),
     /// checked again; an error names what the rounding broke (a range that became empty, ...).
     pub const fn try_quantize<M2>(
-        engine: &Mamdani<f64, NI, NO, NT, NR, A, O, I, G, M2>,
+        engine: &Mamdani<f64, NI, NO, NT, NR, P, M2>,
     ) -> Result<Self, ConfigError> {
         let mut outputs = [empty_variable(); NO];
         let mut o = 0;
@@ -635,7 +632,7 @@ where
     ///
     /// # Panics
     /// If the rounded configuration is invalid; in a `const` item that is a compile error.
-    pub const fn quantize<M2>(engine: &Mamdani<f64, NI, NO, NT, NR, A, O, I, G, M2>) -> Self {
+    pub const fn quantize<M2>(engine: &Mamdani<f64, NI, NO, NT, NR, P, M2>) -> Self {
         match Self::try_quantize(engine) {
             Ok(e) => e,
             Err(e) => panic!("{}", e.kind.message()),
@@ -685,17 +682,16 @@ const fn quantize_sugeno_output<const NI: usize, const NT: usize>(
     }
 }
 
-impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>
-    Sugeno<Q16, NI, NO, NT, NR, A, O, M>
+impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
+    Sugeno<Q16, NI, NO, NT, NR, P, M>
 where
-    A: Copy,
-    O: Copy,
+    P: Copy,
     M: Math<Q16>,
 {
     /// `engine` with every parameter rounded to the nearest [`Q16`] (any math backend `M`),
     /// checked again.
     pub const fn try_quantize<M2>(
-        engine: &Sugeno<f64, NI, NO, NT, NR, A, O, M2>,
+        engine: &Sugeno<f64, NI, NO, NT, NR, P, M2>,
     ) -> Result<Self, ConfigError> {
         let mut outputs = [empty_sugeno_output(); NO];
         let mut o = 0;
@@ -707,8 +703,7 @@ where
             base: quantize_base(&engine.base),
             outputs,
             n_outputs: engine.n_outputs,
-            and: engine.and,
-            or: engine.or,
+            ops: engine.ops,
             method: engine.method,
             no_fire: quantize_no_fire(&engine.no_fire),
             math: core::marker::PhantomData,
@@ -723,7 +718,7 @@ where
     ///
     /// # Panics
     /// If the rounded configuration is invalid; in a `const` item that is a compile error.
-    pub const fn quantize<M2>(engine: &Sugeno<f64, NI, NO, NT, NR, A, O, M2>) -> Self {
+    pub const fn quantize<M2>(engine: &Sugeno<f64, NI, NO, NT, NR, P, M2>) -> Self {
         match Self::try_quantize(engine) {
             Ok(e) => e,
             Err(e) => panic!("{}", e.kind.message()),

@@ -20,11 +20,11 @@ mod sugeno;
 mod variable;
 
 pub use defuzz::Defuzz;
-pub use engine::{Inference, InputPolicy, NoFire, State, Status};
+pub use engine::{Engine, Inference, InputPolicy, NoFire, State, Status};
 pub use error::{ConfigError, ErrorKind, Place};
 #[cfg(feature = "fixed")]
 pub use fixed::Q16;
-pub use mamdani::{Mamdani, Ops, Options};
+pub use mamdani::{Mamdani, Options};
 pub use mf::Mf;
 pub use name::{NAME_CAPACITY, Name};
 #[cfg(feature = "libm")]
@@ -33,8 +33,8 @@ pub use num::Libm;
 pub use num::Micromath;
 pub use num::{DefaultMath, Math, NoMath, Real};
 pub use ops::{
-    AggMethod, AggShape, Aggregation, AndMethod, BoundedSum, ImpMethod, Implication, Max, Min,
-    OrMethod, ProbOr, Product, SNorm, Sum, TNorm,
+    AggMethod, AggShape, Aggregation, AndMethod, AndOr, BoundedSum, ImpMethod, Implication,
+    MamdaniOps, Max, Min, Ops, OrMethod, ProbOr, Product, RuleOps, SNorm, Sum, TNorm,
 };
 pub use rule::{Connective, Literal, Rule, grid};
 pub use sugeno::{Crisp, Sugeno, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm};

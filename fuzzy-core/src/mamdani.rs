@@ -3,34 +3,13 @@
 use core::marker::PhantomData;
 
 use crate::defuzz::{Defuzz, Implied, chained_centroid, exact_centroid, sampled};
-use crate::engine::{Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, settle};
+use crate::engine::{
+    Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
+};
 use crate::num::{DefaultMath, Math, Real};
-use crate::ops::{AggShape, Aggregation, Implication, Max, Min, SNorm, TNorm};
+use crate::ops::{AggShape, Aggregation, MamdaniOps, Ops};
 use crate::rule::{Literal, Rule};
 use crate::variable::Variable;
-
-/// The four Mamdani operators. With zero-sized operator types this is itself zero-sized.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Ops<A, O, I, G> {
-    /// AND ([`crate::TNorm`]).
-    pub and: A,
-    /// OR ([`crate::SNorm`]).
-    pub or: O,
-    /// Implication ([`crate::Implication`]).
-    pub imp: I,
-    /// Aggregation ([`crate::Aggregation`]).
-    pub agg: G,
-}
-
-impl Ops<Min, Max, Min, Max> {
-    /// min AND, max OR, min implication, max aggregation: MATLAB's `mamfis` defaults.
-    pub const MIN_MAX: Self = Self {
-        and: Min,
-        or: Max,
-        imp: Min,
-        agg: Max,
-    };
-}
 
 /// Run-time options of a Mamdani engine.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,8 +61,9 @@ impl<T: Copy, const NO: usize> Options<T, NO> {
 /// A Mamdani fuzzy inference system with `NI` inputs, `NO` outputs, up to `NT` terms per
 /// variable and `NR` rules.
 ///
-/// The operators are type parameters (`A` AND, `O` OR, `I` implication, `G` aggregation), so
-/// the hot path is monomorphic; `M` is the math backend for smooth shapes. Build it with
+/// The operators are one type parameter `P`, an operator set ([`Ops`], by default MATLAB's
+/// min/max/min/max), so the hot path is monomorphic; `M` is the math backend for smooth
+/// shapes. Build it with
 /// `new` (a `const fn`: an invalid `const` engine fails to compile) or `try_new` (an error
 /// that names the variable, term or rule and what is wrong); both exist for `f32` and `f64`.
 /// After that, [`Mamdani::infer`] and friends are infallible and never panic.
@@ -94,16 +74,13 @@ pub struct Mamdani<
     const NO: usize,
     const NT: usize,
     const NR: usize,
-    A = Min,
-    O = Max,
-    I = Min,
-    G = Max,
+    P = Ops,
     M = DefaultMath,
 > {
     pub(crate) base: RuleBase<T, NI, NO, NT, NR>,
     pub(crate) outputs: [Variable<T, NT>; NO],
     pub(crate) n_outputs: usize,
-    pub(crate) ops: Ops<A, O, I, G>,
+    pub(crate) ops: P,
     pub(crate) defuzz: Defuzz,
     pub(crate) no_fire: [NoFire<T>; NO],
     /// Whether every output's terms form a chain (see `config::chained`), set when the
@@ -113,8 +90,8 @@ pub struct Mamdani<
     pub(crate) math: PhantomData<fn() -> M>,
 }
 
-impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
-    Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>
+impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
+    Mamdani<T, NI, NO, NT, NR, P, M>
 {
     /// Puts the parts together without checking them.
     #[expect(clippy::too_many_arguments, reason = "the parts of an engine")]
@@ -125,7 +102,7 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         n_outputs: usize,
         rules: [Rule<T, NI, NO>; NR],
         n_rules: usize,
-        ops: Ops<A, O, I, G>,
+        ops: P,
         options: Options<T, NO>,
     ) -> Self {
         Self {
@@ -162,8 +139,8 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     pub const fn defuzz(&self) -> Defuzz {
         self.defuzz
     }
-    /// The operators.
-    pub const fn ops(&self) -> &Ops<A, O, I, G> {
+    /// The operator set.
+    pub const fn ops(&self) -> &P {
         &self.ops
     }
     /// The input policy.
@@ -184,18 +161,16 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     }
 }
 
-impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
-    Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>
+impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
+    Mamdani<T, NI, NO, NT, NR, P, M>
 where
     T: Real,
-    A: TNorm<T>,
-    O: SNorm<T>,
-    I: Implication<T>,
-    G: Aggregation<T>,
+    P: MamdaniOps<T>,
     M: Math<T>,
 {
     /// The crisp outputs for inputs `x` (stateless; [`NoFire::Hold`] gives the midpoint).
     #[inline]
+    #[must_use]
     pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
         self.run(x, None).outputs
     }
@@ -203,6 +178,7 @@ where
     /// Outputs, their status and every rule's firing strength for inputs `x` (stateless;
     /// [`NoFire::Hold`] gives the midpoint).
     #[inline]
+    #[must_use]
     pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
         self.run(x, None)
     }
@@ -216,6 +192,7 @@ where
     }
 
     /// A fresh [`State`]: each output's no-fire value (the midpoint for `Hold`).
+    #[must_use]
     pub fn state(&self) -> State<T, NO> {
         let mut last = [T::ZERO; NO];
         for ((v, var), nf) in last.iter_mut().zip(&self.outputs).zip(&self.no_fire) {
@@ -228,14 +205,14 @@ where
         let x = self.base.prepare(x);
         let strengths = self
             .base
-            .strengths::<A, O, M>(&self.ops.and, &self.ops.or, &x);
+            .strengths::<_, _, M>(self.ops.and(), self.ops.or(), &x);
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];
         // Under max aggregation, max(imp(w1, μ), imp(w2, μ)) = imp(max(w1, w2), μ): one set per
         // term and output, gathered for all outputs in one pass over the rules.
         // Plain `if` and `matches!` (no `then`, no `PartialEq` call): the optimiser folds a
         // `const` engine's choices at every opt-level, "z" included.
-        let term_strengths = if matches!(self.ops.agg.shape(), AggShape::Envelope) {
+        let term_strengths = if matches!(self.ops.agg().shape(), AggShape::Envelope) {
             Some(self.term_strengths(&strengths))
         } else {
             None
@@ -298,7 +275,7 @@ where
                 negated: false,
                 w,
             });
-            return chained_centroid(var, sets, &self.ops.imp, &self.ops.agg);
+            return chained_centroid(var, sets, self.ops.imp(), self.ops.agg());
         }
         let count = is[..n_terms]
             .iter()
@@ -360,13 +337,19 @@ where
             return None;
         }
         match self.defuzz {
-            Defuzz::ExactCentroid => exact_centroid(var, sets, k, &self.ops.imp, &self.ops.agg),
+            Defuzz::ExactCentroid => exact_centroid(var, sets, k, self.ops.imp(), self.ops.agg()),
             method => {
-                sampled::<T, I, G, M, NT, K>(method, var, sets, k, &self.ops.imp, &self.ops.agg)
+                sampled::<T, _, _, M, NT, K>(method, var, sets, k, self.ops.imp(), self.ops.agg())
             }
         }
     }
 }
+
+impl_engine!(
+    [T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M]
+    Mamdani<T, NI, NO, NT, NR, P, M>
+    where T: Real, P: MamdaniOps<T>, M: Math<T>
+);
 
 /// The implied sets of one output under max aggregation: term `t` with strength `is[t]`, and
 /// its complement with `not[t]`, for every non-zero strength (at most `K`), and their number.
@@ -417,11 +400,11 @@ mod tests {
     #[cfg(feature = "libm")]
     use crate::Connective;
     use crate::mf::Mf;
-    use crate::ops::{ProbOr, Product, Sum};
+    use crate::ops::{Max, Min, ProbOr, Product, Sum};
     use crate::variable::Term;
     use crate::{ErrorKind, Place};
 
-    type One<const NR: usize, I = Min, G = Max> = Mamdani<f64, 1, 1, 3, NR, Min, Max, I, G>;
+    type One<const NR: usize, I = Min, G = Max> = Mamdani<f64, 1, 1, 3, NR, Ops<Min, Max, I, G>>;
 
     /// One input `x` on [0, 1] with a single term that is 1 everywhere, so rule strengths are
     /// exactly the rule weights; one output on [0, 10] with the terms `out`.
@@ -430,7 +413,7 @@ mod tests {
         rules: [(u8, bool, f64); NR],
         ops: Ops<Min, Max, I, G>,
         defuzz: Defuzz,
-    ) -> Mamdani<f64, 1, 1, 3, NR, Min, Max, I, G> {
+    ) -> Mamdani<f64, 1, 1, 3, NR, Ops<Min, Max, I, G>> {
         let input =
             Variable::with_terms("x", 0.0, 1.0, &[Term::new("all", Mf::rectangle(-1e9, 1e9))]);
         let output = Variable::new(
@@ -448,7 +431,7 @@ mod tests {
             let lit = if neg { Literal::Not(t) } else { Literal::Is(t) };
             *r = Rule::new([Literal::Is(0)], [lit]).with_weight(w);
         }
-        Mamdani::<f64, 1, 1, 3, NR, Min, Max, I, G>::try_new(
+        Mamdani::<f64, 1, 1, 3, NR, Ops<Min, Max, I, G>>::try_new(
             [input],
             [output],
             rs,
@@ -816,7 +799,7 @@ mod tests {
         .unwrap_err();
         assert_eq!(err.kind, ErrorKind::TooFewPoints);
 
-        let err = Mamdani::<f64, 1, 1, 1, 1, Min, Max, Min, Max, crate::NoMath>::try_new(
+        let err = Mamdani::<f64, 1, 1, 1, 1, Ops, crate::NoMath>::try_new(
             [Variable::new(
                 "x",
                 0.0,
@@ -889,7 +872,7 @@ mod tests {
             let t = [Term::new("t", Mf::triangle(q(-1.0), q(0.0), q(1.0)))];
             let x = Variable::<Q16, 1>::with_terms("x", q(-1.0), q(1.0), &t);
             let wide = Variable::<Q16, 1>::with_terms("y", q(-20000.0), q(20000.0), &t);
-            type E = Mamdani<Q16, 1, 1, 1, 1, Min, Max, Min, Max, crate::NoMath>;
+            type E = Mamdani<Q16, 1, 1, 1, 1, Ops, crate::NoMath>;
             let err = E::try_new([x], [wide], rules(), Ops::MIN_MAX, Options::exact()).unwrap_err();
             assert_eq!(err.kind, ErrorKind::RangeTooWide);
             let y = Variable::<Q16, 1>::with_terms("y", q(0.0), q(20000.0), &t);

@@ -17,63 +17,14 @@
 //! in the workspace README's "Monotonicity" section.
 
 use crate::defuzz::{Defuzz, Implied, exact_centroid, sampled};
+use crate::engine::Engine;
 use crate::mamdani::Mamdani;
 use crate::mf::Mf;
 use crate::num::{Math, Real};
-use crate::ops::{Aggregation, Implication, Max, Min, SNorm, TNorm};
+use crate::ops::{Max, Min};
 use crate::rule::{Literal, Rule};
 use crate::sugeno::{Crisp, Sugeno};
 use crate::variable::Variable;
-
-/// Any fuzzy system with `NI` inputs and `NO` outputs, for analyses that only evaluate it.
-pub trait FuzzySystem<T, const NI: usize, const NO: usize> {
-    /// The crisp outputs for inputs `x`.
-    fn evaluate(&self, x: &[T; NI]) -> [T; NO];
-    /// The number of inputs in use (≤ `NI`).
-    fn input_count(&self) -> usize;
-    /// The range of input `i`, if it exists.
-    fn input_range(&self, i: usize) -> Option<(T, T)>;
-}
-
-impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>
-    FuzzySystem<T, NI, NO> for Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>
-where
-    T: Real,
-    A: TNorm<T>,
-    O: SNorm<T>,
-    I: Implication<T>,
-    G: Aggregation<T>,
-    M: Math<T>,
-{
-    fn evaluate(&self, x: &[T; NI]) -> [T; NO] {
-        self.eval(x)
-    }
-    fn input_count(&self) -> usize {
-        self.inputs().len()
-    }
-    fn input_range(&self, i: usize) -> Option<(T, T)> {
-        self.inputs().get(i).map(Variable::range)
-    }
-}
-
-impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>
-    FuzzySystem<T, NI, NO> for Sugeno<T, NI, NO, NT, NR, A, O, M>
-where
-    T: Real,
-    A: TNorm<T> + Copy,
-    O: SNorm<T> + Copy,
-    M: Math<T>,
-{
-    fn evaluate(&self, x: &[T; NI]) -> [T; NO] {
-        self.eval(x)
-    }
-    fn input_count(&self) -> usize {
-        self.inputs().len()
-    }
-    fn input_range(&self, i: usize) -> Option<(T, T)> {
-        self.inputs().get(i).map(Variable::range)
-    }
-}
 
 /// A direction of change.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -307,13 +258,10 @@ pub fn check_rule_table<
     const NO: usize,
     const NT: usize,
     const NR: usize,
-    A,
-    O,
-    I,
-    G,
+    P,
     M,
 >(
-    engine: &Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>,
+    engine: &Mamdani<T, NI, NO, NT, NR, P, M>,
     output: usize,
     input: usize,
     expected: Option<Direction>,
@@ -366,11 +314,10 @@ pub fn check_sugeno_rule_table<
     const NO: usize,
     const NT: usize,
     const NR: usize,
-    A,
-    O,
+    P,
     M,
 >(
-    engine: &Sugeno<T, NI, NO, NT, NR, A, O, M>,
+    engine: &Sugeno<T, NI, NO, NT, NR, P, M>,
     output: usize,
     input: usize,
     expected: Option<Direction>,
@@ -378,8 +325,7 @@ pub fn check_sugeno_rule_table<
 ) -> TableReport
 where
     T: Real,
-    A: Copy,
-    O: Copy,
+    P: Copy,
 {
     let mut rank = [T::ZERO; NT];
     if let Some(var) = engine.outputs().get(output) {
@@ -428,7 +374,7 @@ impl<T: Real, const NI: usize> SurfaceReport<T, NI> {
 ///
 /// The grid has `points^n` samples for `n` inputs: keep `points` modest for many inputs.
 pub fn check_surface<T: Real, const NI: usize, const NO: usize>(
-    system: &impl FuzzySystem<T, NI, NO>,
+    system: &impl Engine<NI, NO, Num = T>,
     output: usize,
     input: usize,
     direction: Direction,
@@ -465,11 +411,11 @@ pub fn check_surface<T: Real, const NI: usize, const NO: usize>(
             x[i] = at(i, counter[i]);
         }
         x[input] = at(input, 0);
-        let mut prev = system.evaluate(&x)[output];
+        let mut prev = system.eval(&x)[output];
         for k in 1..points {
             let mut next_x = x;
             next_x[input] = at(input, k);
-            let y = system.evaluate(&next_x)[output];
+            let y = system.eval(&next_x)[output];
             let against = (prev - y) * sign;
             report.steps += 1;
             if against > report.worst {

@@ -5,6 +5,12 @@
 //! dispatch at all. For configurations read at run time (a `.fis` file) the enums
 //! [`AndMethod`], [`OrMethod`], [`ImpMethod`] and [`AggMethod`] implement the same traits with
 //! one `match`.
+//!
+//! An engine takes its operators as **one** type parameter, an operator set: [`Ops`] (AND, OR,
+//! implication, aggregation) for [`crate::Mamdani`], [`AndOr`] (AND, OR) for
+//! [`crate::Sugeno`]. Both default to MATLAB's (`mamfis`: min/max/min/max; `sugfis`:
+//! product/probabilistic OR), so `Mamdani<f32, 2, 2, 3, 9>` is the common case. The traits
+//! [`RuleOps`] and [`MamdaniOps`] are what the engines ask of an operator set.
 
 use crate::num::Real;
 
@@ -249,6 +255,114 @@ impl<T: Real> Aggregation<T> for AggMethod {
             Self::Sum => AggShape::Linear,
             Self::ProbOr => AggShape::Polynomial,
         }
+    }
+}
+
+/// The Mamdani operator set: AND `A`, OR `O`, implication `I`, aggregation `G`, defaulting
+/// to MATLAB's `mamfis` (min, max, min, max). With zero-sized operators it is zero-sized.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Ops<A = Min, O = Max, I = Min, G = Max> {
+    /// AND ([`TNorm`]).
+    pub and: A,
+    /// OR ([`SNorm`]).
+    pub or: O,
+    /// Implication ([`Implication`]).
+    pub imp: I,
+    /// Aggregation ([`Aggregation`]).
+    pub agg: G,
+}
+
+impl Ops {
+    /// min AND, max OR, min implication, max aggregation: MATLAB's `mamfis` defaults.
+    pub const MIN_MAX: Self = Self {
+        and: Min,
+        or: Max,
+        imp: Min,
+        agg: Max,
+    };
+}
+
+/// The operators of a rule base without implication (a Sugeno engine): AND `A` and OR `O`,
+/// defaulting to MATLAB's `sugfis` (product, probabilistic OR).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct AndOr<A = Product, O = ProbOr> {
+    /// AND ([`TNorm`]).
+    pub and: A,
+    /// OR ([`SNorm`]).
+    pub or: O,
+}
+
+impl AndOr {
+    /// Product AND, probabilistic OR: MATLAB's `sugfis` defaults.
+    pub const PRODUCT_PROBOR: Self = Self {
+        and: Product,
+        or: ProbOr,
+    };
+}
+
+/// What a rule base needs of its operator set: the AND and OR of antecedents.
+pub trait RuleOps<T>: Copy {
+    /// The AND.
+    type And: TNorm<T>;
+    /// The OR.
+    type Or: SNorm<T>;
+    /// The AND operator.
+    fn and(&self) -> &Self::And;
+    /// The OR operator.
+    fn or(&self) -> &Self::Or;
+}
+
+/// What a Mamdani engine needs of its operator set: [`RuleOps`] plus implication and
+/// aggregation.
+pub trait MamdaniOps<T>: RuleOps<T> {
+    /// The implication.
+    type Imp: Implication<T>;
+    /// The aggregation.
+    type Agg: Aggregation<T>;
+    /// The implication operator.
+    fn imp(&self) -> &Self::Imp;
+    /// The aggregation operator.
+    fn agg(&self) -> &Self::Agg;
+}
+
+impl<T, A: TNorm<T>, O: SNorm<T>, I: Copy, G: Copy> RuleOps<T> for Ops<A, O, I, G> {
+    type And = A;
+    type Or = O;
+    #[inline]
+    fn and(&self) -> &A {
+        &self.and
+    }
+    #[inline]
+    fn or(&self) -> &O {
+        &self.or
+    }
+}
+
+impl<T, A: TNorm<T>, O: SNorm<T>, I: Implication<T>, G: Aggregation<T>> MamdaniOps<T>
+    for Ops<A, O, I, G>
+{
+    type Imp = I;
+    type Agg = G;
+    #[inline]
+    fn imp(&self) -> &I {
+        &self.imp
+    }
+    #[inline]
+    fn agg(&self) -> &G {
+        &self.agg
+    }
+}
+
+impl<T, A: TNorm<T>, O: SNorm<T>> RuleOps<T> for AndOr<A, O> {
+    type And = A;
+    type Or = O;
+    #[inline]
+    fn and(&self) -> &A {
+        &self.and
+    }
+    #[inline]
+    fn or(&self) -> &O {
+        &self.or
     }
 }
 

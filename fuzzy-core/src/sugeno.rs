@@ -2,10 +2,12 @@
 
 use core::marker::PhantomData;
 
-use crate::engine::{Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, settle};
+use crate::engine::{
+    Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
+};
 use crate::name::Name;
 use crate::num::{DefaultMath, Math, Real};
-use crate::ops::{ProbOr, Product, SNorm, TNorm};
+use crate::ops::{AndOr, RuleOps};
 use crate::rule::{Literal, Rule};
 use crate::variable::Variable;
 
@@ -158,7 +160,8 @@ impl<T: Copy, const NO: usize> SugenoOptions<T, NO> {
 }
 
 /// A Sugeno fuzzy inference system: `NI` inputs, `NO` outputs, up to `NT` terms per variable,
-/// `NR` rules; AND `A` and OR `O` (MATLAB's `sugfis` defaults: product and probabilistic OR).
+/// `NR` rules; operator set `P` ([`AndOr`], by default MATLAB's `sugfis` product AND and
+/// probabilistic OR).
 ///
 /// Built with `new`/`try_new` for `f32` and `f64` like [`crate::Mamdani`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -168,30 +171,20 @@ pub struct Sugeno<
     const NO: usize,
     const NT: usize,
     const NR: usize,
-    A = Product,
-    O = ProbOr,
+    P = AndOr,
     M = DefaultMath,
 > {
     pub(crate) base: RuleBase<T, NI, NO, NT, NR>,
     pub(crate) outputs: [SugenoOutput<T, NI, NT>; NO],
     pub(crate) n_outputs: usize,
-    pub(crate) and: A,
-    pub(crate) or: O,
+    pub(crate) ops: P,
     pub(crate) method: SugenoMethod,
     pub(crate) no_fire: [NoFire<T>; NO],
     pub(crate) math: PhantomData<fn() -> M>,
 }
 
-impl<
-    T: Copy,
-    const NI: usize,
-    const NO: usize,
-    const NT: usize,
-    const NR: usize,
-    A: Copy,
-    O: Copy,
-    M,
-> Sugeno<T, NI, NO, NT, NR, A, O, M>
+impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
+    Sugeno<T, NI, NO, NT, NR, P, M>
 {
     #[expect(clippy::too_many_arguments, reason = "the parts of an engine")]
     pub(crate) const fn assemble(
@@ -201,7 +194,7 @@ impl<
         n_outputs: usize,
         rules: [Rule<T, NI, NO>; NR],
         n_rules: usize,
-        (and, or): (A, O),
+        ops: P,
         options: SugenoOptions<T, NO>,
     ) -> Self {
         Self {
@@ -214,8 +207,7 @@ impl<
             },
             outputs,
             n_outputs,
-            and,
-            or,
+            ops,
             method: options.method,
             no_fire: options.no_fire,
             math: PhantomData,
@@ -238,24 +230,29 @@ impl<
     pub const fn method(&self) -> SugenoMethod {
         self.method
     }
+    /// The operator set.
+    pub const fn ops(&self) -> &P {
+        &self.ops
+    }
 }
 
-impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, M>
-    Sugeno<T, NI, NO, NT, NR, A, O, M>
+impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
+    Sugeno<T, NI, NO, NT, NR, P, M>
 where
     T: Real,
-    A: TNorm<T>,
-    O: SNorm<T>,
+    P: RuleOps<T>,
     M: Math<T>,
 {
     /// The crisp outputs for inputs `x` (stateless).
     #[inline]
+    #[must_use]
     pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
         self.run(x, None).outputs
     }
 
     /// Outputs, their status and every rule's firing strength (stateless).
     #[inline]
+    #[must_use]
     pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
         self.run(x, None)
     }
@@ -269,6 +266,7 @@ where
     }
 
     /// A fresh [`State`].
+    #[must_use]
     pub fn state(&self) -> State<T, NO> {
         let mut last = [T::ZERO; NO];
         for ((v, var), nf) in last.iter_mut().zip(&self.outputs).zip(&self.no_fire) {
@@ -279,7 +277,9 @@ where
 
     fn run(&self, x: &[T; NI], previous: Option<&[T; NO]>) -> Inference<T, NO, NR> {
         let x = &self.base.prepare(x);
-        let strengths = self.base.strengths::<A, O, M>(&self.and, &self.or, x);
+        let strengths = self
+            .base
+            .strengths::<_, _, M>(self.ops.and(), self.ops.or(), x);
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];
         let n_inputs = self.base.n_inputs;
@@ -331,6 +331,12 @@ where
     }
 }
 
+impl_engine!(
+    [T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M]
+    Sugeno<T, NI, NO, NT, NR, P, M>
+    where T: Real, P: RuleOps<T>, M: Math<T>
+);
+
 #[cfg(test)]
 #[expect(clippy::float_cmp, reason = "these tests check exact values")]
 mod tests {
@@ -339,7 +345,7 @@ mod tests {
     use crate::ops::{Max, Min};
     use crate::variable::Term;
 
-    type E = Sugeno<f64, 1, 1, 2, 2, Min, Max>;
+    type E = Sugeno<f64, 1, 1, 2, 2, AndOr<Min, Max>>;
 
     fn engine(method: SugenoMethod, first_order: bool) -> E {
         let x = Variable::new(
@@ -375,7 +381,7 @@ mod tests {
             [x],
             [y],
             rules,
-            (Min, Max),
+            AndOr { and: Min, or: Max },
             SugenoOptions::matlab().with_method(method),
         )
         .unwrap()

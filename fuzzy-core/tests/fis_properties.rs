@@ -15,8 +15,8 @@ use std::sync::OnceLock;
 
 use fuzzy_core::fis::{Fis, FisEngine, FisError, FisMamdani, FisReal, FisSugeno};
 use fuzzy_core::{
-    AggMethod, AndMethod, Connective, Crisp, ImpMethod, Literal, Mf, Name, Ops, Options, OrMethod,
-    Rule, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm, Term, Variable,
+    AggMethod, AndMethod, AndOr, Connective, Crisp, ImpMethod, Literal, Mf, Name, Ops, Options,
+    OrMethod, Rule, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm, Term, Variable,
 };
 use proptest::prelude::*;
 use proptest::sample::Index;
@@ -817,7 +817,7 @@ fn build<const NI: usize, const NO: usize, const NR: usize>(
             inputs,
             outputs,
             rules,
-            (and, or),
+            AndOr { and, or },
             SugenoOptions::matlab().with_method(method),
         )
         .unwrap_or_else(|e| panic!("{e}: {spec:?}"));

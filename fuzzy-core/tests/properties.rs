@@ -94,7 +94,7 @@ proptest! {
 
 /// A random 2-input, 1-output engine over sorted triangular partitions, with run-time
 /// operators so one strategy covers every combination.
-type Engine = Mamdani<f64, 2, 1, 3, 9, AndMethod, OrMethod, ImpMethod, AggMethod>;
+type Engine = Mamdani<f64, 2, 1, 3, 9, Ops<AndMethod, OrMethod, ImpMethod, AggMethod>>;
 
 fn partition(lo: f64, hi: f64, cuts: &[f64]) -> [Term<f64>; 3] {
     let (a, b) = (

@@ -30,11 +30,12 @@ use core::fmt::{self, Write};
 
 use embedded_hal::digital::{self, OutputPin};
 use embedded_hal::pwm::{self, SetDutyCycle};
+use fuzzydrive::controllers::Fuzzy;
 use fuzzydrive::controllers::PAPER_F32;
 use fuzzydrive::fixed_point::PAPER_Q16;
 use fuzzydrive::motor_driver::{Drive, Forward, Motor};
 use fuzzydrive::sim::{
-    ConfigError, Fuzzy, GoToGoal, NavigatorConfig, ROBOT_F32, Record, Scenario, Simulation, Summary,
+    ConfigError, GoToGoal, NavigatorConfig, ROBOT_F32, Record, Scenario, Simulation, Summary,
 };
 
 /// The disturbance seed of the device check (the README's case B uses seed 1 too).

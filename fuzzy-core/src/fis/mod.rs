@@ -62,13 +62,14 @@ mod write;
 use core::fmt;
 
 use crate::defuzz::Defuzz;
-use crate::engine::Inference;
+use crate::engine::{Engine, Inference, State};
 use crate::error::ConfigError;
 use crate::mamdani::Mamdani;
 use crate::name::Name;
 use crate::num::{DefaultMath, Math, Real};
 use crate::ops::{
-    AggMethod, AndMethod, BoundedSum, ImpMethod, Max, Min, OrMethod, ProbOr, Product, Sum,
+    AggMethod, AndMethod, AndOr, BoundedSum, ImpMethod, Max, Min, Ops, OrMethod, ProbOr, Product,
+    Sum,
 };
 use crate::sugeno::Sugeno;
 use crate::variable::Variable;
@@ -83,7 +84,7 @@ pub type FisMamdani<
     const NT: usize,
     const NR: usize,
     M = DefaultMath,
-> = Mamdani<T, NI, NO, NT, NR, AndMethod, OrMethod, ImpMethod, AggMethod, M>;
+> = Mamdani<T, NI, NO, NT, NR, Ops<AndMethod, OrMethod, ImpMethod, AggMethod>, M>;
 
 /// The Sugeno engine a `.fis` file becomes: AND and OR chosen at run time.
 pub type FisSugeno<
@@ -93,7 +94,7 @@ pub type FisSugeno<
     const NT: usize,
     const NR: usize,
     M = DefaultMath,
-> = Sugeno<T, NI, NO, NT, NR, AndMethod, OrMethod, M>;
+> = Sugeno<T, NI, NO, NT, NR, AndOr<AndMethod, OrMethod>, M>;
 
 /// The engine of a `.fis` file: Mamdani or Sugeno.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -174,6 +175,7 @@ where
 
     /// The crisp outputs for inputs `x` (entries past the input count are ignored, outputs
     /// past the output count are 0).
+    #[must_use]
     pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
         match &self.engine {
             FisEngine::Mamdani(e) => e.eval(x),
@@ -182,11 +184,55 @@ where
     }
 
     /// Outputs, their status and every rule's firing strength for inputs `x`.
+    #[must_use]
     pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
         match &self.engine {
             FisEngine::Mamdani(e) => e.infer(x),
             FisEngine::Sugeno(e) => e.infer(x),
         }
+    }
+}
+
+impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M> Engine<NI, NO>
+    for Fis<T, NI, NO, NT, NR, M>
+where
+    T: FisReal,
+    M: Math<T>,
+{
+    type Num = T;
+    type Inference = Inference<T, NO, NR>;
+    fn eval(&self, x: &[T; NI]) -> [T; NO] {
+        Self::eval(self, x)
+    }
+    fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
+        Self::infer(self, x)
+    }
+    fn step(&self, state: &mut State<T, NO>, x: &[T; NI]) -> Inference<T, NO, NR> {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.step(state, x),
+            FisEngine::Sugeno(e) => e.step(state, x),
+        }
+    }
+    fn state(&self) -> State<T, NO> {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.state(),
+            FisEngine::Sugeno(e) => e.state(),
+        }
+    }
+    fn input_count(&self) -> usize {
+        self.inputs().len()
+    }
+    fn output_count(&self) -> usize {
+        self.n_outputs()
+    }
+    fn rule_count(&self) -> usize {
+        self.n_rules()
+    }
+    fn input_range(&self, i: usize) -> Option<(T, T)> {
+        self.inputs().get(i).map(Variable::range)
+    }
+    fn output_range(&self, o: usize) -> Option<(T, T)> {
+        self.output(o).map(|(_, range)| range)
     }
 }
 
@@ -239,16 +285,6 @@ where
     /// The `.fis` text of the system (see [`write()`]).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write(self, f)
-    }
-}
-
-impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, A: Copy, O: Copy, M>
-    Sugeno<T, NI, NO, NT, NR, A, O, M>
-{
-    /// The AND and OR operators (for writers and code generators; [`Mamdani::ops`] is the
-    /// Mamdani counterpart).
-    pub const fn connectives(&self) -> (A, O) {
-        (self.and, self.or)
     }
 }
 

@@ -3,11 +3,11 @@
 use super::{Fis, FisEngine, FisError, FisErrorKind, FisReal};
 use crate::defuzz::Defuzz;
 use crate::error::{ConfigError, ErrorKind, Place};
-use crate::mamdani::{Mamdani, Ops, Options};
+use crate::mamdani::{Mamdani, Options};
 use crate::mf::Mf;
 use crate::name::{NAME_CAPACITY, Name};
 use crate::num::Math;
-use crate::ops::{AggMethod, AndMethod, ImpMethod, OrMethod};
+use crate::ops::{AggMethod, AndMethod, AndOr, ImpMethod, Ops, OrMethod};
 use crate::rule::{Connective, Literal, Rule};
 use crate::sugeno::{Crisp, Sugeno, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm};
 use crate::variable::{Term, Variable};
@@ -1156,7 +1156,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     n_out,
                     self.rules,
                     n_rules,
-                    (and, or),
+                    AndOr { and, or },
                     SugenoOptions::matlab().with_method(method),
                 );
                 T::check_sugeno(&e).map_err(config)?;

@@ -7,6 +7,7 @@ use crate::defuzz::Defuzz;
 use crate::mamdani::Mamdani;
 use crate::mf::Mf;
 use crate::name::Name;
+use crate::ops::{AndOr, Ops};
 use crate::rule::{Connective, Literal, Rule};
 use crate::sugeno::{Crisp, Sugeno, SugenoMethod};
 use crate::variable::Variable;
@@ -52,7 +53,7 @@ pub fn write_mamdani<
     M,
 >(
     name: &Name,
-    e: &Mamdani<T, NI, NO, NT, NR, A, O, I, G, M>,
+    e: &Mamdani<T, NI, NO, NT, NR, Ops<A, O, I, G>, M>,
     out: &mut impl Write,
 ) -> fmt::Result
 where
@@ -112,13 +113,13 @@ pub fn write_sugeno<
     M,
 >(
     name: &Name,
-    e: &Sugeno<T, NI, NO, NT, NR, A, O, M>,
+    e: &Sugeno<T, NI, NO, NT, NR, AndOr<A, O>, M>,
     out: &mut impl Write,
 ) -> fmt::Result
 where
     T: FisReal,
-    A: MatlabName + Copy,
-    O: MatlabName + Copy,
+    A: MatlabName,
+    O: MatlabName,
 {
     let w = &mut Out(out);
     let method = match e.method() {
@@ -126,8 +127,8 @@ where
         SugenoMethod::WeightedSum => "wtsum",
     };
     let methods = [
-        e.and.matlab_name(),
-        e.or.matlab_name(),
+        e.ops().and.matlab_name(),
+        e.ops().or.matlab_name(),
         "prod",
         "sum",
         method,
@@ -342,10 +343,10 @@ mod tests {
 
     use super::super::{Fis, FisEngine, FisMamdani, FisSugeno};
     use crate::defuzz::Defuzz;
-    use crate::mamdani::{Ops, Options};
+    use crate::mamdani::Options;
     use crate::mf::Mf;
     use crate::name::Name;
-    use crate::ops::{AggMethod, AndMethod, ImpMethod, OrMethod};
+    use crate::ops::{AggMethod, AndMethod, AndOr, ImpMethod, Ops, OrMethod};
     use crate::rule::{Connective, Literal, Rule};
     use crate::sugeno::{Crisp, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm};
     use crate::variable::{Term, Variable};
@@ -615,7 +616,13 @@ MF1='k':'constant',[-0]
             panic!("Sugeno")
         };
         assert_eq!(s.method(), SugenoMethod::WeightedSum);
-        assert_eq!(s.connectives(), (AndMethod::Min, OrMethod::ProbOr));
+        assert_eq!(
+            *s.ops(),
+            AndOr {
+                and: AndMethod::Min,
+                or: OrMethod::ProbOr
+            }
+        );
         assert_eq!(
             s.outputs()[0].terms()[1].f,
             Crisp::Linear {
@@ -723,7 +730,10 @@ MF1='k':'constant',[-0]
             [x, y],
             [out],
             rules,
-            (AndMethod::Product, OrMethod::Max),
+            AndOr {
+                and: AndMethod::Product,
+                or: OrMethod::Max,
+            },
             SugenoOptions::matlab(),
         )
         .unwrap();

@@ -39,8 +39,9 @@ use fuzzydrive::controllers::PAPER_F32;
 use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
 use fuzzydrive::fuzzy_core::Q16;
+use fuzzydrive::controllers::Fuzzy;
 use fuzzydrive::sim::{
-    Decision, Fuzzy, GoToGoal, Navigator, NavigatorConfig, ROBOT_F32, Scenario, Simulation,
+    Decision, GoToGoal, Navigator, NavigatorConfig, ROBOT_F32, Scenario, Simulation,
 };
 use fuzzydrive_firmware::board::{self, BOARD, Host};
 use fuzzydrive_firmware::mission::{self, StandInDrive};

@@ -22,8 +22,9 @@ use cortex_m_semihosting::hio;
 use fuzzydrive::controllers::PAPER_F32;
 use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::fixed_point::PAPER_Q16;
+use fuzzydrive::controllers::Fuzzy;
 use fuzzydrive::sim::{
-    Decision, Fuzzy, GoToGoal, Navigator, NavigatorConfig, ROBOT_F32, Scenario, Simulation,
+    Decision, GoToGoal, Navigator, NavigatorConfig, ROBOT_F32, Scenario, Simulation,
 };
 use fuzzydrive_firmware::mission::{self, StandInDrive};
 use fuzzydrive_firmware::{CONTROLLER, Controller, board};
