@@ -69,55 +69,9 @@ fn num<T: Debug>(x: T) -> String {
 }
 
 fn mf<T: Debug + Copy>(m: &Mf<T>) -> String {
-    let n = num::<T>;
-    match *m {
-        Mf::Triangle { a, b, c } => format!("Mf::triangle({}, {}, {})", n(a), n(b), n(c)),
-        Mf::Trapezoid { a, b, c, d } => {
-            format!("Mf::trapezoid({}, {}, {}, {})", n(a), n(b), n(c), n(d))
-        }
-        Mf::LeftShoulder { b, c } => format!("Mf::left_shoulder({}, {})", n(b), n(c)),
-        Mf::RightShoulder { a, b } => format!("Mf::right_shoulder({}, {})", n(a), n(b)),
-        Mf::Rectangle { a, b } => format!("Mf::rectangle({}, {})", n(a), n(b)),
-        Mf::Singleton { c } => format!("Mf::singleton({})", n(c)),
-        Mf::Gauss { sigma, c } => format!("Mf::gauss({}, {})", n(sigma), n(c)),
-        Mf::Gauss2 {
-            sigma1,
-            c1,
-            sigma2,
-            c2,
-        } => {
-            format!(
-                "Mf::gauss2({}, {}, {}, {})",
-                n(sigma1),
-                n(c1),
-                n(sigma2),
-                n(c2)
-            )
-        }
-        Mf::Bell { a, b, c } => format!("Mf::bell({}, {}, {})", n(a), n(b), n(c)),
-        Mf::Sigmoid { a, c } => format!("Mf::sigmoid({}, {})", n(a), n(c)),
-        Mf::DiffSigmoid { a1, c1, a2, c2 } => {
-            format!(
-                "Mf::diff_sigmoid({}, {}, {}, {})",
-                n(a1),
-                n(c1),
-                n(a2),
-                n(c2)
-            )
-        }
-        Mf::ProdSigmoid { a1, c1, a2, c2 } => {
-            format!(
-                "Mf::prod_sigmoid({}, {}, {}, {})",
-                n(a1),
-                n(c1),
-                n(a2),
-                n(c2)
-            )
-        }
-        Mf::Pi { a, b, c, d } => format!("Mf::pi({}, {}, {}, {})", n(a), n(b), n(c), n(d)),
-        Mf::S { a, b } => format!("Mf::s({}, {})", n(a), n(b)),
-        Mf::Z { a, b } => format!("Mf::z({}, {})", n(a), n(b)),
-    }
+    let kind = m.kind();
+    let params: Vec<String> = m.params()[..kind.arity()].iter().map(|&x| num(x)).collect();
+    format!("Mf::{}({})", kind.constructor(), params.join(", "))
 }
 
 fn variable<T: Debug + Copy, const NT: usize>(v: &Variable<T, NT>, out: &mut String) {

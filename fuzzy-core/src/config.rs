@@ -22,36 +22,7 @@ const fn finite(x: f64) -> bool {
 
 /// The checks of one shape, on its parameters as `f64`.
 const fn check_mf(mf: &Mf<f64>, math: bool) -> Result<(), ErrorKind> {
-    let (p, n) = match *mf {
-        Mf::Triangle { a, b, c } | Mf::Bell { a, b, c } => ([a, b, c, 0.0], 3),
-        Mf::Trapezoid { a, b, c, d } | Mf::Pi { a, b, c, d } => ([a, b, c, d], 4),
-        Mf::LeftShoulder { b: a, c: b }
-        | Mf::RightShoulder { a, b }
-        | Mf::Rectangle { a, b }
-        | Mf::Gauss { sigma: a, c: b }
-        | Mf::Sigmoid { a, c: b }
-        | Mf::S { a, b }
-        | Mf::Z { a, b } => ([a, b, 0.0, 0.0], 2),
-        Mf::Singleton { c } => ([c, 0.0, 0.0, 0.0], 1),
-        Mf::Gauss2 {
-            sigma1: a,
-            c1: b,
-            sigma2: c,
-            c2: d,
-        }
-        | Mf::DiffSigmoid {
-            a1: a,
-            c1: b,
-            a2: c,
-            c2: d,
-        }
-        | Mf::ProdSigmoid {
-            a1: a,
-            c1: b,
-            a2: c,
-            c2: d,
-        } => ([a, b, c, d], 4),
-    };
+    let (p, n) = (mf.params(), mf.kind().arity());
     let mut i = 0;
     while i < n {
         if !finite(p[i]) {
@@ -256,82 +227,8 @@ macro_rules! impl_config {
     ($t:ty, $key:path, $max:expr) => {
         impl Mf<$t> {
             const fn key(&self) -> Mf<f64> {
-                match *self {
-                    Mf::Triangle { a, b, c } => Mf::Triangle {
-                        a: $key(a),
-                        b: $key(b),
-                        c: $key(c),
-                    },
-                    Mf::Trapezoid { a, b, c, d } => Mf::Trapezoid {
-                        a: $key(a),
-                        b: $key(b),
-                        c: $key(c),
-                        d: $key(d),
-                    },
-                    Mf::LeftShoulder { b, c } => Mf::LeftShoulder {
-                        b: $key(b),
-                        c: $key(c),
-                    },
-                    Mf::RightShoulder { a, b } => Mf::RightShoulder {
-                        a: $key(a),
-                        b: $key(b),
-                    },
-                    Mf::Rectangle { a, b } => Mf::Rectangle {
-                        a: $key(a),
-                        b: $key(b),
-                    },
-                    Mf::Singleton { c } => Mf::Singleton { c: $key(c) },
-                    Mf::Gauss { sigma, c } => Mf::Gauss {
-                        sigma: $key(sigma),
-                        c: $key(c),
-                    },
-                    Mf::Gauss2 {
-                        sigma1,
-                        c1,
-                        sigma2,
-                        c2,
-                    } => Mf::Gauss2 {
-                        sigma1: $key(sigma1),
-                        c1: $key(c1),
-                        sigma2: $key(sigma2),
-                        c2: $key(c2),
-                    },
-                    Mf::Bell { a, b, c } => Mf::Bell {
-                        a: $key(a),
-                        b: $key(b),
-                        c: $key(c),
-                    },
-                    Mf::Sigmoid { a, c } => Mf::Sigmoid {
-                        a: $key(a),
-                        c: $key(c),
-                    },
-                    Mf::DiffSigmoid { a1, c1, a2, c2 } => Mf::DiffSigmoid {
-                        a1: $key(a1),
-                        c1: $key(c1),
-                        a2: $key(a2),
-                        c2: $key(c2),
-                    },
-                    Mf::ProdSigmoid { a1, c1, a2, c2 } => Mf::ProdSigmoid {
-                        a1: $key(a1),
-                        c1: $key(c1),
-                        a2: $key(a2),
-                        c2: $key(c2),
-                    },
-                    Mf::Pi { a, b, c, d } => Mf::Pi {
-                        a: $key(a),
-                        b: $key(b),
-                        c: $key(c),
-                        d: $key(d),
-                    },
-                    Mf::S { a, b } => Mf::S {
-                        a: $key(a),
-                        b: $key(b),
-                    },
-                    Mf::Z { a, b } => Mf::Z {
-                        a: $key(a),
-                        b: $key(b),
-                    },
-                }
+                let [a, b, c, d] = self.params();
+                Mf::from_params(self.kind(), [$key(a), $key(b), $key(c), $key(d)])
             }
         }
 

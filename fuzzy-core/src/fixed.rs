@@ -438,64 +438,8 @@ const fn q(x: f64) -> Q16 {
 }
 
 const fn quantize_mf(mf: Mf<f64>) -> Mf<Q16> {
-    match mf {
-        Mf::Triangle { a, b, c } => Mf::Triangle {
-            a: q(a),
-            b: q(b),
-            c: q(c),
-        },
-        Mf::Trapezoid { a, b, c, d } => Mf::Trapezoid {
-            a: q(a),
-            b: q(b),
-            c: q(c),
-            d: q(d),
-        },
-        Mf::LeftShoulder { b, c } => Mf::LeftShoulder { b: q(b), c: q(c) },
-        Mf::RightShoulder { a, b } => Mf::RightShoulder { a: q(a), b: q(b) },
-        Mf::Rectangle { a, b } => Mf::Rectangle { a: q(a), b: q(b) },
-        Mf::Singleton { c } => Mf::Singleton { c: q(c) },
-        Mf::Gauss { sigma, c } => Mf::Gauss {
-            sigma: q(sigma),
-            c: q(c),
-        },
-        Mf::Gauss2 {
-            sigma1,
-            c1,
-            sigma2,
-            c2,
-        } => Mf::Gauss2 {
-            sigma1: q(sigma1),
-            c1: q(c1),
-            sigma2: q(sigma2),
-            c2: q(c2),
-        },
-        Mf::Bell { a, b, c } => Mf::Bell {
-            a: q(a),
-            b: q(b),
-            c: q(c),
-        },
-        Mf::Sigmoid { a, c } => Mf::Sigmoid { a: q(a), c: q(c) },
-        Mf::DiffSigmoid { a1, c1, a2, c2 } => Mf::DiffSigmoid {
-            a1: q(a1),
-            c1: q(c1),
-            a2: q(a2),
-            c2: q(c2),
-        },
-        Mf::ProdSigmoid { a1, c1, a2, c2 } => Mf::ProdSigmoid {
-            a1: q(a1),
-            c1: q(c1),
-            a2: q(a2),
-            c2: q(c2),
-        },
-        Mf::Pi { a, b, c, d } => Mf::Pi {
-            a: q(a),
-            b: q(b),
-            c: q(c),
-            d: q(d),
-        },
-        Mf::S { a, b } => Mf::S { a: q(a), b: q(b) },
-        Mf::Z { a, b } => Mf::Z { a: q(a), b: q(b) },
-    }
+    let [a, b, c, d] = mf.params();
+    Mf::from_params(mf.kind(), [q(a), q(b), q(c), q(d)])
 }
 
 const fn quantize_variable<const NT: usize>(v: &Variable<f64, NT>) -> Variable<Q16, NT> {

@@ -25,7 +25,7 @@ pub use error::{ConfigError, ErrorKind, Place};
 #[cfg(feature = "fixed")]
 pub use fixed::Q16;
 pub use mamdani::{Mamdani, Ops, Options};
-pub use mf::Mf;
+pub use mf::{Mf, MfKind};
 pub use name::{NAME_CAPACITY, Name};
 #[cfg(feature = "libm")]
 pub use num::Libm;

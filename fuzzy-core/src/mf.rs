@@ -4,6 +4,10 @@
 //! included (`trimf` with `a == b` is 1 at `x == a`; `smf` with `a >= b` is a step at
 //! `(a + b) / 2`; ...). Parameters are in MATLAB's order, so `Mf::gauss(sigma, c)` is
 //! `gaussmf(x, [sigma c])`.
+//!
+//! What the rest of the crate knows of a shape besides its formula and checks (its `.fis`
+//! name, arity, constructor, ...) is one row of [`MfKind`]'s table; [`Mf::params`] and
+//! [`Mf::from_params`] take a shape apart and put it together in MATLAB's order.
 
 use crate::num::{Math, Real};
 
@@ -206,38 +210,233 @@ impl<T> Mf<T> {
         Self::Z { a, b }
     }
 
-    /// Whether the shape is piecewise linear (needs no math backend, has an exact centroid).
-    pub const fn is_piecewise_linear(&self) -> bool {
-        matches!(
-            self,
-            Self::Triangle { .. }
-                | Self::Trapezoid { .. }
-                | Self::LeftShoulder { .. }
-                | Self::RightShoulder { .. }
-                | Self::Rectangle { .. }
-                | Self::Singleton { .. }
-        )
+    /// The shape, without its parameters.
+    pub const fn kind(&self) -> MfKind {
+        match self {
+            Self::Triangle { .. } => MfKind::Triangle,
+            Self::Trapezoid { .. } => MfKind::Trapezoid,
+            Self::LeftShoulder { .. } => MfKind::LeftShoulder,
+            Self::RightShoulder { .. } => MfKind::RightShoulder,
+            Self::Rectangle { .. } => MfKind::Rectangle,
+            Self::Singleton { .. } => MfKind::Singleton,
+            Self::Gauss { .. } => MfKind::Gauss,
+            Self::Gauss2 { .. } => MfKind::Gauss2,
+            Self::Bell { .. } => MfKind::Bell,
+            Self::Sigmoid { .. } => MfKind::Sigmoid,
+            Self::DiffSigmoid { .. } => MfKind::DiffSigmoid,
+            Self::ProdSigmoid { .. } => MfKind::ProdSigmoid,
+            Self::Pi { .. } => MfKind::Pi,
+            Self::S { .. } => MfKind::S,
+            Self::Z { .. } => MfKind::Z,
+        }
     }
 
-    /// The MATLAB type name (`"trimf"`, `"gaussmf"`, ...) or ours for shapes MATLAB lacks.
-    pub const fn kind_name(&self) -> &'static str {
-        match self {
-            Self::Triangle { .. } => "trimf",
-            Self::Trapezoid { .. } => "trapmf",
-            Self::LeftShoulder { .. } => "left shoulder",
-            Self::RightShoulder { .. } => "right shoulder",
-            Self::Rectangle { .. } => "rectangle",
-            Self::Singleton { .. } => "singleton",
-            Self::Gauss { .. } => "gaussmf",
-            Self::Gauss2 { .. } => "gauss2mf",
-            Self::Bell { .. } => "gbellmf",
-            Self::Sigmoid { .. } => "sigmf",
-            Self::DiffSigmoid { .. } => "dsigmf",
-            Self::ProdSigmoid { .. } => "psigmf",
-            Self::Pi { .. } => "pimf",
-            Self::S { .. } => "smf",
-            Self::Z { .. } => "zmf",
+    /// Whether the shape is piecewise linear (needs no math backend, has an exact centroid).
+    pub const fn is_piecewise_linear(&self) -> bool {
+        self.kind().is_piecewise_linear()
+    }
+}
+
+impl<T: Copy> Mf<T> {
+    /// The parameters in MATLAB's order (`Mf::gauss(sigma, c)` gives `[sigma, c, ..]`): the
+    /// first [`MfKind::arity`] entries are the shape's, the others repeat the last of them.
+    pub const fn params(&self) -> [T; MfKind::MAX_ARITY] {
+        match *self {
+            Self::Singleton { c: a } => [a, a, a, a],
+            Self::LeftShoulder { b: a, c: b }
+            | Self::RightShoulder { a, b }
+            | Self::Rectangle { a, b }
+            | Self::Gauss { sigma: a, c: b }
+            | Self::Sigmoid { a, c: b }
+            | Self::S { a, b }
+            | Self::Z { a, b } => [a, b, b, b],
+            Self::Triangle { a, b, c } | Self::Bell { a, b, c } => [a, b, c, c],
+            Self::Trapezoid { a, b, c, d }
+            | Self::Pi { a, b, c, d }
+            | Self::Gauss2 {
+                sigma1: a,
+                c1: b,
+                sigma2: c,
+                c2: d,
+            }
+            | Self::DiffSigmoid {
+                a1: a,
+                c1: b,
+                a2: c,
+                c2: d,
+            }
+            | Self::ProdSigmoid {
+                a1: a,
+                c1: b,
+                a2: c,
+                c2: d,
+            } => [a, b, c, d],
         }
+    }
+
+    /// The shape `kind` with parameters `p` in MATLAB's order ([`Mf::params`]); entries past
+    /// its [`MfKind::arity`] are ignored.
+    pub const fn from_params(kind: MfKind, p: [T; MfKind::MAX_ARITY]) -> Self {
+        let [a, b, c, d] = p;
+        match kind {
+            MfKind::Triangle => Self::triangle(a, b, c),
+            MfKind::Trapezoid => Self::trapezoid(a, b, c, d),
+            MfKind::LeftShoulder => Self::left_shoulder(a, b),
+            MfKind::RightShoulder => Self::right_shoulder(a, b),
+            MfKind::Rectangle => Self::rectangle(a, b),
+            MfKind::Singleton => Self::singleton(a),
+            MfKind::Gauss => Self::gauss(a, b),
+            MfKind::Gauss2 => Self::gauss2(a, b, c, d),
+            MfKind::Bell => Self::bell(a, b, c),
+            MfKind::Sigmoid => Self::sigmoid(a, b),
+            MfKind::DiffSigmoid => Self::diff_sigmoid(a, b, c, d),
+            MfKind::ProdSigmoid => Self::prod_sigmoid(a, b, c, d),
+            MfKind::Pi => Self::pi(a, b, c, d),
+            MfKind::S => Self::s(a, b),
+            MfKind::Z => Self::z(a, b),
+        }
+    }
+}
+
+/// A membership function's shape without its parameters: one variant per [`Mf`] variant,
+/// and the table of what the `.fis` format, the configuration checks and code generators
+/// need to know about each.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MfKind {
+    /// [`Mf::Triangle`].
+    Triangle,
+    /// [`Mf::Trapezoid`].
+    Trapezoid,
+    /// [`Mf::LeftShoulder`].
+    LeftShoulder,
+    /// [`Mf::RightShoulder`].
+    RightShoulder,
+    /// [`Mf::Rectangle`].
+    Rectangle,
+    /// [`Mf::Singleton`].
+    Singleton,
+    /// [`Mf::Gauss`].
+    Gauss,
+    /// [`Mf::Gauss2`].
+    Gauss2,
+    /// [`Mf::Bell`].
+    Bell,
+    /// [`Mf::Sigmoid`].
+    Sigmoid,
+    /// [`Mf::DiffSigmoid`].
+    DiffSigmoid,
+    /// [`Mf::ProdSigmoid`].
+    ProdSigmoid,
+    /// [`Mf::Pi`].
+    Pi,
+    /// [`Mf::S`].
+    S,
+    /// [`Mf::Z`].
+    Z,
+}
+
+/// One row of the shape table ([`MfKind::row`]).
+struct Row {
+    /// The `.fis` type name: MATLAB's, or `fuzzydrive_…` for a shape MATLAB lacks.
+    matlab_name: &'static str,
+    /// Whether MATLAB has the shape (and so its `.fis` lines may carry extra parameters).
+    in_matlab: bool,
+    /// How many parameters the shape has.
+    arity: usize,
+    /// The name of the [`Mf`] constructor.
+    constructor: &'static str,
+    /// Piecewise linear (no math backend needed, exact centroid possible).
+    linear: bool,
+    /// The two parameters whose midpoint is where the shape sits ([`MfKind::position`]).
+    position: (usize, usize),
+}
+
+impl MfKind {
+    /// Every shape, in the order of [`Mf`]'s variants.
+    pub const ALL: [Self; 15] = [
+        Self::Triangle,
+        Self::Trapezoid,
+        Self::LeftShoulder,
+        Self::RightShoulder,
+        Self::Rectangle,
+        Self::Singleton,
+        Self::Gauss,
+        Self::Gauss2,
+        Self::Bell,
+        Self::Sigmoid,
+        Self::DiffSigmoid,
+        Self::ProdSigmoid,
+        Self::Pi,
+        Self::S,
+        Self::Z,
+    ];
+
+    /// The largest [`MfKind::arity`] of any shape.
+    pub const MAX_ARITY: usize = 4;
+
+    #[rustfmt::skip]
+    const fn row(self) -> Row {
+        const fn r(matlab_name: &'static str, in_matlab: bool, arity: usize, constructor: &'static str, linear: bool, position: (usize, usize)) -> Row {
+            Row { matlab_name, in_matlab, arity, constructor, linear, position }
+        }
+        const M: bool = true; // a MATLAB shape
+        const F: bool = false; // fuzzydrive's own
+        match self {
+            // .fis name, in MATLAB, arity, constructor, piecewise linear, position
+            Self::Triangle      => r("trimf",                   M, 3, "triangle",       true,  (1, 1)),
+            Self::Trapezoid     => r("trapmf",                  M, 4, "trapezoid",      true,  (1, 2)),
+            Self::LeftShoulder  => r("fuzzydrive_leftshoulder", F, 2, "left_shoulder",  true,  (0, 0)),
+            Self::RightShoulder => r("fuzzydrive_rightshoulder",F, 2, "right_shoulder", true,  (1, 1)),
+            Self::Rectangle     => r("fuzzydrive_rectangle",    F, 2, "rectangle",      true,  (0, 1)),
+            Self::Singleton     => r("fuzzydrive_singleton",    F, 1, "singleton",      true,  (0, 0)),
+            Self::Gauss         => r("gaussmf",                 M, 2, "gauss",          false, (1, 1)),
+            Self::Gauss2        => r("gauss2mf",                M, 4, "gauss2",         false, (1, 3)),
+            Self::Bell          => r("gbellmf",                 M, 3, "bell",           false, (2, 2)),
+            Self::Sigmoid       => r("sigmf",                   M, 2, "sigmoid",        false, (1, 1)),
+            Self::DiffSigmoid   => r("dsigmf",                  M, 4, "diff_sigmoid",   false, (1, 3)),
+            Self::ProdSigmoid   => r("psigmf",                  M, 4, "prod_sigmoid",   false, (1, 3)),
+            Self::Pi            => r("pimf",                    M, 4, "pi",             false, (1, 2)),
+            Self::S             => r("smf",                     M, 2, "s",              false, (1, 1)),
+            Self::Z             => r("zmf",                     M, 2, "z",              false, (0, 0)),
+        }
+    }
+
+    /// The `.fis` type name: MATLAB's (`"trimf"`, `"gaussmf"`, ...), or
+    /// `"fuzzydrive_leftshoulder"` and the like for shapes MATLAB lacks.
+    pub const fn matlab_name(self) -> &'static str {
+        self.row().matlab_name
+    }
+
+    /// The shape whose [`MfKind::matlab_name`] is `name`.
+    pub fn from_matlab_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.matlab_name() == name)
+    }
+
+    /// Whether MATLAB's Fuzzy Logic Toolbox has the shape.
+    pub const fn in_matlab(self) -> bool {
+        self.row().in_matlab
+    }
+
+    /// How many parameters the shape has (1 to [`MfKind::MAX_ARITY`]).
+    pub const fn arity(self) -> usize {
+        self.row().arity
+    }
+
+    /// The name of the [`Mf`] constructor (`"triangle"` for `Mf::triangle`), for code
+    /// generators.
+    pub const fn constructor(self) -> &'static str {
+        self.row().constructor
+    }
+
+    /// Whether the shape is piecewise linear (needs no math backend, has an exact centroid).
+    pub const fn is_piecewise_linear(self) -> bool {
+        self.row().linear
+    }
+
+    /// The indices into [`Mf::params`] of the two parameters whose midpoint is where the shape
+    /// sits ([`crate::monotone::position`]; the same index twice for a single parameter).
+    pub(crate) const fn position(self) -> (usize, usize) {
+        self.row().position
     }
 }
 
@@ -536,6 +735,28 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The shape table agrees with `Mf`: each kind round-trips through its parameters (the
+    /// unused ones repeating the last), its name finds it again, and exactly the shapes
+    /// MATLAB lacks carry the `fuzzydrive_` prefix.
+    #[test]
+    fn kind_table_agrees_with_mf() {
+        let p = [1.0, 2.0, 3.0, 4.0];
+        assert_eq!(MfKind::ALL.len(), MfKind::Z as usize + 1);
+        for (i, kind) in MfKind::ALL.into_iter().enumerate() {
+            assert_eq!(kind as usize, i, "ALL is in declaration order");
+            let n = kind.arity();
+            let mf = Mf::from_params(kind, p);
+            assert_eq!(mf.kind(), kind);
+            assert_eq!(mf.is_piecewise_linear(), mf.piecewise_linear().is_some());
+            assert_eq!(mf.params()[..n], p[..n], "{kind:?}");
+            assert!(mf.params()[n..].iter().all(|&x| x == p[n - 1]), "{kind:?}");
+            assert_eq!(MfKind::from_matlab_name(kind.matlab_name()), Some(kind));
+            let ours = kind.matlab_name().starts_with("fuzzydrive_");
+            assert_eq!(kind.in_matlab(), !ours, "{kind:?}");
+        }
+        assert_eq!(MfKind::from_matlab_name("constant"), None);
     }
 
     /// (shape, x, expected) computed by hand from MATLAB's m-files.

@@ -144,17 +144,10 @@ pub const fn grid_direction<const R: usize, const C: usize>(
 /// `pimf`), its centre (`gaussmf`, `gbellmf`, ...), the crossover point (`sigmf`), the end of the
 /// plateau for shoulders and splines. Used to order input terms.
 pub fn position<T: Real>(mf: &Mf<T>) -> T {
-    let mid = |a: T, b: T| a + (b - a).half();
-    match *mf {
-        Mf::Triangle { b, .. } => b,
-        Mf::Trapezoid { b, c, .. } | Mf::Pi { b, c, .. } => mid(b, c),
-        Mf::LeftShoulder { b, .. } | Mf::RightShoulder { b, .. } | Mf::S { b, .. } => b,
-        Mf::Rectangle { a, b } => mid(a, b),
-        Mf::Z { a, .. } => a,
-        Mf::Singleton { c } | Mf::Gauss { c, .. } | Mf::Bell { c, .. } | Mf::Sigmoid { c, .. } => c,
-        Mf::Gauss2 { c1, c2, .. }
-        | Mf::DiffSigmoid { c1, c2, .. }
-        | Mf::ProdSigmoid { c1, c2, .. } => mid(c1, c2),
+    let p = mf.params();
+    match mf.kind().position() {
+        (i, j) if i == j => p[i],
+        (i, j) => p[i] + (p[j] - p[i]).half(),
     }
 }
 

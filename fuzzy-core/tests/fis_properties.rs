@@ -15,8 +15,8 @@ use std::sync::OnceLock;
 
 use fuzzy_core::fis::{Fis, FisEngine, FisError, FisMamdani, FisReal, FisSugeno};
 use fuzzy_core::{
-    AggMethod, AndMethod, Connective, Crisp, ImpMethod, Literal, Mf, Name, Ops, Options, OrMethod,
-    Rule, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm, Term, Variable,
+    AggMethod, AndMethod, Connective, Crisp, ImpMethod, Literal, Mf, MfKind, Name, Ops, Options,
+    OrMethod, Rule, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm, Term, Variable,
 };
 use proptest::prelude::*;
 use proptest::sample::Index;
@@ -213,26 +213,9 @@ fn soup_numbers(n: std::ops::Range<usize>) -> impl Strategy<Value = String> {
 
 /// A line of an `[InputN]`/`[OutputN]` section, right or wrong.
 fn variable_line() -> impl Strategy<Value = String> {
-    let mf_type = prop::sample::select(vec![
-        "trimf",
-        "trapmf",
-        "gaussmf",
-        "gauss2mf",
-        "gbellmf",
-        "sigmf",
-        "dsigmf",
-        "psigmf",
-        "pimf",
-        "smf",
-        "zmf",
-        "constant",
-        "linear",
-        "fuzzydrive_leftshoulder",
-        "fuzzydrive_rightshoulder",
-        "fuzzydrive_rectangle",
-        "fuzzydrive_singleton",
-        "nope",
-    ]);
+    let mut types: Vec<&str> = MfKind::ALL.map(MfKind::matlab_name).to_vec();
+    types.extend(["constant", "linear", "nope"]);
+    let mf_type = prop::sample::select(types);
     prop_oneof![
         1 => Just("Name='v'".to_owned()),
         2 => soup_numbers(0..4).prop_map(|n| format!("Range=[{n}]")),

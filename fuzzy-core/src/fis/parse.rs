@@ -4,7 +4,7 @@ use super::{Fis, FisEngine, FisError, FisErrorKind, FisReal};
 use crate::defuzz::Defuzz;
 use crate::error::{ConfigError, ErrorKind, Place};
 use crate::mamdani::{Mamdani, Ops, Options};
-use crate::mf::Mf;
+use crate::mf::{Mf, MfKind};
 use crate::name::{NAME_CAPACITY, Name};
 use crate::num::Math;
 use crate::ops::{AggMethod, AndMethod, ImpMethod, OrMethod};
@@ -230,8 +230,8 @@ fn number<T: FisReal>(s: &str, line: usize) -> Res<T> {
 
 /// The first four numbers of a parameter list (the rest are checked to be numbers) and how
 /// many there are.
-fn params<T: FisReal>(inside: &str, line: usize) -> Res<([T; 4], usize)> {
-    let mut p = [T::ZERO; 4];
+fn params<T: FisReal>(inside: &str, line: usize) -> Res<([T; MfKind::MAX_ARITY], usize)> {
+    let mut p = [T::ZERO; MfKind::MAX_ARITY];
     let mut n = 0usize;
     for tok in tokens(inside) {
         let x = number::<T>(tok, line)?;
@@ -273,20 +273,16 @@ fn mf_parts(value: &str, line: usize) -> Res<(Name, Name, &str)> {
 /// A shape from its MATLAB (or fuzzydrive) type name and parameters; `Ok(None)` if the type
 /// is `constant` or `linear`.
 fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> {
-    // (name, parameters needed, whether extra parameters are accepted)
-    let (needed, extra_ok) = match ty {
-        "trimf" | "gbellmf" => (3, true),
-        "gaussmf" | "sigmf" | "smf" | "zmf" => (2, true),
-        "trapmf" | "gauss2mf" | "dsigmf" | "psigmf" | "pimf" => (4, true),
-        "fuzzydrive_leftshoulder" | "fuzzydrive_rightshoulder" | "fuzzydrive_rectangle" => {
-            (2, false)
-        }
-        "fuzzydrive_singleton" => (1, false),
-        "constant" | "linear" => return Ok(None),
-        _ => return fail(line, FisErrorKind::UnknownMf),
+    let Some(kind) = MfKind::from_matlab_name(ty) else {
+        return match ty {
+            "constant" | "linear" => Ok(None),
+            _ => fail(line, FisErrorKind::UnknownMf),
+        };
     };
+    let needed = kind.arity();
     let (p, n) = params::<T>(inside, line)?;
-    if n < needed || (n > needed && !extra_ok) {
+    // MATLAB's shapes take extra parameters (and ignore them); ours take exactly theirs.
+    if n < needed || (n > needed && !kind.in_matlab()) {
         return fail(
             line,
             FisErrorKind::ParamCount {
@@ -295,25 +291,7 @@ fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> 
             },
         );
     }
-    let [a, b, c, d] = p;
-    let mf = match ty {
-        "trimf" => Mf::triangle(a, b, c),
-        "gbellmf" => Mf::bell(a, b, c),
-        "gaussmf" => Mf::gauss(a, b),
-        "sigmf" => Mf::sigmoid(a, b),
-        "smf" => Mf::s(a, b),
-        "zmf" => Mf::z(a, b),
-        "trapmf" => Mf::trapezoid(a, b, c, d),
-        "gauss2mf" => Mf::gauss2(a, b, c, d),
-        "dsigmf" => Mf::diff_sigmoid(a, b, c, d),
-        "psigmf" => Mf::prod_sigmoid(a, b, c, d),
-        "pimf" => Mf::pi(a, b, c, d),
-        "fuzzydrive_leftshoulder" => Mf::left_shoulder(a, b),
-        "fuzzydrive_rightshoulder" => Mf::right_shoulder(a, b),
-        "fuzzydrive_rectangle" => Mf::rectangle(a, b),
-        _ => Mf::singleton(a),
-    };
-    Ok(Some(mf))
+    Ok(Some(Mf::from_params(kind, p)))
 }
 
 /// A Sugeno output function: `constant [c …]` or `linear [p1 … pn c]` for `n_in` inputs.

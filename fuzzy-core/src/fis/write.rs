@@ -5,7 +5,6 @@ use core::fmt::{self, Write};
 use super::{Fis, FisEngine, FisReal, MatlabName};
 use crate::defuzz::Defuzz;
 use crate::mamdani::Mamdani;
-use crate::mf::Mf;
 use crate::name::Name;
 use crate::rule::{Connective, Literal, Rule};
 use crate::sugeno::{Crisp, Sugeno, SugenoMethod};
@@ -168,32 +167,6 @@ where
     w.rules(e.rules(), n_in, e.outputs().len())
 }
 
-/// The MATLAB (or fuzzydrive) type name of a shape, its parameters and how many there are.
-fn shape<T: Copy>(mf: &Mf<T>) -> (&'static str, [T; 4], usize) {
-    match *mf {
-        Mf::Triangle { a, b, c } => ("trimf", [a, b, c, c], 3),
-        Mf::Trapezoid { a, b, c, d } => ("trapmf", [a, b, c, d], 4),
-        Mf::LeftShoulder { b, c } => ("fuzzydrive_leftshoulder", [b, c, c, c], 2),
-        Mf::RightShoulder { a, b } => ("fuzzydrive_rightshoulder", [a, b, b, b], 2),
-        Mf::Rectangle { a, b } => ("fuzzydrive_rectangle", [a, b, b, b], 2),
-        Mf::Singleton { c } => ("fuzzydrive_singleton", [c, c, c, c], 1),
-        Mf::Gauss { sigma, c } => ("gaussmf", [sigma, c, c, c], 2),
-        Mf::Gauss2 {
-            sigma1,
-            c1,
-            sigma2,
-            c2,
-        } => ("gauss2mf", [sigma1, c1, sigma2, c2], 4),
-        Mf::Bell { a, b, c } => ("gbellmf", [a, b, c, c], 3),
-        Mf::Sigmoid { a, c } => ("sigmf", [a, c, c, c], 2),
-        Mf::DiffSigmoid { a1, c1, a2, c2 } => ("dsigmf", [a1, c1, a2, c2], 4),
-        Mf::ProdSigmoid { a1, c1, a2, c2 } => ("psigmf", [a1, c1, a2, c2], 4),
-        Mf::Pi { a, b, c, d } => ("pimf", [a, b, c, d], 4),
-        Mf::S { a, b } => ("smf", [a, b, b, b], 2),
-        Mf::Z { a, b } => ("zmf", [a, b, b, b], 2),
-    }
-}
-
 struct Out<'a, W: ?Sized>(&'a mut W);
 
 impl<W: Write + ?Sized> Out<'_, W> {
@@ -274,9 +247,9 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.section(what, index, &v.name, v.lo, v.hi, v.terms().len())?;
         for (k, term) in v.terms().iter().enumerate() {
             self.mf_head(k, &term.name)?;
-            let (ty, p, n) = shape(&term.mf);
-            write!(self.0, "'{ty}',[")?;
-            for (j, &x) in p.iter().take(n).enumerate() {
+            let kind = term.mf.kind();
+            write!(self.0, "'{}',[", kind.matlab_name())?;
+            for (j, &x) in term.mf.params().iter().take(kind.arity()).enumerate() {
                 if j > 0 {
                     self.0.write_char(' ')?;
                 }
@@ -343,7 +316,7 @@ mod tests {
     use super::super::{Fis, FisEngine, FisMamdani, FisSugeno};
     use crate::defuzz::Defuzz;
     use crate::mamdani::{Ops, Options};
-    use crate::mf::Mf;
+    use crate::mf::{Mf, MfKind};
     use crate::name::Name;
     use crate::ops::{AggMethod, AndMethod, ImpMethod, OrMethod};
     use crate::rule::{Connective, Literal, Rule};
@@ -460,23 +433,7 @@ MF1='all':'trapmf',[0 0 1 1]
             (0.5, Connective::Or, 0.0)
         );
         // Every shape name appears.
-        for ty in [
-            "trimf",
-            "trapmf",
-            "gaussmf",
-            "gauss2mf",
-            "gbellmf",
-            "sigmf",
-            "dsigmf",
-            "psigmf",
-            "pimf",
-            "smf",
-            "zmf",
-            "fuzzydrive_leftshoulder",
-            "fuzzydrive_rightshoulder",
-            "fuzzydrive_rectangle",
-            "fuzzydrive_singleton",
-        ] {
+        for ty in MfKind::ALL.map(MfKind::matlab_name) {
             assert!(
                 text.contains(&["'", ty, "',["].concat()),
                 "{ty} missing:\n{text}"
