@@ -19,7 +19,7 @@
 //!   P = `trimf(0, π, π)`. Triangles, as the paper says. N and P span the whole half-range so
 //!   that some rule fires for every heading (a robot facing away from the goal still turns);
 //!   Z is narrow so that a heading error of a few hundredths of a radian already steers.
-//!   *Why 0.2 (it was 0.8):* in closed loop (`sim`, 1000 seeds of the noisy case B) a wide Z
+//!   *Why 0.2:* in closed loop (`sim`, 1000 seeds of the noisy case B) a wide Z
 //!   dilutes the steering of the N/P rules near the goal, where the Z-angle rules ask for
 //!   equal wheels: a robot arriving with a small lateral offset cannot turn fast enough, the
 //!   goal drifts abeam, and there the tightest turn the tables allow (a pivot about one
