@@ -12,7 +12,9 @@ use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fuzzydrive::controllers::PAPER;
-use fuzzydrive::sim::{Fuzzy, NavigatorConfig, ROBOT, Scenario, Simulation};
+use fuzzydrive::navigator::{Fuzzy, NavigatorConfig};
+use fuzzydrive::scenario::{ROBOT, Scenario};
+use fuzzydrive::sim::Simulation;
 
 fn step(c: &mut Criterion) {
     let mut g = c.benchmark_group("closed_loop");

@@ -8,7 +8,9 @@
 mod common;
 
 use common::{Kind, Stats, fail};
-use fuzzydrive::sim::{NavigatorConfig, Scenario};
+use fuzzydrive::navigator::NavigatorConfig;
+use fuzzydrive::scenario::Scenario;
+use fuzzydrive::sim::Summary;
 use rayon::prelude::*;
 
 fn main() {
@@ -53,9 +55,7 @@ fn main() {
             .map(|seed| common::run(kind, Scenario::paper_case_b(seed), nav, false).0)
             .collect();
         let ok: Vec<_> = b.iter().filter(|s| s.reached).collect();
-        let st = |f: fn(&fuzzydrive::sim::Summary<f64>) -> f64| {
-            Stats::of(ok.iter().map(|s| f(s)).collect())
-        };
+        let st = |f: fn(&Summary<f64>) -> f64| Stats::of(ok.iter().map(|s| f(s)).collect());
         let (t, p, e, w) = (
             st(|s| s.time_to_goal_s.unwrap_or(f64::NAN)),
             st(|s| s.path_length_m),

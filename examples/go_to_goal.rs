@@ -13,7 +13,8 @@ use std::path::PathBuf;
 
 use common::{Kind, fail, num, numbers};
 use fuzzydrive::diffdrive::Pose;
-use fuzzydrive::sim::{NavigatorConfig, Scenario, case_b_disturbance_scaled};
+use fuzzydrive::navigator::NavigatorConfig;
+use fuzzydrive::scenario::{Scenario, case_b_disturbance_scaled};
 
 const HELP: &str = "\
 go_to_goal: one closed-loop run of the paper's scenario

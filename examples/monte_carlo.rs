@@ -16,7 +16,9 @@ use std::time::Instant;
 
 use common::{Kind, Stats, fail, num};
 use fuzzydrive::diffdrive::Pose;
-use fuzzydrive::sim::{NavigatorConfig, Scenario, Summary, case_b_disturbance_scaled};
+use fuzzydrive::navigator::{Feedback, NavigatorConfig};
+use fuzzydrive::scenario::{Scenario, case_b_disturbance_scaled};
+use fuzzydrive::sim::Summary;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 
@@ -189,7 +191,7 @@ fn main() {
         } else {
             ""
         },
-        if nav.feedback == fuzzydrive::sim::Feedback::Raw {
+        if nav.feedback == Feedback::Raw {
             ", raw feedback"
         } else {
             ""
@@ -215,7 +217,7 @@ fn main() {
         "first_seed": first,
         "noise_scale": scale,
         "random_starts": random,
-        "raw_feedback": nav.feedback == fuzzydrive::sim::Feedback::Raw,
+        "raw_feedback": nav.feedback == Feedback::Raw,
         "reached": ok.len(),
         "success_rate": num(ok.len() as f64 / runs.max(1) as f64),
         "failed_seeds": &failed[..failed.len().min(20)],

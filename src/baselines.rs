@@ -1,18 +1,19 @@
-//! Classical go-to-goal controllers to compare the fuzzy one with, through the same
-//! [`sim`](crate::sim) harness: proportional **move-to-point** and **move-to-pose** (Corke,
-//! *Robotics, Vision and Control*, §4.1.1; Siegwart & Nourbakhsh, *Autonomous Mobile
-//! Robots*, §3.6.2), written for the differential drive: each computes a body twist (v, ω)
-//! and turns it into wheel speeds with the robot's [`Geometry`]; the [`Navigator`] saturates
-//! them (our [`ROBOT`] with [`Saturation::TurnPriority`]: turning first, forward speed gets
-//! what is left).
+//! Classical go-to-goal [`Controller`]s to compare the fuzzy one with, through the same
+//! [`Navigator`] and [`sim`](crate::sim) harness: proportional **move-to-point** and
+//! **move-to-pose** (Corke, *Robotics, Vision and Control*, §4.1.1; Siegwart & Nourbakhsh,
+//! *Autonomous Mobile Robots*, §3.6.2), written for the differential drive: each computes a
+//! body twist (v, ω) and turns it into wheel speeds with the robot's [`Geometry`]; the
+//! [`Navigator`] saturates them (our [`ROBOT`] with [`Saturation::TurnPriority`]: turning
+//! first, forward speed gets what is left).
 //!
-//! [`Navigator`]: crate::sim::Navigator
-//! [`ROBOT`]: crate::sim::ROBOT
+//! [`Navigator`]: crate::navigator::Navigator
+//! [`ROBOT`]: crate::scenario::ROBOT
 //! [`Saturation::TurnPriority`]: diffdrive::Saturation::TurnPriority
 
 use diffdrive::{Float, Geometry, GoalErrors, Pose, Twist, WheelSpeeds, wrap_angle};
 
-use crate::sim::{ConfigError, GoToGoal};
+use crate::error::ConfigError;
+use crate::navigator::Controller;
 
 /// Proportional move-to-point: v = K_v·ρ, ω = K_h·α, with ρ the distance and α the angle
 /// error (Corke's Robotics Toolbox: K_v = 0.5, K_h = 1.5, [`MoveToPoint::corke`]).
@@ -52,8 +53,8 @@ impl<T: Float> MoveToPoint<T> {
     }
 }
 
-impl<T: Float> GoToGoal<T> for MoveToPoint<T> {
-    fn command(&mut self, e: &GoalErrors<T>, _: &Pose<T>, _: T, _: T) -> WheelSpeeds<T> {
+impl<T: Float> Controller<T> for MoveToPoint<T> {
+    fn command(&mut self, e: &GoalErrors<T>, _: &Pose<T>) -> WheelSpeeds<T> {
         let twist = Twist::new(self.k_v * e.distance_m, self.k_h * e.angle_error_rad);
         self.geometry.wheel_speeds(twist)
     }
@@ -157,8 +158,8 @@ impl<T: Float> MoveToPose<T> {
     }
 }
 
-impl<T: Float> GoToGoal<T> for MoveToPose<T> {
-    fn command(&mut self, e: &GoalErrors<T>, pose: &Pose<T>, _: T, _: T) -> WheelSpeeds<T> {
+impl<T: Float> Controller<T> for MoveToPose<T> {
+    fn command(&mut self, e: &GoalErrors<T>, estimate: &Pose<T>) -> WheelSpeeds<T> {
         let half_pi = T::PI * T::HALF;
         let direction = *self
             .direction
@@ -173,7 +174,7 @@ impl<T: Float> GoToGoal<T> for MoveToPose<T> {
         };
         // Driving backwards the "heading" is θ + π and the goal heading θ* + π: β is the same
         // expression.
-        let beta = wrap_angle(self.goal_theta_rad - pose.theta_rad - alpha);
+        let beta = wrap_angle(self.goal_theta_rad - estimate.theta_rad - alpha);
         let twist = Twist::new(
             sign * self.k_rho * e.distance_m,
             self.k_alpha * alpha + self.k_beta * beta,
@@ -188,7 +189,7 @@ impl<T: Float> GoToGoal<T> for MoveToPose<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::ROBOT;
+    use crate::scenario::ROBOT;
 
     #[test]
     fn stability_conditions_are_checked() {
@@ -218,10 +219,10 @@ mod tests {
             heading_rad: 0.5,
             angle_error_rad: 0.5,
         };
-        let w = MoveToPoint::corke(g).command(&e, &Pose::default(), 0.0, 0.0);
+        let w = MoveToPoint::corke(g).command(&e, &Pose::default());
         assert!(w.right_radps > w.left_radps && w.left_radps > 0.0, "{w:?}");
         let mut c = MoveToPose::standard(g, 0.0).unwrap();
-        let w = c.command(&e, &Pose::default(), 0.0, 0.0);
+        let w = c.command(&e, &Pose::default());
         assert!(w.right_radps > w.left_radps, "{w:?}");
         assert_eq!(c.direction(), Some(Direction::Forward));
         let behind = GoalErrors {
@@ -230,7 +231,7 @@ mod tests {
             angle_error_rad: 3.0,
         };
         let mut c = MoveToPose::standard(g, 3.0).unwrap();
-        let w = c.command(&behind, &Pose::default(), 0.0, 0.0);
+        let w = c.command(&behind, &Pose::default());
         assert!(w.right_radps + w.left_radps < 0.0, "backwards: {w:?}");
     }
 }

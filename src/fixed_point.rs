@@ -18,16 +18,16 @@
 //!
 //! # In the closed loop
 //!
-//! [`Fuzzy`]`<PaperControllerQ16>` is a [`GoToGoal`] for `f32` and `f64` plants: the goal
+//! [`Fuzzy`]`<PaperControllerQ16>` is a [`Controller`] for `f32` and `f64` plants: the goal
 //! errors are rounded to `Q16` ([`Q16::from_f32`], [`Q16::from_f64`]), the wheel speeds come
 //! back as floats. The firmware runs it on a Cortex-M0 (see `examples/firmware`).
+//!
+//! [`Fuzzy`]: crate::navigator::Fuzzy
+//! [`Controller`]: crate::navigator::Controller
 
-use diffdrive::{GoalErrors, Pose, WheelSpeeds};
-use fuzzy_core::{Aggregation, Defuzz, Implication, Mamdani, Math, Max, Min, NoMath, Options};
-use fuzzy_core::{Q16, SNorm, TNorm};
+use fuzzy_core::{Defuzz, Mamdani, Max, Min, NoMath, Options, Q16};
 
-use crate::controllers::{ANGLE_ERROR, DISTANCE, LEFT, PAPER, RIGHT};
-use crate::sim::{Fuzzy, GoToGoal};
+use crate::controllers::PAPER;
 
 /// The shape of [`PAPER_Q16`]: as [`PaperController`](crate::controllers::PaperController),
 /// in [`Q16`], without a math backend.
@@ -44,59 +44,6 @@ pub const PAPER_Q16_SAMPLED: PaperControllerQ16 = match PAPER_Q16.with_options(O
     Ok(e) => e,
     Err(_) => panic!("the sampled options are valid"),
 };
-
-macro_rules! go_to_goal_q16 {
-    ($f:ty, $from:ident, $to:ident) => {
-        /// Goal errors rounded to [`Q16`], wheel speeds back in floating point.
-        impl<const NT: usize, const NR: usize, A, O, I, G, M> GoToGoal<$f>
-            for Fuzzy<Mamdani<Q16, 2, 2, NT, NR, A, O, I, G, M>>
-        where
-            A: TNorm<Q16>,
-            O: SNorm<Q16>,
-            I: Implication<Q16>,
-            G: Aggregation<Q16>,
-            M: Math<Q16>,
-        {
-            fn command(
-                &mut self,
-                errors: &GoalErrors<$f>,
-                pose: &Pose<$f>,
-                goal_x_m: $f,
-                goal_y_m: $f,
-            ) -> WheelSpeeds<$f> {
-                Fuzzy::new(&self.engine).command(errors, pose, goal_x_m, goal_y_m)
-            }
-        }
-
-        /// By reference: a `static` engine in flash, without a copy. Goal errors rounded to
-        /// [`Q16`], wheel speeds back in floating point.
-        impl<const NT: usize, const NR: usize, A, O, I, G, M> GoToGoal<$f>
-            for Fuzzy<&Mamdani<Q16, 2, 2, NT, NR, A, O, I, G, M>>
-        where
-            A: TNorm<Q16>,
-            O: SNorm<Q16>,
-            I: Implication<Q16>,
-            G: Aggregation<Q16>,
-            M: Math<Q16>,
-        {
-            fn command(
-                &mut self,
-                errors: &GoalErrors<$f>,
-                _: &Pose<$f>,
-                _: $f,
-                _: $f,
-            ) -> WheelSpeeds<$f> {
-                let mut x = [Q16::ZERO; 2];
-                x[ANGLE_ERROR] = Q16::$from(errors.angle_error_rad);
-                x[DISTANCE] = Q16::$from(errors.distance_m);
-                let y = self.engine.eval(&x);
-                WheelSpeeds::new(y[RIGHT].$to(), y[LEFT].$to())
-            }
-        }
-    };
-}
-go_to_goal_q16!(f32, from_f32, to_f32);
-go_to_goal_q16!(f64, from_f64, to_f64);
 
 #[cfg(test)]
 mod tests {

@@ -7,7 +7,10 @@ pub use fuzzy_core;
 
 pub mod baselines;
 pub mod controllers;
+pub mod error;
 #[cfg(feature = "fixed")]
 pub mod fixed_point;
 pub mod motor_driver;
+pub mod navigator;
+pub mod scenario;
 pub mod sim;

@@ -56,7 +56,7 @@
 //! let left = Motor::new(b, pins.gpio3.into_push_pull_output(), Forward::Low);
 //! let mut drive = Drive::new(right, left, 10.0_f32)?;
 //! loop {
-//!     let decision = navigator.update(measured_pose(), goal_x_m, goal_y_m);
+//!     let decision = navigator.update(measured_pose(), &goal);
 //!     drive.apply(decision.command)?;
 //!     wait_for_next_period();
 //! }
@@ -71,6 +71,8 @@ use core::fmt;
 use diffdrive::{Float, WheelSpeeds};
 use embedded_hal::digital::{OutputPin, PinState};
 use embedded_hal::pwm::SetDutyCycle;
+
+use crate::error::{ConfigError, check, positive};
 
 /// Which level of the direction input turns the wheel forward (robot moving ahead).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -203,18 +205,6 @@ impl<R: fmt::Display + fmt::Debug, L: fmt::Display + fmt::Debug> core::error::Er
 {
 }
 
-/// `full_scale_radps` was not finite and > 0.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct BadFullScale;
-
-impl fmt::Display for BadFullScale {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("`full_scale_radps` must be finite and > 0")
-    }
-}
-
-impl core::error::Error for BadFullScale {}
-
 /// Both wheels of a differential drive.
 #[derive(Debug)]
 pub struct Drive<T, PR, DR, PL, DL> {
@@ -246,21 +236,22 @@ where
     /// Both motors; a wheel speed of `full_scale_radps` gives 100 % duty.
     ///
     /// # Errors
-    /// [`BadFullScale`] unless `full_scale_radps` is finite and > 0.
+    /// [`ConfigError::Invalid`] naming `full_scale_radps` unless it is finite and > 0.
     pub fn new(
         right: Motor<PR, DR>,
         left: Motor<PL, DL>,
         full_scale_radps: T,
-    ) -> Result<Self, BadFullScale> {
-        if full_scale_radps.is_finite() && full_scale_radps > T::ZERO {
-            Ok(Self {
-                right,
-                left,
-                full_scale_radps,
-            })
-        } else {
-            Err(BadFullScale)
-        }
+    ) -> Result<Self, ConfigError> {
+        check(
+            positive(full_scale_radps),
+            "full_scale_radps",
+            "finite and > 0",
+        )?;
+        Ok(Self {
+            right,
+            left,
+            full_scale_radps,
+        })
     }
 
     /// Sets both motors for `speeds` (right first); returns what each was set to.

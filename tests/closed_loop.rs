@@ -7,11 +7,11 @@ use std::f64::consts::PI;
 use fuzzydrive::baselines::{MoveToPoint, MoveToPose};
 use fuzzydrive::controllers::PAPER;
 use fuzzydrive::diffdrive::{Pose, Push};
-use fuzzydrive::sim::{
-    Fuzzy, GoToGoal, NavigatorConfig, ROBOT, Record, Scenario, Simulation, Summary,
-};
+use fuzzydrive::navigator::{Controller, Fuzzy, NavigatorConfig};
+use fuzzydrive::scenario::{ROBOT, Scenario};
+use fuzzydrive::sim::{Record, Simulation, Summary};
 
-fn run<C: GoToGoal<f64>, const P: usize>(
+fn run<C: Controller<f64>, const P: usize>(
     scenario: Scenario<f64, P>,
     controller: C,
 ) -> Summary<f64> {

@@ -8,9 +8,9 @@ use std::path::Path;
 use fuzzydrive::baselines::{MoveToPoint, MoveToPose};
 use fuzzydrive::controllers::{PAPER, PaperController};
 use fuzzydrive::diffdrive::{GoalErrors, Pose, WheelSpeeds};
-use fuzzydrive::sim::{
-    Fuzzy, GoToGoal, NavigatorConfig, ROBOT, Record, Scenario, Simulation, Summary,
-};
+use fuzzydrive::navigator::{Controller, Fuzzy, NavigatorConfig};
+use fuzzydrive::scenario::{ROBOT, Scenario};
+use fuzzydrive::sim::{Record, Simulation, Summary};
 use plotters::prelude::*;
 
 /// Which controller drives.
@@ -53,45 +53,39 @@ impl Kind {
     }
 
     /// The controller for `scenario` (move-to-pose aims at the heading of the straight line).
-    pub fn build(self, scenario: &Scenario<f64>) -> Controller {
+    pub fn build(self, scenario: &Scenario<f64>) -> AnyController {
         match self {
-            Kind::Fuzzy => Controller::Fuzzy(Box::new(Fuzzy::new(PAPER))),
-            Kind::Point => Controller::Point(MoveToPoint::corke(ROBOT.geometry)),
+            Kind::Fuzzy => AnyController::Fuzzy(Box::new(Fuzzy::new(PAPER))),
+            Kind::Point => AnyController::Point(MoveToPoint::corke(ROBOT.geometry)),
             Kind::Pose => {
                 let heading = (scenario.goal_y_m - scenario.start.y_m)
                     .atan2(scenario.goal_x_m - scenario.start.x_m);
-                Controller::Pose(MoveToPose::standard(ROBOT.geometry, heading).expect("finite"))
+                AnyController::Pose(MoveToPose::standard(ROBOT.geometry, heading).expect("finite"))
             }
         }
     }
 }
 
 /// Any of the three controllers.
-pub enum Controller {
+pub enum AnyController {
     Fuzzy(Box<Fuzzy<PaperController<f64>>>),
     Point(MoveToPoint<f64>),
     Pose(MoveToPose<f64>),
 }
 
-impl GoToGoal<f64> for Controller {
-    fn command(
-        &mut self,
-        e: &GoalErrors<f64>,
-        p: &Pose<f64>,
-        gx: f64,
-        gy: f64,
-    ) -> WheelSpeeds<f64> {
+impl Controller<f64> for AnyController {
+    fn command(&mut self, e: &GoalErrors<f64>, p: &Pose<f64>) -> WheelSpeeds<f64> {
         match self {
-            Controller::Fuzzy(c) => c.command(e, p, gx, gy),
-            Controller::Point(c) => c.command(e, p, gx, gy),
-            Controller::Pose(c) => c.command(e, p, gx, gy),
+            AnyController::Fuzzy(c) => c.command(e, p),
+            AnyController::Point(c) => c.command(e, p),
+            AnyController::Pose(c) => c.command(e, p),
         }
     }
     fn reset(&mut self) {
         match self {
-            Controller::Fuzzy(c) => c.reset(),
-            Controller::Point(c) => c.reset(),
-            Controller::Pose(c) => c.reset(),
+            AnyController::Fuzzy(c) => c.reset(),
+            AnyController::Point(c) => c.reset(),
+            AnyController::Pose(c) => c.reset(),
         }
     }
 }

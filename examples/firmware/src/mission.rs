@@ -3,8 +3,8 @@
 //!
 //! This file is shared: the firmware compiles it as a module of its library, and the host
 //! program `examples/device_trajectory.rs` of the main workspace includes it with `#[path]`.
-//! Both run the very same code on the same library (`fuzzydrive::sim`), so the traces can be
-//! compared line by line.
+//! Both run the very same code on the same library (`fuzzydrive::navigator` in the
+//! `fuzzydrive::sim` loop), so the traces can be compared line by line.
 //!
 //! # What a run does
 //!
@@ -31,11 +31,12 @@ use core::fmt::{self, Write};
 use embedded_hal::digital::{self, OutputPin};
 use embedded_hal::pwm::{self, SetDutyCycle};
 use fuzzydrive::controllers::PAPER_F32;
+use fuzzydrive::error::ConfigError;
 use fuzzydrive::fixed_point::PAPER_Q16;
 use fuzzydrive::motor_driver::{Drive, Forward, Motor};
-use fuzzydrive::sim::{
-    ConfigError, Fuzzy, GoToGoal, NavigatorConfig, ROBOT_F32, Record, Scenario, Simulation, Summary,
-};
+use fuzzydrive::navigator::{self, Fuzzy, NavigatorConfig};
+use fuzzydrive::scenario::{ROBOT_F32, Scenario};
+use fuzzydrive::sim::{Record, Simulation, Summary};
 
 /// The disturbance seed of the device check (the README's case B uses seed 1 too).
 pub const SEED: u64 = 1;
@@ -237,7 +238,7 @@ pub fn run(out: &mut impl Write, controller: Controller, seed: u64) -> Result<Ou
     }
 }
 
-fn run_with<C: GoToGoal<f32>>(
+fn run_with<C: navigator::Controller<f32>>(
     out: &mut impl Write,
     controller: C,
     seed: u64,

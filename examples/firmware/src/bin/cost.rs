@@ -39,9 +39,9 @@ use fuzzydrive::controllers::PAPER_F32;
 use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
 use fuzzydrive::fuzzy_core::Q16;
-use fuzzydrive::sim::{
-    Decision, Fuzzy, GoToGoal, Navigator, NavigatorConfig, ROBOT_F32, Scenario, Simulation,
-};
+use fuzzydrive::navigator::{self, Decision, Fuzzy, Goal, Navigator, NavigatorConfig};
+use fuzzydrive::scenario::{ROBOT_F32, Scenario};
+use fuzzydrive::sim::Simulation;
 use fuzzydrive_firmware::board::{self, BOARD, Host};
 use fuzzydrive_firmware::mission::{self, StandInDrive};
 
@@ -181,18 +181,22 @@ fn measure<X: Copy>(
 }
 
 #[inline(never)]
-fn control_step<C: GoToGoal<f32>>(
+fn control_step<C: navigator::Controller<f32>>(
     navigator: &mut Navigator<f32, C>,
     drive: &mut StandInDrive,
     measured: Pose<f32>,
 ) -> Decision<f32> {
-    let decision = navigator.update(measured, 20.0, 15.0);
+    let decision = navigator.update(measured, &Goal::new(20.0, 15.0));
     let Ok(_) = drive.apply(decision.command);
     decision
 }
 
 /// Instruction counts of the control step over the first 1024 control steps of case B.
-fn measure_step<C: GoToGoal<f32> + Copy>(cal: &Calibration, empty: u32, controller: C) -> Stats {
+fn measure_step<C: navigator::Controller<f32> + Copy>(
+    cal: &Calibration,
+    empty: u32,
+    controller: C,
+) -> Stats {
     let mut s = Stats::EMPTY;
     let scenario = Scenario::<f32>::paper_case_b(mission::SEED);
     let config = NavigatorConfig::default();

@@ -22,29 +22,28 @@ use cortex_m_semihosting::hio;
 use fuzzydrive::controllers::PAPER_F32;
 use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::fixed_point::PAPER_Q16;
-use fuzzydrive::sim::{
-    Decision, Fuzzy, GoToGoal, Navigator, NavigatorConfig, ROBOT_F32, Scenario, Simulation,
-};
+use fuzzydrive::navigator::{self, Decision, Fuzzy, Goal, Navigator, NavigatorConfig};
+use fuzzydrive::scenario::{ROBOT_F32, Scenario};
+use fuzzydrive::sim::Simulation;
 use fuzzydrive_firmware::mission::{self, StandInDrive};
 use fuzzydrive_firmware::{CONTROLLER, Controller, board};
 
 /// One control step of the robot: decide, then set both motors.
 #[inline(never)]
-fn control_step<C: GoToGoal<f32>>(
+fn control_step<C: navigator::Controller<f32>>(
     navigator: &mut Navigator<f32, C>,
     drive: &mut StandInDrive,
     measured: Pose<f32>,
-    goal_x_m: f32,
-    goal_y_m: f32,
+    goal: &Goal<f32>,
 ) -> Decision<f32> {
-    let decision = navigator.update(measured, goal_x_m, goal_y_m);
+    let decision = navigator.update(measured, goal);
     let Ok(_) = drive.apply(decision.command);
     decision
 }
 
 /// Case B to the end, the robot's side through [`control_step`]; `true` if the goal was
 /// reached and the motors are at rest.
-fn run<C: GoToGoal<f32> + Copy>(controller: C) -> bool {
+fn run<C: navigator::Controller<f32> + Copy>(controller: C) -> bool {
     let scenario = Scenario::<f32>::paper_case_b(black_box(mission::SEED));
     let config = NavigatorConfig::default();
     let Ok(mut sim) = Simulation::try_new(ROBOT_F32, scenario, config, controller) else {
@@ -54,11 +53,11 @@ fn run<C: GoToGoal<f32> + Copy>(controller: C) -> bool {
         return false;
     };
     let mut drive = mission::stand_in_drive();
-    let (gx, gy) = (scenario.goal_x_m, scenario.goal_y_m);
+    let goal = scenario.goal();
     let mut same = true;
     while let Some(record) = sim.step() {
         // The robot's own navigator sees the same measurement and must decide the same.
-        let decision = control_step(&mut navigator, &mut drive, record.measured, gx, gy);
+        let decision = control_step(&mut navigator, &mut drive, record.measured, &goal);
         same &= decision.command == record.decision.command;
     }
     let (right, left) = drive.release();

@@ -1,0 +1,215 @@
+//! The robot and the task: our robot's numbers ([`ROBOT`]), the paper's go-to-goal scenario
+//! (case A without, case B with disturbances) and the default disturbance of case B.
+//!
+//! All of it is configuration: plain values, validated where they are used
+//! ([`Navigator::new`](crate::navigator::Navigator::new),
+//! [`Simulation::try_new`](crate::sim::Simulation::try_new)).
+
+use diffdrive::{
+    DisturbanceConfig, Float, Geometry, Integrator, MotorModel, Pose, Saturation, Sigma,
+    WheelLimits,
+};
+
+use crate::error::{ConfigError, check, non_negative, positive};
+use crate::navigator::Goal;
+
+/// The robot (configuration): what the [`Navigator`](crate::navigator::Navigator) knows of it
+/// and what the [`Simulation`](crate::sim::Simulation)'s plant is. The paper gives no
+/// numbers; [`ROBOT`] holds ours.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Robot<T> {
+    /// Wheel radius and track width.
+    pub geometry: Geometry<T>,
+    /// Wheel-speed limit.
+    pub limits: WheelLimits<T>,
+    /// How a too-fast command is brought within the limit.
+    pub saturation: Saturation,
+    /// Motor lag and acceleration limit of both wheels.
+    pub motor: MotorModel<T>,
+    /// How the plant integrates the pose.
+    pub integrator: Integrator,
+    /// Control period T_c, s: the controller runs at 1/T_c.
+    pub control_period_s: T,
+    /// Plant steps per control period (≥ 1): the plant step is T_c / substeps.
+    pub plant_substeps: u32,
+}
+
+macro_rules! robot {
+    ($t:ty) => {
+        Robot::<$t> {
+            geometry: Geometry::<$t>::new(0.1, 0.5),
+            limits: WheelLimits::<$t>::new(10.0),
+            saturation: Saturation::TurnPriority,
+            motor: MotorModel::<$t>::new(0.05, 20.0),
+            integrator: Integrator::ExactArc,
+            control_period_s: 0.01,
+            plant_substeps: 10,
+        }
+    };
+}
+
+/// Our robot for the paper's scenario (`f64`):
+///
+/// | | |
+/// |---|---|
+/// | wheel radius r | 0.1 m |
+/// | track width d | 0.5 m |
+/// | wheel speed limit | 10 rad/s (1 m/s rim speed) |
+/// | saturation | [`Saturation::TurnPriority`] (the fuzzy outputs never reach the limit: F alone is 8.67 rad/s) |
+/// | motors | first-order lag τ = 50 ms, acceleration ≤ 20 rad/s² |
+/// | controller | 100 Hz (T_c = 10 ms) |
+/// | plant | 1 ms steps, exact arc |
+///
+/// At 8.67 rad/s both wheels move the robot at 0.87 m/s; the fastest fuzzy turn far from the
+/// goal (right F, left M) is 0.73 rad/s on a 0.93 m radius.
+pub const ROBOT: Robot<f64> = robot!(f64);
+
+/// [`ROBOT`] in `f32`.
+pub const ROBOT_F32: Robot<f32> = robot!(f32);
+
+impl<T: Float> Robot<T> {
+    /// The plant step T_c / substeps, s.
+    pub fn plant_dt_s(&self) -> T {
+        self.control_period_s / T::from_i32(i32::try_from(self.plant_substeps).unwrap_or(1))
+    }
+
+    /// Checks the timing (the other fields are validated by their own constructors).
+    ///
+    /// # Errors
+    /// [`ConfigError::Invalid`] naming `control_period_s` or `plant_substeps`.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        check(
+            positive(self.control_period_s),
+            "control_period_s",
+            "finite and > 0",
+        )?;
+        check(
+            self.plant_substeps >= 1 && self.plant_substeps <= 1_000_000,
+            "plant_substeps",
+            "in 1..=1000000",
+        )
+    }
+}
+
+/// The default disturbance of case B, as continuous intensities:
+///
+/// | channel | intensity | per 10 ms sample |
+/// |---|---|---|
+/// | each wheel speed (process) | 0.05 rad/√s | σ 0.5 rad/s |
+/// | x, y measured (measurement) | 0.005 m·√s | σ 0.05 m |
+/// | θ measured (measurement) | 0.002 rad·√s | σ 0.02 rad |
+///
+/// Per-sample σ = intensity / √(sample period): the wheel noise is drawn every plant step
+/// (1 ms: σ 1.58 rad/s per sample, the same integrated disturbance as 0.5 rad/s held over
+/// 10 ms), the measurement noise every control step. Changing either period leaves the
+/// disturbance's power unchanged.
+pub fn case_b_disturbance<T: Float>() -> DisturbanceConfig<T> {
+    case_b_disturbance_scaled(T::ONE)
+}
+
+/// [`case_b_disturbance`] with every σ multiplied by `scale` (0: none).
+pub fn case_b_disturbance_scaled<T: Float>(scale: T) -> DisturbanceConfig<T> {
+    let mut d = DisturbanceConfig::none();
+    let c = |x: f32| Sigma::Intensity(T::from_f32(x) * scale);
+    d.wheel_noise = c(0.05);
+    d.measurement_noise.x = c(0.005);
+    d.measurement_noise.y = c(0.005);
+    d.measurement_noise.theta = c(0.002);
+    d
+}
+
+/// One go-to-goal task and how it is judged (configuration).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scenario<T, const P: usize = 0> {
+    /// Start pose (true).
+    pub start: Pose<T>,
+    /// Goal x, m.
+    pub goal_x_m: T,
+    /// Goal y, m.
+    pub goal_y_m: T,
+    /// Disturbances (none for case A).
+    pub disturbance: DisturbanceConfig<T, P>,
+    /// Seed of the disturbances.
+    pub seed: u64,
+    /// Success radius around the goal, judged on the true position, m.
+    pub tolerance_m: T,
+    /// How long the robot must stay within the tolerance, and at rest, s.
+    pub dwell_s: T,
+    /// Time limit, s.
+    pub max_time_s: T,
+}
+
+impl<T: Float> Scenario<T> {
+    /// The paper's Section IV, case A: from (0, 0), heading 0, to (20 m, 15 m), no disturbance;
+    /// tolerance 0.1 m, dwell 1 s, at most 120 s.
+    pub fn paper_case_a() -> Self {
+        Self {
+            start: Pose::new(T::ZERO, T::ZERO, T::ZERO),
+            goal_x_m: T::from_f32(20.0),
+            goal_y_m: T::from_f32(15.0),
+            disturbance: DisturbanceConfig::none(),
+            seed: 0,
+            tolerance_m: T::from_f32(0.1),
+            dwell_s: T::ONE,
+            max_time_s: T::from_f32(120.0),
+        }
+    }
+
+    /// Case B: case A with [`case_b_disturbance`] and `seed`.
+    pub fn paper_case_b(seed: u64) -> Self {
+        Self {
+            disturbance: case_b_disturbance(),
+            seed,
+            ..Self::paper_case_a()
+        }
+    }
+}
+
+impl<T: Float, const P: usize> Scenario<T, P> {
+    /// The same scenario with `disturbance` (which may have another number of pushes).
+    pub fn with_disturbance<const Q: usize>(
+        self,
+        disturbance: DisturbanceConfig<T, Q>,
+    ) -> Scenario<T, Q> {
+        Scenario {
+            start: self.start,
+            goal_x_m: self.goal_x_m,
+            goal_y_m: self.goal_y_m,
+            disturbance,
+            seed: self.seed,
+            tolerance_m: self.tolerance_m,
+            dwell_s: self.dwell_s,
+            max_time_s: self.max_time_s,
+        }
+    }
+
+    /// The goal, as the navigator's [`Target`](crate::navigator::Target).
+    pub const fn goal(&self) -> Goal<T> {
+        Goal::new(self.goal_x_m, self.goal_y_m)
+    }
+
+    /// Length of the straight line from the start to the goal, m.
+    pub fn straight_line_m(&self) -> T {
+        (self.goal_x_m - self.start.x_m).hypot(self.goal_y_m - self.start.y_m)
+    }
+
+    /// Checks every value.
+    ///
+    /// # Errors
+    /// [`ConfigError`] naming the field.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        check(self.start.is_finite(), "start", "finite")?;
+        check(self.goal_x_m.is_finite(), "goal_x_m", "finite")?;
+        check(self.goal_y_m.is_finite(), "goal_y_m", "finite")?;
+        check(
+            non_negative(self.tolerance_m),
+            "tolerance_m",
+            "finite and ≥ 0",
+        )?;
+        check(non_negative(self.dwell_s), "dwell_s", "finite and ≥ 0")?;
+        check(positive(self.max_time_s), "max_time_s", "finite and > 0")?;
+        self.disturbance
+            .validate()
+            .map_err(ConfigError::Disturbance)
+    }
+}
