@@ -286,24 +286,13 @@ impl<T: Float> Metrics<T> {
         s.final_error_m = distance_m;
         s.duration_s = t;
         s.steps = step;
-        if distance_m <= self.tolerance_m {
-            if self.in_tolerance_since.is_none() {
-                self.in_tolerance_since = Some((t, s.path_length_m));
-            }
-        } else {
-            self.in_tolerance_since = None;
-        }
+        let inside = distance_m <= self.tolerance_m;
+        since(&mut self.in_tolerance_since, inside, (t, s.path_length_m));
     }
 
     /// The navigator's decision at `t`, s; `true` once the run has settled (success).
     fn observe_decision<E>(&mut self, t: T, decision: &Decision<T, E>) -> bool {
-        if decision.arrived {
-            if self.arrived_since.is_none() {
-                self.arrived_since = Some(t);
-            }
-        } else {
-            self.arrived_since = None;
-        }
+        since(&mut self.arrived_since, decision.arrived, t);
         self.summary.final_command = decision.command;
         let dwelt = |since: Option<T>| since.is_some_and(|t0| t - t0 >= self.dwell_s);
         dwelt(self.in_tolerance_since.map(|(t0, _)| t0)) && dwelt(self.arrived_since)
@@ -338,6 +327,12 @@ impl<T: Float> Metrics<T> {
         s.max_wheel_radps = s.max_wheel_radps.max_of(r.abs()).max_of(l.abs());
         s.control_effort = s.control_effort + (r * r + l * l) * control_period_s;
     }
+}
+
+/// Keeps in `start` the start of the current stretch of `on`: `now` when one begins, `None`
+/// when it ends.
+fn since<V>(start: &mut Option<V>, on: bool, now: V) {
+    *start = if on { start.take().or(Some(now)) } else { None };
 }
 
 #[cfg(test)]
