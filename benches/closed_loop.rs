@@ -11,9 +11,10 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use fuzzydrive::controllers::Fuzzy;
-use fuzzydrive::controllers::PAPER;
-use fuzzydrive::sim::{NavigatorConfig, ROBOT, Scenario, Simulation};
+use fuzzydrive::controllers::{Fuzzy, PAPER};
+use fuzzydrive::navigator::NavigatorConfig;
+use fuzzydrive::scenario::{ROBOT, Scenario};
+use fuzzydrive::sim::Simulation;
 
 fn step(c: &mut Criterion) {
     let mut g = c.benchmark_group("closed_loop");

@@ -46,7 +46,7 @@ use fuzzy_core::{
     Sum, Term, Variable, grid,
 };
 
-use crate::sim::GoToGoal;
+use crate::navigator::Controller;
 
 /// Term indices of the paper's angle-error input.
 pub mod angle {
@@ -325,7 +325,7 @@ pub const PAPER_MONOTONE: MonotoneController<f64> = {
     )
 };
 
-/// A fuzzy engine as a go-to-goal controller: `[angle_error_rad, distance_m]` in
+/// A fuzzy engine as a go-to-goal [`Controller`]: `[angle_error_rad, distance_m]` in
 /// ([`ANGLE_ERROR`], [`DISTANCE`]), `[right, left]` wheel speeds out ([`RIGHT`], [`LEFT`]).
 ///
 /// Any two-input, two-output [`Engine`] shaped like [`PaperController`] serves, in the plant's
@@ -334,7 +334,9 @@ pub const PAPER_MONOTONE: MonotoneController<f64> = {
 ///
 /// ```
 /// use fuzzydrive::controllers::{Fuzzy, PAPER};
-/// use fuzzydrive::sim::{NavigatorConfig, ROBOT, Scenario, Simulation};
+/// use fuzzydrive::navigator::NavigatorConfig;
+/// use fuzzydrive::scenario::{ROBOT, Scenario};
+/// use fuzzydrive::sim::Simulation;
 /// let summary = Simulation::try_new(
 ///     ROBOT,
 ///     Scenario::paper_case_a(),
@@ -374,13 +376,14 @@ impl<E: Engine<2, 2>> Fuzzy<E> {
     }
 }
 
-impl<T, E> GoToGoal<T> for Fuzzy<E>
+impl<T, E> Controller<T> for Fuzzy<E>
 where
     T: Copy,
     E: Engine<2, 2>,
     E::Num: EngineNum<T>,
 {
-    fn command(&mut self, errors: &GoalErrors<T>, _: &Pose<T>, _: T, _: T) -> WheelSpeeds<T> {
+    #[inline]
+    fn command(&mut self, errors: &GoalErrors<T>, _: &Pose<T>) -> WheelSpeeds<T> {
         self.wheel_speeds(errors)
     }
 }

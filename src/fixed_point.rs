@@ -18,15 +18,16 @@
 //!
 //! # In the closed loop
 //!
-//! [`Fuzzy`]`<PaperControllerQ16>` is a [`GoToGoal`] for `f32` and `f64` plants: the goal
+//! [`Fuzzy`]`<PaperControllerQ16>` is a [`Controller`] for `f32` and `f64` plants: the goal
 //! errors are rounded to `Q16` ([`Q16::from_f32`], [`Q16::from_f64`]), the wheel speeds come
 //! back as floats. The firmware runs it on a Cortex-M0 (see `examples/firmware`).
+//!
+//! [`Fuzzy`]: crate::controllers::Fuzzy
+//! [`Controller`]: crate::navigator::Controller
 
 use fuzzy_core::{Defuzz, Mamdani, NoMath, Ops, Options, Q16};
 
 use crate::controllers::PAPER;
-#[cfg(doc)]
-use crate::{controllers::Fuzzy, sim::GoToGoal};
 
 /// The shape of [`PAPER_Q16`]: as [`PaperController`](crate::controllers::PaperController),
 /// in [`Q16`], without a math backend.
