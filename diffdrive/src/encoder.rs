@@ -13,6 +13,8 @@ use crate::kinematics::{Geometry, Integrator, Pose, WheelSpeeds};
 /// 32-bit counters that wrap around; [`Odometry`] takes wrapping differences,
 /// so it is right as long as fewer than 2³¹ ticks pass between two reads.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Ticks {
     /// Right wheel, ticks (forward counts up).
     pub right: i32,

@@ -7,6 +7,7 @@ use core::fmt;
 /// Returned by the `try_new` constructors (and, as a compile error, from the
 /// `const fn new` ones when used in a `const`). The per-step methods never fail.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Error {
     /// The parameter is NaN or infinite.

@@ -13,6 +13,8 @@ use crate::kinematics::Pose;
 /// The paper's "position error = D − distance" is `distance_m` minus whatever
 /// stop distance the controller uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct GoalErrors<T> {
     /// Distance D to the goal, m (≥ 0).
     pub distance_m: T,

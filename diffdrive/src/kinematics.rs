@@ -24,7 +24,19 @@ use crate::float::{Float, wrap_angle};
 /// let _ = BAD;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Geometry<T> {
+    wheel_radius_m: T,
+    track_width_m: T,
+}
+
+/// The fields of a [`Geometry`] as read, before [`Geometry::try_new`] checks them: deserialising
+/// cannot bypass validation.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(rename = "Geometry", deny_unknown_fields)]
+struct GeometryFields<T> {
     wheel_radius_m: T,
     track_width_m: T,
 }
@@ -59,6 +71,14 @@ macro_rules! geometry_ctors {
                     Ok(g) => g,
                     Err(e) => e.panic(),
                 }
+            }
+        }
+        #[cfg(feature = "serde")]
+        impl<'de> serde::Deserialize<'de> for Geometry<$t> {
+            fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                let raw = <GeometryFields<$t> as serde::Deserialize>::deserialize(deserializer)?;
+                Self::try_new(raw.wheel_radius_m, raw.track_width_m)
+                    .map_err(serde::de::Error::custom)
             }
         }
     };
@@ -115,6 +135,8 @@ impl<T: Float> Geometry<T> {
 /// Angular speeds of the two wheels, positive when the wheel drives the robot
 /// forward.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct WheelSpeeds<T> {
     /// Right wheel ωr, rad/s.
     pub right_radps: T,
@@ -146,6 +168,8 @@ impl<T: Float> WheelSpeeds<T> {
 /// Body twist at the mid-point between the wheels: forward speed v and yaw rate ω
 /// (positive counter-clockwise).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Twist<T> {
     /// Forward speed v, m/s.
     pub v_mps: T,
@@ -181,6 +205,8 @@ impl<T: Float> Twist<T> {
 
 /// Time derivative of a [`Pose`] in the world frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct PoseRate<T> {
     /// ẋ, m/s.
     pub x_mps: T,
@@ -196,6 +222,8 @@ pub struct PoseRate<T> {
 /// The integrators keep θ wrapped to (−π, π]; a pose you build yourself may hold
 /// any finite θ.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Pose<T> {
     /// x, m.
     pub x_m: T,
@@ -207,6 +235,8 @@ pub struct Pose<T> {
 
 /// How [`Pose::step`] integrates a constant twist over one step.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Integrator {
     /// The exact arc of a constant twist (the straight line when ω = 0). The
     /// reference: error is rounding only, whatever the step.

@@ -18,6 +18,8 @@ use crate::kinematics::WheelSpeeds;
 /// [`ScaleBoth`](Saturation::ScaleBoth) and
 /// [`TurnPriority`](Saturation::TurnPriority) keep it turning.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Saturation {
     /// Clip each wheel to ±max on its own. Simple, what a motor driver does;
     /// changes the curvature and can remove the turn entirely (see above).
@@ -43,7 +45,18 @@ pub enum Saturation {
 /// assert_eq!(LIMITS.saturate(cmd, Saturation::TurnPriority), WheelSpeeds::new(10.0, 0.0));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct WheelLimits<T> {
+    max_radps: T,
+}
+
+/// The fields of a [`WheelLimits`] as read, before [`WheelLimits::try_new`] checks them: deserialising
+/// cannot bypass validation.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(rename = "WheelLimits", deny_unknown_fields)]
+struct WheelLimitsFields<T> {
     max_radps: T,
 }
 
@@ -69,6 +82,13 @@ macro_rules! limits_ctors {
                     Ok(l) => l,
                     Err(e) => e.panic(),
                 }
+            }
+        }
+        #[cfg(feature = "serde")]
+        impl<'de> serde::Deserialize<'de> for WheelLimits<$t> {
+            fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                let raw = <WheelLimitsFields<$t> as serde::Deserialize>::deserialize(deserializer)?;
+                Self::try_new(raw.max_radps).map_err(serde::de::Error::custom)
             }
         }
     };

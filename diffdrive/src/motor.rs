@@ -20,7 +20,19 @@ use crate::kinematics::WheelSpeeds;
 /// assert!((actual.right_radps - 6.321_206).abs() < 1e-5);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct MotorModel<T> {
+    time_constant_s: T,
+    max_accel_radps2: T,
+}
+
+/// The fields of a [`MotorModel`] as read, before [`MotorModel::try_new`] checks them: deserialising
+/// cannot bypass validation.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(rename = "MotorModel", deny_unknown_fields)]
+struct MotorModelFields<T> {
     time_constant_s: T,
     max_accel_radps2: T,
 }
@@ -65,6 +77,14 @@ macro_rules! motor_ctors {
                     Ok(m) => m,
                     Err(e) => e.panic(),
                 }
+            }
+        }
+        #[cfg(feature = "serde")]
+        impl<'de> serde::Deserialize<'de> for MotorModel<$t> {
+            fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                let raw = <MotorModelFields<$t> as serde::Deserialize>::deserialize(deserializer)?;
+                Self::try_new(raw.time_constant_s, raw.max_accel_radps2)
+                    .map_err(serde::de::Error::custom)
             }
         }
     };

@@ -70,6 +70,8 @@ impl<T: Float> Gaussian<T> {
 /// step does not silently change the disturbance: the variance of its integral
 /// over a time t is σ_c²·t for any dt. σ_c is in the sample's unit times √s.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Sigma<T> {
     /// σ of each sample, in the quantity's unit. Independent of dt.
     PerSample(T),
@@ -122,6 +124,8 @@ impl<T: Float> Sigma<T> {
 
 /// Independent noise levels on the three pose coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct PoseSigma<T> {
     /// On x.
     pub x: Sigma<T>,
@@ -149,6 +153,8 @@ impl<T: Float> PoseSigma<T> {
 
 /// A deterministic disturbance event on the plant's time axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Push<T> {
     /// Adds `wheels_radps` to the wheel speeds of every plant step that starts
     /// in [`start_s`, `end_s`): a step (`end_s` = +∞) or a pulse. `start_s`
@@ -207,6 +213,8 @@ impl<T: Float> Push<T> {
 ///
 /// All σ must be finite and ≥ 0; zero turns a channel off.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct DisturbanceConfig<T, const P: usize = 0> {
     /// Process noise added to each wheel speed every plant step, independent
     /// per wheel: rad/s per sample, or rad/√s as an intensity. The wheels
@@ -222,6 +230,7 @@ pub struct DisturbanceConfig<T, const P: usize = 0> {
     /// intensities over the control period).
     pub measurement_noise: PoseSigma<T>,
     /// Steps and impulses.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub pushes: [Push<T>; P],
 }
 
@@ -283,6 +292,8 @@ impl<T: Float, const P: usize> DisturbanceConfig<T, P> {
 /// The process disturbance of one plant step, from [`Disturbances::process`].
 /// Always finite.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct ProcessDisturbance<T> {
     /// Offset to add to the actual wheel speeds (noise + bias + steps), rad/s.
     pub wheels_radps: WheelSpeeds<T>,

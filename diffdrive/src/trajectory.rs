@@ -8,6 +8,8 @@ use crate::kinematics::{Integrator, Pose, Twist};
 /// moving (the feed-forward twist; `Geometry::wheel_speeds` turns it into wheel
 /// speeds).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Reference<T> {
     /// Reference pose, θ wrapped to (−π, π].
     pub pose: Pose<T>,
@@ -82,6 +84,7 @@ fn constant_twist<T: Float>(start: Pose<T>, twist: Twist<T>, t_s: T) -> Referenc
 /// assert_eq!((r.pose.x_m, r.pose.y_m, r.twist.v_mps, r.twist.omega_radps), (3.0, 2.0, 0.5, 0.0));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Line<T> {
     start: Pose<T>,
     speed_mps: T,
@@ -120,6 +123,7 @@ impl<T: Float> Trajectory<T> for Line<T> {
 /// assert_eq!(half.twist.omega_radps, PI / 2.0);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Circle<T> {
     start: Pose<T>,
     twist: Twist<T>,
@@ -169,6 +173,7 @@ impl<T: Float> Trajectory<T> for Circle<T> {
 /// assert!((r.pose.theta_rad + core::f64::consts::FRAC_PI_2).abs() < 1e-12);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct FigureEight<T> {
     center: Pose<T>,
     half_width_m: T,

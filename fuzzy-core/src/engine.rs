@@ -149,6 +149,8 @@ pub(crate) use impl_engine;
 
 /// What the engine does with an input value outside its variable's range.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum InputPolicy {
     /// Use the value as it is, as MATLAB does (shapes are evaluated beyond the range).
     #[default]
@@ -159,6 +161,8 @@ pub enum InputPolicy {
 
 /// What an output becomes when no rule fires for it (or its value would not be finite).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum NoFire<T> {
     /// The midpoint of the output range, as MATLAB does.
     #[default]
@@ -171,6 +175,8 @@ pub enum NoFire<T> {
 
 /// How an output value came about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Status {
     /// At least one rule fired for it.
     Fired,
@@ -183,20 +189,42 @@ pub enum Status {
 
 /// The result of one inference: the outputs, how each came about and every rule's strength.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: serde::Serialize",
+        deserialize = "T: serde::Deserialize<'de>"
+    ))
+)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Inference<T, const NO: usize, const NR: usize> {
     /// The crisp outputs (entries past the output count are 0).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub outputs: [T; NO],
     /// Per output, whether rules fired.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub status: [Status; NO],
     /// Per rule, the firing strength (antecedent degree × weight); entries past the rule count
     /// are 0.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub strengths: [T; NR],
 }
 
 /// Per-controller memory for [`NoFire::Hold`]: the last outputs.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: serde::Serialize",
+        deserialize = "T: serde::Deserialize<'de>"
+    ))
+)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct State<T, const NO: usize> {
     /// The outputs of the previous step.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub last: [T; NO],
 }
 

@@ -7,6 +7,7 @@ use crate::name::Name;
 /// Which part of a configuration an error refers to. Indices are 0-based here and printed
 /// 1-based (as in MATLAB's `.fis` files) by `Display`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Place {
     /// The engine as a whole (counts, methods, defuzzifier).
     Engine,
@@ -33,6 +34,7 @@ pub enum Place {
 
 /// What is wrong.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum ErrorKind {
     /// A parameter or range end is NaN or infinite.
@@ -109,6 +111,7 @@ impl ErrorKind {
 
 /// A configuration that cannot be used: where, with the names involved, and what is wrong.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct ConfigError {
     /// Where.
     pub place: Place,

@@ -16,6 +16,8 @@ mod name;
 mod num;
 mod ops;
 mod rule;
+#[cfg(feature = "serde")]
+mod serde_array;
 mod sugeno;
 mod variable;
 

@@ -13,13 +13,37 @@ use crate::variable::Variable;
 
 /// Run-time options of a Mamdani engine.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: serde::Serialize",
+        deserialize = "T: serde::Deserialize<'de>"
+    ))
+)]
 pub struct Options<T, const NO: usize> {
     /// The defuzzifier of every output.
+    #[cfg_attr(feature = "serde", serde(with = "DefuzzDef"))]
     pub defuzz: Defuzz,
     /// What to do with inputs outside their range.
     pub inputs: InputPolicy,
     /// Per output, what to do when no rule fires.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub no_fire: [NoFire<T>; NO],
+}
+
+/// Serde for [`Defuzz`] until `defuzz.rs` derives it itself (then this mirror goes): the
+/// derive matches every variant, so a variant added to `Defuzz` and not here fails to compile.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(remote = "Defuzz")]
+enum DefuzzDef {
+    ExactCentroid,
+    Centroid { points: u16 },
+    Bisector { points: u16 },
+    MeanOfMaximum { points: u16 },
+    SmallestOfMaximum { points: u16 },
+    LargestOfMaximum { points: u16 },
 }
 
 impl<T: Copy, const NO: usize> Options<T, NO> {

@@ -13,6 +13,8 @@ use crate::num::{Math, Real};
 
 /// A membership function μ(x) with its parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Mf<T> {
     /// `trimf [a b c]`: 0 outside (a, c), rising to 1 at `b`, falling to 0 at `c`.
     Triangle {

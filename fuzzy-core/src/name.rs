@@ -75,6 +75,40 @@ impl fmt::Display for Name {
     }
 }
 
+#[cfg(feature = "defmt")]
+impl defmt::Format for Name {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(f, "{=str}", self.as_str());
+    }
+}
+
+/// A name is written as a string.
+#[cfg(feature = "serde")]
+impl serde::Serialize for Name {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.as_str())
+    }
+}
+
+/// A name is read from a string of at most [`NAME_CAPACITY`] bytes; a longer one is an
+/// `invalid_length` error (no heap: the string is copied into the name).
+#[cfg(feature = "serde")]
+impl<'de> serde::Deserialize<'de> for Name {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct NameVisitor;
+        impl serde::de::Visitor<'_> for NameVisitor {
+            type Value = Name;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                write!(f, "a string of at most {NAME_CAPACITY} bytes")
+            }
+            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<Name, E> {
+                Name::try_new(s).ok_or_else(|| E::invalid_length(s.len(), &self))
+            }
+        }
+        deserializer.deserialize_str(NameVisitor)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -86,5 +120,18 @@ mod tests {
         assert!(Name::try_new(&"x".repeat(NAME_CAPACITY)).is_some());
         assert!(Name::try_new(&"x".repeat(NAME_CAPACITY + 1)).is_none());
         assert_eq!(Name::new("ä").as_str(), "ä");
+    }
+
+    #[cfg(feature = "serde")]
+    #[test]
+    fn serde_as_a_string_of_at_most_the_capacity() {
+        extern crate std;
+        let name = Name::new("angle_error");
+        let json = serde_json::to_string(&name).unwrap();
+        assert_eq!(json, r#""angle_error""#);
+        assert_eq!(serde_json::from_str::<Name>(&json).unwrap(), name);
+        let long = std::format!("\"{}\"", "x".repeat(NAME_CAPACITY + 1));
+        let err = serde_json::from_str::<Name>(&long).unwrap_err();
+        assert!(err.to_string().contains("at most 32 bytes"), "{err}");
     }
 }

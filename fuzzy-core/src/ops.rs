@@ -61,21 +61,33 @@ pub trait Aggregation<T>: Copy {
 
 /// Minimum: AND (t-norm) and clipping implication.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Min;
 /// Algebraic product: AND (t-norm) and scaling implication.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Product;
 /// Maximum: OR (s-norm) and aggregation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Max;
 /// Probabilistic OR `a + b − ab`: OR (s-norm) and aggregation (MATLAB `probor`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct ProbOr;
 /// Bounded sum `min(1, a + b)`: OR (s-norm).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct BoundedSum;
 /// Plain sum, not clipped (MATLAB's `sum` aggregation): aggregation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Sum;
 
 impl<T: Real> TNorm<T> for Min {
@@ -169,6 +181,8 @@ impl<T: Real> Aggregation<T> for ProbOr {
 
 /// AND chosen at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum AndMethod {
     /// [`Min`].
     Min,
@@ -177,6 +191,8 @@ pub enum AndMethod {
 }
 /// OR chosen at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum OrMethod {
     /// [`Max`].
     Max,
@@ -187,6 +203,8 @@ pub enum OrMethod {
 }
 /// Implication chosen at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum ImpMethod {
     /// [`Min`] (clip).
     Min,
@@ -195,6 +213,8 @@ pub enum ImpMethod {
 }
 /// Aggregation chosen at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum AggMethod {
     /// [`Max`].
     Max,
@@ -261,6 +281,8 @@ impl<T: Real> Aggregation<T> for AggMethod {
 /// The Mamdani operator set: AND `A`, OR `O`, implication `I`, aggregation `G`, defaulting
 /// to MATLAB's `mamfis` (min, max, min, max). With zero-sized operators it is zero-sized.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Ops<A = Min, O = Max, I = Min, G = Max> {
     /// AND ([`TNorm`]).
     pub and: A,
@@ -285,6 +307,8 @@ impl Ops {
 /// The operators of a rule base without implication (a Sugeno engine): AND `A` and OR `O`,
 /// defaulting to MATLAB's `sugfis` (product, probabilistic OR).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct AndOr<A = Product, O = ProbOr> {
     /// AND ([`TNorm`]).
     pub and: A,

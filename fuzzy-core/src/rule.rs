@@ -5,6 +5,8 @@ use crate::num::Real;
 
 /// One side of a rule for one variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Literal {
     /// Don't care (antecedent) or no contribution (consequent). MATLAB's index 0.
     Any,
@@ -16,6 +18,8 @@ pub enum Literal {
 
 /// How a rule combines its antecedents.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Connective {
     /// The engine's t-norm; don't-care inputs count as 1.
     And,
@@ -25,8 +29,12 @@ pub enum Connective {
 
 /// `IF x₁ is A₁ AND/OR … THEN y₁ is B₁, …` with a weight in [0, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Rule<T, const NI: usize, const NO: usize> {
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub(crate) antecedent: [Literal; NI],
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub(crate) consequent: [Literal; NO],
     pub(crate) connective: Connective,
     pub(crate) weight: T,

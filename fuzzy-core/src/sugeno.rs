@@ -13,12 +13,15 @@ use crate::variable::Variable;
 
 /// A Sugeno rule output: a constant (zero order) or linear in the inputs (first order).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Crisp<T, const NI: usize> {
     /// `z = c`.
     Constant(T),
     /// `z = Σ coeffs[i]·x[i] + offset` (MATLAB's `linear [p₁ … pₙ c]`).
     Linear {
         /// One coefficient per input.
+        #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
         coeffs: [T; NI],
         /// The constant term.
         offset: T,
@@ -27,6 +30,8 @@ pub enum Crisp<T, const NI: usize> {
 
 /// A named Sugeno output term.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SugenoTerm<T, const NI: usize> {
     /// The term's name.
     pub name: Name,
@@ -50,10 +55,13 @@ impl<T, const NI: usize> SugenoTerm<T, NI> {
 /// A Sugeno output: a name, a range (for the no-fire midpoint; outputs are not clipped to it,
 /// as in MATLAB) and up to `NT` terms.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SugenoOutput<T, const NI: usize, const NT: usize> {
     pub(crate) name: Name,
     pub(crate) lo: T,
     pub(crate) hi: T,
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub(crate) terms: [SugenoTerm<T, NI>; NT],
     pub(crate) n_terms: usize,
 }
@@ -114,6 +122,8 @@ impl<T: Copy, const NI: usize, const NT: usize> SugenoOutput<T, NI, NT> {
 
 /// How rule outputs combine.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum SugenoMethod {
     /// `Σ wᵣ·zᵣ / Σ wᵣ` (MATLAB's `wtaver`, the default).
     #[default]
@@ -124,12 +134,22 @@ pub enum SugenoMethod {
 
 /// Run-time options of a Sugeno engine.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: serde::Serialize",
+        deserialize = "T: serde::Deserialize<'de>"
+    ))
+)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SugenoOptions<T, const NO: usize> {
     /// How rule outputs combine.
     pub method: SugenoMethod,
     /// What to do with inputs outside their range.
     pub inputs: InputPolicy,
     /// Per output, what to do when no rule fires.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub no_fire: [NoFire<T>; NO],
 }
 

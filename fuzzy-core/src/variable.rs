@@ -6,6 +6,8 @@ use crate::num::{Math, Real};
 
 /// A named membership function.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Term<T> {
     /// The term's name (`"N"`, `"Far"`, ...).
     pub name: Name,
@@ -31,10 +33,13 @@ impl<T> Term<T> {
 /// For inputs, the range is used only by [`crate::InputPolicy::Clamp`] (MATLAB does not clip
 /// inputs). For Mamdani outputs it is the universe the defuzzifier integrates or samples over.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Variable<T, const NT: usize> {
     pub(crate) name: Name,
     pub(crate) lo: T,
     pub(crate) hi: T,
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
     pub(crate) terms: [Term<T>; NT],
     pub(crate) n_terms: usize,
 }

@@ -463,6 +463,7 @@ impl MatlabName for AggMethod {
 
 /// A `.fis` file that cannot be read: the 1-based line and what is wrong there.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct FisError {
     /// The line (1-based) the problem is on, or the line of the section or key it concerns.
     pub line: usize,
@@ -472,6 +473,7 @@ pub struct FisError {
 
 /// What is wrong with a `.fis` file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum FisErrorKind {
     /// There is no `[System]` section.
