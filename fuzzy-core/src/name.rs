@@ -126,6 +126,7 @@ mod tests {
     #[test]
     fn serde_as_a_string_of_at_most_the_capacity() {
         extern crate std;
+        use std::string::ToString;
         let name = Name::new("angle_error");
         let json = serde_json::to_string(&name).unwrap();
         assert_eq!(json, r#""angle_error""#);
