@@ -84,13 +84,15 @@ mod tests {
     }
 
     type Engine = Mamdani<f64, 2, 1, 3, 3>;
-
-    fn configuration() -> (
+    /// An engine's inputs, outputs, rules and options.
+    type Parts = (
         [Variable<f64, 3>; 2],
         [Variable<f64, 3>; 1],
         [Rule<f64, 2, 1>; 3],
         Options<f64, 1>,
-    ) {
+    );
+
+    fn configuration() -> Parts {
         let error = Variable::new(
             "error",
             -1.0,
