@@ -11,10 +11,11 @@ mod common;
 
 use std::path::PathBuf;
 
-use common::{Kind, fail, num, numbers};
+use common::{Kind, fail, numbers};
 use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::navigator::NavigatorConfig;
 use fuzzydrive::scenario::{Scenario, case_b_disturbance_scaled};
+use fuzzydrive::sim::Summary;
 
 const HELP: &str = "\
 go_to_goal: one closed-loop run of the paper's scenario
@@ -33,6 +34,17 @@ OPTIONS:
   --out DIR            output folder (default out/go_to_goal)
   -h, --help           this text
 ";
+
+/// The JSON summary: the run's [`Summary`] and what the run was.
+#[derive(serde::Serialize)]
+struct Report<'a> {
+    case: &'a str,
+    controller: &'a str,
+    seed: u64,
+    straight_line_m: f64,
+    #[serde(flatten)]
+    summary: &'a Summary<f64>,
+}
 
 fn main() {
     let mut scenario = Scenario::<f64>::paper_case_a();
@@ -132,19 +144,14 @@ fn main() {
         scenario.straight_line_m(),
     );
     println!("wrote {} and 4 figures to {}", csv.display(), out.display());
-    let json = serde_json::json!({
-        "case": case,
-        "controller": kind.name(),
-        "reached": summary.reached,
-        "time_to_goal_s": summary.time_to_goal_s.map(num),
-        "final_error_m": num(summary.final_error_m),
-        "path_length_m": num(summary.path_length_m),
-        "straight_line_m": num(scenario.straight_line_m()),
-        "max_wheel_radps": num(summary.max_wheel_radps),
-        "control_effort": num(summary.control_effort),
-        "duration_s": num(summary.duration_s),
-        "seed": scenario.seed,
-    });
+    let json = serde_json::to_string(&Report {
+        case,
+        controller: kind.name(),
+        seed: scenario.seed,
+        straight_line_m: scenario.straight_line_m(),
+        summary: &summary,
+    })
+    .unwrap_or_else(|e| fail(&format!("summary: {e}")));
     println!("{json}");
     if !summary.reached {
         std::process::exit(1);

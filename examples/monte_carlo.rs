@@ -14,7 +14,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use common::{Kind, Stats, fail, num};
+use common::{Kind, Stats, fail};
 use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::navigator::{Feedback, NavigatorConfig};
 use fuzzydrive::scenario::{Scenario, case_b_disturbance_scaled};
@@ -219,15 +219,15 @@ fn main() {
         "random_starts": random,
         "raw_feedback": nav.feedback == Feedback::Raw,
         "reached": ok.len(),
-        "success_rate": num(ok.len() as f64 / runs.max(1) as f64),
+        "success_rate": ok.len() as f64 / runs.max(1) as f64,
         "failed_seeds": &failed[..failed.len().min(20)],
-        "time_to_goal_s": time.json(),
-        "final_error_m": error.json(),
-        "max_final_error_m": num(worst_error),
-        "path_length_m": path.json(),
-        "path_ratio": ratio.json(),
-        "control_effort": effort.json(),
-        "wall_time_s": num(wall_s),
+        "time_to_goal_s": time,
+        "final_error_m": error,
+        "max_final_error_m": worst_error,
+        "path_length_m": path,
+        "path_ratio": ratio,
+        "control_effort": effort,
+        "wall_time_s": wall_s,
         "threads": rayon::current_num_threads(),
     });
     println!("{json}");

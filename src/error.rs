@@ -9,6 +9,7 @@ use diffdrive::Float;
 /// [`NavigatorConfig`](crate::navigator::NavigatorConfig), a [baseline](crate::baselines)
 /// controller's gains or a [`Drive`](crate::motor_driver::Drive).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum ConfigError {
     /// `parameter` does not satisfy `requirement`.

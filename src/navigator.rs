@@ -64,6 +64,8 @@ pub trait Target<T> {
 
 /// A fixed goal position.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Goal<T> {
     /// x, m.
     pub x_m: T,
@@ -118,6 +120,8 @@ impl<T, E, C: Controller<T, E> + ?Sized> Controller<T, E> for &mut C {
 
 /// How the navigator turns measurements into the pose it controls on.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Feedback<T> {
     /// The measured pose as it is (the paper's loop).
@@ -133,6 +137,8 @@ pub enum Feedback<T> {
 
 /// The arrival latch (see the [module docs](self#arrival)).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Arrival<T> {
     /// Latch "arrived" (command zero) once the distance left ([`Target::remaining_m`]) of the
     /// estimate is ≤ this, m.
@@ -143,6 +149,8 @@ pub struct Arrival<T> {
 
 /// The navigator's configuration.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct NavigatorConfig<T> {
     /// Pose feedback.
     pub feedback: Feedback<T>,
@@ -199,6 +207,8 @@ impl<T: Float> NavigatorConfig<T> {
 
 /// What the navigator decided in one control step; `E` is the [`Target::Error`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Decision<T, E = GoalErrors<T>> {
     /// The pose estimate the decision is based on.
     pub estimate: Pose<T>,

@@ -17,6 +17,15 @@ use crate::navigator::Goal;
 /// and what the [`Simulation`](crate::sim::Simulation)'s plant is. The paper gives no
 /// numbers; [`ROBOT`] holds ours.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound(
+        deserialize = "T: serde::Deserialize<'de>, Geometry<T>: serde::Deserialize<'de>, \
+        WheelLimits<T>: serde::Deserialize<'de>, MotorModel<T>: serde::Deserialize<'de>"
+    ))
+)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Robot<T> {
     /// Wheel radius and track width.
     pub geometry: Geometry<T>,
@@ -120,6 +129,8 @@ pub fn case_b_disturbance_scaled<T: Float>(scale: T) -> DisturbanceConfig<T> {
 
 /// One go-to-goal task and how it is judged (configuration).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Scenario<T, const P: usize = 0> {
     /// Start pose (true).
     pub start: Pose<T>,

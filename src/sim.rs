@@ -40,6 +40,8 @@ use crate::scenario::{Robot, Scenario};
 
 /// One control step of a [`Simulation`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Record<T> {
     /// Control step index k.
     pub step: u32,
@@ -60,6 +62,8 @@ pub struct Record<T> {
 
 /// The metrics of a run (see the [module docs](self#metrics)).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Summary<T> {
     /// The true position stayed within the tolerance for the dwell time, with the robot at
     /// rest (arrival latched) as long.
@@ -402,5 +406,41 @@ mod tests {
                 ..
             })
         ));
+    }
+
+    #[cfg(feature = "serde")]
+    #[test]
+    fn summaries_records_and_configurations_round_trip_through_json() {
+        extern crate std;
+        use std::string::ToString;
+        let sim = Simulation::try_new(
+            ROBOT,
+            Scenario::paper_case_b(3),
+            NavigatorConfig::default(),
+            Fuzzy::new(PAPER),
+        )
+        .unwrap();
+        let mut last = None;
+        let summary = sim.run(|r| last = Some(*r));
+        let text = serde_json::to_string(&summary).unwrap();
+        assert_eq!(
+            serde_json::from_str::<Summary<f64>>(&text).unwrap(),
+            summary
+        );
+        let record = last.unwrap();
+        let text = serde_json::to_string(&record).unwrap();
+        assert_eq!(serde_json::from_str::<Record<f64>>(&text).unwrap(), record);
+        let text = serde_json::to_string(&NavigatorConfig::<f64>::default()).unwrap();
+        let nav: NavigatorConfig<f64> = serde_json::from_str(&text).unwrap();
+        assert_eq!(nav, NavigatorConfig::default());
+        let sc = Scenario::<f64>::paper_case_b(3);
+        let text = serde_json::to_string(&sc).unwrap();
+        assert_eq!(serde_json::from_str::<Scenario<f64>>(&text).unwrap(), sc);
+        // The robot's parts are read through their checked constructors.
+        let text = serde_json::to_string(&ROBOT)
+            .unwrap()
+            .replace("\"wheel_radius_m\":0.1", "\"wheel_radius_m\":-0.1");
+        let err = serde_json::from_str::<crate::scenario::Robot<f64>>(&text).unwrap_err();
+        assert!(err.to_string().contains("wheel_radius_m"), "{err}");
     }
 }

@@ -172,11 +172,6 @@ pub fn write_csv(path: &Path, records: &[Record<f64>]) -> std::io::Result<()> {
     std::fs::write(path, s)
 }
 
-/// A finite number as JSON, else `null`.
-pub fn num(x: f64) -> serde_json::Value {
-    serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, serde_json::Value::Number)
-}
-
 type Err = Box<dyn std::error::Error>;
 
 const W: u32 = 800;
@@ -400,7 +395,8 @@ pub fn plot_errors(path: &Path, title: &str, records: &[Record<f64>]) -> Result<
     )
 }
 
-/// Mean, standard deviation and quantiles of a sample.
+/// Mean, standard deviation and quantiles of a sample (non-finite values as JSON `null`).
+#[derive(serde::Serialize)]
 pub struct Stats {
     pub n: usize,
     pub mean: f64,
@@ -439,12 +435,5 @@ impl Stats {
             p95: q(0.95),
             max: v[n - 1],
         }
-    }
-
-    pub fn json(&self) -> serde_json::Value {
-        serde_json::json!({
-            "n": self.n, "mean": num(self.mean), "std": num(self.std), "min": num(self.min),
-            "p50": num(self.p50), "p95": num(self.p95), "max": num(self.max),
-        })
     }
 }
