@@ -1,0 +1,129 @@
+//! MATLAB's sampled defuzzifiers (`fis.c` semantics): centroid, bisector and the maxima.
+
+use super::moments::Frame;
+use super::{Defuzz, Implied};
+use crate::mf::Mf;
+use crate::num::{Math, Real};
+use crate::ops::{Aggregation, Implication};
+use crate::variable::Variable;
+
+/// A sampled defuzzifier (MATLAB's `fis.c` semantics) of the aggregate of `sets[..k]`, or
+/// `None` if μ is zero at every sample.
+pub(crate) fn sampled<T, I, G, M, const NT: usize, const K: usize>(
+    method: Defuzz,
+    var: &Variable<T, NT>,
+    sets: &[Implied<T>; K],
+    k: usize,
+    imp: &I,
+    agg: &G,
+) -> Option<T>
+where
+    T: Real,
+    I: Implication<T>,
+    G: Aggregation<T>,
+    M: Math<T>,
+{
+    let points = u32::from(method.points().unwrap_or(2).max(2));
+    let (lo, hi) = (var.lo, var.hi);
+    let step = (hi - lo) / T::from_u32(points - 1);
+    let k = k.min(K);
+    // Per set: its shape, strength, negation and where it can be non-zero. A piecewise-linear
+    // term that is 0 at both ends is 0 outside its first and last vertex, and 0 is neutral for
+    // every aggregation, so those samples need no evaluation.
+    let filler = (Mf::Singleton { c: lo }, T::ZERO, false, lo, hi);
+    let mut live = [filler; K];
+    for (l, set) in live.iter_mut().zip(&sets[..k]) {
+        let Some(term) = var.terms.get(set.term) else {
+            continue;
+        };
+        let (mut s0, mut s1) = (lo, hi);
+        if let Some(pl) = term.mf.piecewise_linear() {
+            if !set.negated && pl.ys[0] <= T::ZERO && pl.ys[pl.n - 1] <= T::ZERO {
+                (s0, s1) = (pl.xs[0], pl.xs[pl.n - 1]);
+            }
+        }
+        *l = (term.mf, set.w, set.negated, s0, s1);
+    }
+    let live = &live[..k];
+    let mu = |i: u32| {
+        let x = T::grid_point(lo, hi, step, i, points - 1);
+        let mut y = T::ZERO;
+        for &(mf, w, negated, s0, s1) in live {
+            if x < s0 || x > s1 {
+                continue;
+            }
+            let m = mf.eval::<M>(x);
+            let m = if negated { T::ONE - m } else { m };
+            y = agg.aggregate(y, imp.imply(w, m));
+        }
+        (x, y)
+    };
+    match method {
+        Defuzz::ExactCentroid | Defuzz::Centroid { .. } => {
+            // Σμx/Σμ as MATLAB sums it, but in the exact centroid's frame (x − mid, scaled to
+            // at most ±8), so that no range, in no number type, overflows the sum.
+            let frame = Frame::new(lo, hi);
+            let (mut total, mut sum) = (T::ZERO, T::ZERO);
+            for i in 0..points {
+                let (x, y) = mu(i);
+                total = total + y;
+                sum = sum + y * frame.to(x);
+            }
+            (total > T::ZERO).then(|| frame.back(sum / total).clamp_to(lo, hi))
+        }
+        Defuzz::Bisector { .. } => {
+            let mut total = T::ZERO;
+            for i in 0..points {
+                total = total + mu(i).1;
+            }
+            if total <= T::ZERO {
+                return None;
+            }
+            let half = total.half();
+            let mut run = T::ZERO;
+            for i in 0..points {
+                let (x, y) = mu(i);
+                run = run + y;
+                if run >= half {
+                    return Some(x);
+                }
+            }
+            Some(hi)
+        }
+        Defuzz::MeanOfMaximum { .. }
+        | Defuzz::SmallestOfMaximum { .. }
+        | Defuzz::LargestOfMaximum { .. } => {
+            let mut best = T::ZERO;
+            for i in 0..points {
+                best = best.max(mu(i).1);
+            }
+            if best <= T::ZERO {
+                return None;
+            }
+            let (mut sum_i, mut count) = (0u32, 0u32);
+            let mut chosen: Option<T> = None;
+            for i in 0..points {
+                let (x, y) = mu(i);
+                if y < best {
+                    continue;
+                }
+                sum_i += i;
+                count += 1;
+                let better = match (method, chosen) {
+                    (_, None) => true,
+                    (Defuzz::SmallestOfMaximum { .. }, Some(c)) => x.abs() < c.abs(),
+                    (_, Some(c)) => x.abs() > c.abs(),
+                };
+                if better {
+                    chosen = Some(x);
+                }
+            }
+            match method {
+                Defuzz::MeanOfMaximum { .. } => {
+                    Some(lo + step * (T::from_u32(sum_i) / T::from_u32(count.max(1))))
+                }
+                _ => chosen,
+            }
+        }
+    }
+}

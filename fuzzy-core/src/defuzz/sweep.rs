@@ -1,0 +1,286 @@
+//! The exact centroid by a sweep over every vertex of every set: any aggregation, any number
+//! of overlapping sets.
+
+use super::Implied;
+use super::moments::{Frame, Moments};
+use super::polyline::Segment;
+use crate::mf::Pl;
+use crate::num::Real;
+use crate::ops::{AggShape, Aggregation, Implication};
+use crate::variable::Variable;
+
+/// 8-point Gauss–Legendre nodes and weights on [0, 1]: exact for polynomials of degree ≤ 15.
+const GAUSS_LEGENDRE_8: [(f64, f64); 8] = {
+    const X: [f64; 4] = [
+        0.1834346424956498,
+        0.525532409916329,
+        0.7966664774136268,
+        0.9602898564975363,
+    ];
+    const W: [f64; 4] = [
+        0.362683783378362,
+        0.3137066458778874,
+        0.22238103445337445,
+        0.10122853629037618,
+    ];
+    let mut out = [(0.0, 0.0); 8];
+    let mut i = 0;
+    while i < 4 {
+        out[3 - i] = ((1.0 - X[i]) * 0.5, W[i] * 0.5);
+        out[4 + i] = ((1.0 + X[i]) * 0.5, W[i] * 0.5);
+        i += 1;
+    }
+    out
+};
+
+/// Per-output working memory of the exact centroid: at most `K` sets are live at once.
+struct Scratch<T, const K: usize> {
+    mu0: [T; K],
+    mu1: [T; K],
+    w: [T; K],
+    kinks: [T; K],
+    ga: [T; K],
+    gb: [T; K],
+}
+
+/// The exact centroid by a sweep over every vertex of every set: any aggregation, any number
+/// of overlapping sets.
+pub(super) fn sweep_centroid<T, I, G, const NT: usize, const K: usize>(
+    var: &Variable<T, NT>,
+    frame: &Frame<T>,
+    sets: &[Implied<T>; K],
+    k: usize,
+    imp: &I,
+    agg: &G,
+) -> Option<T>
+where
+    T: Real,
+    I: Implication<T>,
+    G: Aggregation<T>,
+{
+    let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
+    let zero = T::ZERO;
+    let empty = Pl {
+        xs: [zero; 4],
+        ys: [zero; 4],
+        n: 1,
+    };
+    let mut pls = [empty; K];
+    let mut seg = [Segment {
+        x0: zero,
+        y0: zero,
+        slope: zero,
+    }; K];
+    let mut w = [zero; K];
+    let mut cursor = [0usize; K];
+    let k = k.min(K);
+    for j in 0..k {
+        let set = sets[j];
+        let pl = var
+            .terms
+            .get(set.term)
+            .and_then(|t| t.mf.piecewise_linear())
+            .unwrap_or(empty);
+        let mut pl = if set.negated { pl.complement() } else { pl };
+        for x in &mut pl.xs {
+            *x = frame.to(*x);
+        }
+        let c = pl.after(lo);
+        (pls[j], cursor[j], seg[j], w[j]) = (pl, c, pl.segment(c), set.w);
+    }
+
+    let mut acc = Moments::ZERO;
+    let mut s = Scratch {
+        mu0: [zero; K],
+        mu1: [zero; K],
+        w: [zero; K],
+        kinks: [zero; K],
+        ga: [zero; K],
+        gb: [zero; K],
+    };
+    let mut p = lo;
+    loop {
+        // The next vertex of any set (or the range end) closes the interval [p, q].
+        let mut q = hi;
+        for j in 0..k {
+            if let Some(x) = pls[j].vertex(cursor[j]) {
+                q = q.min(x);
+            }
+        }
+        if q > p {
+            // Only sets that are non-zero somewhere here matter: 0 is neutral for max, sum
+            // and probor.
+            let mut n = 0;
+            for j in 0..k {
+                let (a, b) = (seg[j].at(p), seg[j].at(q));
+                // n ≤ j < K always; `n < K` only lets the compiler see it.
+                if (a > zero || b > zero) && n < K {
+                    (s.mu0[n], s.mu1[n], s.w[n]) = (a, b, w[j]);
+                    n += 1;
+                }
+            }
+            if n > 0 {
+                interval(p, q, n, &mut s, imp, agg, &mut acc);
+            }
+        }
+        if q >= hi {
+            break;
+        }
+        p = q;
+        for j in 0..k {
+            let c = pls[j].after_from(cursor[j], p);
+            if c != cursor[j] {
+                (cursor[j], seg[j]) = (c, pls[j].segment(c));
+            }
+        }
+    }
+    acc.centroid()
+        .map(|u| frame.back(u).clamp_to(var.lo, var.hi))
+}
+
+/// Adds ∫ over [p, q], on which live set `j < n` runs linearly from `s.mu0[j]` to `s.mu1[j]`.
+#[inline]
+fn interval<T: Real, I: Implication<T>, G: Aggregation<T>, const K: usize>(
+    p: T,
+    q: T,
+    n: usize,
+    s: &mut Scratch<T, K>,
+    imp: &I,
+    agg: &G,
+    acc: &mut Moments<T>,
+) {
+    let zero = T::ZERO;
+    // n ≤ K and n_kinks ≤ n always; the bounds below only let the compiler see it (the control
+    // step links without a panic handler: examples/firmware).
+    let n = n.min(K);
+    // Implication kinks (clip points), sorted, split the interval into linear pieces.
+    let mut n_kinks = 0;
+    for j in 0..n {
+        if let Some((t, _)) = imp.kink(s.w[j], s.mu0[j], s.mu1[j]) {
+            if let Some(kinks) = s.kinks.get_mut(..=n_kinks) {
+                // Append t, then move it down past every larger kink.
+                kinks[n_kinks] = t;
+                for i in (1..kinks.len()).rev() {
+                    if kinks[i - 1] > kinks[i] {
+                        kinks.swap(i - 1, i);
+                    } else {
+                        break;
+                    }
+                }
+                n_kinks += 1;
+            }
+        }
+    }
+    let h = q - p;
+    let mut ta = zero;
+    for i in 0..=n_kinks {
+        let kink = s.kinks.get(i).copied().filter(|_| i < n_kinks);
+        let tb = kink.unwrap_or(T::ONE);
+        if tb > ta {
+            let xa = p + h * ta;
+            let xb = if kink.is_some() { p + h * tb } else { q };
+            for j in 0..n {
+                let d = s.mu1[j] - s.mu0[j];
+                s.ga[j] = imp.imply(s.w[j], s.mu0[j] + d * ta);
+                s.gb[j] = imp.imply(s.w[j], s.mu0[j] + d * tb);
+            }
+            piece(xa, xb, &s.ga, &s.gb, n, agg, acc);
+        }
+        ta = tb;
+    }
+}
+
+/// Adds ∫ over [xa, xb], on which every live set runs linearly from `ga[n]` to `gb[n]`.
+#[inline]
+fn piece<T: Real, G: Aggregation<T>, const K: usize>(
+    xa: T,
+    xb: T,
+    ga: &[T; K],
+    gb: &[T; K],
+    n: usize,
+    agg: &G,
+    acc: &mut Moments<T>,
+) {
+    let zero = T::ZERO;
+    let n = n.min(K);
+    if n == 1 {
+        // One live set: every aggregation is the identity on it.
+        acc.linear(xa, xb, ga[0], gb[0]);
+        return;
+    }
+    match agg.shape() {
+        AggShape::Linear => {
+            let (mut ya, mut yb) = (zero, zero);
+            for i in 0..n {
+                ya = agg.aggregate(ya, ga[i]);
+                yb = agg.aggregate(yb, gb[i]);
+            }
+            acc.linear(xa, xb, ya, yb);
+        }
+        AggShape::Envelope => {
+            // Walk the upper envelope of n lines: start on the top line (ties: the steeper),
+            // switch at each crossing by a steeper line.
+            // `top` and `next` are always < n; `at` reads them without a bounds check that
+            // could panic.
+            let slope = |i: usize| at(gb, i) - at(ga, i);
+            let mut top = 0;
+            for i in 1..n {
+                if ga[i] > at(ga, top) || (ga[i] >= at(ga, top) && slope(i) > slope(top)) {
+                    top = i;
+                }
+            }
+            let mut s = zero;
+            loop {
+                let mut next = None;
+                let mut t_next = T::ONE;
+                for i in 0..n {
+                    let m = slope(i) - slope(top);
+                    if i == top || m <= zero {
+                        continue;
+                    }
+                    let t = (at(ga, top) - ga[i]) / m;
+                    let steeper = next.is_none_or(|b| slope(i) > slope(b));
+                    if t > s && (t < t_next || (t <= t_next && steeper)) {
+                        t_next = t;
+                        next = Some(i);
+                    }
+                }
+                let h = xb - xa;
+                let x0 = xa + h * s;
+                let x1 = if next.is_some() { xa + h * t_next } else { xb };
+                let st = slope(top);
+                let g = at(ga, top);
+                acc.linear(x0, x1, g + st * s, g + st * t_next);
+                match next {
+                    Some(i) => {
+                        top = i;
+                        s = t_next;
+                    }
+                    None => break,
+                }
+            }
+        }
+        AggShape::Polynomial => {
+            let h = xb - xa;
+            for &(t, wt) in &GAUSS_LEGENDRE_8 {
+                let (t, wt) = (T::from_f64(t), T::from_f64(wt));
+                let mut y = zero;
+                for i in 0..n {
+                    y = agg.aggregate(y, ga[i] + (gb[i] - ga[i]) * t);
+                }
+                let x = xa + h * t;
+                let hw = h * wt * y;
+                let two = T::from_u32(2);
+                let six = T::from_u32(6);
+                acc.area2 = acc.area2 + two * hw;
+                acc.moment6 = acc.moment6 + six * hw * x;
+            }
+        }
+    }
+}
+
+/// `v[i]`, or 0 if `i` is out of range (callers keep it in range).
+#[inline]
+fn at<T: Real, const K: usize>(v: &[T; K], i: usize) -> T {
+    v.get(i).copied().unwrap_or(T::ZERO)
+}
