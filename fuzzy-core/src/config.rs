@@ -76,8 +76,8 @@ const fn support(mf: &Mf<f64>, lo: f64, hi: f64) -> Option<(f64, f64)> {
 /// support in the range aside). The terms of a strong partition do.
 ///
 /// Under max aggregation the exact centroid then subtracts the overlap of neighbouring sets
-/// from the sum of the sets (`defuzz::sparse_centroid`), and never needs its general sweep.
-/// Its run-time checks compare the same supports after a monotone map (into its frame and
+/// from the sum of the sets (`defuzz::centroid::sparse_centroid`), and never needs its
+/// general sweep. Its run-time checks compare the same supports after a monotone map (into its frame and
 /// the number type), so they cannot fail where this holds: non-strict orderings stay.
 pub(crate) const fn chained(mfs: &[Mf<f64>], lo: f64, hi: f64) -> bool {
     let (mut start, mut end, mut reach) = (lo, lo, lo);

@@ -10,6 +10,17 @@ use crate::num::Real;
 use crate::ops::{AggShape, Aggregation, Implication};
 use crate::variable::Variable;
 
+/// What the sum of sets gives for one output.
+pub(super) enum Sparse<T> {
+    /// The centroid, within the output range.
+    Centroid(T),
+    /// The aggregated set has no area: no centroid.
+    NoArea,
+    /// The sets overlap more than the sum of sets allows (max aggregation, a set overlapping
+    /// more than its neighbours or out of order): only the sweep gives the centroid.
+    NeedsSweep,
+}
+
 /// Adds ∫ min(a, b) over `[u, v]`, where both sets are non-zero.
 fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>, u: T, v: T) {
     let (mut ca, mut cb) = (a.after(u), b.after(u));
@@ -53,8 +64,8 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
 /// The exact centroid for sum aggregation, and for max where the sets come in order of where
 /// they start and no set overlaps any but its neighbours (as the terms of a partition do): the
 /// sum of each implied set's moments, less, for max, ∫ min of each overlapping pair
-/// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). `None` where that does
-/// not hold (the sweep handles it); `Some(None)` for a zero area.
+/// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). [`Sparse::NeedsSweep`]
+/// where that does not hold.
 ///
 /// Not inlined on 32-bit targets: one copy serves every output (on a Cortex-M0 each inlined
 /// copy is some 4 KiB of flash, for the cost of a call).
@@ -65,7 +76,7 @@ pub(super) fn sparse_centroid<T, I, G, const NT: usize>(
     sets: impl IntoIterator<Item = Implied<T>>,
     imp: &I,
     agg: &G,
-) -> Option<Option<T>>
+) -> Sparse<T>
 where
     T: Real,
     I: Implication<T>,
@@ -96,7 +107,7 @@ where
         if envelope {
             if let Some((p, ps)) = &prev {
                 if support.0 < ps.0 || support.0 < reach {
-                    return None;
+                    return Sparse::NeedsSweep;
                 }
                 let v = ps.1.min(support.1);
                 if support.0 < v {
@@ -109,10 +120,10 @@ where
     }
     acc.area2 = acc.area2 - minus.area2;
     acc.moment6 = acc.moment6 - minus.moment6;
-    Some(
-        acc.centroid()
-            .map(|u| frame.back(u).clamp_to(var.lo, var.hi)),
-    )
+    match acc.centroid() {
+        Some(u) => Sparse::Centroid(frame.back(u).clamp_to(var.lo, var.hi)),
+        None => Sparse::NoArea,
+    }
 }
 
 /// The exact centroid of the aggregate of `sets[..k]` over the range of `var`, or `None` if
@@ -132,8 +143,10 @@ where
 {
     let frame = Frame::new(var.lo, var.hi);
     if !matches!(agg.shape(), AggShape::Polynomial) {
-        if let Some(c) = sparse_centroid(var, &frame, sets.iter().take(k).copied(), imp, agg) {
-            return c;
+        match sparse_centroid(var, &frame, sets.iter().take(k).copied(), imp, agg) {
+            Sparse::Centroid(c) => return Some(c),
+            Sparse::NoArea => return None,
+            Sparse::NeedsSweep => {}
         }
     }
     sweep_centroid(var, &frame, sets, k, imp, agg)
@@ -155,6 +168,9 @@ where
     G: Aggregation<T>,
 {
     let frame = Frame::new(var.lo, var.hi);
-    // `None` is not reached for chained terms; nothing is the safe answer if it were.
-    sparse_centroid(var, &frame, sets, imp, agg).flatten()
+    match sparse_centroid(var, &frame, sets, imp, agg) {
+        Sparse::Centroid(c) => Some(c),
+        // `NeedsSweep` is not reached for chained terms; nothing is the safe answer if it were.
+        Sparse::NoArea | Sparse::NeedsSweep => None,
+    }
 }

@@ -2,7 +2,7 @@
 //! ones, the sum of sets against the sweep, and chained outputs never needing the sweep.
 
 use super::Implied;
-use super::centroid::sparse_centroid;
+use super::centroid::{Sparse, sparse_centroid};
 use super::moments::{Frame, Moments, Polyline};
 use super::sweep::sweep_centroid;
 use crate::mf::Mf;
@@ -106,18 +106,18 @@ fn sparse_path_matches_sweep() {
             ($imp:expr, $agg:expr) => {{
                 let sweep = sweep_centroid(&var, &frame, &sets, k, &$imp, &$agg);
                 match sparse_centroid(&var, &frame, sets.iter().take(k).copied(), &$imp, &$agg) {
-                    Some(sparse) => {
+                    Sparse::Centroid(a) => {
                         sparse_used += 1;
-                        match (sparse, sweep) {
-                            (Some(a), Some(b)) => {
-                                assert!((a - b).abs() < 1e-9, "case {case}: {a} vs {b}")
-                            }
-                            (a, b) => {
-                                assert!(a.is_none() == b.is_none(), "case {case}: {a:?} vs {b:?}")
-                            }
+                        match sweep {
+                            Some(b) => assert!((a - b).abs() < 1e-9, "case {case}: {a} vs {b}"),
+                            None => panic!("case {case}: {a} vs no area"),
                         }
                     }
-                    None => fallback += 1,
+                    Sparse::NoArea => {
+                        sparse_used += 1;
+                        assert!(sweep.is_none(), "case {case}: no area vs {sweep:?}");
+                    }
+                    Sparse::NeedsSweep => fallback += 1,
                 }
             }};
         }
@@ -196,7 +196,10 @@ fn chained_outputs_never_need_the_sweep() {
                 sparse_centroid(&var, &frame, sets.iter().take(k).copied(), &Product, &Max),
             ),
         ] {
-            assert!(sparse.is_some(), "case {case} ({imp}): {mfs:?} {sets:?}");
+            assert!(
+                !matches!(sparse, Sparse::NeedsSweep),
+                "case {case} ({imp}): {mfs:?} {sets:?}"
+            );
         }
     }
     assert!(
