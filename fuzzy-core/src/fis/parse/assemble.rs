@@ -1,0 +1,318 @@
+//! From the parsed sections to the engine: every required key and section present, counts
+//! as declared, rule indices within the term counts, unused term slots filled as the Rust
+//! constructors fill them, and the engine's own checks, each error located on its line.
+
+use super::{DefuzzName, FisType, Parser, Res, VarLines, fail};
+use crate::defuzz::Defuzz;
+use crate::error::{ConfigError, ErrorKind, Place};
+use crate::fis::{Fis, FisEngine, FisError, FisErrorKind, FisReal};
+use crate::mamdani::{Mamdani, Options};
+use crate::mf::Mf;
+use crate::name::Name;
+use crate::num::Math;
+use crate::ops::{AndOr, Ops};
+use crate::rule::Literal;
+use crate::sugeno::{Crisp, Sugeno, SugenoMethod, SugenoOptions, SugenoTerm};
+use crate::variable::Term;
+
+impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
+    Parser<T, NI, NO, NT, NR>
+{
+    pub(super) fn finish<M: Math<T>>(mut self) -> Res<Fis<T, NI, NO, NT, NR, M>> {
+        let s = self.sys;
+        if s.header == 0 {
+            return fail(1, FisErrorKind::NoSystem);
+        }
+        let h = s.header;
+        let need = |present: bool, key: &'static str| -> Res<()> {
+            if present {
+                Ok(())
+            } else {
+                fail(h, FisErrorKind::MissingKey(key))
+            }
+        };
+        need(s.name.is_some(), "Name")?;
+        need(s.ty.is_some(), "Type")?;
+        need(s.n_in.is_some(), "NumInputs")?;
+        need(s.n_out.is_some(), "NumOutputs")?;
+        need(s.n_rules.is_some(), "NumRules")?;
+        need(s.and.is_some(), "AndMethod")?;
+        need(s.or.is_some(), "OrMethod")?;
+        need(s.imp.is_some(), "ImpMethod")?;
+        need(s.agg.is_some(), "AggMethod")?;
+        need(s.defuzz.is_some(), "DefuzzMethod")?;
+        let (Some((name, _)), Some((ty, _)), Some((n_in, in_line)), Some((n_out, out_line))) =
+            (s.name, s.ty, s.n_in, s.n_out)
+        else {
+            return fail(h, FisErrorKind::NoSystem);
+        };
+        let (
+            Some((n_rules, rules_line)),
+            Some((and, _)),
+            Some((or, _)),
+            Some((imp, _)),
+            Some((agg, _)),
+        ) = (s.n_rules, s.and, s.or, s.imp, s.agg)
+        else {
+            return fail(h, FisErrorKind::NoSystem);
+        };
+        let Some((defuzz, defuzz_line)) = s.defuzz else {
+            return fail(h, FisErrorKind::NoSystem);
+        };
+
+        // Sections and their keys.
+        let check_var =
+            |lines: &VarLines<NT>, what: &'static str, index: usize, at: usize| -> Res<()> {
+                if lines.header == 0 {
+                    return fail(
+                        at,
+                        FisErrorKind::MissingSection {
+                            what,
+                            index: index + 1,
+                        },
+                    );
+                }
+                let h = lines.header;
+                if lines.name == 0 {
+                    return fail(h, FisErrorKind::MissingKey("Name"));
+                }
+                if lines.range == 0 {
+                    return fail(h, FisErrorKind::MissingKey("Range"));
+                }
+                if lines.num_mfs_line == 0 {
+                    return fail(h, FisErrorKind::MissingKey("NumMFs"));
+                }
+                for (k, &l) in lines.mf.iter().enumerate() {
+                    if k < lines.num_mfs && l == 0 {
+                        return fail(h, FisErrorKind::MissingMf(k + 1));
+                    }
+                    if k >= lines.num_mfs && l != 0 {
+                        return fail(
+                            l,
+                            FisErrorKind::MfIndex {
+                                index: k + 1,
+                                count: lines.num_mfs,
+                            },
+                        );
+                    }
+                }
+                Ok(())
+            };
+        for (i, lines) in self.in_lines.iter().enumerate().take(n_in) {
+            check_var(lines, "Input", i, in_line)?;
+        }
+        for (o, lines) in self.out_lines.iter().enumerate().take(n_out) {
+            check_var(lines, "Output", o, out_line)?;
+        }
+        if self.rules_header == 0 {
+            return fail(
+                rules_line,
+                FisErrorKind::MissingSection {
+                    what: "Rules",
+                    index: 0,
+                },
+            );
+        }
+        if self.n_rules != n_rules {
+            return fail(
+                rules_line,
+                FisErrorKind::CountMismatch {
+                    what: "NumRules",
+                    declared: n_rules,
+                    found: self.n_rules,
+                },
+            );
+        }
+
+        // Rule indices against the declared term counts.
+        for (r, (rule, &line)) in self
+            .rules
+            .iter()
+            .zip(&self.rule_lines)
+            .enumerate()
+            .take(self.n_rules)
+        {
+            let over = |input: bool, variable: usize, terms: usize| -> Res<()> {
+                match self.over_capacity {
+                    Some(o) if o.rule == r && o.input == input && o.variable == variable => fail(
+                        line,
+                        FisErrorKind::NoSuchTerm {
+                            input,
+                            variable: variable + 1,
+                            term: o.term,
+                            terms,
+                        },
+                    ),
+                    _ => Ok(()),
+                }
+            };
+            let bad = |input: bool, variable: usize, lit: Literal, terms: usize| -> Res<()> {
+                match lit {
+                    Literal::Is(t) | Literal::Not(t) if usize::from(t) >= terms => fail(
+                        line,
+                        FisErrorKind::NoSuchTerm {
+                            input,
+                            variable: variable + 1,
+                            term: usize::from(t) + 1,
+                            terms,
+                        },
+                    ),
+                    _ => Ok(()),
+                }
+            };
+            for (i, (&lit, lines)) in rule
+                .antecedent
+                .iter()
+                .zip(&self.in_lines)
+                .enumerate()
+                .take(n_in)
+            {
+                over(true, i, lines.num_mfs)?;
+                bad(true, i, lit, lines.num_mfs)?;
+            }
+            for (o, (&lit, lines)) in rule
+                .consequent
+                .iter()
+                .zip(&self.out_lines)
+                .enumerate()
+                .take(n_out)
+            {
+                over(false, o, lines.num_mfs)?;
+                bad(false, o, lit, lines.num_mfs)?;
+            }
+        }
+
+        let locate = |e: &ConfigError| -> usize {
+            let var_line = |lines: Option<&VarLines<NT>>, term: Option<usize>| {
+                let Some(l) = lines else { return h };
+                let line = match term {
+                    Some(t) => l.mf.get(t).copied().unwrap_or(0),
+                    None if matches!(e.kind, ErrorKind::NoTerms | ErrorKind::TooManyTerms) => {
+                        l.num_mfs_line
+                    }
+                    None => l.range,
+                };
+                if line == 0 { l.header } else { line }
+            };
+            match e.place {
+                Place::Engine if e.kind == ErrorKind::TooFewPoints => defuzz_line,
+                Place::Engine => h,
+                Place::Input { index, term } => var_line(self.in_lines.get(index), term),
+                Place::Output { index, term } => var_line(self.out_lines.get(index), term),
+                Place::Rule { index } => self.rule_lines.get(index).copied().unwrap_or(h),
+            }
+        };
+        let config = |e: ConfigError| FisError {
+            line: locate(&e),
+            kind: FisErrorKind::Config(e),
+        };
+
+        // Unused term slots as `Variable::with_terms` and `SugenoOutput::with_terms` fill
+        // them, so that a parsed engine equals (`==`) the same engine built in Rust.
+        for v in self.inputs.iter_mut().chain(self.m_outs.iter_mut()) {
+            let filler = Term {
+                name: Name::EMPTY,
+                mf: Mf::Singleton { c: v.lo },
+            };
+            v.terms.iter_mut().skip(v.n_terms).for_each(|t| *t = filler);
+        }
+        for v in &mut self.s_outs {
+            let filler = SugenoTerm {
+                name: Name::EMPTY,
+                f: Crisp::Constant(v.lo),
+            };
+            v.terms.iter_mut().skip(v.n_terms).for_each(|t| *t = filler);
+        }
+
+        let engine = match ty {
+            FisType::Mamdani => {
+                let d = match defuzz {
+                    DefuzzName::Centroid => Defuzz::MATLAB,
+                    DefuzzName::Bisector => Defuzz::Bisector { points: 101 },
+                    DefuzzName::Mom => Defuzz::MeanOfMaximum { points: 101 },
+                    DefuzzName::Som => Defuzz::SmallestOfMaximum { points: 101 },
+                    DefuzzName::Lom => Defuzz::LargestOfMaximum { points: 101 },
+                    DefuzzName::WtAver | DefuzzName::WtSum => {
+                        return fail(
+                            defuzz_line,
+                            FisErrorKind::MethodForOtherType("DefuzzMethod"),
+                        );
+                    }
+                };
+                let e = Mamdani::assemble(
+                    self.inputs,
+                    n_in,
+                    self.m_outs,
+                    n_out,
+                    self.rules,
+                    n_rules,
+                    Ops { and, or, imp, agg },
+                    Options::new(d),
+                );
+                FisEngine::Mamdani(T::check_mamdani(e).map_err(config)?)
+            }
+            FisType::Sugeno => {
+                let method = match defuzz {
+                    DefuzzName::WtAver => SugenoMethod::WeightedAverage,
+                    DefuzzName::WtSum => SugenoMethod::WeightedSum,
+                    _ => {
+                        return fail(
+                            defuzz_line,
+                            FisErrorKind::MethodForOtherType("DefuzzMethod"),
+                        );
+                    }
+                };
+                let e = Sugeno::assemble(
+                    self.inputs,
+                    n_in,
+                    self.s_outs,
+                    n_out,
+                    self.rules,
+                    n_rules,
+                    AndOr { and, or },
+                    SugenoOptions::matlab().with_method(method),
+                );
+                T::check_sugeno(&e).map_err(config)?;
+                FisEngine::Sugeno(e)
+            }
+        };
+        Ok(Fis { name, engine })
+    }
+}
+
+/// Without a math backend the smooth shapes are refused; everything else is the same.
+#[cfg(all(test, not(any(feature = "libm", feature = "micromath"))))]
+mod no_math_tests {
+    use crate::error::{ErrorKind, Place};
+    use crate::fis::{Fis, FisErrorKind};
+
+    #[test]
+    fn smooth_shapes_need_a_math_backend_on_their_line() {
+        let text = "[System]\nName='t'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\nNumRules=1\n\
+                    AndMethod='min'\nOrMethod='max'\nImpMethod='min'\nAggMethod='max'\n\
+                    DefuzzMethod='centroid'\n[Input1]\nName='x'\nRange=[0 1]\nNumMFs=1\n\
+                    MF1='a':'trimf',[0 0.5 1]\n[Output1]\nName='y'\nRange=[0 1]\nNumMFs=1\n\
+                    MF1='b':'trimf',[0 0.5 1]\n[Rules]\n1, 1 (1) : 1\n";
+        Fis::<f64, 1, 1, 1, 1>::parse(text).unwrap();
+        let smooth = text.replacen(
+            "MF1='a':'trimf',[0 0.5 1]",
+            "MF1='a':'gaussmf',[0.2 0.5]",
+            1,
+        );
+        let e = Fis::<f64, 1, 1, 1, 1>::parse(&smooth).unwrap_err();
+        assert_eq!(e.line, 16, "{e}");
+        match e.kind {
+            FisErrorKind::Config(c) => assert_eq!(
+                (c.kind, c.place),
+                (
+                    ErrorKind::NeedsMathBackend,
+                    Place::Input {
+                        index: 0,
+                        term: Some(0)
+                    }
+                )
+            ),
+            other => panic!("{other:?}"),
+        }
+    }
+}

@@ -1,0 +1,1116 @@
+//! Each kind of malformed file gives the right error kind on the right 1-based line.
+//! (The files use smooth shapes, so these tests need a math backend.)
+
+extern crate std;
+
+use std::string::{String, ToString};
+use std::vec::Vec;
+
+use super::super::{Fis, FisError, FisErrorKind};
+use crate::error::{ErrorKind, Place};
+
+/// 2 inputs, 1 output, 3 terms, 4 rules: the base file fills every capacity but the
+/// rules, so each "too many" is one step away.
+type F = Fis<f64, 2, 1, 3, 4>;
+
+const BASE: &str = "\
+% A tipper in the layout of MATLAB's writefis.
+[System]
+Name='tipper'
+Type='mamdani'
+Version=2.0
+NumInputs=2
+NumOutputs=1
+NumRules=3
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+
+[Input1]
+Name='service'
+Range=[0 10]
+NumMFs=3
+MF1='poor':'gaussmf',[1.5 0]
+MF2='good':'gaussmf',[1.5 5]
+MF3='excellent':'gaussmf',[1.5 10]
+
+[Input2]
+Name='food'
+Range=[0 10]
+NumMFs=2
+MF1='rancid':'trapmf',[0 0 1 3]
+MF2='delicious':'trapmf',[7 9 10 10]
+
+[Output1]
+Name='tip'
+Range=[0 30]
+NumMFs=3
+MF1='cheap':'trimf',[0 5 10]
+MF2='average':'trimf',[10 15 20]
+MF3='generous':'trimf',[20 25 30]
+
+[Rules]
+1 1, 1 (1) : 2
+2 0, 2 (1) : 1
+3 2, 3 (1) : 2
+";
+
+const SUGENO: &str = "\
+[System]
+Name='s'
+Type='sugeno'
+NumInputs=2
+NumOutputs=1
+NumRules=2
+AndMethod='prod'
+OrMethod='probor'
+ImpMethod='prod'
+AggMethod='sum'
+DefuzzMethod='wtaver'
+
+[Input1]
+Name='x'
+Range=[0 1]
+NumMFs=2
+MF1='lo':'trimf',[0 0 1]
+MF2='hi':'trimf',[0 1 1]
+
+[Input2]
+Name='bias'
+Range=[0 1]
+NumMFs=0
+
+[Output1]
+Name='y'
+Range=[0 1]
+NumMFs=2
+MF1='k':'constant',[0.5]
+MF2='l':'linear',[1 2 0.25]
+
+[Rules]
+1 0, 1 (1) : 1
+2 0, 2 (0.5) : 1
+";
+
+/// The 1-based number of the only line of `text` equal to `line` (after trimming).
+fn line_of(text: &str, line: &str) -> usize {
+    let hits: Vec<usize> = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| l.trim() == line)
+        .map(|(i, _)| i + 1)
+        .collect();
+    assert_eq!(hits.len(), 1, "{line:?} is not exactly once in the text");
+    hits[0]
+}
+
+/// `text` with the only line equal to `old` replaced by `new` (several lines allowed).
+fn replace(text: &str, old: &str, new: &str) -> String {
+    line_of(text, old);
+    let mut out = String::new();
+    for l in text.lines() {
+        out.push_str(if l.trim() == old { new } else { l });
+        out.push('\n');
+    }
+    out
+}
+
+/// `text` without the only line equal to `old`.
+fn delete(text: &str, old: &str) -> String {
+    line_of(text, old);
+    let mut out = String::new();
+    for l in text.lines().filter(|l| l.trim() != old) {
+        out.push_str(l);
+        out.push('\n');
+    }
+    out
+}
+
+/// `text` with `new` inserted after the only line equal to `anchor`.
+fn insert_after(text: &str, anchor: &str, new: &str) -> String {
+    replace(text, anchor, &[anchor, "\n", new].concat())
+}
+
+#[track_caller]
+fn fails(text: &str) -> FisError {
+    match F::parse(text) {
+        Ok(_) => panic!("parsed, but should not:\n{text}"),
+        Err(e) => e,
+    }
+}
+
+/// Parsing `text` fails with `kind` on the line of `text` equal to `at`.
+#[track_caller]
+fn fails_at(text: &str, kind: FisErrorKind, at: &str) {
+    let e = fails(text);
+    assert_eq!(
+        e,
+        FisError {
+            line: line_of(text, at),
+            kind
+        },
+        "{e}\n{text}"
+    );
+}
+
+/// As [`fails_at`] for a Sugeno file.
+#[track_caller]
+fn sugeno_fails_at(text: &str, kind: FisErrorKind, at: &str) {
+    match F::parse(text) {
+        Ok(_) => panic!("parsed, but should not:\n{text}"),
+        Err(e) => assert_eq!(
+            e,
+            FisError {
+                line: line_of(text, at),
+                kind
+            },
+            "{e}\n{text}"
+        ),
+    }
+}
+
+#[test]
+fn base_files_parse() {
+    let f = F::parse(BASE).unwrap();
+    assert_eq!(f.name.as_str(), "tipper");
+    assert_eq!((f.inputs().len(), f.n_outputs(), f.n_rules()), (2, 1, 3));
+    let s = F::parse(SUGENO).unwrap();
+    assert!(!s.is_mamdani());
+    assert_eq!(s.inputs()[1].terms().len(), 0);
+}
+
+#[test]
+fn missing_or_misplaced_system() {
+    assert_eq!(
+        fails(""),
+        FisError {
+            line: 1,
+            kind: FisErrorKind::NoSystem
+        }
+    );
+    assert_eq!(
+        fails("% only a comment\n\n# and another\n"),
+        FisError {
+            line: 1,
+            kind: FisErrorKind::NoSystem
+        }
+    );
+    // Without its header the keys of [System] come before any section.
+    let t = delete(BASE, "[System]");
+    fails_at(&t, FisErrorKind::BeforeSystem, "Name='tipper'");
+    let t = insert_after(
+        BASE,
+        "% A tipper in the layout of MATLAB's writefis.",
+        "stray text",
+    );
+    fails_at(&t, FisErrorKind::BeforeSystem, "stray text");
+    let t = ["[Input1]\n", BASE].concat();
+    assert_eq!(
+        fails(&t),
+        FisError {
+            line: 1,
+            kind: FisErrorKind::BeforeSystem
+        }
+    );
+    // [System] without NumInputs before the first other section.
+    let t = delete(BASE, "NumInputs=2");
+    fails_at(&t, FisErrorKind::SystemIncomplete, "[Input1]");
+    let t = delete(BASE, "Type='mamdani'");
+    fails_at(&t, FisErrorKind::SystemIncomplete, "[Input1]");
+}
+
+#[test]
+fn sections() {
+    let t = replace(BASE, "[Input2]", "[Inputs2]");
+    fails_at(&t, FisErrorKind::UnknownSection, "[Inputs2]");
+    let t = replace(BASE, "[Input2]", "[Input]");
+    fails_at(&t, FisErrorKind::UnknownSection, "[Input]");
+    let t = replace(BASE, "[Rules]", "[Rule]");
+    fails_at(&t, FisErrorKind::UnknownSection, "[Rule]");
+    let t = replace(BASE, "[Input2]", "[Input2");
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("a section header such as [Input1]"),
+        "[Input2",
+    );
+    let t = replace(BASE, "[Input2]", "[Input3]");
+    fails_at(
+        &t,
+        FisErrorKind::SectionIndex { index: 3, count: 2 },
+        "[Input3]",
+    );
+    let t = replace(BASE, "[Input2]", "[Input0]");
+    fails_at(
+        &t,
+        FisErrorKind::SectionIndex { index: 0, count: 2 },
+        "[Input0]",
+    );
+    let t = replace(BASE, "[Output1]", "[Output2]");
+    fails_at(
+        &t,
+        FisErrorKind::SectionIndex { index: 2, count: 1 },
+        "[Output2]",
+    );
+    // Section names are case-insensitive; a repeated one is an error on its second header.
+    let t = replace(BASE, "[Input2]", "[input1]");
+    fails_at(&t, FisErrorKind::DuplicateSection, "[input1]");
+    let t = replace(BASE, "[Rules]", "[System]");
+    let e = fails(&t);
+    assert_eq!(
+        e,
+        FisError {
+            line: 38,
+            kind: FisErrorKind::DuplicateSection
+        }
+    );
+    let t = [BASE, "[Rules]\n"].concat();
+    assert_eq!(
+        fails(&t),
+        FisError {
+            line: 42,
+            kind: FisErrorKind::DuplicateSection
+        }
+    );
+    // A missing section is reported on the line of the count that asks for it.
+    // Without its header, the keys of [Input2] belong to [Input1]: a duplicate key.
+    let t = replace(BASE, "[Input2]", "% no second input");
+    fails_at(&t, FisErrorKind::DuplicateKey, "Name='food'");
+    let mut t = String::new();
+    for (i, l) in BASE.lines().enumerate() {
+        if !(23..=29).contains(&(i + 1)) {
+            t.push_str(l);
+            t.push('\n');
+        }
+    }
+    fails_at(
+        &t,
+        FisErrorKind::MissingSection {
+            what: "Input",
+            index: 2,
+        },
+        "NumInputs=2",
+    );
+    let t: String = BASE.lines().take(37).flat_map(|l| [l, "\n"]).collect();
+    fails_at(
+        &t,
+        FisErrorKind::MissingSection {
+            what: "Rules",
+            index: 0,
+        },
+        "NumRules=3",
+    );
+}
+
+#[test]
+fn keys() {
+    let t = insert_after(BASE, "Version=2.0", "Colour='red'");
+    fails_at(&t, FisErrorKind::UnknownKey, "Colour='red'");
+    let t = insert_after(BASE, "Name='food'", "Units='g'");
+    fails_at(&t, FisErrorKind::UnknownKey, "Units='g'");
+    let t = insert_after(BASE, "Name='tip'", "MF='x':'trimf',[0 1 2]");
+    fails_at(&t, FisErrorKind::UnknownKey, "MF='x':'trimf',[0 1 2]");
+    let t = insert_after(BASE, "Version=2.0", "Version=3.0");
+    fails_at(&t, FisErrorKind::DuplicateKey, "Version=3.0");
+    let t = insert_after(BASE, "AndMethod='min'", "AndMethod='prod'");
+    fails_at(&t, FisErrorKind::DuplicateKey, "AndMethod='prod'");
+    let t = insert_after(BASE, "Name='food'", "Name='drink'");
+    fails_at(&t, FisErrorKind::DuplicateKey, "Name='drink'");
+    let t = insert_after(BASE, "Range=[0 30]", "Range=[0 40]");
+    fails_at(&t, FisErrorKind::DuplicateKey, "Range=[0 40]");
+    let t = insert_after(BASE, "NumMFs=2", "NumMFs=2 % again");
+    fails_at(&t, FisErrorKind::DuplicateKey, "NumMFs=2 % again");
+    let t = insert_after(
+        BASE,
+        "MF2='delicious':'trapmf',[7 9 10 10]",
+        "MF1='also':'trapmf',[0 0 1 3]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::DuplicateKey,
+        "MF1='also':'trapmf',[0 0 1 3]",
+    );
+    // Required keys: reported on the header of the section that lacks them.
+    for key in [
+        "Name='tipper'",
+        "NumRules=3",
+        "AndMethod='min'",
+        "OrMethod='max'",
+        "ImpMethod='min'",
+        "AggMethod='max'",
+        "DefuzzMethod='centroid'",
+    ] {
+        let t = delete(BASE, key);
+        let name = key.split('=').next().unwrap();
+        let e = fails(&t);
+        assert_eq!(e.line, line_of(&t, "[System]"), "{key}: {e}");
+        assert!(
+            matches!(e.kind, FisErrorKind::MissingKey(k) if k == name),
+            "{key}: {e}"
+        );
+    }
+    // Version is optional.
+    F::parse(&delete(BASE, "Version=2.0")).unwrap();
+    for (key, what) in [("Name='food'", "Name"), ("NumMFs=2", "NumMFs")] {
+        let t = delete(BASE, key);
+        fails_at(&t, FisErrorKind::MissingKey(what), "[Input2]");
+    }
+    let t = delete(BASE, "Range=[0 30]");
+    fails_at(&t, FisErrorKind::MissingKey("Range"), "[Output1]");
+    let t = replace(BASE, "NumMFs=2", "NumMFs 2");
+    fails_at(&t, FisErrorKind::Syntax("key=value"), "NumMFs 2");
+}
+
+#[test]
+fn names() {
+    let t = replace(BASE, "Name='tipper'", "Name=tipper");
+    fails_at(&t, FisErrorKind::Syntax("a quoted name"), "Name=tipper");
+    let t = replace(BASE, "Name='tipper'", "Name='tipper");
+    fails_at(&t, FisErrorKind::Syntax("a closing quote"), "Name='tipper");
+    let t = replace(BASE, "Name='tipper'", "Name='tip'per'");
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("the end of the line after the value"),
+        "Name='tip'per'",
+    );
+    let long = "Name='abcdefghijklmnopqrstuvwxyz0123456'"; // 33 bytes
+    let t = replace(BASE, "Name='food'", long);
+    fails_at(&t, FisErrorKind::NameTooLong, long);
+    let t = replace(
+        BASE,
+        "Name='food'",
+        "Name='abcdefghijklmnopqrstuvwxyz012345'",
+    );
+    assert_eq!(F::parse(&t).unwrap().inputs()[1].name().as_str().len(), 32);
+    let t = replace(BASE, "Name='food'", "Name='fo\u{1}od'");
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("a name without control characters"),
+        "Name='fo\u{1}od'",
+    );
+    // Quotes, comment characters and '=' inside names are part of the name.
+    let t = replace(BASE, "Name='food'", "Name='it''s % #=[]:' % a comment");
+    assert_eq!(
+        F::parse(&t).unwrap().inputs()[1].name().as_str(),
+        "it's % #=[]:"
+    );
+    let t = replace(BASE, "Name='food'", "Name=\"it's\"");
+    assert_eq!(F::parse(&t).unwrap().inputs()[1].name().as_str(), "it's");
+    let t = replace(BASE, "Name='tipper'", "Name='tipper' 'again'");
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("the end of the line after the value"),
+        "Name='tipper' 'again'",
+    );
+}
+
+#[test]
+fn numbers_and_integers() {
+    let t = replace(
+        BASE,
+        "MF2='good':'gaussmf',[1.5 5]",
+        "MF2='good':'gaussmf',[1.5 five]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::BadNumber,
+        "MF2='good':'gaussmf',[1.5 five]",
+    );
+    let t = replace(
+        BASE,
+        "MF2='good':'gaussmf',[1.5 5]",
+        "MF2='good':'gaussmf',[1.5 5 x]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::BadNumber,
+        "MF2='good':'gaussmf',[1.5 5 x]",
+    );
+    let t = replace(BASE, "Range=[0 30]", "Range=[0 3O]");
+    fails_at(&t, FisErrorKind::BadNumber, "Range=[0 3O]");
+    let t = replace(BASE, "Range=[0 30]", "Range=[0 1e]");
+    fails_at(&t, FisErrorKind::BadNumber, "Range=[0 1e]");
+    let t = replace(BASE, "NumInputs=2", "NumInputs=two");
+    fails_at(&t, FisErrorKind::BadInteger, "NumInputs=two");
+    let t = replace(BASE, "NumMFs=2", "NumMFs=2.0");
+    fails_at(&t, FisErrorKind::BadInteger, "NumMFs=2.0");
+    let t = replace(BASE, "NumRules=3", "NumRules=-3");
+    fails_at(&t, FisErrorKind::BadInteger, "NumRules=-3");
+    let t = replace(BASE, "NumRules=3", "NumRules=99999999999999999999999");
+    fails_at(
+        &t,
+        FisErrorKind::BadInteger,
+        "NumRules=99999999999999999999999",
+    );
+    let t = replace(BASE, "1 1, 1 (1) : 2", "1 x, 1 (1) : 2");
+    fails_at(&t, FisErrorKind::BadInteger, "1 x, 1 (1) : 2");
+    let t = replace(BASE, "1 1, 1 (1) : 2", "1 1.5, 1 (1) : 2");
+    fails_at(&t, FisErrorKind::BadInteger, "1 1.5, 1 (1) : 2");
+    // Commas, extra blanks and exponents are fine.
+    let t = replace(BASE, "Range=[0 30]", "Range=[ 0.0e0 , 3e1 ]");
+    assert_eq!(F::parse(&t).unwrap().output(0).unwrap().1, (0.0, 30.0));
+}
+
+#[test]
+fn brackets() {
+    let t = replace(BASE, "Range=[0 30]", "Range=0 30");
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("'[' before the parameters"),
+        "Range=0 30",
+    );
+    let t = replace(BASE, "Range=[0 30]", "Range=[0 30");
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("']' after the parameters"),
+        "Range=[0 30",
+    );
+    let t = replace(BASE, "Range=[0 30]", "Range=[0 30]]");
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("the end of the line after the value"),
+        "Range=[0 30]]",
+    );
+    let t = replace(
+        BASE,
+        "MF1='cheap':'trimf',[0 5 10]",
+        "MF1='cheap' 'trimf',[0 5 10]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("':' after the membership function's name"),
+        "MF1='cheap' 'trimf',[0 5 10]",
+    );
+    let t = replace(
+        BASE,
+        "MF1='cheap':'trimf',[0 5 10]",
+        "MF1='cheap':trimf,[0 5 10]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("a quoted name"),
+        "MF1='cheap':trimf,[0 5 10]",
+    );
+}
+
+#[test]
+fn methods_and_type() {
+    let t = replace(BASE, "Type='mamdani'", "Type='tsk'");
+    fails_at(&t, FisErrorKind::UnknownType, "Type='tsk'");
+    for (line, key) in [
+        ("AndMethod='minimum'", "AndMethod"),
+        ("OrMethod='min'", "OrMethod"),
+        ("ImpMethod='max'", "ImpMethod"),
+        ("AggMethod='prod'", "AggMethod"),
+        ("DefuzzMethod='centre'", "DefuzzMethod"),
+    ] {
+        let old = [
+            key,
+            "='",
+            if key == "DefuzzMethod" {
+                "centroid"
+            } else if key == "OrMethod" || key == "AggMethod" {
+                "max"
+            } else {
+                "min"
+            },
+            "'",
+        ]
+        .concat();
+        let t = replace(BASE, &old, line);
+        fails_at(&t, FisErrorKind::UnknownMethod(key), line);
+    }
+    // Names are case-insensitive (MATLAB's strcmpi is not used, but Octave's files differ).
+    F::parse(&replace(BASE, "AndMethod='min'", "AndMethod='PROD'")).unwrap();
+    let t = replace(BASE, "DefuzzMethod='centroid'", "DefuzzMethod='wtaver'");
+    fails_at(
+        &t,
+        FisErrorKind::MethodForOtherType("DefuzzMethod"),
+        "DefuzzMethod='wtaver'",
+    );
+    let t = replace(SUGENO, "DefuzzMethod='wtaver'", "DefuzzMethod='centroid'");
+    sugeno_fails_at(
+        &t,
+        FisErrorKind::MethodForOtherType("DefuzzMethod"),
+        "DefuzzMethod='centroid'",
+    );
+    // Sugeno systems ignore ImpMethod and AggMethod, but the names are still checked.
+    let t = replace(SUGENO, "AggMethod='sum'", "AggMethod='average'");
+    sugeno_fails_at(
+        &t,
+        FisErrorKind::UnknownMethod("AggMethod"),
+        "AggMethod='average'",
+    );
+}
+
+#[test]
+fn capacities_and_counts() {
+    let t = replace(BASE, "NumInputs=2", "NumInputs=3");
+    fails_at(
+        &t,
+        FisErrorKind::TooMany {
+            what: "inputs",
+            found: 3,
+            capacity: 2,
+        },
+        "NumInputs=3",
+    );
+    let t = replace(BASE, "NumOutputs=1", "NumOutputs=2");
+    fails_at(
+        &t,
+        FisErrorKind::TooMany {
+            what: "outputs",
+            found: 2,
+            capacity: 1,
+        },
+        "NumOutputs=2",
+    );
+    let t = replace(BASE, "NumRules=3", "NumRules=5");
+    fails_at(
+        &t,
+        FisErrorKind::TooMany {
+            what: "rules",
+            found: 5,
+            capacity: 4,
+        },
+        "NumRules=5",
+    );
+    let t = replace(BASE, "NumMFs=2", "NumMFs=4");
+    fails_at(
+        &t,
+        FisErrorKind::TooMany {
+            what: "membership functions",
+            found: 4,
+            capacity: 3,
+        },
+        "NumMFs=4",
+    );
+    let t = insert_after(
+        BASE,
+        "MF3='generous':'trimf',[20 25 30]",
+        "MF4='lavish':'trimf',[25 30 30]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::TooMany {
+            what: "membership functions",
+            found: 4,
+            capacity: 3,
+        },
+        "MF4='lavish':'trimf',[25 30 30]",
+    );
+    for (line, what) in [
+        ("NumInputs=0", "inputs"),
+        ("NumOutputs=0", "outputs"),
+        ("NumRules=0", "rules"),
+    ] {
+        let key = line.split('=').next().unwrap();
+        let old = BASE.lines().find(|l| l.starts_with(key)).unwrap();
+        let t = replace(BASE, old, line);
+        fails_at(&t, FisErrorKind::ZeroCount(what), line);
+    }
+    // Rules against NumRules: one too many is reported on the extra rule, too few on
+    // NumRules.
+    let t = insert_after(BASE, "3 2, 3 (1) : 2", "1 2, 1 (1) : 1");
+    fails_at(
+        &t,
+        FisErrorKind::CountMismatch {
+            what: "NumRules",
+            declared: 3,
+            found: 4,
+        },
+        "1 2, 1 (1) : 1",
+    );
+    let t = delete(BASE, "2 0, 2 (1) : 1");
+    fails_at(
+        &t,
+        FisErrorKind::CountMismatch {
+            what: "NumRules",
+            declared: 3,
+            found: 2,
+        },
+        "NumRules=3",
+    );
+    // MF lines against NumMFs.
+    let t = delete(BASE, "MF2='good':'gaussmf',[1.5 5]");
+    fails_at(&t, FisErrorKind::MissingMf(2), "[Input1]");
+    let t = replace(BASE, "NumMFs=2", "NumMFs=1");
+    fails_at(
+        &t,
+        FisErrorKind::MfIndex { index: 2, count: 1 },
+        "MF2='delicious':'trapmf',[7 9 10 10]",
+    );
+    let t = replace(
+        BASE,
+        "MF1='rancid':'trapmf',[0 0 1 3]",
+        "MF0='rancid':'trapmf',[0 0 1 3]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::MfIndex { index: 0, count: 2 },
+        "MF0='rancid':'trapmf',[0 0 1 3]",
+    );
+}
+
+#[test]
+fn membership_functions() {
+    let t = replace(
+        BASE,
+        "MF1='cheap':'trimf',[0 5 10]",
+        "MF1='cheap':'triangle',[0 5 10]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::UnknownMf,
+        "MF1='cheap':'triangle',[0 5 10]",
+    );
+    // Too few parameters for every MATLAB shape; extra parameters are accepted.
+    for (ty, needed) in [
+        ("trimf", 3),
+        ("gbellmf", 3),
+        ("gaussmf", 2),
+        ("sigmf", 2),
+        ("smf", 2),
+        ("zmf", 2),
+        ("trapmf", 4),
+        ("gauss2mf", 4),
+        ("dsigmf", 4),
+        ("psigmf", 4),
+        ("pimf", 4),
+    ] {
+        let params: Vec<&str> = ["1", "2", "3", "4"].into_iter().take(needed - 1).collect();
+        let line = ["MF1='cheap':'", ty, "',[", &params.join(" "), "]"].concat();
+        let t = replace(BASE, "MF1='cheap':'trimf',[0 5 10]", &line);
+        fails_at(
+            &t,
+            FisErrorKind::ParamCount {
+                expected: needed,
+                found: needed - 1,
+            },
+            &line,
+        );
+    }
+    let t = replace(
+        BASE,
+        "MF1='cheap':'trimf',[0 5 10]",
+        "MF1='cheap':'trimf',[0 5 10 99]",
+    );
+    F::parse(&t).unwrap();
+    // fuzzydrive's own shapes need exactly their parameters.
+    for (ty, needed, given) in [
+        ("fuzzydrive_leftshoulder", 2, "0 5 10"),
+        ("fuzzydrive_rightshoulder", 2, "0"),
+        ("fuzzydrive_rectangle", 2, "0 1 2"),
+        ("fuzzydrive_singleton", 1, "5 6"),
+    ] {
+        let line = ["MF1='cheap':'", ty, "',[", given, "]"].concat();
+        let t = replace(BASE, "MF1='cheap':'trimf',[0 5 10]", &line);
+        let found = given.split(' ').count();
+        fails_at(
+            &t,
+            FisErrorKind::ParamCount {
+                expected: needed,
+                found,
+            },
+            &line,
+        );
+    }
+    let t = replace(BASE, "Range=[0 30]", "Range=[0 30 60]");
+    fails_at(
+        &t,
+        FisErrorKind::ParamCount {
+            expected: 2,
+            found: 3,
+        },
+        "Range=[0 30 60]",
+    );
+    let t = replace(BASE, "Range=[0 30]", "Range=[]");
+    fails_at(
+        &t,
+        FisErrorKind::ParamCount {
+            expected: 2,
+            found: 0,
+        },
+        "Range=[]",
+    );
+    // Crisp functions belong to Sugeno outputs only, shapes not there.
+    let t = replace(
+        BASE,
+        "MF1='cheap':'trimf',[0 5 10]",
+        "MF1='cheap':'constant',[5]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::MfForOtherType,
+        "MF1='cheap':'constant',[5]",
+    );
+    let t = replace(
+        BASE,
+        "MF1='rancid':'trapmf',[0 0 1 3]",
+        "MF1='rancid':'linear',[1 2 3]",
+    );
+    fails_at(
+        &t,
+        FisErrorKind::MfForOtherType,
+        "MF1='rancid':'linear',[1 2 3]",
+    );
+    let t = replace(
+        SUGENO,
+        "MF1='k':'constant',[0.5]",
+        "MF1='k':'trimf',[0 0.5 1]",
+    );
+    sugeno_fails_at(
+        &t,
+        FisErrorKind::MfForOtherType,
+        "MF1='k':'trimf',[0 0.5 1]",
+    );
+    let t = replace(
+        SUGENO,
+        "MF2='l':'linear',[1 2 0.25]",
+        "MF2='l':'linear',[1 0.25]",
+    );
+    sugeno_fails_at(
+        &t,
+        FisErrorKind::ParamCount {
+            expected: 3,
+            found: 2,
+        },
+        "MF2='l':'linear',[1 0.25]",
+    );
+    let t = replace(
+        SUGENO,
+        "MF2='l':'linear',[1 2 0.25]",
+        "MF2='l':'linear',[1 2 3 0.25]",
+    );
+    sugeno_fails_at(
+        &t,
+        FisErrorKind::ParamCount {
+            expected: 3,
+            found: 4,
+        },
+        "MF2='l':'linear',[1 2 3 0.25]",
+    );
+    let t = replace(
+        SUGENO,
+        "MF2='l':'linear',[1 2 0.25]",
+        "MF2='l':'linear',[1 two 0.25]",
+    );
+    sugeno_fails_at(&t, FisErrorKind::BadNumber, "MF2='l':'linear',[1 two 0.25]");
+    let t = replace(SUGENO, "MF1='k':'constant',[0.5]", "MF1='k':'constant',[]");
+    sugeno_fails_at(
+        &t,
+        FisErrorKind::ParamCount {
+            expected: 1,
+            found: 0,
+        },
+        "MF1='k':'constant',[]",
+    );
+}
+
+#[test]
+fn rules() {
+    let rule = "1 1, 1 (1) : 2";
+    let bad = |new: &str, kind: FisErrorKind| fails_at(&replace(BASE, rule, new), kind, new);
+    bad("1 1, 1 (1) : 3", FisErrorKind::BadConnection);
+    bad("1 1, 1 (1) : 0", FisErrorKind::BadConnection);
+    bad("1 1, 1 (1) : and", FisErrorKind::BadInteger);
+    bad(
+        "1 1, 1 (1)",
+        FisErrorKind::Syntax("': connection' at the end of the rule"),
+    );
+    bad(
+        "1 1, 1 1 : 2",
+        FisErrorKind::Syntax("'(weight)' before the ':'"),
+    );
+    bad(
+        "1 1, 1 (1 : 2",
+        FisErrorKind::Syntax("')' after the weight"),
+    );
+    bad(
+        "1 1, 1 (1) 1 : 2",
+        FisErrorKind::Syntax("':' after '(weight)'"),
+    );
+    bad("1 1, 1 (heavy) : 2", FisErrorKind::BadNumber);
+    bad("1 1, 1 () : 2", FisErrorKind::BadNumber);
+    bad(
+        "1, 1 (1) : 2",
+        FisErrorKind::RuleLength {
+            part: "antecedent",
+            expected: 2,
+            found: 1,
+        },
+    );
+    bad(
+        "1 1 1, 1 (1) : 2",
+        FisErrorKind::RuleLength {
+            part: "antecedent",
+            expected: 2,
+            found: 3,
+        },
+    );
+    bad(
+        "1 1, (1) : 2",
+        FisErrorKind::RuleLength {
+            part: "consequent",
+            expected: 1,
+            found: 0,
+        },
+    );
+    bad(
+        "1 1, 1 1 (1) : 2",
+        FisErrorKind::RuleLength {
+            part: "consequent",
+            expected: 1,
+            found: 2,
+        },
+    );
+    bad(
+        "1 1 1 1 (1) : 2",
+        FisErrorKind::RuleLength {
+            part: "consequent",
+            expected: 1,
+            found: 2,
+        },
+    );
+    bad("1 1, 1, 1 (1) : 2", FisErrorKind::BadInteger);
+    // Indices beyond a variable's NumMFs, positive or negated, on either side.
+    let no_such = |input, variable, term, terms| FisErrorKind::NoSuchTerm {
+        input,
+        variable,
+        term,
+        terms,
+    };
+    bad("1 3, 1 (1) : 2", no_such(true, 2, 3, 2));
+    bad("1 -3, 1 (1) : 2", no_such(true, 2, 3, 2));
+    bad("1 1, 4 (1) : 2", no_such(false, 1, 4, 3));
+    bad("1 1, -4 (1) : 2", no_such(false, 1, 4, 3));
+    // Beyond the term capacity (3) too: still a wrong index, not a capacity problem.
+    bad("4 1, 1 (1) : 2", no_such(true, 1, 4, 3));
+    bad("1 1, 1000 (1) : 2", no_such(false, 1, 1000, 3));
+    bad(
+        "-99999999999 1, 1 (1) : 2",
+        no_such(true, 1, 99_999_999_999, 3),
+    );
+    bad(
+        "99999999999999999999 1, 1 (1) : 2",
+        FisErrorKind::BadInteger,
+    );
+    // The engine's checks, on the rule's line.
+    let rule_err = |kind: ErrorKind| move |k: FisErrorKind| matches!(k, FisErrorKind::Config(e) if e.kind == kind && e.place == Place::Rule { index: 0 });
+    for (new, kind) in [
+        ("1 1, 1 (1.5) : 2", ErrorKind::WeightOutOfRange),
+        ("1 1, 1 (-0.1) : 2", ErrorKind::WeightOutOfRange),
+        ("1 1, 1 (NaN) : 2", ErrorKind::WeightOutOfRange),
+        ("1 1, 1 (inf) : 2", ErrorKind::WeightOutOfRange),
+        ("1 1, 0 (1) : 2", ErrorKind::NoConsequent),
+    ] {
+        let t = replace(BASE, rule, new);
+        let e = fails(&t);
+        assert_eq!(e.line, line_of(&t, new), "{new}: {e}");
+        assert!(rule_err(kind)(e.kind), "{new}: {e}");
+    }
+    // Accepted forms: NOT, don't care, OR, weights, Octave's spacing, no comma, comments.
+    for ok in [
+        "-1 0, -1 (0.25) : 2",
+        "1 1,1(1):1",
+        "  1  1 ,  1  ( 1 )  :  1  ",
+        "1 1 1 (1) : 1",
+        "1 1, 1 (1) : 1 % c",
+        "1 1, 1 (0) : 1",
+    ] {
+        F::parse(&replace(BASE, rule, ok)).unwrap_or_else(|e| panic!("{ok}: {e}"));
+    }
+    // A Sugeno consequent cannot be negated.
+    let t = replace(SUGENO, "2 0, 2 (0.5) : 1", "2 0, -2 (0.5) : 1");
+    let e = F::parse(&t).unwrap_err();
+    assert_eq!(e.line, line_of(&t, "2 0, -2 (0.5) : 1"), "{e}");
+    assert!(
+        matches!(e.kind, FisErrorKind::Config(c) if c.kind == ErrorKind::NegatedSugenoConsequent),
+        "{e}"
+    );
+    // A Sugeno input without terms can only be "don't care".
+    let t = replace(SUGENO, "1 0, 1 (1) : 1", "1 1, 1 (1) : 1");
+    sugeno_fails_at(&t, no_such(true, 2, 1, 0), "1 1, 1 (1) : 1");
+}
+
+#[test]
+fn without_num_rules_too_many_rules_is_a_capacity_error() {
+    let mut t = delete(BASE, "NumRules=3");
+    for r in ["1 2, 1 (1) : 1", "2 2, 1 (1) : 1"] {
+        t.push_str(r);
+        t.push('\n');
+    }
+    // 5 rules, capacity 4: the 5th rule's line.
+    fails_at(
+        &t,
+        FisErrorKind::TooMany {
+            what: "rules",
+            found: 5,
+            capacity: 4,
+        },
+        "2 2, 1 (1) : 1",
+    );
+}
+
+#[test]
+fn engine_checks_on_the_line_at_fault() {
+    let config = |text: &str, at: &str, kind: ErrorKind, place: Place| {
+        let e = fails(text);
+        assert_eq!(e.line, line_of(text, at), "{e}");
+        match e.kind {
+            FisErrorKind::Config(c) => assert_eq!((c.kind, c.place), (kind, place), "{e}"),
+            other => panic!("expected a configuration error, got {other}"),
+        }
+    };
+    let t = replace(
+        BASE,
+        "MF2='average':'trimf',[10 15 20]",
+        "MF2='average':'trimf',[10 25 20]",
+    );
+    config(
+        &t,
+        "MF2='average':'trimf',[10 25 20]",
+        ErrorKind::Unordered,
+        Place::Output {
+            index: 0,
+            term: Some(1),
+        },
+    );
+    let t = replace(
+        BASE,
+        "MF1='rancid':'trapmf',[0 0 1 3]",
+        "MF1='rancid':'trapmf',[0 0 NaN 3]",
+    );
+    config(
+        &t,
+        "MF1='rancid':'trapmf',[0 0 NaN 3]",
+        ErrorKind::NonFinite,
+        Place::Input {
+            index: 1,
+            term: Some(0),
+        },
+    );
+    let t = replace(
+        BASE,
+        "MF2='good':'gaussmf',[1.5 5]",
+        "MF2='good':'gaussmf',[0 5]",
+    );
+    config(
+        &t,
+        "MF2='good':'gaussmf',[0 5]",
+        ErrorKind::ZeroWidth,
+        Place::Input {
+            index: 0,
+            term: Some(1),
+        },
+    );
+    let t = replace(
+        BASE,
+        "MF2='good':'gaussmf',[1.5 5]",
+        "MF2='good':'gaussmf',[1.5 1e999]",
+    );
+    config(
+        &t,
+        "MF2='good':'gaussmf',[1.5 1e999]",
+        ErrorKind::NonFinite,
+        Place::Input {
+            index: 0,
+            term: Some(1),
+        },
+    );
+    let t = replace(BASE, "Range=[0 30]", "Range=[30 0]");
+    config(
+        &t,
+        "Range=[30 0]",
+        ErrorKind::EmptyRange,
+        Place::Output {
+            index: 0,
+            term: None,
+        },
+    );
+    let t = replace(BASE, "Range=[0 30]", "Range=[0 inf]");
+    config(
+        &t,
+        "Range=[0 inf]",
+        ErrorKind::NonFinite,
+        Place::Output {
+            index: 0,
+            term: None,
+        },
+    );
+    // A Mamdani input without terms, on its NumMFs line (the rules do not use it).
+    let t = replace(BASE, "NumMFs=2", "NumMFs=0");
+    let t = delete(&t, "MF1='rancid':'trapmf',[0 0 1 3]");
+    let t = delete(&t, "MF2='delicious':'trapmf',[7 9 10 10]");
+    let t = replace(&t, "1 1, 1 (1) : 2", "1 0, 1 (1) : 2");
+    let t = replace(&t, "3 2, 3 (1) : 2", "3 0, 3 (1) : 2");
+    config(
+        &t,
+        "NumMFs=0",
+        ErrorKind::NoTerms,
+        Place::Input {
+            index: 1,
+            term: None,
+        },
+    );
+    // A singleton Mamdani output cannot have an exact centroid, but may be sampled.
+    let t = replace(
+        BASE,
+        "MF1='cheap':'trimf',[0 5 10]",
+        "MF1='cheap':'fuzzydrive_singleton',[5]",
+    );
+    let f = F::parse(&t).unwrap();
+    let e = f.with_defuzz(crate::Defuzz::ExactCentroid).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::ZeroArea);
+}
+
+#[test]
+fn layout_variants() {
+    // Sections in another order, CRLF line ends, indentation, comments everywhere, a BOM.
+    let mut t = String::from("\u{feff}");
+    let rules_at = BASE.find("[Rules]").unwrap();
+    let system_end = BASE.find("[Input1]").unwrap();
+    t.push_str(&BASE[..system_end]);
+    t.push_str(&BASE[rules_at..]);
+    t.push_str("% between\n");
+    t.push_str(&BASE[system_end..rules_at]);
+    let t = t
+        .replace('\n', "\r\n")
+        .replace("Name=", "  Name = ")
+        .replace("[Input1]", "[Input1] % the first");
+    let a = F::parse(BASE).unwrap();
+    let b = F::parse(&t).unwrap_or_else(|e| panic!("{e}\n{t}"));
+    assert_eq!(a, b);
+    // Line numbers count CRLF lines and blank lines.
+    let t = replace(BASE, "Range=[0 30]", "Range=[0 x]").replace('\n', "\r\n");
+    assert_eq!(fails(&t).line, 32);
+}
+
+#[test]
+fn error_text_names_the_line_and_the_problem() {
+    let t = replace(BASE, "AndMethod='min'", "AndMethod='minimum'");
+    assert_eq!(fails(&t).to_string(), "line 9: unknown AndMethod");
+    let t = replace(BASE, "1 1, 1 (1) : 2", "4 1, 1 (1) : 2");
+    assert_eq!(
+        fails(&t).to_string(),
+        "line 39: rule refers to MF 4 of input 1, which has 3"
+    );
+    let t = replace(
+        BASE,
+        "MF2='average':'trimf',[10 15 20]",
+        "MF2='average':'trimf',[10 25 20]",
+    );
+    let s = fails(&t).to_string();
+    assert!(
+        s.starts_with(
+            "line 35: output 1 'tip', term 2 'average': shape parameters are out of order"
+        ),
+        "{s}"
+    );
+    let t = replace(BASE, "NumInputs=2", "NumInputs=3");
+    assert_eq!(
+        fails(&t).to_string(),
+        "line 6: 3 inputs: more than this engine's capacity of 2"
+    );
+}
