@@ -1,0 +1,428 @@
+//! The saturating Q16.16 fixed-point number type [`Q16`] (feature `fixed`).
+//!
+//! The type, its conversions and operators are here; the multiply and divide kernels are in
+//! [`arith`], and the conversion of `f64` engines to `Q16` ones in [`quantize`].
+
+mod arith;
+mod quantize;
+
+use core::fmt;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+#[cfg(any(feature = "libm", feature = "micromath"))]
+use crate::num::Math;
+use crate::num::Real;
+
+/// A saturating Q16.16 fixed-point number for cores without an FPU (feature `fixed`).
+///
+/// The engine needs only `+ − × ÷` and comparisons ([`Real`]), so piecewise-linear shapes, every
+/// operator, the exact and sampled centroid and the Sugeno weighted average run in `Q16`
+/// unchanged. Smooth shapes work too with [`Libm`](crate::Libm) (through `f64`, slowly); on a
+/// microcontroller use [`NoMath`](crate::NoMath), which rejects them when the engine is built.
+///
+/// # Arithmetic
+///
+/// A `Q16` is an `i32` counting 2⁻¹⁶: range [−32768, 32768 − 2⁻¹⁶], resolution 2⁻¹⁶ ≈ 1.5·10⁻⁵.
+///
+/// * `+`, `−` and negation are exact unless the result leaves the range;
+/// * `×` and `÷` round to the nearest representable value (ties away from zero);
+/// * every result outside the range **saturates** to [`Q16::MAX`] or [`Q16::MIN`]; `x ÷ 0` is
+///   `MAX` for x > 0, `MIN` for x < 0 and 0 for x = 0.
+///
+/// No operation panics or wraps around, for any operands.
+///
+/// # Why our own type
+///
+/// The `fixed` crate's `I16F16` has the same representation. We keep a 60-line type of our own
+/// because the engine's constructors must be `const fn` on stable Rust (which needs `const`
+/// conversions from `f64` we control), because the saturating division we need (by zero
+/// included) is not one operator there, and because the code stays dependency-free and
+/// auditable for panics (the firmware check links the control loop without a panic handler).
+///
+/// # Building engines
+///
+/// The `const` constructors (`Mamdani::<Q16, ..>::new`, `try_new`, ...) exist as for `f32` and
+/// `f64`, with parameters written as `Q16::from_f64(..)`. Simpler: build the engine in `f64`
+/// and convert it with [`Mamdani::quantize`](crate::Mamdani::quantize) or [`Sugeno::quantize`](crate::Sugeno::quantize) (both `const fn`): every
+/// parameter is rounded to the nearest `Q16`, and the result is checked again.
+#[derive(Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[repr(transparent)]
+pub struct Q16(i32);
+
+/// 2¹⁶, the value of one in raw bits.
+const SCALE: f64 = 65536.0;
+
+impl Q16 {
+    /// Number of fractional bits.
+    pub const FRAC_BITS: u32 = 16;
+    /// 0.
+    pub const ZERO: Self = Self(0);
+    /// 1.
+    pub const ONE: Self = Self(1 << 16);
+    /// The largest value, 32768 − 2⁻¹⁶.
+    pub const MAX: Self = Self(i32::MAX);
+    /// The smallest value, −32768.
+    pub const MIN: Self = Self(i32::MIN);
+    /// The resolution, 2⁻¹⁶.
+    pub const DELTA: Self = Self(1);
+    /// π, rounded to nearest.
+    pub const PI: Self = Self::from_f64(core::f64::consts::PI);
+
+    /// The number whose raw representation is `bits` (value `bits`·2⁻¹⁶).
+    pub const fn from_bits(bits: i32) -> Self {
+        Self(bits)
+    }
+
+    /// The raw representation (value·2¹⁶).
+    pub const fn to_bits(self) -> i32 {
+        self.0
+    }
+
+    /// The nearest `Q16` to `x` (ties away from zero); saturates outside the range; NaN is 0.
+    pub const fn from_f64(x: f64) -> Self {
+        let y = x * SCALE;
+        if y.is_nan() {
+            return Self::ZERO;
+        }
+        if y >= 2_147_483_647.5 {
+            return Self::MAX;
+        }
+        if y <= -2_147_483_648.5 {
+            return Self::MIN;
+        }
+        // |y| < 2³¹ here, so the truncation and the remainder are exact.
+        let t = y as i64;
+        let frac = y - t as f64;
+        let r = if frac >= 0.5 {
+            t + 1
+        } else if frac <= -0.5 {
+            t - 1
+        } else {
+            t
+        };
+        Self::saturate(r)
+    }
+
+    /// The exact value as `f64`.
+    pub const fn to_f64(self) -> f64 {
+        self.0 as f64 / SCALE
+    }
+
+    /// The nearest `Q16` to `x` (ties away from zero); saturates outside the range; NaN is 0.
+    /// The same result as `from_f64(x as f64)`, computed in `f32` (cheaper without an FPU).
+    pub const fn from_f32(x: f32) -> Self {
+        let y = x * 65536.0;
+        if y.is_nan() {
+            return Self::ZERO;
+        }
+        // 2³¹ is an f32; every f32 below it in magnitude converts exactly to i64.
+        if y >= 2_147_483_648.0 {
+            return Self::MAX;
+        }
+        if y < -2_147_483_648.0 {
+            return Self::MIN;
+        }
+        let t = y as i32;
+        // Exact: below 2²⁴ the truncation is an f32; above, y is already an integer.
+        let frac = y - t as f32;
+        if frac >= 0.5 {
+            Self(t.saturating_add(1))
+        } else if frac <= -0.5 {
+            Self(t.saturating_sub(1))
+        } else {
+            Self(t)
+        }
+    }
+
+    /// The value rounded to the nearest `f32`.
+    pub const fn to_f32(self) -> f32 {
+        // One rounding (i32 → f32); the scaling by 2⁻¹⁶ is exact.
+        self.0 as f32 / 65536.0
+    }
+
+    /// `n`, saturating.
+    pub const fn from_int(n: i32) -> Self {
+        Self::saturate((n as i64) << 16)
+    }
+
+    /// Raw bits from an `i64`, saturating to the `i32` range.
+    const fn saturate(bits: i64) -> Self {
+        if bits > i32::MAX as i64 {
+            Self::MAX
+        } else if bits < i32::MIN as i64 {
+            Self::MIN
+        } else {
+            Self(bits as i32)
+        }
+    }
+
+    /// `self + rhs`, saturating.
+    pub const fn saturating_add(self, rhs: Self) -> Self {
+        Self(self.0.saturating_add(rhs.0))
+    }
+
+    /// `self − rhs`, saturating.
+    pub const fn saturating_sub(self, rhs: Self) -> Self {
+        Self(self.0.saturating_sub(rhs.0))
+    }
+
+    /// `−self`, saturating (−[`Q16::MIN`] is [`Q16::MAX`]).
+    pub const fn saturating_neg(self) -> Self {
+        Self(self.0.saturating_neg())
+    }
+}
+
+impl Add for Q16 {
+    type Output = Self;
+    #[inline]
+    fn add(self, rhs: Self) -> Self {
+        self.saturating_add(rhs)
+    }
+}
+impl Sub for Q16 {
+    type Output = Self;
+    #[inline]
+    fn sub(self, rhs: Self) -> Self {
+        self.saturating_sub(rhs)
+    }
+}
+impl Mul for Q16 {
+    type Output = Self;
+    #[inline]
+    fn mul(self, rhs: Self) -> Self {
+        self.saturating_mul(rhs)
+    }
+}
+impl Div for Q16 {
+    type Output = Self;
+    #[inline]
+    fn div(self, rhs: Self) -> Self {
+        self.saturating_div(rhs)
+    }
+}
+impl Neg for Q16 {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        self.saturating_neg()
+    }
+}
+
+impl fmt::Debug for Q16 {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Q16({})", self.to_f64())
+    }
+}
+
+impl fmt::Display for Q16 {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(&self.to_f64(), f)
+    }
+}
+
+impl Real for Q16 {
+    const ZERO: Self = Self::ZERO;
+    const ONE: Self = Self::ONE;
+    const HALF: Self = Self(1 << 15);
+
+    /// A shift: the bits of `self × 0.5`, without a multiplication.
+    #[inline]
+    fn half(self) -> Self {
+        // |x|·2¹⁵/2¹⁶ rounded to nearest, ties away from zero; |x| ≤ 2³¹, so + 1 fits.
+        let m = ((self.0.unsigned_abs() + 1) >> 1) as i32;
+        Self(if self.0 < 0 { -m } else { m })
+    }
+    #[inline]
+    fn from_f64(x: f64) -> Self {
+        Self::from_f64(x)
+    }
+    #[inline]
+    fn to_f64(self) -> f64 {
+        Self::to_f64(self)
+    }
+    #[inline]
+    fn from_u32(n: u32) -> Self {
+        Self::from_int(i32::try_from(n).unwrap_or(i32::MAX))
+    }
+    /// Rounded once from the exact position `lo + (hi − lo)·i/n` (ties away from zero), so
+    /// both ends are exact and no sample drifts by more than 2⁻¹⁷.
+    #[inline]
+    fn grid_point(lo: Self, hi: Self, _step: Self, i: u32, n: u32) -> Self {
+        if n == 0 {
+            return lo;
+        }
+        let (span, i, n) = (
+            i64::from(hi.0) - i64::from(lo.0),
+            i64::from(i),
+            i64::from(n),
+        );
+        // `span` ≥ 0 in a validated variable; |2·span·i| < 2⁵⁰, so nothing overflows.
+        let offset = (2 * span * i + n) / (2 * n);
+        let bits = (i64::from(lo.0) + offset).clamp(i64::from(i32::MIN), i64::from(i32::MAX));
+        Self(bits as i32)
+    }
+    /// Always `false`: a `Q16` is never NaN.
+    #[inline]
+    fn is_nan(self) -> bool {
+        false
+    }
+    /// Always `true`: a `Q16` saturates instead of becoming infinite.
+    #[inline]
+    fn is_finite(self) -> bool {
+        true
+    }
+}
+
+/// Smooth shapes in `Q16` through `f64` `libm` (correct, but far from fast on a small core).
+#[cfg(feature = "libm")]
+impl Math<Q16> for crate::num::Libm {
+    fn exp(x: Q16) -> Q16 {
+        Q16::from_f64(libm::exp(x.to_f64()))
+    }
+    fn powf(x: Q16, y: Q16) -> Q16 {
+        Q16::from_f64(libm::pow(x.to_f64(), y.to_f64()))
+    }
+}
+
+/// Smooth shapes in `Q16` through `micromath`'s `f32` approximations.
+#[cfg(feature = "micromath")]
+impl Math<Q16> for crate::num::Micromath {
+    fn exp(x: Q16) -> Q16 {
+        Q16::from_f32(<Self as Math<f32>>::exp(x.to_f32()))
+    }
+    fn powf(x: Q16, y: Q16) -> Q16 {
+        Q16::from_f32(<Self as Math<f32>>::powf(x.to_f32(), y.to_f32()))
+    }
+}
+
+/// The `f64` value of a `Q16` (the key of the configuration checks).
+pub(crate) const fn q16_key(x: Q16) -> f64 {
+    x.to_f64()
+}
+
+#[cfg(test)]
+#[expect(clippy::float_cmp, reason = "conversions are checked for exact values")]
+mod tests {
+    use super::*;
+
+    fn bits(b: i32) -> Q16 {
+        Q16::from_bits(b)
+    }
+
+    #[test]
+    fn conversions_round_to_nearest_and_saturate() {
+        assert_eq!(Q16::from_f64(1.0), Q16::ONE);
+        assert_eq!(Q16::from_f64(-2.5).to_bits(), -(5 << 15));
+        assert_eq!(Q16::from_f64(0.4 / SCALE), Q16::ZERO);
+        assert_eq!(Q16::from_f64(0.6 / SCALE), Q16::DELTA);
+        assert_eq!(Q16::from_f64(-0.5 / SCALE), -Q16::DELTA);
+        assert_eq!(Q16::from_f64(1e9), Q16::MAX);
+        assert_eq!(Q16::from_f64(-1e9), Q16::MIN);
+        assert_eq!(Q16::from_f64(f64::INFINITY), Q16::MAX);
+        assert_eq!(Q16::from_f64(f64::NEG_INFINITY), Q16::MIN);
+        assert_eq!(Q16::from_f64(f64::NAN), Q16::ZERO);
+        assert_eq!(Q16::from_int(40000), Q16::MAX);
+        assert_eq!(<Q16 as Real>::from_u32(u32::MAX), Q16::MAX);
+        assert_eq!(<Q16 as Real>::from_u32(3).to_f64(), 3.0);
+        assert!((Q16::PI.to_f64() - core::f64::consts::PI).abs() <= 0.5 / SCALE);
+    }
+
+    #[test]
+    fn arithmetic_rounds_and_saturates() {
+        let (one, half) = (Q16::ONE, <Q16 as Real>::HALF);
+        assert_eq!(half * half, Q16::from_f64(0.25));
+        assert_eq!(one / Q16::from_int(3), Q16::from_f64(1.0 / 3.0));
+        assert_eq!(-one / Q16::from_int(3), Q16::from_f64(-1.0 / 3.0));
+        assert_eq!(
+            Q16::from_int(2) / Q16::from_int(-3),
+            Q16::from_f64(-2.0 / 3.0)
+        );
+        // 1 LSB × 0.5 = 0.5 LSB: ties away from zero.
+        assert_eq!(Q16::DELTA * half, Q16::DELTA);
+        assert_eq!(-Q16::DELTA * half, -Q16::DELTA);
+        assert_eq!(Q16::MAX + one, Q16::MAX);
+        assert_eq!(Q16::MIN - one, Q16::MIN);
+        assert_eq!(-Q16::MIN, Q16::MAX);
+        assert_eq!(Q16::MAX * Q16::MAX, Q16::MAX);
+        assert_eq!(Q16::MIN * Q16::MAX, Q16::MIN);
+        assert_eq!(Q16::MIN * Q16::MIN, Q16::MAX);
+        assert_eq!(Q16::MAX / Q16::DELTA, Q16::MAX);
+        assert_eq!(Q16::MIN / Q16::DELTA, Q16::MIN);
+        assert_eq!(Q16::MIN / -Q16::DELTA, Q16::MAX);
+        assert_eq!(one / Q16::ZERO, Q16::MAX);
+        assert_eq!(-one / Q16::ZERO, Q16::MIN);
+        assert_eq!(Q16::ZERO / Q16::ZERO, Q16::ZERO);
+        assert_eq!(bits(3) / bits(2), Q16::from_f64(1.5));
+    }
+
+    /// `half` is a shift with the bits of `× 0.5`.
+    #[test]
+    fn half_is_multiplication_by_one_half() {
+        let half = <Q16 as Real>::HALF;
+        let mut x = 0x2545_F491_4F6C_DD1Du64;
+        let edges = [
+            0,
+            1,
+            -1,
+            2,
+            -2,
+            3,
+            -3,
+            i32::MAX,
+            i32::MIN,
+            i32::MAX - 1,
+            i32::MIN + 1,
+        ];
+        let randoms = (0..100_000).map(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x as i32) >> ((x >> 59) as u32)
+        });
+        for b in edges.into_iter().chain(randoms) {
+            let v = bits(b);
+            assert_eq!(Real::half(v), v * half, "{b}");
+        }
+    }
+
+    #[test]
+    fn f32_conversions_agree_with_f64() {
+        let xs = [
+            0.0f32,
+            -0.0,
+            1.0,
+            -2.5,
+            0.3,
+            -0.3,
+            7.629_394_5e-6,
+            -7.629_394_5e-6,
+            1.1e-5,
+            12_345.678,
+            32_767.998,
+            32_768.0,
+            -32_768.0,
+            -32_768.01,
+            1e30,
+            -1e30,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            f32::MIN_POSITIVE,
+        ];
+        for x in xs {
+            assert_eq!(Q16::from_f32(x), Q16::from_f64(f64::from(x)), "{x}");
+        }
+        for b in [0, 1, -1, 12345, i32::MAX, i32::MIN, 1 << 24, (1 << 24) + 1] {
+            let v = Q16::from_bits(b);
+            assert_eq!(v.to_f32(), v.to_f64() as f32, "{b}");
+        }
+    }
+
+    #[test]
+    fn formatting() {
+        extern crate std;
+        use std::format;
+        assert_eq!(format!("{}", Q16::from_f64(-2.5)), "-2.5");
+        assert_eq!(format!("{:?}", <Q16 as Real>::HALF), "Q16(0.5)");
+    }
+}
