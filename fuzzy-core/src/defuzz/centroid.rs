@@ -11,11 +11,14 @@ use crate::ops::{AggShape, Aggregation, Implication};
 use crate::variable::Variable;
 
 /// What the sum of sets gives for one output.
+///
+/// `NoArea` before `Centroid`, as `None` before `Some` in [`Option`]: the two then share their
+/// discriminants, and turning them into the `Option<T>` callers return costs no code.
 pub(super) enum Sparse<T> {
-    /// The centroid, within the output range.
-    Centroid(T),
     /// The aggregated set has no area: no centroid.
     NoArea,
+    /// The centroid, within the output range.
+    Centroid(T),
     /// The sets overlap more than the sum of sets allows (max aggregation, a set overlapping
     /// more than its neighbours or out of order): only the sweep gives the centroid.
     NeedsSweep,
