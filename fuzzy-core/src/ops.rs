@@ -349,17 +349,22 @@ pub trait MamdaniOps<T>: RuleOps<T> {
     fn agg(&self) -> &Self::Agg;
 }
 
+/// The accessors of an operator set's fields, `name: Type` each.
+macro_rules! fields {
+    ($($name:ident: $ty:ident),*) => {
+        $(
+            #[inline]
+            fn $name(&self) -> &$ty {
+                &self.$name
+            }
+        )*
+    };
+}
+
 impl<T, A: TNorm<T>, O: SNorm<T>, I: Copy, G: Copy> RuleOps<T> for Ops<A, O, I, G> {
     type And = A;
     type Or = O;
-    #[inline]
-    fn and(&self) -> &A {
-        &self.and
-    }
-    #[inline]
-    fn or(&self) -> &O {
-        &self.or
-    }
+    fields!(and: A, or: O);
 }
 
 impl<T, A: TNorm<T>, O: SNorm<T>, I: Implication<T>, G: Aggregation<T>> MamdaniOps<T>
@@ -367,27 +372,13 @@ impl<T, A: TNorm<T>, O: SNorm<T>, I: Implication<T>, G: Aggregation<T>> MamdaniO
 {
     type Imp = I;
     type Agg = G;
-    #[inline]
-    fn imp(&self) -> &I {
-        &self.imp
-    }
-    #[inline]
-    fn agg(&self) -> &G {
-        &self.agg
-    }
+    fields!(imp: I, agg: G);
 }
 
 impl<T, A: TNorm<T>, O: SNorm<T>> RuleOps<T> for AndOr<A, O> {
     type And = A;
     type Or = O;
-    #[inline]
-    fn and(&self) -> &A {
-        &self.and
-    }
-    #[inline]
-    fn or(&self) -> &O {
-        &self.or
-    }
+    fields!(and: A, or: O);
 }
 
 #[cfg(test)]
