@@ -288,15 +288,8 @@ where
             *r = c.unwrap_or_else(|| position(&var.terms()[t].mf));
         }
     }
-    check_table(
-        engine.inputs(),
-        engine.rules(),
-        &rank,
-        output,
-        input,
-        expected,
-        on_violation,
-    )
+    let (inputs, rules) = (engine.inputs(), engine.rules());
+    check_table(inputs, rules, &rank, output, input, expected, on_violation)
 }
 
 /// The static check of a Sugeno rule base: output terms ranked by their constant (linear
@@ -329,15 +322,8 @@ where
             };
         }
     }
-    check_table(
-        engine.inputs(),
-        engine.rules(),
-        &rank,
-        output,
-        input,
-        expected,
-        on_violation,
-    )
+    let (inputs, rules) = (engine.inputs(), engine.rules());
+    check_table(inputs, rules, &rank, output, input, expected, on_violation)
 }
 
 /// The outcome of [`check_surface`].

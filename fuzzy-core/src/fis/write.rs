@@ -78,17 +78,8 @@ where
         ops.agg.matlab_name(),
         defuzz,
     ];
-    w.system(
-        name,
-        "mamdani",
-        e.inputs().len(),
-        e.outputs().len(),
-        e.rules().len(),
-        methods,
-    )?;
-    for (i, v) in e.inputs().iter().enumerate() {
-        w.variable("Input", i, v)?;
-    }
+    let counts = (e.outputs().len(), e.rules().len());
+    w.system_and_inputs(name, "mamdani", e.inputs(), counts, methods)?;
     for (o, v) in e.outputs().iter().enumerate() {
         w.variable("Output", o, v)?;
     }
@@ -133,17 +124,8 @@ where
         method,
     ];
     let n_in = e.inputs().len();
-    w.system(
-        name,
-        "sugeno",
-        n_in,
-        e.outputs().len(),
-        e.rules().len(),
-        methods,
-    )?;
-    for (i, v) in e.inputs().iter().enumerate() {
-        w.variable("Input", i, v)?;
-    }
+    let counts = (e.outputs().len(), e.rules().len());
+    w.system_and_inputs(name, "sugeno", e.inputs(), counts, methods)?;
     for (o, v) in e.outputs().iter().enumerate() {
         w.section("Output", o, &v.name, v.lo, v.hi, v.terms().len())?;
         for (k, term) in v.terms().iter().enumerate() {
@@ -194,15 +176,16 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.0.write_char('\'')
     }
 
-    fn system(
+    /// The `[System]` section, then the `[InputN]` sections of `inputs`.
+    fn system_and_inputs<T: FisReal, const NT: usize>(
         &mut self,
         name: &Name,
         ty: &str,
-        n_in: usize,
-        n_out: usize,
-        n_rules: usize,
+        inputs: &[Variable<T, NT>],
+        (n_out, n_rules): (usize, usize),
         [and, or, imp, agg, defuzz]: [&str; 5],
     ) -> fmt::Result {
+        let n_in = inputs.len();
         self.0.write_str("[System]\nName=")?;
         self.name(name)?;
         write!(
@@ -212,7 +195,11 @@ impl<W: Write + ?Sized> Out<'_, W> {
         write!(
             self.0,
             "AndMethod='{and}'\nOrMethod='{or}'\nImpMethod='{imp}'\nAggMethod='{agg}'\nDefuzzMethod='{defuzz}'\n"
-        )
+        )?;
+        for (i, v) in inputs.iter().enumerate() {
+            self.variable("Input", i, v)?;
+        }
+        Ok(())
     }
 
     fn section<T: FisReal>(
