@@ -37,8 +37,10 @@
 //!   (every set other than S lies right of 0). F alone gives 8.67 rad/s, below a 10 rad/s
 //!   wheel limit.
 //! * Operators: min AND, max OR, min implication, max aggregation (MATLAB's defaults, as the
-//!   paper used MATLAB), **exact centroid**. When no rule fires (only possible for a NaN input)
-//!   both wheels get 0: stop.
+//!   paper used MATLAB), **exact centroid**. When no rule fires both wheels get 0: stop. That
+//!   happens for a NaN input and outside the input ranges (an angle error beyond ±π, a
+//!   negative distance), which [`goal_errors`](diffdrive::goal_errors) never produces; inputs
+//!   are not clamped (MATLAB's policy), so that `PAPER` stays the paper's controller.
 
 use diffdrive::{GoalErrors, Pose, WheelSpeeds};
 use fuzzy_core::{
@@ -438,6 +440,33 @@ mod tests {
     fn seed_rules_are_the_paper_tables() {
         for rule in PAPER.rules() {
             assert!(SEED.rules().contains(rule), "{rule:?}");
+        }
+    }
+
+    /// The module docs' claim: no rule fires only outside the ranges or for NaN, and then both
+    /// wheels stop.
+    #[test]
+    fn no_rule_fires_only_outside_the_ranges_and_then_the_wheels_stop() {
+        use fuzzy_core::Status;
+        for x in [
+            [4.0, 1.0],
+            [-4.0, 1.0],
+            [0.0, -1.0],
+            [f64::INFINITY, 1.0],
+            [0.0, f64::NEG_INFINITY],
+            [f64::NAN, 1.0],
+        ] {
+            let out = PAPER.infer(&x);
+            assert_eq!(out.status, [Status::NoRuleFired; 2], "{x:?}");
+            assert_eq!(out.outputs, [0.0, 0.0], "{x:?}");
+        }
+        // Inside the ranges some rule always fires (a grid over them, ends included).
+        for i in 0..=200 {
+            for j in 0..=200 {
+                let a = -core::f64::consts::PI + 2.0 * core::f64::consts::PI * f64::from(i) / 200.0;
+                let d = 40.0 * f64::from(j) / 200.0;
+                assert_eq!(PAPER.infer(&[a, d]).status, [Status::Fired; 2], "{a} {d}");
+            }
         }
     }
 
