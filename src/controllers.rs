@@ -446,6 +446,7 @@ mod tests {
     /// The module docs' claim: no rule fires only outside the ranges or for NaN, and then both
     /// wheels stop.
     #[test]
+    #[expect(clippy::float_cmp, reason = "the no-fire value is exactly 0")]
     fn no_rule_fires_only_outside_the_ranges_and_then_the_wheels_stop() {
         use fuzzy_core::Status;
         for x in [
