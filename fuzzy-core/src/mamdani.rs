@@ -2,6 +2,8 @@
 
 use core::marker::PhantomData;
 
+use heapless::Vec;
+
 use crate::defuzz::{Defuzz, Implied, chained_centroid, exact_centroid, sampled};
 use crate::engine::{
     Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
@@ -294,11 +296,9 @@ where
             .count();
         // Few sets (the usual case): smaller working arrays, measurably faster.
         if count <= SMALL {
-            let (sets, k) = implied_sets::<T, NT, SMALL>(is, not, n_terms);
-            self.defuzz_sets(o, &sets, k)
+            self.defuzz_sets(o, &implied_sets::<T, NT, SMALL>(is, not, n_terms))
         } else {
-            let (sets, k) = implied_sets::<T, NT, NR>(is, not, n_terms);
-            self.defuzz_sets(o, &sets, k)
+            self.defuzz_sets(o, &implied_sets::<T, NT, NR>(is, not, n_terms))
         }
     }
 
@@ -308,48 +308,44 @@ where
         let zero = T::ZERO;
         let rules = self.base.rules.iter().zip(w).take(self.base.n_rules);
         let consequent = |rule: &Rule<T, NI, NO>| rule.consequent.get(o).copied();
-        let mut sets = [Implied {
-            term: 0,
-            negated: false,
-            w: zero,
-        }; NR];
-        let mut k = 0;
+        // At most one set per rule: `NR` never fills up.
+        let mut sets = Vec::<Implied<T>, NR>::new();
         for (rule, &wr) in rules {
             let (term, negated) = match consequent(rule) {
                 Some(Literal::Is(t)) => (t, false),
                 Some(Literal::Not(t)) => (t, true),
                 _ => continue,
             };
-            if wr > zero && k < NR {
-                sets[k] = Implied {
+            if wr > zero {
+                let set = Implied {
                     term: usize::from(term),
                     negated,
                     w: wr,
                 };
-                k += 1;
+                if sets.push(set).is_err() {
+                    break;
+                }
             }
         }
-        if k <= SMALL {
-            let mut small = [sets[0]; SMALL];
-            small[..k].copy_from_slice(&sets[..k]);
-            self.defuzz_sets(o, &small, k)
-        } else {
-            self.defuzz_sets(o, &sets, k)
+        // Few sets (the usual case): smaller working arrays, measurably faster.
+        match Vec::<Implied<T>, SMALL>::from_slice(&sets) {
+            Ok(small) => self.defuzz_sets(o, &small),
+            Err(_) => self.defuzz_sets(o, &sets),
         }
     }
 
-    /// The defuzzified aggregate of `sets[..k]` of output `o`, or `None` if `k` is 0 or its
-    /// area is.
+    /// The defuzzified aggregate of `sets` of output `o`, or `None` if there are none or
+    /// their area is zero.
     #[inline]
-    fn defuzz_sets<const K: usize>(&self, o: usize, sets: &[Implied<T>; K], k: usize) -> Option<T> {
+    fn defuzz_sets<const K: usize>(&self, o: usize, sets: &Vec<Implied<T>, K>) -> Option<T> {
         let var = self.outputs.get(o)?;
-        if k == 0 {
+        if sets.is_empty() {
             return None;
         }
         match self.defuzz {
-            Defuzz::ExactCentroid => exact_centroid(var, sets, k, self.ops.imp(), self.ops.agg()),
+            Defuzz::ExactCentroid => exact_centroid(var, sets, self.ops.imp(), self.ops.agg()),
             method => {
-                sampled::<T, _, _, M, NT, K>(method, var, sets, k, self.ops.imp(), self.ops.agg())
+                sampled::<T, _, _, M, NT, K>(method, var, sets, self.ops.imp(), self.ops.agg())
             }
         }
     }
@@ -362,34 +358,29 @@ impl_engine!(
 );
 
 /// The implied sets of one output under max aggregation: term `t` with strength `is[t]`, and
-/// its complement with `not[t]`, for every non-zero strength (at most `K`), and their number.
+/// its complement with `not[t]`, for every non-zero strength (the first `K` of them).
 #[inline]
 fn implied_sets<T: Real, const NT: usize, const K: usize>(
     is: &[T; NT],
     not: &[T; NT],
     n_terms: usize,
-) -> ([Implied<T>; K], usize) {
-    let mut sets = [Implied {
-        term: 0,
-        negated: false,
-        w: T::ZERO,
-    }; K];
-    let mut k = 0;
+) -> Vec<Implied<T>, K> {
+    let mut sets = Vec::new();
     for (t, (&a, &b)) in is.iter().zip(not).enumerate().take(n_terms) {
         for (strength, negated) in [(a, false), (b, true)] {
             if strength > T::ZERO {
-                if let Some(s) = sets.get_mut(k) {
-                    *s = Implied {
-                        term: t,
-                        negated,
-                        w: strength,
-                    };
-                    k += 1;
+                let set = Implied {
+                    term: t,
+                    negated,
+                    w: strength,
+                };
+                if sets.push(set).is_err() {
+                    return sets;
                 }
             }
         }
     }
-    (sets, k)
+    sets
 }
 
 /// The working-array size of the exact centroid when at most this many sets are implied.

@@ -267,20 +267,19 @@ where
     let mut rank = [T::ZERO; NT];
     if let Some(var) = engine.outputs().get(output) {
         for (t, r) in rank.iter_mut().enumerate().take(var.terms().len()) {
-            let set = [Implied {
+            let set = heapless::Vec::<_, 1>::from_array([Implied {
                 term: t,
                 negated: false,
                 w: T::ONE,
-            }];
+            }]);
             let pl = var.terms()[t].mf.is_piecewise_linear();
             let c = if pl {
-                exact_centroid(var, &set, 1, &Min, &Max)
+                exact_centroid(var, &set, &Min, &Max)
             } else {
                 sampled::<T, Min, Max, M, NT, 1>(
                     Defuzz::Centroid { points: 1001 },
                     var,
                     &set,
-                    1,
                     &Min,
                     &Max,
                 )

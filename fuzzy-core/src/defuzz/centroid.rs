@@ -2,6 +2,8 @@
 //! only their neighbours (chained outputs always); the general sweep ([`super::sweep`])
 //! takes the rest.
 
+use heapless::Vec;
+
 use super::Implied;
 use super::moments::{Frame, Moments, Polyline};
 use super::polyline::{IMPLIED_VERTICES, ImpliedSet};
@@ -129,13 +131,12 @@ where
     }
 }
 
-/// The exact centroid of the aggregate of `sets[..k]` over the range of `var`, or `None` if
-/// its area is zero. Every set's term must be piecewise linear (checked at configuration).
+/// The exact centroid of the aggregate of `sets` over the range of `var`, or `None` if its
+/// area is zero. Every set's term must be piecewise linear (checked at configuration).
 /// (Chained outputs under max aggregation take [`chained_centroid`] instead.)
 pub(crate) fn exact_centroid<T, I, G, const NT: usize, const K: usize>(
     var: &Variable<T, NT>,
-    sets: &[Implied<T>; K],
-    k: usize,
+    sets: &Vec<Implied<T>, K>,
     imp: &I,
     agg: &G,
 ) -> Option<T>
@@ -146,13 +147,13 @@ where
 {
     let frame = Frame::new(var.lo, var.hi);
     if !matches!(agg.shape(), AggShape::Polynomial) {
-        match sparse_centroid(var, &frame, sets.iter().take(k).copied(), imp, agg) {
+        match sparse_centroid(var, &frame, sets.iter().copied(), imp, agg) {
             Sparse::Centroid(c) => return Some(c),
             Sparse::NoArea => return None,
             Sparse::NeedsSweep => {}
         }
     }
-    sweep_centroid(var, &frame, sets, k, imp, agg)
+    sweep_centroid(var, &frame, sets, imp, agg)
 }
 
 /// The exact centroid of the aggregate of `sets` (in order of their terms, none negated) for

@@ -1,5 +1,7 @@
 //! MATLAB's sampled defuzzifiers (`fis.c` semantics): centroid, bisector and the maxima.
 
+use heapless::Vec;
+
 use super::moments::Frame;
 use super::{Defuzz, Implied};
 use crate::mf::Mf;
@@ -7,13 +9,12 @@ use crate::num::{Math, Real};
 use crate::ops::{Aggregation, Implication};
 use crate::variable::Variable;
 
-/// A sampled defuzzifier (MATLAB's `fis.c` semantics) of the aggregate of `sets[..k]`, or
-/// `None` if μ is zero at every sample.
+/// A sampled defuzzifier (MATLAB's `fis.c` semantics) of the aggregate of `sets`, or `None` if
+/// μ is zero at every sample.
 pub(crate) fn sampled<T, I, G, M, const NT: usize, const K: usize>(
     method: Defuzz,
     var: &Variable<T, NT>,
-    sets: &[Implied<T>; K],
-    k: usize,
+    sets: &Vec<Implied<T>, K>,
     imp: &I,
     agg: &G,
 ) -> Option<T>
@@ -26,13 +27,11 @@ where
     let points = u32::from(method.points().unwrap_or(2).max(2));
     let (lo, hi) = (var.lo, var.hi);
     let step = (hi - lo) / T::from_u32(points - 1);
-    let k = k.min(K);
     // Per set: its shape, strength, negation and where it can be non-zero. A piecewise-linear
     // term that is 0 at both ends is 0 outside its first and last vertex, and 0 is neutral for
     // every aggregation, so those samples need no evaluation.
-    let filler = (Mf::Singleton { c: lo }, T::ZERO, false, lo, hi);
-    let mut live = [filler; K];
-    for (l, set) in live.iter_mut().zip(&sets[..k]) {
+    let mut live = Vec::<(Mf<T>, T, bool, T, T), K>::new();
+    for set in sets {
         let Some(term) = var.terms.get(set.term) else {
             continue;
         };
@@ -42,13 +41,15 @@ where
                 (s0, s1) = (pl.xs[0], pl.xs[pl.n - 1]);
             }
         }
-        *l = (term.mf, set.w, set.negated, s0, s1);
+        // As many as `sets`: never full.
+        if live.push((term.mf, set.w, set.negated, s0, s1)).is_err() {
+            break;
+        }
     }
-    let live = &live[..k];
     let mu = |i: u32| {
         let x = T::grid_point(lo, hi, step, i, points - 1);
         let mut y = T::ZERO;
-        for &(mf, w, negated, s0, s1) in live {
+        for &(mf, w, negated, s0, s1) in &live {
             if x < s0 || x > s1 {
                 continue;
             }

@@ -1,6 +1,8 @@
 //! The exact centroid by a sweep over every vertex of every set: any aggregation, any number
 //! of overlapping sets.
 
+use heapless::Vec;
+
 use super::Implied;
 use super::moments::{Frame, Moments};
 use super::polyline::Segment;
@@ -43,13 +45,22 @@ struct Scratch<T, const K: usize> {
     gb: [T; K],
 }
 
+/// One set as the sweep walks it: its polyline (in the frame), the vertex it is before, the
+/// segment it is on and its strength.
+#[derive(Clone, Copy)]
+struct Walk<T> {
+    pl: Pl<T>,
+    cursor: usize,
+    seg: Segment<T>,
+    w: T,
+}
+
 /// The exact centroid by a sweep over every vertex of every set: any aggregation, any number
 /// of overlapping sets.
 pub(super) fn sweep_centroid<T, I, G, const NT: usize, const K: usize>(
     var: &Variable<T, NT>,
     frame: &Frame<T>,
-    sets: &[Implied<T>; K],
-    k: usize,
+    sets: &Vec<Implied<T>, K>,
     imp: &I,
     agg: &G,
 ) -> Option<T>
@@ -65,17 +76,8 @@ where
         ys: [zero; 4],
         n: 1,
     };
-    let mut pls = [empty; K];
-    let mut seg = [Segment {
-        x0: zero,
-        y0: zero,
-        slope: zero,
-    }; K];
-    let mut w = [zero; K];
-    let mut cursor = [0usize; K];
-    let k = k.min(K);
-    for j in 0..k {
-        let set = sets[j];
+    let mut walks = Vec::<Walk<T>, K>::new();
+    for set in sets {
         let pl = var
             .terms
             .get(set.term)
@@ -85,8 +87,17 @@ where
         for x in &mut pl.xs {
             *x = frame.to(*x);
         }
-        let c = pl.after(lo);
-        (pls[j], cursor[j], seg[j], w[j]) = (pl, c, pl.segment(c), set.w);
+        let cursor = pl.after(lo);
+        let walk = Walk {
+            pl,
+            cursor,
+            seg: pl.segment(cursor),
+            w: set.w,
+        };
+        // As many as `sets`: never full.
+        if walks.push(walk).is_err() {
+            break;
+        }
     }
 
     let mut acc = Moments::ZERO;
@@ -102,8 +113,8 @@ where
     loop {
         // The next vertex of any set (or the range end) closes the interval [p, q].
         let mut q = hi;
-        for j in 0..k {
-            if let Some(x) = pls[j].vertex(cursor[j]) {
+        for walk in &walks {
+            if let Some(x) = walk.pl.vertex(walk.cursor) {
                 q = q.min(x);
             }
         }
@@ -111,11 +122,11 @@ where
             // Only sets that are non-zero somewhere here matter: 0 is neutral for max, sum
             // and probor.
             let mut n = 0;
-            for j in 0..k {
-                let (a, b) = (seg[j].at(p), seg[j].at(q));
-                // n ≤ j < K always; `n < K` only lets the compiler see it.
+            for walk in &walks {
+                let (a, b) = (walk.seg.at(p), walk.seg.at(q));
+                // n ≤ the sets' number ≤ K always; `n < K` only lets the compiler see it.
                 if (a > zero || b > zero) && n < K {
-                    (s.mu0[n], s.mu1[n], s.w[n]) = (a, b, w[j]);
+                    (s.mu0[n], s.mu1[n], s.w[n]) = (a, b, walk.w);
                     n += 1;
                 }
             }
@@ -127,10 +138,10 @@ where
             break;
         }
         p = q;
-        for j in 0..k {
-            let c = pls[j].after_from(cursor[j], p);
-            if c != cursor[j] {
-                (cursor[j], seg[j]) = (c, pls[j].segment(c));
+        for walk in &mut walks {
+            let c = walk.pl.after_from(walk.cursor, p);
+            if c != walk.cursor {
+                (walk.cursor, walk.seg) = (c, walk.pl.segment(c));
             }
         }
     }

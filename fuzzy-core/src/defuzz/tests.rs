@@ -89,23 +89,20 @@ fn sparse_path_matches_sweep() {
         ];
         let var = Variable::<f64, 4>::with_terms("y", 0.0, 10.0, &terms);
         let k = 1 + (r.unit() * 4.0) as usize;
-        let mut sets = [Implied {
-            term: 0,
-            negated: false,
-            w: 0.0,
-        }; 4];
-        for (j, s) in sets.iter_mut().enumerate().take(k) {
-            *s = Implied {
+        let mut sets = heapless::Vec::<Implied<f64>, 4>::new();
+        for j in 0..k {
+            let set = Implied {
                 term: (j + (r.unit() * 2.0) as usize) % 4,
                 negated: r.unit() < 0.1,
                 w: 0.05 + 0.95 * r.unit(),
             };
+            sets.push(set).unwrap();
         }
         let frame = Frame::new(var.lo, var.hi);
         macro_rules! compare {
             ($imp:expr, $agg:expr) => {{
-                let sweep = sweep_centroid(&var, &frame, &sets, k, &$imp, &$agg);
-                match sparse_centroid(&var, &frame, sets.iter().take(k).copied(), &$imp, &$agg) {
+                let sweep = sweep_centroid(&var, &frame, &sets, &$imp, &$agg);
+                match sparse_centroid(&var, &frame, sets.iter().copied(), &$imp, &$agg) {
                     Sparse::Centroid(a) => {
                         sparse_used += 1;
                         match sweep {
