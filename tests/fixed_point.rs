@@ -134,6 +134,7 @@ fn every_operator_and_defuzzifier() {
                 )
                 .unwrap();
                 let q = Q::<$imp, $agg>::try_quantize(&f).unwrap();
+                assert_in_range(&f, &q, 121);
                 let mut errors = grid_errors(&f, &q, 121);
                 errors.sort_by(f64::total_cmp);
                 let err = errors[errors.len() - 1];
@@ -165,6 +166,54 @@ fn every_operator_and_defuzzifier() {
     check!(Product, Max, Product, Max);
     check!(Product, Sum, Product, Sum);
     check!(Product, ProbOr, Product, ProbOr);
+}
+
+/// Every output of both engines stays in its range at every point of the grid of
+/// [`grid_error`] (which reaches 10 % beyond the input ranges).
+fn assert_in_range(f: &impl Engine<2, 2, Num = f64>, q: &impl Engine<2, 2, Num = Q16>, n: u32) {
+    let range = |i: usize| {
+        let (lo, hi) = f.input_range(i).unwrap();
+        (lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo))
+    };
+    let ((a0, a1), (d0, d1)) = (range(0), range(1));
+    for i in 0..=n {
+        for j in 0..=n {
+            let a = Q16::from_f64(a0 + (a1 - a0) * f64::from(i) / f64::from(n));
+            let d = Q16::from_f64(d0 + (d1 - d0) * f64::from(j) / f64::from(n));
+            for o in 0..2 {
+                let (lo, hi) = q.output_range(o).unwrap();
+                let y = q.eval(&[a, d])[o];
+                assert!(y >= lo && y <= hi, "Q16 output {o} at ({a}, {d}): {y}");
+                let (lo, hi) = f.output_range(o).unwrap();
+                let y = f.eval(&[a.to_f64(), d.to_f64()])[o];
+                assert!(y >= lo && y <= hi, "f64 output {o} at ({a}, {d}): {y}");
+            }
+        }
+    }
+}
+
+/// The reproducer of a defect: the mean of maximum of `SEED` at 101 points in Q16 gave
+/// 10.0006 on the range [0, 10] (the top sample `lo + 100 · step` with step rounded up).
+#[test]
+fn maximum_methods_stay_in_the_output_range() {
+    for defuzz in [
+        Defuzz::MeanOfMaximum { points: 101 },
+        Defuzz::SmallestOfMaximum { points: 101 },
+        Defuzz::LargestOfMaximum { points: 101 },
+    ] {
+        let f = SEED
+            .with_options(Options {
+                defuzz,
+                ..SEED.options()
+            })
+            .unwrap();
+        let q = Mamdani::<Q16, 2, 2, 3, 9, _, NoMath>::try_quantize(&f).unwrap();
+        let y = q.eval(&[Q16::from_bits(-1235), Q16::from_bits(835_584)]);
+        for (o, y) in y.iter().enumerate() {
+            let (lo, hi) = q.output_range(o).unwrap();
+            assert!(*y >= lo && *y <= hi, "{defuzz:?} output {o}: {y}");
+        }
+    }
 }
 
 /// An output range far beyond what Q16 moments could hold unscaled ([0, 20000]): the exact

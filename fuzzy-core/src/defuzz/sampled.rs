@@ -119,12 +119,16 @@ where
                     chosen = Some(x);
                 }
             }
-            match method {
+            // Clamped: `lo + step · i` can pass `hi` by a rounding of `step` (in Q16, step 0.1
+            // is 0.1000061, so the top sample on [0, 10] is 10.0006; in f64 a few ulps), and an
+            // output never leaves its range.
+            let at = match method {
                 Defuzz::MeanOfMaximum { .. } => {
                     Some(lo + step * (T::from_u32(sum_i) / T::from_u32(count.max(1))))
                 }
                 _ => chosen,
-            }
+            };
+            at.map(|x| x.clamp_to(lo, hi))
         }
     }
 }
