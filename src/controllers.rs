@@ -370,7 +370,7 @@ impl<E: Engine<2, 2>> Fuzzy<E> {
         T: Copy,
         E::Num: EngineNum<T>,
     {
-        let mut x = [E::Num::from_plant(errors.distance_m); 2];
+        let mut x = [<E::Num as Real>::ZERO; 2];
         x[ANGLE_ERROR] = E::Num::from_plant(errors.angle_error_rad);
         x[DISTANCE] = E::Num::from_plant(errors.distance_m);
         let y = self.engine.eval(&x);
