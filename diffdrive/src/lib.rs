@@ -10,8 +10,6 @@ mod kinematics;
 mod limits;
 mod motor;
 mod noise;
-#[cfg(feature = "serde")]
-mod serde_array;
 mod trajectory;
 
 pub use encoder::{Encoders, Odometry, Ticks};

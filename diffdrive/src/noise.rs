@@ -230,7 +230,7 @@ pub struct DisturbanceConfig<T, const P: usize = 0> {
     /// intensities over the control period).
     pub measurement_noise: PoseSigma<T>,
     /// Steps and impulses.
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub pushes: [Push<T>; P],
 }
 

@@ -192,22 +192,19 @@ pub enum Status {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: serde::Serialize",
-        deserialize = "T: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: serde::Serialize + serde::de::DeserializeOwned")
 )]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Inference<T, const NO: usize, const NR: usize> {
     /// The crisp outputs (entries past the output count are 0).
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub outputs: [T; NO],
     /// Per output, whether rules fired.
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub status: [Status; NO],
     /// Per rule, the firing strength (antecedent degree × weight); entries past the rule count
     /// are 0.
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub strengths: [T; NR],
 }
 
@@ -216,15 +213,12 @@ pub struct Inference<T, const NO: usize, const NR: usize> {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: serde::Serialize",
-        deserialize = "T: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: serde::Serialize + serde::de::DeserializeOwned")
 )]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct State<T, const NO: usize> {
     /// The outputs of the previous step.
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub last: [T; NO],
 }
 

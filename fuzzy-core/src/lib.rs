@@ -16,8 +16,6 @@ mod name;
 mod num;
 mod ops;
 mod rule;
-#[cfg(feature = "serde")]
-mod serde_array;
 mod sugeno;
 mod variable;
 

@@ -19,10 +19,7 @@ use crate::variable::Variable;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: serde::Serialize",
-        deserialize = "T: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: serde::Serialize + serde::de::DeserializeOwned")
 )]
 pub struct Options<T, const NO: usize> {
     /// The defuzzifier of every output.
@@ -30,7 +27,7 @@ pub struct Options<T, const NO: usize> {
     /// What to do with inputs outside their range.
     pub inputs: InputPolicy,
     /// Per output, what to do when no rule fires.
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub no_fire: [NoFire<T>; NO],
 }
 

@@ -21,7 +21,7 @@ pub enum Crisp<T, const NI: usize> {
     /// `z = Σ coeffs[i]·x[i] + offset` (MATLAB's `linear [p₁ … pₙ c]`).
     Linear {
         /// One coefficient per input.
-        #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+        #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
         coeffs: [T; NI],
         /// The constant term.
         offset: T,
@@ -61,7 +61,7 @@ pub struct SugenoOutput<T, const NI: usize, const NT: usize> {
     pub(crate) name: Name,
     pub(crate) lo: T,
     pub(crate) hi: T,
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub(crate) terms: [SugenoTerm<T, NI>; NT],
     pub(crate) n_terms: usize,
 }
@@ -137,10 +137,7 @@ pub enum SugenoMethod {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(
-        serialize = "T: serde::Serialize",
-        deserialize = "T: serde::Deserialize<'de>"
-    ))
+    serde(bound = "T: serde::Serialize + serde::de::DeserializeOwned")
 )]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SugenoOptions<T, const NO: usize> {
@@ -149,7 +146,7 @@ pub struct SugenoOptions<T, const NO: usize> {
     /// What to do with inputs outside their range.
     pub inputs: InputPolicy,
     /// Per output, what to do when no rule fires.
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub no_fire: [NoFire<T>; NO],
 }
 

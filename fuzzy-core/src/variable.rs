@@ -39,7 +39,7 @@ pub struct Variable<T, const NT: usize> {
     pub(crate) name: Name,
     pub(crate) lo: T,
     pub(crate) hi: T,
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
     pub(crate) terms: [Term<T>; NT],
     pub(crate) n_terms: usize,
 }
