@@ -5,6 +5,7 @@
 //! call trait methods in a `const fn`, so each number type gets its constructors from one macro
 //! that converts parameters to `f64` and hands them to the shared checks below.
 
+use crate::bounded::Bounded;
 use crate::defuzz::Defuzz;
 use crate::engine::{NoFire, RuleBase};
 use crate::error::{ConfigError, ErrorKind, Place};
@@ -157,16 +158,19 @@ const fn check_literal(lit: Literal, var: usize, n_vars: usize, n_terms: usize) 
 /// The index checks of one rule (no arithmetic on `T`, so one generic `const fn`).
 const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usize>(
     rule: &Rule<T, NI, NO>,
-    inputs: &[Variable<T, NT>; NI],
-    n_inputs: usize,
+    inputs: &[Variable<T, NT>],
     out_terms: &[usize; NO],
     n_outputs: usize,
     sugeno: bool,
 ) -> Result<(), ErrorKind> {
     let mut i = 0;
     while i < NI {
-        let n_terms = if i < n_inputs { inputs[i].n_terms } else { 0 };
-        if !check_literal(rule.antecedent[i], i, n_inputs, n_terms) {
+        let n_terms = if i < inputs.len() {
+            inputs[i].terms.as_slice().len()
+        } else {
+            0
+        };
+        if !check_literal(rule.antecedent[i], i, inputs.len(), n_terms) {
             return Err(ErrorKind::NoSuchTerm);
         }
         i += 1;
@@ -236,9 +240,10 @@ macro_rules! impl_config {
             /// Whether the terms form a chain ([`chained`]).
             const fn chained(&self) -> bool {
                 let mut mfs = [Mf::Singleton { c: 0.0 }; NT];
+                let terms = self.terms();
                 let mut i = 0;
-                while i < self.n_terms && i < NT {
-                    mfs[i] = self.terms[i].mf.key();
+                while i < terms.len() {
+                    mfs[i] = terms[i].mf.key();
                     i += 1;
                 }
                 chained(mfs.split_at(i).0, $key(self.lo), $key(self.hi))
@@ -256,14 +261,15 @@ macro_rules! impl_config {
                 if let Err(k) = check_range($key(self.lo), $key(self.hi), $max) {
                     return Err((None, k));
                 }
-                if !(may_be_empty && self.n_terms == 0) {
-                    if let Err(k) = check_terms(self.n_terms, NT) {
+                if !(may_be_empty && self.terms.given() == 0) {
+                    if let Err(k) = check_terms(self.terms.given(), NT) {
                         return Err((None, k));
                     }
                 }
+                let terms = self.terms();
                 let mut i = 0;
-                while i < self.n_terms {
-                    let mf = &self.terms[i].mf;
+                while i < terms.len() {
+                    let mf = &terms[i].mf;
                     if let Err(k) = check_mf(&mf.key(), math) {
                         return Err((Some(i), k));
                     }
@@ -284,12 +290,13 @@ macro_rules! impl_config {
                 if let Err(k) = check_sugeno_range($key(self.lo), $key(self.hi), $max) {
                     return Err((None, k));
                 }
-                if let Err(k) = check_terms(self.n_terms, NT) {
+                if let Err(k) = check_terms(self.terms.given(), NT) {
                     return Err((None, k));
                 }
+                let terms = self.terms();
                 let mut i = 0;
-                while i < self.n_terms {
-                    let ok = match self.terms[i].f {
+                while i < terms.len() {
+                    let ok = match terms[i].f {
                         Crisp::Constant(c) => finite($key(c)),
                         Crisp::Linear { coeffs, offset } => {
                             let mut ok = finite($key(offset));
@@ -320,39 +327,35 @@ macro_rules! impl_config {
                 n_outputs: usize,
                 sugeno: bool,
             ) -> Result<(), ConfigError> {
-                if let Err(k) = check_count(self.n_inputs, NI) {
+                if let Err(k) = check_count(self.inputs.given(), NI) {
                     return Err(ConfigError::engine(k));
                 }
-                if let Err(k) = check_count(self.n_rules, NR) {
+                if let Err(k) = check_count(self.rules.given(), NR) {
                     return Err(ConfigError::engine(k));
                 }
+                let inputs = self.inputs.as_slice();
                 let mut i = 0;
-                while i < self.n_inputs {
-                    let var = &self.inputs[i];
+                while i < inputs.len() {
+                    let var = &inputs[i];
                     if let Err((term, k)) = var.check(math, false, sugeno) {
                         let tn = match term {
-                            Some(t) => var.terms[t].name,
+                            Some(t) => var.terms()[t].name,
                             None => Name::EMPTY,
                         };
                         return Err(at_input(i, term, var.name, tn, k));
                     }
                     i += 1;
                 }
+                let rules = self.rules.as_slice();
                 let mut r = 0;
-                while r < self.n_rules {
-                    let rule = &self.rules[r];
+                while r < rules.len() {
+                    let rule = &rules[r];
                     let w = $key(rule.weight);
                     if !(w >= 0.0 && w <= 1.0) {
                         return Err(ConfigError::rule(r, ErrorKind::WeightOutOfRange));
                     }
-                    if let Err(k) = check_rule_literals(
-                        rule,
-                        &self.inputs,
-                        self.n_inputs,
-                        out_terms,
-                        n_outputs,
-                        sugeno,
-                    ) {
+                    if let Err(k) = check_rule_literals(rule, inputs, out_terms, n_outputs, sugeno)
+                    {
                         return Err(ConfigError::rule(r, k));
                     }
                     r += 1;
@@ -398,7 +401,14 @@ macro_rules! impl_config {
                 ops: P,
                 options: Options<$t, NO>,
             ) -> Result<Self, ConfigError> {
-                Self::assemble(inputs, NI, outputs, NO, rules, NR, ops, options).checked()
+                Self::assemble(
+                    Bounded::full(inputs),
+                    Bounded::full(outputs),
+                    Bounded::full(rules),
+                    ops,
+                    options,
+                )
+                .checked()
             }
 
             /// A checked engine.
@@ -438,13 +448,14 @@ macro_rules! impl_config {
                     return Err(e);
                 }
                 let mut chained = true;
+                let (outputs, rules) = (self.outputs.as_slice(), self.base.rules.as_slice());
                 let mut o = 0;
-                while o < self.n_outputs && o < NO {
-                    chained = chained && self.outputs[o].chained();
+                while o < outputs.len() {
+                    chained = chained && outputs[o].chained();
                     let mut r = 0;
-                    while r < self.base.n_rules && r < NR {
+                    while r < rules.len() {
                         // A complement is non-zero almost everywhere.
-                        if matches!(self.base.rules[r].consequent[o], Literal::Not(_)) {
+                        if matches!(rules[r].consequent[o], Literal::Not(_)) {
                             chained = false;
                         }
                         r += 1;
@@ -457,7 +468,7 @@ macro_rules! impl_config {
 
             /// Every check, on an assembled engine.
             const fn check(&self) -> Result<(), ConfigError> {
-                if let Err(k) = check_count(self.n_outputs, NO) {
+                if let Err(k) = check_count(self.outputs.given(), NO) {
                     return Err(ConfigError::engine(k));
                 }
                 if let Some(points) = self.defuzz.points() {
@@ -474,24 +485,25 @@ macro_rules! impl_config {
                 let exact = matches!(self.defuzz, Defuzz::ExactCentroid);
                 let mut out_terms = [0usize; NO];
                 let mut names = [Name::EMPTY; NO];
+                let outputs = self.outputs.as_slice();
                 let mut o = 0;
-                while o < self.n_outputs {
-                    let var = &self.outputs[o];
+                while o < outputs.len() {
+                    let var = &outputs[o];
                     if let Err((term, k)) = var.check(math, exact, false) {
                         let tn = match term {
-                            Some(t) => var.terms[t].name,
+                            Some(t) => var.terms()[t].name,
                             None => Name::EMPTY,
                         };
                         return Err(at_output(o, term, var.name, tn, k));
                     }
-                    out_terms[o] = var.n_terms;
+                    out_terms[o] = var.terms().len();
                     names[o] = var.name;
                     o += 1;
                 }
-                if let Err(e) = self.base.check(math, &out_terms, self.n_outputs, false) {
+                if let Err(e) = self.base.check(math, &out_terms, outputs.len(), false) {
                     return Err(e);
                 }
-                check_no_fire(&self.no_fire, &names, self.n_outputs)
+                check_no_fire(&self.no_fire, &names, outputs.len())
             }
         }
 
@@ -509,7 +521,13 @@ macro_rules! impl_config {
                 ops: P,
                 options: SugenoOptions<$t, NO>,
             ) -> Result<Self, ConfigError> {
-                let engine = Self::assemble(inputs, NI, outputs, NO, rules, NR, ops, options);
+                let engine = Self::assemble(
+                    Bounded::full(inputs),
+                    Bounded::full(outputs),
+                    Bounded::full(rules),
+                    ops,
+                    options,
+                );
                 match engine.check() {
                     Ok(()) => Ok(engine),
                     Err(e) => Err(e),
@@ -536,30 +554,31 @@ macro_rules! impl_config {
 
             /// Every check, on an assembled engine.
             pub(crate) const fn check(&self) -> Result<(), ConfigError> {
-                if let Err(k) = check_count(self.n_outputs, NO) {
+                if let Err(k) = check_count(self.outputs.given(), NO) {
                     return Err(ConfigError::engine(k));
                 }
                 let mut out_terms = [0usize; NO];
                 let mut names = [Name::EMPTY; NO];
+                let outputs = self.outputs.as_slice();
                 let mut o = 0;
-                while o < self.n_outputs {
-                    let var = &self.outputs[o];
+                while o < outputs.len() {
+                    let var = &outputs[o];
                     if let Err((term, k)) = var.check() {
                         let tn = match term {
-                            Some(t) => var.terms[t].name,
+                            Some(t) => var.terms()[t].name,
                             None => Name::EMPTY,
                         };
                         return Err(at_output(o, term, var.name, tn, k));
                     }
-                    out_terms[o] = var.n_terms;
+                    out_terms[o] = var.terms().len();
                     names[o] = var.name;
                     o += 1;
                 }
                 let math = <M as Math<$t>>::AVAILABLE;
-                if let Err(e) = self.base.check(math, &out_terms, self.n_outputs, true) {
+                if let Err(e) = self.base.check(math, &out_terms, outputs.len(), true) {
                     return Err(e);
                 }
-                check_no_fire(&self.no_fire, &names, self.n_outputs)
+                check_no_fire(&self.no_fire, &names, outputs.len())
             }
         }
     };

@@ -3,6 +3,7 @@
 
 use core::fmt;
 
+use crate::bounded::Bounded;
 use crate::num::{Math, Real};
 use crate::ops::{SNorm, TNorm};
 use crate::rule::{Connective, Literal, Rule};
@@ -225,10 +226,8 @@ pub struct State<T, const NO: usize> {
 /// The inputs and rules of an engine, with the input policy.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct RuleBase<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize> {
-    pub(crate) inputs: [Variable<T, NT>; NI],
-    pub(crate) n_inputs: usize,
-    pub(crate) rules: [Rule<T, NI, NO>; NR],
-    pub(crate) n_rules: usize,
+    pub(crate) inputs: Bounded<Variable<T, NT>, NI>,
+    pub(crate) rules: Bounded<Rule<T, NI, NO>, NR>,
     pub(crate) input_policy: InputPolicy,
 }
 
@@ -259,7 +258,7 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         x: &[T; NI],
     ) -> [T; NR] {
         let mut mu = [[T::ZERO; NT]; NI];
-        for ((m, var), &xi) in mu.iter_mut().zip(&self.inputs).zip(x).take(self.n_inputs) {
+        for ((m, var), &xi) in mu.iter_mut().zip(&self.inputs).zip(x) {
             *m = var.degrees::<M>(xi);
         }
         let mut w = [T::ZERO; NR];
@@ -268,7 +267,7 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
             Literal::Is(t) => Some(mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)),
             Literal::Not(t) => Some(T::ONE - mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)),
         };
-        for (wr, rule) in w.iter_mut().zip(&self.rules).take(self.n_rules) {
+        for (wr, rule) in w.iter_mut().zip(&self.rules) {
             let literals = rule.antecedent.iter().zip(&mu);
             let acc = match rule.connective {
                 Connective::And => literals

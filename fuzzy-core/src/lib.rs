@@ -2,6 +2,7 @@
 #![no_std]
 #![forbid(unsafe_code)]
 
+mod bounded;
 mod config;
 mod defuzz;
 mod engine;

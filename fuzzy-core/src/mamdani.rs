@@ -4,6 +4,7 @@ use core::marker::PhantomData;
 
 use heapless::Vec;
 
+use crate::bounded::Bounded;
 use crate::defuzz::{Defuzz, Implied, chained_centroid, exact_centroid, sampled};
 use crate::engine::{
     Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
@@ -87,8 +88,7 @@ pub struct Mamdani<
     M = DefaultMath,
 > {
     pub(crate) base: RuleBase<T, NI, NO, NT, NR>,
-    pub(crate) outputs: [Variable<T, NT>; NO],
-    pub(crate) n_outputs: usize,
+    pub(crate) outputs: Bounded<Variable<T, NT>, NO>,
     pub(crate) ops: P,
     pub(crate) defuzz: Defuzz,
     pub(crate) no_fire: [NoFire<T>; NO],
@@ -103,27 +103,20 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     Mamdani<T, NI, NO, NT, NR, P, M>
 {
     /// Puts the parts together without checking them.
-    #[expect(clippy::too_many_arguments, reason = "the parts of an engine")]
     pub(crate) const fn assemble(
-        inputs: [Variable<T, NT>; NI],
-        n_inputs: usize,
-        outputs: [Variable<T, NT>; NO],
-        n_outputs: usize,
-        rules: [Rule<T, NI, NO>; NR],
-        n_rules: usize,
+        inputs: Bounded<Variable<T, NT>, NI>,
+        outputs: Bounded<Variable<T, NT>, NO>,
+        rules: Bounded<Rule<T, NI, NO>, NR>,
         ops: P,
         options: Options<T, NO>,
     ) -> Self {
         Self {
             base: RuleBase {
                 inputs,
-                n_inputs,
                 rules,
-                n_rules,
                 input_policy: options.inputs,
             },
             outputs,
-            n_outputs,
             ops,
             defuzz: options.defuzz,
             no_fire: options.no_fire,
@@ -134,15 +127,15 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
 
     /// The input variables.
     pub fn inputs(&self) -> &[Variable<T, NT>] {
-        self.base.inputs.split_at(self.base.n_inputs.min(NI)).0
+        self.base.inputs.as_slice()
     }
     /// The output variables.
     pub fn outputs(&self) -> &[Variable<T, NT>] {
-        self.outputs.split_at(self.n_outputs.min(NO)).0
+        self.outputs.as_slice()
     }
     /// The rules.
     pub fn rules(&self) -> &[Rule<T, NI, NO>] {
-        self.base.rules.split_at(self.base.n_rules.min(NR)).0
+        self.base.rules.as_slice()
     }
     /// The defuzzifier.
     pub const fn defuzz(&self) -> Defuzz {
@@ -226,7 +219,7 @@ where
         } else {
             None
         };
-        for o in 0..self.n_outputs.min(NO) {
+        for o in 0..self.outputs.len() {
             let var = &self.outputs[o];
             let prev = previous.map(|p| p[o]);
             let raw = match &term_strengths {
@@ -250,7 +243,7 @@ where
         let zero = T::ZERO;
         let mut is = [[zero; NT]; NO];
         let mut not = [[zero; NT]; NO];
-        for (rule, &wr) in self.base.rules.iter().zip(w).take(self.base.n_rules) {
+        for (rule, &wr) in self.base.rules.iter().zip(w) {
             // Most rules do not fire (a partition's terms overlap only neighbours).
             if wr <= zero {
                 continue;
@@ -271,7 +264,7 @@ where
     #[inline]
     fn output_per_term(&self, o: usize, is: &[T; NT], not: &[T; NT]) -> Option<T> {
         let var = self.outputs.get(o)?;
-        let n_terms = var.n_terms.min(NT);
+        let n_terms = var.terms().len();
         if self.chained && matches!(self.defuzz, Defuzz::ExactCentroid) {
             // No rule negates a term of a chained output: `not` is all zero.
             let sets = is
@@ -303,7 +296,7 @@ where
     /// per rule), or `None` if no rule contributes to it.
     fn output(&self, o: usize, w: &[T; NR]) -> Option<T> {
         let zero = T::ZERO;
-        let rules = self.base.rules.iter().zip(w).take(self.base.n_rules);
+        let rules = self.base.rules.iter().zip(w);
         let consequent = |rule: &Rule<T, NI, NO>| rule.consequent.get(o).copied();
         // At most one set per rule: `NR` never fills up.
         let mut sets = Vec::<Implied<T>, NR>::new();

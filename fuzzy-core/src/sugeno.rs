@@ -2,6 +2,7 @@
 
 use core::marker::PhantomData;
 
+use crate::bounded::Bounded;
 use crate::engine::{
     Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
 };
@@ -39,6 +40,16 @@ pub struct SugenoTerm<T, const NI: usize> {
     pub f: Crisp<T, NI>,
 }
 
+/// An unnamed constant 0: what a deserialised output's unused slots hold.
+impl<T: Default, const NI: usize> Default for SugenoTerm<T, NI> {
+    fn default() -> Self {
+        Self {
+            name: Name::EMPTY,
+            f: Crisp::Constant(T::default()),
+        }
+    }
+}
+
 impl<T, const NI: usize> SugenoTerm<T, NI> {
     /// A term.
     ///
@@ -56,14 +67,17 @@ impl<T, const NI: usize> SugenoTerm<T, NI> {
 /// as in MATLAB) and up to `NT` terms.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// The unused slots of a deserialised `terms` hold `Default` terms.
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(deserialize = "T: serde::Deserialize<'de> + Copy + Default"))
+)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SugenoOutput<T, const NI: usize, const NT: usize> {
     pub(crate) name: Name,
     pub(crate) lo: T,
     pub(crate) hi: T,
-    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
-    pub(crate) terms: [SugenoTerm<T, NI>; NT],
-    pub(crate) n_terms: usize,
+    pub(crate) terms: Bounded<SugenoTerm<T, NI>, NT>,
 }
 
 impl<T: Copy, const NI: usize, const NT: usize> SugenoOutput<T, NI, NT> {
@@ -76,8 +90,7 @@ impl<T: Copy, const NI: usize, const NT: usize> SugenoOutput<T, NI, NT> {
             name: Name::new(name),
             lo,
             hi,
-            terms,
-            n_terms: NT,
+            terms: Bounded::full(terms),
         }
     }
 
@@ -91,18 +104,11 @@ impl<T: Copy, const NI: usize, const NT: usize> SugenoOutput<T, NI, NT> {
             name: Name::EMPTY,
             f: Crisp::Constant(lo),
         };
-        let mut arr = [filler; NT];
-        let mut i = 0;
-        while i < terms.len() && i < NT {
-            arr[i] = terms[i];
-            i += 1;
-        }
         Self {
             name: Name::new(name),
             lo,
             hi,
-            terms: arr,
-            n_terms: terms.len(),
+            terms: Bounded::from_slice(terms, filler),
         }
     }
 
@@ -115,8 +121,8 @@ impl<T: Copy, const NI: usize, const NT: usize> SugenoOutput<T, NI, NT> {
         (self.lo, self.hi)
     }
     /// The terms in use.
-    pub fn terms(&self) -> &[SugenoTerm<T, NI>] {
-        self.terms.split_at(self.n_terms.min(NT)).0
+    pub const fn terms(&self) -> &[SugenoTerm<T, NI>] {
+        self.terms.as_slice()
     }
 }
 
@@ -192,8 +198,7 @@ pub struct Sugeno<
     M = DefaultMath,
 > {
     pub(crate) base: RuleBase<T, NI, NO, NT, NR>,
-    pub(crate) outputs: [SugenoOutput<T, NI, NT>; NO],
-    pub(crate) n_outputs: usize,
+    pub(crate) outputs: Bounded<SugenoOutput<T, NI, NT>, NO>,
     pub(crate) ops: P,
     pub(crate) method: SugenoMethod,
     pub(crate) no_fire: [NoFire<T>; NO],
@@ -203,27 +208,20 @@ pub struct Sugeno<
 impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>
     Sugeno<T, NI, NO, NT, NR, P, M>
 {
-    #[expect(clippy::too_many_arguments, reason = "the parts of an engine")]
     pub(crate) const fn assemble(
-        inputs: [Variable<T, NT>; NI],
-        n_inputs: usize,
-        outputs: [SugenoOutput<T, NI, NT>; NO],
-        n_outputs: usize,
-        rules: [Rule<T, NI, NO>; NR],
-        n_rules: usize,
+        inputs: Bounded<Variable<T, NT>, NI>,
+        outputs: Bounded<SugenoOutput<T, NI, NT>, NO>,
+        rules: Bounded<Rule<T, NI, NO>, NR>,
         ops: P,
         options: SugenoOptions<T, NO>,
     ) -> Self {
         Self {
             base: RuleBase {
                 inputs,
-                n_inputs,
                 rules,
-                n_rules,
                 input_policy: options.inputs,
             },
             outputs,
-            n_outputs,
             ops,
             method: options.method,
             no_fire: options.no_fire,
@@ -233,15 +231,15 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
 
     /// The input variables.
     pub fn inputs(&self) -> &[Variable<T, NT>] {
-        self.base.inputs.split_at(self.base.n_inputs.min(NI)).0
+        self.base.inputs.as_slice()
     }
     /// The outputs.
     pub fn outputs(&self) -> &[SugenoOutput<T, NI, NT>] {
-        self.outputs.split_at(self.n_outputs.min(NO)).0
+        self.outputs.as_slice()
     }
     /// The rules.
     pub fn rules(&self) -> &[Rule<T, NI, NO>] {
-        self.base.rules.split_at(self.base.n_rules.min(NR)).0
+        self.base.rules.as_slice()
     }
     /// How rule outputs combine.
     pub const fn method(&self) -> SugenoMethod {
@@ -299,17 +297,11 @@ where
             .strengths::<_, _, M>(self.ops.and(), self.ops.or(), x);
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];
-        let n_inputs = self.base.n_inputs;
-        for o in 0..self.n_outputs.min(NO) {
+        let n_inputs = self.base.inputs.len();
+        for o in 0..self.outputs.len() {
             let var = &self.outputs[o];
             let (mut num, mut den) = (T::ZERO, T::ZERO);
-            for (rule, &w) in self
-                .base
-                .rules
-                .iter()
-                .zip(&strengths)
-                .take(self.base.n_rules)
-            {
+            for (rule, &w) in self.base.rules.iter().zip(&strengths) {
                 let Literal::Is(t) = rule.consequent[o] else {
                     continue;
                 };

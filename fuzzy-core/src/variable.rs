@@ -1,5 +1,6 @@
 //! Linguistic variables: a range and up to `NT` named terms.
 
+use crate::bounded::Bounded;
 use crate::mf::Mf;
 use crate::name::Name;
 use crate::num::{Math, Real};
@@ -13,6 +14,16 @@ pub struct Term<T> {
     pub name: Name,
     /// Its membership function.
     pub mf: Mf<T>,
+}
+
+/// An unnamed singleton at 0: what a deserialised variable's unused slots hold.
+impl<T: Default> Default for Term<T> {
+    fn default() -> Self {
+        Self {
+            name: Name::EMPTY,
+            mf: Mf::Singleton { c: T::default() },
+        }
+    }
 }
 
 impl<T> Term<T> {
@@ -34,14 +45,17 @@ impl<T> Term<T> {
 /// inputs). For Mamdani outputs it is the universe the defuzzifier integrates or samples over.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// The unused slots of a deserialised `terms` hold `Default` terms.
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(deserialize = "T: serde::Deserialize<'de> + Copy + Default"))
+)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Variable<T, const NT: usize> {
     pub(crate) name: Name,
     pub(crate) lo: T,
     pub(crate) hi: T,
-    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
-    pub(crate) terms: [Term<T>; NT],
-    pub(crate) n_terms: usize,
+    pub(crate) terms: Bounded<Term<T>, NT>,
 }
 
 impl<T: Copy, const NT: usize> Variable<T, NT> {
@@ -54,8 +68,7 @@ impl<T: Copy, const NT: usize> Variable<T, NT> {
             name: Name::new(name),
             lo,
             hi,
-            terms,
-            n_terms: NT,
+            terms: Bounded::full(terms),
         }
     }
 
@@ -69,18 +82,11 @@ impl<T: Copy, const NT: usize> Variable<T, NT> {
             name: Name::EMPTY,
             mf: Mf::Singleton { c: lo },
         };
-        let mut arr = [filler; NT];
-        let mut i = 0;
-        while i < terms.len() && i < NT {
-            arr[i] = terms[i];
-            i += 1;
-        }
         Self {
             name: Name::new(name),
             lo,
             hi,
-            terms: arr,
-            n_terms: terms.len(),
+            terms: Bounded::from_slice(terms, filler),
         }
     }
 
@@ -95,9 +101,8 @@ impl<T: Copy, const NT: usize> Variable<T, NT> {
     }
 
     /// The terms in use.
-    pub fn terms(&self) -> &[Term<T>] {
-        let (used, _) = self.terms.split_at(self.n_terms.min(NT));
-        used
+    pub const fn terms(&self) -> &[Term<T>] {
+        self.terms.as_slice()
     }
 }
 

@@ -428,39 +428,23 @@ macro_rules! matlab_name {
 }
 matlab_name!(Min => "min", Product => "prod", Max => "max", ProbOr => "probor", BoundedSum => "sum", Sum => "sum");
 
-impl MatlabName for AndMethod {
-    fn matlab_name(&self) -> &'static str {
-        match self {
-            Self::Min => "min",
-            Self::Product => "prod",
-        }
-    }
+/// The run-time enums name each variant as its zero-sized operator does.
+macro_rules! matlab_enum_name {
+    ($($e:ident { $($v:ident),* })*) => {
+        $(impl MatlabName for $e {
+            fn matlab_name(&self) -> &'static str {
+                match self {
+                    $(Self::$v => $v.matlab_name(),)*
+                }
+            }
+        })*
+    };
 }
-impl MatlabName for OrMethod {
-    fn matlab_name(&self) -> &'static str {
-        match self {
-            Self::Max => "max",
-            Self::ProbOr => "probor",
-            Self::BoundedSum => "sum",
-        }
-    }
-}
-impl MatlabName for ImpMethod {
-    fn matlab_name(&self) -> &'static str {
-        match self {
-            Self::Min => "min",
-            Self::Product => "prod",
-        }
-    }
-}
-impl MatlabName for AggMethod {
-    fn matlab_name(&self) -> &'static str {
-        match self {
-            Self::Max => "max",
-            Self::Sum => "sum",
-            Self::ProbOr => "probor",
-        }
-    }
+matlab_enum_name! {
+    AndMethod { Min, Product }
+    OrMethod { Max, ProbOr, BoundedSum }
+    ImpMethod { Min, Product }
+    AggMethod { Max, Sum, ProbOr }
 }
 
 #[cfg(test)]
@@ -617,36 +601,7 @@ mod tests {
         let _: &dyn core::error::Error = &e;
     }
 
-    const TWO_OUT: &str = "\
-[System]
-Name='two'
-Type='mamdani'
-NumInputs=1
-NumOutputs=2
-NumRules=1
-AndMethod='min'
-OrMethod='max'
-ImpMethod='min'
-AggMethod='max'
-DefuzzMethod='centroid'
-[Input1]
-Name='x'
-Range=[0 1]
-NumMFs=1
-MF1='a':'trimf',[0 0.5 1]
-[Output1]
-Name='y'
-Range=[0 2]
-NumMFs=1
-MF1='a':'trimf',[0 1 2]
-[Output2]
-Name='z'
-Range=[-1 1]
-NumMFs=1
-MF1='g':'gaussmf',[0.5 0]
-[Rules]
-1, 1 1 (1) : 1
-";
+    const TWO_OUT: &str = include_str!("testdata/two_outputs.fis");
 
     #[test]
     #[cfg(any(feature = "libm", feature = "micromath"))]

@@ -14,6 +14,7 @@ use lex::{
 };
 
 use super::{Fis, FisError, FisErrorKind, FisReal};
+use crate::bounded::Bounded;
 use crate::mf::{Mf, MfKind};
 use crate::name::Name;
 use crate::num::Math;
@@ -230,8 +231,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             name: Name::EMPTY,
             lo: T::ZERO,
             hi: T::ZERO,
-            terms: [filler; NT],
-            n_terms: 0,
+            terms: Bounded::first([filler; NT], 0),
         };
         let s_filler = SugenoTerm {
             name: Name::EMPTY,
@@ -241,8 +241,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             name: Name::EMPTY,
             lo: T::ZERO,
             hi: T::ZERO,
-            terms: [s_filler; NT],
-            n_terms: 0,
+            terms: Bounded::first([s_filler; NT], 0),
         };
         let rule = Rule {
             antecedent: [Literal::Any; NI],
@@ -583,33 +582,36 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             line: no,
             kind: FisErrorKind::UnknownSection,
         };
-        let (name_ref, lo, hi, n_terms) = match (input, sugeno_out) {
+        let (name_ref, lo, hi) = match (input, sugeno_out) {
             (true, _) => {
                 let v = self.inputs.get_mut(index).ok_or(missing)?;
                 if let Some((t, name, Ok(mf))) = term {
-                    if let Some(slot) = v.terms.get_mut(t) {
+                    if let Some(slot) = v.terms.slots_mut().get_mut(t) {
                         *slot = Term { name, mf };
                     }
                 }
-                (&mut v.name, &mut v.lo, &mut v.hi, &mut v.n_terms)
+                v.terms.set_len(lines.num_mfs);
+                (&mut v.name, &mut v.lo, &mut v.hi)
             }
             (false, false) => {
                 let v = self.m_outs.get_mut(index).ok_or(missing)?;
                 if let Some((t, name, Ok(mf))) = term {
-                    if let Some(slot) = v.terms.get_mut(t) {
+                    if let Some(slot) = v.terms.slots_mut().get_mut(t) {
                         *slot = Term { name, mf };
                     }
                 }
-                (&mut v.name, &mut v.lo, &mut v.hi, &mut v.n_terms)
+                v.terms.set_len(lines.num_mfs);
+                (&mut v.name, &mut v.lo, &mut v.hi)
             }
             (false, true) => {
                 let v = self.s_outs.get_mut(index).ok_or(missing)?;
                 if let Some((t, name, Err(f))) = term {
-                    if let Some(slot) = v.terms.get_mut(t) {
+                    if let Some(slot) = v.terms.slots_mut().get_mut(t) {
                         *slot = SugenoTerm { name, f };
                     }
                 }
-                (&mut v.name, &mut v.lo, &mut v.hi, &mut v.n_terms)
+                v.terms.set_len(lines.num_mfs);
+                (&mut v.name, &mut v.lo, &mut v.hi)
             }
         };
         if lines.name == no {
@@ -618,7 +620,6 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         if let Some((a, b)) = range_slot {
             (*lo, *hi) = (a, b);
         }
-        *n_terms = lines.num_mfs;
         Ok(())
     }
 

@@ -313,62 +313,7 @@ mod tests {
 
     /// Every membership function type, NOT and don't care on both sides, weights, AND and OR,
     /// awkward numbers and names.
-    const ALL_FEATURES: &str = "\
-[System]
-Name='every ''feature'''
-Type='mamdani'
-NumInputs=2
-NumOutputs=2
-NumRules=5
-AndMethod='prod'
-OrMethod='sum'
-ImpMethod='prod'
-AggMethod='probor'
-DefuzzMethod='lom'
-
-[Input1]
-Name='a'
-Range=[-1 1]
-NumMFs=5
-MF1='tri':'trimf',[-1 -0.5 0]
-MF2='trap':'trapmf',[-0.75 -0.25 0.25 0.75]
-MF3='gauss':'gaussmf',[0.3 0]
-MF4='gauss2':'gauss2mf',[0.1 -0.2 0.2 0.2]
-MF5='bell':'gbellmf',[0.25 2.5 0.5]
-
-[Input2]
-Name='b % not a comment'
-Range=[0 0.30000000000000004]
-NumMFs=5
-MF1='sig':'sigmf',[40 0.1]
-MF2='dsig':'dsigmf',[50 0.05 50 0.2]
-MF3='psig':'psigmf',[60 0.05 -60 0.25]
-MF4='pi':'pimf',[0 0.1 0.2 0.3]
-MF5='s':'smf',[1e-300 0.2]
-
-[Output1]
-Name='u'
-Range=[-10 10]
-NumMFs=5
-MF1='z':'zmf',[-10 0]
-MF2='left':'fuzzydrive_leftshoulder',[-5 0]
-MF3='right':'fuzzydrive_rightshoulder',[0 5]
-MF4='rect':'fuzzydrive_rectangle',[-1 1]
-MF5='one':'fuzzydrive_singleton',[2.5]
-
-[Output2]
-Name='v'
-Range=[0 1]
-NumMFs=1
-MF1='all':'trapmf',[0 0 1 1]
-
-[Rules]
-1 1, 1 0 (1) : 1
--2 0, -2 1 (0.5) : 1
-3 -3, 3 -1 (0.25) : 2
-0 4, 4 0 (0.1) : 2
-5 5, 5 1 (0) : 1
-";
+    const ALL_FEATURES: &str = include_str!("testdata/all_features.fis");
 
     type M5 = Fis<f64, 2, 2, 5, 5>;
 
@@ -449,90 +394,11 @@ MF1='all':'trapmf',[0 0 1 1]
              1, 1 (1) : 1\n-2, 2 (0.5) : 2\n",
         )
         .unwrap();
-        let want = "\
-[System]
-Name='t'
-Type='mamdani'
-Version=2.0
-NumInputs=1
-NumOutputs=1
-NumRules=2
-AndMethod='min'
-OrMethod='max'
-ImpMethod='min'
-AggMethod='max'
-DefuzzMethod='centroid'
-
-[Input1]
-Name='x'
-Range=[0 1]
-NumMFs=2
-MF1='lo':'trimf',[0 0 1]
-MF2='hi':'trimf',[0 1 1]
-
-[Output1]
-Name='y'
-Range=[0 10]
-NumMFs=2
-MF1='lo':'trimf',[0 0 10]
-MF2='hi':'trimf',[0 10 10]
-
-[Rules]
-1, 1 (1) : 1
--2, 2 (0.5) : 2
-";
+        let want = include_str!("testdata/layout.fis");
         assert_eq!(text_of(&f), want);
     }
 
-    const SUGENO: &str = "\
-[System]
-Name='s'
-Type='sugeno'
-NumInputs=3
-NumOutputs=2
-NumRules=3
-AndMethod='min'
-OrMethod='probor'
-ImpMethod='min'
-AggMethod='max'
-DefuzzMethod='wtsum'
-
-[Input1]
-Name='x'
-Range=[-1 1]
-NumMFs=2
-MF1='n':'trimf',[-1 -1 1]
-MF2='p':'gaussmf',[0.5 1]
-
-[Input2]
-Name='unused'
-Range=[0 1]
-NumMFs=0
-
-[Input3]
-Name='z'
-Range=[0 2]
-NumMFs=1
-MF1='any':'trapmf',[0 0 2 2]
-
-[Output1]
-Name='y'
-Range=[3 3]
-NumMFs=2
-MF1='c':'constant',[0.1]
-MF2='l':'linear',[1.5 -2 0.125 7]
-
-[Output2]
-Name='w'
-Range=[0 1]
-NumMFs=1
-MF1='k':'constant',[-0]
-
-[Rules]
-1 0 1, 1 1 (1) : 1
--2 0 0, 2 0 (0.75) : 2
-0 0 -1, 0 1 (1) : 1
-";
+    const SUGENO: &str = include_str!("testdata/sugeno_linear.fis");
 
     #[test]
     fn sugeno_round_trips() {

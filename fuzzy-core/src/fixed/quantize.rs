@@ -2,6 +2,7 @@
 //! rounded to the nearest `Q16`, and the result checked again.
 
 use super::Q16;
+use crate::bounded::Bounded;
 use crate::engine::{NoFire, RuleBase};
 use crate::error::ConfigError;
 use crate::mamdani::Mamdani;
@@ -29,8 +30,8 @@ const fn quantize_variable<const NT: usize>(v: &Variable<f64, NT>) -> Variable<Q
     let mut i = 0;
     while i < NT {
         terms[i] = Term {
-            name: v.terms[i].name,
-            mf: quantize_mf(v.terms[i].mf),
+            name: v.terms.slots()[i].name,
+            mf: quantize_mf(v.terms.slots()[i].mf),
         };
         i += 1;
     }
@@ -38,8 +39,7 @@ const fn quantize_variable<const NT: usize>(v: &Variable<f64, NT>) -> Variable<Q
         name: v.name,
         lo: q(v.lo),
         hi: q(v.hi),
-        terms,
-        n_terms: v.n_terms,
+        terms: Bounded::first(terms, v.terms.given()),
     }
 }
 
@@ -49,11 +49,13 @@ const fn empty_variable<const NT: usize>() -> Variable<Q16, NT> {
         name: crate::name::Name::EMPTY,
         lo: Q16::ZERO,
         hi: Q16::ZERO,
-        terms: [Term {
-            name: crate::name::Name::EMPTY,
-            mf: Mf::Singleton { c: Q16::ZERO },
-        }; NT],
-        n_terms: 0,
+        terms: Bounded::first(
+            [Term {
+                name: crate::name::Name::EMPTY,
+                mf: Mf::Singleton { c: Q16::ZERO },
+            }; NT],
+            0,
+        ),
     }
 }
 
@@ -63,11 +65,13 @@ const fn empty_sugeno_output<const NI: usize, const NT: usize>() -> SugenoOutput
         name: crate::name::Name::EMPTY,
         lo: Q16::ZERO,
         hi: Q16::ZERO,
-        terms: [SugenoTerm {
-            name: crate::name::Name::EMPTY,
-            f: Crisp::Constant(Q16::ZERO),
-        }; NT],
-        n_terms: 0,
+        terms: Bounded::first(
+            [SugenoTerm {
+                name: crate::name::Name::EMPTY,
+                f: Crisp::Constant(Q16::ZERO),
+            }; NT],
+            0,
+        ),
     }
 }
 
@@ -91,7 +95,7 @@ const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const 
     let mut inputs = [empty_variable(); NI];
     let mut i = 0;
     while i < NI {
-        inputs[i] = quantize_variable(&b.inputs[i]);
+        inputs[i] = quantize_variable(&b.inputs.slots()[i]);
         i += 1;
     }
     let mut rules = [Rule {
@@ -102,7 +106,7 @@ const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const 
     }; NR];
     let mut r = 0;
     while r < NR {
-        let src = &b.rules[r];
+        let src = &b.rules.slots()[r];
         rules[r] = Rule {
             antecedent: src.antecedent,
             consequent: src.consequent,
@@ -112,10 +116,8 @@ const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const 
         r += 1;
     }
     RuleBase {
-        inputs,
-        n_inputs: b.n_inputs,
-        rules,
-        n_rules: b.n_rules,
+        inputs: Bounded::first(inputs, b.inputs.given()),
+        rules: Bounded::first(rules, b.rules.given()),
         input_policy: b.input_policy,
     }
 }
@@ -134,13 +136,12 @@ where
         let mut outputs = [empty_variable(); NO];
         let mut o = 0;
         while o < NO {
-            outputs[o] = quantize_variable(&engine.outputs[o]);
+            outputs[o] = quantize_variable(&engine.outputs.slots()[o]);
             o += 1;
         }
         let e = Self {
             base: quantize_base(&engine.base),
-            outputs,
-            n_outputs: engine.n_outputs,
+            outputs: Bounded::first(outputs, engine.outputs.given()),
             ops: engine.ops,
             defuzz: engine.defuzz,
             no_fire: quantize_no_fire(&engine.no_fire),
@@ -190,8 +191,8 @@ const fn quantize_sugeno_output<const NI: usize, const NT: usize>(
     let mut i = 0;
     while i < NT {
         terms[i] = SugenoTerm {
-            name: v.terms[i].name,
-            f: quantize_crisp(v.terms[i].f),
+            name: v.terms.slots()[i].name,
+            f: quantize_crisp(v.terms.slots()[i].f),
         };
         i += 1;
     }
@@ -199,8 +200,7 @@ const fn quantize_sugeno_output<const NI: usize, const NT: usize>(
         name: v.name,
         lo: q(v.lo),
         hi: q(v.hi),
-        terms,
-        n_terms: v.n_terms,
+        terms: Bounded::first(terms, v.terms.given()),
     }
 }
 
@@ -218,13 +218,12 @@ where
         let mut outputs = [empty_sugeno_output(); NO];
         let mut o = 0;
         while o < NO {
-            outputs[o] = quantize_sugeno_output(&engine.outputs[o]);
+            outputs[o] = quantize_sugeno_output(&engine.outputs.slots()[o]);
             o += 1;
         }
         let e = Self {
             base: quantize_base(&engine.base),
-            outputs,
-            n_outputs: engine.n_outputs,
+            outputs: Bounded::first(outputs, engine.outputs.given()),
             ops: engine.ops,
             method: engine.method,
             no_fire: quantize_no_fire(&engine.no_fire),

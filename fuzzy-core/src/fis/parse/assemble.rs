@@ -3,22 +3,20 @@
 //! constructors fill them, and the engine's own checks, each error located on its line.
 
 use super::{DefuzzName, FisType, Parser, Res, VarLines, fail};
+use crate::bounded::Bounded;
 use crate::defuzz::Defuzz;
 use crate::error::{ConfigError, ErrorKind, Place};
 use crate::fis::{Fis, FisEngine, FisError, FisErrorKind, FisReal};
 use crate::mamdani::{Mamdani, Options};
-use crate::mf::Mf;
-use crate::name::Name;
 use crate::num::Math;
 use crate::ops::{AndOr, Ops};
 use crate::rule::Literal;
-use crate::sugeno::{Crisp, Sugeno, SugenoMethod, SugenoOptions, SugenoTerm};
-use crate::variable::Term;
+use crate::sugeno::{Sugeno, SugenoMethod, SugenoOptions};
 
 impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
     Parser<T, NI, NO, NT, NR>
 {
-    pub(super) fn finish<M: Math<T>>(mut self) -> Res<Fis<T, NI, NO, NT, NR, M>> {
+    pub(super) fn finish<M: Math<T>>(self) -> Res<Fis<T, NI, NO, NT, NR, M>> {
         let s = self.sys;
         if s.header == 0 {
             return fail(1, FisErrorKind::NoSystem);
@@ -207,23 +205,6 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             kind: FisErrorKind::Config(e),
         };
 
-        // Unused term slots as `Variable::with_terms` and `SugenoOutput::with_terms` fill
-        // them, so that a parsed engine equals (`==`) the same engine built in Rust.
-        for v in self.inputs.iter_mut().chain(self.m_outs.iter_mut()) {
-            let filler = Term {
-                name: Name::EMPTY,
-                mf: Mf::Singleton { c: v.lo },
-            };
-            v.terms.iter_mut().skip(v.n_terms).for_each(|t| *t = filler);
-        }
-        for v in &mut self.s_outs {
-            let filler = SugenoTerm {
-                name: Name::EMPTY,
-                f: Crisp::Constant(v.lo),
-            };
-            v.terms.iter_mut().skip(v.n_terms).for_each(|t| *t = filler);
-        }
-
         let engine = match ty {
             FisType::Mamdani => {
                 let d = match defuzz {
@@ -240,12 +221,9 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     }
                 };
                 let e = Mamdani::assemble(
-                    self.inputs,
-                    n_in,
-                    self.m_outs,
-                    n_out,
-                    self.rules,
-                    n_rules,
+                    Bounded::first(self.inputs, n_in),
+                    Bounded::first(self.m_outs, n_out),
+                    Bounded::first(self.rules, n_rules),
                     Ops { and, or, imp, agg },
                     Options::new(d),
                 );
@@ -263,12 +241,9 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     }
                 };
                 let e = Sugeno::assemble(
-                    self.inputs,
-                    n_in,
-                    self.s_outs,
-                    n_out,
-                    self.rules,
-                    n_rules,
+                    Bounded::first(self.inputs, n_in),
+                    Bounded::first(self.s_outs, n_out),
+                    Bounded::first(self.rules, n_rules),
                     AndOr { and, or },
                     SugenoOptions::matlab().with_method(method),
                 );

@@ -13,86 +13,9 @@ use crate::error::{ErrorKind, Place};
 /// rules, so each "too many" is one step away.
 type F = Fis<f64, 2, 1, 3, 4>;
 
-const BASE: &str = "\
-% A tipper in the layout of MATLAB's writefis.
-[System]
-Name='tipper'
-Type='mamdani'
-Version=2.0
-NumInputs=2
-NumOutputs=1
-NumRules=3
-AndMethod='min'
-OrMethod='max'
-ImpMethod='min'
-AggMethod='max'
-DefuzzMethod='centroid'
+const BASE: &str = include_str!("../testdata/tipper.fis");
 
-[Input1]
-Name='service'
-Range=[0 10]
-NumMFs=3
-MF1='poor':'gaussmf',[1.5 0]
-MF2='good':'gaussmf',[1.5 5]
-MF3='excellent':'gaussmf',[1.5 10]
-
-[Input2]
-Name='food'
-Range=[0 10]
-NumMFs=2
-MF1='rancid':'trapmf',[0 0 1 3]
-MF2='delicious':'trapmf',[7 9 10 10]
-
-[Output1]
-Name='tip'
-Range=[0 30]
-NumMFs=3
-MF1='cheap':'trimf',[0 5 10]
-MF2='average':'trimf',[10 15 20]
-MF3='generous':'trimf',[20 25 30]
-
-[Rules]
-1 1, 1 (1) : 2
-2 0, 2 (1) : 1
-3 2, 3 (1) : 2
-";
-
-const SUGENO: &str = "\
-[System]
-Name='s'
-Type='sugeno'
-NumInputs=2
-NumOutputs=1
-NumRules=2
-AndMethod='prod'
-OrMethod='probor'
-ImpMethod='prod'
-AggMethod='sum'
-DefuzzMethod='wtaver'
-
-[Input1]
-Name='x'
-Range=[0 1]
-NumMFs=2
-MF1='lo':'trimf',[0 0 1]
-MF2='hi':'trimf',[0 1 1]
-
-[Input2]
-Name='bias'
-Range=[0 1]
-NumMFs=0
-
-[Output1]
-Name='y'
-Range=[0 1]
-NumMFs=2
-MF1='k':'constant',[0.5]
-MF2='l':'linear',[1 2 0.25]
-
-[Rules]
-1 0, 1 (1) : 1
-2 0, 2 (0.5) : 1
-";
+const SUGENO: &str = include_str!("../testdata/sugeno.fis");
 
 /// The 1-based number of the only line of `text` equal to `line` (after trimming).
 fn line_of(text: &str, line: &str) -> usize {
