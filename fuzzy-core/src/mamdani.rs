@@ -5,7 +5,7 @@ use core::marker::PhantomData;
 use heapless::Vec;
 
 use crate::bounded::Bounded;
-use crate::defuzz::{Defuzz, Implied, chained_centroid, exact_centroid, sampled};
+use crate::defuzz::{Aggregate, Defuzz, Implied};
 use crate::engine::{
     Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
 };
@@ -277,7 +277,7 @@ where
                 negated: false,
                 w,
             });
-            return chained_centroid(var, sets, self.ops.imp(), self.ops.agg());
+            return self.aggregate(var).chained_centroid(sets);
         }
         let count = is[..n_terms]
             .iter()
@@ -332,11 +332,20 @@ where
         if sets.is_empty() {
             return None;
         }
+        let aggregate = self.aggregate(var);
         match self.defuzz {
-            Defuzz::ExactCentroid => exact_centroid(var, sets, self.ops.imp(), self.ops.agg()),
-            method => {
-                sampled::<T, _, _, M, NT, K>(method, var, sets, self.ops.imp(), self.ops.agg())
-            }
+            Defuzz::ExactCentroid => aggregate.exact_centroid(sets),
+            method => aggregate.sampled::<M, K>(method, sets),
+        }
+    }
+
+    /// The aggregate over output variable `var` under this engine's operators.
+    #[inline]
+    fn aggregate<'a>(&'a self, var: &'a Variable<T, NT>) -> Aggregate<'a, T, P::Imp, P::Agg, NT> {
+        Aggregate {
+            var,
+            imp: self.ops.imp(),
+            agg: self.ops.agg(),
         }
     }
 }

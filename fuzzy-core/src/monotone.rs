@@ -16,7 +16,7 @@
 //! monotonicity between rules (Van Broekhoven & De Baets 2009). Conditions that guarantee it are
 //! in the workspace README's "Monotonicity" section.
 
-use crate::defuzz::{Defuzz, Implied, exact_centroid, sampled};
+use crate::defuzz::{Aggregate, Defuzz, Implied};
 use crate::engine::Engine;
 use crate::mamdani::Mamdani;
 use crate::mf::Mf;
@@ -273,16 +273,15 @@ where
                 w: T::ONE,
             }]);
             let pl = var.terms()[t].mf.is_piecewise_linear();
+            let aggregate = Aggregate {
+                var,
+                imp: &Min,
+                agg: &Max,
+            };
             let c = if pl {
-                exact_centroid(var, &set, &Min, &Max)
+                aggregate.exact_centroid(&set)
             } else {
-                sampled::<T, Min, Max, M, NT, 1>(
-                    Defuzz::Centroid { points: 1001 },
-                    var,
-                    &set,
-                    &Min,
-                    &Max,
-                )
+                aggregate.sampled::<M, 1>(Defuzz::Centroid { points: 1001 }, &set)
             };
             *r = c.unwrap_or_else(|| position(&var.terms()[t].mf));
         }

@@ -4,13 +4,11 @@
 
 use heapless::Vec;
 
-use super::Implied;
 use super::moments::{Frame, Moments, Polyline};
 use super::polyline::{IMPLIED_VERTICES, ImpliedSet};
-use super::sweep::sweep_centroid;
+use super::{Aggregate, Implied};
 use crate::num::Real;
 use crate::ops::{AggShape, Aggregation, Implication};
-use crate::variable::Variable;
 
 /// What the sum of sets gives for one output.
 ///
@@ -66,115 +64,91 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
     line.end(acc);
 }
 
-/// The exact centroid for sum aggregation, and for max where the sets come in order of where
-/// they start and no set overlaps any but its neighbours (as the terms of a partition do): the
-/// sum of each implied set's moments, less, for max, ∫ min of each overlapping pair
-/// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). [`Sparse::NeedsSweep`]
-/// where that does not hold.
-///
-/// Not inlined on 32-bit targets: one copy serves every output (on a Cortex-M0 each inlined
-/// copy is some 4 KiB of flash, for the cost of a call).
-#[cfg_attr(not(target_pointer_width = "64"), inline(never))]
-pub(super) fn sparse_centroid<T, I, G, const NT: usize>(
-    var: &Variable<T, NT>,
-    frame: &Frame<T>,
-    sets: impl IntoIterator<Item = Implied<T>>,
-    imp: &I,
-    agg: &G,
-) -> Sparse<T>
-where
-    T: Real,
-    I: Implication<T>,
-    G: Aggregation<T>,
-{
-    let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
-    let envelope = matches!(agg.shape(), AggShape::Envelope);
-    let mut acc = Moments::ZERO;
-    let mut minus = Moments::ZERO;
-    // The previous set and its support; the furthest end of the supports before it.
-    let mut prev: Option<(ImpliedSet<T>, (T, T))> = None;
-    let mut reach = lo;
-    for set in sets {
-        let Some(pl) = var
-            .terms
-            .get(set.term)
-            .and_then(|t| t.mf.piecewise_linear())
-        else {
-            continue;
-        };
-        let pl = if set.negated { pl.complement() } else { pl };
-        let poly = ImpliedSet::implied(&pl, set.w, imp, frame);
-        let support = poly.support(lo, hi);
-        if support.0 >= support.1 {
-            continue;
-        }
-        poly.add_to(&mut acc, lo, hi);
-        if envelope {
-            if let Some((p, ps)) = &prev {
-                if support.0 < ps.0 || support.0 < reach {
-                    return Sparse::NeedsSweep;
-                }
-                let v = ps.1.min(support.1);
-                if support.0 < v {
-                    add_lower(&mut minus, p, &poly, support.0, v);
-                }
-                reach = reach.max(ps.1);
+impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'_, T, I, G, NT> {
+    /// The exact centroid for sum aggregation, and for max where the sets come in order of where
+    /// they start and no set overlaps any but its neighbours (as the terms of a partition do): the
+    /// sum of each implied set's moments, less, for max, ∫ min of each overlapping pair
+    /// (max(a, b) = a + b − min(a, b) wherever only a and b are non-zero). [`Sparse::NeedsSweep`]
+    /// where that does not hold.
+    ///
+    /// Not inlined on 32-bit targets: one copy serves every output (on a Cortex-M0 each inlined
+    /// copy is some 4 KiB of flash, for the cost of a call).
+    #[cfg_attr(not(target_pointer_width = "64"), inline(never))]
+    pub(super) fn sparse_centroid(
+        &self,
+        frame: &Frame<T>,
+        sets: impl IntoIterator<Item = Implied<T>>,
+    ) -> Sparse<T> {
+        let Self { var, imp, agg } = *self;
+        let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
+        let envelope = matches!(agg.shape(), AggShape::Envelope);
+        let mut acc = Moments::ZERO;
+        let mut minus = Moments::ZERO;
+        // The previous set and its support; the furthest end of the supports before it.
+        let mut prev: Option<(ImpliedSet<T>, (T, T))> = None;
+        let mut reach = lo;
+        for set in sets {
+            let Some(pl) = var
+                .terms
+                .get(set.term)
+                .and_then(|t| t.mf.piecewise_linear())
+            else {
+                continue;
+            };
+            let pl = if set.negated { pl.complement() } else { pl };
+            let poly = ImpliedSet::implied(&pl, set.w, imp, frame);
+            let support = poly.support(lo, hi);
+            if support.0 >= support.1 {
+                continue;
             }
-            prev = Some((poly, support));
+            poly.add_to(&mut acc, lo, hi);
+            if envelope {
+                if let Some((p, ps)) = &prev {
+                    if support.0 < ps.0 || support.0 < reach {
+                        return Sparse::NeedsSweep;
+                    }
+                    let v = ps.1.min(support.1);
+                    if support.0 < v {
+                        add_lower(&mut minus, p, &poly, support.0, v);
+                    }
+                    reach = reach.max(ps.1);
+                }
+                prev = Some((poly, support));
+            }
+        }
+        acc.area2 = acc.area2 - minus.area2;
+        acc.moment6 = acc.moment6 - minus.moment6;
+        match acc.centroid() {
+            Some(u) => Sparse::Centroid(frame.back(u).clamp_to(var.lo, var.hi)),
+            None => Sparse::NoArea,
         }
     }
-    acc.area2 = acc.area2 - minus.area2;
-    acc.moment6 = acc.moment6 - minus.moment6;
-    match acc.centroid() {
-        Some(u) => Sparse::Centroid(frame.back(u).clamp_to(var.lo, var.hi)),
-        None => Sparse::NoArea,
-    }
-}
 
-/// The exact centroid of the aggregate of `sets` over the range of `var`, or `None` if its
-/// area is zero. Every set's term must be piecewise linear (checked at configuration).
-/// (Chained outputs under max aggregation take [`chained_centroid`] instead.)
-pub(crate) fn exact_centroid<T, I, G, const NT: usize, const K: usize>(
-    var: &Variable<T, NT>,
-    sets: &Vec<Implied<T>, K>,
-    imp: &I,
-    agg: &G,
-) -> Option<T>
-where
-    T: Real,
-    I: Implication<T>,
-    G: Aggregation<T>,
-{
-    let frame = Frame::new(var.lo, var.hi);
-    if !matches!(agg.shape(), AggShape::Polynomial) {
-        match sparse_centroid(var, &frame, sets.iter().copied(), imp, agg) {
-            Sparse::Centroid(c) => return Some(c),
-            Sparse::NoArea => return None,
-            Sparse::NeedsSweep => {}
+    /// The exact centroid of the aggregate of `sets` over the range of `var`, or `None` if its
+    /// area is zero. Every set's term must be piecewise linear (checked at configuration).
+    /// (Chained outputs under max aggregation take [`Aggregate::chained_centroid`] instead.)
+    pub(crate) fn exact_centroid<const K: usize>(&self, sets: &Vec<Implied<T>, K>) -> Option<T> {
+        let frame = Frame::new(self.var.lo, self.var.hi);
+        if !matches!(self.agg.shape(), AggShape::Polynomial) {
+            match self.sparse_centroid(&frame, sets.iter().copied()) {
+                Sparse::Centroid(c) => return Some(c),
+                Sparse::NoArea => return None,
+                Sparse::NeedsSweep => {}
+            }
         }
+        self.sweep_centroid(&frame, sets)
     }
-    sweep_centroid(var, &frame, sets, imp, agg)
-}
 
-/// The exact centroid of the aggregate of `sets` (in order of their terms, none negated) for
-/// an output whose terms are chained (`config::chained`) under max or sum aggregation: the
-/// sum-of-sets path alone, streaming, without a working array. `None` if the area is zero.
-#[inline]
-pub(crate) fn chained_centroid<T, I, G, const NT: usize>(
-    var: &Variable<T, NT>,
-    sets: impl IntoIterator<Item = Implied<T>>,
-    imp: &I,
-    agg: &G,
-) -> Option<T>
-where
-    T: Real,
-    I: Implication<T>,
-    G: Aggregation<T>,
-{
-    let frame = Frame::new(var.lo, var.hi);
-    match sparse_centroid(var, &frame, sets, imp, agg) {
-        Sparse::Centroid(c) => Some(c),
-        // `NeedsSweep` is not reached for chained terms; nothing is the safe answer if it were.
-        Sparse::NoArea | Sparse::NeedsSweep => None,
+    /// The exact centroid of the aggregate of `sets` (in order of their terms, none negated) for
+    /// an output whose terms are chained (`config::chained`) under max or sum aggregation: the
+    /// sum-of-sets path alone, streaming, without a working array. `None` if the area is zero.
+    #[inline]
+    pub(crate) fn chained_centroid(&self, sets: impl IntoIterator<Item = Implied<T>>) -> Option<T> {
+        let frame = Frame::new(self.var.lo, self.var.hi);
+        match self.sparse_centroid(&frame, sets) {
+            Sparse::Centroid(c) => Some(c),
+            // `NeedsSweep` is not reached for chained terms; nothing is the safe answer if it were.
+            Sparse::NoArea | Sparse::NeedsSweep => None,
+        }
     }
 }

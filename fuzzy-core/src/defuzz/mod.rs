@@ -13,8 +13,19 @@ mod sweep;
 #[cfg(test)]
 mod tests;
 
-pub(crate) use centroid::{chained_centroid, exact_centroid};
-pub(crate) use sampled::sampled;
+use crate::variable::Variable;
+
+/// The aggregate of implied sets over an output variable under an implication and an
+/// aggregation: what every defuzzifier reads (the sets themselves are each method's argument).
+#[derive(Clone, Copy)]
+pub(crate) struct Aggregate<'a, T, I, G, const NT: usize> {
+    /// The output variable: its range and terms.
+    pub(crate) var: &'a Variable<T, NT>,
+    /// How a rule's strength shapes its term.
+    pub(crate) imp: &'a I,
+    /// How the implied sets combine.
+    pub(crate) agg: &'a G,
+}
 
 /// How a Mamdani output's aggregated set becomes one number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

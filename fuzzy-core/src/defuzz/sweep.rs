@@ -3,13 +3,12 @@
 
 use heapless::Vec;
 
-use super::Implied;
 use super::moments::{Frame, Moments};
 use super::polyline::Segment;
+use super::{Aggregate, Implied};
 use crate::mf::Pl;
 use crate::num::Real;
 use crate::ops::{AggShape, Aggregation, Implication};
-use crate::variable::Variable;
 
 /// 8-point Gauss–Legendre nodes and weights on [0, 1]: exact for polynomials of degree ≤ 15.
 const GAUSS_LEGENDRE_8: [(f64, f64); 8] = {
@@ -55,98 +54,94 @@ struct Walk<T> {
     w: T,
 }
 
-/// The exact centroid by a sweep over every vertex of every set: any aggregation, any number
-/// of overlapping sets.
-pub(super) fn sweep_centroid<T, I, G, const NT: usize, const K: usize>(
-    var: &Variable<T, NT>,
-    frame: &Frame<T>,
-    sets: &Vec<Implied<T>, K>,
-    imp: &I,
-    agg: &G,
-) -> Option<T>
-where
-    T: Real,
-    I: Implication<T>,
-    G: Aggregation<T>,
-{
-    let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
-    let zero = T::ZERO;
-    let empty = Pl {
-        xs: [zero; 4],
-        ys: [zero; 4],
-        n: 1,
-    };
-    let mut walks = Vec::<Walk<T>, K>::new();
-    for set in sets {
-        let pl = var
-            .terms
-            .get(set.term)
-            .and_then(|t| t.mf.piecewise_linear())
-            .unwrap_or(empty);
-        let mut pl = if set.negated { pl.complement() } else { pl };
-        for x in &mut pl.xs {
-            *x = frame.to(*x);
-        }
-        let cursor = pl.after(lo);
-        let walk = Walk {
-            pl,
-            cursor,
-            seg: pl.segment(cursor),
-            w: set.w,
+impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'_, T, I, G, NT> {
+    /// The exact centroid by a sweep over every vertex of every set: any aggregation, any number
+    /// of overlapping sets.
+    pub(super) fn sweep_centroid<const K: usize>(
+        &self,
+        frame: &Frame<T>,
+        sets: &Vec<Implied<T>, K>,
+    ) -> Option<T> {
+        let Self { var, imp, agg } = *self;
+        let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
+        let zero = T::ZERO;
+        let empty = Pl {
+            xs: [zero; 4],
+            ys: [zero; 4],
+            n: 1,
         };
-        // As many as `sets`: never full.
-        if walks.push(walk).is_err() {
-            break;
-        }
-    }
-
-    let mut acc = Moments::ZERO;
-    let mut s = Scratch {
-        mu0: [zero; K],
-        mu1: [zero; K],
-        w: [zero; K],
-        kinks: [zero; K],
-        ga: [zero; K],
-        gb: [zero; K],
-    };
-    let mut p = lo;
-    loop {
-        // The next vertex of any set (or the range end) closes the interval [p, q].
-        let mut q = hi;
-        for walk in &walks {
-            if let Some(x) = walk.pl.vertex(walk.cursor) {
-                q = q.min(x);
+        let mut walks = Vec::<Walk<T>, K>::new();
+        for set in sets {
+            let pl = var
+                .terms
+                .get(set.term)
+                .and_then(|t| t.mf.piecewise_linear())
+                .unwrap_or(empty);
+            let mut pl = if set.negated { pl.complement() } else { pl };
+            for x in &mut pl.xs {
+                *x = frame.to(*x);
+            }
+            let cursor = pl.after(lo);
+            let walk = Walk {
+                pl,
+                cursor,
+                seg: pl.segment(cursor),
+                w: set.w,
+            };
+            // As many as `sets`: never full.
+            if walks.push(walk).is_err() {
+                break;
             }
         }
-        if q > p {
-            // Only sets that are non-zero somewhere here matter: 0 is neutral for max, sum
-            // and probor.
-            let mut n = 0;
+
+        let mut acc = Moments::ZERO;
+        let mut s = Scratch {
+            mu0: [zero; K],
+            mu1: [zero; K],
+            w: [zero; K],
+            kinks: [zero; K],
+            ga: [zero; K],
+            gb: [zero; K],
+        };
+        let mut p = lo;
+        loop {
+            // The next vertex of any set (or the range end) closes the interval [p, q].
+            let mut q = hi;
             for walk in &walks {
-                let (a, b) = (walk.seg.at(p), walk.seg.at(q));
-                // n ≤ the sets' number ≤ K always; `n < K` only lets the compiler see it.
-                if (a > zero || b > zero) && n < K {
-                    (s.mu0[n], s.mu1[n], s.w[n]) = (a, b, walk.w);
-                    n += 1;
+                if let Some(x) = walk.pl.vertex(walk.cursor) {
+                    q = q.min(x);
                 }
             }
-            if n > 0 {
-                interval(p, q, n, &mut s, imp, agg, &mut acc);
+            if q > p {
+                // Only sets that are non-zero somewhere here matter: 0 is neutral for max, sum
+                // and probor.
+                let mut n = 0;
+                for walk in &walks {
+                    let (a, b) = (walk.seg.at(p), walk.seg.at(q));
+                    // n ≤ the sets' number ≤ K always; `n < K` only lets the compiler see it.
+                    if (a > zero || b > zero) && n < K {
+                        (s.mu0[n], s.mu1[n], s.w[n]) = (a, b, walk.w);
+                        n += 1;
+                    }
+                }
+                if n > 0 {
+                    interval(p, q, n, &mut s, imp, agg, &mut acc);
+                }
+            }
+            if q >= hi {
+                break;
+            }
+            p = q;
+            for walk in &mut walks {
+                let c = walk.pl.after_from(walk.cursor, p);
+                if c != walk.cursor {
+                    (walk.cursor, walk.seg) = (c, walk.pl.segment(c));
+                }
             }
         }
-        if q >= hi {
-            break;
-        }
-        p = q;
-        for walk in &mut walks {
-            let c = walk.pl.after_from(walk.cursor, p);
-            if c != walk.cursor {
-                (walk.cursor, walk.seg) = (c, walk.pl.segment(c));
-            }
-        }
+        acc.centroid()
+            .map(|u| frame.back(u).clamp_to(var.lo, var.hi))
     }
-    acc.centroid()
-        .map(|u| frame.back(u).clamp_to(var.lo, var.hi))
 }
 
 /// Adds ∫ over [p, q], on which live set `j < n` runs linearly from `s.mu0[j]` to `s.mu1[j]`.

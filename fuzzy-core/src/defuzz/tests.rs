@@ -1,10 +1,10 @@
 //! The exact centroid's paths against each other: vertex-form moments against per-piece
 //! ones, the sum of sets against the sweep, and chained outputs never needing the sweep.
 
+use super::Aggregate;
 use super::Implied;
-use super::centroid::{Sparse, sparse_centroid};
+use super::centroid::Sparse;
 use super::moments::{Frame, Moments, Polyline};
-use super::sweep::sweep_centroid;
 use crate::mf::Mf;
 use crate::ops::{Max, Min, Product, Sum};
 use crate::variable::{Term, Variable};
@@ -101,8 +101,13 @@ fn sparse_path_matches_sweep() {
         let frame = Frame::new(var.lo, var.hi);
         macro_rules! compare {
             ($imp:expr, $agg:expr) => {{
-                let sweep = sweep_centroid(&var, &frame, &sets, &$imp, &$agg);
-                match sparse_centroid(&var, &frame, sets.iter().copied(), &$imp, &$agg) {
+                let aggregate = Aggregate {
+                    var: &var,
+                    imp: &$imp,
+                    agg: &$agg,
+                };
+                let sweep = aggregate.sweep_centroid(&frame, &sets);
+                match aggregate.sparse_centroid(&frame, sets.iter().copied()) {
                     Sparse::Centroid(a) => {
                         sparse_used += 1;
                         match sweep {
@@ -186,11 +191,21 @@ fn chained_outputs_never_need_the_sweep() {
         for (imp, sparse) in [
             (
                 "min",
-                sparse_centroid(&var, &frame, sets.iter().take(k).copied(), &Min, &Max),
+                Aggregate {
+                    var: &var,
+                    imp: &Min,
+                    agg: &Max,
+                }
+                .sparse_centroid(&frame, sets.iter().take(k).copied()),
             ),
             (
                 "product",
-                sparse_centroid(&var, &frame, sets.iter().take(k).copied(), &Product, &Max),
+                Aggregate {
+                    var: &var,
+                    imp: &Product,
+                    agg: &Max,
+                }
+                .sparse_centroid(&frame, sets.iter().take(k).copied()),
             ),
         ] {
             assert!(
