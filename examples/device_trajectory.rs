@@ -10,9 +10,10 @@
 //! cargo run --release --example device_trajectory -- --controller f32 --compare out/firmware/m4f-f32.log
 //! ```
 //!
-//! `--compare` exits 0 when the traces agree: the Q16 controller bit for bit (every line
-//! identical), the `f32` controller within 1e-4 m in x and y at every sample (it reports
-//! whether they are bit-identical too), and the device reported `result PASS`.
+//! `--compare` exits 0 when the traces are bit-identical (every line the same text, and the
+//! trace prints every number in shortest round-trip form, so equal text is equal bits), for
+//! both controllers, and the device reported `result PASS`. On a difference it reports the
+//! first differing line and, for the diagnosis, the largest position difference.
 
 mod common;
 #[path = "firmware/src/mission.rs"]
@@ -36,12 +37,9 @@ OPTIONS:
   --controller NAME   f32 (PAPER_F32, default) or q16 (PAPER_Q16)
   --seed N            disturbance seed (default 1, as the firmware)
   --compare FILE      compare with the trace the firmware printed (lines starting with '#' are
-                      ignored); exit 1 unless they agree: q16 bit for bit, f32 within 1e-4 m
+                      ignored); exit 1 unless they are bit-identical
   -h, --help          this text
 ";
-
-/// The largest position difference allowed between host and device with the `f32` controller.
-const F32_TOLERANCE_M: f64 = 1e-4;
 
 fn fail(msg: &str) -> ! {
     eprintln!("device_trajectory: {msg}\n\n{HELP}");
@@ -91,7 +89,7 @@ fn main() -> ExitCode {
     };
     let device = std::fs::read_to_string(&path)
         .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
-    let report = compare_traces(&host, &device, controller);
+    let report = compare_traces(&host, &device);
     println!(
         "{} controller, seed {seed}, {}: {}",
         controller.name(),
@@ -131,7 +129,7 @@ fn sample(line: &str) -> Option<(u32, [f32; 6])> {
     Some((k, v))
 }
 
-fn compare_traces(host: &str, device: &str, controller: Controller) -> Report {
+fn compare_traces(host: &str, device: &str) -> Report {
     let (h, d) = (lines(host), lines(device));
     let passed = d.last() == Some(&"result PASS");
     let samples = h.iter().filter(|l| l.starts_with("s ")).count();
@@ -150,32 +148,27 @@ fn compare_traces(host: &str, device: &str, controller: Controller) -> Report {
         .zip(&d)
         .position(|(a, b)| a != b)
         .unwrap_or(h.len().min(d.len()));
-    let mut text = format!(
-        "NOT bit-identical: first difference at line {} (host {:?}, device {:?})",
-        first + 1,
-        h.get(first).copied().unwrap_or("<end>"),
-        d.get(first).copied().unwrap_or("<end>")
-    );
-    if controller == Controller::Q16 {
-        return Report { ok: false, text };
-    }
-    // f32: the positions must agree within the tolerance at every sample both have.
-    let hs: Vec<_> = h.iter().filter_map(|l| sample(l)).collect();
+    // Not a tolerance, a diagnosis: how far apart the positions are at the samples both have.
     let ds: Vec<_> = d.iter().filter_map(|l| sample(l)).collect();
     let mut worst = 0.0_f64;
     let mut common = 0;
-    for (k, hv) in &hs {
-        if let Some((_, dv)) = ds.iter().find(|(j, _)| j == k) {
+    for (k, hv) in h.iter().filter_map(|l| sample(l)) {
+        if let Some((_, dv)) = ds.iter().find(|(j, _)| *j == k) {
             common += 1;
             for i in 1..=2 {
                 worst = worst.max((f64::from(hv[i]) - f64::from(dv[i])).abs());
             }
         }
     }
-    let ok = passed && common > 0 && common + 1 >= hs.len() && worst <= F32_TOLERANCE_M;
-    text.push_str(&format!(
-        "; {common} common samples, max |Δx|, |Δy| = {worst:.3e} m (limit {F32_TOLERANCE_M:e}){}",
-        if passed { "" } else { "; the run FAILED" }
-    ));
-    Report { ok, text }
+    Report {
+        ok: false,
+        text: format!(
+            "NOT bit-identical: first difference at line {} (host {:?}, device {:?}); \
+             {common} common samples, max |Δx|, |Δy| = {worst:.3e} m{}",
+            first + 1,
+            h.get(first).copied().unwrap_or("<end>"),
+            d.get(first).copied().unwrap_or("<end>"),
+            if passed { "" } else { "; the run FAILED" }
+        ),
+    }
 }

@@ -6,8 +6,9 @@
 #  2. runs the paper's case B under QEMU: f32 controller on mps2-an386, Q16 on microbit, and the
 #     other two pairings (Q16 on the M4F, f32 in soft float on the M0); each must exit 0
 #     (goal reached, motors at 0 % duty);
-#  3. runs the same mission on the host (`examples/device_trajectory.rs`) and compares: Q16 bit
-#     for bit, f32 within 1e-4 m (and says whether it is bit-identical);
+#  3. runs the same mission on the host (`examples/device_trajectory.rs`) and compares: every
+#     pairing bit for bit (the README's "bit-identical in every pairing"), and every trace's
+#     summary against the README's figures (goal reached at 36.46 s, 0.0497 m from it);
 #  4. checks the control step is panic-free: `panic_free` runs case B through the navigator,
 #     controller and motor adapter, and its linked binary has no panic handler and no
 #     `core::panicking` function; no binary links an allocator.
@@ -96,4 +97,16 @@ done
 if [ "$status" -ne 0 ]; then
   fail "a device trajectory differs from the host's (diff -u $out/host-q16.log $out/m0-q16.log)"
 fi
+# The figures the READMEs quote for all four pairings (and the host): arrival at 36.46 s (the
+# trace's shortest round-trip text), final distance 0.0497 m (4 decimals; "0.050 m" in the root
+# README).
+for log in host-q16 host-f32 m0-q16 m4f-q16 m4f-f32 m0-f32; do
+  summary=$(grep '^summary' "$out/$log.log") || fail "$log: no summary line"
+  arrival=$(sed -n 's/.* time_to_goal_s=\([^ ]*\).*/\1/p' <<<"$summary")
+  final=$(sed -n 's/.* final_error_m=\([^ ]*\).*/\1/p' <<<"$summary")
+  [ "$arrival" = 36.46 ] || fail "$log: goal reached at ${arrival:-?} s, the READMEs say 36.46 s"
+  [ "$(printf '%.4f' "$final")" = 0.0497 ] ||
+    fail "$log: final distance ${final:-?} m, the READMEs say 0.0497 m (0.050 m)"
+done
+echo "  every trace: goal reached at 36.46 s, 0.0497 m from it"
 echo "firmware.sh: all checks passed"
