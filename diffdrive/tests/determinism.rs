@@ -1,7 +1,11 @@
-//! A whole noisy closed-loop run, pinned to the bits it produced on Cortex-M0
-//! (`thumbv6m-none-eabi`, QEMU `microbit`) and Cortex-M4F
-//! (`thumbv7em-none-eabihf`, QEMU `mps2-an386`) firmware running this same code.
-//! If this test fails on the host, host and MCU runs of one seed have diverged.
+//! A host regression pin: a whole noisy closed-loop run (`f64`, seed 2024, a push, every noise
+//! channel) pinned to the bits it produced on the host. Nothing runs this scenario on a device;
+//! if it fails, the plant, the disturbances or `libm` now compute different bits than when it
+//! was pinned, and a seed no longer gives the run it used to.
+//!
+//! Host against device is checked by `scripts/firmware.sh` instead, on another run: the paper's
+//! case B in `f32` through this crate's plant and disturbances, compared bit for bit with the
+//! host on Cortex-M0 and Cortex-M4F under QEMU.
 #![cfg(feature = "libm")]
 
 use diffdrive::{
@@ -42,7 +46,7 @@ fn run() -> (Pose<f64>, Pose<f64>) {
 }
 
 #[test]
-fn host_matches_the_mcu_bits() {
+fn run_matches_its_pinned_bits() {
     let (p, m) = run();
     assert_eq!(
         [
