@@ -7,7 +7,7 @@ use fuzzy_core::{
 };
 use fuzzydrive::controllers::{ANGLE_ERROR, DISTANCE, LEFT, PAPER, PAPER_MONOTONE, RIGHT, SEED};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestError, TestRunner};
+use proptest::test_runner::{Config, TestError, TestRng, TestRunner};
 
 const PI: f64 = std::f64::consts::PI;
 
@@ -64,27 +64,53 @@ fn static_check_names_offending_rules() {
 }
 
 /// Min–max inference with the centroid is not monotone everywhere even though the tables are
-/// (Van Broekhoven & De Baets 2009): the surface check finds where and by how much (printed
-/// for the README), and each reported step is a real one. The monotone configuration has none.
+/// (Van Broekhoven & De Baets 2009): the surface check finds where and by how much, and each
+/// reported step is a real one. The figures are the README's ("What the checks found"), to
+/// the digits it prints: the test fails if a step disappears, grows, shrinks or moves. The
+/// monotone configuration has none beyond rounding.
 #[test]
 fn paper_controller_surface() {
+    // (name, output, input, direction, README: worst step (rad/s) ± half its last digit,
+    // from (angle, distance), to).
     let cases = [
         (
             "right vs angle",
             RIGHT,
             ANGLE_ERROR,
             Direction::NonDecreasing,
+            (1.05, 0.005),
+            [-0.189, 0.1],
+            -0.168,
         ),
-        ("left vs angle", LEFT, ANGLE_ERROR, Direction::NonIncreasing),
+        (
+            "left vs angle",
+            LEFT,
+            ANGLE_ERROR,
+            Direction::NonIncreasing,
+            (1.05, 0.005),
+            [0.168, 0.1],
+            0.189,
+        ),
         (
             "right vs distance",
             RIGHT,
             DISTANCE,
             Direction::NonDecreasing,
+            (0.078, 0.0005),
+            [PI / 2.0, 0.5],
+            0.6,
         ),
-        ("left vs distance", LEFT, DISTANCE, Direction::NonDecreasing),
+        (
+            "left vs distance",
+            LEFT,
+            DISTANCE,
+            Direction::NonDecreasing,
+            (0.012, 0.0005),
+            [-PI, 4.9],
+            5.0,
+        ),
     ];
-    for (name, output, input, direction) in cases {
+    for (name, output, input, direction, (worst, margin), at, to) in cases {
         let r = check_surface(&PAPER, output, input, direction, 301);
         println!(
             "PAPER {name}: worst step against {direction:?} = {:.4} rad/s from (angle {:.4}, distance {:.4}) to {:.4} ({} steps)",
@@ -103,27 +129,50 @@ fn paper_controller_surface() {
             "{name}: reported {} found {against}",
             r.worst
         );
+        assert!(
+            (r.worst - worst).abs() <= margin,
+            "{name}: worst step {} rad/s, the README says {worst}",
+            r.worst
+        );
+        // The 301-point grid's spacing is 0.021 rad and 0.1 m; the README rounds to 1e-3.
+        let near = |x: f64, y: f64| (x - y).abs() < 1e-3;
+        assert!(
+            near(r.at[0], at[0]) && near(r.at[1], at[1]) && near(r.to, to),
+            "{name}: from {:?} to {}, the README says from {at:?} to {to}",
+            r.at,
+            r.to
+        );
         let m = check_surface(&PAPER_MONOTONE, output, input, direction, 301);
         println!("PAPER_MONOTONE {name}: worst {:.2e}", m.worst);
-        assert!(m.is_monotone(1e-9), "{name}: {m:?}");
+        // Rounding only (measured ≤ 2.2e-15; the README says below 1e-14).
+        assert!(m.is_monotone(1e-14), "{name}: {m:?}");
     }
 }
 
 /// A random search for a pair of points where the paper's controller goes against a direction
 /// of its tables; proptest shrinks what it finds to a minimal counter-example (printed), which
-/// the test checks is genuine.
+/// the test checks is genuine. The search is seeded (proptest's deterministic generator), so
+/// it finds the same pair every run; the test fails if it finds none. The README's example
+/// of that weakness is checked on its own too.
 #[test]
 fn paper_controller_counterexample() {
-    let mut runner = TestRunner::new(Config {
-        cases: 20_000,
-        failure_persistence: None,
-        ..Config::default()
-    });
-    let strategy = (-PI..=PI, 0.0f64..0.5, 0.0f64..30.0);
     let rises = |a: f64, da: f64, d: f64| {
         let (base, turned) = (PAPER.eval(&[a, d]), PAPER.eval(&[(a + da).min(PI), d]));
         turned[RIGHT] >= base[RIGHT] - 1e-9 && turned[LEFT] <= base[LEFT] + 1e-9
     };
+    // The README: "turning a little off course (angle 0 → 0.17 rad at 18.6 m) slows the right
+    // wheel".
+    let (base, turned) = (PAPER.eval(&[0.0, 18.6]), PAPER.eval(&[0.17, 18.6]));
+    assert!(turned[RIGHT] < base[RIGHT], "{base:?} → {turned:?}");
+
+    let config = Config {
+        cases: 20_000,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let rng = TestRng::deterministic_rng(config.rng_algorithm);
+    let mut runner = TestRunner::new_with_rng(config, rng);
+    let strategy = (-PI..=PI, 0.0f64..0.5, 0.0f64..30.0);
     match runner.run(&strategy, |(a, da, d)| {
         prop_assert!(rises(a, da, d));
         Ok(())
@@ -134,9 +183,13 @@ fn paper_controller_counterexample() {
                 a + da
             );
             assert!(!rises(a, da, d));
+            // The README's figures: from angle 0 to 0.12 rad at 9.4 m.
+            assert!(
+                a.abs() < 1e-3 && (a + da - 0.12).abs() < 5e-3 && (d - 9.4).abs() < 5e-2,
+                "the README says from (0, 9.4) to (0.12, 9.4)"
+            );
         }
-        Ok(()) => println!("PAPER: no counter-example in 20 000 random pairs"),
-        Err(e) => panic!("{e}"),
+        other => panic!("expected a counter-example in 20 000 random pairs, got {other:?}"),
     }
 }
 
