@@ -8,13 +8,15 @@
 //!
 //! # Accuracy
 //!
-//! Against [`PAPER`] in `f64`, over a 402 × 402 grid of the input ranges (and 10 % beyond
-//! them), the wheel speeds of [`PAPER_Q16`] differ by at most **1.7·10⁻³ rad/s**, 1.4·10⁻⁴ of
-//! the 12.5 rad/s output range, with the exact centroid, and by at most as much with
-//! the 101-point centroid of [`PAPER_Q16_SAMPLED`] against its `f64` twin (test
-//! `tests/fixed_point.rs`, which asserts 1·10⁻³ of the range). The largest differences are
-//! where the narrow angle-Zero set (±0.2 rad) makes the output steep, so that rounding its
-//! vertices to 2⁻¹⁶ shows. Inputs are rounded to 2⁻¹⁶ (1.5·10⁻⁵ rad, 1.5·10⁻⁵ m) first.
+//! Against [`PAPER`] in `f64`, on the same (rounded) inputs, the wheel speeds of [`PAPER_Q16`]
+//! differ by at most **3.3·10⁻³ rad/s**, 2.7·10⁻⁴ of the 12.5 rad/s output range, with the
+//! exact centroid, and by as much with the 101-point centroid of [`PAPER_Q16_SAMPLED`] against
+//! its `f64` twin; on a 134 × 134 grid of the input ranges (and 10 % beyond them) by
+//! 2.1·10⁻³ rad/s (test `tests/fixed_point.rs`, which asserts these figures with a margin of a
+//! few 2⁻¹⁶ steps). The largest differences are next to the vertices of the narrow angle-Zero
+//! set (±0.2 rad): rounded to 2⁻¹⁶, the vertex 0.2 becomes 0.19999695, where the `f64` set
+//! still has a degree of 1.5·10⁻⁵ and the Q16 one none. Inputs are rounded to 2⁻¹⁶
+//! (1.5·10⁻⁵ rad, 1.5·10⁻⁵ m) first.
 //!
 //! # In the closed loop
 //!

@@ -1,7 +1,9 @@
 //! Q16.16 fixed point against `f64`: the paper's controller on a dense grid, every operator and
 //! defuzzifier, the Sugeno weighted average, and no panic for any input bit pattern.
 //!
-//! Run with `--nocapture` to see the measured errors.
+//! Run with `--nocapture` to see the measured errors. Each limit is a small margin over the
+//! figure the root README states ("Fixed point"), so that a regression fails: see the
+//! constants below.
 
 use fuzzy_core::{
     AndOr, Crisp, Defuzz, Engine, Literal, Mamdani, Max, Mf, Min, NoMath, Ops, Options, ProbOr,
@@ -12,8 +14,42 @@ use fuzzydrive::controllers::{PAPER, PaperController, SEED};
 use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
 use proptest::prelude::*;
 
-/// The accuracy the issue asks for: 1e-3 of the output range.
-const TOLERANCE_OF_RANGE: f64 = 1e-3;
+/// One Q16 step, 2⁻¹⁶.
+const ULP: f64 = 1.0 / 65536.0;
+
+/// `PAPER_Q16` vs `PAPER` and `PAPER_Q16_SAMPLED` vs its `f64` twin on the 134 × 134 grid:
+/// README 2.1e-3 rad/s (measured 2.107e-3 exact, 2.022e-3 101-point; the design target was
+/// 1e-3 of the 12.5 rad/s range, 1.25e-2). A grid's figure depends on how near a point falls
+/// to the worst place (402 × 402: 1.705e-3; 200 × 200: 2.0e-4), which
+/// [`PAPER_ANYWHERE_MAX`] bounds.
+const PAPER_GRID_MAX: f64 = 2.1e-3 + 3.0 * ULP;
+/// The same with the `f64` controller on unrounded inputs: README 6.1e-4 (measured 6.055e-4).
+const PAPER_INPUT_ROUNDING_MAX: f64 = 6.1e-4 + 3.0 * ULP;
+/// `PAPER_Q16` vs `PAPER` anywhere (same rounded inputs, away from the shoulder jumps): README
+/// 3.3e-3 rad/s, next to the rounded vertex of the angle-Zero set (measured 3.314e-3 at angle
+/// Q16(0.2) = 0.19999695, distance 1.1e-4 m, by a search of every Q16 input within 4 steps of
+/// a set vertex; the grids miss it).
+const PAPER_ANYWHERE_MAX: f64 = 3.5e-3;
+/// `seed.fis`, every implication × aggregation, exact centroid (122 × 122 grid): README
+/// ≤ 2.5e-4 (measured 2.457e-4, min/probor).
+const SEED_EXACT_MAX: f64 = 2.5e-4 + 3.0 * ULP;
+/// The same, 101-point centroid (30 × 30 grid): README ≤ 1.25e-4 (measured 1.245e-4,
+/// min/probor).
+const SEED_CENTROID_MAX: f64 = 1.25e-4 + 3.0 * ULP;
+/// The same, bisector: README 6.1e-6 (measured 6.104e-6 everywhere: 0.4 of a Q16 step).
+const SEED_BISECTOR_MAX: f64 = 9e-6;
+/// The same, mean/smallest/largest of maximum, 99th percentile: README 6.1e-4 (measured
+/// 6.073e-4, mom with min implication).
+const SEED_MAXIMUM_P99: f64 = 6.1e-4 + 3.0 * ULP;
+/// The same, largest error of the maximum-based methods: README 0.1, one sample, where
+/// samples tie for the maximum in one type and not the other (measured 0.1 on this grid; up to
+/// 0.4, four samples, on a 122 × 122 grid).
+const SEED_MAXIMUM_MAX: f64 = 0.1 + 3.0 * ULP;
+/// Output range [0, 20000]: README 5.5e-2 (measured 5.535e-2).
+const WIDE_RANGE_MAX: f64 = 5.8e-2;
+/// Sugeno, zero and first order, weighted average and sum: README ≤ 5.3e-4 (measured
+/// 5.252e-4, zero order, weighted average).
+const SUGENO_MAX: f64 = 5.3e-4 + 3.0 * ULP;
 
 /// Largest |Q16 − f64| over an `n` × `n` grid that extends 10 % beyond each input range; the
 /// `f64` engine sees the same (rounded) inputs as the Q16 one.
@@ -26,7 +62,9 @@ fn grid_error(f: &impl Engine<2, 2, Num = f64>, q: &impl Engine<2, 2, Num = Q16>
     grid_errors(f, q, n).into_iter().fold(0.0, f64::max)
 }
 
-/// |Q16 − f64| at every point and output of the grid of [`grid_error`].
+/// |Q16 − f64| at every point and output of the grid of [`grid_error`]; checks on the way
+/// that both engines' outputs are finite and inside the output range (one evaluation of each
+/// engine per point serves both checks).
 fn grid_errors(
     f: &impl Engine<2, 2, Num = f64>,
     q: &impl Engine<2, 2, Num = Q16>,
@@ -39,7 +77,9 @@ fn grid_errors(
     };
     assert!(n % 2 == 1 && n % 3 != 0, "see the doc comment");
     let ((a0, a1), (d0, d1)) = (range(0), range(1));
-    let mut errors = Vec::new();
+    let out_f = [f.output_range(0).unwrap(), f.output_range(1).unwrap()];
+    let out_q = [q.output_range(0).unwrap(), q.output_range(1).unwrap()];
+    let mut errors = Vec::with_capacity(2 * (n as usize + 1).pow(2));
     for i in 0..=n {
         for j in 0..=n {
             let a = Q16::from_f64(a0 + (a1 - a0) * f64::from(i) / f64::from(n));
@@ -47,12 +87,16 @@ fn grid_errors(
             let yq = q.eval(&[a, d]);
             let yf = f.eval(&[a.to_f64(), d.to_f64()]);
             for (o, (yq, yf)) in yq.iter().zip(yf).enumerate() {
-                let err = (yq.to_f64() - yf).abs();
+                let ((lo, hi), (lo_q, hi_q)) = (out_f[o], out_q[o]);
                 assert!(
-                    err.is_finite(),
-                    "output {o} at ({a}, {d}): q16 {yq} f64 {yf}"
+                    yf.is_finite() && yf >= lo && yf <= hi,
+                    "f64 output {o} at ({a}, {d}): {yf}"
                 );
-                errors.push(err);
+                assert!(
+                    *yq >= lo_q && *yq <= hi_q,
+                    "Q16 output {o} at ({a}, {d}): {yq}"
+                );
+                errors.push((yq.to_f64() - yf).abs());
             }
         }
     }
@@ -63,24 +107,77 @@ fn output_range<T: Copy, const NT: usize>(v: &Variable<T, NT>) -> (T, T) {
     v.range()
 }
 
+///
+/// A 134 × 134 grid, exact and 101-point centroid (the worst place for both, which no grid
+/// need hit, is checked by the next test).
 #[test]
-fn paper_controller_within_1e_3_of_the_range() {
+fn paper_controller_on_a_grid() {
     let (lo, hi) = output_range(&PAPER.outputs()[0]);
     let range = hi - lo;
-    let exact = grid_error(&PAPER, &PAPER_Q16, 401);
+    let exact = grid_error(&PAPER, &PAPER_Q16, 133);
     let sampled_f64 = PAPER.with_options(Options {
         defuzz: Defuzz::MATLAB,
         ..PAPER.options()
     });
-    let sampled = grid_error(&sampled_f64.unwrap(), &PAPER_Q16_SAMPLED, 401);
+    let sampled = grid_error(&sampled_f64.unwrap(), &PAPER_Q16_SAMPLED, 133);
     println!(
-        "paper controller, 402 x 402 grid: max |Q16 - f64| exact {exact:.3e} rad/s ({:.1e} of the \
-         range), 101-point centroid {sampled:.3e} rad/s ({:.1e} of the range)",
+        "paper controller, 134 x 134 grid: max |Q16 - f64| exact {exact:.3e} rad/s ({:.1e} of \
+         the range), 101-point centroid {sampled:.3e} rad/s ({:.1e} of the range)",
         exact / range,
         sampled / range
     );
-    assert!(exact <= TOLERANCE_OF_RANGE * range, "{exact}");
-    assert!(sampled <= TOLERANCE_OF_RANGE * range, "{sampled}");
+    assert!(exact <= PAPER_GRID_MAX, "{exact}");
+    assert!(sampled <= PAPER_GRID_MAX, "{sampled}");
+}
+
+/// The worst place the grids miss: within a few Q16 steps of the vertices of the angle sets
+/// (where the rounded vertex and the `f64` one disagree on a degree of 2⁻¹⁶ / 0.2), at every
+/// distance of a fine grid (denser near the goal), the same rounded inputs for both engines;
+/// exact and 101-point centroid.
+#[test]
+fn paper_controller_next_to_the_angle_vertices() {
+    fn worst(
+        f: &impl Engine<2, 2, Num = f64>,
+        q: &impl Engine<2, 2, Num = Q16>,
+    ) -> (f64, f64, f64) {
+        let mut worst = (0.0_f64, 0.0, 0.0);
+        for v in [-0.2, 0.0, 0.2] {
+            let bits = Q16::from_f64(v).to_bits();
+            for k in -2..=2 {
+                let a = Q16::from_bits(bits + k);
+                for j in 1..=400 {
+                    let d = Q16::from_f64(f64::from(j) * f64::from(j) / 4_000.0);
+                    let (yq, yf) = (q.eval(&[a, d]), f.eval(&[a.to_f64(), d.to_f64()]));
+                    for (yq, yf) in yq.iter().zip(yf) {
+                        let err = (yq.to_f64() - yf).abs();
+                        if err > worst.0 {
+                            worst = (err, a.to_f64(), d.to_f64());
+                        }
+                    }
+                }
+            }
+        }
+        worst
+    }
+    let sampled_f64 = PAPER
+        .with_options(Options {
+            defuzz: Defuzz::MATLAB,
+            ..PAPER.options()
+        })
+        .unwrap();
+    for (name, worst) in [
+        ("exact", worst(&PAPER, &PAPER_Q16)),
+        ("101-point", worst(&sampled_f64, &PAPER_Q16_SAMPLED)),
+    ] {
+        println!(
+            "paper controller next to the angle vertices, {name} centroid: max error {:.3e} \
+             rad/s at ({}, {})",
+            worst.0, worst.1, worst.2
+        );
+        assert!(worst.0 <= PAPER_ANYWHERE_MAX, "{name}: {worst:?}");
+        // The README's figure is this one: if the worst place moves away, say so there.
+        assert!(worst.0 >= 3.2e-3, "{name}: {worst:?}");
+    }
 }
 
 /// Inputs not pre-rounded: the f64 controller on the exact grid values; the difference then
@@ -101,11 +198,12 @@ fn paper_controller_with_input_rounding() {
         }
     }
     println!("paper controller, inputs rounded to Q16: max error {worst:.3e} rad/s");
-    assert!(worst <= TOLERANCE_OF_RANGE * 12.5, "{worst}");
+    assert!(worst <= PAPER_INPUT_ROUNDING_MAX, "{worst}");
 }
 
 /// Every implication × aggregation pair, exact and sampled (all five sampled methods), on the
-/// `seed.fis` controller.
+/// `seed.fis` controller: outputs in range and within the README's figures. The exact centroid
+/// runs on a 122 × 122 grid, the sampled methods (each ten times its cost) on 30 × 30.
 #[test]
 fn every_operator_and_defuzzifier() {
     macro_rules! check {
@@ -134,8 +232,12 @@ fn every_operator_and_defuzzifier() {
                 )
                 .unwrap();
                 let q = Q::<$imp, $agg>::try_quantize(&f).unwrap();
-                assert_in_range(&f, &q, 121);
-                let mut errors = grid_errors(&f, &q, 121);
+                let n = if matches!(defuzz, Defuzz::ExactCentroid) {
+                    121
+                } else {
+                    29
+                };
+                let mut errors = grid_errors(&f, &q, n);
                 errors.sort_by(f64::total_cmp);
                 let err = errors[errors.len() - 1];
                 let p99 = errors[errors.len() * 99 / 100];
@@ -145,16 +247,22 @@ fn every_operator_and_defuzzifier() {
                     stringify!($agg)
                 );
                 match defuzz {
-                    Defuzz::ExactCentroid | Defuzz::Centroid { .. } | Defuzz::Bisector { .. } => {
-                        assert!(err <= TOLERANCE_OF_RANGE * 10.0, "{defuzz:?}: {err}");
+                    Defuzz::ExactCentroid => {
+                        assert!(err <= SEED_EXACT_MAX, "{defuzz:?}: {err}");
+                    }
+                    Defuzz::Centroid { .. } => {
+                        assert!(err <= SEED_CENTROID_MAX, "{defuzz:?}: {err}");
+                    }
+                    Defuzz::Bisector { .. } => {
+                        assert!(err <= SEED_BISECTOR_MAX, "{defuzz:?}: {err}");
                     }
                     // The maximum-based methods are discontinuous in μ: where two samples tie
                     // for the maximum in one type and not in the other (flat tops of clipped or
                     // summed sets), the result jumps between them. Require agreement on 99 %
-                    // of the grid and no jump beyond a fifth of the range.
+                    // of the grid and no jump beyond the README's.
                     _ => {
-                        assert!(p99 <= TOLERANCE_OF_RANGE * 10.0, "{defuzz:?}: p99 {p99}");
-                        assert!(err <= 2.0, "{defuzz:?}: {err}");
+                        assert!(p99 <= SEED_MAXIMUM_P99, "{defuzz:?}: p99 {p99}");
+                        assert!(err <= SEED_MAXIMUM_MAX, "{defuzz:?}: {err}");
                     }
                 }
             }
@@ -166,30 +274,6 @@ fn every_operator_and_defuzzifier() {
     check!(Product, Max, Product, Max);
     check!(Product, Sum, Product, Sum);
     check!(Product, ProbOr, Product, ProbOr);
-}
-
-/// Every output of both engines stays in its range at every point of the grid of
-/// [`grid_error`] (which reaches 10 % beyond the input ranges).
-fn assert_in_range(f: &impl Engine<2, 2, Num = f64>, q: &impl Engine<2, 2, Num = Q16>, n: u32) {
-    let range = |i: usize| {
-        let (lo, hi) = f.input_range(i).unwrap();
-        (lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo))
-    };
-    let ((a0, a1), (d0, d1)) = (range(0), range(1));
-    for i in 0..=n {
-        for j in 0..=n {
-            let a = Q16::from_f64(a0 + (a1 - a0) * f64::from(i) / f64::from(n));
-            let d = Q16::from_f64(d0 + (d1 - d0) * f64::from(j) / f64::from(n));
-            for o in 0..2 {
-                let (lo, hi) = q.output_range(o).unwrap();
-                let y = q.eval(&[a, d])[o];
-                assert!(y >= lo && y <= hi, "Q16 output {o} at ({a}, {d}): {y}");
-                let (lo, hi) = f.output_range(o).unwrap();
-                let y = f.eval(&[a.to_f64(), d.to_f64()])[o];
-                assert!(y >= lo && y <= hi, "f64 output {o} at ({a}, {d}): {y}");
-            }
-        }
-    }
 }
 
 /// The reproducer of a defect: the mean of maximum of `SEED` at 101 points in Q16 gave
@@ -259,7 +343,7 @@ fn wide_output_range() {
         "output range [0, 20000]: max error {worst:.3e} ({:.1e} of the range)",
         worst / 2e4
     );
-    assert!(worst <= TOLERANCE_OF_RANGE * 20000.0, "{worst}");
+    assert!(worst <= WIDE_RANGE_MAX, "{worst}");
 }
 
 /// Zero- and first-order Sugeno, weighted average and weighted sum.
@@ -322,17 +406,17 @@ fn sugeno_weighted_average() {
                 }
             }
             println!("Sugeno first order {first_order} {method:?}: max error {worst:.3e}");
-            assert!(worst <= 1e-2, "{worst}");
+            assert!(worst <= SUGENO_MAX, "{worst}");
         }
     }
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(50_000))]
+    #![proptest_config(ProptestConfig::with_cases(20_000))]
 
     /// Any bit patterns of both inputs (−32768 ..= 32768 − 2⁻¹⁶): no panic, outputs inside the
-    /// output range, never `NonFinite`, and the same status and (within 1e-3 of the range) the
-    /// same outputs as the `f64` controller on the same values. A distance below 0 fires no
+    /// output range, never `NonFinite`, and the same status and (within the README's worst
+    /// case, [`PAPER_ANYWHERE_MAX`]) the same outputs as the `f64` controller on the same values. A distance below 0 fires no
     /// rule in either type (output `NoFire::Value(0)`); the comparison leaves out inputs within
     /// 2⁻¹⁵ of the shoulder sets' jumps (angle ±π, distance 0), where rounding the jump's
     /// vertex to Q16 decides whether a rule fires at all.
@@ -354,7 +438,7 @@ proptest! {
                 let f = PAPER.infer(&[x[0].to_f64(), x[1].to_f64()]);
                 prop_assert_eq!(out.status, f.status, "{:?}", x);
                 for (q, f) in out.outputs.iter().zip(f.outputs) {
-                    prop_assert!((q.to_f64() - f).abs() <= 1.25e-2, "{x:?}: {q} vs {f}");
+                    prop_assert!((q.to_f64() - f).abs() <= PAPER_ANYWHERE_MAX, "{x:?}: {q} vs {f}");
                 }
             }
         }

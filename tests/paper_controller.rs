@@ -121,7 +121,9 @@ where
     for (o, v) in out.outputs.iter().enumerate() {
         let (lo, hi) = engine.output_range(o).unwrap();
         if !(v.is_finite() && *v >= lo && *v <= hi) {
-            return Err(format!("{name} at {x:?}: output {o} = {v:?} not in [{lo:?}, {hi:?}]"));
+            return Err(format!(
+                "{name} at {x:?}: output {o} = {v:?} not in [{lo:?}, {hi:?}]"
+            ));
         }
     }
     if out.status.contains(&Status::NonFinite) {
@@ -158,7 +160,9 @@ where
         }
     }
     if got.map(Real::to_f64) != want.map(Real::to_f64) {
-        return Err(format!("Fuzzy({name}) at {errors:?}: {got:?}, the engine gives {want:?}"));
+        return Err(format!(
+            "Fuzzy({name}) at {errors:?}: {got:?}, the engine gives {want:?}"
+        ));
     }
     Ok(())
 }
@@ -174,7 +178,9 @@ fn nan_policy<T: Real + core::fmt::Debug>(
     if x.iter().any(|v| v.is_nan())
         && (out.status != [Status::NoRuleFired; 2] || out.outputs.map(Real::to_f64) != [no_fire; 2])
     {
-        return Err(format!("{name} at {x:?}: {out:?}, want no rule fired and {no_fire}"));
+        return Err(format!(
+            "{name} at {x:?}: {out:?}, want no rule fired and {no_fire}"
+        ));
     }
     Ok(())
 }
@@ -259,7 +265,10 @@ fn the_inputs_cover_the_awkward_values() {
         ("NaN", draws.iter().any(|v| v.is_nan())),
         ("+inf", draws.contains(&f64::INFINITY)),
         ("-inf", draws.contains(&f64::NEG_INFINITY)),
-        ("-0", draws.iter().any(|v| *v == 0.0 && v.is_sign_negative())),
+        (
+            "-0",
+            draws.iter().any(|v| *v == 0.0 && v.is_sign_negative()),
+        ),
         ("subnormal", draws.iter().any(|v| v.is_subnormal())),
         ("MAX", draws.contains(&f64::MAX)),
         ("π + 1 ulp", draws.contains(&pi_up)),
