@@ -7,6 +7,10 @@
 //! values (NaN, ±∞, ±0, ±MAX, ±MIN_POSITIVE, subnormals, every input range's ends and their
 //! neighbours one ulp inside and outside), as `diffdrive/tests/properties.rs` does; a uniform
 //! draw of bit patterns would give ±∞ or ±0 about once in 10⁹ inputs.
+#![expect(
+    clippy::float_cmp,
+    reason = "exact results: eval against infer, the adapter against its engine, the no-fire value"
+)]
 
 use diffdrive::{GoalErrors, Pose};
 use fuzzy_core::{Engine, Inference, Q16, Real, Status};
