@@ -218,3 +218,59 @@ fn the_baselines_reach_the_goal_through_the_same_harness() {
     assert!(run(sc, MoveToPoint::corke(g)).reached);
     assert!(run(sc, MoveToPose::standard(g, heading).unwrap()).reached);
 }
+
+/// The README's figures for case A and case B (seed 1), the runs of
+/// `cargo run --release --example go_to_goal [-- --disturbance --seed 1]`, to the digits the
+/// README prints (each within half its last digit).
+#[test]
+fn readme_figures_of_cases_a_and_b() {
+    // (case, summary, time to goal s, final error m, path m, effort rad²/s)
+    for (case, s, time_s, error_m, path_m, effort) in [
+        (
+            "A",
+            fuzzy(Scenario::paper_case_a()),
+            37.06,
+            0.049,
+            24.97,
+            3872.0,
+        ),
+        (
+            "B",
+            fuzzy(Scenario::paper_case_b(1)),
+            34.78,
+            0.001,
+            24.99,
+            3892.0,
+        ),
+    ] {
+        println!("case {case}: {s:?}");
+        let near = |x: f64, want: f64, half_digit: f64| (x - want).abs() <= half_digit;
+        assert!(s.reached, "case {case}: {s:?}");
+        let t = s.time_to_goal_s.expect("reached");
+        assert!(
+            near(t, time_s, 0.005),
+            "case {case}: time to goal {t} s, README {time_s}"
+        );
+        assert!(
+            near(s.final_error_m, error_m, 5e-4),
+            "case {case}: final error {} m, README {error_m}",
+            s.final_error_m
+        );
+        assert!(
+            near(s.path_length_m, path_m, 5e-3),
+            "case {case}: path {} m, README {path_m}",
+            s.path_length_m
+        );
+        assert!(
+            near(s.control_effort, effort, 0.5),
+            "case {case}: effort {}, README {effort}",
+            s.control_effort
+        );
+        // "wheel speeds ≤ 8.67 rad/s": F alone.
+        assert!(
+            s.max_wheel_radps <= 8.67 + 5e-3,
+            "case {case}: {}",
+            s.max_wheel_radps
+        );
+    }
+}
