@@ -1,5 +1,6 @@
 //! The 27 engines of `shared/conformance/matlab/` (MATLAB `evalfis` outputs) read with the
-//! `.fis` parser and evaluated with MATLAB's defaults: agreement to 1e-9 × output range (f64).
+//! `.fis` parser and evaluated with MATLAB's defaults: agreement to 1e-13 × output range (f64;
+//! the README's measured worst is 7.3e-14).
 //!
 //! The data are read from the sibling `shared/` folder at test time and never copied into the
 //! repository. Without it the tests say so and pass. `FUZZYDRIVE_CONFORMANCE_DIR` overrides
@@ -111,11 +112,13 @@ fn all_27_engines_match_matlab_to_1e_9_of_range() {
             f.eval(&input)[..f.n_outputs()].to_vec()
         });
         println!("{stem:48} {:>5} rows  max err/range {err:.2e}", rows.len());
-        if err > 1e-9 {
+        // A small margin over the README's figure (7.3e-14, invkine2), so that a regression
+        // of a few ulps fails.
+        if err > 1e-13 {
             failures.push(format!("{stem}: {err:e}"));
         }
     }
-    assert!(failures.is_empty(), "beyond 1e-9 × range: {failures:?}");
+    assert!(failures.is_empty(), "beyond 1e-13 × range: {failures:?}");
 }
 
 /// parse → write → parse gives the same engine, and writing again gives the same text.
@@ -132,7 +135,7 @@ fn all_27_engines_round_trip() {
     }
 }
 
-/// The same files in `f32`: within 1e-5 of the larger of the output range and the largest
+/// The same files in `f32`: within 2e-6 (the README's figure is 1.3e-6) of the larger of the output range and the largest
 /// MATLAB output (several Sugeno outputs leave their range by far: invkine2 reaches −989 in
 /// [0 3.1]); f32 carries 24 bits and linear consequents cancel some of them.
 #[test]
@@ -162,7 +165,7 @@ fn all_27_engines_in_f32() {
         println!("{stem:48} f32 max err/scale {err:.2e}");
         overall = overall.max(err);
     }
-    assert!(overall < 1e-5, "f32 worst {overall:e}");
+    assert!(overall < 2e-6, "f32 worst {overall:e}");
 }
 
 /// MATLAB's documented `evalfis` values for tipper.
