@@ -175,16 +175,36 @@ pub enum NoFire<T> {
 }
 
 /// How an output value came about.
+///
+/// A rule *fired* for an output if its firing strength is above 0 and it concludes a term of
+/// that output. The status says whether that happened and whether a value came of it:
+///
+/// | status | a rule fired | the value |
+/// |---|---|---|
+/// | `Fired` | yes | computed (a Mamdani output within its range) |
+/// | `NoRuleFired` | no | the [`NoFire`] policy's |
+/// | `NonFinite` | yes | the [`NoFire`] policy's: the computed one was not a finite number |
+///
+/// `NonFinite` covers every value that could not be computed although rules fired: a Sugeno
+/// consequent that overflowed or met a NaN or infinite input, a NaN inside a defuzzifier
+/// (none is known to arise; the path is defensive), and a centroid of 0/0, where the fired
+/// rules' aggregated set has no area at the number type's precision (strengths so small that
+/// the area underflows, for example subnormal ones in `f32`/`f64` or a few 2⁻¹⁶ in
+/// [`Q16`](crate::Q16); sets that lie outside the output range, or between a sampled
+/// defuzzifier's points). The exact and the sampled
+/// centroid follow the same rule; they differ only in which tiny sets still have an area (the
+/// sampled one sums μ at points, the exact one integrates it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Status {
-    /// At least one rule fired for it.
+    /// At least one rule fired for it, and its value was computed.
     Fired,
-    /// No rule fired: the output's [`NoFire`] policy gave the value.
+    /// No rule fired (none with a strength above 0 concludes a term of this output): the
+    /// output's [`NoFire`] policy gave the value.
     NoRuleFired,
-    /// The computed value was not finite (a Sugeno consequent overflowed or met a NaN or
-    /// infinite input): the [`NoFire`] policy gave the value.
+    /// Rules fired, but the computed value was not a finite number (overflow, NaN, or a
+    /// centroid of 0/0): the [`NoFire`] policy gave the value.
     NonFinite,
 }
 
@@ -240,10 +260,8 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         let mut out = *x;
         if self.input_policy == InputPolicy::Clamp {
             for (xi, var) in out.iter_mut().zip(&self.inputs) {
-                // NaN stays NaN: it matches no term under either policy.
-                if !xi.is_nan() {
-                    *xi = xi.clamp_to(var.lo, var.hi);
-                }
+                // NaN stays NaN (`clamp_to` keeps it): it matches no term under either policy.
+                *xi = xi.clamp_to(var.lo, var.hi);
             }
         }
         out
@@ -299,12 +317,18 @@ pub(crate) fn fallback<T: Real>(nf: NoFire<T>, lo: T, hi: T, previous: Option<T>
     }
 }
 
-/// Turns a raw output (`None`: nothing fired) into a value and a status.
+/// Turns a raw output into a value and a [`Status`]: `raw` is the computed value, `None` if
+/// none came about; `fired` says (called only then) whether a rule fired for the output.
 #[inline]
-pub(crate) fn settle<T: Real>(raw: Option<T>, fallback: impl FnOnce() -> T) -> (T, Status) {
+pub(crate) fn settle<T: Real>(
+    raw: Option<T>,
+    fired: impl FnOnce() -> bool,
+    fallback: impl FnOnce() -> T,
+) -> (T, Status) {
     match raw {
         Some(v) if v.is_finite() => (v, Status::Fired),
         Some(_) => (fallback(), Status::NonFinite),
+        None if fired() => (fallback(), Status::NonFinite),
         None => (fallback(), Status::NoRuleFired),
     }
 }

@@ -221,19 +221,34 @@ where
         };
         for o in 0..self.outputs.len() {
             let var = &self.outputs[o];
-            let prev = previous.map(|p| p[o]);
             let raw = match &term_strengths {
                 Some((is, not)) => self.output_per_term(o, &is[o], &not[o]),
                 None => self.output(o, &strengths),
             };
-            (outputs[o], status[o]) =
-                settle(raw, || fallback(self.no_fire[o], var.lo, var.hi, prev));
+            let prev = previous.map(|p| p[o]);
+            (outputs[o], status[o]) = settle(
+                raw,
+                || self.fired(o, &strengths),
+                || fallback(self.no_fire[o], var.lo, var.hi, prev),
+            );
         }
         Inference {
             outputs,
             status,
             strengths,
         }
+    }
+
+    /// Whether a rule fired for output `o`: one whose strength in `w` is above 0 and that
+    /// concludes a term of `o` (or its complement). Asked only when no value came about.
+    fn fired(&self, o: usize, w: &[T; NR]) -> bool {
+        self.base.rules.iter().zip(w).any(|(rule, &wr)| {
+            wr > T::ZERO
+                && matches!(
+                    rule.consequent.get(o),
+                    Some(Literal::Is(_) | Literal::Not(_))
+                )
+        })
     }
 
     /// Per output and term, the largest strength of the rules that conclude the term (`is`)
@@ -604,6 +619,54 @@ mod tests {
         assert_eq!(held.status[0], Status::NoRuleFired);
         // NaN matches no term: the policy applies, never a NaN output.
         assert_eq!(mk(NoFire::Value(1.5)).eval(&[f64::NAN]), [1.5]);
+    }
+
+    /// A rule whose strength is above 0 fired, whichever defuzzifier runs: a strength of one
+    /// subnormal (5e-324) on a narrow set leaves the exact centroid no area (its moments
+    /// underflow), so it has no value and says `NonFinite` (0/0), not `NoRuleFired`; the
+    /// sampled centroid still sums a non-zero μ and gives a value. `NoRuleFired` only where
+    /// no strength is above 0.
+    #[test]
+    fn a_rule_with_a_subnormal_strength_fired() {
+        // Chained (the sum-of-sets path, as the paper's controller) and not (the sweep).
+        let narrow = [SETS[0], Mf::triangle(4.9, 5.0, 5.3), SETS[2]];
+        let unordered = [narrow[1], SETS[0], SETS[2]];
+        let tiny = 5e-324;
+        for (out, t, chained) in [(narrow, 1, true), (unordered, 0, false)] {
+            let exact: One<1> =
+                single(out, [(t, false, tiny)], Ops::MIN_MAX, Defuzz::ExactCentroid);
+            assert_eq!(exact.chained, chained);
+            let inf = exact.infer(&[0.5]);
+            assert_eq!(inf.strengths, [tiny]);
+            // The midpoint (the no-fire policy), not a range end.
+            assert_eq!((inf.outputs, inf.status), ([5.0], [Status::NonFinite]));
+        }
+        let narrow = [narrow[1], SETS[0], SETS[2]];
+        let sampled: One<1> = single(narrow, [(0, false, tiny)], Ops::MIN_MAX, Defuzz::MATLAB);
+        assert_eq!(sampled.infer(&[0.5]).status, [Status::Fired]);
+        // A set between the samples has no area at them either (4 points: 0, 3.3, 6.7, 10).
+        let coarse = Defuzz::Centroid { points: 4 };
+        let e: One<1> = single(narrow, [(0, false, 1.0)], Ops::MIN_MAX, coarse);
+        assert_eq!(e.infer(&[0.5]).status, [Status::NonFinite]);
+        // Sum aggregation takes the per-rule path: the same rule there.
+        let ops = Ops {
+            and: Min,
+            or: Max,
+            imp: Min,
+            agg: Sum,
+        };
+        let e: One<1, Min, Sum> = single(narrow, [(0, false, tiny)], ops, Defuzz::ExactCentroid);
+        assert_eq!(e.infer(&[0.5]).status, [Status::NonFinite]);
+        // Weight 0: the rule did not fire.
+        for d in [Defuzz::ExactCentroid, Defuzz::MATLAB] {
+            let e: One<1> = single(narrow, [(0, false, 0.0)], Ops::MIN_MAX, d);
+            assert_eq!(e.infer(&[0.5]).status, [Status::NoRuleFired], "{d:?}");
+        }
+        // The smallest normal strength has an area in both.
+        for d in [Defuzz::ExactCentroid, Defuzz::MATLAB] {
+            let e: One<1> = single(narrow, [(0, false, f64::MIN_POSITIVE)], Ops::MIN_MAX, d);
+            assert_eq!(e.infer(&[0.5]).status, [Status::Fired], "{d:?}");
+        }
     }
 
     #[test]

@@ -74,13 +74,20 @@ pub trait Real:
         let _ = (hi, n);
         lo + step * Self::from_u32(i)
     }
-    /// `self` limited to `[lo, hi]`; NaN gives `lo`.
+    /// `self` limited to `[lo, hi]`; NaN stays NaN (±∞ become the range ends).
+    ///
+    /// NaN is not mapped to a range end on purpose: a defuzzifier's result passes through
+    /// here, and a NaN that reaches the engine's last step is replaced by the output's
+    /// [`NoFire`](crate::NoFire) value with [`Status::NonFinite`](crate::Status::NonFinite),
+    /// not turned into `lo` (for a wheel speed on [−2.5, 10] rad/s, a reverse command).
     #[inline]
     fn clamp_to(self, lo: Self, hi: Self) -> Self {
-        if self >= lo {
-            if self > hi { hi } else { self }
-        } else {
+        if self < lo {
             lo
+        } else if self > hi {
+            hi
+        } else {
+            self
         }
     }
 }
@@ -259,8 +266,12 @@ mod tests {
     fn min_max_clamp() {
         assert_eq!(Real::min(2.0f64, 1.0), 1.0);
         assert_eq!(Real::max(2.0f32, 3.0), 3.0);
-        assert_eq!(Real::clamp_to(f64::NAN, 0.0, 1.0), 0.0);
+        assert!(Real::clamp_to(f64::NAN, 0.0, 1.0).is_nan());
+        assert!(Real::clamp_to(f32::NAN, 0.0, 1.0).is_nan());
         assert_eq!(Real::clamp_to(f64::INFINITY, 0.0, 1.0), 1.0);
+        assert_eq!(Real::clamp_to(f64::NEG_INFINITY, 0.0, 1.0), 0.0);
+        assert_eq!(Real::clamp_to(-0.5f64, 0.0, 1.0), 0.0);
+        assert_eq!(Real::clamp_to(0.25f64, 0.0, 1.0), 0.25);
         assert_eq!(Real::abs(-2.5f64), 2.5);
     }
 

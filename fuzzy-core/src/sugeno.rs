@@ -329,8 +329,12 @@ where
                 SugenoMethod::WeightedSum => num,
             });
             let prev = previous.map(|p| p[o]);
-            (outputs[o], status[o]) =
-                settle(raw, || fallback(self.no_fire[o], var.lo, var.hi, prev));
+            // `den > 0` exactly when a rule fired: with none, `raw` is `None` for that reason.
+            (outputs[o], status[o]) = settle(
+                raw,
+                || false,
+                || fallback(self.no_fire[o], var.lo, var.hi, prev),
+            );
         }
         Inference {
             outputs,
@@ -425,5 +429,55 @@ mod tests {
         assert_eq!(state.last, [50.0]);
         let _ = e.step(&mut state, &[2.5]);
         assert_eq!(state.last, [7.0]);
+    }
+
+    /// A real NaN: two rules fire on a huge input with consequents 2x and −2x, which
+    /// overflow to +∞ and −∞; their weighted sum is NaN. It reaches the last step as not
+    /// finite: the no-fire value, `NonFinite`.
+    #[test]
+    fn a_nan_consequent_sum_gives_the_no_fire_value() {
+        let x = Variable::new(
+            "x",
+            0.0,
+            10.0,
+            [
+                Term::new("hi", Mf::right_shoulder(0.0, 10.0)),
+                Term::new("lo", Mf::triangle(0.0, 0.0, 10.0)),
+            ],
+        );
+        let linear = |c: f64| Crisp::Linear {
+            coeffs: [c],
+            offset: 0.0,
+        };
+        let y = SugenoOutput::new(
+            "y",
+            -4.0,
+            6.0,
+            [
+                SugenoTerm::new("up", linear(2.0)),
+                SugenoTerm::new("down", linear(-2.0)),
+            ],
+        );
+        let rules = [
+            Rule::new([Literal::Is(0)], [Literal::Is(0)]),
+            Rule::new([Literal::Is(0)], [Literal::Is(1)]),
+        ];
+        for method in [SugenoMethod::WeightedAverage, SugenoMethod::WeightedSum] {
+            for (nf, want) in [(NoFire::Midpoint, 1.0), (NoFire::Value(0.0), 0.0)] {
+                let options = SugenoOptions::matlab()
+                    .with_method(method)
+                    .with_no_fire_all(nf);
+                let e = E::try_new([x], [y], rules, AndOr { and: Min, or: Max }, options).unwrap();
+                let out = e.infer(&[f64::MAX]);
+                assert_eq!(out.strengths, [1.0, 1.0]);
+                assert_eq!(
+                    (out.outputs, out.status),
+                    ([want], [Status::NonFinite]),
+                    "{method:?}"
+                );
+                // In range: 2x − 2x = 0.
+                assert_eq!(e.infer(&[5.0]).outputs, [0.0]);
+            }
+        }
     }
 }

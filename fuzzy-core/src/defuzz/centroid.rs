@@ -17,7 +17,7 @@ use crate::ops::{AggShape, Aggregation, Implication};
 pub(super) enum Sparse<T> {
     /// The aggregated set has no area: no centroid.
     NoArea,
-    /// The centroid, within the output range.
+    /// The centroid, within the output range (NaN stays NaN: [`Moments::centroid_in`]).
     Centroid(T),
     /// The sets overlap more than the sum of sets allows (max aggregation, a set overlapping
     /// more than its neighbours or out of order): only the sweep gives the centroid.
@@ -118,8 +118,8 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
         }
         acc.area2 = acc.area2 - minus.area2;
         acc.moment6 = acc.moment6 - minus.moment6;
-        match acc.centroid() {
-            Some(u) => Sparse::Centroid(frame.back(u).clamp_to(var.lo, var.hi)),
+        match acc.centroid_in(frame, var.lo, var.hi) {
+            Some(c) => Sparse::Centroid(c),
             None => Sparse::NoArea,
         }
     }

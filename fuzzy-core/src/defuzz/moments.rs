@@ -47,6 +47,15 @@ impl<T: Real> Moments<T> {
     pub(super) fn centroid(&self) -> Option<T> {
         (self.area2 > T::ZERO).then(|| self.moment6 / (self.area2 + self.area2 + self.area2))
     }
+
+    /// The centroid of moments taken in `frame`, back in the output's coordinates and within
+    /// `[lo, hi]`; `None` for a zero area. A NaN stays NaN (defensive: none is known to
+    /// arise), so that the engine gives the output's no-fire value with
+    /// [`Status::NonFinite`](crate::Status::NonFinite) rather than a range end.
+    #[inline]
+    pub(super) fn centroid_in(&self, frame: &Frame<T>, lo: T, hi: T) -> Option<T> {
+        self.centroid().map(|u| frame.back(u).clamp_to(lo, hi))
+    }
 }
 
 /// A polyline being added to [`Moments`], left to right: its last point and the one before.

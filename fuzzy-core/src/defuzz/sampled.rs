@@ -10,7 +10,9 @@ use crate::ops::{Aggregation, Implication};
 
 impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'_, T, I, G, NT> {
     /// A sampled defuzzifier (MATLAB's `fis.c` semantics) of the aggregate of `sets`, or `None` if
-    /// μ is zero at every sample.
+    /// μ is zero at every sample. The result is within the output range; a NaN (defensive: none
+    /// is known to arise) is `None` or stays NaN, never a range end, so that the engine gives
+    /// the no-fire value with [`Status::NonFinite`](crate::Status::NonFinite).
     pub(crate) fn sampled<M: Math<T>, const K: usize>(
         &self,
         method: Defuzz,
@@ -70,7 +72,10 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
                 for i in 0..points {
                     total = total + mu(i).1;
                 }
-                if total <= T::ZERO {
+                // No area, or a NaN sum (defensive: none is known to arise), is no value; the
+                // engine then gives the no-fire value (a NaN would otherwise pass every sample
+                // and give `hi`).
+                if total <= T::ZERO || total.is_nan() {
                     return None;
                 }
                 let half = total.half();
@@ -89,7 +94,12 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
             | Defuzz::LargestOfMaximum { .. } => {
                 let mut best = T::ZERO;
                 for i in 0..points {
-                    best = best.max(mu(i).1);
+                    let y = mu(i).1;
+                    // A NaN sample (defensive: none is known to arise) leaves no maximum.
+                    if y.is_nan() {
+                        return None;
+                    }
+                    best = best.max(y);
                 }
                 if best <= T::ZERO {
                     return None;

@@ -139,8 +139,7 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
                 }
             }
         }
-        acc.centroid()
-            .map(|u| frame.back(u).clamp_to(var.lo, var.hi))
+        acc.centroid_in(frame, var.lo, var.hi)
     }
 }
 

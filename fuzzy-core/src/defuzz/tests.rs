@@ -1,12 +1,16 @@
 //! The exact centroid's paths against each other: vertex-form moments against per-piece
-//! ones, the sum of sets against the sweep, and chained outputs never needing the sweep.
+//! ones, the sum of sets against the sweep, and chained outputs never needing the sweep; and
+//! the defensive NaN path from every defuzzifier to the engine's no-fire value.
 
 use super::Aggregate;
+use super::Defuzz;
 use super::Implied;
 use super::centroid::Sparse;
 use super::moments::{Frame, Moments, Polyline};
+use crate::engine::{NoFire, Status, fallback, settle};
 use crate::mf::Mf;
-use crate::ops::{Max, Min, Product, Sum};
+use crate::num::DefaultMath;
+use crate::ops::{AggShape, Aggregation, Max, Min, Product, Sum};
 use crate::variable::{Term, Variable};
 
 /// A small deterministic generator for the cases (the property tests in `tests/` use
@@ -218,4 +222,104 @@ fn chained_outputs_never_need_the_sweep() {
         chained_cases > partitions + 100,
         "{chained_cases} {partitions}"
     );
+}
+
+/// The defensive NaN path, by construction (no configuration is known to make the engine's
+/// arithmetic give a NaN here): a NaN centroid stays NaN through the range limit and reaches
+/// the engine's last step (`settle`) as not finite, which gives the output's no-fire value
+/// with `Status::NonFinite`, not the range end `lo` (for the paper's wheels, −2.5 rad/s,
+/// a reverse command).
+#[test]
+fn a_nan_centroid_gives_the_no_fire_value() {
+    let (lo, hi) = (-2.5, 10.0);
+    let frame = Frame::new(lo, hi);
+    let stop = || fallback(NoFire::Value(0.0), lo, hi, None);
+    // Moments with an area and a NaN moment: the exact centroid's last step (both paths).
+    let nan = Moments {
+        area2: 1.0,
+        moment6: f64::NAN,
+    };
+    let c = nan.centroid_in(&frame, lo, hi);
+    assert!(c.is_some_and(f64::is_nan), "{c:?}");
+    assert_eq!(settle(c, || true, stop), (0.0, Status::NonFinite));
+    // Under the midpoint policy, the midpoint.
+    let mid = || fallback(NoFire::Midpoint, lo, hi, None);
+    assert_eq!(settle(c, || true, mid), (3.75, Status::NonFinite));
+    // A NaN area is no area: no value, and since a rule fired, still `NonFinite`.
+    let no_area = Moments {
+        area2: f64::NAN,
+        moment6: 1.0,
+    };
+    let c = no_area.centroid_in(&frame, lo, hi);
+    assert_eq!(c, None);
+    assert_eq!(settle(c, || true, stop), (0.0, Status::NonFinite));
+    // Finite values are limited to the range as before; nothing fired: `NoRuleFired`.
+    let far = Moments {
+        area2: 1.0,
+        moment6: -1e6,
+    };
+    assert_eq!(far.centroid_in(&frame, lo, hi), Some(lo));
+    assert_eq!(settle(None, || false, stop), (0.0, Status::NoRuleFired));
+}
+
+/// Every defuzzifier, given a set with a NaN strength (which the engine never passes: it
+/// keeps only strengths above 0), gives NaN or no value, never a range end or a number; the
+/// engine's last step then gives the no-fire value with `Status::NonFinite`.
+#[test]
+fn a_nan_strength_never_gives_a_number() {
+    let terms = [
+        Term::new("s", Mf::triangle(-2.5, 0.0, 2.5)),
+        Term::new("m", Mf::triangle(2.5, 5.0, 7.5)),
+        Term::new("f", Mf::triangle(6.0, 10.0, 10.0)),
+    ];
+    let var = Variable::<f64, 3>::with_terms("wheel", -2.5, 10.0, &terms);
+    let mut sets = heapless::Vec::<Implied<f64>, 3>::new();
+    for (term, w) in [(0, f64::NAN), (1, 0.5), (2, f64::NAN)] {
+        sets.push(Implied {
+            term,
+            negated: false,
+            w,
+        })
+        .unwrap();
+    }
+    let methods = [
+        Defuzz::ExactCentroid,
+        Defuzz::MATLAB,
+        Defuzz::Bisector { points: 101 },
+        Defuzz::MeanOfMaximum { points: 101 },
+        Defuzz::SmallestOfMaximum { points: 101 },
+        Defuzz::LargestOfMaximum { points: 101 },
+    ];
+    let mut checked = 0;
+    for method in methods {
+        macro_rules! check {
+            ($imp:expr, $agg:expr) => {{
+                let aggregate = Aggregate {
+                    var: &var,
+                    imp: &$imp,
+                    agg: &$agg,
+                };
+                let raw = match method {
+                    Defuzz::ExactCentroid => aggregate.exact_centroid(&sets),
+                    m => aggregate.sampled::<DefaultMath, 3>(m, &sets),
+                };
+                let stop = || fallback(NoFire::Value(0.0), -2.5, 10.0, None);
+                // Max aggregation ignores a NaN member (`max` keeps the other operand): a
+                // number from the sound set is then right.
+                let nan_seen = !matches!(Aggregation::<f64>::shape(&$agg), AggShape::Envelope);
+                if nan_seen {
+                    assert!(raw.is_none_or(f64::is_nan), "{method:?}: {raw:?}");
+                    assert_eq!(settle(raw, || true, stop), (0.0, Status::NonFinite));
+                    checked += 1;
+                } else if let Some(v) = raw {
+                    assert!((-2.5..=10.0).contains(&v), "{method:?}: {v}");
+                }
+            }};
+        }
+        check!(Min, Sum);
+        check!(Product, Sum);
+        check!(Min, Max);
+        check!(Product, Max);
+    }
+    assert_eq!(checked, 2 * methods.len());
 }
