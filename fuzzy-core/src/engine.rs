@@ -306,14 +306,22 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     }
 }
 
-/// The fallback value of an output with range `(lo, hi)` under policy `nf`.
+/// The fallback value of an output with range `(lo, hi)` under policy `nf`; `previous` is the
+/// held output for [`NoFire::Hold`] (`None`: the midpoint).
+///
+/// A held value that is not finite (a [`State`] built through its public field) gives the
+/// midpoint, so that NaN or ∞ never comes back out of the engine. Range limits for held values
+/// are the caller's: Mamdani outputs stay within their range, Sugeno outputs need not.
 #[inline]
 pub(crate) fn fallback<T: Real>(nf: NoFire<T>, lo: T, hi: T, previous: Option<T>) -> T {
     let mid = lo + (hi - lo).half();
     match nf {
         NoFire::Midpoint => mid,
         NoFire::Value(v) => v,
-        NoFire::Hold => previous.unwrap_or(mid),
+        NoFire::Hold => match previous {
+            Some(p) if p.is_finite() => p,
+            _ => mid,
+        },
     }
 }
 

@@ -225,11 +225,17 @@ where
                 Some((is, not)) => self.output_per_term(o, &is[o], &not[o]),
                 None => self.output(o, &strengths),
             };
-            let prev = previous.map(|p| p[o]);
+            // A held value (`State::last` is public) that is finite is limited to the range:
+            // a Mamdani output never leaves it. `fallback` makes any other the midpoint.
+            let held = || {
+                let p = previous.map(|p| p[o]);
+                p.filter(|p| p.is_finite())
+                    .map(|p| p.clamp_to(var.lo, var.hi))
+            };
             (outputs[o], status[o]) = settle(
                 raw,
                 || self.fired(o, &strengths),
-                || fallback(self.no_fire[o], var.lo, var.hi, prev),
+                || fallback(self.no_fire[o], var.lo, var.hi, held()),
             );
         }
         Inference {
@@ -619,6 +625,49 @@ mod tests {
         assert_eq!(held.status[0], Status::NoRuleFired);
         // NaN matches no term: the policy applies, never a NaN output.
         assert_eq!(mk(NoFire::Value(1.5)).eval(&[f64::NAN]), [1.5]);
+    }
+
+    /// Under `Hold`, a `State` built through its public field with NaN, ±∞ or a value
+    /// outside the output range never comes back out: a finite value is limited to the range,
+    /// any other gives the midpoint. A sane held value is kept as it is.
+    #[test]
+    fn hold_sanitises_a_bad_state() {
+        let input = Variable::new(
+            "x",
+            0.0,
+            1.0,
+            [Term::new("lo", Mf::triangle(0.0, 0.0, 0.5))],
+        );
+        let output = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
+        let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)])];
+        for defuzz in [Defuzz::ExactCentroid, Defuzz::MATLAB] {
+            let e = Mamdani::<f64, 1, 1, 1, 1>::try_new(
+                [input],
+                [output],
+                rules,
+                Ops::MIN_MAX,
+                Options::new(defuzz).with_no_fire_all(NoFire::Hold),
+            )
+            .unwrap();
+            for (held, want) in [
+                (f64::NAN, 5.0),
+                (f64::INFINITY, 5.0),
+                (f64::NEG_INFINITY, 5.0),
+                (12.0, 10.0),
+                (-1.0, 0.0),
+                (3.25, 3.25),
+            ] {
+                let mut state = State { last: [held] };
+                // 0.9: no rule fires, the held value applies.
+                let out = e.step(&mut state, &[0.9]);
+                assert_eq!(
+                    (out.outputs, out.status),
+                    ([want], [Status::NoRuleFired]),
+                    "{defuzz:?} {held}"
+                );
+                assert_eq!(state.last, [want], "{defuzz:?} {held}");
+            }
+        }
     }
 
     /// A rule whose strength is above 0 fired, whichever defuzzifier runs: a strength of one

@@ -330,6 +330,8 @@ where
             });
             let prev = previous.map(|p| p[o]);
             // `den > 0` exactly when a rule fired: with none, `raw` is `None` for that reason.
+            // A held value is not limited to the range (Sugeno outputs may leave it, as in
+            // MATLAB); `fallback` makes one that is not finite the midpoint.
             (outputs[o], status[o]) = settle(
                 raw,
                 || false,
@@ -478,6 +480,31 @@ mod tests {
                 // In range: 2x − 2x = 0.
                 assert_eq!(e.infer(&[5.0]).outputs, [0.0]);
             }
+        }
+    }
+
+    /// Under `Hold`, a `State` built through its public field with NaN or ±∞ gives the
+    /// midpoint instead; a finite held value is kept, even outside the range (a Sugeno output
+    /// may leave its range, as in MATLAB).
+    #[test]
+    fn hold_replaces_a_held_value_that_is_not_finite() {
+        let e = engine(SugenoMethod::WeightedAverage, true);
+        let e = E {
+            no_fire: [NoFire::Hold],
+            ..e
+        };
+        for (held, want) in [
+            (f64::NAN, 50.0),
+            (f64::INFINITY, 50.0),
+            (f64::NEG_INFINITY, 50.0),
+            (120.0, 120.0),
+            (7.0, 7.0),
+        ] {
+            let mut state = State { last: [held] };
+            // −5: no rule fires.
+            let out = e.step(&mut state, &[-5.0]);
+            assert_eq!((out.outputs, out.status), ([want], [Status::NoRuleFired]));
+            assert_eq!(state.last, [want]);
         }
     }
 }

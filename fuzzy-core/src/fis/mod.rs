@@ -645,6 +645,46 @@ mod tests {
         assert_eq!(m.defuzz(), Defuzz::Bisector { points: 1001 });
     }
 
+    /// `Fis` steps its engine: under `Hold`, a `State` built with NaN or ±∞ gives the
+    /// midpoint, for a Mamdani and a Sugeno file alike (and a Mamdani one limits a finite held
+    /// value to the range).
+    #[test]
+    #[cfg(any(feature = "libm", feature = "micromath"))]
+    fn hold_with_a_bad_state() {
+        use crate::engine::{NoFire, Status};
+        let hold = [NoFire::Hold; 3];
+        let mut f = Fis::<f64, 1, 3, 2, 2>::parse(TWO_OUT).unwrap();
+        if let FisEngine::Mamdani(m) = &mut f.engine {
+            m.no_fire = hold;
+        }
+        let sugeno = TWO_OUT
+            .replace("Type='mamdani'", "Type='sugeno'")
+            .replace("DefuzzMethod='centroid'", "DefuzzMethod='wtaver'")
+            .replace("MF1='a':'trimf',[0 1 2]", "MF1='a':'constant',[1.5]")
+            .replace("MF1='g':'gaussmf',[0.5 0]", "MF1='g':'linear',[2 -1]");
+        let mut g = Fis::<f64, 1, 3, 2, 2>::parse(&sugeno).unwrap();
+        if let FisEngine::Sugeno(s) = &mut g.engine {
+            s.no_fire = hold;
+        }
+        // Outputs y on [0, 2] and z on [−1, 1]; x = 3 is outside the input's term: no rule
+        // fires.
+        for (fis, big) in [(&f, [2.0, 1.0]), (&g, [7.0, 7.0])] {
+            for (held, want) in [
+                ([f64::NAN, f64::INFINITY], [1.0, 0.0]),
+                ([f64::NEG_INFINITY, f64::NAN], [1.0, 0.0]),
+                ([7.0, 7.0], big),
+                ([0.5, -0.25], [0.5, -0.25]),
+            ] {
+                let mut state = State {
+                    last: [held[0], held[1], 0.0],
+                };
+                let out = Engine::step(fis, &mut state, &[3.0]);
+                assert_eq!(out.status[..2], [Status::NoRuleFired; 2]);
+                assert_eq!(out.outputs[..2], want, "{held:?}");
+            }
+        }
+    }
+
     #[test]
     fn sugeno_has_no_defuzzifier() {
         let text = TWO_OUT
