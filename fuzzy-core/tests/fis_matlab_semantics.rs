@@ -326,8 +326,9 @@ fn compare(sys: &System, what: &str) -> f64 {
         let want = sys.eval(&x);
         let got = f.eval(&[x[0], x[1], 0.0, 0.0]);
         for (o, w) in want.iter().enumerate() {
+            // Relative to the range; absolute for an empty one (a Sugeno output's `[c c]`).
             let range = sys.outputs[o].hi - sys.outputs[o].lo;
-            let e = (got[o] - w).abs() / range;
+            let e = (got[o] - w).abs() / if range > 0.0 { range } else { 1.0 };
             assert!(
                 e <= 1e-12,
                 "{what} at {x:?}, output {o}: got {} want {w}\n{text}",
@@ -430,14 +431,29 @@ fn sugeno_wtaver_and_wtsum_match_matlab_definitions() {
                     outputs: outputs(),
                     rules: rules(true),
                 };
-                // Output 2 has the empty range [0 0]: compare absolutely.
-                let mut s = sys;
-                s.outputs[1].hi = 1.0;
-                let text_range = compare(&s, &format!("sugeno {and}/{or}/{defuzz}"));
-                assert!(text_range <= 1e-12);
+                // Output 2 has the empty range [0 0] (allowed for Sugeno outputs, as in
+                // MATLAB's `juggler`): `compare` takes its error absolutely.
+                let f: F = fis::parse(&sys.text()).unwrap();
+                assert_eq!(f.output(1).map(|(_, r)| r), Some((0.0, 0.0)));
+                let worst = compare(&sys, &format!("sugeno {and}/{or}/{defuzz}"));
+                assert!(worst <= 1e-12);
             }
         }
     }
+    // The only use of an empty range `[c c]`: the no-fire value c (the midpoint), where no
+    // rule fires (x = 9 is outside the input's only term).
+    let text = "[System]\nName='e'\nType='sugeno'\nNumInputs=1\nNumOutputs=1\nNumRules=1\n\
+        AndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\n\
+        DefuzzMethod='wtaver'\n[Input1]\nName='x'\nRange=[0 10]\nNumMFs=1\n\
+        MF1='a':'trimf',[0 2 4]\n[Output1]\nName='y'\nRange=[2.5 2.5]\nNumMFs=1\n\
+        MF1='k':'linear',[1 0]\n[Rules]\n1, 1 (1) : 1\n";
+    let f: F = fis::parse(text).unwrap();
+    assert_eq!(f.eval(&[9.0, 0.0, 0.0, 0.0])[0], 2.5);
+    assert_eq!(f.eval(&[2.0, 0.0, 0.0, 0.0])[0], 2.0);
+    // A reversed range is refused.
+    let reversed = text.replace("Range=[2.5 2.5]", "Range=[2.5 2]");
+    let e = fis::parse::<f64, 4, 2, 8, 16>(&reversed).unwrap_err();
+    assert!(e.to_string().contains("empty or reversed"), "{e}");
 }
 
 /// `OrMethod='sum'` (written by fuzzylite's exporter where no rule uses OR): the value never
