@@ -6,8 +6,11 @@
 //!   `../shared/conformance/matlab` is beside the checkout, and files written here): lines
 //!   deleted, duplicated or swapped, numbers replaced (by other numbers, NaN, ±inf, huge and
 //!   tiny values), characters deleted or inserted, the text truncated. No panic; whatever
-//!   parses writes back to the same engine and gives finite outputs in its input ranges.
-//! * Random valid engines built in Rust, written with the writer, read back equal.
+//!   parses writes back to the same engine, in `f64` and in `f32`, and gives finite outputs
+//!   in its input ranges, within the output ranges for Mamdani systems (Sugeno outputs are
+//!   not limited to their ranges, as in MATLAB).
+//! * Random valid engines built in Rust, written with the writer, read back equal; read as
+//!   `f32`, written and read again, equal; their Mamdani outputs within the output ranges.
 #![cfg(feature = "libm")]
 
 use std::path::Path;
@@ -49,12 +52,50 @@ fn moderate_numbers(text: &str) -> bool {
         .all(|&(s, e)| text[s..e].parse::<f64>().map_or(true, |x| x.abs() <= 1e100))
 }
 
-/// Whatever parses: write → parse gives the same engine, and (if its numbers are moderate)
-/// the outputs at the corners, the middle and a few other points of the input ranges are
-/// finite.
+/// A Mamdani system's outputs `y` are within their output ranges (a Sugeno system's need not
+/// be).
+fn in_output_ranges<
+    T: FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+>(
+    f: &Fis<T, NI, NO, NT, NR>,
+    y: &[T; NO],
+) -> bool {
+    !f.is_mamdani()
+        || y.iter().enumerate().take(f.n_outputs()).all(|(o, v)| {
+            f.output(o)
+                .is_some_and(|(_, (lo, hi))| *v >= lo && *v <= hi)
+        })
+}
+
+/// Whatever parses as `f32`: write → parse gives the same engine.
+fn check_f32_round_trip<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    text: &str,
+) -> Result<(), TestCaseError> {
+    if let Ok(f) = Fis::<f32, NI, NO, NT, NR>::parse(text) {
+        let again = written(&f);
+        let g = Fis::<f32, NI, NO, NT, NR>::parse(&again);
+        prop_assert_eq!(
+            g.as_ref().ok(),
+            Some(&f),
+            "f32: {:?}\n{}",
+            g.as_ref().err(),
+            again
+        );
+    }
+    Ok(())
+}
+
+/// Whatever parses: write → parse gives the same engine (in `f64` and `f32`), and the outputs
+/// at the corners, the middle and a few other points of the input ranges are within the
+/// output ranges (Mamdani) and, if the file's numbers are moderate, finite.
 fn check_parsed<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     text: &str,
 ) -> Result<(), TestCaseError> {
+    check_f32_round_trip::<NI, NO, NT, NR>(text)?;
     match Fis::<f64, NI, NO, NT, NR>::parse(text) {
         Err(e) => prop_assert!(line_in_text(&e, text), "{e} outside the text:\n{text}"),
         Ok(f) => {
@@ -68,9 +109,7 @@ fn check_parsed<const NI: usize, const NO: usize, const NT: usize, const NR: usi
                 again
             );
             let n_in = f.inputs().len();
-            if !moderate_numbers(text) {
-                return Ok(());
-            }
+            let moderate = moderate_numbers(text);
             for k in 0..7u32 {
                 let mut x = [0.0; NI];
                 for (i, (slot, v)) in x.iter_mut().zip(f.inputs()).enumerate() {
@@ -86,8 +125,15 @@ fn check_parsed<const NI: usize, const NO: usize, const NT: usize, const NR: usi
                 }
                 let y = f.eval(&x);
                 prop_assert!(
-                    y.iter().take(f.n_outputs()).all(|v| v.is_finite()),
+                    !moderate || y.iter().take(f.n_outputs()).all(|v| v.is_finite()),
                     "outputs {:?} at {:?}\n{}",
+                    y,
+                    &x[..n_in],
+                    text
+                );
+                prop_assert!(
+                    in_output_ranges(&f, &y),
+                    "outputs {:?} outside the ranges at {:?}\n{}",
                     y,
                     &x[..n_in],
                     text
@@ -535,9 +581,13 @@ proptest! {
 
 #[test]
 fn seeds_round_trip() {
+    type Big32 = Fis<f32, 8, 2, 49, 49>;
     for text in seeds() {
         let f = Big::parse(text).unwrap();
         assert_eq!(Big::parse(&written(&f)).unwrap(), f);
+        // Every seed reads as `f32` too, and round-trips there.
+        let g = Big32::parse(text).unwrap_or_else(|e| panic!("f32: {e}\n{text}"));
+        assert_eq!(Big32::parse(&written(&g)).unwrap(), g);
     }
 }
 
@@ -824,13 +874,35 @@ fn round_trip<const NI: usize, const NO: usize, const NR: usize>(
     );
     // Larger capacities read the same system: it writes the same text.
     let big = Big::parse(&text).map_err(|e| TestCaseError::fail(format!("{e}\n{text}")))?;
-    prop_assert_eq!(written(&big), text);
-    let mut x = [0.0; NI];
-    for (slot, v) in x.iter_mut().zip(fis.inputs()) {
-        *slot = (v.range().0 + v.range().1) / 2.0;
+    prop_assert_eq!(written(&big), text.as_str());
+    // Read as `f32` (every number rounded once), written and read again: the same engine.
+    match Fis::<f32, NI, NO, 4, NR>::parse(&text) {
+        Ok(f) => {
+            let again = written(&f);
+            let g = Fis::<f32, NI, NO, 4, NR>::parse(&again);
+            prop_assert_eq!(
+                g.as_ref().ok(),
+                Some(&f),
+                "{:?}\n{}",
+                g.as_ref().err(),
+                again
+            );
+        }
+        // Rounding to `f32` may merge or overflow parameters (a triangle's vertices that
+        // differ by less than an `f32` ulp, a coefficient beyond 3.4e38): then an error.
+        Err(e) => prop_assert!(line_in_text(&e, &text), "{e}"),
     }
-    let y = fis.eval(&x);
-    prop_assert!(y.iter().all(|v| v.is_finite()), "{y:?}");
+    // The middle, the corners and a point inside the input ranges: finite, and within the
+    // output ranges for Mamdani.
+    for t in [0.5, 0.0, 1.0, 0.3] {
+        let mut x = [0.0; NI];
+        for (slot, v) in x.iter_mut().zip(fis.inputs()) {
+            *slot = v.range().0 + (v.range().1 - v.range().0) * t;
+        }
+        let y = fis.eval(&x);
+        prop_assert!(y.iter().all(|v| v.is_finite()), "{y:?}");
+        prop_assert!(in_output_ranges(&fis, &y), "{y:?} at {x:?}\n{text}");
+    }
     Ok(())
 }
 
