@@ -4,8 +4,8 @@
 
 use core::f64::consts::PI;
 use diffdrive::{
-    Gaussian, Geometry, Integrator, MotorModel, Motors, Pose, Saturation, Twist, WheelLimits,
-    WheelSpeeds, goal_errors, wrap_angle,
+    Gaussian, Geometry, GoalErrors, Integrator, MotorModel, Motors, Pose, Saturation, Twist,
+    WheelLimits, WheelSpeeds, goal_errors, wrap_angle,
 };
 use proptest::prelude::*;
 
@@ -153,10 +153,28 @@ proptest! {
         prop_assert!(goal_errors(there, gx, gy).reached(1e-9));
     }
 
+    /// The README's contract: goal errors of non-finite inputs are all zeros; otherwise never
+    /// NaN, angles finite and wrapped, and the distance infinite only where it exceeds the
+    /// `f64` range (finite positions whose difference, or its hypotenuse, overflows).
     #[test]
     fn goal_errors_never_nan(x in any_f64(), y in any_f64(), th in any_f64(), gx in any_f64(), gy in any_f64()) {
         let e = goal_errors(Pose::new(x, y, th), gx, gy);
-        prop_assert!(!e.distance_m.is_nan() && e.heading_rad.is_finite() && e.angle_error_rad.is_finite());
+        if [x, y, th, gx, gy].iter().all(|v| v.is_finite()) {
+            prop_assert!(e.distance_m >= 0.0, "{:?}", e);
+            prop_assert!(e.heading_rad > -PI && e.heading_rad <= PI, "{:?}", e);
+            prop_assert!(e.angle_error_rad > -PI && e.angle_error_rad <= PI, "{:?}", e);
+            if e.distance_m.is_infinite() {
+                let (dx, dy) = (gx - x, gy - y);
+                // Halves do not overflow: their hypotenuse is half the true distance.
+                let half = (gx / 2.0 - x / 2.0).hypot(gy / 2.0 - y / 2.0);
+                prop_assert!(
+                    !dx.is_finite() || !dy.is_finite() || half >= f64::MAX / 2.0 * (1.0 - 1e-15),
+                    "{:?} from finite differences {} {}", e, dx, dy
+                );
+            }
+        } else {
+            prop_assert_eq!(e, GoalErrors::default());
+        }
     }
 
     #[test]
