@@ -247,6 +247,11 @@ where
 
     /// Whether a rule fired for output `o`: one whose strength in `w` is above 0 and that
     /// concludes a term of `o` (or its complement). Asked only when no value came about.
+    ///
+    /// Cold and not inlined: one small loop serves every output (inlined for a `const`
+    /// engine, it unrolls over the rules and costs some 400 bytes of Cortex-M0 flash).
+    #[cold]
+    #[inline(never)]
     fn fired(&self, o: usize, w: &[T; NR]) -> bool {
         self.base.rules.iter().zip(w).any(|(rule, &wr)| {
             wr > T::ZERO
