@@ -174,7 +174,7 @@ where
     #[inline]
     #[must_use]
     pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
-        self.run(x, None).outputs
+        self.run(x, None, false).outputs
     }
 
     /// Outputs, their status and every rule's firing strength for inputs `x` (stateless;
@@ -182,13 +182,13 @@ where
     #[inline]
     #[must_use]
     pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
-        self.run(x, None)
+        self.run(x, None, true)
     }
 
     /// As [`Mamdani::infer`], holding outputs in `state` for [`NoFire::Hold`].
     #[inline]
     pub fn step(&self, state: &mut State<T, NO>, x: &[T; NI]) -> Inference<T, NO, NR> {
-        let out = self.run(x, Some(&state.last));
+        let out = self.run(x, Some(&state.last), true);
         state.last = out.outputs;
         out
     }
@@ -203,7 +203,15 @@ where
         State { last }
     }
 
-    fn run(&self, x: &[T; NI], previous: Option<&[T; NO]>) -> Inference<T, NO, NR> {
+    /// The inference; `with_status: false` (for [`Mamdani::eval`], which drops the status) skips
+    /// the scan that tells `NonFinite` from `NoRuleFired` (a call the optimiser cannot remove
+    /// by itself: it adds some 90 bytes to a Cortex-M4F firmware that only calls `eval`).
+    fn run(
+        &self,
+        x: &[T; NI],
+        previous: Option<&[T; NO]>,
+        with_status: bool,
+    ) -> Inference<T, NO, NR> {
         let x = self.base.prepare(x);
         let strengths = self
             .base
@@ -234,7 +242,7 @@ where
             };
             (outputs[o], status[o]) = settle(
                 raw,
-                || self.fired(o, &strengths),
+                || with_status && self.fired(o, &strengths),
                 || fallback(self.no_fire[o], var.lo, var.hi, held()),
             );
         }
