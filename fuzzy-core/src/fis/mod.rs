@@ -685,6 +685,23 @@ mod tests {
         }
     }
 
+    /// A NaN computed by a parsed Sugeno file (consequents 2x and −2x overflow to +∞ and −∞
+    /// at x = 1e308) gives the midpoint with `NonFinite`, as the engine does.
+    #[test]
+    fn a_nan_from_a_parsed_file_gives_the_no_fire_value() {
+        use crate::engine::Status;
+        let text = "[System]\nName='n'\nType='sugeno'\nNumInputs=1\nNumOutputs=1\n\
+            NumRules=2\nAndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\n\
+            AggMethod='sum'\nDefuzzMethod='wtaver'\n[Input1]\nName='x'\nRange=[0 10]\n\
+            NumMFs=1\nMF1='hi':'fuzzydrive_rightshoulder',[0 10]\n[Output1]\nName='y'\n\
+            Range=[-4 6]\nNumMFs=2\nMF1='up':'linear',[2 0]\nMF2='down':'linear',[-2 0]\n\
+            [Rules]\n1, 1 (1) : 1\n1, 2 (1) : 1\n";
+        let f = Fis::<f64, 1, 1, 2, 2>::parse(text).unwrap();
+        let out = f.infer(&[1e308]);
+        assert_eq!((out.outputs, out.status), ([1.0], [Status::NonFinite]));
+        assert_eq!(f.eval(&[5.0]), [0.0]);
+    }
+
     #[test]
     fn sugeno_has_no_defuzzifier() {
         let text = TWO_OUT
