@@ -37,15 +37,20 @@
 //!   (every set other than S lies right of 0). F alone gives 8.67 rad/s, below a 10 rad/s
 //!   wheel limit.
 //! * Operators: min AND, max OR, min implication, max aggregation (MATLAB's defaults, as the
-//!   paper used MATLAB), **exact centroid**. When no rule fires both wheels get 0: stop. That
-//!   happens for a NaN input and outside the input ranges (an angle error beyond ±π, a
-//!   negative distance), which [`goal_errors`](diffdrive::goal_errors) never produces; inputs
-//!   are not clamped (MATLAB's policy), so that `PAPER` stays the paper's controller.
+//!   paper used MATLAB), **exact centroid**.
+//! * Inputs are **clamped** to their ranges ([`InputPolicy::Clamp`]; MATLAB evaluates them as
+//!   they are): an angle error of 4 rad is read as π, so the robot keeps turning towards the
+//!   goal instead of stopping; a negative distance is read as 0 (at the goal), ±∞ as the range
+//!   ends. Inside the ranges nothing changes, and a distance beyond 30 m has the same
+//!   memberships as 30 m (only F, which is 1 from 8 m on), so every closed-loop result is
+//!   bit-identical to the unclamped controller's ([`goal_errors`](diffdrive::goal_errors)
+//!   wraps the angle error to (−π, π] and gives distances ≥ 0). When no rule fires both
+//!   wheels get 0: stop. With clamped inputs that happens only for a NaN input.
 
 use diffdrive::{GoalErrors, Pose, WheelSpeeds};
 use fuzzy_core::{
-    Defuzz, Engine, Literal, Mamdani, Max, Mf, NoFire, NoMath, Ops, Options, Product, Real, Rule,
-    Sum, Term, Variable, grid,
+    Defuzz, Engine, InputPolicy, Literal, Mamdani, Max, Mf, NoFire, NoMath, Ops, Options, Product,
+    Real, Rule, Sum, Term, Variable, grid,
 };
 
 use crate::navigator::Controller;
@@ -172,7 +177,9 @@ macro_rules! paper_controller {
                 TABLES,
             ),
             Ops::MIN_MAX,
-            Options::new(Defuzz::ExactCentroid).with_no_fire_all(NoFire::Value(0.0)),
+            Options::new(Defuzz::ExactCentroid)
+                .with_inputs(InputPolicy::Clamp)
+                .with_no_fire_all(NoFire::Value(0.0)),
         )
     }};
 }
@@ -266,7 +273,8 @@ pub const SEED_F32: PaperController<f32> = seed_controller!(f32);
 /// With those choices the centroid is Σ wᵣ cᵣ / Σ wᵣ with Σ wᵣ = 1, i.e. the bilinear
 /// interpolation of the rule table's centroids between neighbouring terms, which is monotone
 /// along every input along which the table is (see the README's "Monotonicity" section).
-/// F reaches 10 rad/s, the wheel limit of the simulated robot.
+/// F reaches 10 rad/s, the wheel limit of the simulated robot. Inputs are clamped to their
+/// ranges, as [`PAPER`]'s (a clamp is monotone too).
 pub type MonotoneController<T> = Mamdani<T, 2, 2, 3, 9, Ops<Product, Max, Product, Sum>>;
 
 /// See [`MonotoneController`].
@@ -323,7 +331,9 @@ pub const PAPER_MONOTONE: MonotoneController<f64> = {
             imp: Product,
             agg: Sum,
         },
-        Options::new(Defuzz::ExactCentroid).with_no_fire_all(NoFire::Value(0.0)),
+        Options::new(Defuzz::ExactCentroid)
+            .with_inputs(InputPolicy::Clamp)
+            .with_no_fire_all(NoFire::Value(0.0)),
     )
 };
 
@@ -443,30 +453,83 @@ mod tests {
         }
     }
 
-    /// The module docs' claim: no rule fires only outside the ranges or for NaN, and then both
-    /// wheels stop.
+    /// The module docs' claim: no rule fires only for a NaN input, and then both wheels stop;
+    /// out-of-range inputs are read as the range ends, so the robot keeps steering.
     #[test]
-    #[expect(clippy::float_cmp, reason = "the no-fire value is exactly 0")]
-    fn no_rule_fires_only_outside_the_ranges_and_then_the_wheels_stop() {
-        use fuzzy_core::Status;
-        for x in [
-            [4.0, 1.0],
-            [-4.0, 1.0],
-            [0.0, -1.0],
-            [f64::INFINITY, 1.0],
-            [0.0, f64::NEG_INFINITY],
-            [f64::NAN, 1.0],
-        ] {
-            let out = PAPER.infer(&x);
-            assert_eq!(out.status, [Status::NoRuleFired; 2], "{x:?}");
-            assert_eq!(out.outputs, [0.0, 0.0], "{x:?}");
+    #[expect(
+        clippy::float_cmp,
+        reason = "the no-fire value is exactly 0; clamped inputs are exact"
+    )]
+    fn no_rule_fires_only_for_nan_and_then_the_wheels_stop() {
+        use core::f64::consts::PI;
+        use fuzzy_core::{Inference, Status};
+        type Dyn = dyn Engine<2, 2, Num = f64, Inference = Inference<f64, 2, 9>>;
+        let engines: [&Dyn; 2] = [&PAPER, &PAPER_MONOTONE];
+        for x in [[f64::NAN, 1.0], [0.5, f64::NAN], [f64::NAN, f64::NAN]] {
+            for engine in engines {
+                let out = engine.infer(&x);
+                assert_eq!(out.status, [Status::NoRuleFired; 2], "{x:?}");
+                assert_eq!(out.outputs, [0.0, 0.0], "{x:?}");
+            }
         }
-        // Inside the ranges some rule always fires (a grid over them, ends included).
+        // Outside the ranges: the range ends' outputs (angle 4 rad turns as hard as π).
+        for (outside, end) in [
+            ([4.0, 1.0], [PI, 1.0]),
+            ([-4.0, 1.0], [-PI, 1.0]),
+            ([f64::INFINITY, 5.0], [PI, 5.0]),
+            ([0.3, -1.0], [0.3, 0.0]),
+            ([0.3, f64::NEG_INFINITY], [0.3, 0.0]),
+            ([-0.3, 1e9], [-0.3, 30.0]),
+            ([0.1, f64::INFINITY], [0.1, 30.0]),
+        ] {
+            for engine in engines {
+                let out = engine.infer(&outside);
+                assert_eq!(out.status, [Status::Fired; 2], "{outside:?}");
+                assert_eq!(out.outputs, engine.eval(&end), "{outside:?}");
+            }
+            let [r, l] = PAPER.eval(&outside);
+            assert!(r != l, "{outside:?}: the robot steers ({r}, {l})");
+        }
+        // Inside the ranges some rule always fires (a grid over them, ends included, and
+        // distances past the range).
         for i in 0..=200 {
             for j in 0..=200 {
-                let a = -core::f64::consts::PI + 2.0 * core::f64::consts::PI * f64::from(i) / 200.0;
+                let a = -PI + 2.0 * PI * f64::from(i) / 200.0;
                 let d = 40.0 * f64::from(j) / 200.0;
                 assert_eq!(PAPER.infer(&[a, d]).status, [Status::Fired; 2], "{a} {d}");
+            }
+        }
+    }
+
+    /// Clamping changes nothing the robot can see: inside the ranges, and for distances past
+    /// 30 m, the outputs are bit-identical to the same controller without clamping.
+    #[test]
+    fn clamping_changes_nothing_in_range() {
+        use core::f64::consts::PI;
+        let unclamped = PAPER
+            .with_options(PAPER.options().with_inputs(fuzzy_core::InputPolicy::AsIs))
+            .unwrap();
+        let unclamped_f32 = PAPER_F32
+            .with_options(
+                PAPER_F32
+                    .options()
+                    .with_inputs(fuzzy_core::InputPolicy::AsIs),
+            )
+            .unwrap();
+        for i in 0..=400 {
+            for j in 0..=300 {
+                let a = -PI + 2.0 * PI * f64::from(i) / 400.0;
+                let d = 1e6 * (f64::from(j) / 300.0).powi(6);
+                let x = [a, d];
+                assert_eq!(
+                    PAPER.eval(&x).map(f64::to_bits),
+                    unclamped.eval(&x).map(f64::to_bits)
+                );
+                let x = [a as f32, d as f32];
+                assert_eq!(
+                    PAPER_F32.eval(&x).map(f32::to_bits),
+                    unclamped_f32.eval(&x).map(f32::to_bits)
+                );
             }
         }
     }
