@@ -416,8 +416,9 @@ proptest! {
 
     /// Any bit patterns of both inputs (−32768 ..= 32768 − 2⁻¹⁶): no panic, outputs inside the
     /// output range, never `NonFinite`, and the same status and (within the README's worst
-    /// case, [`PAPER_ANYWHERE_MAX`]) the same outputs as the `f64` controller on the same values. A distance below 0 fires no
-    /// rule in either type (output `NoFire::Value(0)`); the comparison leaves out inputs within
+    /// case, [`PAPER_ANYWHERE_MAX`]) the same outputs as the `f64` controller on the same values.
+    /// Inputs outside the ranges are clamped in both types (a distance below 0 reads as 0); the
+    /// comparison leaves out inputs within
     /// 2⁻¹⁵ of the shoulder sets' jumps (angle ±π, distance 0), where rounding the jump's
     /// vertex to Q16 decides whether a rule fires at all.
     #[test]

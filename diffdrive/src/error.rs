@@ -61,6 +61,41 @@ macro_rules! tri {
 }
 pub(crate) use tri;
 
+/// For a type `$ty<$t>` whose `try_new(fields…)` validates its fields: `new`, the same for
+/// `const` items, and with `serde` a `Deserialize` that reads the fields and passes them through
+/// `try_new` (deserialising cannot bypass validation; unknown fields are an error).
+macro_rules! checked_new {
+    ($ty:ident<$t:ty> as $name:literal { $($field:ident),+ }) => {
+        impl $ty<$t> {
+            /// As [`try_new`](Self::try_new), for `const` items.
+            ///
+            /// # Panics
+            /// If a value is invalid, naming the parameter; in a `const` this is a compile
+            /// error.
+            #[track_caller]
+            pub const fn new($($field: $t),+) -> Self {
+                match Self::try_new($($field),+) {
+                    Ok(v) => v,
+                    Err(e) => e.panic(),
+                }
+            }
+        }
+        #[cfg(feature = "serde")]
+        impl<'de> serde::Deserialize<'de> for $ty<$t> {
+            fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                #[derive(serde::Deserialize)]
+                #[serde(rename = $name, deny_unknown_fields)]
+                struct Fields {
+                    $($field: $t),+
+                }
+                let raw = <Fields as serde::Deserialize>::deserialize(deserializer)?;
+                Self::try_new($(raw.$field),+).map_err(serde::de::Error::custom)
+            }
+        }
+    };
+}
+pub(crate) use checked_new;
+
 /// The same `const` checks for `f32` and `f64`.
 macro_rules! checks {
     ($m:ident, $t:ty) => {

@@ -31,16 +31,6 @@ pub struct Geometry<T> {
     track_width_m: T,
 }
 
-/// The fields of a [`Geometry`] as read, before [`Geometry::try_new`] checks them: deserialising
-/// cannot bypass validation.
-#[cfg(feature = "serde")]
-#[derive(serde::Deserialize)]
-#[serde(rename = "Geometry", deny_unknown_fields)]
-struct GeometryFields<T> {
-    wheel_radius_m: T,
-    track_width_m: T,
-}
-
 macro_rules! geometry_ctors {
     ($t:ty, $c:ident) => {
         impl Geometry<$t> {
@@ -59,28 +49,8 @@ macro_rules! geometry_ctors {
                     track_width_m,
                 })
             }
-
-            /// As [`try_new`](Self::try_new), for `const` items.
-            ///
-            /// # Panics
-            /// If a value is invalid, naming the parameter; in a `const` this is a
-            /// compile error.
-            #[track_caller]
-            pub const fn new(wheel_radius_m: $t, track_width_m: $t) -> Self {
-                match Self::try_new(wheel_radius_m, track_width_m) {
-                    Ok(g) => g,
-                    Err(e) => e.panic(),
-                }
-            }
         }
-        #[cfg(feature = "serde")]
-        impl<'de> serde::Deserialize<'de> for Geometry<$t> {
-            fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-                let raw = <GeometryFields<$t> as serde::Deserialize>::deserialize(deserializer)?;
-                Self::try_new(raw.wheel_radius_m, raw.track_width_m)
-                    .map_err(serde::de::Error::custom)
-            }
-        }
+        crate::error::checked_new!(Geometry<$t> as "Geometry" { wheel_radius_m, track_width_m });
     };
 }
 geometry_ctors!(f32, f32);

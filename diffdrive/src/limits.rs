@@ -51,15 +51,6 @@ pub struct WheelLimits<T> {
     max_radps: T,
 }
 
-/// The fields of a [`WheelLimits`] as read, before [`WheelLimits::try_new`] checks them: deserialising
-/// cannot bypass validation.
-#[cfg(feature = "serde")]
-#[derive(serde::Deserialize)]
-#[serde(rename = "WheelLimits", deny_unknown_fields)]
-struct WheelLimitsFields<T> {
-    max_radps: T,
-}
-
 macro_rules! limits_ctors {
     ($t:ty, $c:ident) => {
         impl WheelLimits<$t> {
@@ -71,26 +62,8 @@ macro_rules! limits_ctors {
                 let max_radps = tri!(crate::error::$c::positive(max_radps, "max_radps"));
                 Ok(Self { max_radps })
             }
-
-            /// As [`try_new`](Self::try_new), for `const` items.
-            ///
-            /// # Panics
-            /// If the value is invalid (a compile error in a `const`).
-            #[track_caller]
-            pub const fn new(max_radps: $t) -> Self {
-                match Self::try_new(max_radps) {
-                    Ok(l) => l,
-                    Err(e) => e.panic(),
-                }
-            }
         }
-        #[cfg(feature = "serde")]
-        impl<'de> serde::Deserialize<'de> for WheelLimits<$t> {
-            fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-                let raw = <WheelLimitsFields<$t> as serde::Deserialize>::deserialize(deserializer)?;
-                Self::try_new(raw.max_radps).map_err(serde::de::Error::custom)
-            }
-        }
+        crate::error::checked_new!(WheelLimits<$t> as "WheelLimits" { max_radps });
     };
 }
 limits_ctors!(f32, f32);

@@ -27,16 +27,6 @@ pub struct MotorModel<T> {
     max_accel_radps2: T,
 }
 
-/// The fields of a [`MotorModel`] as read, before [`MotorModel::try_new`] checks them: deserialising
-/// cannot bypass validation.
-#[cfg(feature = "serde")]
-#[derive(serde::Deserialize)]
-#[serde(rename = "MotorModel", deny_unknown_fields)]
-struct MotorModelFields<T> {
-    time_constant_s: T,
-    max_accel_radps2: T,
-}
-
 macro_rules! motor_ctors {
     ($t:ty, $c:ident) => {
         impl MotorModel<$t> {
@@ -66,27 +56,8 @@ macro_rules! motor_ctors {
                     max_accel_radps2,
                 })
             }
-
-            /// As [`try_new`](Self::try_new), for `const` items.
-            ///
-            /// # Panics
-            /// If a value is invalid (a compile error in a `const`).
-            #[track_caller]
-            pub const fn new(time_constant_s: $t, max_accel_radps2: $t) -> Self {
-                match Self::try_new(time_constant_s, max_accel_radps2) {
-                    Ok(m) => m,
-                    Err(e) => e.panic(),
-                }
-            }
         }
-        #[cfg(feature = "serde")]
-        impl<'de> serde::Deserialize<'de> for MotorModel<$t> {
-            fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-                let raw = <MotorModelFields<$t> as serde::Deserialize>::deserialize(deserializer)?;
-                Self::try_new(raw.time_constant_s, raw.max_accel_radps2)
-                    .map_err(serde::de::Error::custom)
-            }
-        }
+        crate::error::checked_new!(MotorModel<$t> as "MotorModel" { time_constant_s, max_accel_radps2 });
     };
 }
 motor_ctors!(f32, f32);

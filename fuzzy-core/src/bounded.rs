@@ -67,7 +67,8 @@ impl<T, const N: usize> Bounded<T, N> {
         self.items.split_at(len).0
     }
 
-    /// Every slot, used or not (for `const` code that copies every slot).
+    /// Every slot, used or not (for `const` code that copies every slot: quantisation).
+    #[cfg(feature = "fixed")]
     pub(crate) const fn slots(&self) -> &[T; N] {
         &self.items
     }
