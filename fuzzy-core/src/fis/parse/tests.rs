@@ -78,20 +78,10 @@ fn fails_at(text: &str, kind: FisErrorKind, at: &str) {
     );
 }
 
-/// As [`fails_at`] for a Sugeno file.
+/// `base` with the only line `old` replaced by `new` fails with `kind` on that line.
 #[track_caller]
-fn sugeno_fails_at(text: &str, kind: FisErrorKind, at: &str) {
-    match F::parse(text) {
-        Ok(_) => panic!("parsed, but should not:\n{text}"),
-        Err(e) => assert_eq!(
-            e,
-            FisError {
-                line: line_of(text, at),
-                kind
-            },
-            "{e}\n{text}"
-        ),
-    }
+fn edit_fails(base: &str, old: &str, new: &str, kind: FisErrorKind) {
+    fails_at(&replace(base, old, new), kind, new);
 }
 
 #[test]
@@ -146,39 +136,35 @@ fn missing_or_misplaced_system() {
 
 #[test]
 fn sections() {
-    let t = replace(BASE, "[Input2]", "[Inputs2]");
-    fails_at(&t, FisErrorKind::UnknownSection, "[Inputs2]");
-    let t = replace(BASE, "[Input2]", "[Input]");
-    fails_at(&t, FisErrorKind::UnknownSection, "[Input]");
-    let t = replace(BASE, "[Rules]", "[Rule]");
-    fails_at(&t, FisErrorKind::UnknownSection, "[Rule]");
-    let t = replace(BASE, "[Input2]", "[Input2");
-    fails_at(
-        &t,
-        FisErrorKind::Syntax("a section header such as [Input1]"),
+    edit_fails(BASE, "[Input2]", "[Inputs2]", FisErrorKind::UnknownSection);
+    edit_fails(BASE, "[Input2]", "[Input]", FisErrorKind::UnknownSection);
+    edit_fails(BASE, "[Rules]", "[Rule]", FisErrorKind::UnknownSection);
+    edit_fails(
+        BASE,
+        "[Input2]",
         "[Input2",
+        FisErrorKind::Syntax("a section header such as [Input1]"),
     );
-    let t = replace(BASE, "[Input2]", "[Input3]");
-    fails_at(
-        &t,
-        FisErrorKind::SectionIndex { index: 3, count: 2 },
+    edit_fails(
+        BASE,
+        "[Input2]",
         "[Input3]",
+        FisErrorKind::SectionIndex { index: 3, count: 2 },
     );
-    let t = replace(BASE, "[Input2]", "[Input0]");
-    fails_at(
-        &t,
-        FisErrorKind::SectionIndex { index: 0, count: 2 },
+    edit_fails(
+        BASE,
+        "[Input2]",
         "[Input0]",
+        FisErrorKind::SectionIndex { index: 0, count: 2 },
     );
-    let t = replace(BASE, "[Output1]", "[Output2]");
-    fails_at(
-        &t,
-        FisErrorKind::SectionIndex { index: 2, count: 1 },
+    edit_fails(
+        BASE,
+        "[Output1]",
         "[Output2]",
+        FisErrorKind::SectionIndex { index: 2, count: 1 },
     );
     // Section names are case-insensitive; a repeated one is an error on its second header.
-    let t = replace(BASE, "[Input2]", "[input1]");
-    fails_at(&t, FisErrorKind::DuplicateSection, "[input1]");
+    edit_fails(BASE, "[Input2]", "[input1]", FisErrorKind::DuplicateSection);
     let t = replace(BASE, "[Rules]", "[System]");
     let e = fails(&t);
     assert_eq!(
@@ -281,21 +267,33 @@ fn keys() {
     }
     let t = delete(BASE, "Range=[0 30]");
     fails_at(&t, FisErrorKind::MissingKey("Range"), "[Output1]");
-    let t = replace(BASE, "NumMFs=2", "NumMFs 2");
-    fails_at(&t, FisErrorKind::Syntax("key=value"), "NumMFs 2");
+    edit_fails(
+        BASE,
+        "NumMFs=2",
+        "NumMFs 2",
+        FisErrorKind::Syntax("key=value"),
+    );
 }
 
 #[test]
 fn names() {
-    let t = replace(BASE, "Name='tipper'", "Name=tipper");
-    fails_at(&t, FisErrorKind::Syntax("a quoted name"), "Name=tipper");
-    let t = replace(BASE, "Name='tipper'", "Name='tipper");
-    fails_at(&t, FisErrorKind::Syntax("a closing quote"), "Name='tipper");
-    let t = replace(BASE, "Name='tipper'", "Name='tip'per'");
-    fails_at(
-        &t,
-        FisErrorKind::Syntax("the end of the line after the value"),
+    edit_fails(
+        BASE,
+        "Name='tipper'",
+        "Name=tipper",
+        FisErrorKind::Syntax("a quoted name"),
+    );
+    edit_fails(
+        BASE,
+        "Name='tipper'",
+        "Name='tipper",
+        FisErrorKind::Syntax("a closing quote"),
+    );
+    edit_fails(
+        BASE,
+        "Name='tipper'",
         "Name='tip'per'",
+        FisErrorKind::Syntax("the end of the line after the value"),
     );
     let long = "Name='abcdefghijklmnopqrstuvwxyz0123456'"; // 33 bytes
     let t = replace(BASE, "Name='food'", long);
@@ -306,11 +304,11 @@ fn names() {
         "Name='abcdefghijklmnopqrstuvwxyz012345'",
     );
     assert_eq!(F::parse(&t).unwrap().inputs()[1].name().as_str().len(), 32);
-    let t = replace(BASE, "Name='food'", "Name='fo\u{1}od'");
-    fails_at(
-        &t,
-        FisErrorKind::Syntax("a name without control characters"),
+    edit_fails(
+        BASE,
+        "Name='food'",
         "Name='fo\u{1}od'",
+        FisErrorKind::Syntax("a name without control characters"),
     );
     // Quotes, comment characters and '=' inside names are part of the name.
     let t = replace(BASE, "Name='food'", "Name='it''s % #=[]:' % a comment");
@@ -320,56 +318,66 @@ fn names() {
     );
     let t = replace(BASE, "Name='food'", "Name=\"it's\"");
     assert_eq!(F::parse(&t).unwrap().inputs()[1].name().as_str(), "it's");
-    let t = replace(BASE, "Name='tipper'", "Name='tipper' 'again'");
-    fails_at(
-        &t,
-        FisErrorKind::Syntax("the end of the line after the value"),
+    edit_fails(
+        BASE,
+        "Name='tipper'",
         "Name='tipper' 'again'",
+        FisErrorKind::Syntax("the end of the line after the value"),
     );
 }
 
 #[test]
 fn numbers_and_integers() {
-    let t = replace(
+    edit_fails(
         BASE,
         "MF2='good':'gaussmf',[1.5 5]",
         "MF2='good':'gaussmf',[1.5 five]",
-    );
-    fails_at(
-        &t,
         FisErrorKind::BadNumber,
-        "MF2='good':'gaussmf',[1.5 five]",
     );
-    let t = replace(
+    edit_fails(
         BASE,
         "MF2='good':'gaussmf',[1.5 5]",
         "MF2='good':'gaussmf',[1.5 5 x]",
-    );
-    fails_at(
-        &t,
         FisErrorKind::BadNumber,
-        "MF2='good':'gaussmf',[1.5 5 x]",
     );
-    let t = replace(BASE, "Range=[0 30]", "Range=[0 3O]");
-    fails_at(&t, FisErrorKind::BadNumber, "Range=[0 3O]");
-    let t = replace(BASE, "Range=[0 30]", "Range=[0 1e]");
-    fails_at(&t, FisErrorKind::BadNumber, "Range=[0 1e]");
-    let t = replace(BASE, "NumInputs=2", "NumInputs=two");
-    fails_at(&t, FisErrorKind::BadInteger, "NumInputs=two");
-    let t = replace(BASE, "NumMFs=2", "NumMFs=2.0");
-    fails_at(&t, FisErrorKind::BadInteger, "NumMFs=2.0");
-    let t = replace(BASE, "NumRules=3", "NumRules=-3");
-    fails_at(&t, FisErrorKind::BadInteger, "NumRules=-3");
-    let t = replace(BASE, "NumRules=3", "NumRules=99999999999999999999999");
-    fails_at(
-        &t,
+    edit_fails(
+        BASE,
+        "Range=[0 30]",
+        "Range=[0 3O]",
+        FisErrorKind::BadNumber,
+    );
+    edit_fails(
+        BASE,
+        "Range=[0 30]",
+        "Range=[0 1e]",
+        FisErrorKind::BadNumber,
+    );
+    edit_fails(
+        BASE,
+        "NumInputs=2",
+        "NumInputs=two",
         FisErrorKind::BadInteger,
-        "NumRules=99999999999999999999999",
     );
-    let t = replace(BASE, "1 1, 1 (1) : 2", "1 x, 1 (1) : 2");
-    fails_at(&t, FisErrorKind::BadInteger, "1 x, 1 (1) : 2");
-    let t = replace(BASE, "1 1, 1 (1) : 2", "1 1.5, 1 (1) : 2");
-    fails_at(&t, FisErrorKind::BadInteger, "1 1.5, 1 (1) : 2");
+    edit_fails(BASE, "NumMFs=2", "NumMFs=2.0", FisErrorKind::BadInteger);
+    edit_fails(BASE, "NumRules=3", "NumRules=-3", FisErrorKind::BadInteger);
+    edit_fails(
+        BASE,
+        "NumRules=3",
+        "NumRules=99999999999999999999999",
+        FisErrorKind::BadInteger,
+    );
+    edit_fails(
+        BASE,
+        "1 1, 1 (1) : 2",
+        "1 x, 1 (1) : 2",
+        FisErrorKind::BadInteger,
+    );
+    edit_fails(
+        BASE,
+        "1 1, 1 (1) : 2",
+        "1 1.5, 1 (1) : 2",
+        FisErrorKind::BadInteger,
+    );
     // Commas, extra blanks and exponents are fine.
     let t = replace(BASE, "Range=[0 30]", "Range=[ 0.0e0 , 3e1 ]");
     assert_eq!(F::parse(&t).unwrap().output(0).unwrap().1, (0.0, 30.0));
@@ -377,50 +385,46 @@ fn numbers_and_integers() {
 
 #[test]
 fn brackets() {
-    let t = replace(BASE, "Range=[0 30]", "Range=0 30");
-    fails_at(
-        &t,
-        FisErrorKind::Syntax("'[' before the parameters"),
+    edit_fails(
+        BASE,
+        "Range=[0 30]",
         "Range=0 30",
+        FisErrorKind::Syntax("'[' before the parameters"),
     );
-    let t = replace(BASE, "Range=[0 30]", "Range=[0 30");
-    fails_at(
-        &t,
-        FisErrorKind::Syntax("']' after the parameters"),
+    edit_fails(
+        BASE,
+        "Range=[0 30]",
         "Range=[0 30",
+        FisErrorKind::Syntax("']' after the parameters"),
     );
-    let t = replace(BASE, "Range=[0 30]", "Range=[0 30]]");
-    fails_at(
-        &t,
-        FisErrorKind::Syntax("the end of the line after the value"),
+    edit_fails(
+        BASE,
+        "Range=[0 30]",
         "Range=[0 30]]",
+        FisErrorKind::Syntax("the end of the line after the value"),
     );
-    let t = replace(
+    edit_fails(
         BASE,
         "MF1='cheap':'trimf',[0 5 10]",
         "MF1='cheap' 'trimf',[0 5 10]",
-    );
-    fails_at(
-        &t,
         FisErrorKind::Syntax("':' after the membership function's name"),
-        "MF1='cheap' 'trimf',[0 5 10]",
     );
-    let t = replace(
+    edit_fails(
         BASE,
         "MF1='cheap':'trimf',[0 5 10]",
         "MF1='cheap':trimf,[0 5 10]",
-    );
-    fails_at(
-        &t,
         FisErrorKind::Syntax("a quoted name"),
-        "MF1='cheap':trimf,[0 5 10]",
     );
 }
 
 #[test]
 fn methods_and_type() {
-    let t = replace(BASE, "Type='mamdani'", "Type='tsk'");
-    fails_at(&t, FisErrorKind::UnknownType, "Type='tsk'");
+    edit_fails(
+        BASE,
+        "Type='mamdani'",
+        "Type='tsk'",
+        FisErrorKind::UnknownType,
+    );
     for (line, key) in [
         ("AndMethod='minimum'", "AndMethod"),
         ("OrMethod='min'", "OrMethod"),
@@ -446,68 +450,68 @@ fn methods_and_type() {
     }
     // Names are case-insensitive (MATLAB's strcmpi is not used, but Octave's files differ).
     F::parse(&replace(BASE, "AndMethod='min'", "AndMethod='PROD'")).unwrap();
-    let t = replace(BASE, "DefuzzMethod='centroid'", "DefuzzMethod='wtaver'");
-    fails_at(
-        &t,
-        FisErrorKind::MethodForOtherType("DefuzzMethod"),
-        "DefuzzMethod='wtaver'",
-    );
-    let t = replace(SUGENO, "DefuzzMethod='wtaver'", "DefuzzMethod='centroid'");
-    sugeno_fails_at(
-        &t,
-        FisErrorKind::MethodForOtherType("DefuzzMethod"),
+    edit_fails(
+        BASE,
         "DefuzzMethod='centroid'",
+        "DefuzzMethod='wtaver'",
+        FisErrorKind::MethodForOtherType("DefuzzMethod"),
+    );
+    edit_fails(
+        SUGENO,
+        "DefuzzMethod='wtaver'",
+        "DefuzzMethod='centroid'",
+        FisErrorKind::MethodForOtherType("DefuzzMethod"),
     );
     // Sugeno systems ignore ImpMethod and AggMethod, but the names are still checked.
-    let t = replace(SUGENO, "AggMethod='sum'", "AggMethod='average'");
-    sugeno_fails_at(
-        &t,
-        FisErrorKind::UnknownMethod("AggMethod"),
+    edit_fails(
+        SUGENO,
+        "AggMethod='sum'",
         "AggMethod='average'",
+        FisErrorKind::UnknownMethod("AggMethod"),
     );
 }
 
 #[test]
 fn capacities_and_counts() {
-    let t = replace(BASE, "NumInputs=2", "NumInputs=3");
-    fails_at(
-        &t,
+    edit_fails(
+        BASE,
+        "NumInputs=2",
+        "NumInputs=3",
         FisErrorKind::TooMany {
             what: "inputs",
             found: 3,
             capacity: 2,
         },
-        "NumInputs=3",
     );
-    let t = replace(BASE, "NumOutputs=1", "NumOutputs=2");
-    fails_at(
-        &t,
+    edit_fails(
+        BASE,
+        "NumOutputs=1",
+        "NumOutputs=2",
         FisErrorKind::TooMany {
             what: "outputs",
             found: 2,
             capacity: 1,
         },
-        "NumOutputs=2",
     );
-    let t = replace(BASE, "NumRules=3", "NumRules=5");
-    fails_at(
-        &t,
+    edit_fails(
+        BASE,
+        "NumRules=3",
+        "NumRules=5",
         FisErrorKind::TooMany {
             what: "rules",
             found: 5,
             capacity: 4,
         },
-        "NumRules=5",
     );
-    let t = replace(BASE, "NumMFs=2", "NumMFs=4");
-    fails_at(
-        &t,
+    edit_fails(
+        BASE,
+        "NumMFs=2",
+        "NumMFs=4",
         FisErrorKind::TooMany {
             what: "membership functions",
             found: 4,
             capacity: 3,
         },
-        "NumMFs=4",
     );
     let t = insert_after(
         BASE,
@@ -564,29 +568,21 @@ fn capacities_and_counts() {
         FisErrorKind::MfIndex { index: 2, count: 1 },
         "MF2='delicious':'trapmf',[7 9 10 10]",
     );
-    let t = replace(
+    edit_fails(
         BASE,
         "MF1='rancid':'trapmf',[0 0 1 3]",
         "MF0='rancid':'trapmf',[0 0 1 3]",
-    );
-    fails_at(
-        &t,
         FisErrorKind::MfIndex { index: 0, count: 2 },
-        "MF0='rancid':'trapmf',[0 0 1 3]",
     );
 }
 
 #[test]
 fn membership_functions() {
-    let t = replace(
+    edit_fails(
         BASE,
         "MF1='cheap':'trimf',[0 5 10]",
         "MF1='cheap':'triangle',[0 5 10]",
-    );
-    fails_at(
-        &t,
         FisErrorKind::UnknownMf,
-        "MF1='cheap':'triangle',[0 5 10]",
     );
     // Too few parameters for every MATLAB shape; extra parameters are accepted.
     for (ty, needed) in [
@@ -639,95 +635,75 @@ fn membership_functions() {
             &line,
         );
     }
-    let t = replace(BASE, "Range=[0 30]", "Range=[0 30 60]");
-    fails_at(
-        &t,
+    edit_fails(
+        BASE,
+        "Range=[0 30]",
+        "Range=[0 30 60]",
         FisErrorKind::ParamCount {
             expected: 2,
             found: 3,
         },
-        "Range=[0 30 60]",
     );
-    let t = replace(BASE, "Range=[0 30]", "Range=[]");
-    fails_at(
-        &t,
+    edit_fails(
+        BASE,
+        "Range=[0 30]",
+        "Range=[]",
         FisErrorKind::ParamCount {
             expected: 2,
             found: 0,
         },
-        "Range=[]",
     );
     // Crisp functions belong to Sugeno outputs only, shapes not there.
-    let t = replace(
+    edit_fails(
         BASE,
         "MF1='cheap':'trimf',[0 5 10]",
         "MF1='cheap':'constant',[5]",
-    );
-    fails_at(
-        &t,
         FisErrorKind::MfForOtherType,
-        "MF1='cheap':'constant',[5]",
     );
-    let t = replace(
+    edit_fails(
         BASE,
         "MF1='rancid':'trapmf',[0 0 1 3]",
         "MF1='rancid':'linear',[1 2 3]",
-    );
-    fails_at(
-        &t,
         FisErrorKind::MfForOtherType,
-        "MF1='rancid':'linear',[1 2 3]",
     );
-    let t = replace(
+    edit_fails(
         SUGENO,
         "MF1='k':'constant',[0.5]",
         "MF1='k':'trimf',[0 0.5 1]",
-    );
-    sugeno_fails_at(
-        &t,
         FisErrorKind::MfForOtherType,
-        "MF1='k':'trimf',[0 0.5 1]",
     );
-    let t = replace(
+    edit_fails(
         SUGENO,
         "MF2='l':'linear',[1 2 0.25]",
         "MF2='l':'linear',[1 0.25]",
-    );
-    sugeno_fails_at(
-        &t,
         FisErrorKind::ParamCount {
             expected: 3,
             found: 2,
         },
-        "MF2='l':'linear',[1 0.25]",
     );
-    let t = replace(
+    edit_fails(
         SUGENO,
         "MF2='l':'linear',[1 2 0.25]",
         "MF2='l':'linear',[1 2 3 0.25]",
-    );
-    sugeno_fails_at(
-        &t,
         FisErrorKind::ParamCount {
             expected: 3,
             found: 4,
         },
-        "MF2='l':'linear',[1 2 3 0.25]",
     );
-    let t = replace(
+    edit_fails(
         SUGENO,
         "MF2='l':'linear',[1 2 0.25]",
         "MF2='l':'linear',[1 two 0.25]",
+        FisErrorKind::BadNumber,
     );
-    sugeno_fails_at(&t, FisErrorKind::BadNumber, "MF2='l':'linear',[1 two 0.25]");
-    let t = replace(SUGENO, "MF1='k':'constant',[0.5]", "MF1='k':'constant',[]");
-    sugeno_fails_at(
-        &t,
+    edit_fails(
+        SUGENO,
+        "MF1='k':'constant',[0.5]",
+        "MF1='k':'constant',[]",
         FisErrorKind::ParamCount {
             expected: 1,
             found: 0,
         },
-        "MF1='k':'constant',[]",
     );
 }
 
@@ -853,8 +829,12 @@ fn rules() {
         "{e}"
     );
     // A Sugeno input without terms can only be "don't care".
-    let t = replace(SUGENO, "1 0, 1 (1) : 1", "1 1, 1 (1) : 1");
-    sugeno_fails_at(&t, no_such(true, 2, 1, 0), "1 1, 1 (1) : 1");
+    edit_fails(
+        SUGENO,
+        "1 0, 1 (1) : 1",
+        "1 1, 1 (1) : 1",
+        no_such(true, 2, 1, 0),
+    );
 }
 
 #[test]
