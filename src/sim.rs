@@ -80,6 +80,14 @@ pub struct Summary<T> {
     pub control_effort: T,
     /// Total |heading change| of the true pose over the run (control-step increments), rad.
     pub turned_rad: T,
+    /// Total variation of the commanded wheel speeds, Σ(|Δωr| + |Δωl|) over the control steps
+    /// (from rest: the first command counts in full), rad/s: how smooth the command is.
+    pub command_variation: T,
+    /// The time-optimal lower bound on the time to goal at the robot's wheel limit: the pure
+    /// turn to face the goal plus the straight run at full speed, |α₀|/ω_max + (ρ₀ − tolerance)/v_max
+    /// (0 if the start is within tolerance), s. No controller can do better; the motor lag and
+    /// acceleration limit make the true limit somewhat later.
+    pub time_lower_bound_s: T,
     /// Simulated time, s.
     pub duration_s: T,
     /// Control steps taken.
@@ -140,7 +148,7 @@ impl<T: Float, C: Controller<T>, const P: usize> Simulation<T, C, P> {
             substeps: T::from_i32(i32::try_from(robot.plant_substeps).unwrap_or(1)),
             step: 0,
             done: false,
-            metrics: Metrics::new(&scenario, start.distance_m),
+            metrics: Metrics::new(&scenario, start, time_lower_bound_s(&robot, &scenario, start)),
         })
     }
 
@@ -261,8 +269,8 @@ struct Metrics<T> {
 }
 
 impl<T: Float> Metrics<T> {
-    /// Nothing observed yet; the true distance to the goal at the start is `distance_m`.
-    fn new<const P: usize>(scenario: &Scenario<T, P>, distance_m: T) -> Self {
+    /// Nothing observed yet; `start` are the true goal errors at the start.
+    fn new<const P: usize>(scenario: &Scenario<T, P>, start: GoalErrors<T>, bound_s: T) -> Self {
         Self {
             tolerance_m: scenario.tolerance_m,
             dwell_s: scenario.dwell_s,
@@ -271,11 +279,13 @@ impl<T: Float> Metrics<T> {
             summary: Summary {
                 reached: false,
                 time_to_goal_s: None,
-                final_error_m: distance_m,
+                final_error_m: start.distance_m,
                 path_length_m: T::ZERO,
                 max_wheel_radps: T::ZERO,
                 control_effort: T::ZERO,
                 turned_rad: T::ZERO,
+                command_variation: T::ZERO,
+                time_lower_bound_s: bound_s,
                 duration_s: T::ZERO,
                 steps: 0,
                 final_command: WheelSpeeds::ZERO,
@@ -297,7 +307,11 @@ impl<T: Float> Metrics<T> {
     /// The navigator's decision at `t`, s; `true` once the run has settled (success).
     fn observe_decision<E>(&mut self, t: T, decision: &Decision<T, E>) -> bool {
         since(&mut self.arrived_since, decision.arrived, t);
-        self.summary.final_command = decision.command;
+        let (now, before) = (decision.command, self.summary.final_command);
+        self.summary.command_variation = self.summary.command_variation
+            + (now.right_radps - before.right_radps).abs()
+            + (now.left_radps - before.left_radps).abs();
+        self.summary.final_command = now;
         let dwelt = |since: Option<T>| since.is_some_and(|t0| t - t0 >= self.dwell_s);
         dwelt(self.in_tolerance_since.map(|(t0, _)| t0)) && dwelt(self.arrived_since)
     }
@@ -331,6 +345,24 @@ impl<T: Float> Metrics<T> {
         s.max_wheel_radps = s.max_wheel_radps.max_of(r.abs()).max_of(l.abs());
         s.control_effort = s.control_effort + (r * r + l * l) * control_period_s;
     }
+}
+
+/// [`Summary::time_lower_bound_s`] of `robot` from goal errors `start` under `scenario`'s
+/// tolerance: pivoting at ±ω_max per wheel turns the body at 2·r·ω_max/d, driving straight at
+/// ω_max moves it at r·ω_max.
+fn time_lower_bound_s<T: Float, const P: usize>(
+    robot: &Robot<T>,
+    scenario: &Scenario<T, P>,
+    start: GoalErrors<T>,
+) -> T {
+    let run_m = start.distance_m - scenario.tolerance_m;
+    if run_m <= T::ZERO {
+        return T::ZERO;
+    }
+    let (r, d) = (robot.geometry.wheel_radius_m(), robot.geometry.track_width_m());
+    let wheel = robot.limits.max_radps();
+    let turn_radps = T::from_i32(2) * r * wheel / d;
+    start.angle_error_rad.abs() / turn_radps + run_m / (r * wheel)
 }
 
 /// Keeps in `start` the start of the current stretch of `on`: `now` when one begins, `None`
@@ -367,6 +399,29 @@ mod tests {
         assert!(b.reached, "{b:?}");
         let dt = a.time_to_goal_s.unwrap() - f64::from(b.time_to_goal_s.unwrap());
         assert!(dt.abs() < 0.05, "{a:?} {b:?}");
+    }
+
+    /// The lower bound of case A by hand (25 m at 1 m/s less the tolerance, plus atan2(15, 20)
+    /// at 4 rad/s), below the time to goal; the command's total variation is at least what
+    /// the first command and the stop at the goal take (each wheel from 0 to its peak and back).
+    #[test]
+    #[expect(clippy::float_cmp, reason = "the bound is exactly 0 within the tolerance")]
+    fn lower_bound_and_command_variation() {
+        let sc = Scenario::paper_case_a();
+        let s = Simulation::try_new(ROBOT, sc, NavigatorConfig::default(), Fuzzy::new(PAPER))
+            .unwrap()
+            .run(|_| {});
+        let by_hand = (25.0 - sc.tolerance_m) / 1.0 + 15f64.atan2(20.0) / 4.0;
+        assert!((s.time_lower_bound_s - by_hand).abs() < 1e-12, "{s:?}");
+        assert!(s.time_lower_bound_s < s.time_to_goal_s.unwrap());
+        assert!(s.command_variation >= 2.0 * s.max_wheel_radps, "{s:?}");
+        // From within the tolerance there is nothing to do.
+        let mut near = sc;
+        (near.goal_x_m, near.goal_y_m) = (0.01, 0.0);
+        let s = Simulation::try_new(ROBOT, near, NavigatorConfig::default(), Fuzzy::new(PAPER))
+            .unwrap()
+            .summary();
+        assert_eq!(s.time_lower_bound_s, 0.0);
     }
 
     #[test]
