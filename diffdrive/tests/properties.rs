@@ -228,3 +228,14 @@ proptest! {
         prop_assert_ne!(&xa, &xc);
     }
 }
+
+/// The tail bounds the docs quote (|z| ≤ 5.77 for `f32`, ≤ 8.58 for `f64`): Box–Muller's radius
+/// √(−2 ln u₁) at the smallest uniform the generator draws, 2⁻²⁴ and 2⁻⁵³ (k·2⁻ᵇⁱᵗˢ with k ≥ 1),
+/// is just below each.
+#[test]
+fn normal_tail_bounds_are_the_documented_ones() {
+    let f32_max = (-2.0 * 2f32.powi(-24).ln()).sqrt();
+    assert!((5.76..=5.77).contains(&f32_max), "{f32_max}");
+    let f64_max = (-2.0 * 2f64.powi(-53).ln()).sqrt();
+    assert!((8.57..=8.58).contains(&f64_max), "{f64_max}");
+}

@@ -339,6 +339,17 @@ pub(crate) const fn q16_key(x: Q16) -> f64 {
 mod tests {
     use super::*;
 
+    /// fuzzy-core README's "6·10⁻⁴ on [0, 10]": a sampled defuzzifier's step of 101 points on [0, 10]
+    /// rounds to 6554·2⁻¹⁶ = 0.100006…, so the top sample `lo + 100·step` passes `hi` by
+    /// 6.1·10⁻⁴ (which is why the maximum-based methods clamp to the range).
+    #[test]
+    fn the_top_sample_passes_the_range_by_the_rounding_of_the_step() {
+        let (lo, hi) = (Q16::ZERO, Q16::from_f64(10.0));
+        let step = (hi - lo) / <Q16 as Real>::from_u32(100);
+        let top = lo + step * <Q16 as Real>::from_u32(100);
+        assert_eq!(top.to_f64() - 10.0, 6.103515625e-4);
+    }
+
     fn bits(b: i32) -> Q16 {
         Q16::from_bits(b)
     }
