@@ -61,6 +61,14 @@ impl<T, const N: usize> Bounded<T, N> {
         self.given
     }
 
+    /// The items in use, in order: the array's iterator, cut at the count. (Not the slice's:
+    /// over the whole array, whose length is a constant, the optimiser unrolls and folds loops
+    /// as it did for the `(array, count)` pairs this type replaces.)
+    #[inline]
+    pub(crate) fn iter(&self) -> core::iter::Take<core::slice::Iter<'_, T>> {
+        self.items.iter().take(self.given)
+    }
+
     /// The items in use.
     pub(crate) const fn as_slice(&self) -> &[T] {
         let len = if self.given < N { self.given } else { N };
@@ -83,7 +91,7 @@ impl<T, const N: usize> Deref for Bounded<T, N> {
 
 impl<'a, T, const N: usize> IntoIterator for &'a Bounded<T, N> {
     type Item = &'a T;
-    type IntoIter = core::slice::Iter<'a, T>;
+    type IntoIter = core::iter::Take<core::slice::Iter<'a, T>>;
     fn into_iter(self) -> Self::IntoIter {
         self.iter()
     }
