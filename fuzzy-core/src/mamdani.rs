@@ -604,25 +604,25 @@ mod tests {
         assert!((run(Defuzz::LargestOfMaximum { points: 11 }) - 6.0).abs() < 1e-12);
     }
 
+    /// The input term of [`one_rule`] that fires below 0.5.
+    const LOW: Mf<f64> = Mf::triangle(0.0, 0.0, 0.5);
+
+    /// One input on [0, 1] whose one term is `input`, one output on [0, 10] whose one term is
+    /// `SETS[1]`, one rule between them, min/max operators, `options`.
+    fn one_rule(input: Mf<f64>, options: Options<f64, 1>) -> Mamdani<f64, 1, 1, 1, 1> {
+        Mamdani::<f64, 1, 1, 1, 1>::try_new(
+            [Variable::new("x", 0.0, 1.0, [Term::new("t", input)])],
+            [Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])])],
+            [Rule::new([Literal::Is(0)], [Literal::Is(0)])],
+            Ops::MIN_MAX,
+            options,
+        )
+        .unwrap()
+    }
+
     #[test]
     fn no_fire_policies_and_status() {
-        let mk = |nf| {
-            let input = Variable::new(
-                "x",
-                0.0,
-                1.0,
-                [Term::new("lo", Mf::triangle(0.0, 0.0, 0.5))],
-            );
-            let output = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
-            Mamdani::<f64, 1, 1, 1, 1>::try_new(
-                [input],
-                [output],
-                [Rule::new([Literal::Is(0)], [Literal::Is(0)])],
-                Ops::MIN_MAX,
-                Options::exact().with_no_fire(0, nf),
-            )
-            .unwrap()
-        };
+        let mk = |nf| one_rule(LOW, Options::exact().with_no_fire(0, nf));
         let e = mk(NoFire::Midpoint);
         let out = e.infer(&[0.9]);
         assert_eq!((out.outputs[0], out.status[0]), (5.0, Status::NoRuleFired));
@@ -645,23 +645,8 @@ mod tests {
     /// any other gives the midpoint. A sane held value is kept as it is.
     #[test]
     fn hold_sanitises_a_bad_state() {
-        let input = Variable::new(
-            "x",
-            0.0,
-            1.0,
-            [Term::new("lo", Mf::triangle(0.0, 0.0, 0.5))],
-        );
-        let output = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
-        let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)])];
         for defuzz in [Defuzz::ExactCentroid, Defuzz::MATLAB] {
-            let e = Mamdani::<f64, 1, 1, 1, 1>::try_new(
-                [input],
-                [output],
-                rules,
-                Ops::MIN_MAX,
-                Options::new(defuzz).with_no_fire_all(NoFire::Hold),
-            )
-            .unwrap();
+            let e = one_rule(LOW, Options::new(defuzz).with_no_fire_all(NoFire::Hold));
             for (held, want) in [
                 (f64::NAN, 5.0),
                 (f64::INFINITY, 5.0),
@@ -733,24 +718,7 @@ mod tests {
 
     #[test]
     fn input_policy_clamp() {
-        let input = Variable::new(
-            "x",
-            0.0,
-            1.0,
-            [Term::new("hi", Mf::triangle(0.5, 1.0, 1.5))],
-        );
-        let output = Variable::new("y", 0.0, 10.0, [Term::new("a", SETS[1])]);
-        let rules = [Rule::new([Literal::Is(0)], [Literal::Is(0)])];
-        let e = |p| {
-            Mamdani::<f64, 1, 1, 1, 1>::try_new(
-                [input],
-                [output],
-                rules,
-                Ops::MIN_MAX,
-                Options::exact().with_inputs(p),
-            )
-            .unwrap()
-        };
+        let e = |p| one_rule(Mf::triangle(0.5, 1.0, 1.5), Options::exact().with_inputs(p));
         // 1.4 is outside the range: MATLAB evaluates it as is (μ = 0.2), Clamp uses 1.0 (μ = 1).
         assert!((e(InputPolicy::AsIs).infer(&[1.4]).strengths[0] - 0.2).abs() < 1e-12);
         assert_eq!(e(InputPolicy::Clamp).infer(&[1.4]).strengths[0], 1.0);
