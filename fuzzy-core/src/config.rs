@@ -15,7 +15,7 @@ use crate::name::Name;
 use crate::num::Math;
 use crate::rule::{Literal, Rule};
 use crate::sugeno::{Crisp, Sugeno, SugenoOptions, SugenoOutput};
-use crate::variable::Variable;
+use crate::variable::{Variable, any_smooth};
 
 const fn finite(x: f64) -> bool {
     x.is_finite()
@@ -442,11 +442,13 @@ macro_rules! impl_config {
             }
 
             /// The engine after every check, with what the checks prove recorded in it
-            /// (whether every output's terms are [`chained`]).
+            /// (whether every output's terms are [`chained`], whether any shape is smooth).
             pub(crate) const fn checked(mut self) -> Result<Self, ConfigError> {
                 if let Err(e) = self.check() {
                     return Err(e);
                 }
+                self.base.smooth =
+                    any_smooth(self.base.inputs.as_slice()) || any_smooth(self.outputs.as_slice());
                 let mut chained = true;
                 let (outputs, rules) = (self.outputs.as_slice(), self.base.rules.as_slice());
                 let mut o = 0;
@@ -528,10 +530,17 @@ macro_rules! impl_config {
                     ops,
                     options,
                 );
-                match engine.check() {
-                    Ok(()) => Ok(engine),
-                    Err(e) => Err(e),
+                engine.checked()
+            }
+
+            /// The engine after every check, with what the checks prove recorded in it
+            /// (whether any input shape is smooth).
+            pub(crate) const fn checked(mut self) -> Result<Self, ConfigError> {
+                if let Err(e) = self.check() {
+                    return Err(e);
                 }
+                self.base.smooth = any_smooth(self.base.inputs.as_slice());
+                Ok(self)
             }
 
             /// A checked engine.

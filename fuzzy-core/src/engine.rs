@@ -4,7 +4,7 @@
 use core::fmt;
 
 use crate::bounded::Bounded;
-use crate::num::{Math, Real};
+use crate::num::{Math, NoMath, Real};
 use crate::ops::{SNorm, TNorm};
 use crate::rule::{Connective, Literal, Rule};
 use crate::variable::Variable;
@@ -249,6 +249,11 @@ pub(crate) struct RuleBase<T, const NI: usize, const NO: usize, const NT: usize,
     pub(crate) inputs: Bounded<Variable<T, NT>, NI>,
     pub(crate) rules: Bounded<Rule<T, NI, NO>, NR>,
     pub(crate) input_policy: InputPolicy,
+    /// Whether any membership function of the engine (inputs, and a Mamdani engine's outputs)
+    /// is smooth, set when the configuration is checked. Without one, the engine evaluates its
+    /// shapes with [`NoMath`]: a `const` engine folds the flag, and then links no math backend
+    /// whatever `M` is (its smooth arms are never reached). One flag, as `Mamdani::chained`.
+    pub(crate) smooth: bool,
 }
 
 impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
@@ -277,7 +282,11 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     ) -> [T; NR] {
         let mut mu = [[T::ZERO; NT]; NI];
         for ((m, var), &xi) in mu.iter_mut().zip(&self.inputs).zip(x) {
-            *m = var.degrees::<M>(xi);
+            *m = if self.smooth {
+                var.degrees::<M>(xi)
+            } else {
+                var.degrees::<NoMath>(xi)
+            };
         }
         let mut w = [T::ZERO; NR];
         let degree = |lit: Literal, mu_i: &[T; NT]| match lit {

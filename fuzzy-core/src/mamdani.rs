@@ -9,7 +9,7 @@ use crate::defuzz::{Aggregate, Defuzz, Implied};
 use crate::engine::{
     Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
 };
-use crate::num::{DefaultMath, Math, Real};
+use crate::num::{DefaultMath, Math, NoMath, Real};
 use crate::ops::{AggShape, Aggregation, MamdaniOps, Ops};
 use crate::rule::{Literal, Rule};
 use crate::variable::Variable;
@@ -115,6 +115,7 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 inputs,
                 rules,
                 input_policy: options.inputs,
+                smooth: true,
             },
             outputs,
             ops,
@@ -369,7 +370,8 @@ where
         let aggregate = self.aggregate(var);
         match self.defuzz {
             Defuzz::ExactCentroid => aggregate.exact_centroid(sets),
-            method => aggregate.sampled::<M, K>(method, sets),
+            method if self.base.smooth => aggregate.sampled::<M, K>(method, sets),
+            method => aggregate.sampled::<NoMath, K>(method, sets),
         }
     }
 
@@ -618,6 +620,23 @@ mod tests {
             options,
         )
         .unwrap()
+    }
+
+    /// An engine with only piecewise-linear shapes evaluates them without its math backend
+    /// (`smooth` is cleared when it is checked), with the same results as with it; a smooth
+    /// shape anywhere sets the flag.
+    #[test]
+    fn piecewise_linear_engines_need_no_math() {
+        for defuzz in [Defuzz::ExactCentroid, Defuzz::MATLAB] {
+            let e = one_rule(LOW, Options::new(defuzz));
+            assert!(!e.base.smooth);
+            let mut general = e;
+            general.base.smooth = true;
+            for x in [0.0, 0.1, 0.25, 0.49, 0.7] {
+                assert_eq!(e.eval(&[x]), general.eval(&[x]), "{defuzz:?} {x}");
+            }
+        }
+        assert!(one_rule(Mf::gauss(0.2, 0.0), Options::new(Defuzz::MATLAB)).base.smooth);
     }
 
     #[test]

@@ -220,6 +220,7 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 inputs,
                 rules,
                 input_policy: options.inputs,
+                smooth: true,
             },
             outputs,
             ops,

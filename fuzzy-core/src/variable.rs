@@ -58,6 +58,33 @@ pub struct Variable<T, const NT: usize> {
     pub(crate) terms: Bounded<Term<T>, NT>,
 }
 
+impl<T, const NT: usize> Variable<T, NT> {
+    /// Whether a term's shape is smooth (needs a math backend).
+    pub(crate) const fn is_smooth(&self) -> bool {
+        let terms = self.terms.as_slice();
+        let mut i = 0;
+        while i < terms.len() {
+            if !terms[i].mf.is_piecewise_linear() {
+                return true;
+            }
+            i += 1;
+        }
+        false
+    }
+}
+
+/// Whether any of `vars` has a smooth term.
+pub(crate) const fn any_smooth<T, const NT: usize>(vars: &[Variable<T, NT>]) -> bool {
+    let mut i = 0;
+    while i < vars.len() {
+        if vars[i].is_smooth() {
+            return true;
+        }
+        i += 1;
+    }
+    false
+}
+
 impl<T: Copy, const NT: usize> Variable<T, NT> {
     /// A variable with exactly `NT` terms.
     ///

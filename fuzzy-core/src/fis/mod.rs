@@ -338,8 +338,8 @@ pub trait FisReal: Real + sealed::Sealed {
         const NR: usize,
         M: Math<Self>,
     >(
-        engine: &FisSugeno<Self, NI, NO, NT, NR, M>,
-    ) -> Result<(), ConfigError>;
+        engine: FisSugeno<Self, NI, NO, NT, NR, M>,
+    ) -> Result<FisSugeno<Self, NI, NO, NT, NR, M>, ConfigError>;
 }
 
 /// A fixed buffer that collects `Debug` output of a float (at most 32 bytes are needed).
@@ -400,9 +400,9 @@ macro_rules! impl_fis_real {
                 const NR: usize,
                 M: Math<Self>,
             >(
-                engine: &FisSugeno<Self, NI, NO, NT, NR, M>,
-            ) -> Result<(), ConfigError> {
-                engine.check()
+                engine: FisSugeno<Self, NI, NO, NT, NR, M>,
+            ) -> Result<FisSugeno<Self, NI, NO, NT, NR, M>, ConfigError> {
+                engine.checked()
             }
         }
     };

@@ -119,6 +119,7 @@ const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const 
         inputs: Bounded::first(inputs, b.inputs.given()),
         rules: Bounded::first(rules, b.rules.given()),
         input_policy: b.input_policy,
+        smooth: true,
     }
 }
 
@@ -229,10 +230,7 @@ where
             no_fire: quantize_no_fire(&engine.no_fire),
             math: core::marker::PhantomData,
         };
-        match e.check() {
-            Ok(()) => Ok(e),
-            Err(err) => Err(err),
-        }
+        e.checked()
     }
 
     /// As [`Sugeno::try_quantize`].

@@ -247,8 +247,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     AndOr { and, or },
                     SugenoOptions::matlab().with_method(method),
                 );
-                T::check_sugeno(&e).map_err(config)?;
-                FisEngine::Sugeno(e)
+                FisEngine::Sugeno(T::check_sugeno(e).map_err(config)?)
             }
         };
         Ok(Fis { name, engine })
