@@ -1,4 +1,5 @@
-//! Ready-made controllers: the paper's, and the one of `conformance/exact/seed.fis`.
+//! Ready-made controllers: the paper's, the one of `conformance/exact/seed.fis`, and
+//! [`AGILE`], the go-to-goal controller this library recommends.
 //!
 //! # The paper's controller
 //!
@@ -46,6 +47,54 @@
 //!   bit-identical to the unclamped controller's ([`goal_errors`](diffdrive::goal_errors)
 //!   wraps the angle error to (−π, π] and gives distances ≥ 0). When no rule fires both
 //!   wheels get 0: stop. With clamped inputs that happens only for a NaN input.
+//!
+//! # AGILE: reaches any goal, at the wheel limit
+//!
+//! [`AGILE`] has the paper's inputs (angle error, distance) and outputs (right, left wheel
+//! speed) with terms and rules of its own; the paper's tables never turn a wheel backwards, so
+//! [`PAPER`] circles a goal close abeam (README, "Limits"). AGILE **pivots in place** when
+//! the goal is abeam or behind, drives at the **wheel limit** (10 rad/s, 1 m/s for
+//! [`ROBOT`](crate::scenario::ROBOT)) when the goal is ahead, and **brakes into the goal**
+//! along a profile the motors can follow, without overshoot. A hand design (its numbers are
+//! to be tuned, issue 14). Rows = angle error NB, NS, Z, PS, PB; columns = distance F, M, N, Z
+//! (as the paper prints its tables); cells are wheel speeds in rad/s (the output terms, below):
+//!
+//! | right wheel | F | M | N | Z |     | left wheel | F | M | N | Z |
+//! |---|---|---|---|---|---|---|---|---|---|---|
+//! | **NB** | RF | RF | RF | RF | | **NB** | F | F | F | F |
+//! | **NS** | S | S | Z | RS | | **NS** | F | F | M | S |
+//! | **Z** | F | H | M | Z | | **Z** | F | H | M | Z |
+//! | **PS** | F | F | M | S | | **PS** | S | S | Z | RS |
+//! | **PB** | F | F | F | F | | **PB** | RF | RF | RF | RF |
+//!
+//! The left table is the right one upside down (left mirrors right about angle error 0; both
+//! checked when this crate compiles, as is their monotonicity: the right wheel speeds up and
+//! the left one slows down as the angle error grows, both slow down as the goal comes nearer).
+//!
+//! * **Angle error** on [−π, π], a strong triangular partition (memberships sum to 1):
+//!   NB = left shoulder from −1.2 to −0.5 rad, NS = `trimf(−1.2, −0.5, 0)`,
+//!   Z = `trimf(−0.5, 0, 0.5)`, PS = `trimf(0, 0.5, 1.2)`, PB = right shoulder from 0.5 to
+//!   1.2 rad. Beyond 1.2 rad (69°) only PB fires: a pivot at the wheel limit, 4 rad/s for our
+//!   robot. Between Z and PS, far from the goal, the left wheel falls from 10 to 2.5 rad/s: a
+//!   heading gain of 3 rad/s per rad, twice the move-to-point law's.
+//! * **Distance** on [0, 30] m, a strong partition too: Z = `trimf(0, 0, 0.12)`,
+//!   N = `trimf(0, 0.12, 0.35)`, M = `trimf(0.12, 0.35, 0.7)`, F = right shoulder from 0.35
+//!   to 0.7 m. On course the speed is 10 rad/s from 0.7 m on, 7.5 at 0.35 m, 5 at 0.12 m, 0 at
+//!   the goal, linear in between: a braking curve that asks for less than 1 m/s² down to
+//!   0.12 m and then at most 2 m/s² (the motors' acceleration limit, 20 rad/s²), falling with
+//!   the speed. It commands 0.42 m/s at the 0.1 m tolerance, and the robot stops inside the
+//!   navigator's 0.05 m latch.
+//! * **Wheel speeds** on [−12.5, 12.5] rad/s: seven triangles of half-width 2.5, symmetric
+//!   about their peaks, so that every set has the same area: RF (reverse fast) −10,
+//!   RS (reverse slow) −2.5, Z 0, S 2.5, M 5, H (high) 7.5, F 10. A set alone defuzzifies to
+//!   its peak: F alone is exactly the wheel limit, Z alone exactly 0 (stop at the goal).
+//! * Operators: **product** AND and implication, **sum** aggregation, exact centroid. With
+//!   strong input partitions and equal-area output sets the centroid is Σ wᵣ cᵣ (Σ wᵣ = 1):
+//!   the bilinear interpolation of the tables between neighbouring terms, as for
+//!   [`PAPER_MONOTONE`]. So the tables read as a map of the command: monotone tables give a
+//!   monotone controller, and the mirrored tables a mirrored one.
+//! * Inputs are clamped ([`InputPolicy::Clamp`]), as [`PAPER`]'s; no rule fires only for a
+//!   NaN input, and then both wheels get 0.
 
 use diffdrive::{GoalErrors, Pose, WheelSpeeds};
 use fuzzy_core::{
@@ -337,6 +386,214 @@ pub const PAPER_MONOTONE: MonotoneController<f64> = {
     )
 };
 
+/// Term indices and rule tables of [`AGILE`] (see the [module docs](self#agile-reaches-any-goal-at-the-wheel-limit)).
+pub mod agile {
+    /// Term indices of AGILE's angle-error input.
+    pub mod angle {
+        /// Negative big: the goal well to the right (beyond −1.2 rad only this one).
+        pub const NB: u8 = 0;
+        /// Negative small.
+        pub const NS: u8 = 1;
+        /// Zero.
+        pub const Z: u8 = 2;
+        /// Positive small.
+        pub const PS: u8 = 3;
+        /// Positive big: the goal well to the left.
+        pub const PB: u8 = 4;
+    }
+    /// Term indices of AGILE's distance input.
+    pub mod distance {
+        /// Zero: at the goal.
+        pub const Z: u8 = 0;
+        /// Near (0.12 m).
+        pub const N: u8 = 1;
+        /// Middle (0.35 m).
+        pub const M: u8 = 2;
+        /// Far (0.7 m and beyond).
+        pub const F: u8 = 3;
+    }
+    /// Term indices of AGILE's wheel-speed outputs (in order of position).
+    pub mod speed {
+        /// Reverse fast, −10 rad/s.
+        pub const RF: u8 = 0;
+        /// Reverse slow, −2.5 rad/s.
+        pub const RS: u8 = 1;
+        /// Zero.
+        pub const Z: u8 = 2;
+        /// Slow, 2.5 rad/s.
+        pub const S: u8 = 3;
+        /// Medium, 5 rad/s.
+        pub const M: u8 = 4;
+        /// High, 7.5 rad/s.
+        pub const H: u8 = 5;
+        /// Fast, 10 rad/s: the wheel limit.
+        pub const F: u8 = 6;
+    }
+
+    /// Right and left wheel tables: rows NB, NS, Z, PS, PB; columns F, M, N, Z.
+    pub const TABLES: [[[u8; 4]; 5]; 2] = {
+        use speed::{F, H, M, RF, RS, S, Z};
+        [
+            [
+                [RF, RF, RF, RF],
+                [S, S, Z, RS],
+                [F, H, M, Z],
+                [F, F, M, S],
+                [F, F, F, F],
+            ],
+            [
+                [F, F, F, F],
+                [F, F, M, S],
+                [F, H, M, Z],
+                [S, S, Z, RS],
+                [RF, RF, RF, RF],
+            ],
+        ]
+    };
+
+    /// Whether `left` is `right` upside down: the left wheel at angle error α does what the
+    /// right one does at −α (the angle terms are mirrored, NB ↔ PB, NS ↔ PS).
+    pub const fn mirrored<const R: usize, const C: usize>(
+        right: &[[u8; C]; R],
+        left: &[[u8; C]; R],
+    ) -> bool {
+        let mut r = 0;
+        while r < R {
+            let mut c = 0;
+            while c < C {
+                if left[r][c] != right[R - 1 - r][c] {
+                    return false;
+                }
+                c += 1;
+            }
+            r += 1;
+        }
+        true
+    }
+}
+
+// AGILE's tables: monotone (right wheel up and left wheel down with the angle error, both
+// down as the goal comes nearer) and mirrored. Checked when this crate compiles.
+const _: () = {
+    use fuzzy_core::monotone::{Axis, Direction, grid_direction};
+    let t = &agile::TABLES;
+    assert!(matches!(
+        grid_direction(&t[RIGHT], Axis::Rows),
+        Direction::NonDecreasing
+    ));
+    assert!(matches!(
+        grid_direction(&t[LEFT], Axis::Rows),
+        Direction::NonIncreasing
+    ));
+    assert!(matches!(
+        grid_direction(&t[RIGHT], Axis::Columns),
+        Direction::NonIncreasing
+    ));
+    assert!(matches!(
+        grid_direction(&t[LEFT], Axis::Columns),
+        Direction::NonIncreasing
+    ));
+    assert!(
+        agile::mirrored(&t[RIGHT], &t[LEFT]),
+        "AGILE: the left table must mirror the right one"
+    );
+};
+
+/// The shape of [`AGILE`]: 2 inputs, 2 outputs, up to 7 terms (5 angle, 4 distance, 7 speed),
+/// 20 rules; product AND and implication, sum aggregation; no math backend.
+pub type AgileController<T> = Mamdani<T, 2, 2, 7, 20, Ops<Product, Max, Product, Sum>, NoMath>;
+
+macro_rules! agile_controller {
+    ($t:ty, $pi:expr) => {{
+        const PI: $t = $pi;
+        macro_rules! wheel {
+            ($name:literal) => {
+                Variable::new(
+                    $name,
+                    -12.5,
+                    12.5,
+                    [
+                        Term::new("RF", Mf::triangle(-12.5, -10.0, -7.5)),
+                        Term::new("RS", Mf::triangle(-5.0, -2.5, 0.0)),
+                        Term::new("Z", Mf::triangle(-2.5, 0.0, 2.5)),
+                        Term::new("S", Mf::triangle(0.0, 2.5, 5.0)),
+                        Term::new("M", Mf::triangle(2.5, 5.0, 7.5)),
+                        Term::new("H", Mf::triangle(5.0, 7.5, 10.0)),
+                        Term::new("F", Mf::triangle(7.5, 10.0, 12.5)),
+                    ],
+                )
+            };
+        }
+        use agile::{angle, distance};
+        AgileController::<$t>::new(
+            [
+                Variable::with_terms(
+                    "angle_error",
+                    -PI,
+                    PI,
+                    &[
+                        Term::new("NB", Mf::left_shoulder(-1.2, -0.5)),
+                        Term::new("NS", Mf::triangle(-1.2, -0.5, 0.0)),
+                        Term::new("Z", Mf::triangle(-0.5, 0.0, 0.5)),
+                        Term::new("PS", Mf::triangle(0.0, 0.5, 1.2)),
+                        Term::new("PB", Mf::right_shoulder(0.5, 1.2)),
+                    ],
+                ),
+                Variable::with_terms(
+                    "distance",
+                    0.0,
+                    30.0,
+                    &[
+                        Term::new("Z", Mf::triangle(0.0, 0.0, 0.12)),
+                        Term::new("N", Mf::triangle(0.0, 0.12, 0.35)),
+                        Term::new("M", Mf::triangle(0.12, 0.35, 0.7)),
+                        Term::new("F", Mf::right_shoulder(0.35, 0.7)),
+                    ],
+                ),
+            ],
+            [wheel!("right_speed"), wheel!("left_speed")],
+            grid(
+                ANGLE_ERROR,
+                [angle::NB, angle::NS, angle::Z, angle::PS, angle::PB],
+                DISTANCE,
+                [distance::F, distance::M, distance::N, distance::Z],
+                agile::TABLES,
+            ),
+            Ops {
+                and: Product,
+                or: Max,
+                imp: Product,
+                agg: Sum,
+            },
+            Options::new(Defuzz::ExactCentroid)
+                .with_inputs(InputPolicy::Clamp)
+                .with_no_fire_all(NoFire::Value(0.0)),
+        )
+    }};
+}
+
+/// AGILE in `f64`: pivots when the goal is abeam or behind, drives at the wheel limit, brakes
+/// into the goal (see the [module docs](self#agile-reaches-any-goal-at-the-wheel-limit)).
+///
+/// ```
+/// use fuzzydrive::controllers::{AGILE, Fuzzy};
+/// use fuzzydrive::diffdrive::Pose;
+/// use fuzzydrive::navigator::NavigatorConfig;
+/// use fuzzydrive::scenario::{ROBOT, Scenario};
+/// use fuzzydrive::sim::Simulation;
+/// // A goal one metre to the left, which the paper's controller circles for good.
+/// let mut scenario = Scenario::paper_case_a();
+/// (scenario.goal_x_m, scenario.goal_y_m) = (0.0, 1.0);
+/// let summary = Simulation::try_new(ROBOT, scenario, NavigatorConfig::default(), Fuzzy::new(&AGILE))
+///     .unwrap()
+///     .run(|_record| {});
+/// assert!(summary.reached && summary.time_to_goal_s.unwrap() < 2.5);
+/// ```
+pub const AGILE: AgileController<f64> = agile_controller!(f64, core::f64::consts::PI);
+
+/// [`AGILE`] in `f32`.
+pub const AGILE_F32: AgileController<f32> = agile_controller!(f32, core::f32::consts::PI);
+
 /// A fuzzy engine as a go-to-goal [`Controller`]: `[angle_error_rad, distance_m]` in
 /// ([`ANGLE_ERROR`], [`DISTANCE`]), `[right, left]` wheel speeds out ([`RIGHT`], [`LEFT`]).
 ///
@@ -532,6 +789,99 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// AGILE's breakpoints and its right table in rad/s (rows NB..PB, columns F..Z).
+    const AGILE_ANGLES: [f64; 5] = [-1.2, -0.5, 0.0, 0.5, 1.2];
+    const AGILE_DISTANCES: [f64; 4] = [0.7, 0.35, 0.12, 0.0];
+
+    /// The peak (rad/s) of AGILE's speed term `t`.
+    fn peak(t: u8) -> f64 {
+        [-10.0, -2.5, 0.0, 2.5, 5.0, 7.5, 10.0][usize::from(t)]
+    }
+
+    /// Piecewise-linear interpolation weights of `x` on the increasing `knots` (clamped).
+    fn weights<const N: usize>(knots: [f64; N], x: f64) -> [f64; N] {
+        let mut w = [0.0; N];
+        if x <= knots[0] {
+            w[0] = 1.0;
+        } else if x >= knots[N - 1] {
+            w[N - 1] = 1.0;
+        } else {
+            let i = knots.iter().rposition(|&k| k <= x).unwrap();
+            let f = (x - knots[i]) / (knots[i + 1] - knots[i]);
+            (w[i], w[i + 1]) = (1.0 - f, f);
+        }
+        w
+    }
+
+    /// The module docs' claim: with strong partitions, product/sum and equal-area output sets,
+    /// AGILE is the bilinear interpolation of its tables (an independent computation here).
+    #[test]
+    fn agile_is_the_bilinear_map_of_its_tables() {
+        use core::f64::consts::PI;
+        let mut worst = 0.0f64;
+        for i in 0..=240 {
+            for j in 0..=200 {
+                let a = -PI + 2.0 * PI * f64::from(i) / 240.0;
+                let d = 1.2 * f64::from(j) / 200.0;
+                let wa = weights(AGILE_ANGLES, a);
+                let mut dist = AGILE_DISTANCES;
+                dist.reverse();
+                let mut wd = weights(dist, d);
+                wd.reverse(); // columns F..Z
+                for o in [RIGHT, LEFT] {
+                    let mut want = 0.0;
+                    for (r, row) in agile::TABLES[o].iter().enumerate() {
+                        for (c, &t) in row.iter().enumerate() {
+                            want += wa[r] * wd[c] * peak(t);
+                        }
+                    }
+                    let got = AGILE.eval(&[a, d])[o];
+                    worst = worst.max((got - want).abs());
+                }
+            }
+        }
+        assert!(worst < 1e-12, "{worst}");
+    }
+
+    /// Left mirrors right: the left wheel at α is the right one at −α, to rounding.
+    #[test]
+    fn agile_left_mirrors_right() {
+        use core::f64::consts::PI;
+        for i in 0..=400 {
+            for j in 0..=100 {
+                let a = -PI + 2.0 * PI * f64::from(i) / 400.0;
+                let d = 3.0 * (f64::from(j) / 100.0).powi(2);
+                let [r, l] = AGILE.eval(&[a, d]);
+                let [rm, lm] = AGILE.eval(&[-a, d]);
+                assert!((r - lm).abs() < 1e-12 && (l - rm).abs() < 1e-12, "{a} {d}");
+                let [r, l] = AGILE_F32.eval(&[a as f32, d as f32]);
+                let [rm, lm] = AGILE_F32.eval(&[-a as f32, d as f32]);
+                assert!((r - lm).abs() < 1e-5 && (l - rm).abs() < 1e-5, "{a} {d}");
+            }
+        }
+    }
+
+    /// Stop at the goal, the wheel limit on course, a pivot beyond 1.2 rad (at any distance),
+    /// and both wheels stopped for a NaN input.
+    #[test]
+    #[expect(
+        clippy::float_cmp,
+        reason = "a lone set defuzzifies exactly to its peak"
+    )]
+    fn agile_stops_drives_and_pivots() {
+        assert_eq!(AGILE.eval(&[0.0, 0.0]), [0.0, 0.0]);
+        assert_eq!(AGILE.eval(&[0.0, 25.0]), [10.0, 10.0]);
+        assert_eq!(AGILE.eval(&[0.0, 1e9]), [10.0, 10.0]);
+        for d in [0.0, 0.05, 0.3, 2.0, 40.0] {
+            assert_eq!(AGILE.eval(&[1.3, d]), [10.0, -10.0], "{d}");
+            assert_eq!(AGILE.eval(&[-3.0, d]), [-10.0, 10.0], "{d}");
+            assert_eq!(AGILE.eval(&[4.0, d]), [10.0, -10.0], "{d}");
+        }
+        assert_eq!(AGILE.eval(&[f64::NAN, 1.0]), [0.0, 0.0]);
+        assert_eq!(AGILE.eval(&[0.2, f64::NAN]), [0.0, 0.0]);
+        assert_eq!(AGILE_F32.eval(&[0.0, 25.0]), [10.0, 10.0]);
     }
 
     #[test]

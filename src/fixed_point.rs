@@ -1,5 +1,8 @@
-//! The paper's controller in Q16.16 fixed point (feature `fixed`, on by default), for cores
-//! without an FPU.
+//! The paper's controller, and [`AGILE`], in Q16.16 fixed point (feature `fixed`, on by
+//! default), for cores without an FPU.
+//!
+//! [`AGILE_Q16`] is [`AGILE`] quantised the same way (its accuracy is measured in
+//! `tests/agile.rs`, not in the figures below, which are the paper's controller's).
 //!
 //! [`PAPER_Q16`] is [`PAPER`] with every parameter rounded to the nearest [`Q16`]
 //! ([`Mamdani::quantize`]), so it follows any change to the `f64` controller. Its math backend
@@ -27,9 +30,9 @@
 //! [`Fuzzy`]: crate::controllers::Fuzzy
 //! [`Controller`]: crate::navigator::Controller
 
-use fuzzy_core::{Defuzz, Mamdani, NoMath, Ops, Options, Q16};
+use fuzzy_core::{Defuzz, Mamdani, Max, NoMath, Ops, Options, Product, Q16, Sum};
 
-use crate::controllers::PAPER;
+use crate::controllers::{AGILE, PAPER};
 
 /// The shape of [`PAPER_Q16`]: as [`PaperController`](crate::controllers::PaperController),
 /// in [`Q16`], without a math backend.
@@ -47,6 +50,13 @@ pub const PAPER_Q16_SAMPLED: PaperControllerQ16 = match PAPER_Q16.with_options(O
     Err(_) => panic!("the sampled options are valid"),
 };
 
+/// The shape of [`AGILE_Q16`]: as [`AgileController`](crate::controllers::AgileController),
+/// in [`Q16`].
+pub type AgileControllerQ16 = Mamdani<Q16, 2, 2, 7, 20, Ops<Product, Max, Product, Sum>, NoMath>;
+
+/// [`AGILE`] in [`Q16`] (every parameter rounded to the nearest step), exact centroid.
+pub const AGILE_Q16: AgileControllerQ16 = AgileControllerQ16::quantize(&AGILE);
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -54,6 +64,11 @@ mod tests {
     #[test]
     fn speeds_go_to_zero_at_the_goal() {
         let [r, l] = PAPER_Q16.eval(&[Q16::ZERO, Q16::ZERO]);
+        assert!(
+            r.to_f64().abs() < 1e-4 && l.to_f64().abs() < 1e-4,
+            "{r} {l}"
+        );
+        let [r, l] = AGILE_Q16.eval(&[Q16::ZERO, Q16::ZERO]);
         assert!(
             r.to_f64().abs() < 1e-4 && l.to_f64().abs() < 1e-4,
             "{r} {l}"
