@@ -28,7 +28,8 @@ OPTIONS:
   --seed N             seed of the disturbances (default 1)
   --start X,Y,THETA    start pose, m, m, rad (default 0,0,0)
   --goal X,Y           goal, m (default 20,15)
-  --controller NAME    fuzzy (default), point (move-to-point), pose (move-to-pose)
+  --controller NAME    fuzzy (default), point (move-to-point), pose (move-to-pose),
+                       agile (controllers::AGILE)
   --raw                feed the raw measured pose to the controller (the paper's loop)
   --max-time S         time limit, s (default 120)
   --out DIR            output folder (default out/go_to_goal)

@@ -33,7 +33,8 @@ OPTIONS:
   --noise-scale S      multiply every case-B σ by S (default 1; 0 is case A)
   --random             random start pose (heading uniform in (−π, π], position in
                        [−10, 10]² m) and goal (5 to 30 m away in a uniform direction)
-  --controller NAME    fuzzy (default), point (move-to-point), pose (move-to-pose)
+  --controller NAME    fuzzy (default), point (move-to-point), pose (move-to-pose),
+                       agile (controllers::AGILE)
   --raw                feed the raw measured pose to the controller (the paper's loop)
   --threads N          worker threads (default: all cores)
   --check              exit with status 1 unless every run succeeds
@@ -136,12 +137,13 @@ fn main() {
     std::fs::create_dir_all(&out).unwrap_or_else(|e| fail(&format!("{}: {e}", out.display())));
     let mut csv = String::from(
         "seed,start_x_m,start_y_m,start_theta_rad,goal_x_m,goal_y_m,reached,time_to_goal_s,\
-         final_error_m,path_length_m,straight_line_m,max_wheel_radps,control_effort,duration_s\n",
+         final_error_m,path_length_m,straight_line_m,max_wheel_radps,control_effort,duration_s,\
+         command_variation,time_lower_bound_s\n",
     );
     for (sc, s) in &results {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             sc.seed,
             sc.start.x_m,
             sc.start.y_m,
@@ -155,7 +157,9 @@ fn main() {
             sc.straight_line_m(),
             s.max_wheel_radps,
             s.control_effort,
-            s.duration_s
+            s.duration_s,
+            s.command_variation,
+            s.time_lower_bound_s
         );
     }
     let csv_path = out.join("runs.csv");
@@ -176,6 +180,9 @@ fn main() {
     let path = stat(&|_, s| s.path_length_m);
     let ratio = stat(&|sc, s| s.path_length_m / sc.straight_line_m());
     let effort = stat(&|_, s| s.control_effort);
+    let variation = stat(&|_, s| s.command_variation);
+    let bound = stat(&|_, s| s.time_lower_bound_s);
+    let to_bound = stat(&|_, s| s.time_to_goal_s.unwrap_or(f64::NAN) / s.time_lower_bound_s);
     let worst_error = results
         .iter()
         .map(|(_, s)| s.final_error_m)
@@ -204,6 +211,10 @@ fn main() {
          ratio to straight line ≤ {:.4}; effort {:.0} rad²/s",
         time.mean, time.std, time.max, error.mean, worst_error, path.mean, ratio.max, effort.mean
     );
+    println!(
+        "command variation {:.1} ± {:.1} rad/s; time to goal / lower bound {:.3} (max {:.3})",
+        variation.mean, variation.std, to_bound.mean, to_bound.max
+    );
     if !failed.is_empty() {
         println!(
             "failed seeds (first 20): {:?}",
@@ -227,6 +238,9 @@ fn main() {
         "path_length_m": path,
         "path_ratio": ratio,
         "control_effort": effort,
+        "command_variation": variation,
+        "time_lower_bound_s": bound,
+        "time_to_bound_ratio": to_bound,
         "wall_time_s": wall_s,
         "threads": rayon::current_num_threads(),
     });

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use fuzzydrive::baselines::{MoveToPoint, MoveToPose};
-use fuzzydrive::controllers::{Fuzzy, PAPER, PaperController};
+use fuzzydrive::controllers::{AGILE, AgileController, Fuzzy, PAPER, PaperController};
 use fuzzydrive::diffdrive::{GoalErrors, Pose, WheelSpeeds};
 use fuzzydrive::navigator::{Controller, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT, Scenario};
@@ -22,17 +22,22 @@ pub enum Kind {
     Point,
     /// Move-to-pose (1, 5, −2).
     Pose,
+    /// The fuzzy controller beyond the paper, `controllers::AGILE`.
+    Agile,
 }
 
 impl Kind {
-    pub const ALL: [Kind; 3] = [Kind::Fuzzy, Kind::Point, Kind::Pose];
+    pub const ALL: [Kind; 4] = [Kind::Fuzzy, Kind::Point, Kind::Pose, Kind::Agile];
 
     pub fn parse(s: &str) -> Result<Self, String> {
         match s {
             "fuzzy" => Ok(Kind::Fuzzy),
             "point" | "move-to-point" => Ok(Kind::Point),
             "pose" | "move-to-pose" => Ok(Kind::Pose),
-            _ => Err(format!("unknown controller {s:?} (fuzzy, point, pose)")),
+            "agile" => Ok(Kind::Agile),
+            _ => Err(format!(
+                "unknown controller {s:?} (fuzzy, point, pose, agile)"
+            )),
         }
     }
 
@@ -41,6 +46,7 @@ impl Kind {
             Kind::Fuzzy => "fuzzy",
             Kind::Point => "move-to-point",
             Kind::Pose => "move-to-pose",
+            Kind::Agile => "agile",
         }
     }
 
@@ -49,6 +55,7 @@ impl Kind {
             Kind::Fuzzy => "fuzzy (paper, Tables II/III)",
             Kind::Point => "move-to-point (Kv 0.5, Kh 1.5)",
             Kind::Pose => "move-to-pose (1, 5, −2)",
+            Kind::Agile => "fuzzy AGILE (pivots, full speed, brakes)",
         }
     }
 
@@ -56,6 +63,7 @@ impl Kind {
     pub fn build(self, scenario: &Scenario<f64>) -> AnyController {
         match self {
             Kind::Fuzzy => AnyController::Fuzzy(Box::new(Fuzzy::new(PAPER))),
+            Kind::Agile => AnyController::Agile(Box::new(Fuzzy::new(AGILE))),
             Kind::Point => AnyController::Point(MoveToPoint::corke(ROBOT.geometry)),
             Kind::Pose => {
                 let heading = (scenario.goal_y_m - scenario.start.y_m)
@@ -66,9 +74,10 @@ impl Kind {
     }
 }
 
-/// Any of the three controllers.
+/// Any of the four controllers.
 pub enum AnyController {
     Fuzzy(Box<Fuzzy<PaperController<f64>>>),
+    Agile(Box<Fuzzy<AgileController<f64>>>),
     Point(MoveToPoint<f64>),
     Pose(MoveToPose<f64>),
 }
@@ -77,6 +86,7 @@ impl Controller<f64> for AnyController {
     fn command(&mut self, e: &GoalErrors<f64>, p: &Pose<f64>) -> WheelSpeeds<f64> {
         match self {
             AnyController::Fuzzy(c) => c.command(e, p),
+            AnyController::Agile(c) => c.command(e, p),
             AnyController::Point(c) => c.command(e, p),
             AnyController::Pose(c) => c.command(e, p),
         }
@@ -84,6 +94,7 @@ impl Controller<f64> for AnyController {
     fn reset(&mut self) {
         match self {
             AnyController::Fuzzy(c) => c.reset(),
+            AnyController::Agile(c) => c.reset(),
             AnyController::Point(c) => c.reset(),
             AnyController::Pose(c) => c.reset(),
         }
@@ -393,6 +404,26 @@ pub fn plot_errors(path: &Path, title: &str, records: &[Record<f64>]) -> Result<
         title,
         &[("angle error (rad)", angle), ("position error (m)", dist)],
     )
+}
+
+/// The goals close by of issue 15: 0.2, 0.5, 1 and 2 m away in the 8 directions (every
+/// 45°, world frame) from start headings 0, π/2, −π/2 and π; no disturbance, 30 s at most.
+pub fn near_goals() -> Vec<Scenario<f64>> {
+    use std::f64::consts::PI;
+    let mut out = Vec::new();
+    for d in [0.2, 0.5, 1.0, 2.0] {
+        for k in 0..8 {
+            let phi = -PI + PI / 4.0 * f64::from(k + 1);
+            for theta in [0.0, PI / 2.0, -PI / 2.0, PI] {
+                let mut sc = Scenario::paper_case_a();
+                sc.start = Pose::new(0.0, 0.0, theta);
+                (sc.goal_x_m, sc.goal_y_m) = (d * phi.cos(), d * phi.sin());
+                sc.max_time_s = 30.0;
+                out.push(sc);
+            }
+        }
+    }
+    out
 }
 
 /// Mean, standard deviation and quantiles of a sample (non-finite values as JSON `null`).
