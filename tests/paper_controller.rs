@@ -1,7 +1,8 @@
 //! Properties of the shipped controllers over their whole input space.
 //!
 //! Every controller of `controllers` and `fixed_point` (`PAPER`, `PAPER_F32`, `SEED`,
-//! `SEED_F32`, `PAPER_MONOTONE`, `PAPER_Q16`, `PAPER_Q16_SAMPLED`), directly and through the
+//! `SEED_F32`, `PAPER_MONOTONE`, `PAPER_Q16`, `PAPER_Q16_SAMPLED`, `AGILE`, `AGILE_F32`,
+//! `AGILE_Q16`), directly and through the
 //! [`Fuzzy`] adapter the navigator uses, from `f64` and from `f32` inputs: no panic, finite
 //! outputs inside the output range, whatever the input. The inputs over-represent the awkward
 //! values (NaN, ±∞, ±0, ±MAX, ±MIN_POSITIVE, subnormals, every input range's ends and their
@@ -14,8 +15,10 @@
 
 use diffdrive::{GoalErrors, Pose};
 use fuzzy_core::{Engine, Inference, Q16, Real, Status};
-use fuzzydrive::controllers::{Fuzzy, PAPER, PAPER_F32, PAPER_MONOTONE, SEED, SEED_F32};
-use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
+use fuzzydrive::controllers::{
+    AGILE, AGILE_F32, Fuzzy, PAPER, PAPER_F32, PAPER_MONOTONE, SEED, SEED_F32,
+};
+use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, PAPER_Q16_SAMPLED};
 use fuzzydrive::navigator::Controller;
 use proptest::prelude::*;
 use proptest::sample::select;
@@ -116,9 +119,13 @@ fn awkward_f32() -> impl Strategy<Value = f32> {
 
 /// `engine` at `x`: finite outputs inside its output ranges, never `NonFinite`; returns the
 /// inference for further checks.
-fn in_range<E>(name: &str, engine: &E, x: [E::Num; 2]) -> Result<Inference<E::Num, 2, 9>, String>
+fn in_range<E, const NR: usize>(
+    name: &str,
+    engine: &E,
+    x: [E::Num; 2],
+) -> Result<Inference<E::Num, 2, NR>, String>
 where
-    E: Engine<2, 2, Inference = Inference<<E as Engine<2, 2>>::Num, 2, 9>>,
+    E: Engine<2, 2, Inference = Inference<<E as Engine<2, 2>>::Num, 2, NR>>,
     E::Num: core::fmt::Debug + PartialOrd,
 {
     let out = engine.infer(&x);
@@ -173,10 +180,10 @@ where
 
 /// A NaN input matches no term: no rule fires and the no-fire policy applies (`PAPER`'s
 /// family: stop, 0; `SEED`'s: MATLAB's midpoint of the range).
-fn nan_policy<T: Real + core::fmt::Debug>(
+fn nan_policy<T: Real + core::fmt::Debug, const NR: usize>(
     name: &str,
     x: [T; 2],
-    out: &Inference<T, 2, 9>,
+    out: &Inference<T, 2, NR>,
     no_fire: f64,
 ) -> Result<(), String> {
     if x.iter().any(|v| v.is_nan())
@@ -211,8 +218,11 @@ proptest! {
         nan_policy("PAPER_MONOTONE", x, &out, 0.0).map_err(TestCaseError::fail)?;
         let out = in_range("SEED", &SEED, x).map_err(TestCaseError::fail)?;
         nan_policy("SEED", x, &out, 5.0).map_err(TestCaseError::fail)?;
+        let out = in_range("AGILE", &AGILE, x).map_err(TestCaseError::fail)?;
+        nan_policy("AGILE", x, &out, 0.0).map_err(TestCaseError::fail)?;
         let q = [Q16::from_f64(a), Q16::from_f64(d)];
         in_range("PAPER_Q16", &PAPER_Q16, q).map_err(TestCaseError::fail)?;
+        in_range("AGILE_Q16", &AGILE_Q16, q).map_err(TestCaseError::fail)?;
         in_range("PAPER_Q16_SAMPLED", &PAPER_Q16_SAMPLED, q).map_err(TestCaseError::fail)?;
         let e = errors(a, d);
         adapter("PAPER", &PAPER, e).map_err(TestCaseError::fail)?;
@@ -220,6 +230,8 @@ proptest! {
         adapter("SEED", &SEED, e).map_err(TestCaseError::fail)?;
         adapter("PAPER_Q16", &PAPER_Q16, e).map_err(TestCaseError::fail)?;
         adapter("PAPER_Q16_SAMPLED", &PAPER_Q16_SAMPLED, e).map_err(TestCaseError::fail)?;
+        adapter("AGILE", &AGILE, e).map_err(TestCaseError::fail)?;
+        adapter("AGILE_Q16", &AGILE_Q16, e).map_err(TestCaseError::fail)?;
     }
 
     /// `f32` inputs: the `f32` controllers, the Q16 ones after the adapter's rounding (as on the
@@ -231,13 +243,18 @@ proptest! {
         nan_policy("PAPER_F32", x, &out, 0.0).map_err(TestCaseError::fail)?;
         let out = in_range("SEED_F32", &SEED_F32, x).map_err(TestCaseError::fail)?;
         nan_policy("SEED_F32", x, &out, 5.0).map_err(TestCaseError::fail)?;
+        let out = in_range("AGILE_F32", &AGILE_F32, x).map_err(TestCaseError::fail)?;
+        nan_policy("AGILE_F32", x, &out, 0.0).map_err(TestCaseError::fail)?;
         let q = [Q16::from_f32(a), Q16::from_f32(d)];
         in_range("PAPER_Q16", &PAPER_Q16, q).map_err(TestCaseError::fail)?;
+        in_range("AGILE_Q16", &AGILE_Q16, q).map_err(TestCaseError::fail)?;
         in_range("PAPER_Q16_SAMPLED", &PAPER_Q16_SAMPLED, q).map_err(TestCaseError::fail)?;
         let e = errors(a, d);
         adapter("PAPER_F32", &PAPER_F32, e).map_err(TestCaseError::fail)?;
         adapter("SEED_F32", &SEED_F32, e).map_err(TestCaseError::fail)?;
+        adapter("AGILE_F32", &AGILE_F32, e).map_err(TestCaseError::fail)?;
         adapter("PAPER_Q16", &PAPER_Q16, e).map_err(TestCaseError::fail)?;
+        adapter("AGILE_Q16", &AGILE_Q16, e).map_err(TestCaseError::fail)?;
         adapter("PAPER_Q16_SAMPLED", &PAPER_Q16_SAMPLED, e).map_err(TestCaseError::fail)?;
     }
 
@@ -290,6 +307,11 @@ fn some_rule_fires_everywhere() {
             let d = 40.0 * f64::from(j) / 200.0;
             assert_eq!(
                 PAPER.infer(&[a, d]).status,
+                [Status::Fired; 2],
+                "({a}, {d})"
+            );
+            assert_eq!(
+                AGILE.infer(&[a, d]).status,
                 [Status::Fired; 2],
                 "({a}, {d})"
             );
