@@ -104,6 +104,15 @@ impl<T: Copy, const NT: usize> Variable<T, NT> {
     pub const fn terms(&self) -> &[Term<T>] {
         self.terms.as_slice()
     }
+
+    /// Replaces each term's shape by `f(term index, shape)`, unchecked: the engine that owns
+    /// the variable checks it again.
+    pub(crate) fn map_mfs(&mut self, mut f: impl FnMut(usize, Mf<T>) -> Mf<T>) {
+        let len = self.terms.as_slice().len();
+        for (t, term) in self.terms.slots_mut().iter_mut().take(len).enumerate() {
+            term.mf = f(t, term.mf);
+        }
+    }
 }
 
 impl<T: Real, const NT: usize> Variable<T, NT> {

@@ -66,6 +66,7 @@ use crate::defuzz::Defuzz;
 use crate::engine::{Engine, Inference, State};
 use crate::error::ConfigError;
 use crate::mamdani::Mamdani;
+use crate::mf::Mf;
 use crate::name::Name;
 use crate::num::{DefaultMath, Math, Real};
 use crate::ops::{
@@ -131,6 +132,18 @@ pub struct Fis<
     pub engine: FisEngine<T, NI, NO, NT, NR, M>,
 }
 
+/// Where a membership function sits in a [`Fis`] ([`Fis::with_mfs`]): an input's or an
+/// output's term, 0-based.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct MfSlot {
+    /// Whether the variable is an output (else an input).
+    pub output: bool,
+    /// The variable's index among the inputs or the outputs.
+    pub variable: usize,
+    /// The term's index in the variable.
+    pub term: usize,
+}
+
 /// Reads `.fis` text into a [`Fis`] with the default math backend (see [`Fis::parse`]).
 ///
 /// # Errors
@@ -172,6 +185,57 @@ where
         if let FisEngine::Mamdani(m) = self.engine {
             self.engine = FisEngine::Mamdani(T::check_mamdani(Mamdani { defuzz, ..m })?);
         }
+        Ok(self)
+    }
+
+    /// The same system with every membership function of the inputs (and of a Mamdani
+    /// system's outputs) replaced by `f(slot, shape)`, checked again as the parser checks a
+    /// file. Names, ranges, rules, operators and Sugeno consequents stay as they are. This is
+    /// how a tuner rebuilds a system from new parameters ([`Mf::params`], [`Mf::from_params`]).
+    ///
+    /// # Errors
+    /// What the engine's checks report for the new shapes (for example
+    /// [`ErrorKind::Unordered`](crate::ErrorKind::Unordered) for a `trimf` with `a > b`), naming
+    /// the variable and term.
+    pub fn with_mfs(
+        mut self,
+        mut f: impl FnMut(MfSlot, Mf<T>) -> Mf<T>,
+    ) -> Result<Self, ConfigError> {
+        let mut inputs = |base: &mut crate::engine::RuleBase<T, NI, NO, NT, NR>| {
+            let n = base.inputs.as_slice().len();
+            for (v, var) in base.inputs.slots_mut().iter_mut().take(n).enumerate() {
+                var.map_mfs(|term, mf| {
+                    let slot = MfSlot {
+                        output: false,
+                        variable: v,
+                        term,
+                    };
+                    f(slot, mf)
+                });
+            }
+        };
+        self.engine = match self.engine {
+            FisEngine::Mamdani(mut m) => {
+                inputs(&mut m.base);
+                let n = m.outputs.as_slice().len();
+                for (v, var) in m.outputs.slots_mut().iter_mut().take(n).enumerate() {
+                    var.map_mfs(|term, mf| {
+                        let slot = MfSlot {
+                            output: true,
+                            variable: v,
+                            term,
+                        };
+                        f(slot, mf)
+                    });
+                }
+                FisEngine::Mamdani(T::check_mamdani(m)?)
+            }
+            FisEngine::Sugeno(mut s) => {
+                inputs(&mut s.base);
+                T::check_sugeno(&s)?;
+                FisEngine::Sugeno(s)
+            }
+        };
         Ok(self)
     }
 
@@ -251,6 +315,15 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         match &self.engine {
             FisEngine::Mamdani(e) => e.inputs(),
             FisEngine::Sugeno(e) => e.inputs(),
+        }
+    }
+
+    /// The output variables of a Mamdani system (their terms are membership functions);
+    /// empty for a Sugeno system, whose outputs are consequent functions.
+    pub fn mamdani_outputs(&self) -> &[Variable<T, NT>] {
+        match &self.engine {
+            FisEngine::Mamdani(e) => e.outputs(),
+            FisEngine::Sugeno(_) => &[],
         }
     }
 
@@ -700,6 +773,46 @@ mod tests {
         let out = f.infer(&[1e308]);
         assert_eq!((out.outputs, out.status), ([1.0], [Status::NonFinite]));
         assert_eq!(f.eval(&[5.0]), [0.0]);
+    }
+
+    /// `with_mfs` rebuilds the shapes it is given and checks them as the parser does.
+    #[test]
+    #[cfg(any(feature = "libm", feature = "micromath"))]
+    fn with_mfs_rebuilds_and_checks() {
+        let f = Fis::<f64, 1, 2, 2, 2>::parse(TWO_OUT).unwrap();
+        let mut seen = std::vec::Vec::new();
+        let g = f
+            .with_mfs(|slot, mf| {
+                seen.push(slot);
+                match mf {
+                    Mf::Triangle { a, b, c } => Mf::triangle(a, b + 0.5, c),
+                    other => other,
+                }
+            })
+            .unwrap();
+        assert_eq!(seen.len(), f.inputs()[0].terms().len() + 2);
+        assert!(!seen[0].output && seen.last().unwrap().output);
+        assert_ne!(g, f);
+        assert_eq!(g.inputs()[0].terms()[0].mf, Mf::triangle(0.0, 1.0, 1.0));
+        // Parse the written text back: the same engine.
+        assert_eq!(Fis::<f64, 1, 2, 2, 2>::parse(&g.to_string()).unwrap(), g);
+        let e = f
+            .with_mfs(|slot, mf| match mf {
+                Mf::Triangle { a, b, c } if !slot.output => Mf::triangle(c, b, a),
+                other => other,
+            })
+            .unwrap_err();
+        assert_eq!(
+            (e.kind, e.place),
+            (
+                ErrorKind::Unordered,
+                Place::Input {
+                    index: 0,
+                    term: Some(0)
+                }
+            )
+        );
+        assert_eq!(g.mamdani_outputs().len(), 2);
     }
 
     #[test]
