@@ -1,0 +1,394 @@
+//! The optimiser core: minimise a cost over a bounded vector, seeded and parallel.
+//!
+//! Any bounded parameter vector can be tuned: membership-function parameters
+//! ([`crate::FisSpace`]) or a classical law's gains, on the same cost and budget. The
+//! optimisers come from the `metaheuristics-nature` crate, whose random streams (one per
+//! individual) give the same result on one thread or many; the population is evaluated in
+//! parallel with rayon. The first individual is the starting point, so the result is never
+//! worse than the start.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use metaheuristics_nature as mh;
+use rand_core::{Rng as _, SeedableRng as _};
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use crate::TuneError;
+
+/// Per-coordinate bounds `[lo, hi]`, finite, `lo <= hi` (`lo == hi` fixes a coordinate).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bounds {
+    pairs: Vec<[f64; 2]>,
+}
+
+impl Bounds {
+    /// Bounds from `(lo, hi)` pairs.
+    ///
+    /// # Errors
+    /// [`TuneError::Bound`] naming coordinate `#i` if a bound is not finite or `lo > hi`.
+    pub fn new(pairs: &[(f64, f64)]) -> Result<Self, TuneError> {
+        for (i, &(lo, hi)) in pairs.iter().enumerate() {
+            check_pair(&format!("#{i}"), lo, hi)?;
+        }
+        Ok(Self {
+            pairs: pairs.iter().map(|&(lo, hi)| [lo, hi]).collect(),
+        })
+    }
+
+    /// The number of coordinates.
+    pub fn dim(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// Bound `i` as `(lo, hi)`.
+    pub fn get(&self, i: usize) -> Option<(f64, f64)> {
+        self.pairs.get(i).map(|&[lo, hi]| (lo, hi))
+    }
+
+    /// `x` limited to the bounds (a NaN coordinate becomes `lo`).
+    pub fn clamp(&self, x: &[f64]) -> Vec<f64> {
+        x.iter()
+            .zip(&self.pairs)
+            .map(|(&v, &[lo, hi])| if v.is_nan() { lo } else { v.clamp(lo, hi) })
+            .collect()
+    }
+}
+
+/// Checks one bound pair; `name` names it in the error.
+pub(crate) fn check_pair(name: &str, lo: f64, hi: f64) -> Result<(), TuneError> {
+    if !lo.is_finite() || !hi.is_finite() {
+        return Err(TuneError::Bound {
+            parameter: name.to_owned(),
+            reason: format!("[{lo}, {hi}] is not finite"),
+        });
+    }
+    if lo > hi {
+        return Err(TuneError::Bound {
+            parameter: name.to_owned(),
+            reason: format!("lower bound {lo} is above upper bound {hi}"),
+        });
+    }
+    Ok(())
+}
+
+/// A global optimiser.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Optimizer {
+    /// Differential evolution (Storn & Price), `metaheuristics_nature::De`, strategy
+    /// DE/best/1/bin with F = 0.6 and CR = 0.9 (the crate's defaults).
+    De,
+    /// Particle swarm optimisation, `metaheuristics_nature::Pso` (the crate's defaults).
+    Pso,
+    /// Teaching–learning-based optimisation, `metaheuristics_nature::Tlbo` (no settings;
+    /// two evaluations per individual and generation).
+    Tlbo,
+}
+
+impl Optimizer {
+    /// Every optimiser, the default first.
+    pub const ALL: [Self; 3] = [Self::De, Self::Pso, Self::Tlbo];
+
+    /// The name used on the command line and in reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::De => "de",
+            Self::Pso => "pso",
+            Self::Tlbo => "tlbo",
+        }
+    }
+
+    /// The optimiser called `name` (case-insensitive).
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|o| o.name().eq_ignore_ascii_case(name))
+    }
+}
+
+/// How to run an optimiser.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    /// The optimiser.
+    pub optimizer: Optimizer,
+    /// The most cost evaluations (the last generation may end up to one population short of
+    /// it; never over).
+    pub budget: usize,
+    /// The seed: the same seed gives the same result, whatever the thread count.
+    pub seed: u64,
+    /// Worker threads (`None`: rayon's default, one per core).
+    pub threads: Option<usize>,
+    /// Individuals per generation (`None`: `2·dim + 10`, at most 40 and at most a quarter
+    /// of the budget, at least 4).
+    pub population: Option<usize>,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            optimizer: Optimizer::De,
+            budget: 2000,
+            seed: 1,
+            threads: None,
+            population: None,
+        }
+    }
+}
+
+/// Where a run is, reported once per generation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Progress {
+    /// Cost evaluations so far.
+    pub evaluations: usize,
+    /// The budget.
+    pub budget: usize,
+    /// The best cost so far.
+    pub best_cost: f64,
+    /// Seconds since the start.
+    pub elapsed_s: f64,
+}
+
+/// The result of [`minimize`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// The best vector found.
+    pub x: Vec<f64>,
+    /// Its cost.
+    pub cost: f64,
+    /// The cost of the starting vector.
+    pub initial_cost: f64,
+    /// Cost evaluations made (the starting vector's included).
+    pub evaluations: usize,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+}
+
+/// The cost as the optimiser sees it: clamped into the bounds, NaN read as +∞, counted.
+struct Objective<'a, C> {
+    cost: &'a C,
+    bound: Vec<[f64; 2]>,
+    count: AtomicUsize,
+}
+
+impl<C: Fn(&[f64]) -> f64 + Sync> Objective<'_, C> {
+    fn eval(&self, x: &[f64]) -> f64 {
+        self.count.fetch_add(1, Ordering::Relaxed);
+        let x: Vec<f64> = x
+            .iter()
+            .zip(&self.bound)
+            .map(|(&v, &[lo, hi])| if v.is_nan() { lo } else { v.clamp(lo, hi) })
+            .collect();
+        let y = (self.cost)(&x);
+        if y.is_nan() { f64::INFINITY } else { y }
+    }
+}
+
+impl<C: Fn(&[f64]) -> f64 + Sync> mh::Bounded for Objective<'_, C> {
+    fn bound(&self) -> &[[f64; 2]] {
+        &self.bound
+    }
+}
+
+impl<C: Fn(&[f64]) -> f64 + Sync> mh::ObjFunc for Objective<'_, C> {
+    type Ys = f64;
+    fn fitness(&self, xs: &[f64]) -> f64 {
+        self.eval(xs)
+    }
+}
+
+/// Evaluations one generation of `optimizer` makes with `pop` individuals.
+const fn per_generation(optimizer: Optimizer, pop: usize) -> usize {
+    match optimizer {
+        Optimizer::De | Optimizer::Pso => pop,
+        Optimizer::Tlbo => 2 * pop,
+    }
+}
+
+/// Minimises `cost` over `bounds` from `x0` (clamped into the bounds): the first individual
+/// is `x0`, the others uniform in the bounds (seeded). `progress` is called after the first
+/// population and after each generation.
+///
+/// # Errors
+/// [`TuneError::NothingToTune`] for zero coordinates; [`TuneError::Setting`] for a budget
+/// smaller than 2, zero threads or population, or `x0` of the wrong length.
+pub fn minimize<C>(
+    cost: C,
+    bounds: &Bounds,
+    x0: &[f64],
+    settings: &Settings,
+    progress: &mut (dyn FnMut(&Progress) + Send),
+) -> Result<Outcome, TuneError>
+where
+    C: Fn(&[f64]) -> f64 + Sync,
+{
+    let dim = bounds.dim();
+    if dim == 0 {
+        return Err(TuneError::NothingToTune);
+    }
+    if x0.len() != dim {
+        return Err(TuneError::Setting {
+            name: "start",
+            reason: format!("{} coordinates where the bounds have {dim}", x0.len()),
+        });
+    }
+    if settings.budget < 2 {
+        return Err(TuneError::Setting {
+            name: "budget",
+            reason: format!("{} evaluations: at least 2 are needed", settings.budget),
+        });
+    }
+    let pop = settings
+        .population
+        .unwrap_or_else(|| (2 * dim + 10).min(40).min(settings.budget / 4).max(4));
+    if pop < 2 {
+        return Err(TuneError::Setting {
+            name: "population",
+            reason: format!("{pop} individuals: at least 2 are needed"),
+        });
+    }
+    let pool = match settings.threads {
+        Some(0) => {
+            return Err(TuneError::Setting {
+                name: "threads",
+                reason: "0 threads: at least 1 is needed".into(),
+            });
+        }
+        threads => rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.unwrap_or(0))
+            .build()
+            .map_err(|e| TuneError::Setting {
+                name: "threads",
+                reason: e.to_string(),
+            })?,
+    };
+    let start = Instant::now();
+    let objective = Objective {
+        cost: &cost,
+        bound: bounds.pairs.clone(),
+        count: AtomicUsize::new(0),
+    };
+    let x0 = bounds.clamp(x0);
+    let pop = pop.min(settings.budget);
+    // The first population: the start and uniform samples from our own seeded stream.
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(settings.seed);
+    let mut individuals = vec![x0.clone()];
+    while individuals.len() < pop {
+        individuals.push(
+            bounds
+                .pairs
+                .iter()
+                .map(|&[lo, hi]| lo + (hi - lo) * unit(&mut rng))
+                .collect(),
+        );
+    }
+    let budget = settings.budget;
+    let per_gen = per_generation(settings.optimizer, pop);
+    let outcome = pool.install(|| {
+        use rayon::prelude::*;
+        let costs: Vec<f64> = individuals.par_iter().map(|x| objective.eval(x)).collect();
+        let initial_cost = costs[0];
+        let task = |ctx: &mh::Ctx<Objective<'_, C>>| {
+            ctx.func.count.load(Ordering::Relaxed) + per_gen > budget
+        };
+        let callback = |ctx: &mh::Ctx<Objective<'_, C>>| {
+            progress(&Progress {
+                evaluations: ctx.func.count.load(Ordering::Relaxed),
+                budget,
+                best_cost: ctx.best.get_eval(),
+                elapsed_s: start.elapsed().as_secs_f64(),
+            });
+        };
+        let pool = mh::Pool::Ready {
+            pool: individuals,
+            pool_y: costs,
+        };
+        let seed = settings.seed;
+        let solver = match settings.optimizer {
+            Optimizer::De => mh::Solver::build_boxed(mh::De::default(), objective),
+            Optimizer::Pso => mh::Solver::build_boxed(mh::Pso::default(), objective),
+            Optimizer::Tlbo => mh::Solver::build_boxed(mh::Tlbo, objective),
+        }
+        .seed(seed)
+        .pop_num(pop)
+        .init_pool(pool)
+        .task(task)
+        .callback(callback)
+        .solve();
+        let (x, &cost) = solver.as_best();
+        let x = bounds.clamp(x);
+        Outcome {
+            cost,
+            x,
+            initial_cost,
+            evaluations: solver.func().count.load(Ordering::Relaxed),
+            seconds: 0.0,
+        }
+    });
+    Ok(Outcome {
+        seconds: start.elapsed().as_secs_f64(),
+        ..outcome
+    })
+}
+
+/// A uniform number in [0, 1) from the top 53 bits.
+fn unit(rng: &mut Xoshiro256PlusPlus) -> f64 {
+    #[expect(clippy::cast_precision_loss, reason = "53 bits convert exactly")]
+    let v = (rng.next_u64() >> 11) as f64;
+    v / (1u64 << 53) as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sphere(x: &[f64]) -> f64 {
+        x.iter().map(|v| (v - 0.3) * (v - 0.3)).sum()
+    }
+
+    #[test]
+    fn every_optimiser_finds_a_sphere_minimum_and_repeats_itself() {
+        let bounds = Bounds::new(&[(-1.0, 1.0); 4]).unwrap();
+        for optimizer in Optimizer::ALL {
+            let run = |threads| {
+                let settings = Settings {
+                    optimizer,
+                    budget: 3000,
+                    seed: 7,
+                    threads: Some(threads),
+                    population: None,
+                };
+                minimize(sphere, &bounds, &[0.9; 4], &settings, &mut |_| {}).unwrap()
+            };
+            let one = run(1);
+            // TLBO is the weakest of the three here; the README compares them on real costs.
+            let limit = if optimizer == Optimizer::Tlbo { 0.1 } else { 1e-3 };
+            assert!(one.cost < limit, "{optimizer:?}: {}", one.cost);
+            assert!(one.evaluations <= 3000, "{}", one.evaluations);
+            assert!((one.initial_cost - 1.44).abs() < 1e-12);
+            let two = run(2);
+            assert_eq!((one.x, one.cost), (two.x, two.cost), "{optimizer:?}");
+        }
+    }
+
+    #[test]
+    fn bad_settings_are_named() {
+        let bounds = Bounds::new(&[(0.0, 1.0)]).unwrap();
+        let s = |budget, threads| Settings {
+            budget,
+            threads,
+            ..Settings::default()
+        };
+        let e = minimize(sphere, &bounds, &[0.5], &s(1, None), &mut |_| {}).unwrap_err();
+        assert!(e.to_string().starts_with("budget: "), "{e}");
+        let e = minimize(sphere, &bounds, &[0.5], &s(10, Some(0)), &mut |_| {}).unwrap_err();
+        assert!(e.to_string().starts_with("threads: "), "{e}");
+        let e = Bounds::new(&[(0.0, 1.0), (2.0, 1.0)]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "bound of #1: lower bound 2 is above upper bound 1"
+        );
+        let empty = Bounds::new(&[]).unwrap();
+        let e = minimize(sphere, &empty, &[], &s(10, None), &mut |_| {}).unwrap_err();
+        assert_eq!(e, TuneError::NothingToTune);
+    }
+}
