@@ -148,7 +148,11 @@ impl<T: Float, C: Controller<T>, const P: usize> Simulation<T, C, P> {
             substeps: T::from_i32(i32::try_from(robot.plant_substeps).unwrap_or(1)),
             step: 0,
             done: false,
-            metrics: Metrics::new(&scenario, start, time_lower_bound_s(&robot, &scenario, start)),
+            metrics: Metrics::new(
+                &scenario,
+                start,
+                time_lower_bound_s(&robot, &scenario, start),
+            ),
         })
     }
 
@@ -359,7 +363,10 @@ fn time_lower_bound_s<T: Float, const P: usize>(
     if run_m <= T::ZERO {
         return T::ZERO;
     }
-    let (r, d) = (robot.geometry.wheel_radius_m(), robot.geometry.track_width_m());
+    let (r, d) = (
+        robot.geometry.wheel_radius_m(),
+        robot.geometry.track_width_m(),
+    );
     let wheel = robot.limits.max_radps();
     let turn_radps = T::from_i32(2) * r * wheel / d;
     start.angle_error_rad.abs() / turn_radps + run_m / (r * wheel)
@@ -405,7 +412,10 @@ mod tests {
     /// at 4 rad/s), below the time to goal; the command's total variation is at least what
     /// the first command and the stop at the goal take (each wheel from 0 to its peak and back).
     #[test]
-    #[expect(clippy::float_cmp, reason = "the bound is exactly 0 within the tolerance")]
+    #[expect(
+        clippy::float_cmp,
+        reason = "the bound is exactly 0 within the tolerance"
+    )]
     fn lower_bound_and_command_variation() {
         let sc = Scenario::paper_case_a();
         let s = Simulation::try_new(ROBOT, sc, NavigatorConfig::default(), Fuzzy::new(PAPER))

@@ -12,5 +12,6 @@ pub mod eval;
 pub mod model;
 pub mod monotone;
 pub mod surface;
+pub mod tune;
 
 pub use model::{DefuzzChoice, Error, Model};

@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 use fuzzydrive_cli::model::{self, MAX_INPUTS};
-use fuzzydrive_cli::{DefuzzChoice, Error, bench, check, codegen, eval, surface};
+use fuzzydrive_cli::{DefuzzChoice, Error, bench, check, codegen, eval, surface, tune};
 
 /// Evaluate, plot, check and compile MATLAB Fuzzy Logic Toolbox `.fis` files.
 ///
@@ -108,6 +108,60 @@ enum Command {
         #[command(flatten)]
         defuzz: DefuzzArgs,
     },
+    /// Tune MODEL's membership functions to rows of data (inputs, then target outputs, per
+    /// row, comma-separated) and write TUNED.fis. The last line on stdout is one JSON object:
+    /// initial_cost, tuned_cost, evaluations, seconds, optimizer, seed, train_rmse,
+    /// validation_rmse. Rules, ranges and operators are kept; shapes stay in order and inside
+    /// their ranges.
+    Tune(TuneArgs),
+}
+
+#[derive(Args, Debug)]
+struct TuneArgs {
+    /// The `.fis` file to start from.
+    model: PathBuf,
+    /// The data file: per row the inputs, then the target outputs (an optional header row
+    /// names them; `#` lines are comments).
+    #[arg(long, value_name = "ROWS.csv")]
+    data: PathBuf,
+    /// Where the tuned model goes (written only when tuning has finished).
+    #[arg(long, value_name = "TUNED.fis")]
+    out: PathBuf,
+    /// The optimiser: de (differential evolution), cmaes, pso or tlbo.
+    #[arg(long, default_value = "de")]
+    optimizer: String,
+    /// The most cost evaluations.
+    #[arg(long, value_name = "EVALS", default_value_t = 2000)]
+    budget: usize,
+    /// The seed: the same seed gives the same model, whatever the thread count.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N")]
+    threads: Option<usize>,
+    /// Only these variables' parameters are free (default: every input and output).
+    #[arg(long, value_name = "VAR[,VAR...]", value_delimiter = ',')]
+    free: Option<Vec<String>>,
+    /// Keep these parameters (named variable.term.k, k from 1) as they are.
+    #[arg(long, value_name = "PARAM[,PARAM...]", value_delimiter = ',')]
+    fix: Vec<String>,
+    /// Bound a free parameter: variable.term.k=LO:HI (repeatable).
+    #[arg(long = "bound", value_name = "PARAM=LO:HI")]
+    bounds: Vec<String>,
+    /// Keep the go-to-goal symmetry: inputs with a range symmetric about 0 mirror about 0,
+    /// and an output with the same sets as an earlier one keeps sharing them.
+    #[arg(long)]
+    symmetric: bool,
+    /// Reject candidates that break a monotone direction of the model's rule table (on the
+    /// table and on its sampled surface).
+    #[arg(long)]
+    monotone: bool,
+    /// The share of rows held out for validation, in [0, 1).
+    #[arg(long, value_name = "SHARE", default_value_t = 0.2)]
+    validation: f64,
+    /// Fit by mean absolute error instead of RMSE.
+    #[arg(long)]
+    mae: bool,
 }
 
 /// The Mamdani defuzzifier (MATLAB's 101-point method by default).
@@ -150,8 +204,68 @@ fn ok_if_closed(r: Result<(), Error>) -> Result<(), Error> {
     }
 }
 
+/// `fuzzydrive tune`: a progress bar on a terminal, notes on stderr, the JSON line on stdout.
+fn run_tune(a: TuneArgs) -> Result<(), Error> {
+    let options = tune::Options {
+        model: a.model,
+        data: a.data,
+        out: a.out,
+        settings: fuzzydrive_tune::Settings {
+            optimizer: tune::optimizer(&a.optimizer)?,
+            budget: a.budget,
+            seed: a.seed,
+            threads: a.threads,
+            ..fuzzydrive_tune::Settings::default()
+        },
+        free: a.free,
+        fix: a.fix,
+        bounds: a.bounds,
+        symmetric: a.symmetric,
+        monotone: a.monotone,
+        validation: a.validation,
+        metric: if a.mae {
+            fuzzydrive_tune::Metric::Mae
+        } else {
+            fuzzydrive_tune::Metric::Rmse
+        },
+    };
+    let bar = io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(a.budget as u64);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "{bar:30} {pos}/{len} evaluations, {per_sec}, {eta} left, best {msg}",
+        ) {
+            bar.set_style(style);
+        }
+        bar
+    });
+    let mut progress = |p: &fuzzydrive_tune::Progress| {
+        if let Some(bar) = &bar {
+            bar.set_position(p.evaluations as u64);
+            bar.set_message(format!("{:.6}", p.best_cost));
+        }
+    };
+    let report = tune::run(&options, &mut progress);
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    let report = report?;
+    for note in &report.notes {
+        eprintln!("fuzzydrive: {note}");
+    }
+    eprintln!(
+        "fuzzydrive: wrote {} ({} evaluations in {:.2} s)",
+        options.out.display(),
+        report.evaluations,
+        report.seconds
+    );
+    let mut out = io::stdout().lock();
+    writeln!(out, "{}", report.json()).and_then(|()| out.flush())?;
+    Ok(())
+}
+
 fn run(command: Command) -> Result<ExitCode, Error> {
     match command {
+        Command::Tune(a) => run_tune(a)?,
         Command::Eval { model, defuzz } => {
             let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
             if io::stdin().is_terminal() {

@@ -9,8 +9,8 @@ use fuzzy_core::fis::Fis;
 use rand_core::{Rng as _, SeedableRng as _};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use crate::task::Task;
 use crate::TuneError;
+use crate::task::Task;
 
 /// Rows of `inputs` input values and `outputs` target values.
 #[derive(Clone, Debug, PartialEq)]
@@ -264,18 +264,33 @@ mod tests {
 
     #[test]
     fn rows_headers_and_errors() {
-        let d = Dataset::parse("# c\nx,y,z\n1, 2, 3\n\n4 5 6\n", 2, 1, Some(&["x", "y", "z"]))
-            .unwrap();
+        let d = Dataset::parse(
+            "# c\nx,y,z\n1, 2, 3\n\n4 5 6\n",
+            2,
+            1,
+            Some(&["x", "y", "z"]),
+        )
+        .unwrap();
         assert_eq!(d.len(), 2);
         assert_eq!(d.row(1), (&[4.0, 5.0][..], &[6.0][..]));
         assert_eq!(d.line(1), 5);
-        let err = |text: &str| Dataset::parse(text, 2, 1, Some(&["x", "y", "z"])).unwrap_err().to_string();
+        let err = |text: &str| {
+            Dataset::parse(text, 2, 1, Some(&["x", "y", "z"]))
+                .unwrap_err()
+                .to_string()
+        };
         assert_eq!(
             err("1,2,3\n1,2\n"),
             "line 2: 2 column(s) where the model needs 3 (2 input(s), then 1 output(s))"
         );
-        assert_eq!(err("1,2,3\n1,b,3\n"), "line 2: column 2: 'b' is not a number");
-        assert_eq!(err("1,2,3\n1,inf,3\n"), "line 2: column 2: 'inf' is not finite");
+        assert_eq!(
+            err("1,2,3\n1,b,3\n"),
+            "line 2: column 2: 'b' is not a number"
+        );
+        assert_eq!(
+            err("1,2,3\n1,inf,3\n"),
+            "line 2: column 2: 'inf' is not finite"
+        );
         assert_eq!(err("1,2,NaN\n"), "line 1: column 3: 'NaN' is not finite");
         assert_eq!(err(""), "line 1: no data rows");
         assert_eq!(err("# only\n\n"), "line 1: no data rows");
@@ -292,7 +307,10 @@ mod tests {
         let (t, v) = d.split(0.3, 4).unwrap();
         assert_eq!((t.len(), v.len()), (7, 3));
         assert_eq!(d.split(0.3, 4).unwrap(), (t.clone(), v.clone()));
-        let mut all: Vec<usize> = (0..7).map(|i| t.line(i)).chain((0..3).map(|i| v.line(i))).collect();
+        let mut all: Vec<usize> = (0..7)
+            .map(|i| t.line(i))
+            .chain((0..3).map(|i| v.line(i)))
+            .collect();
         all.sort_unstable();
         assert_eq!(all, (1..=10).collect::<Vec<_>>());
         assert!(d.split(1.0, 0).is_err());

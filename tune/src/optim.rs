@@ -331,7 +331,9 @@ where
         };
         let seed = settings.seed;
         let solver = match settings.optimizer {
-            Optimizer::De | Optimizer::Cmaes => mh::Solver::build_boxed(mh::De::default(), objective),
+            Optimizer::De | Optimizer::Cmaes => {
+                mh::Solver::build_boxed(mh::De::default(), objective)
+            }
             Optimizer::Pso => mh::Solver::build_boxed(mh::Pso::default(), objective),
             Optimizer::Tlbo => mh::Solver::build_boxed(mh::Tlbo, objective),
         }
@@ -419,9 +421,7 @@ fn cma_es<C: Fn(&[f64]) -> f64 + Sync>(
                 elapsed_s: start.elapsed().as_secs_f64(),
             });
             // The remaining budget may be smaller than a generation: stop before it.
-            if done.is_some()
-                || objective.count.load(Ordering::Relaxed) + pop > settings.budget
-            {
+            if done.is_some() || objective.count.load(Ordering::Relaxed) + pop > settings.budget {
                 break;
             }
         }
@@ -505,5 +505,40 @@ mod tests {
         let empty = Bounds::new(&[]).unwrap();
         let e = minimize(sphere, &empty, &[], &s(10, None), &mut |_| {}).unwrap_err();
         assert_eq!(e, TuneError::NothingToTune);
+    }
+}
+
+#[cfg(test)]
+mod parallel {
+    use super::*;
+
+    /// Costs are evaluated on several threads at once: a cost that sleeps 2 ms runs about
+    /// twice as fast on 2 threads as on 1 (sleeping measures it even on a busy machine).
+    #[test]
+    fn costs_run_in_parallel() {
+        let bounds = Bounds::new(&[(-1.0, 1.0); 3]).unwrap();
+        let slow = |x: &[f64]| {
+            std::thread::sleep(std::time::Duration::from_millis(2));
+            x.iter().map(|v| v * v).sum()
+        };
+        for optimizer in [Optimizer::De, Optimizer::Cmaes] {
+            let time = |threads| {
+                let s = Settings {
+                    optimizer,
+                    budget: 200,
+                    threads: Some(threads),
+                    population: Some(20),
+                    ..Settings::default()
+                };
+                minimize(slow, &bounds, &[0.5; 3], &s, &mut |_| {})
+                    .unwrap()
+                    .seconds
+            };
+            let (one, four) = (time(1), time(4));
+            assert!(
+                four < 0.6 * one,
+                "{optimizer:?}: {one} s on 1 thread, {four} s on 4"
+            );
+        }
     }
 }

@@ -152,10 +152,7 @@ impl Spec {
                         .all(|(s, t)| s.name == t.name && s.mf.kind() == t.mf.kind());
                 if alike && !taken[i] && !taken[j] {
                     taken[j] = true;
-                    same.push((
-                        a.name().as_str().to_owned(),
-                        b.name().as_str().to_owned(),
-                    ));
+                    same.push((a.name().as_str().to_owned(), b.name().as_str().to_owned()));
                 }
             }
         }
@@ -365,12 +362,13 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
         }
         // Symmetry ties.
         for (name, centre) in &spec.mirror {
-            let (output, v) = find_var(name)
-                .filter(|&(o, _)| !o)
-                .ok_or_else(|| TuneError::Parameter {
-                    name: name.clone(),
-                    reason: "no such input to mirror".into(),
-                })?;
+            let (output, v) =
+                find_var(name)
+                    .filter(|&(o, _)| !o)
+                    .ok_or_else(|| TuneError::Parameter {
+                        name: name.clone(),
+                        reason: "no such input to mirror".into(),
+                    })?;
             let var = variable(fis, output, v);
             let (lo, hi) = var.range();
             if ((lo + hi) / 2.0 - centre).abs() > 1e-9 * (hi - lo) {
@@ -518,7 +516,11 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
         // Monotone envelopes along each shape: tighten defaults, refuse contradicting user
         // bounds. Tied entries mirror free ones and are skipped (their leader's order holds).
         for g in &groups {
-            let ids: Vec<usize> = g.iter().copied().filter(|&i| !params[i].is_tied()).collect();
+            let ids: Vec<usize> = g
+                .iter()
+                .copied()
+                .filter(|&i| !params[i].is_tied())
+                .collect();
             for w in 1..ids.len() {
                 let (a, b) = (ids[w - 1], ids[w]);
                 if params[b].lo < params[a].lo {
@@ -677,7 +679,11 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
             .map(|p| match p.source {
                 Source::Free(c) => {
                     let v = x.get(c).copied().unwrap_or(p.start);
-                    if v.is_nan() { p.lo } else { v.clamp(p.lo, p.hi) }
+                    if v.is_nan() {
+                        p.lo
+                    } else {
+                        v.clamp(p.lo, p.hi)
+                    }
                 }
                 Source::Fixed | Source::Tied { .. } => p.start,
             })
@@ -689,7 +695,9 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
                     continue;
                 }
                 if let Some(prev) = prev {
-                    table[i] = table[i].max(prev).clamp(self.params[i].lo, self.params[i].hi);
+                    table[i] = table[i]
+                        .max(prev)
+                        .clamp(self.params[i].lo, self.params[i].hi);
                 }
                 prev = Some(table[i]);
             }
@@ -749,7 +757,11 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
 
 fn order_error(a: &Param, b: &Param) -> TuneError {
     TuneError::Bound {
-        parameter: if a.is_free() { a.name.clone() } else { b.name.clone() },
+        parameter: if a.is_free() {
+            a.name.clone()
+        } else {
+            b.name.clone()
+        },
         reason: format!(
             "contradicts the shape's order: {} must not exceed {}, but their bounds are [{}, {}] and [{}, {}]",
             a.name, b.name, a.lo, a.hi, b.lo, b.hi

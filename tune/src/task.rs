@@ -6,9 +6,9 @@
 //! robot, a fuzzy controller built by a [`FisSpace`] or a classical law whose gains come
 //! from a [`VectorSpace`], on the same cost and budget.
 
+use crate::TuneError;
 use crate::optim::{Bounds, Outcome, Progress, Settings, minimize};
 use crate::space::FisSpace;
-use crate::TuneError;
 use fuzzy_core::fis::Fis;
 
 /// A cost to minimise over systems of type `S` (lower is better; +∞ for a system that must

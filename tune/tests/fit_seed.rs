@@ -12,7 +12,8 @@ type Seed = Fis<f64, 2, 2, 3, 9>;
 
 /// `seed.fis` beside the checkout, or `None` with a message.
 fn seed_text() -> Option<String> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/conformance/exact/seed.fis");
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/conformance/exact/seed.fis");
     match std::fs::read_to_string(&path) {
         Ok(t) => Some(t),
         Err(e) => {
@@ -24,14 +25,12 @@ fn seed_text() -> Option<String> {
 
 /// The target: seed.fis with interior parameters moved.
 fn target(seed: &Seed) -> Seed {
-    seed.with_mfs(|slot, mf| {
-        match (slot.output, slot.variable, slot.term) {
-            (false, 0, 1) => Mf::triangle(-0.6, 0.2, 1.4),
-            (false, 1, 1) => Mf::triangle(1.0, 2.5, 5.0),
-            (false, 1, 2) => Mf::trapezoid(4.0, 7.0, 25.0, 25.0),
-            (true, _, 1) => Mf::triangle(2.5, 4.5, 7.0),
-            _ => mf,
-        }
+    seed.with_mfs(|slot, mf| match (slot.output, slot.variable, slot.term) {
+        (false, 0, 1) => Mf::triangle(-0.6, 0.2, 1.4),
+        (false, 1, 1) => Mf::triangle(1.0, 2.5, 5.0),
+        (false, 1, 2) => Mf::trapezoid(4.0, 7.0, 25.0, 25.0),
+        (true, _, 1) => Mf::triangle(2.5, 4.5, 7.0),
+        _ => mf,
     })
     .unwrap()
 }
@@ -88,5 +87,8 @@ fn tuning_seed_fis_recovers_moved_membership_functions() {
     assert!(before > 0.1, "the target differs from the seed: {before}");
     assert!(after <= 0.1 * before, "validation RMSE {before} -> {after}");
     // The tuned system is a valid .fis file.
-    assert_eq!(Seed::parse(&tuned.system.to_string()).unwrap(), tuned.system);
+    assert_eq!(
+        Seed::parse(&tuned.system.to_string()).unwrap(),
+        tuned.system
+    );
 }
