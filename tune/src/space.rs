@@ -83,6 +83,11 @@ const fn mirrored(kind: MfKind) -> Option<MfKind> {
     }
 }
 
+/// Inputs that mirror about a centre: `(name, centre)`.
+pub type Mirrors = Vec<(String, f64)>;
+/// Outputs that copy another's sets: `(leader, follower)`.
+pub type Copies = Vec<(String, String)>;
+
 /// Which parameters are tuned and how ([`FisSpace::new`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Spec {
@@ -96,9 +101,9 @@ pub struct Spec {
     /// Keep a position that lies exactly on its range's end there (default `true`).
     pub pin_edges: bool,
     /// Inputs (by name) whose terms mirror each other about the given centre.
-    pub mirror: Vec<(String, f64)>,
+    pub mirror: Mirrors,
     /// Output pairs `(leader, follower)` (by name): the follower takes the leader's shapes.
-    pub same: Vec<(String, String)>,
+    pub same: Copies,
     /// Reject candidates that break the starting system's monotone directions.
     pub monotone: bool,
     /// Grid points per input of the monotonicity surface check (default 9).
@@ -127,7 +132,7 @@ impl Spec {
     /// lists if nothing).
     pub fn detect_symmetry<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
         fis: &Fis<f64, NI, NO, NT, NR>,
-    ) -> (Vec<(String, f64)>, Vec<(String, String)>) {
+    ) -> (Mirrors, Copies) {
         let mirror = fis
             .inputs()
             .iter()

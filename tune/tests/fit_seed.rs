@@ -10,6 +10,7 @@ use fuzzydrive_tune::{Dataset, FisSpace, FitTask, Metric, Optimizer, Settings, S
 
 type Seed = Fis<f64, 2, 2, 3, 9>;
 
+
 /// `seed.fis` beside the checkout, or `None` with a message.
 fn seed_text() -> Option<String> {
     let path =
@@ -37,6 +38,7 @@ fn target(seed: &Seed) -> Seed {
 
 /// `n` rows sampled from `fis` (angle in its range, distance in [0, 12]).
 fn sample(fis: &Seed, n: usize) -> Dataset {
+    let end = fis.inputs()[0].range().1;
     let mut state = 0x9E37_79B9_7F4A_7C15_u64;
     let mut unit = || {
         state ^= state << 13;
@@ -46,7 +48,7 @@ fn sample(fis: &Seed, n: usize) -> Dataset {
     };
     let rows: Vec<_> = (0..n)
         .map(|_| {
-            let x = [(unit() * 2.0 - 1.0) * 3.1416, unit() * 12.0];
+            let x = [(unit() * 2.0 - 1.0) * end, unit() * 12.0];
             (x.to_vec(), fis.eval(&x).to_vec())
         })
         .collect();
