@@ -10,7 +10,6 @@ use fuzzydrive_tune::{Dataset, FisSpace, FitTask, Metric, Optimizer, Settings, S
 
 type Seed = Fis<f64, 2, 2, 3, 9>;
 
-
 /// `seed.fis` beside the checkout, or `None` with a message.
 fn seed_text() -> Option<String> {
     let path =
