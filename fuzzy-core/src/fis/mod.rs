@@ -232,8 +232,7 @@ where
             }
             FisEngine::Sugeno(mut s) => {
                 inputs(&mut s.base);
-                T::check_sugeno(&s)?;
-                FisEngine::Sugeno(s)
+                FisEngine::Sugeno(T::check_sugeno(s)?)
             }
         };
         Ok(self)
