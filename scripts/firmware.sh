@@ -80,7 +80,12 @@ for t in "${targets[@]}"; do
       fail "$bin links an allocator"
     fi
   done
-  echo "  $t: panic_free links control_step and no panic handler, no core::panicking; no allocator in any binary"
+  # A controller whose shapes are all piecewise linear links no math library, whatever its
+  # math backend (footprint_pwl uses the default, libm).
+  if "$nm" -C "target/$t/release/footprint_pwl" | grep -iE 'libm|expf|powf'; then
+    fail "$t: footprint_pwl links the math library (above) though every shape is piecewise linear"
+  fi
+  echo "  $t: panic_free links control_step and no panic handler, no core::panicking; no allocator in any binary; no math library for a piecewise-linear controller"
 done
 
 echo "==> host against device"

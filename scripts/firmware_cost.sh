@@ -126,6 +126,15 @@ read -r flash_m4f_q16 ram_m4f_q16 stack_m4f_q16 < <(footprint "$m4f" release --f
 read -r flash_m0_q16 ram_m0_q16 stack_m0_q16 < <(footprint "$m0" release --features q16)
 read -r flash_m0_f32 ram_m0_f32 stack_m0_f32 < <(footprint "$m0" release --features f32)
 read -r zflash_m4f zram_m4f zstack_m4f < <(footprint "$m4f" size --features f32)
+# A larger piecewise-linear controller with the default math backend and with NoMath.
+pwl_flash() {
+  cargo build --locked -q --release --target "$m4f" --bin "$1" --bin footprint_baseline
+  local dir="target/$m4f/release"
+  echo $(($(sections "$dir/$1" .text .rodata) - $(sections "$dir/footprint_baseline" .text .rodata)))
+}
+pwl_default=$(pwl_flash footprint_pwl)
+pwl_nomath=$(pwl_flash footprint_pwl_nomath)
+pwl_math=$("$nm" -C "target/$m4f/release/footprint_pwl" | grep -ciE 'libm|expf|powf' || true)
 read -r zflash_m0 zram_m0 zstack_m0 < <(footprint "$m0" size --features q16)
 
 cargo build --locked -q --release --target "$m4f" --bins
@@ -190,6 +199,12 @@ runtime library and its \`const\` configuration, against the same program withou
 | Cortex-M0 | Q16.16, exact centroid | $(kib "$flash_m0_q16") ($flash_m0_q16 B) | $ram_m0_q16 B | $stack_m0_q16 | ≤ 8 KiB flash, ≤ 1 KiB RAM | $(yes_no "$flash_m0_q16" 8192) / $(yes_no "$ram_m0_q16" 1024) |
 | Cortex-M4F | Q16.16, exact centroid | $(kib "$flash_m4f_q16") | $ram_m4f_q16 B | $stack_m4f_q16 | | |
 | Cortex-M0 | f32 (soft float), exact centroid | $(kib "$flash_m0_f32") | $ram_m0_f32 B | $stack_m0_f32 | | |
+
+A larger piecewise-linear controller (\`line_follower\` in the firmware crate: 3 inputs with 5,
+3 and 2 terms, 2 outputs, 30 rules, exact centroid, \`f32\`, Cortex-M4F): $pwl_default B of
+flash with the default math backend, $pwl_nomath B with \`NoMath\`; $pwl_math math-library
+symbols linked with the default backend. An engine whose shapes are all piecewise linear
+evaluates them without its backend.
 
 Stack: the deepest call path under the inference function in the linked binary
 (\`scripts/stack.awk\`: each function's prologue, \`push\` and \`sub sp\`, plus its deepest

@@ -10,6 +10,7 @@
 #![no_std]
 
 pub mod board;
+pub mod line_follower;
 pub mod mission;
 
 pub use mission::Controller;
