@@ -128,12 +128,12 @@ read -r flash_m0_f32 ram_m0_f32 stack_m0_f32 < <(footprint "$m0" release --featu
 read -r zflash_m4f zram_m4f zstack_m4f < <(footprint "$m4f" size --features f32)
 # A larger piecewise-linear controller with the default math backend and with NoMath.
 pwl_flash() {
-  cargo build --locked -q --release --target "$m4f" --bin "$1" --bin footprint_baseline
+  cargo build --locked -q --release --target "$m4f" --bin footprint_pwl --bin footprint_baseline "$@"
   local dir="target/$m4f/release"
-  echo $(($(sections "$dir/$1" .text .rodata) - $(sections "$dir/footprint_baseline" .text .rodata)))
+  echo $(($(sections "$dir/footprint_pwl" .text .rodata) - $(sections "$dir/footprint_baseline" .text .rodata)))
 }
-pwl_default=$(pwl_flash footprint_pwl)
-pwl_nomath=$(pwl_flash footprint_pwl_nomath)
+pwl_nomath=$(pwl_flash --features nomath)
+pwl_default=$(pwl_flash)
 pwl_math=$("$nm" -C "target/$m4f/release/footprint_pwl" | grep -ciE 'libm|expf|powf' || true)
 read -r zflash_m0 zram_m0 zstack_m0 < <(footprint "$m0" size --features q16)
 

@@ -3,9 +3,10 @@
 //! and right duty with 3 terms each), 30 rules and the exact centroid, in `f32`.
 //!
 //! Every shape is piecewise linear, so the engine needs no math backend whichever `M` it is
-//! given: `footprint_pwl` builds it with the default backend (`libm`), `footprint_pwl_nomath`
-//! with [`NoMath`](fuzzydrive::fuzzy_core::NoMath), and `scripts/firmware_cost.sh` shows both
-//! flashes (equal) while `scripts/firmware.sh` checks that the first links no `libm` symbol.
+//! given: `footprint_pwl` builds it with the default backend (`libm`), or with
+//! [`NoMath`](fuzzydrive::fuzzy_core::NoMath) under the feature `nomath`;
+//! `scripts/firmware_cost.sh` shows both flashes (equal) and `scripts/firmware.sh` checks that
+//! the default build links no `libm` symbol.
 
 use fuzzydrive::fuzzy_core::{
     Defuzz, Literal, Mamdani, Math, Mf, Ops, Options, Rule, Term, Variable,
