@@ -636,7 +636,11 @@ mod tests {
                 assert_eq!(e.eval(&[x]), general.eval(&[x]), "{defuzz:?} {x}");
             }
         }
-        assert!(one_rule(Mf::gauss(0.2, 0.0), Options::new(Defuzz::MATLAB)).base.smooth);
+        assert!(
+            one_rule(Mf::gauss(0.2, 0.0), Options::new(Defuzz::MATLAB))
+                .base
+                .smooth
+        );
     }
 
     #[test]
