@@ -63,7 +63,7 @@
 //! |---|---|---|---|---|---|---|---|---|---|---|
 //! | **NB** | RF | RF | RF | RF | | **NB** | F | F | F | F |
 //! | **NS** | S | S | Z | RS | | **NS** | F | F | M | S |
-//! | **Z** | F | H | M | Z | | **Z** | F | H | M | Z |
+//! | **Z** | F | H | S | Z | | **Z** | F | H | S | Z |
 //! | **PS** | F | F | M | S | | **PS** | S | S | Z | RS |
 //! | **PB** | F | F | F | F | | **PB** | RF | RF | RF | RF |
 //!
@@ -79,11 +79,12 @@
 //!   heading gain of 3 rad/s per rad, twice the move-to-point law's.
 //! * **Distance** on [0, 30] m, a strong partition too: Z = `trimf(0, 0, 0.12)`,
 //!   N = `trimf(0, 0.12, 0.35)`, M = `trimf(0.12, 0.35, 0.7)`, F = right shoulder from 0.35
-//!   to 0.7 m. On course the speed is 10 rad/s from 0.7 m on, 7.5 at 0.35 m, 5 at 0.12 m, 0 at
-//!   the goal, linear in between: a braking curve that asks for less than 1 m/s² down to
-//!   0.12 m and then at most 2 m/s² (the motors' acceleration limit, 20 rad/s²), falling with
-//!   the speed. It commands 0.42 m/s at the 0.1 m tolerance, and the robot stops inside the
-//!   navigator's 0.05 m latch.
+//!   to 0.7 m. On course the speed is 10 rad/s from 0.7 m on, 7.5 at 0.35 m, 2.5 at 0.12 m, 0
+//!   at the goal, linear in between: a braking curve that asks for at most 1.7 m/s² (v·dv/dx
+//!   just inside 0.35 m; the motors' limit is 2 m/s², 20 rad/s²). It commands 0.21 m/s at the
+//!   0.1 m tolerance, and the robot stops inside the navigator's 0.05 m latch. (5 rad/s at
+//!   0.12 m was 0.1 s faster in case A but overshot the tolerance once in 1000 seeds at 3 ×
+//!   noise: README, "AGILE".)
 //! * **Wheel speeds** on [−12.5, 12.5] rad/s: seven triangles of half-width 2.5, symmetric
 //!   about their peaks, so that every set has the same area: RF (reverse fast) −10,
 //!   RS (reverse slow) −2.5, Z 0, S 2.5, M 5, H (high) 7.5, F 10. A set alone defuzzifies to
@@ -437,14 +438,14 @@ pub mod agile {
             [
                 [RF, RF, RF, RF],
                 [S, S, Z, RS],
-                [F, H, M, Z],
+                [F, H, S, Z],
                 [F, F, M, S],
                 [F, F, F, F],
             ],
             [
                 [F, F, F, F],
                 [F, F, M, S],
-                [F, H, M, Z],
+                [F, H, S, Z],
                 [S, S, Z, RS],
                 [RF, RF, RF, RF],
             ],
