@@ -4,11 +4,12 @@
 #
 #  1. builds the firmware for thumbv7em-none-eabihf (Cortex-M4F) and thumbv6m-none-eabi (Cortex-M0);
 #  2. runs the paper's case B under QEMU: f32 controller on mps2-an386, Q16 on microbit, and the
-#     other two pairings (Q16 on the M4F, f32 in soft float on the M0); each must exit 0
-#     (goal reached, motors at 0 % duty);
+#     other two pairings (Q16 on the M4F, f32 in soft float on the M0), and AGILE (Q16 on the
+#     M0, f32 on the M4F); each must exit 0 (goal reached, motors at 0 % duty);
 #  3. runs the same mission on the host (`examples/device_trajectory.rs`) and compares: every
 #     pairing bit for bit (the README's "bit-identical in every pairing"), and every trace's
-#     summary against the README's figures (goal reached at 36.46 s, 0.0497 m from it);
+#     summary against the README's figures (goal reached at 36.46 s, 0.0497 m from it; AGILE
+#     at 25.73 s, 0.0476 m);
 #  4. checks the control step is panic-free: `panic_free` runs case B through the navigator,
 #     controller and motor adapter, and its linked binary has no panic handler and no
 #     `core::panicking` function; no binary links an allocator.
@@ -62,6 +63,9 @@ run thumbv7em-none-eabihf "$out/m4f-f32.log"
 run thumbv6m-none-eabi "$out/m0-q16.log"
 run thumbv7em-none-eabihf "$out/m4f-q16.log" --features q16
 run thumbv6m-none-eabi "$out/m0-f32.log" --features f32
+# AGILE, the recommended go-to-goal controller: Q16 on the M0, f32 on the M4F.
+run thumbv6m-none-eabi "$out/m0-agile-q16.log" --features agile
+run thumbv7em-none-eabihf "$out/m4f-agile-f32.log" --features agile
 
 echo "==> panic-freedom of the control step"
 # The feature runs above rebuilt the default binaries' dependencies only; rebuild the default set.
@@ -75,6 +79,7 @@ for t in "${targets[@]}"; do
   fi
   timeout 600 cargo run --release --locked -q --target "$t" --bin panic_free ||
     fail "$t: panic_free did not reach the goal"
+
   for bin in target/"$t"/release/{fuzzydrive-firmware,cost,panic_free,footprint}; do
     if "$nm" -C "$bin" | grep -E '__rust_alloc|__rg_alloc|__rust_no_alloc'; then
       fail "$bin links an allocator"
@@ -85,7 +90,12 @@ for t in "${targets[@]}"; do
   if "$nm" -C "target/$t/release/footprint_pwl" | grep -iE 'libm|expf|powf'; then
     fail "$t: footprint_pwl links the math library (above) though every shape is piecewise linear"
   fi
-  echo "  $t: panic_free links control_step and no panic handler, no core::panicking; no allocator in any binary; no math library for a piecewise-linear controller"
+  # The same with AGILE's controllers (last: it replaces the default panic_free binary).
+  cargo build --release --locked -q --target "$t" --bin panic_free --features agile
+  if "$nm" -C "$elf" | grep -E 'rust_begin_unwind|core::panicking'; then
+    fail "$t: AGILE's control loop can panic: $elf links the panic machinery (above)"
+  fi
+  echo "  $t: panic_free (the paper's controllers and AGILE's) links control_step and no panic handler, no core::panicking; no allocator in any binary; no math library for a piecewise-linear controller"
 done
 
 echo "==> host against device"
@@ -94,8 +104,10 @@ cargo build --release --locked --example device_trajectory -q
 host=target/release/examples/device_trajectory
 "$host" --controller q16 >"$out/host-q16.log"
 "$host" --controller f32 >"$out/host-f32.log"
+"$host" --controller agile-q16 >"$out/host-agile-q16.log"
+"$host" --controller agile-f32 >"$out/host-agile-f32.log"
 status=0
-for pair in m0-q16:q16 m4f-q16:q16 m4f-f32:f32 m0-f32:f32; do
+for pair in m0-q16:q16 m4f-q16:q16 m4f-f32:f32 m0-f32:f32 m0-agile-q16:agile-q16 m4f-agile-f32:agile-f32; do
   log=${pair%%:*}
   "$host" --controller "${pair##*:}" --compare "$out/$log.log" || status=1
 done
@@ -114,4 +126,14 @@ for log in host-q16 host-f32 m0-q16 m4f-q16 m4f-f32 m0-f32; do
     fail "$log: final distance ${final:-?} m, the READMEs say 0.0497 m (0.050 m)"
 done
 echo "  every trace: goal reached at 36.46 s, 0.0497 m from it"
+# AGILE's (examples/firmware/README.md): 25.73 s, 0.0476 m, host and device, f32 and Q16.
+for log in host-agile-q16 host-agile-f32 m0-agile-q16 m4f-agile-f32; do
+  summary=$(grep '^summary' "$out/$log.log") || fail "$log: no summary line"
+  arrival=$(sed -n 's/.* time_to_goal_s=\([^ ]*\).*/\1/p' <<<"$summary")
+  final=$(sed -n 's/.* final_error_m=\([^ ]*\).*/\1/p' <<<"$summary")
+  [ "$arrival" = 25.73 ] || fail "$log: goal reached at ${arrival:-?} s, the README says 25.73 s"
+  [ "$(printf '%.4f' "$final")" = 0.0476 ] ||
+    fail "$log: final distance ${final:-?} m, the README says 0.0476 m"
+done
+echo "  AGILE's traces: goal reached at 25.73 s, 0.0476 m from it"
 echo "firmware.sh: all checks passed"

@@ -45,7 +45,7 @@ qemu_args() {
 }
 
 # run_cost TARGET PROFILE LOG [MEASUREMENT]: build the `cost` binary for one measurement
-# (FUZZYDRIVE_COST; none: all five in one program) and run it with instruction counting,
+# (FUZZYDRIVE_COST; none: all seven in one program) and run it with instruction counting,
 # appending its output to LOG.
 run_cost() {
   local target=$1 profile=$2 log=$3
@@ -111,10 +111,14 @@ footprint() {
   local dir="target/$target/$profile"
   local flash=$(($(sections "$dir/footprint" .text .rodata) - $(sections "$dir/footprint_baseline" .text .rodata)))
   local ram=$(($(sections "$dir/footprint" .data .bss) - $(sections "$dir/footprint_baseline" .data .bss)))
-  echo "$flash $ram $(stack "$dir/footprint" 9footprint9infer_)"
+  # The inference function's mangled name: `infer_f32`/`infer_q16`, or `infer_agile_…`.
+  # (Not `root`: stack() reads the repository's `$root`.)
+  local function=9footprint9infer_
+  case "$*" in *agile*) function=9footprint15infer_agile_ ;; esac
+  echo "$flash $ram $(stack "$dir/footprint" "$function")"
 }
 
-all="f32_exact q16_exact q16_101 step_f32 step_q16"
+all="f32_exact q16_exact q16_101 step_f32 step_q16 agile_f32 agile_q16"
 # shellcheck disable=SC2086
 cost "$m4f" release $all
 # shellcheck disable=SC2086
@@ -125,6 +129,8 @@ read -r flash_m4f_f32 ram_m4f_f32 stack_m4f_f32 < <(footprint "$m4f" release --f
 read -r flash_m4f_q16 ram_m4f_q16 stack_m4f_q16 < <(footprint "$m4f" release --features q16)
 read -r flash_m0_q16 ram_m0_q16 stack_m0_q16 < <(footprint "$m0" release --features q16)
 read -r flash_m0_f32 ram_m0_f32 stack_m0_f32 < <(footprint "$m0" release --features f32)
+read -r flash_m4f_agile ram_m4f_agile stack_m4f_agile < <(footprint "$m4f" release --features f32,agile)
+read -r flash_m0_agile ram_m0_agile stack_m0_agile < <(footprint "$m0" release --features q16,agile)
 read -r zflash_m4f zram_m4f zstack_m4f < <(footprint "$m4f" size --features f32)
 # A larger piecewise-linear controller with the default math backend and with NoMath.
 pwl_flash() {
@@ -184,6 +190,8 @@ configuration as data.
 | Cortex-M0 (microbit) | Q16.16, 101-point centroid | $(row "$r0" q16_101) | $(field "$r0" shared_q16_101 mean) | | |
 | Cortex-M4F (mps2-an386) | whole control step, f32 | $(row "$r4" step_f32) | $(field "$r4" shared_step_f32 mean) | | |
 | Cortex-M0 (microbit) | whole control step, Q16.16 | $(row "$r0" step_q16) | $(field "$r0" shared_step_q16 mean) | | |
+| Cortex-M4F (mps2-an386) | AGILE, f32, exact centroid | $(row "$r4" agile_f32) | $(field "$r4" shared_agile_f32 mean) | | |
+| Cortex-M0 (microbit) | AGILE, Q16.16, exact centroid | $(row "$r0" agile_q16) | $(field "$r0" shared_agile_q16 mean) | | |
 
 The control step is what the robot runs every 10 ms: pose estimate (complementary filter with
 the kinematics), goal errors, arrival latch, the controller, saturation and the motor adapter,
@@ -199,6 +207,8 @@ runtime library and its \`const\` configuration, against the same program withou
 | Cortex-M0 | Q16.16, exact centroid | $(kib "$flash_m0_q16") ($flash_m0_q16 B) | $ram_m0_q16 B | $stack_m0_q16 | ≤ 8 KiB flash, ≤ 1 KiB RAM | $(yes_no "$flash_m0_q16" 8192) / $(yes_no "$ram_m0_q16" 1024) |
 | Cortex-M4F | Q16.16, exact centroid | $(kib "$flash_m4f_q16") | $ram_m4f_q16 B | $stack_m4f_q16 | | |
 | Cortex-M0 | f32 (soft float), exact centroid | $(kib "$flash_m0_f32") | $ram_m0_f32 B | $stack_m0_f32 | | |
+| Cortex-M4F | AGILE, f32, exact centroid | $(kib "$flash_m4f_agile") ($flash_m4f_agile B) | $ram_m4f_agile B | $stack_m4f_agile | | |
+| Cortex-M0 | AGILE, Q16.16, exact centroid | $(kib "$flash_m0_agile") ($flash_m0_agile B) | $ram_m0_agile B | $stack_m0_agile | | |
 
 A larger piecewise-linear controller (\`line_follower\` in the firmware crate: 3 inputs with 5,
 3 and 2 terms, 2 outputs, 30 rules, exact centroid, \`f32\`, Cortex-M4F): $pwl_default B of

@@ -536,11 +536,19 @@ macro_rules! impl_config {
             /// The engine after every check, with what the checks prove recorded in it
             /// (whether any input shape is smooth).
             pub(crate) const fn checked(mut self) -> Result<Self, ConfigError> {
+                match self.check_in_place() {
+                    Ok(()) => Ok(self),
+                    Err(e) => Err(e),
+                }
+            }
+
+            /// As [`Sugeno::checked`], in place (a run-time engine is large: no copy of it).
+            pub(crate) const fn check_in_place(&mut self) -> Result<(), ConfigError> {
                 if let Err(e) = self.check() {
                     return Err(e);
                 }
                 self.base.smooth = any_smooth(self.base.inputs.as_slice());
-                Ok(self)
+                Ok(())
             }
 
             /// A checked engine.

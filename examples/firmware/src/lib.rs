@@ -6,7 +6,9 @@
 //! | `thumbv7em-none-eabihf` (default) | `mps2-an386` | Cortex-M4F | `f32` ([`Controller::F32`]) |
 //! | `thumbv6m-none-eabi` | `microbit` | Cortex-M0, no FPU | Q16.16 ([`Controller::Q16`]) |
 //!
-//! The features `f32` and `q16` force a controller on either target.
+//! The features `f32` and `q16` force a number type on either target; the feature `agile` runs
+//! [`AGILE`](fuzzydrive::controllers::AGILE) (`AGILE_F32` or `AGILE_Q16`) instead of the
+//! paper's controller.
 #![no_std]
 
 pub mod board;
@@ -17,12 +19,18 @@ pub use mission::Controller;
 
 /// The controller of this build: the `f32` or `q16` feature, else `f32` with an FPU and Q16
 /// without.
-pub const CONTROLLER: Controller = if cfg!(feature = "q16") {
-    Controller::Q16
-} else if cfg!(feature = "f32") || cfg!(target_abi = "eabihf") {
-    Controller::F32
-} else {
-    Controller::Q16
+pub const CONTROLLER: Controller = {
+    let q16 = if cfg!(feature = "q16") {
+        true
+    } else {
+        !(cfg!(feature = "f32") || cfg!(target_abi = "eabihf"))
+    };
+    match (cfg!(feature = "agile"), q16) {
+        (false, false) => Controller::F32,
+        (false, true) => Controller::Q16,
+        (true, false) => Controller::AgileF32,
+        (true, true) => Controller::AgileQ16,
+    }
 };
 
 #[cfg(all(feature = "f32", feature = "q16"))]

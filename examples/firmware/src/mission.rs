@@ -30,9 +30,9 @@ use core::fmt::{self, Write};
 
 use embedded_hal::digital::{self, OutputPin};
 use embedded_hal::pwm::{self, SetDutyCycle};
-use fuzzydrive::controllers::{Fuzzy, PAPER_F32};
+use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32};
 use fuzzydrive::error::ConfigError;
-use fuzzydrive::fixed_point::PAPER_Q16;
+use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16};
 use fuzzydrive::motor_driver::{Drive, Forward, Motor};
 use fuzzydrive::navigator::{self, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
@@ -50,8 +50,8 @@ pub const MAX_DUTY: u16 = 1000;
 /// The wheel speed at 100 % duty, rad/s: the robot's wheel-speed limit.
 pub const FULL_SCALE_RADPS: f32 = 10.0;
 
-/// Which version of the paper's controller closes the loop. Both run from `static` tables
-/// (flash on a microcontroller), by reference.
+/// Which controller closes the loop: the paper's or [`AGILE_F32`]'s design, in `f32` or Q16.
+/// All run from `static` tables (flash on a microcontroller), by reference.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Controller {
     /// [`PAPER_F32`]: `f32`, exact centroid (for a core with an FPU).
@@ -59,6 +59,10 @@ pub enum Controller {
     /// [`PAPER_Q16`]: Q16.16 fixed point, exact centroid (for a core without one); the goal
     /// errors are rounded to Q16 and the wheel speeds converted back to `f32`.
     Q16,
+    /// [`AGILE_F32`]: the recommended go-to-goal controller, `f32`.
+    AgileF32,
+    /// [`AGILE_Q16`]: the same in Q16.16, as [`Controller::Q16`] runs the paper's.
+    AgileQ16,
 }
 
 impl Controller {
@@ -67,14 +71,18 @@ impl Controller {
         match self {
             Controller::F32 => "f32",
             Controller::Q16 => "q16",
+            Controller::AgileF32 => "agile-f32",
+            Controller::AgileQ16 => "agile-q16",
         }
     }
 
-    /// The controller named `name` (`f32` or `q16`).
+    /// The controller named `name` (`f32`, `q16`, `agile-f32` or `agile-q16`).
     pub fn from_name(name: &str) -> Option<Self> {
         match name {
             "f32" => Some(Controller::F32),
             "q16" => Some(Controller::Q16),
+            "agile-f32" => Some(Controller::AgileF32),
+            "agile-q16" => Some(Controller::AgileQ16),
             _ => None,
         }
     }
@@ -84,6 +92,8 @@ impl Controller {
         match self {
             Controller::F32 => "PAPER_F32 (f32, exact centroid)",
             Controller::Q16 => "PAPER_Q16 (Q16.16 fixed point, exact centroid)",
+            Controller::AgileF32 => "AGILE_F32 (f32, exact centroid)",
+            Controller::AgileQ16 => "AGILE_Q16 (Q16.16 fixed point, exact centroid)",
         }
     }
 }
@@ -235,6 +245,8 @@ pub fn run(out: &mut impl Write, controller: Controller, seed: u64) -> Result<Ou
     match controller {
         Controller::F32 => run_with(out, Fuzzy::new(&PAPER_F32), seed),
         Controller::Q16 => run_with(out, Fuzzy::new(&PAPER_Q16), seed),
+        Controller::AgileF32 => run_with(out, Fuzzy::new(&AGILE_F32), seed),
+        Controller::AgileQ16 => run_with(out, Fuzzy::new(&AGILE_Q16), seed),
     }
 }
 

@@ -232,7 +232,8 @@ where
             }
             FisEngine::Sugeno(mut s) => {
                 inputs(&mut s.base);
-                FisEngine::Sugeno(T::check_sugeno(s)?)
+                T::check_sugeno(&mut s)?;
+                FisEngine::Sugeno(s)
             }
         };
         Ok(self)
@@ -399,7 +400,8 @@ pub trait FisReal: Real + sealed::Sealed {
         engine: FisMamdani<Self, NI, NO, NT, NR, M>,
     ) -> Result<FisMamdani<Self, NI, NO, NT, NR, M>, ConfigError>;
 
-    /// The configuration checks of a Sugeno engine of this number type.
+    /// The configuration checks of a Sugeno engine of this number type, in place (with what
+    /// they prove recorded in it).
     ///
     /// # Errors
     /// What `try_new` would report.
@@ -410,8 +412,8 @@ pub trait FisReal: Real + sealed::Sealed {
         const NR: usize,
         M: Math<Self>,
     >(
-        engine: FisSugeno<Self, NI, NO, NT, NR, M>,
-    ) -> Result<FisSugeno<Self, NI, NO, NT, NR, M>, ConfigError>;
+        engine: &mut FisSugeno<Self, NI, NO, NT, NR, M>,
+    ) -> Result<(), ConfigError>;
 }
 
 /// A fixed buffer that collects `Debug` output of a float (at most 32 bytes are needed).
@@ -472,9 +474,9 @@ macro_rules! impl_fis_real {
                 const NR: usize,
                 M: Math<Self>,
             >(
-                engine: FisSugeno<Self, NI, NO, NT, NR, M>,
-            ) -> Result<FisSugeno<Self, NI, NO, NT, NR, M>, ConfigError> {
-                engine.checked()
+                engine: &mut FisSugeno<Self, NI, NO, NT, NR, M>,
+            ) -> Result<(), ConfigError> {
+                engine.check_in_place()
             }
         }
     };

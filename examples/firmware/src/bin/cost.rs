@@ -13,16 +13,18 @@
 //! counts, not cycles.
 //!
 //! One measurement per build: set `FUZZYDRIVE_COST` to its name when building (`f32_exact`,
-//! `q16_exact`, `q16_101`, `step_f32` or `step_q16`), and the program measures only that. Its
+//! `q16_exact`, `q16_101`, `step_f32`, `step_q16`, `agile_f32` or `agile_q16`), and the program
+//! measures only that. Its
 //! controller then has one call site, as in a firmware that flashes one controller, and the
 //! optimiser folds the `const` configuration into the code (which rules there are, which
 //! defuzzifier, which outputs are chained): that is the cost the README quotes. Without
-//! `FUZZYDRIVE_COST` it measures all five in one program, where each engine's code is shared by
+//! `FUZZYDRIVE_COST` it measures all seven in one program, where each engine's code is shared by
 //! several call sites and runs on the configuration as data (`name=...` lines prefixed
 //! `shared_`).
 //!
-//! Measured: [`PAPER_F32`] (exact centroid), [`PAPER_Q16`] (exact centroid) and
-//! [`PAPER_Q16_SAMPLED`] (MATLAB's 101-point centroid) on 1024 inputs spread over the input
+//! Measured: [`PAPER_F32`] (exact centroid), [`PAPER_Q16`] (exact centroid),
+//! [`PAPER_Q16_SAMPLED`] (MATLAB's 101-point centroid), [`AGILE_F32`] and [`AGILE_Q16`] on 1024
+//! inputs spread over the input
 //! space (the low-discrepancy sequence of `benches/inference.rs`), and the whole control step
 //! (navigator, controller and motor adapter, as `panic_free` runs it) over the first 1024 control
 //! steps of case B. Output lines: `cost name=... n=... min=... mean=... max=...` (mean with one
@@ -35,9 +37,9 @@ use core::hint::black_box;
 
 use cortex_m::peripheral::{SYST, syst::SystClkSource};
 use cortex_m_rt::entry;
-use fuzzydrive::controllers::{Fuzzy, PAPER_F32};
+use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32};
 use fuzzydrive::diffdrive::Pose;
-use fuzzydrive::fixed_point::{PAPER_Q16, PAPER_Q16_SAMPLED};
+use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, PAPER_Q16_SAMPLED};
 use fuzzydrive::fuzzy_core::Q16;
 use fuzzydrive::navigator::{self, Decision, Goal, Navigator, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
@@ -74,7 +76,15 @@ const fn wanted(name: &str) -> bool {
 }
 
 /// The names of the measurements, in the order they run.
-const NAMES: [&str; 5] = ["f32_exact", "q16_exact", "q16_101", "step_f32", "step_q16"];
+const NAMES: [&str; 7] = [
+    "f32_exact",
+    "q16_exact",
+    "q16_101",
+    "step_f32",
+    "step_q16",
+    "agile_f32",
+    "agile_q16",
+];
 
 /// SysTick's counter is 24 bits wide.
 const SYST_MASK: u32 = 0x00FF_FFFF;
@@ -119,6 +129,16 @@ fn infer_q16(x: [Q16; 2]) -> [Q16; 2] {
 #[inline(never)]
 fn infer_q16_sampled(x: [Q16; 2]) -> [Q16; 2] {
     PAPER_Q16_SAMPLED.eval(&x)
+}
+
+#[inline(never)]
+fn infer_agile_f32(x: [f32; 2]) -> [f32; 2] {
+    AGILE_F32.eval(&x)
+}
+
+#[inline(never)]
+fn infer_agile_q16(x: [Q16; 2]) -> [Q16; 2] {
+    AGILE_Q16.eval(&x)
 }
 
 /// Minimum, sum and maximum of instruction counts.
@@ -287,6 +307,20 @@ fn run(out: &mut Host, syst: &mut SYST) -> Result<bool, core::fmt::Error> {
     if const { wanted("step_q16") } {
         let s = measure_step(&cal, empty_step, Fuzzy::new(&PAPER_Q16));
         report(out, "step_q16", s)?;
+    }
+    if const { wanted("agile_f32") } {
+        report(
+            out,
+            "agile_f32",
+            measure(&cal, empty, input, infer_agile_f32),
+        )?;
+    }
+    if const { wanted("agile_q16") } {
+        report(
+            out,
+            "agile_q16",
+            measure(&cal, empty_q, q16, infer_agile_q16),
+        )?;
     }
     writeln!(
         out,

@@ -7,8 +7,8 @@
 use core::hint::black_box;
 
 use cortex_m_rt::entry;
-use fuzzydrive::controllers::PAPER_F32;
-use fuzzydrive::fixed_point::PAPER_Q16;
+use fuzzydrive::controllers::{AGILE_F32, PAPER_F32};
+use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16};
 use fuzzydrive::fuzzy_core::Q16;
 use fuzzydrive_firmware::{CONTROLLER, Controller, board};
 
@@ -25,6 +25,18 @@ fn infer_q16(x: [Q16; 2]) -> [Q16; 2] {
     PAPER_Q16.eval(&x)
 }
 
+/// One inference of [`AGILE_F32`].
+#[inline(never)]
+fn infer_agile_f32(x: [f32; 2]) -> [f32; 2] {
+    AGILE_F32.eval(&x)
+}
+
+/// One inference of [`AGILE_Q16`].
+#[inline(never)]
+fn infer_agile_q16(x: [Q16; 2]) -> [Q16; 2] {
+    AGILE_Q16.eval(&x)
+}
+
 #[entry]
 fn main() -> ! {
     match CONTROLLER {
@@ -33,6 +45,15 @@ fn main() -> ! {
         }
         Controller::Q16 => {
             black_box(infer_q16(black_box([
+                Q16::from_bits(19_661),
+                Q16::from_int(12),
+            ])));
+        }
+        Controller::AgileF32 => {
+            black_box(infer_agile_f32(black_box([0.3, 12.0])));
+        }
+        Controller::AgileQ16 => {
+            black_box(infer_agile_q16(black_box([
                 Q16::from_bits(19_661),
                 Q16::from_int(12),
             ])));

@@ -19,9 +19,9 @@ use core::hint::black_box;
 
 use cortex_m_rt::entry;
 use cortex_m_semihosting::hio;
-use fuzzydrive::controllers::{Fuzzy, PAPER_F32};
+use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32};
 use fuzzydrive::diffdrive::Pose;
-use fuzzydrive::fixed_point::PAPER_Q16;
+use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16};
 use fuzzydrive::navigator::{self, Decision, Goal, Navigator, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
 use fuzzydrive::sim::Simulation;
@@ -67,9 +67,17 @@ fn run<C: navigator::Controller<f32> + Copy>(controller: C) -> bool {
 
 #[entry]
 fn main() -> ! {
-    let passed = match black_box(CONTROLLER) {
-        Controller::F32 => run(Fuzzy::new(&PAPER_F32)),
-        Controller::Q16 => run(Fuzzy::new(&PAPER_Q16)),
+    // Both number types of the build's design are linked (the choice goes through
+    // `black_box`); the other design is not (`cfg!` is a constant).
+    let q16 = matches!(
+        black_box(CONTROLLER),
+        Controller::Q16 | Controller::AgileQ16
+    );
+    let passed = match (cfg!(feature = "agile"), q16) {
+        (false, false) => run(Fuzzy::new(&PAPER_F32)),
+        (false, true) => run(Fuzzy::new(&PAPER_Q16)),
+        (true, false) => run(Fuzzy::new(&AGILE_F32)),
+        (true, true) => run(Fuzzy::new(&AGILE_Q16)),
     };
     if let Ok(mut out) = hio::hstdout() {
         let _ = out.write_all(if passed {

@@ -240,14 +240,15 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                         );
                     }
                 };
-                let e = Sugeno::assemble(
+                let mut e = Sugeno::assemble(
                     Bounded::first(self.inputs, n_in),
                     Bounded::first(self.s_outs, n_out),
                     Bounded::first(self.rules, n_rules),
                     AndOr { and, or },
                     SugenoOptions::matlab().with_method(method),
                 );
-                FisEngine::Sugeno(T::check_sugeno(e).map_err(config)?)
+                T::check_sugeno(&mut e).map_err(config)?;
+                FisEngine::Sugeno(e)
             }
         };
         Ok(Fis { name, engine })
