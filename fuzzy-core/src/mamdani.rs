@@ -636,11 +636,11 @@ mod tests {
                 assert_eq!(e.eval(&[x]), general.eval(&[x]), "{defuzz:?} {x}");
             }
         }
-        assert!(
-            one_rule(Mf::gauss(0.2, 0.0), Options::new(Defuzz::MATLAB))
-                .base
-                .smooth
-        );
+        // A smooth shape needs a math backend (none without the `libm` or `micromath` features).
+        if <DefaultMath as Math<f64>>::AVAILABLE {
+            let smooth = one_rule(Mf::gauss(0.2, 0.0), Options::new(Defuzz::MATLAB));
+            assert!(smooth.base.smooth);
+        }
     }
 
     #[test]
