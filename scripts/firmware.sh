@@ -114,26 +114,24 @@ done
 if [ "$status" -ne 0 ]; then
   fail "a device trajectory differs from the host's (diff -u $out/host-q16.log $out/m0-q16.log)"
 fi
-# The figures the READMEs quote for all four pairings (and the host): arrival at 36.46 s (the
-# trace's shortest round-trip text), final distance 0.0497 m (4 decimals; "0.050 m" in the root
-# README).
-for log in host-q16 host-f32 m0-q16 m4f-q16 m4f-f32 m0-f32; do
-  summary=$(grep '^summary' "$out/$log.log") || fail "$log: no summary line"
-  arrival=$(sed -n 's/.* time_to_goal_s=\([^ ]*\).*/\1/p' <<<"$summary")
-  final=$(sed -n 's/.* final_error_m=\([^ ]*\).*/\1/p' <<<"$summary")
-  [ "$arrival" = 36.46 ] || fail "$log: goal reached at ${arrival:-?} s, the READMEs say 36.46 s"
-  [ "$(printf '%.4f' "$final")" = 0.0497 ] ||
-    fail "$log: final distance ${final:-?} m, the READMEs say 0.0497 m (0.050 m)"
-done
-echo "  every trace: goal reached at 36.46 s, 0.0497 m from it"
-# AGILE's (examples/firmware/README.md): 25.73 s, 0.0476 m, host and device, f32 and Q16.
-for log in host-agile-q16 host-agile-f32 m0-agile-q16 m4f-agile-f32; do
-  summary=$(grep '^summary' "$out/$log.log") || fail "$log: no summary line"
-  arrival=$(sed -n 's/.* time_to_goal_s=\([^ ]*\).*/\1/p' <<<"$summary")
-  final=$(sed -n 's/.* final_error_m=\([^ ]*\).*/\1/p' <<<"$summary")
-  [ "$arrival" = 25.73 ] || fail "$log: goal reached at ${arrival:-?} s, the README says 25.73 s"
-  [ "$(printf '%.4f' "$final")" = 0.0476 ] ||
-    fail "$log: final distance ${final:-?} m, the README says 0.0476 m"
-done
-echo "  AGILE's traces: goal reached at 25.73 s, 0.0476 m from it"
+# arrival TIME_S FINAL_M LOG...: every trace's summary reports the goal reached at TIME_S (the
+# trace's shortest round-trip text) and a final distance of FINAL_M (4 decimals), as the
+# READMEs quote them.
+arrival() {
+  local want_t=$1 want_d=$2 log summary arrival final
+  shift 2
+  for log in "$@"; do
+    summary=$(grep '^summary' "$out/$log.log") || fail "$log: no summary line"
+    arrival=$(sed -n 's/.* time_to_goal_s=\([^ ]*\).*/\1/p' <<<"$summary")
+    final=$(sed -n 's/.* final_error_m=\([^ ]*\).*/\1/p' <<<"$summary")
+    [ "$arrival" = "$want_t" ] || fail "$log: goal reached at ${arrival:-?} s, the READMEs say $want_t s"
+    [ "$(printf '%.4f' "$final")" = "$want_d" ] ||
+      fail "$log: final distance ${final:-?} m, the READMEs say $want_d m"
+  done
+  echo "  $*: goal reached at $want_t s, $want_d m from it"
+}
+# The paper's controller in all four pairings and on the host ("0.050 m" in the root README);
+# AGILE's (examples/firmware/README.md), host and device, f32 and Q16.
+arrival 36.46 0.0497 host-q16 host-f32 m0-q16 m4f-q16 m4f-f32 m0-f32
+arrival 25.73 0.0476 host-agile-q16 host-agile-f32 m0-agile-q16 m4f-agile-f32
 echo "firmware.sh: all checks passed"
