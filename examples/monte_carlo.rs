@@ -15,7 +15,6 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use common::{Kind, Stats, fail};
-use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::navigator::{Feedback, NavigatorConfig};
 use fuzzydrive::scenario::{Scenario, case_b_disturbance_scaled};
 use fuzzydrive::sim::Summary;
@@ -42,31 +41,13 @@ OPTIONS:
   -h, --help           this text
 ";
 
-/// SplitMix64: the start and goal of a random run, from its seed alone.
-fn splitmix(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^= z >> 31;
-    (z >> 11) as f64 / (1u64 << 53) as f64
-}
-
 fn scenario(seed: u64, scale: f64, random: bool) -> Scenario<f64> {
-    let mut s = Scenario::paper_case_a();
-    s.seed = seed;
+    let mut s = if random {
+        Scenario::random(seed)
+    } else {
+        Scenario::paper_case_b(seed)
+    };
     s.disturbance = case_b_disturbance_scaled(scale);
-    if random {
-        use std::f64::consts::PI;
-        let mut st = seed ^ 0x5eed_0f5a_f7a1_1e55;
-        let mut u = || splitmix(&mut st);
-        let (x, y) = (20.0 * u() - 10.0, 20.0 * u() - 10.0);
-        let theta = PI - 2.0 * PI * u(); // (−π, π]
-        let (d, phi) = (5.0 + 25.0 * u(), PI - 2.0 * PI * u());
-        s.start = Pose::new(x, y, theta);
-        s.goal_x_m = x + d * phi.cos();
-        s.goal_y_m = y + d * phi.sin();
-    }
     s
 }
 

@@ -6,6 +6,8 @@ pub use diffdrive;
 pub use fuzzy_core;
 
 pub mod baselines;
+#[cfg(feature = "libm")]
+pub mod battery;
 pub mod controllers;
 pub mod error;
 #[cfg(feature = "fixed")]

@@ -176,6 +176,60 @@ impl<T: Float> Scenario<T> {
     }
 }
 
+/// The number of goals close by of [`Scenario::near_goal`].
+pub const NEAR_GOALS: usize = 128;
+
+/// SplitMix64 (Steele, Lea and Flood 2014): the next uniform number in [0, 1) of `state`.
+#[cfg(feature = "libm")]
+fn splitmix(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
+
+#[cfg(feature = "libm")]
+impl Scenario<f64> {
+    /// Goal close by number `i` (of [`NEAR_GOALS`], wrapping past it): from (0, 0), the goal
+    /// 0.2, 0.5, 1 or 2 m away in one of 8 directions (every 45°, from −135° to 180°), the
+    /// robot heading 0, 90°, −90° or 180°; no disturbance, at most 30 s. A controller whose
+    /// wheels never turn backwards circles the goals abeam.
+    pub fn near_goal(i: usize) -> Self {
+        use core::f64::consts::PI;
+        let i = i % NEAR_GOALS;
+        let d = [0.2, 0.5, 1.0, 2.0][i / 32];
+        let phi = -PI + PI / 4.0 * f64::from(((i / 4) % 8) as u8 + 1);
+        let theta = [0.0, PI / 2.0, -PI / 2.0, PI][i % 4];
+        Self {
+            start: Pose::new(0.0, 0.0, theta),
+            goal_x_m: d * Float::cos(phi),
+            goal_y_m: d * Float::sin(phi),
+            max_time_s: 30.0,
+            ..Self::paper_case_a()
+        }
+    }
+
+    /// A random start and goal, from `seed` alone: the start in [−10, 10]² m with a heading
+    /// uniform in (−π, π], the goal 5 to 30 m away in a uniform direction; case B's
+    /// disturbance with `seed`, at most 120 s.
+    pub fn random(seed: u64) -> Self {
+        use core::f64::consts::PI;
+        let mut st = seed ^ 0x5eed_0f5a_f7a1_1e55;
+        let mut u = || splitmix(&mut st);
+        let (x, y) = (20.0 * u() - 10.0, 20.0 * u() - 10.0);
+        let theta = PI - 2.0 * PI * u();
+        let (d, phi) = (5.0 + 25.0 * u(), PI - 2.0 * PI * u());
+        Self {
+            start: Pose::new(x, y, theta),
+            goal_x_m: x + d * Float::cos(phi),
+            goal_y_m: y + d * Float::sin(phi),
+            ..Self::paper_case_b(seed)
+        }
+    }
+}
+
 impl<T: Float, const P: usize> Scenario<T, P> {
     /// The same scenario with `disturbance` (which may have another number of pushes).
     pub fn with_disturbance<const Q: usize>(

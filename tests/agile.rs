@@ -4,11 +4,9 @@
 //! The full battery: `cargo run --release --example compare` and `monte_carlo --controller
 //! agile` (README, "AGILE").
 
-use std::f64::consts::PI;
-
 use fuzzydrive::baselines::MoveToPoint;
 use fuzzydrive::controllers::{AGILE, AGILE_F32, Fuzzy};
-use fuzzydrive::diffdrive::{Pose, WheelSpeeds};
+use fuzzydrive::diffdrive::WheelSpeeds;
 use fuzzydrive::navigator::{Controller, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT, ROBOT_F32, Scenario, case_b_disturbance_scaled};
 use fuzzydrive::sim::{Record, Simulation, Summary};
@@ -103,19 +101,8 @@ fn case_a_faster_than_move_to_point_straight_and_at_rest() {
 /// most 0.56×; issue: at most 1.1×), with no overshoot beyond 1 cm.
 #[test]
 fn every_goal_close_by_is_reached_faster_than_move_to_point() {
-    let mut cases = Vec::new();
-    for d in [0.2, 1.0] {
-        for k in 0..8 {
-            let phi = -PI + PI / 4.0 * f64::from(k + 1);
-            for theta in [0.0, PI / 2.0, -PI / 2.0, PI] {
-                let mut sc = Scenario::paper_case_a();
-                sc.start = Pose::new(0.0, 0.0, theta);
-                (sc.goal_x_m, sc.goal_y_m) = (d * phi.cos(), d * phi.sin());
-                sc.max_time_s = 30.0;
-                cases.push(sc);
-            }
-        }
-    }
+    // 0.2 m is the first 32 goals, 1 m the third 32.
+    let cases: Vec<Scenario<f64>> = (0..32).chain(64..96).map(Scenario::near_goal).collect();
     let results = parallel(&cases, |sc| {
         let mut records = Vec::new();
         let s = Simulation::try_new(ROBOT, *sc, NavigatorConfig::default(), Fuzzy::new(&AGILE))
@@ -145,27 +132,9 @@ fn every_goal_close_by_is_reached_faster_than_move_to_point() {
     }
 }
 
-/// SplitMix64, as `examples/monte_carlo.rs --random` draws its starts and goals.
-fn splitmix(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^= z >> 31;
-    (z >> 11) as f64 / (1u64 << 53) as f64
-}
-
 /// `monte_carlo --random`'s scenario of `seed`.
 fn random(seed: u64) -> Scenario<f64> {
-    let mut s = Scenario::paper_case_b(seed);
-    let mut st = seed ^ 0x5eed_0f5a_f7a1_1e55;
-    let mut u = || splitmix(&mut st);
-    let (x, y) = (20.0 * u() - 10.0, 20.0 * u() - 10.0);
-    let theta = PI - 2.0 * PI * u();
-    let (d, phi) = (5.0 + 25.0 * u(), PI - 2.0 * PI * u());
-    s.start = Pose::new(x, y, theta);
-    (s.goal_x_m, s.goal_y_m) = (x + d * phi.cos(), y + d * phi.sin());
-    s
+    Scenario::random(seed)
 }
 
 /// Random starts and goals (the first 40 of `monte_carlo --random`'s 1000 seeds): every one

@@ -108,11 +108,12 @@ enum Command {
         #[command(flatten)]
         defuzz: DefuzzArgs,
     },
-    /// Tune MODEL's membership functions to rows of data (inputs, then target outputs, per
-    /// row, comma-separated) and write TUNED.fis. The last line on stdout is one JSON object:
-    /// initial_cost, tuned_cost, evaluations, seconds, optimizer, seed, train_rmse,
-    /// validation_rmse. Rules, ranges and operators are kept; shapes stay in order and inside
-    /// their ranges.
+    /// Tune MODEL's membership functions to rows of data (--data: inputs, then target
+    /// outputs, per row, comma-separated) or to the closed-loop go-to-goal battery (--task
+    /// go-to-goal) and write TUNED.fis. The last line on stdout is one JSON object: task,
+    /// initial_cost, tuned_cost, evaluations, seconds, optimizer, seed, and train_rmse,
+    /// validation_rmse (data) or initial_score, tuned_score (go-to-goal). Rules, ranges and
+    /// operators are kept; shapes stay in order and inside their ranges.
     Tune(TuneArgs),
 }
 
@@ -122,8 +123,41 @@ struct TuneArgs {
     model: PathBuf,
     /// The data file: per row the inputs, then the target outputs (an optional header row
     /// names them; `#` lines are comments).
-    #[arg(long, value_name = "ROWS.csv")]
-    data: PathBuf,
+    #[arg(
+        long,
+        value_name = "ROWS.csv",
+        required_unless_present = "task",
+        conflicts_with = "task"
+    )]
+    data: Option<PathBuf>,
+    /// A closed-loop task instead of data: `go-to-goal`, the battery of 64 simulated runs
+    /// (4 of the paper's case B, 32 goals close by, 28 random starts and goals, all with the
+    /// paper's noise; cost: time and path over their limits, effort, command variation, 100
+    /// per failed run). The model's inputs are angle error and distance, its outputs right and
+    /// left wheel speed, in that order.
+    #[arg(long, value_name = "TASK", value_parser = ["go-to-goal"])]
+    task: Option<String>,
+    /// Go-to-goal: multiply the battery's noise by this (0: none).
+    #[arg(long, value_name = "S", default_value_t = 1.0, requires = "task")]
+    noise_scale: f64,
+    /// Go-to-goal: the battery's runs of case B, goals close by (at most 128) and random
+    /// starts and goals.
+    #[arg(
+        long,
+        value_name = "B,N,R",
+        default_value = "4,32,28",
+        requires = "task"
+    )]
+    battery: String,
+    /// Go-to-goal: the weights of a run's time, path, effort and command-variation ratios
+    /// and the penalty of a failed run.
+    #[arg(
+        long,
+        value_name = "T,P,E,S,F",
+        default_value = "1,1,0.1,0.1,100",
+        requires = "task"
+    )]
+    weights: String,
     /// Where the tuned model goes (written only when tuning has finished).
     #[arg(long, value_name = "TUNED.fis")]
     out: PathBuf,
@@ -152,6 +186,10 @@ struct TuneArgs {
     /// and an output with the same sets as an earlier one keeps sharing them.
     #[arg(long)]
     symmetric: bool,
+    /// Keep these variables strong partitions (memberships sum to 1; each foot stays on its
+    /// neighbour's peak, so only the peaks move).
+    #[arg(long, value_name = "VAR[,VAR...]", value_delimiter = ',')]
+    partition: Vec<String>,
     /// Reject candidates that break a monotone direction of the model's rule table (on the
     /// table and on its sampled surface).
     #[arg(long)]
@@ -206,9 +244,77 @@ fn ok_if_closed(r: Result<(), Error>) -> Result<(), Error> {
 
 /// `fuzzydrive tune`: a progress bar on a terminal, notes on stderr, the JSON line on stdout.
 fn run_tune(a: TuneArgs) -> Result<(), Error> {
+    let job = match a.data {
+        Some(data) => tune::Job::Data {
+            data,
+            validation: a.validation,
+            metric: if a.mae {
+                fuzzydrive_tune::Metric::Mae
+            } else {
+                fuzzydrive_tune::Metric::Rmse
+            },
+        },
+        None => {
+            if !(a.noise_scale.is_finite() && a.noise_scale >= 0.0) {
+                return Err(Error::new(format!(
+                    "--noise-scale {}: must be finite and >= 0",
+                    a.noise_scale
+                )));
+            }
+            let mut task = fuzzydrive_tune::goal::GoToGoal::default();
+            task.battery.noise_scale = a.noise_scale;
+            let counts: Vec<u32> = a
+                .battery
+                .split(',')
+                .map(|c| c.trim().parse())
+                .collect::<Result<_, _>>()
+                .map_err(|_| {
+                    Error::new(format!(
+                        "--battery '{}': expected three counts B,N,R (for example 4,32,28)",
+                        a.battery
+                    ))
+                })?;
+            let [b, n, r] = counts[..] else {
+                return Err(Error::new(format!(
+                    "--battery '{}': expected three counts B,N,R (for example 4,32,28)",
+                    a.battery
+                )));
+            };
+            if b + n.min(128) + r == 0 {
+                return Err(Error::new("--battery 0,0,0: no runs".to_owned()));
+            }
+            (task.battery.case_b, task.battery.near, task.battery.random) = (b, n, r);
+            let bad_weights = || {
+                Error::new(format!(
+                    "--weights '{}': expected five finite numbers >= 0 T,P,E,S,F (for example 1,1,0.1,0.1,100)",
+                    a.weights
+                ))
+            };
+            let w: Vec<f64> = a
+                .weights
+                .split(',')
+                .map(|c| c.trim().parse::<f64>())
+                .collect::<Result<_, _>>()
+                .map_err(|_| bad_weights())?;
+            let [time, path, effort, smoothness, failure] = w[..] else {
+                return Err(bad_weights());
+            };
+            if !w.iter().all(|x| x.is_finite() && *x >= 0.0) {
+                return Err(bad_weights());
+            }
+            task.weights = fuzzydrive::battery::Weights {
+                time,
+                path,
+                effort,
+                smoothness,
+                failure,
+            };
+            tune::Job::GoToGoal(task)
+        }
+    };
     let options = tune::Options {
         model: a.model,
-        data: a.data,
+        job,
         out: a.out,
         settings: fuzzydrive_tune::Settings {
             optimizer: tune::optimizer(&a.optimizer)?,
@@ -221,13 +327,8 @@ fn run_tune(a: TuneArgs) -> Result<(), Error> {
         fix: a.fix,
         bounds: a.bounds,
         symmetric: a.symmetric,
+        partition: a.partition,
         monotone: a.monotone,
-        validation: a.validation,
-        metric: if a.mae {
-            fuzzydrive_tune::Metric::Mae
-        } else {
-            fuzzydrive_tune::Metric::Rmse
-        },
     };
     let bar = io::stderr().is_terminal().then(|| {
         let bar = indicatif::ProgressBar::new(a.budget as u64);

@@ -1,10 +1,15 @@
-//! `fuzzydrive tune`: fit a model's membership functions to rows of data.
+//! `fuzzydrive tune`: fit a model's membership functions to rows of data, or tune them
+//! against the closed-loop go-to-goal battery.
 
 use std::path::{Path, PathBuf};
 
+use fuzzy_core::fis::Fis;
+use fuzzydrive_tune::goal::GoToGoal;
 use fuzzydrive_tune::{
     Dataset, FisSpace, FitTask, Metric, Optimizer, Progress, Settings, Spec, TuneError, tune,
 };
+
+use fuzzydrive::battery::Score;
 
 use crate::model::{self, Error, MAX_INPUTS, MAX_OUTPUTS, MAX_RULES, MAX_TERMS};
 
@@ -13,8 +18,8 @@ use crate::model::{self, Error, MAX_INPUTS, MAX_OUTPUTS, MAX_RULES, MAX_TERMS};
 pub struct Options {
     /// The `.fis` file to start from.
     pub model: PathBuf,
-    /// The data file (inputs, then target outputs, per row).
-    pub data: PathBuf,
+    /// What the cost is.
+    pub job: Job,
     /// Where the tuned `.fis` file goes (written only when tuning has finished).
     pub out: PathBuf,
     /// Optimiser, budget, seed, threads.
@@ -27,12 +32,27 @@ pub struct Options {
     pub bounds: Vec<String>,
     /// Tie the go-to-goal symmetry found in the model.
     pub symmetric: bool,
+    /// Variables kept strong partitions.
+    pub partition: Vec<String>,
     /// Keep the model's monotone directions (hard constraint).
     pub monotone: bool,
-    /// The share of rows held out for validation.
-    pub validation: f64,
-    /// The training cost.
-    pub metric: Metric,
+}
+
+/// What `fuzzydrive tune` minimises.
+#[derive(Clone, Debug)]
+pub enum Job {
+    /// Fit rows of data.
+    Data {
+        /// The data file (inputs, then target outputs, per row).
+        data: PathBuf,
+        /// The share of rows held out for validation.
+        validation: f64,
+        /// The training cost.
+        metric: Metric,
+    },
+    /// The closed-loop go-to-goal battery ([`GoToGoal`]): the model's inputs are the angle
+    /// error and the distance, its outputs the right and left wheel speeds, in that order.
+    GoToGoal(GoToGoal),
 }
 
 /// What a finished run reports (the JSON line).
@@ -50,8 +70,12 @@ pub struct Report {
     pub optimizer: &'static str,
     /// The seed.
     pub seed: u64,
-    /// RMSE on the training rows, before and after.
-    pub train_rmse: (f64, f64),
+    /// The task's name (`data` or `go-to-goal`).
+    pub task: &'static str,
+    /// RMSE on the training rows, before and after (data fitting).
+    pub train_rmse: Option<(f64, f64)>,
+    /// The battery's score before and after (go-to-goal).
+    pub scores: Option<(Score, Score)>,
     /// RMSE on the validation rows, before and after (`None` without validation rows).
     pub validation_rmse: Option<(f64, f64)>,
     /// Free parameters, and what symmetry tied.
@@ -69,19 +93,45 @@ impl Report {
                 "null".to_owned()
             }
         };
-        format!(
-            "{{\"initial_cost\":{},\"tuned_cost\":{},\"evaluations\":{},\"seconds\":{},\"optimizer\":\"{}\",\"seed\":{},\"train_rmse\":{},\"validation_rmse\":{},\"initial_train_rmse\":{},\"initial_validation_rmse\":{}}}",
+        let mut json = format!(
+            "{{\"task\":\"{}\",\"initial_cost\":{},\"tuned_cost\":{},\"evaluations\":{},\"seconds\":{},\"optimizer\":\"{}\",\"seed\":{}",
+            self.task,
             num(self.initial_cost),
             num(self.tuned_cost),
             self.evaluations,
             num(self.seconds),
             self.optimizer,
             self.seed,
-            num(self.train_rmse.1),
-            self.validation_rmse.map_or("null".into(), |v| num(v.1)),
-            num(self.train_rmse.0),
-            self.validation_rmse.map_or("null".into(), |v| num(v.0)),
-        )
+        );
+        if let Some(train) = self.train_rmse {
+            json += &format!(
+                ",\"train_rmse\":{},\"validation_rmse\":{},\"initial_train_rmse\":{},\"initial_validation_rmse\":{}",
+                num(train.1),
+                self.validation_rmse.map_or("null".into(), |v| num(v.1)),
+                num(train.0),
+                self.validation_rmse.map_or("null".into(), |v| num(v.0)),
+            );
+        }
+        if let Some((before, after)) = &self.scores {
+            let score = |s: &Score| {
+                format!(
+                    "{{\"runs\":{},\"failures\":{},\"mean_time_s\":{},\"time_ratio\":{},\"path_ratio\":{},\"effort_ratio\":{},\"smoothness_ratio\":{}}}",
+                    s.runs,
+                    s.failures,
+                    num(s.mean_time_s),
+                    num(s.time_ratio),
+                    num(s.path_ratio),
+                    num(s.effort_ratio),
+                    num(s.smoothness_ratio)
+                )
+            };
+            json += &format!(
+                ",\"initial_score\":{},\"tuned_score\":{}",
+                score(before),
+                score(after)
+            );
+        }
+        json + "}"
     }
 }
 
@@ -125,20 +175,92 @@ pub fn run(
     let m = model::load::<f64>(&options.model)?;
     let origin = options.model.display().to_string();
     let in_model = |e: TuneError| Error::new(format!("{origin}: {e}"));
-    let text = std::fs::read_to_string(&options.data)
-        .map_err(|e| Error::new(format!("cannot read {}: {e}", options.data.display())))?;
-    let (ni, no) = (m.inputs().len(), m.n_outputs());
-    let mut names: Vec<&str> = m.inputs().iter().map(|v| v.name().as_str()).collect();
-    names.extend((0..no).filter_map(|o| m.output(o)).map(|(n, _)| n.as_str()));
-    let data = Dataset::parse(&text, ni, no, Some(&names)).map_err(|e| match e {
-        TuneError::Data { line, reason } => {
-            Error::new(format!("{}:{line}: {reason}", options.data.display()))
+    let (spec, mut notes) = spec(options, &m)?;
+    let report = |initial_cost, outcome: &fuzzydrive_tune::Outcome, task, notes| Report {
+        task,
+        initial_cost,
+        tuned_cost: outcome.cost,
+        evaluations: outcome.evaluations,
+        seconds: outcome.seconds,
+        optimizer: options.settings.optimizer.name(),
+        seed: options.settings.seed,
+        train_rmse: None,
+        validation_rmse: None,
+        scores: None,
+        notes,
+    };
+    let (report, text) = match &options.job {
+        Job::Data {
+            data,
+            validation,
+            metric,
+        } => {
+            let text = std::fs::read_to_string(data)
+                .map_err(|e| Error::new(format!("cannot read {}: {e}", data.display())))?;
+            let (ni, no) = (m.inputs().len(), m.n_outputs());
+            let mut names: Vec<&str> = m.inputs().iter().map(|v| v.name().as_str()).collect();
+            names.extend((0..no).filter_map(|o| m.output(o)).map(|(n, _)| n.as_str()));
+            let rows = Dataset::parse(&text, ni, no, Some(&names)).map_err(|e| match e {
+                TuneError::Data { line, reason } => {
+                    Error::new(format!("{}:{line}: {reason}", data.display()))
+                }
+                other => Error::new(other.to_string()),
+            })?;
+            let (train, valid) = rows
+                .split(*validation, options.settings.seed)
+                .map_err(|e| Error::new(format!("--validation: {e}")))?;
+            let space = FisSpace::<MAX_INPUTS, MAX_OUTPUTS, MAX_TERMS, MAX_RULES>::new(&m, &spec)
+                .map_err(in_model)?;
+            notes.push(free_note(&space.names()));
+            let fit = FitTask {
+                data: &train,
+                metric: *metric,
+            };
+            let tuned = tune(&space, &fit, &options.settings, progress).map_err(in_model)?;
+            let rmse = |d: &Dataset, f: &model::Model| {
+                FitTask {
+                    data: d,
+                    metric: Metric::Rmse,
+                }
+                .error(f)
+            };
+            let mut r = report(fit.error(&m), &tuned.outcome, "data", notes);
+            r.train_rmse = Some((rmse(&train, &m), rmse(&train, &tuned.system)));
+            r.validation_rmse =
+                (!valid.is_empty()).then(|| (rmse(&valid, &m), rmse(&valid, &tuned.system)));
+            (r, tuned.system.to_string())
         }
-        other => Error::new(other.to_string()),
-    })?;
-    let (train, valid) = data
-        .split(options.validation, options.settings.seed)
-        .map_err(|e| Error::new(format!("--validation: {e}")))?;
+        Job::GoToGoal(task) => {
+            let (ni, no) = (m.inputs().len(), m.n_outputs());
+            if (ni, no) != (2, 2) {
+                return Err(Error::new(format!(
+                    "{origin}: --task go-to-goal needs 2 inputs (angle error, distance) and 2 outputs (right, left wheel speed); the model has {ni} and {no}"
+                )));
+            }
+            // The same system at the task's shape (2 inputs, 2 outputs): the writer's text
+            // reads back exactly.
+            let g = Fis::<f64, 2, 2, MAX_TERMS, MAX_RULES>::parse(&m.to_string())
+                .map_err(|e| Error::new(format!("{origin}: {e}")))?;
+            let space = FisSpace::new(&g, &spec).map_err(in_model)?;
+            notes.push(free_note(&space.names()));
+            let tuned = tune(&space, task, &options.settings, progress).map_err(in_model)?;
+            let before = task.score_engine(&g);
+            let mut r = report(before.cost, &tuned.outcome, "go-to-goal", notes);
+            r.scores = Some((before, task.score_engine(&tuned.system)));
+            (r, tuned.system.to_string())
+        }
+    };
+    write_atomically(&options.out, &text)?;
+    Ok(report)
+}
+
+fn free_note(names: &[&str]) -> String {
+    format!("{} free parameter(s): {}", names.len(), names.join(" "))
+}
+
+/// The tunable set of `m` that `options` asks for, and notes on what symmetry tied.
+fn spec(options: &Options, m: &model::Model) -> Result<(Spec, Vec<String>), Error> {
+    let origin = options.model.display();
     let mut spec = Spec {
         free: options.free.clone(),
         fixed: options.fix.clone(),
@@ -148,11 +270,12 @@ pub fn run(
             .map(|b| bound(b))
             .collect::<Result<_, _>>()?,
         monotone: options.monotone,
+        partition: options.partition.clone(),
         ..Spec::default()
     };
     let mut notes = Vec::new();
     if options.symmetric {
-        let (mirror, same) = Spec::detect_symmetry(&m);
+        let (mirror, same) = Spec::detect_symmetry(m);
         if mirror.is_empty() && same.is_empty() {
             return Err(Error::new(format!(
                 "{origin}: --symmetric: no input has a range symmetric about 0 and no two outputs have the same sets"
@@ -166,39 +289,7 @@ pub fn run(
         }
         (spec.mirror, spec.same) = (mirror, same);
     }
-    let space = FisSpace::<MAX_INPUTS, MAX_OUTPUTS, MAX_TERMS, MAX_RULES>::new(&m, &spec)
-        .map_err(in_model)?;
-    notes.push(format!(
-        "{} free parameter(s): {}",
-        space.dim(),
-        space.names().join(" ")
-    ));
-    let fit = FitTask {
-        data: &train,
-        metric: options.metric,
-    };
-    let tuned = tune(&space, &fit, &options.settings, progress).map_err(in_model)?;
-    let rmse = |d: &Dataset, f: &model::Model| {
-        FitTask {
-            data: d,
-            metric: Metric::Rmse,
-        }
-        .error(f)
-    };
-    let report = Report {
-        initial_cost: fit.error(&m),
-        tuned_cost: tuned.outcome.cost,
-        evaluations: tuned.outcome.evaluations,
-        seconds: tuned.outcome.seconds,
-        optimizer: options.settings.optimizer.name(),
-        seed: options.settings.seed,
-        train_rmse: (rmse(&train, &m), rmse(&train, &tuned.system)),
-        validation_rmse: (!valid.is_empty())
-            .then(|| (rmse(&valid, &m), rmse(&valid, &tuned.system))),
-        notes,
-    };
-    write_atomically(&options.out, &tuned.system.to_string())?;
-    Ok(report)
+    Ok((spec, notes))
 }
 
 /// Writes `text` to a temporary file beside `path`, then renames it over `path`: a reader

@@ -184,3 +184,126 @@ fn bad_input_names_the_line_or_parameter_and_writes_nothing() {
         );
     }
 }
+
+/// `--task go-to-goal` on a battery of two goals close by: the tuned model is written, read
+/// back by `check`, and the JSON line has both scores.
+#[test]
+fn go_to_goal_writes_a_model_check_accepts() {
+    let d = dir("tune_goal");
+    let out = d.join("tuned.fis");
+    let (code, stdout, stderr) = fuzzydrive(&[
+        "tune",
+        MODEL,
+        "--task",
+        "go-to-goal",
+        "--battery",
+        "0,2,0",
+        "--out",
+        out.to_str().unwrap(),
+        "--budget",
+        "8",
+        "--seed",
+        "3",
+        "--symmetric",
+        "--monotone",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let json = stdout.lines().last().unwrap();
+    for key in [
+        "\"task\":\"go-to-goal\"",
+        "\"initial_cost\":",
+        "\"tuned_cost\":",
+        "\"evaluations\":",
+        "\"initial_score\":{\"runs\":2,",
+        "\"tuned_score\":{\"runs\":2,",
+    ] {
+        assert!(json.contains(key), "{json} lacks {key}");
+    }
+    assert!(!json.contains("train_rmse"), "{json}");
+    assert!(
+        stderr.contains("'left_speed' takes the sets of 'right_speed'"),
+        "{stderr}"
+    );
+    let (code, _, stderr) = fuzzydrive(&["check", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stderr}");
+}
+
+/// A model that does not fit the task, or a bad battery: exit 1, a message, nothing written.
+#[test]
+fn go_to_goal_bad_input_writes_nothing() {
+    let d = dir("tune_goal_bad");
+    let out = d.join("tuned.fis");
+    std::fs::write(&out, "left as it was").unwrap();
+    let tipper = d.join("one_output.fis");
+    let text = std::fs::read_to_string(MODEL).unwrap();
+    // The same model with one output: cut at the second output.
+    let one = text
+        .split("[Output2]")
+        .next()
+        .unwrap()
+        .replace("NumOutputs=2", "NumOutputs=1");
+    let rules = "[Rules]\n1 1, 1 (1) : 1\n";
+    std::fs::write(
+        &tipper,
+        format!("{}{rules}", one.replace("NumRules=9", "NumRules=1")),
+    )
+    .unwrap();
+    let cases: &[(&str, &[&str], &str)] = &[
+        (
+            tipper.to_str().unwrap(),
+            &[],
+            "needs 2 inputs (angle error, distance) and 2 outputs",
+        ),
+        (
+            MODEL,
+            &["--battery", "1,2"],
+            "--battery '1,2': expected three counts",
+        ),
+        (MODEL, &["--battery", "0,0,0"], "--battery 0,0,0: no runs"),
+        (
+            MODEL,
+            &["--partition", "angle_error"],
+            "variable 'angle_error' is not a strong partition: angle_error.Z.1 is -1",
+        ),
+        (
+            MODEL,
+            &["--weights", "1,1,1,1"],
+            "--weights '1,1,1,1': expected five",
+        ),
+        (
+            MODEL,
+            &["--weights=1,1,-1,1,1"],
+            "--weights '1,1,-1,1,1': expected five",
+        ),
+        (
+            MODEL,
+            &["--noise-scale=-1"],
+            "--noise-scale -1: must be finite and >= 0",
+        ),
+    ];
+    for (i, (model, extra, want)) in cases.iter().enumerate() {
+        let mut args = vec![
+            "tune",
+            model,
+            "--task",
+            "go-to-goal",
+            "--out",
+            out.to_str().unwrap(),
+            "--budget",
+            "8",
+        ];
+        args.extend_from_slice(extra);
+        let (code, stdout, stderr) = fuzzydrive(&args);
+        assert_eq!(code, 1, "case {i}: {stderr}");
+        assert!(stderr.contains(want), "case {i}: {stderr:?} lacks {want:?}");
+        assert!(stdout.is_empty(), "case {i}: {stdout}");
+        assert_eq!(
+            std::fs::read_to_string(&out).unwrap(),
+            "left as it was",
+            "case {i}"
+        );
+    }
+    // --data and --task together, or neither: clap refuses.
+    let (code, _, stderr) = fuzzydrive(&["tune", MODEL, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 2, "{stderr}");
+}

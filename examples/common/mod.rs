@@ -9,7 +9,7 @@ use fuzzydrive::baselines::{MoveToPoint, MoveToPose};
 use fuzzydrive::controllers::{AGILE, AgileController, Fuzzy, PAPER, PaperController};
 use fuzzydrive::diffdrive::{GoalErrors, Pose, WheelSpeeds};
 use fuzzydrive::navigator::{Controller, NavigatorConfig};
-use fuzzydrive::scenario::{ROBOT, Scenario};
+use fuzzydrive::scenario::{NEAR_GOALS, ROBOT, Scenario};
 use fuzzydrive::sim::{Record, Simulation, Summary};
 use plotters::prelude::*;
 
@@ -409,21 +409,7 @@ pub fn plot_errors(path: &Path, title: &str, records: &[Record<f64>]) -> Result<
 /// The goals close by of issue 15: 0.2, 0.5, 1 and 2 m away in the 8 directions (every
 /// 45°, world frame) from start headings 0, π/2, −π/2 and π; no disturbance, 30 s at most.
 pub fn near_goals() -> Vec<Scenario<f64>> {
-    use std::f64::consts::PI;
-    let mut out = Vec::new();
-    for d in [0.2, 0.5, 1.0, 2.0] {
-        for k in 0..8 {
-            let phi = -PI + PI / 4.0 * f64::from(k + 1);
-            for theta in [0.0, PI / 2.0, -PI / 2.0, PI] {
-                let mut sc = Scenario::paper_case_a();
-                sc.start = Pose::new(0.0, 0.0, theta);
-                (sc.goal_x_m, sc.goal_y_m) = (d * phi.cos(), d * phi.sin());
-                sc.max_time_s = 30.0;
-                out.push(sc);
-            }
-        }
-    }
-    out
+    (0..NEAR_GOALS).map(Scenario::near_goal).collect()
 }
 
 /// Mean, standard deviation and quantiles of a sample (non-finite values as JSON `null`).

@@ -10,9 +10,12 @@
 //!   validation share.
 //! * [`task`]: the [`Task`] trait, a cost over a built system, that closed-loop tasks
 //!   implement.
+//! * [`goal`]: the closed-loop go-to-goal task ([`goal::GoToGoal`]), a battery of simulated
+//!   runs scoring a fuzzy engine or a classical law's gains ([`goal::Law`]) on one cost.
 
 pub mod data;
 mod error;
+pub mod goal;
 pub mod optim;
 pub mod space;
 pub mod task;

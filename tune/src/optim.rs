@@ -221,7 +221,7 @@ const fn per_generation(optimizer: Optimizer, pop: usize) -> usize {
 }
 
 /// Minimises `cost` over `bounds` from `x0` (clamped into the bounds): the first individual
-/// is `x0`, the others uniform in the bounds (seeded). `progress` is called after the first
+/// is `x0`, the others spread around it as [`Settings::spread`] says (seeded). `progress` is called after the first
 /// population and after each generation.
 ///
 /// # Errors

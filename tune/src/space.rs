@@ -22,6 +22,10 @@
 //!   can copy another's shapes. A go-to-goal controller's left wheel mirrors its right about
 //!   angle error 0 when the angle error's sets mirror about 0 and the two wheel outputs share
 //!   their sets (the rule table being mirrored already).
+//! * **Strong partitions** ([`Spec::partition`]): a variable whose terms sum to 1 everywhere
+//!   (each foot on its neighbour's peak) stays so: the feet are tied to the neighbours'
+//!   peaks and the peaks stay in order, so only the peaks move (half the parameters of a
+//!   triangular partition, and the rule table keeps reading as a map of the output).
 //! * **Monotonicity** ([`Spec::monotone`]): for each output and input whose rule table is
 //!   monotone in the starting system, a candidate must keep the table monotone in that
 //!   direction (terms ranked by position and centroid, `fuzzy_core::monotone`) and its
@@ -104,6 +108,11 @@ pub struct Spec {
     pub mirror: Mirrors,
     /// Output pairs `(leader, follower)` (by name): the follower takes the leader's shapes.
     pub same: Copies,
+    /// Variables (by name) kept a strong partition: each foot stays on its neighbour's
+    /// peak (or the near end of its plateau), so memberships sum to 1 everywhere; only the
+    /// peaks move, in order. The starting variable must be one. (Peaks may meet, at a bound
+    /// for example: both terms are then 1 at that one point.)
+    pub partition: Vec<String>,
     /// Reject candidates that break the starting system's monotone directions.
     pub monotone: bool,
     /// Grid points per input of the monotonicity surface check (default 9).
@@ -119,6 +128,7 @@ impl Default for Spec {
             pin_edges: true,
             mirror: Vec::new(),
             same: Vec::new(),
+            partition: Vec::new(),
             monotone: false,
             monotone_points: 9,
         }
@@ -469,6 +479,121 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
                     leader: i,
                     scale: 1.0,
                     offset: 0.0,
+                };
+            }
+        }
+        // Strong partitions: feet tied to the neighbours' core ends; the cores in order.
+        for name in &spec.partition {
+            let (output, v) = find_var(name).ok_or_else(|| TuneError::Parameter {
+                name: name.clone(),
+                reason: "no such variable to keep a partition".into(),
+            })?;
+            let of: Vec<usize> = (0..params.len())
+                .filter(|&i| params[i].slot.output == output && params[i].slot.variable == v)
+                .collect();
+            let terms = variable(fis, output, v).terms();
+            let (lo, hi) = variable(fis, output, v).range();
+            let mut at = of.first().copied().unwrap_or(0);
+            // Per term: (left foot, core params, right foot) as indices into `params`.
+            let mut parts = Vec::new();
+            for t in terms {
+                let kind = t.mf.kind();
+                let (l, core, r): (Option<usize>, &[usize], Option<usize>) = match kind {
+                    MfKind::Triangle => (Some(0), &[1], Some(2)),
+                    MfKind::Trapezoid => (Some(0), &[1, 2], Some(3)),
+                    MfKind::LeftShoulder => (None, &[0], Some(1)),
+                    MfKind::RightShoulder => (Some(0), &[1], None),
+                    _ => {
+                        return Err(TuneError::Model(format!(
+                            "variable '{name}': term '{}' ({}) cannot be part of a strong partition (triangles, trapezoids and shoulders can)",
+                            t.name.as_str(),
+                            kind.matlab_name()
+                        )));
+                    }
+                };
+                parts.push((
+                    l.map(|k| at + k),
+                    core.iter().map(|k| at + k).collect::<Vec<_>>(),
+                    r.map(|k| at + k),
+                ));
+                at += kind.arity();
+            }
+            let tie = |params: &mut Vec<Param>, foot: usize, peak: usize| {
+                if (params[foot].start - params[peak].start).abs() > 1e-9 * (hi - lo) {
+                    return Err(TuneError::Model(format!(
+                        "variable '{name}' is not a strong partition: {} is {} but the neighbouring {} is {}",
+                        params[foot].name,
+                        params[foot].start,
+                        params[peak].name,
+                        params[peak].start
+                    )));
+                }
+                params[foot].source = Source::Tied {
+                    leader: peak,
+                    scale: 1.0,
+                    offset: 0.0,
+                };
+                Ok(())
+            };
+            for k in 0..parts.len() {
+                match (parts[k].0, k.checked_sub(1)) {
+                    (Some(foot), Some(j)) => {
+                        tie(&mut params, foot, *parts[j].1.last().unwrap_or(&foot))?
+                    }
+                    // The first term's left foot: on the range's end, or its own core start.
+                    (Some(foot), None) if (params[foot].start - lo).abs() > 1e-9 * (hi - lo) => {
+                        tie(&mut params, foot, parts[k].1[0])?;
+                    }
+                    _ => {}
+                }
+                match (parts[k].2, parts.get(k + 1)) {
+                    (Some(foot), Some(next)) => tie(&mut params, foot, next.1[0])?,
+                    (Some(foot), None) if (params[foot].start - hi).abs() > 1e-9 * (hi - lo) => {
+                        tie(&mut params, foot, *parts[k].1.last().unwrap_or(&foot))?;
+                    }
+                    _ => {}
+                }
+            }
+            if parts
+                .iter()
+                .enumerate()
+                .any(|(k, p)| (p.0.is_none() && k > 0) || (p.2.is_none() && k + 1 < parts.len()))
+            {
+                return Err(TuneError::Model(format!(
+                    "variable '{name}' is not a strong partition: a shoulder that is not at an end"
+                )));
+            }
+            // The cores of all terms, in order.
+            groups.push(parts.iter().flat_map(|p| p.1.iter().copied()).collect());
+        }
+        // A tie to a tied entry: tie to its root instead, so that one pass decodes.
+        for i in 0..params.len() {
+            let mut hops = 0;
+            while let Source::Tied {
+                leader,
+                scale,
+                offset,
+            } = params[i].source
+            {
+                let Source::Tied {
+                    leader: next,
+                    scale: s2,
+                    offset: o2,
+                } = params[leader].source
+                else {
+                    break;
+                };
+                hops += 1;
+                if next == i || hops > params.len() {
+                    return Err(TuneError::Model(format!(
+                        "{}: its ties form a loop",
+                        params[i].name
+                    )));
+                }
+                params[i].source = Source::Tied {
+                    leader: next,
+                    scale: scale * s2,
+                    offset: scale * o2 + offset,
                 };
             }
         }

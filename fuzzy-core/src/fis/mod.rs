@@ -65,7 +65,7 @@ use core::fmt;
 use crate::defuzz::Defuzz;
 use crate::engine::{Engine, Inference, State};
 use crate::error::ConfigError;
-use crate::mamdani::Mamdani;
+use crate::mamdani::{Mamdani, Options};
 use crate::mf::Mf;
 use crate::name::Name;
 use crate::num::{DefaultMath, Math, Real};
@@ -185,6 +185,31 @@ where
         if let FisEngine::Mamdani(m) = self.engine {
             self.engine = FisEngine::Mamdani(T::check_mamdani(Mamdani { defuzz, ..m })?);
         }
+        Ok(self)
+    }
+
+    /// The same system with `options`, checked again: the input policy and the no-fire
+    /// values for both kinds, the defuzzifier for a Mamdani system. A `.fis` file has none of
+    /// these (it reads as [`Options::matlab`]); this is how a host tool gives a file's system
+    /// the semantics of a `const` engine, for example clamped inputs and the exact centroid.
+    ///
+    /// # Errors
+    /// If the engine's checks reject the options (as [`Fis::with_defuzz`]).
+    pub fn with_options(mut self, options: Options<T, NO>) -> Result<Self, ConfigError> {
+        self.engine = match self.engine {
+            FisEngine::Mamdani(mut m) => {
+                m.base.input_policy = options.inputs;
+                m.no_fire = options.no_fire;
+                m.defuzz = options.defuzz;
+                FisEngine::Mamdani(T::check_mamdani(m)?)
+            }
+            FisEngine::Sugeno(mut s) => {
+                s.base.input_policy = options.inputs;
+                s.no_fire = options.no_fire;
+                T::check_sugeno(&mut s)?;
+                FisEngine::Sugeno(s)
+            }
+        };
         Ok(self)
     }
 
@@ -717,6 +742,27 @@ mod tests {
             panic!("Mamdani")
         };
         assert_eq!(m.defuzz(), Defuzz::Bisector { points: 1001 });
+    }
+
+    /// `with_options` gives a file's system a `const` engine's semantics: clamped inputs,
+    /// a no-fire value, another defuzzifier; the shapes and rules stay as they are.
+    #[test]
+    #[cfg(feature = "libm")]
+    fn with_options_sets_the_semantics_a_file_cannot_hold() {
+        use crate::engine::{InputPolicy, NoFire};
+        let f = Fis::<f64, 2, 1, 3, 3>::parse(include_str!("testdata/tipper.fis")).unwrap();
+        let options = Options::new(Defuzz::Centroid { points: 501 })
+            .with_inputs(InputPolicy::Clamp)
+            .with_no_fire_all(NoFire::Value(7.0));
+        let g = f.with_options(options).unwrap();
+        let FisEngine::Mamdani(m) = &g.engine else {
+            panic!("Mamdani")
+        };
+        assert_eq!(m.options(), options);
+        assert_eq!(g.eval(&[15.0, 4.0]), g.eval(&[10.0, 4.0]));
+        assert_ne!(f.eval(&[15.0, 4.0]), f.eval(&[10.0, 4.0]));
+        assert_eq!(g.eval(&[f64::NAN, f64::NAN]), [7.0]);
+        assert_eq!(g.inputs(), f.inputs());
     }
 
     /// `Fis` steps its engine: under `Hold`, a `State` built with NaN or ±∞ gives the
