@@ -9,7 +9,7 @@
 #  3. runs the same mission on the host (`examples/device_trajectory.rs`) and compares: every
 #     pairing bit for bit (the README's "bit-identical in every pairing"), and every trace's
 #     summary against the README's figures (goal reached at 36.46 s, 0.0497 m from it; AGILE
-#     at 25.73 s, 0.0476 m);
+#     at 25.73 s, 0.0261 m);
 #  4. checks the control step is panic-free: `panic_free` runs case B through the navigator,
 #     controller and motor adapter, and its linked binary has no panic handler and no
 #     `core::panicking` function; no binary links an allocator.
@@ -133,5 +133,5 @@ arrival() {
 # The paper's controller in all four pairings and on the host ("0.050 m" in the root README);
 # AGILE's (examples/firmware/README.md), host and device, f32 and Q16.
 arrival 36.46 0.0497 host-q16 host-f32 m0-q16 m4f-q16 m4f-f32 m0-f32
-arrival 25.73 0.0476 host-agile-q16 host-agile-f32 m0-agile-q16 m4f-agile-f32
+arrival 25.73 0.0261 host-agile-q16 host-agile-f32 m0-agile-q16 m4f-agile-f32
 echo "firmware.sh: all checks passed"

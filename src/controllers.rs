@@ -55,8 +55,8 @@
 //! [`PAPER`] circles a goal close abeam (README, "Limits"). AGILE **pivots in place** when
 //! the goal is abeam or behind, drives at the **wheel limit** (10 rad/s, 1 m/s for
 //! [`ROBOT`](crate::scenario::ROBOT)) when the goal is ahead, and **brakes into the goal**
-//! along a profile the motors can follow, without overshoot. A hand design (its numbers are
-//! to be tuned, issue 14). Rows = angle error NB, NS, Z, PS, PB; columns = distance F, M, N, Z
+//! along a profile the motors can follow, without overshoot. Rules and output sets are a hand
+//! design; the input sets were tuned in closed loop (README, "Tuning: closed loop"). Rows = angle error NB, NS, Z, PS, PB; columns = distance F, M, N, Z
 //! (as the paper prints its tables); cells are wheel speeds in rad/s (the output terms, below):
 //!
 //! | right wheel | F | M | N | Z |     | left wheel | F | M | N | Z |
@@ -71,29 +71,28 @@
 //! checked when this crate compiles, as is their monotonicity: the right wheel speeds up and
 //! the left one slows down as the angle error grows, both slow down as the goal comes nearer).
 //!
-//! * **Angle error** on [−π, π], a strong triangular partition (memberships sum to 1):
-//!   NB = left shoulder from −1.2 to −0.5 rad, NS = `trimf(−1.2, −0.5, 0)`,
-//!   Z = `trimf(−0.5, 0, 0.5)`, PS = `trimf(0, 0.5, 1.2)`, PB = right shoulder from 0.5 to
-//!   1.2 rad. Beyond 1.2 rad (69°) only PB fires: a pivot at the wheel limit, 4 rad/s for our
-//!   robot. Between Z and PS, far from the goal, the left wheel falls from 10 to 2.5 rad/s: a
-//!   heading gain of 3 rad/s per rad, twice the move-to-point law's.
-//! * **Distance** on [0, 30] m, a strong partition too: Z = `trimf(0, 0, 0.12)`,
-//!   N = `trimf(0, 0.12, 0.35)`, M = `trimf(0.12, 0.35, 0.7)`, F = right shoulder from 0.35
-//!   to 0.7 m. On course the speed is 10 rad/s from 0.7 m on, 7.5 at 0.35 m, 2.5 at 0.12 m, 0
-//!   at the goal, linear in between: a braking curve that asks for at most 1.7 m/s² (v·dv/dx
-//!   just inside 0.35 m; the motors' limit is 2 m/s², 20 rad/s²). It commands 0.21 m/s at the
-//!   0.1 m tolerance, and the robot stops inside the navigator's 0.05 m latch. (5 rad/s at
-//!   0.12 m was 0.1 s faster in case A but overshot the tolerance once in 1000 seeds at 3 ×
-//!   noise: README, "AGILE".)
+//! * **Angle error** on [−π, π], mirrored about 0: NB = left shoulder from −1.718 to
+//!   −0.3347 rad, NS = `trimf(−1.7464, −0.5349, −0.0437)`, Z = `trimf(−0.4761, 0, 0.4761)`,
+//!   PS = `trimf(0.0437, 0.5349, 1.7464)`, PB = right shoulder from 0.3347 to 1.718 rad.
+//!   Beyond 1.7464 rad (100°) only PB fires: a pivot at the wheel limit, 4 rad/s for our
+//!   robot.
+//! * **Distance** on [0, 30] m: Z = `trimf(0, 0, 0.0543)`, N = `trimf(0, 0.1947, 0.6064)`,
+//!   M = `trimf(0.0678, 0.214, 0.9637)`, F = right shoulder from 0.0408 to 2.3338 m. On
+//!   course the speed is 10 rad/s from 2.3 m on and falls to 0 at the goal; the robot stops
+//!   inside the navigator's 0.05 m latch.
+//! * The input sets were tuned from a hand design with strong partitions (angle peaks −1.2,
+//!   −0.5, 0, 0.5, 1.2 rad; distance 0, 0.12, 0.35, 0.7 m), rules, output sets, mirror
+//!   symmetry and monotone directions kept: as fast, 24% smoother and at 3 × noise 12%
+//!   cheaper on the README's evaluation battery.
 //! * **Wheel speeds** on [−12.5, 12.5] rad/s: seven triangles of half-width 2.5, symmetric
 //!   about their peaks, so that every set has the same area: RF (reverse fast) −10,
 //!   RS (reverse slow) −2.5, Z 0, S 2.5, M 5, H (high) 7.5, F 10. A set alone defuzzifies to
 //!   its peak: F alone is exactly the wheel limit, Z alone exactly 0 (stop at the goal).
 //! * Operators: **product** AND and implication, **sum** aggregation, exact centroid. With
-//!   strong input partitions and equal-area output sets the centroid is Σ wᵣ cᵣ (Σ wᵣ = 1):
-//!   the bilinear interpolation of the tables between neighbouring terms, as for
-//!   [`PAPER_MONOTONE`]. So the tables read as a map of the command: monotone tables give a
-//!   monotone controller, and the mirrored tables a mirrored one.
+//!   equal-area output sets the centroid is Σ wᵣ cᵣ / Σ wᵣ: the average of the tables'
+//!   speeds weighted by the rules' strengths. So the tables read as a map of the command:
+//!   the mirrored tables give a mirrored controller, and the tuner kept the surface
+//!   monotone in the tables' directions.
 //! * Inputs are clamped ([`InputPolicy::Clamp`]), as [`PAPER`]'s; no rule fires only for a
 //!   NaN input, and then both wheels get 0.
 
@@ -391,7 +390,7 @@ pub const PAPER_MONOTONE: MonotoneController<f64> = {
 pub mod agile {
     /// Term indices of AGILE's angle-error input.
     pub mod angle {
-        /// Negative big: the goal well to the right (beyond −1.2 rad only this one).
+        /// Negative big: the goal well to the right (beyond −1.7464 rad only this one).
         pub const NB: u8 = 0;
         /// Negative small.
         pub const NS: u8 = 1;
@@ -533,11 +532,11 @@ macro_rules! agile_controller {
                     -PI,
                     PI,
                     &[
-                        Term::new("NB", Mf::left_shoulder(-1.2, -0.5)),
-                        Term::new("NS", Mf::triangle(-1.2, -0.5, 0.0)),
-                        Term::new("Z", Mf::triangle(-0.5, 0.0, 0.5)),
-                        Term::new("PS", Mf::triangle(0.0, 0.5, 1.2)),
-                        Term::new("PB", Mf::right_shoulder(0.5, 1.2)),
+                        Term::new("NB", Mf::left_shoulder(-1.718, -0.3347)),
+                        Term::new("NS", Mf::triangle(-1.7464, -0.5349, -0.0437)),
+                        Term::new("Z", Mf::triangle(-0.4761, 0.0, 0.4761)),
+                        Term::new("PS", Mf::triangle(0.0437, 0.5349, 1.7464)),
+                        Term::new("PB", Mf::right_shoulder(0.3347, 1.718)),
                     ],
                 ),
                 Variable::with_terms(
@@ -545,10 +544,10 @@ macro_rules! agile_controller {
                     0.0,
                     30.0,
                     &[
-                        Term::new("Z", Mf::triangle(0.0, 0.0, 0.12)),
-                        Term::new("N", Mf::triangle(0.0, 0.12, 0.35)),
-                        Term::new("M", Mf::triangle(0.12, 0.35, 0.7)),
-                        Term::new("F", Mf::right_shoulder(0.35, 0.7)),
+                        Term::new("Z", Mf::triangle(0.0, 0.0, 0.0543)),
+                        Term::new("N", Mf::triangle(0.0, 0.1947, 0.6064)),
+                        Term::new("M", Mf::triangle(0.0678, 0.214, 0.9637)),
+                        Term::new("F", Mf::right_shoulder(0.0408, 2.3338)),
                     ],
                 ),
             ],
@@ -792,54 +791,72 @@ mod tests {
         }
     }
 
-    /// AGILE's breakpoints and its right table in rad/s (rows NB..PB, columns F..Z).
-    const AGILE_ANGLES: [f64; 5] = [-1.2, -0.5, 0.0, 0.5, 1.2];
-    const AGILE_DISTANCES: [f64; 4] = [0.7, 0.35, 0.12, 0.0];
-
     /// The peak (rad/s) of AGILE's speed term `t`.
     fn peak(t: u8) -> f64 {
         [-10.0, -2.5, 0.0, 2.5, 5.0, 7.5, 10.0][usize::from(t)]
     }
 
-    /// Piecewise-linear interpolation weights of `x` on the increasing `knots` (clamped).
-    fn weights<const N: usize>(knots: [f64; N], x: f64) -> [f64; N] {
-        let mut w = [0.0; N];
-        if x <= knots[0] {
-            w[0] = 1.0;
-        } else if x >= knots[N - 1] {
-            w[N - 1] = 1.0;
+    /// The degree of `x` in a triangle `(a, b, c)` (a = b or b = c: a shoulder side), or in a
+    /// left (`(-∞, b, c)`) or right (`(a, b, ∞)`) shoulder: an independent formula.
+    fn tri(x: f64, (a, b, c): (f64, f64, f64)) -> f64 {
+        if x <= b {
+            if a == f64::NEG_INFINITY || x >= b {
+                1.0
+            } else if x <= a {
+                0.0
+            } else {
+                (x - a) / (b - a)
+            }
+        } else if c == f64::INFINITY {
+            1.0
+        } else if x >= c {
+            0.0
         } else {
-            let i = knots.iter().rposition(|&k| k <= x).unwrap();
-            let f = (x - knots[i]) / (knots[i + 1] - knots[i]);
-            (w[i], w[i + 1]) = (1.0 - f, f);
+            (c - x) / (c - b)
         }
-        w
     }
 
-    /// The module docs' claim: with strong partitions, product/sum and equal-area output sets,
-    /// AGILE is the bilinear interpolation of its tables (an independent computation here).
+    /// The module docs' claim: with product/sum and equal-area output sets, AGILE's command
+    /// is the average of its table's speeds weighted by the rules' strengths (products of the
+    /// input degrees), an independent computation here from the sets as printed in the docs.
     #[test]
-    fn agile_is_the_bilinear_map_of_its_tables() {
+    #[expect(
+        clippy::float_cmp,
+        reason = "the shoulders' and peaks' degrees are exact"
+    )]
+    fn agile_is_the_weighted_average_of_its_tables() {
         use core::f64::consts::PI;
+        const INF: f64 = f64::INFINITY;
+        let angles = [
+            (-INF, -1.718, -0.3347),
+            (-1.7464, -0.5349, -0.0437),
+            (-0.4761, 0.0, 0.4761),
+            (0.0437, 0.5349, 1.7464),
+            (0.3347, 1.718, INF),
+        ];
+        // Columns F, M, N, Z as the tables print them.
+        let distances = [
+            (0.0408, 2.3338, INF),
+            (0.0678, 0.214, 0.9637),
+            (0.0, 0.1947, 0.6064),
+            (-INF, 0.0, 0.0543),
+        ];
         let mut worst = 0.0f64;
         for i in 0..=240 {
-            for j in 0..=200 {
+            for j in 0..=300 {
                 let a = -PI + 2.0 * PI * f64::from(i) / 240.0;
-                let d = 1.2 * f64::from(j) / 200.0;
-                let wa = weights(AGILE_ANGLES, a);
-                let mut dist = AGILE_DISTANCES;
-                dist.reverse();
-                let mut wd = weights(dist, d);
-                wd.reverse(); // columns F..Z
+                let d = 3.0 * f64::from(j) / 300.0;
                 for o in [RIGHT, LEFT] {
-                    let mut want = 0.0;
+                    let (mut num, mut den) = (0.0, 0.0);
                     for (r, row) in agile::TABLES[o].iter().enumerate() {
                         for (c, &t) in row.iter().enumerate() {
-                            want += wa[r] * wd[c] * peak(t);
+                            let w = tri(a, angles[r]) * tri(d, distances[c]);
+                            num += w * peak(t);
+                            den += w;
                         }
                     }
                     let got = AGILE.eval(&[a, d])[o];
-                    worst = worst.max((got - want).abs());
+                    worst = worst.max((got - num / den).abs());
                 }
             }
         }
@@ -864,8 +881,8 @@ mod tests {
         }
     }
 
-    /// Stop at the goal, the wheel limit on course, a pivot beyond 1.2 rad (at any distance),
-    /// and both wheels stopped for a NaN input.
+    /// Stop at the goal, the wheel limit on course, a pivot beyond 1.7464 rad (at any
+    /// distance), and both wheels stopped for a NaN input.
     #[test]
     #[expect(
         clippy::float_cmp,
@@ -876,7 +893,7 @@ mod tests {
         assert_eq!(AGILE.eval(&[0.0, 25.0]), [10.0, 10.0]);
         assert_eq!(AGILE.eval(&[0.0, 1e9]), [10.0, 10.0]);
         for d in [0.0, 0.05, 0.3, 2.0, 40.0] {
-            assert_eq!(AGILE.eval(&[1.3, d]), [10.0, -10.0], "{d}");
+            assert_eq!(AGILE.eval(&[1.75, d]), [10.0, -10.0], "{d}");
             assert_eq!(AGILE.eval(&[-3.0, d]), [-10.0, 10.0], "{d}");
             assert_eq!(AGILE.eval(&[4.0, d]), [10.0, -10.0], "{d}");
         }
@@ -895,5 +912,25 @@ mod tests {
         // Goal to the left (positive angle error): the right wheel is faster.
         let [r, l] = PAPER.eval(&[0.5, 10.0]);
         assert!(r > l, "{r} {l}");
+    }
+
+    /// AGILE's surface is monotone in its tables' directions on a fine grid, not only on the
+    /// tuner's 9-point one: the right wheel never slows as the angle error grows, the left
+    /// never speeds up, and neither speeds up as the goal nears.
+    #[test]
+    fn agile_surface_is_monotone_on_a_fine_grid() {
+        use fuzzy_core::monotone::{Direction, check_surface};
+        for (o, i, d) in [
+            (RIGHT, ANGLE_ERROR, Direction::NonDecreasing),
+            (LEFT, ANGLE_ERROR, Direction::NonIncreasing),
+            (RIGHT, DISTANCE, Direction::NonDecreasing),
+            (LEFT, DISTANCE, Direction::NonDecreasing),
+        ] {
+            let worst = check_surface(&AGILE, o, i, d, 201).worst;
+            assert!(
+                worst < 1e-9,
+                "output {o}, input {i}: a step of {worst} against {d:?}"
+            );
+        }
     }
 }

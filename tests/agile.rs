@@ -63,8 +63,8 @@ fn overshoot_m(records: &[Record<f64>], from_m: f64) -> f64 {
     worst
 }
 
-/// Case A: 25.65 s (move-to-point 29.33 s; issue: at most 0.92×), a path of 0.997 × the
-/// straight line (at most 1.01×), at rest 4.3 cm from the goal, and no overshoot.
+/// Case A: 25.77 s (move-to-point 29.33 s; issue: at most 0.92×), a path of 0.998 × the
+/// straight line (at most 1.01×), at rest 2.5 cm from the goal, and no overshoot.
 #[test]
 fn case_a_faster_than_move_to_point_straight_and_at_rest() {
     let sc = Scenario::paper_case_a();
@@ -75,15 +75,15 @@ fn case_a_faster_than_move_to_point_straight_and_at_rest() {
     let p = point(sc);
     println!("AGILE {s:?}\nmove-to-point {p:?}");
     assert!(s.reached, "{s:?}");
-    assert!(time(&s) <= 25.7, "{s:?}");
+    assert!(time(&s) <= 25.8, "{s:?}");
     assert!(time(&s) <= 0.92 * time(&p), "{s:?} {p:?}");
-    assert!(s.path_length_m <= 0.998 * sc.straight_line_m(), "{s:?}");
+    assert!(s.path_length_m <= 0.9985 * sc.straight_line_m(), "{s:?}");
     assert_eq!(s.final_command, WheelSpeeds::ZERO);
     assert!(
         s.final_wheels.right_radps.abs() < 1e-3 && s.final_wheels.left_radps.abs() < 1e-3,
         "{s:?}"
     );
-    assert!(s.final_error_m <= 0.045, "{s:?}");
+    assert!(s.final_error_m <= 0.03, "{s:?}");
     let over = overshoot_m(&records, 1.0);
     println!(
         "overshoot {over} m, bound ratio {}",
@@ -92,13 +92,13 @@ fn case_a_faster_than_move_to_point_straight_and_at_rest() {
     assert!(over < 1e-3, "overshoot {over} m");
     // The wheel limit is used, not exceeded.
     assert!((s.max_wheel_radps - 10.0).abs() < 1e-9, "{s:?}");
-    // Within 2.5 % of the time-optimal bound.
-    assert!(time(&s) <= 1.025 * s.time_lower_bound_s, "{s:?}");
+    // Within 3 % of the time-optimal bound (1.028).
+    assert!(time(&s) <= 1.03 * s.time_lower_bound_s, "{s:?}");
 }
 
 /// Goals close by (0.2–2 m) in the 8 directions from 4 headings, as the README's table
-/// (here 0.2 and 1 m): all reached, each in at most 0.58 × move-to-point's time (README: at
-/// most 0.56×; issue: at most 1.1×), with no overshoot beyond 1 cm.
+/// (here 0.2 and 1 m): all reached, each in at most 0.5 × move-to-point's time (README: at
+/// most 0.497× over all 128; issue: at most 1.1×), with no overshoot beyond 1 cm.
 #[test]
 fn every_goal_close_by_is_reached_faster_than_move_to_point() {
     // 0.2 m is the first 32 goals, 1 m the third 32.
@@ -123,7 +123,7 @@ fn every_goal_close_by_is_reached_faster_than_move_to_point() {
         );
         assert!(a.reached, "{what}: {a:?}");
         assert!(
-            time(a) <= 0.58 * time(p),
+            time(a) <= 0.5 * time(p),
             "{what}: {} s against {} s",
             time(a),
             time(p)
@@ -138,8 +138,8 @@ fn random(seed: u64) -> Scenario<f64> {
 }
 
 /// Random starts and goals (the first 40 of `monte_carlo --random`'s 1000 seeds): every one
-/// reached, mean time at most 0.86 × move-to-point's on the same seeds (README: 0.84× on all
-/// 1000; issue: at most 0.95×), path at most 1.0 × the straight line (README: ≤ 0.9984).
+/// reached, mean time at most 0.86 × move-to-point's on the same seeds (README: 0.834× on
+/// all 1000; issue: at most 0.95×), path at most 1.0 × the straight line (README: ≤ 0.9995).
 #[test]
 fn random_starts_reach_faster_than_move_to_point_on_a_straight_path() {
     let seeds: Vec<u64> = (0..40).collect();
@@ -167,8 +167,8 @@ fn random_starts_reach_faster_than_move_to_point_on_a_straight_path() {
 }
 
 /// Case B at 5 × the default noise (issue: 1000 / 1000 at 1, 3 and 5 ×; here 30 seeds at
-/// 5 ×), and the command no rougher than move-to-point's under case B (README: 82.5 against
-/// 100.4 rad/s; here seeds 0–19, each at most 0.95×).
+/// 5 ×), and the command smoother than move-to-point's under case B (README: 59.5 against
+/// 100.4 rad/s; here seeds 0–19, each at most 0.72×).
 #[test]
 fn noise_and_smoothness() {
     let seeds: Vec<u64> = (0..30).collect();
@@ -192,7 +192,7 @@ fn noise_and_smoothness() {
     for (seed, (a, p)) in seeds.iter().zip(&b) {
         assert!(a.reached, "seed {seed}: {a:?}");
         assert!(
-            a.command_variation <= 0.95 * p.command_variation,
+            a.command_variation <= 0.72 * p.command_variation,
             "seed {seed}: {} against {}",
             a.command_variation,
             p.command_variation

@@ -7,8 +7,8 @@
 //! classical laws' gains are tuned on the same cost, budget and seed.
 //!
 //! ```text
-//! cargo run --release -p fuzzydrive-tune --example go_to_goal -- --controller agile
-//! cargo run --release -p fuzzydrive-tune --example go_to_goal -- --controller move-to-point
+//! cargo run --release -p fuzzydrive-tune --example tune_go_to_goal -- --controller agile
+//! cargo run --release -p fuzzydrive-tune --example tune_go_to_goal -- --controller move-to-point
 //! ```
 //!
 //! Writes `OUT/NAME.json` (settings, tuned parameters, scores), and for the fuzzy
@@ -29,9 +29,9 @@ use fuzzydrive_tune::{FisSpace, Optimizer, Progress, Settings, Spec, tune};
 use plotters::prelude::*;
 
 const HELP: &str = "\
-go_to_goal: tune a go-to-goal controller on the closed-loop battery
+tune_go_to_goal: tune a go-to-goal controller on the closed-loop battery
 
-USAGE: cargo run --release -p fuzzydrive-tune --example go_to_goal -- [OPTIONS]
+USAGE: cargo run --release -p fuzzydrive-tune --example tune_go_to_goal -- [OPTIONS]
 
 OPTIONS:
   --controller NAME   paper, agile (default), move-to-point, move-to-pose
@@ -45,6 +45,9 @@ OPTIONS:
                       fuzzy: keep these variables strong partitions (only peaks move)
   --threads N         worker threads (default: all cores)
   --out DIR           output folder (default out/tune)
+  --plot START.fis TUNED.fis OUT.svg
+                      paper or agile: only draw the sets of two files (START - for
+                      the built-in controller's), no tuning
   -h, --help          this text
 ";
 
@@ -157,9 +160,17 @@ fn plot_sets<const NT: usize, const NR: usize>(
     let panels = root.split_evenly((b.len(), 1));
     for (k, (panel, (vb, va))) in panels.iter().zip(b.iter().zip(&a)).enumerate() {
         let (lo, mut hi) = vb.range();
-        // Distance: the sets sit near 0; show the first 3 m (the rest is the far shoulder).
-        if k == 1 && hi > 3.0 {
-            hi = 3.0;
+        // Distance: the sets may sit near 0; show up to a little past the last position
+        // inside the range (at least 3 m).
+        if k == 1 {
+            let last = vb
+                .terms()
+                .iter()
+                .chain(va.terms())
+                .flat_map(|t| t.mf.params()[..t.mf.kind().arity()].to_vec())
+                .filter(|&x| x < hi)
+                .fold(0.0, f64::max);
+            hi = hi.min((1.1 * last).max(3.0));
         }
         let caption = if k == 0 {
             format!("{title}: {} (grey: before, colour: tuned)", vb.name())
@@ -234,6 +245,7 @@ fn main() {
     let mut free: Option<Vec<String>> = None;
     let mut partition: Vec<String> = Vec::new();
     let mut start: Option<PathBuf> = None;
+    let mut plot: Option<(PathBuf, PathBuf, PathBuf)> = None;
     let mut parser = lexopt::Parser::from_env();
     while let Some(arg) = parser.next().unwrap_or_else(|e| fail(&e.to_string())) {
         use lexopt::Arg::{Long, Short};
@@ -264,6 +276,12 @@ fn main() {
             }
             Long("out") => out = PathBuf::from(parser_value(&mut parser, "--out")),
             Long("start") => start = Some(PathBuf::from(parser_value(&mut parser, "--start"))),
+            Long("plot") => {
+                let a = PathBuf::from(parser_value(&mut parser, "--plot"));
+                let b = PathBuf::from(parser_value(&mut parser, "--plot"));
+                let c = PathBuf::from(parser_value(&mut parser, "--plot"));
+                plot = Some((a, b, c));
+            }
             Long("partition") => {
                 let list = parser_value(&mut parser, "--partition");
                 partition = list.split(',').map(str::to_owned).collect();
@@ -278,6 +296,32 @@ fn main() {
             }
             other => fail(&format!("{}\n\n{HELP}", other.unexpected())),
         }
+    }
+    if let Some((controller_start, tuned, svg)) = plot {
+        // Only the figure: the sets of `controller_start` against those of `tuned`.
+        let drawn = match controller.as_str() {
+            "paper" => {
+                let base = fis_of("paper", &PAPER);
+                let a = start_from(
+                    Some(controller_start.as_path()).filter(|p| p.as_os_str() != "-"),
+                    base,
+                );
+                let b = start_from(Some(&tuned), base);
+                plot_sets(&svg, "paper", &a, &b)
+            }
+            "agile" => {
+                let base = fis_of("agile", &AGILE);
+                let a = start_from(
+                    Some(controller_start.as_path()).filter(|p| p.as_os_str() != "-"),
+                    base,
+                );
+                let b = start_from(Some(&tuned), base);
+                plot_sets(&svg, "agile", &a, &b)
+            }
+            other => fail(&format!("--plot: {other:?} has no sets")),
+        };
+        drawn.unwrap_or_else(|e| fail(&format!("cannot draw {}: {e}", svg.display())));
+        return;
     }
     std::fs::create_dir_all(&out)
         .unwrap_or_else(|e| fail(&format!("cannot create {}: {e}", out.display())));
