@@ -12,7 +12,8 @@
 //! [`Battery::score`] runs each scenario through the same [`Simulation`] (plant, navigator,
 //! noise, judging on the true state) and folds each run's [`Summary`] into a [`Score`]: the
 //! mean of [`Weights::run_cost`] and the means of what it combines. It is heap-free and
-//! sequential: the tuner evaluates candidates in parallel, one battery each.
+//! sequential; the tuner (`fuzzydrive_tune::goal::GoToGoal::score`) runs the same scenarios
+//! in parallel and adds them up in the same order, for the same score bit for bit.
 //!
 //! ```
 //! use fuzzydrive::battery::{Battery, Weights};

@@ -820,10 +820,6 @@ mod tests {
     /// is the average of its table's speeds weighted by the rules' strengths (products of the
     /// input degrees), an independent computation here from the sets as printed in the docs.
     #[test]
-    #[expect(
-        clippy::float_cmp,
-        reason = "the shoulders' and peaks' degrees are exact"
-    )]
     fn agile_is_the_weighted_average_of_its_tables() {
         use core::f64::consts::PI;
         const INF: f64 = f64::INFINITY;

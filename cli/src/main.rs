@@ -200,6 +200,8 @@ struct TuneArgs {
     /// Fit by mean absolute error instead of RMSE.
     #[arg(long)]
     mae: bool,
+    #[command(flatten)]
+    defuzz: DefuzzArgs,
 }
 
 /// The Mamdani defuzzifier (MATLAB's 101-point method by default).
@@ -328,6 +330,7 @@ fn run_tune(a: TuneArgs) -> Result<(), Error> {
         bounds: a.bounds,
         symmetric: a.symmetric,
         partition: a.partition,
+        defuzz: a.defuzz.choice(),
         monotone: a.monotone,
     };
     let bar = io::stderr().is_terminal().then(|| {

@@ -34,6 +34,8 @@ pub struct Options {
     pub symmetric: bool,
     /// Variables kept strong partitions.
     pub partition: Vec<String>,
+    /// The Mamdani defuzzifier the model is tuned with (MATLAB's 101 points by default).
+    pub defuzz: model::DefuzzChoice,
     /// Keep the model's monotone directions (hard constraint).
     pub monotone: bool,
 }
@@ -172,7 +174,7 @@ pub fn run(
     options: &Options,
     progress: &mut (dyn FnMut(&Progress) + Send),
 ) -> Result<Report, Error> {
-    let m = model::load::<f64>(&options.model)?;
+    let m = model::with_defuzz(model::load::<f64>(&options.model)?, options.defuzz)?;
     let origin = options.model.display().to_string();
     let in_model = |e: TuneError| Error::new(format!("{origin}: {e}"));
     let (spec, mut notes) = spec(options, &m)?;
@@ -238,9 +240,14 @@ pub fn run(
                 )));
             }
             // The same system at the task's shape (2 inputs, 2 outputs): the writer's text
-            // reads back exactly.
-            let g = Fis::<f64, 2, 2, MAX_TERMS, MAX_RULES>::parse(&m.to_string())
+            // reads back exactly, and the defuzzifier chosen goes with it.
+            let mut g = Fis::<f64, 2, 2, MAX_TERMS, MAX_RULES>::parse(&m.to_string())
                 .map_err(|e| Error::new(format!("{origin}: {e}")))?;
+            if let fuzzy_core::fis::FisEngine::Mamdani(e) = &m.engine {
+                g = g
+                    .with_defuzz(e.defuzz())
+                    .map_err(|e| Error::new(format!("{origin}: {e}")))?;
+            }
             let space = FisSpace::new(&g, &spec).map_err(in_model)?;
             notes.push(free_note(&space.names()));
             let tuned = tune(&space, task, &options.settings, progress).map_err(in_model)?;

@@ -206,6 +206,7 @@ fn go_to_goal_writes_a_model_check_accepts() {
         "3",
         "--symmetric",
         "--monotone",
+        "--exact",
     ]);
     assert_eq!(code, 0, "{stderr}");
     let json = stdout.lines().last().unwrap();

@@ -22,6 +22,8 @@ use fuzzydrive::battery::{Battery, Score, Weights};
 use fuzzydrive::controllers::Fuzzy;
 use fuzzydrive::navigator::{Controller, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT, Robot, Scenario};
+use fuzzydrive::sim::Simulation;
+use rayon::prelude::*;
 
 use crate::Task;
 use crate::optim::Bounds;
@@ -54,15 +56,31 @@ impl Default for GoToGoal {
 }
 
 impl GoToGoal {
-    /// The score of the controller that `make` builds for each scenario.
-    pub fn score<C: Controller<f64>>(&self, make: impl FnMut(&Scenario<f64>) -> C) -> Score {
-        self.battery
-            .score(&self.robot, &self.nav, &self.weights, make)
+    /// The score of the controller that `make` builds for each scenario. The runs go in
+    /// parallel (rayon; nested inside the optimiser's parallel candidates, so that one slow
+    /// candidate does not hold a generation on one core) and are added up in battery order:
+    /// the same score as [`Battery::score`], bit for bit.
+    pub fn score<C: Controller<f64>>(&self, make: impl Fn(&Scenario<f64>) -> C + Sync) -> Score {
+        let runs: Vec<_> = (0..self.battery.len())
+            .into_par_iter()
+            .filter_map(|i| self.battery.scenario(i))
+            .map(|scenario| {
+                let summary = Simulation::try_new(self.robot, scenario, self.nav, make(&scenario))
+                    .ok()
+                    .map(|sim| sim.run(|_| {}));
+                (scenario, summary)
+            })
+            .collect();
+        let mut score = Score::default();
+        for (scenario, summary) in &runs {
+            score.add(&self.robot, scenario, summary.as_ref(), &self.weights);
+        }
+        score.finish()
     }
 
     /// The score of a fuzzy engine: inputs angle error and distance, outputs right and left
     /// wheel speed ([`fuzzydrive::controllers::Fuzzy`]).
-    pub fn score_engine<E: Engine<2, 2, Num = f64>>(&self, engine: &E) -> Score {
+    pub fn score_engine<E: Engine<2, 2, Num = f64> + Sync>(&self, engine: &E) -> Score {
         self.score(|_| Fuzzy::new(engine))
     }
 }
@@ -213,13 +231,18 @@ impl Controller<f64> for Classical {
 
 impl Task<Law> for GoToGoal {
     fn cost(&self, law: &Law) -> f64 {
-        let mut rejected = false;
-        let score = self.score(|s| {
-            law.controller(s, &self.robot).unwrap_or_else(|| {
-                rejected = true;
-                Classical::Point(MoveToPoint::corke(self.robot.geometry))
-            })
-        });
-        if rejected { f64::INFINITY } else { score.cost }
+        // Gains that a scenario's controller rejects make the whole candidate infeasible.
+        if self
+            .battery
+            .scenarios()
+            .any(|s| law.controller(&s, &self.robot).is_none())
+        {
+            return f64::INFINITY;
+        }
+        self.score(|s| {
+            law.controller(s, &self.robot)
+                .unwrap_or(Classical::Point(MoveToPoint::corke(self.robot.geometry)))
+        })
+        .cost
     }
 }

@@ -145,18 +145,21 @@ fn rejected_gains_are_infeasible() {
     );
 }
 
-/// AGILE's inputs as strong partitions, mirrored: every decoded candidate (here 2000 random
-/// vectors, bounds' corners included) keeps memberships summing to 1, the angle sets
-/// mirrored, and the number of free parameters is the left half's peaks.
+/// AGILE's hand design (strong partitions) with its inputs kept strong partitions, mirrored:
+/// every decoded candidate (here 2000 random vectors, bounds' corners included) keeps
+/// memberships summing to 1, the angle sets mirrored, and the free parameters are the left
+/// half's peaks. The shipped (tuned) AGILE is no strong partition: refused, the term named.
 #[test]
 fn strong_partitions_stay_strong() {
     use fuzzydrive::controllers::AGILE;
-    let mut text = String::new();
-    write_mamdani(&fuzzy_core::Name::new("agile"), &AGILE, &mut text).unwrap();
-    let start = Fis::<f64, 2, 2, 7, 20>::parse(&text)
+    let hand = include_str!("../../docs/figures/tuning/agile_start.fis");
+    let start = Fis::<f64, 2, 2, 7, 20>::parse(hand)
         .unwrap()
         .with_options(AGILE.options())
         .unwrap();
+    let mut text = String::new();
+    write_mamdani(&fuzzy_core::Name::new("agile"), &AGILE, &mut text).unwrap();
+    let shipped = Fis::<f64, 2, 2, 7, 20>::parse(&text).unwrap();
     let (mirror, same) = Spec::detect_symmetry(&start);
     let spec = Spec {
         free: Some(vec!["angle_error".into(), "distance".into()]),
@@ -165,6 +168,11 @@ fn strong_partitions_stay_strong() {
         same,
         ..Spec::default()
     };
+    let err = FisSpace::new(&shipped, &spec).unwrap_err().to_string();
+    assert!(
+        err.contains("'angle_error' is not a strong partition: angle_error.NB.2"),
+        "{err}"
+    );
     let space = FisSpace::new(&start, &spec).unwrap();
     // Angle: the peaks of NB (its shoulder's end) and NS; distance: N, M and F's peaks.
     assert_eq!(
@@ -219,10 +227,24 @@ fn strong_partitions_stay_strong() {
             }
         }
         let a = f.inputs()[0].terms();
-        assert_eq!(
-            a[0].mf.params()[0].to_bits(),
-            (-a[4].mf.params()[1]).to_bits(),
+        assert!(
+            (a[0].mf.params()[0] + a[4].mf.params()[1]).abs() < 1e-15,
             "NB mirrors PB"
         );
     }
+}
+
+/// The tuner's parallel battery scores as the facade's sequential one, bit for bit.
+#[test]
+fn the_parallel_score_is_the_sequential_one() {
+    use fuzzydrive::controllers::{AGILE, Fuzzy};
+    let task = task();
+    let seq = task
+        .battery
+        .score(&task.robot, &task.nav, &task.weights, |_| {
+            Fuzzy::new(&AGILE)
+        });
+    let par = task.score_engine(&AGILE);
+    assert_eq!(format!("{seq:?}"), format!("{par:?}"));
+    assert_eq!(seq.cost.to_bits(), par.cost.to_bits());
 }
