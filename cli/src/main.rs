@@ -265,22 +265,20 @@ fn run_tune(a: TuneArgs) -> Result<(), Error> {
             }
             let mut task = fuzzydrive_tune::goal::GoToGoal::default();
             task.battery.noise_scale = a.noise_scale;
+            let bad_battery = || {
+                Error::new(format!(
+                    "--battery '{}': expected three counts B,N,R (for example 4,32,28)",
+                    a.battery
+                ))
+            };
             let counts: Vec<u32> = a
                 .battery
                 .split(',')
                 .map(|c| c.trim().parse())
                 .collect::<Result<_, _>>()
-                .map_err(|_| {
-                    Error::new(format!(
-                        "--battery '{}': expected three counts B,N,R (for example 4,32,28)",
-                        a.battery
-                    ))
-                })?;
+                .map_err(|_| bad_battery())?;
             let [b, n, r] = counts[..] else {
-                return Err(Error::new(format!(
-                    "--battery '{}': expected three counts B,N,R (for example 4,32,28)",
-                    a.battery
-                )));
+                return Err(bad_battery());
             };
             if b + n.min(128) + r == 0 {
                 return Err(Error::new("--battery 0,0,0: no runs".to_owned()));

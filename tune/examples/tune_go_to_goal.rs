@@ -216,6 +216,20 @@ fn plot_sets<const NT: usize, const NR: usize>(
     Ok(())
 }
 
+/// [`plot_sets`] of the sets in `first` (`None`: `base`'s) against those in `tuned`, both with
+/// `base`'s semantics.
+fn plot_files<const NT: usize, const NR: usize>(
+    svg: &std::path::Path,
+    name: &str,
+    base: Fis<f64, 2, 2, NT, NR>,
+    first: Option<&std::path::Path>,
+    tuned: &std::path::Path,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let a = start_from(first, base);
+    let b = start_from(Some(tuned), base);
+    plot_sets(svg, name, &a, &b)
+}
+
 /// The tuned sets as the Rust of a `const` controller's `Term::new` lines.
 fn rust_terms<const NT: usize, const NR: usize>(f: &Fis<f64, 2, 2, NT, NR>) -> String {
     let mut out = String::new();
@@ -299,25 +313,10 @@ fn main() {
     }
     if let Some((controller_start, tuned, svg)) = plot {
         // Only the figure: the sets of `controller_start` against those of `tuned`.
+        let first = Some(controller_start.as_path()).filter(|p| p.as_os_str() != "-");
         let drawn = match controller.as_str() {
-            "paper" => {
-                let base = fis_of("paper", &PAPER);
-                let a = start_from(
-                    Some(controller_start.as_path()).filter(|p| p.as_os_str() != "-"),
-                    base,
-                );
-                let b = start_from(Some(&tuned), base);
-                plot_sets(&svg, "paper", &a, &b)
-            }
-            "agile" => {
-                let base = fis_of("agile", &AGILE);
-                let a = start_from(
-                    Some(controller_start.as_path()).filter(|p| p.as_os_str() != "-"),
-                    base,
-                );
-                let b = start_from(Some(&tuned), base);
-                plot_sets(&svg, "agile", &a, &b)
-            }
+            "paper" => plot_files(&svg, "paper", fis_of("paper", &PAPER), first, &tuned),
+            "agile" => plot_files(&svg, "agile", fis_of("agile", &AGILE), first, &tuned),
             other => fail(&format!("--plot: {other:?} has no sets")),
         };
         drawn.unwrap_or_else(|e| fail(&format!("cannot draw {}: {e}", svg.display())));
