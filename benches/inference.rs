@@ -140,7 +140,7 @@ fn sizes(c: &mut Criterion) {
                     name,
                     lo,
                     hi,
-                    core::array::from_fn(|k| Term::new("t", tri(lo, hi, k))),
+                    core::array::from_fn::<_, N, _>(|k| Term::new("t", tri(lo, hi, k))),
                 )
             };
             let mut table = [[[0u8; N]; N]; 1];

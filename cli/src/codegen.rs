@@ -9,8 +9,8 @@ use std::fmt::{Debug, Write};
 
 use fuzzy_core::fis::{Fis, FisEngine, FisReal};
 use fuzzy_core::{
-    AggMethod, AndMethod, Connective, Crisp, Defuzz, ImpMethod, Literal, Mf, OrMethod, Rule,
-    SugenoMethod, Variable,
+    AggMethod, AndMethod, Connective, Crisp, Defuzz, ImpMethod, InputPolicy, Literal, Mf, NoFire,
+    OrMethod, Rule, SugenoMethod, Variable,
 };
 
 use crate::model::Error;
@@ -178,15 +178,94 @@ fn defuzz(d: Defuzz) -> String {
     }
 }
 
+/// The math backend a generated controller is built with (its last type parameter).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MathBackend {
+    /// `NoMath`: piecewise-linear shapes only, nothing linked.
+    None,
+    /// `Libm` (the `fuzzy-core` feature `libm`, on by default).
+    Libm,
+    /// `Micromath` (the `fuzzy-core` feature `micromath`: smaller, approximate).
+    Micromath,
+}
+
+impl MathBackend {
+    fn type_name(self) -> &'static str {
+        match self {
+            Self::None => "NoMath",
+            Self::Libm => "Libm",
+            Self::Micromath => "Micromath",
+        }
+    }
+}
+
+/// The first smooth shape of `fis`, described for a message (`input 1 'x', term 2 'g'`).
+fn first_smooth<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    fis: &Fis<T, NI, NO, NT, NR>,
+) -> Option<String> {
+    let find = |what: &str, vars: &mut dyn Iterator<Item = &Variable<T, NT>>| {
+        vars.enumerate().find_map(|(i, v)| {
+            v.terms().iter().enumerate().find_map(|(k, t)| {
+                (!t.mf.is_piecewise_linear()).then(|| {
+                    format!(
+                        "{what} {} '{}', term {} '{}' ({})",
+                        i + 1,
+                        v.name(),
+                        k + 1,
+                        t.name,
+                        t.mf.kind().matlab_name()
+                    )
+                })
+            })
+        })
+    };
+    let inputs = find("input", &mut fis.inputs().iter());
+    match &fis.engine {
+        FisEngine::Mamdani(m) => inputs.or_else(|| find("output", &mut m.outputs().iter())),
+        FisEngine::Sugeno(_) => inputs,
+    }
+}
+
+/// `.with_inputs(..)` and `.with_no_fire(..)` for options other than MATLAB's.
+fn policies<T: Debug + Copy + PartialEq>(inputs: InputPolicy, no_fire: &[NoFire<T>]) -> String {
+    let mut s = String::new();
+    if inputs == InputPolicy::Clamp {
+        s.push_str(".with_inputs(InputPolicy::Clamp)");
+    }
+    let text = |nf: &NoFire<T>| match nf {
+        NoFire::Midpoint => "NoFire::Midpoint".to_string(),
+        NoFire::Hold => "NoFire::Hold".to_string(),
+        NoFire::Value(v) => format!("NoFire::Value({})", num(*v)),
+    };
+    if let Some(first) = no_fire.first() {
+        if no_fire.iter().all(|nf| nf == first) {
+            if *first != NoFire::Midpoint {
+                let _ = write!(s, ".with_no_fire_all({})", text(first));
+            }
+        } else {
+            for (o, nf) in no_fire.iter().enumerate() {
+                if *nf != NoFire::Midpoint {
+                    let _ = write!(s, ".with_no_fire({o}, {})", text(nf));
+                }
+            }
+        }
+    }
+    s
+}
+
 /// Rust source of `pub const <ident>: …` equal to `fis` (the same engine with zero-sized
-/// operators), with a header that names `source`.
+/// operators, its input and no-fire policies), with a header that names `source`.
+/// `math` is the backend (default: [`MathBackend::None`] when every shape is piecewise
+/// linear, else [`MathBackend::Libm`]).
 ///
 /// # Errors
-/// If `ident` is not a Rust identifier.
+/// If `ident` is not a Rust identifier, or `math` is [`MathBackend::None`] and a shape is
+/// smooth (the message names it).
 pub fn generate<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     fis: &Fis<T, NI, NO, NT, NR>,
     ident: &str,
     source: &str,
+    math: Option<MathBackend>,
 ) -> Result<String, Error>
 where
     T: FisReal + 'static,
@@ -196,6 +275,18 @@ where
             "'{ident}' is not a Rust identifier for the const item"
         )));
     }
+    let smooth = first_smooth(fis);
+    let math = match (math, &smooth) {
+        (Some(MathBackend::None), Some(at)) => {
+            return Err(Error::new(format!(
+                "--math none: {at} is smooth and needs a math backend (--math libm or micromath)"
+            )));
+        }
+        (Some(m), _) => m,
+        (None, None) => MathBackend::None,
+        (None, Some(_)) => MathBackend::Libm,
+    };
+    let m_ty = math.type_name();
     let ty = type_name::<T>();
     let n_in = fis.inputs().len();
     let n_out = fis.n_outputs();
@@ -211,8 +302,19 @@ where
         "// The item is a `const`: the compiler runs fuzzy-core's configuration checks, so an\n",
     );
     s.push_str(
-        "// invalid controller fails to build. Needs the `fuzzy-core` crate (no_std, no heap).\n\n",
+        "// invalid controller fails to build. Needs the `fuzzy-core` crate (no_std, no heap)",
     );
+    s.push_str(match math {
+        MathBackend::None => {
+            ";\n// every shape is piecewise linear: no math backend (`NoMath`) is linked.\n\n"
+        }
+        MathBackend::Libm => {
+            " with its\n// feature `libm` (the default) for the smooth shapes.\n\n"
+        }
+        MathBackend::Micromath => {
+            " with its\n// feature `micromath` for the smooth shapes (approximate, smaller).\n\n"
+        }
+    });
     let inputs_doc: Vec<String> = fis
         .inputs()
         .iter()
@@ -250,11 +352,11 @@ where
             );
             let _ = writeln!(
                 s,
-                "pub const {ident}: ::fuzzy_core::Mamdani<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::Ops<::fuzzy_core::{a}, ::fuzzy_core::{o}, ::fuzzy_core::{i}, ::fuzzy_core::{g}>> = {{"
+                "pub const {ident}: ::fuzzy_core::Mamdani<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::Ops<::fuzzy_core::{a}, ::fuzzy_core::{o}, ::fuzzy_core::{i}, ::fuzzy_core::{g}>, ::fuzzy_core::{m_ty}> = {{"
             );
             let _ = write!(
                 s,
-                "    use ::fuzzy_core::*;\n    Mamdani::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, Ops<{a}, {o}, {i}, {g}>>::new(\n        [\n"
+                "    use ::fuzzy_core::*;\n    Mamdani::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, Ops<{a}, {o}, {i}, {g}>, {m_ty}>::new(\n        [\n"
             );
             for v in m.inputs() {
                 variable(v, &mut s);
@@ -269,7 +371,12 @@ where
                 s,
                 "        Ops {{ and: {a}, or: {o}, imp: {i}, agg: {g} }},"
             );
-            let _ = writeln!(s, "        Options::new({}),", defuzz(m.defuzz()));
+            let _ = writeln!(
+                s,
+                "        Options::new({}){},",
+                defuzz(m.defuzz()),
+                policies(m.input_policy(), &m.no_fire()[..n_out])
+            );
             s.push_str("    )\n};\n");
         }
         FisEngine::Sugeno(e) => {
@@ -297,11 +404,11 @@ where
             );
             let _ = writeln!(
                 s,
-                "pub const {ident}: ::fuzzy_core::Sugeno<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::AndOr<::fuzzy_core::{a}, ::fuzzy_core::{o}>> = {{"
+                "pub const {ident}: ::fuzzy_core::Sugeno<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::AndOr<::fuzzy_core::{a}, ::fuzzy_core::{o}>, ::fuzzy_core::{m_ty}> = {{"
             );
             let _ = write!(
                 s,
-                "    use ::fuzzy_core::*;\n    Sugeno::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, AndOr<{a}, {o}>>::new(\n        [\n"
+                "    use ::fuzzy_core::*;\n    Sugeno::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, AndOr<{a}, {o}>, {m_ty}>::new(\n        [\n"
             );
             for v in e.inputs() {
                 variable(v, &mut s);
@@ -343,7 +450,11 @@ where
                 SugenoMethod::WeightedAverage => "SugenoMethod::WeightedAverage",
                 SugenoMethod::WeightedSum => "SugenoMethod::WeightedSum",
             };
-            let _ = writeln!(s, "        SugenoOptions::matlab().with_method({method}),");
+            let _ = writeln!(
+                s,
+                "        SugenoOptions::matlab().with_method({method}){},",
+                policies(e.input_policy(), &e.no_fire()[..n_out])
+            );
             s.push_str("    )\n};\n");
         }
     }

@@ -2,24 +2,29 @@
 
 use std::io::{BufRead, Write};
 
+use fuzzy_core::Engine;
+
 use crate::model::{Error, MAX_INPUTS, Model};
 
 /// Reads rows of input values (separated by blanks and/or commas; blank lines are skipped)
 /// from `input` and writes, per row, the outputs separated by single spaces in shortest
-/// round-trip form (`{:?}` of `f64`).
+/// round-trip form (`{:?}` of `f64`). Rows are successive steps: an output whose no-fire
+/// policy is `Hold` keeps the previous row's value.
 ///
 /// # Errors
 /// A row that is not `n` numbers (the message names the line), or an I/O error.
 pub fn run(model: &Model, input: impl BufRead, mut output: impl Write) -> Result<(), Error> {
     let n_in = model.inputs().len();
     let n_out = model.n_outputs();
+    let mut state = model.state();
     for (i, line) in input.lines().enumerate() {
         let line =
             line.map_err(|e| Error::new(format!("input line {}: cannot read stdin: {e}", i + 1)))?;
         let x =
             parse_row(&line, n_in).map_err(|e| Error::new(format!("input line {}: {e}", i + 1)))?;
         let Some(x) = x else { continue };
-        let y = model.eval(&x);
+        Engine::step(model, &mut state, &x);
+        let y = state.last;
         let mut text = String::new();
         for (k, v) in y.iter().take(n_out).enumerate() {
             if k > 0 {

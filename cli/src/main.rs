@@ -29,6 +29,8 @@ enum Command {
         model: PathBuf,
         #[command(flatten)]
         defuzz: DefuzzArgs,
+        #[command(flatten)]
+        policy: PolicyArgs,
     },
     /// Sample one output over a grid of two inputs; write CSV (`x,y,z` rows) and/or an SVG plot.
     Surface {
@@ -57,6 +59,8 @@ enum Command {
         plot: Option<PathBuf>,
         #[command(flatten)]
         defuzz: DefuzzArgs,
+        #[command(flatten)]
+        policy: PolicyArgs,
     },
     /// Print Rust source of a `const` controller equal to MODEL, for no_std firmware (needs
     /// only the `fuzzy-core` crate; the compiler validates it).
@@ -69,8 +73,15 @@ enum Command {
         /// Generate an `f32` controller (default `f64`).
         #[arg(long)]
         f32: bool,
+        /// The math backend of smooth shapes: none, libm or micromath (default: none when
+        /// every shape is piecewise linear, else libm). A backend needs the `fuzzy-core`
+        /// feature of its name.
+        #[arg(long, value_name = "BACKEND", value_parser = ["none", "libm", "micromath"])]
+        math: Option<String>,
         #[command(flatten)]
         defuzz: DefuzzArgs,
+        #[command(flatten)]
+        policy: PolicyArgs,
     },
     /// Validate MODEL and report input regions where no rule fires and whether the rule table
     /// is monotone.
@@ -107,6 +118,8 @@ enum Command {
         json: bool,
         #[command(flatten)]
         defuzz: DefuzzArgs,
+        #[command(flatten)]
+        policy: PolicyArgs,
     },
     /// Tune MODEL's membership functions to rows of data (--data: inputs, then target
     /// outputs, per row, comma-separated) or to the closed-loop go-to-goal battery (--task
@@ -213,6 +226,50 @@ struct DefuzzArgs {
     /// Use the exact centroid (piecewise-linear output shapes, DefuzzMethod='centroid').
     #[arg(long)]
     exact: bool,
+}
+
+/// Inputs outside their ranges and outputs no rule fires for (MATLAB's behaviour by default).
+#[derive(Args, Debug, Clone)]
+struct PolicyArgs {
+    /// Clamp every input to its range first (MATLAB evaluates the shapes beyond it; a model
+    /// with `trapmf` feet past the range then fires no rule there).
+    #[arg(long)]
+    clamp: bool,
+    /// An output's value when no rule fires for it: midpoint (MATLAB), hold (the previous
+    /// row's value; eval only, elsewhere the midpoint) or a number such as 0; one for every
+    /// output, or a comma-separated list with one per output.
+    #[arg(
+        long,
+        value_name = "midpoint|hold|VALUE[,...]",
+        default_value = "midpoint",
+        allow_hyphen_values = true
+    )]
+    no_fire: String,
+}
+
+impl PolicyArgs {
+    fn policy(&self) -> Result<model::Policy, Error> {
+        Ok(model::Policy {
+            clamp: self.clamp,
+            no_fire: model::Policy::parse_no_fire(&self.no_fire)?,
+        })
+    }
+}
+
+/// Loads `path` with the defuzzifier and policies of the command line.
+fn load<T: fuzzy_core::fis::FisReal>(
+    path: &Path,
+    defuzz: DefuzzArgs,
+    policy: &PolicyArgs,
+) -> Result<Box<model::Model<T>>, Error>
+where
+    fuzzy_core::DefaultMath: fuzzy_core::Math<T>,
+{
+    let policy = policy.policy()?;
+    model::with_policy(
+        model::with_defuzz(model::load::<T>(path)?, defuzz.choice())?,
+        &policy,
+    )
 }
 
 impl DefuzzArgs {
@@ -368,8 +425,12 @@ fn run_tune(a: TuneArgs) -> Result<(), Error> {
 fn run(command: Command) -> Result<ExitCode, Error> {
     match command {
         Command::Tune(a) => run_tune(a)?,
-        Command::Eval { model, defuzz } => {
-            let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
+        Command::Eval {
+            model,
+            defuzz,
+            policy,
+        } => {
+            let m = load::<f64>(&model, defuzz, &policy)?;
             if io::stdin().is_terminal() {
                 eprintln!(
                     "fuzzydrive: reading rows of {} value(s) from stdin ({}); end with Ctrl-D",
@@ -398,8 +459,9 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             csv,
             plot,
             defuzz,
+            policy,
         } => {
-            let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
+            let m = load::<f64>(&model, defuzz, &policy)?;
             if m.inputs().len() < 2 {
                 return Err(Error::new(format!(
                     "a surface needs two inputs; '{}' has one",
@@ -452,7 +514,9 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             model,
             name,
             f32,
+            math,
             defuzz,
+            policy,
         } => {
             let source = format!(
                 "`{}`",
@@ -460,14 +524,20 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                     .file_name()
                     .map_or(model.display().to_string(), |n| n.to_string_lossy().into())
             );
+            let math = match math.as_deref() {
+                None => None,
+                Some("none") => Some(codegen::MathBackend::None),
+                Some("libm") => Some(codegen::MathBackend::Libm),
+                Some(_) => Some(codegen::MathBackend::Micromath),
+            };
             let text = if f32 {
-                let m = model::with_defuzz(model::load::<f32>(&model)?, defuzz.choice())?;
+                let m = load::<f32>(&model, defuzz, &policy)?;
                 let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
-                codegen::generate(&*m, &ident, &source)?
+                codegen::generate(&*m, &ident, &source, math)?
             } else {
-                let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
+                let m = load::<f64>(&model, defuzz, &policy)?;
                 let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
-                codegen::generate(&*m, &ident, &source)?
+                codegen::generate(&*m, &ident, &source, math)?
             };
             let mut out = io::stdout().lock();
             if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
@@ -497,16 +567,17 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             f32,
             json,
             defuzz,
+            policy,
         } => {
             let (n_inputs, rounds) = (inputs as usize, rounds as usize);
             let ((sentence, summary), report) = if f32 {
-                let m = model::with_defuzz(model::load::<f32>(&model)?, defuzz.choice())?;
+                let m = load::<f32>(&model, defuzz, &policy)?;
                 (
                     bench_summary(&m, "f32"),
                     bench::run(&*m, n_inputs, iterations, rounds),
                 )
             } else {
-                let m = model::with_defuzz(model::load::<f64>(&model)?, defuzz.choice())?;
+                let m = load::<f64>(&model, defuzz, &policy)?;
                 (
                     bench_summary(&m, "f64"),
                     bench::run(&*m, n_inputs, iterations, rounds),

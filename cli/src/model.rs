@@ -4,7 +4,7 @@ use std::fmt;
 use std::path::Path;
 
 use fuzzy_core::fis::{Fis, FisEngine, FisReal};
-use fuzzy_core::{DefaultMath, Defuzz, Math};
+use fuzzy_core::{DefaultMath, Defuzz, InputPolicy, Math, NoFire};
 
 /// The most inputs a model may have.
 pub const MAX_INPUTS: usize = 8;
@@ -165,6 +165,89 @@ where
         .with_defuzz(defuzz)
         .map(Box::new)
         .map_err(|e| Error::new(format!("'{name}' cannot use {}: {e}", defuzz_name(defuzz))))
+}
+
+/// What a model does with inputs outside their ranges and outputs no rule fires for. A `.fis`
+/// file cannot say (MATLAB evaluates shapes beyond the range and gives the midpoint); a
+/// `const` engine can, and `codegen` writes these into the generated controller.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Policy {
+    /// Clamp each input to its range first (a `.fis` written for MATLAB often has `trapmf`
+    /// feet beyond the range: past them no rule fires).
+    pub clamp: bool,
+    /// The value of an output when no rule fires for it: one policy for every output, or one
+    /// per output (empty: the midpoint, as MATLAB).
+    pub no_fire: Vec<NoFire<f64>>,
+}
+
+impl Policy {
+    /// Parses a `--no-fire` value: `midpoint`, `hold` or a number, or a comma-separated list
+    /// of them, one per output.
+    ///
+    /// # Errors
+    /// Anything else, or a number that is not finite.
+    pub fn parse_no_fire(s: &str) -> Result<Vec<NoFire<f64>>, Error> {
+        s.split(',')
+            .map(|p| match p.trim() {
+                "midpoint" => Ok(NoFire::Midpoint),
+                "hold" => Ok(NoFire::Hold),
+                v => match v.parse::<f64>() {
+                    Ok(x) if x.is_finite() => Ok(NoFire::Value(x)),
+                    _ => Err(Error::new(format!(
+                        "--no-fire '{s}': '{}' is not midpoint, hold or a finite number",
+                        p.trim()
+                    ))),
+                },
+            })
+            .collect()
+    }
+}
+
+/// `model` with input and no-fire policy `policy` (its defuzzifier kept).
+///
+/// # Errors
+/// A no-fire value the number type cannot hold (for example beyond `f32`'s range), or
+/// A list of no-fire values whose length is neither 1 nor the number of outputs.
+pub fn with_policy<T: FisReal>(
+    model: Box<Model<T>>,
+    policy: &Policy,
+) -> Result<Box<Model<T>>, Error>
+where
+    DefaultMath: Math<T>,
+{
+    let n_out = model.n_outputs();
+    if !matches!(policy.no_fire.len(), 0 | 1) && policy.no_fire.len() != n_out {
+        return Err(Error::new(format!(
+            "--no-fire: {} values for the {n_out} outputs of '{}' (give one for all, or one per output)",
+            policy.no_fire.len(),
+            model.name
+        )));
+    }
+    if !policy.clamp && policy.no_fire.iter().all(|nf| *nf == NoFire::Midpoint) {
+        return Ok(model);
+    }
+    let defuzz = match &model.engine {
+        FisEngine::Mamdani(m) => m.defuzz(),
+        FisEngine::Sugeno(_) => Defuzz::MATLAB,
+    };
+    let mut options = fuzzy_core::Options::new(defuzz).with_inputs(if policy.clamp {
+        InputPolicy::Clamp
+    } else {
+        InputPolicy::AsIs
+    });
+    for o in 0..n_out {
+        let nf = match policy.no_fire.get(o).or(policy.no_fire.first()) {
+            None | Some(NoFire::Midpoint) => NoFire::Midpoint,
+            Some(NoFire::Hold) => NoFire::Hold,
+            Some(&NoFire::Value(v)) => NoFire::Value(T::from_f64(v)),
+        };
+        options = options.with_no_fire(o, nf);
+    }
+    let name = model.name;
+    (*model)
+        .with_options(options)
+        .map(Box::new)
+        .map_err(|e| Error::new(format!("'{name}' cannot use --no-fire: {e}")))
 }
 
 /// The MATLAB name of a defuzzifier (`exact centroid` for ours).

@@ -903,3 +903,125 @@ fn check_reports_monotone_and_non_monotone_rule_tables() {
         r.stdout
     );
 }
+
+// ---------------------------------------------------------------------------------------
+// Out-of-range inputs and outputs no rule fires for: --clamp, --no-fire, codegen --math.
+
+/// Rows past the ends of `feet_in_range.fis` (whose outer terms end on the range ends), and
+/// one inside.
+const BEYOND: &[u8] = b"-1.5 0.5\n0.8 0.5\n1.5 0.5\n";
+
+fn eval_beyond(extra: &[&str]) -> Vec<Vec<f64>> {
+    let path = fixture("feet_in_range.fis");
+    let mut args = vec!["eval", path.to_str().unwrap()];
+    args.extend_from_slice(extra);
+    let r = run(&args, BEYOND);
+    assert_ok(&r);
+    r.stdout
+        .lines()
+        .map(|l| l.split(' ').map(|v| v.parse().unwrap()).collect())
+        .collect()
+}
+
+#[test]
+fn clamp_and_no_fire_choose_what_happens_past_the_range() {
+    // MATLAB: past the range no rule fires, the outputs are their midpoints (no steering).
+    let matlab = eval_beyond(&[]);
+    assert_eq!(matlab[0], [0.0, 0.5]);
+    assert_eq!(matlab[2], [0.0, 0.5]);
+    let inside = matlab[1].clone();
+    assert!(inside[0] < -0.5, "{inside:?}");
+    // Clamped: the range end's value, steering on.
+    let clamped = eval_beyond(&["--clamp"]);
+    assert_eq!(clamped[1], inside);
+    assert_eq!(clamped[2], inside);
+    assert_eq!(clamped[0], [-inside[0], inside[1]]);
+    // A value, one for all or one per output.
+    assert_eq!(eval_beyond(&["--no-fire", "0.25"])[0], [0.25, 0.25]);
+    assert_eq!(eval_beyond(&["--no-fire", "0,midpoint"])[2], [0.0, 0.5]);
+    assert_eq!(eval_beyond(&["--no-fire", "-0.5, 0"])[0], [-0.5, 0.0]);
+    // Hold: the rows are successive steps; before any fires, the midpoint.
+    let held = eval_beyond(&["--no-fire", "hold"]);
+    assert_eq!(held[0], [0.0, 0.5]);
+    assert_eq!(held[2], inside);
+    // The bench and surface commands take the same flags.
+    let path = fixture("feet_in_range.fis");
+    let p = path.to_str().unwrap();
+    assert_ok(&run(
+        &["surface", p, "--grid", "3", "--clamp", "--no-fire", "0"],
+        b"",
+    ));
+    assert_ok(&run(
+        &[
+            "bench",
+            p,
+            "--iterations",
+            "10",
+            "--rounds",
+            "1",
+            "--clamp",
+            "--no-fire",
+            "hold",
+        ],
+        b"",
+    ));
+}
+
+#[test]
+fn bad_no_fire_values_name_the_value() {
+    let path = fixture("feet_in_range.fis");
+    let p = path.to_str().unwrap();
+    for (arg, needle) in [
+        ("x", "'x' is not midpoint, hold or a finite number"),
+        ("0,inf", "'inf' is not midpoint, hold or a finite number"),
+        ("0,0,0", "3 values for the 2 outputs"),
+    ] {
+        for sub in ["eval", "codegen"] {
+            assert_fails(&run(&[sub, p, "--no-fire", arg], b""), &[needle]);
+        }
+    }
+    // A value f32 cannot hold.
+    assert_fails(
+        &run(&["codegen", p, "--f32", "--no-fire", "1e300"], b""),
+        &["output 1 'steer'", "NaN or infinite"],
+    );
+}
+
+#[test]
+fn codegen_writes_the_policies_and_picks_no_math_for_piecewise_linear_models() {
+    let path = fixture("feet_in_range.fis");
+    let p = path.to_str().unwrap();
+    let r = run(
+        &["codegen", p, "--f32", "--clamp", "--no-fire", "0,hold"],
+        b"",
+    );
+    assert_ok(&r);
+    assert!(
+        r.stdout.contains(", ::fuzzy_core::NoMath> = {"),
+        "{}",
+        r.stdout
+    );
+    assert!(
+        r.stdout.contains(
+            "Options::new(Defuzz::Centroid { points: 101 }).with_inputs(InputPolicy::Clamp).with_no_fire(0, NoFire::Value(0.0)).with_no_fire(1, NoFire::Hold),"
+        ),
+        "{}",
+        r.stdout
+    );
+    let r = run(&["codegen", p, "--math", "micromath"], b"");
+    assert_ok(&r);
+    assert!(r.stdout.contains(", ::fuzzy_core::Micromath> = {"));
+    // A smooth model: libm by default, and `none` is refused naming the shape.
+    let smooth = fixture("features_mamdani.fis");
+    let s = smooth.to_str().unwrap();
+    let r = run(&["codegen", s], b"");
+    assert_ok(&r);
+    assert!(r.stdout.contains(", ::fuzzy_core::Libm> = {"));
+    assert_fails(
+        &run(&["codegen", s, "--math", "none"], b""),
+        &[
+            "input 1 'distance', term 1 'near' (gauss2mf) is smooth",
+            "--math libm or micromath",
+        ],
+    );
+}

@@ -11,8 +11,9 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-use fuzzydrive_cli::codegen::generate;
-use fuzzydrive_cli::model::{MAX_INPUTS, parse_text};
+use fuzzy_core::NoFire;
+use fuzzydrive_cli::codegen::{MathBackend, generate};
+use fuzzydrive_cli::model::{MAX_INPUTS, Policy, parse_text, with_policy};
 
 struct Case {
     ident: String,
@@ -20,14 +21,24 @@ struct Case {
     n_in: usize,
     n_out: usize,
     rows: Vec<Vec<f64>>,
-    /// The parsed model's outputs per row, as `{:?}` strings.
-    want: Vec<String>,
+    /// The parsed model's outputs per row, as `{:?}` strings (`None`: only run, for a math
+    /// backend other than the parsed model's).
+    want: Option<Vec<String>>,
+}
+
+/// How a case is generated: policies, math backend and whether its rows go past the ranges.
+#[derive(Clone, Default)]
+struct Variant {
+    policy: Policy,
+    math: Option<MathBackend>,
+    beyond: bool,
 }
 
 fn fixtures() -> Vec<PathBuf> {
     let mut v = vec![
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/features_mamdani.fis"),
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/features_sugeno.fis"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/feet_in_range.fis"),
     ];
     let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/conformance/matlab");
     match std::fs::read_dir(&shared) {
@@ -47,8 +58,10 @@ fn fixtures() -> Vec<PathBuf> {
     v
 }
 
-/// A small grid over the input ranges (3 points per input, at most 81 rows).
-fn grid(ranges: &[(f64, f64)]) -> Vec<Vec<f64>> {
+/// A small grid over the input ranges (3 points per input, at most 81 rows); with `beyond`,
+/// half a range past each end and one point inside.
+fn grid(ranges: &[(f64, f64)], beyond: bool) -> Vec<Vec<f64>> {
+    let (first, step) = if beyond { (-0.5, 0.8) } else { (0.1, 0.4) };
     let per = 3usize;
     let total = per.pow(ranges.len() as u32).min(81);
     (0..total)
@@ -58,28 +71,32 @@ fn grid(ranges: &[(f64, f64)]) -> Vec<Vec<f64>> {
                 .map(|&(lo, hi)| {
                     let i = k % per;
                     k /= per;
-                    lo + (hi - lo) * (0.1 + 0.4 * i as f64)
+                    lo + (hi - lo) * (first + step * i as f64)
                 })
                 .collect()
         })
         .collect()
 }
 
-fn case<T>(text: &str, ident: &str, source: &str, out: &mut String) -> Case
+fn case<T>(text: &str, ident: &str, source: &str, variant: Variant, out: &mut String) -> Case
 where
     T: fuzzy_core::fis::FisReal + 'static + Into<f64>,
     fuzzy_core::DefaultMath: fuzzy_core::Math<T>,
     f64: Conv<T>,
 {
-    let model = parse_text::<T>(text, source).expect("parse");
-    out.push_str(&generate(&*model, ident, source).expect("generate"));
+    let model = with_policy(
+        parse_text::<T>(text, source).expect("parse"),
+        &variant.policy,
+    )
+    .expect("policy");
+    out.push_str(&generate(&*model, ident, source, variant.math).expect("generate"));
     out.push('\n');
     let ranges: Vec<(f64, f64)> = model
         .inputs()
         .iter()
         .map(|v| (v.range().0.into(), v.range().1.into()))
         .collect();
-    let rows = grid(&ranges);
+    let rows = grid(&ranges, variant.beyond);
     let n_out = model.n_outputs();
     let want = rows
         .iter()
@@ -102,7 +119,7 @@ where
         n_in: ranges.len(),
         n_out,
         rows,
-        want,
+        want: (variant.math != Some(MathBackend::Micromath)).then_some(want),
     }
 }
 
@@ -128,10 +145,12 @@ fn generated_controllers_compile_and_match() {
     for (k, path) in fixtures().iter().enumerate() {
         let text = std::fs::read_to_string(path).expect("read");
         let source = path.file_name().unwrap().to_string_lossy().to_string();
+        let plain = Variant::default();
         cases.push(case::<f64>(
             &text,
             &format!("C{k}"),
             &source,
+            plain.clone(),
             &mut generated,
         ));
         // The f32 variant of the first few (the number type is a flag of the generator).
@@ -140,8 +159,56 @@ fn generated_controllers_compile_and_match() {
                 &text,
                 &format!("C{k}_F32"),
                 &source,
+                plain.clone(),
                 &mut generated,
             ));
+        }
+        // The fixtures with clamped inputs and each no-fire policy, on rows past the ranges
+        // (`hold` is the midpoint in a stateless `eval`), and with each math backend that
+        // fits.
+        if k < 3 {
+            let no_fires = [
+                vec![],
+                vec![NoFire::Value(-0.25)],
+                vec![NoFire::Hold],
+                vec![NoFire::Value(0.75), NoFire::Midpoint],
+            ];
+            for (v, no_fire) in no_fires.into_iter().enumerate() {
+                for clamp in [false, true] {
+                    let policy = Policy {
+                        clamp,
+                        no_fire: no_fire.clone(),
+                    };
+                    let variant = Variant {
+                        policy,
+                        beyond: true,
+                        ..plain.clone()
+                    };
+                    cases.push(case::<f64>(
+                        &text,
+                        &format!("C{k}_P{v}{}", u8::from(clamp)),
+                        &source,
+                        variant,
+                        &mut generated,
+                    ));
+                }
+            }
+            for (name, math) in [
+                ("LIBM", MathBackend::Libm),
+                ("MICRO", MathBackend::Micromath),
+            ] {
+                let variant = Variant {
+                    math: Some(math),
+                    ..plain.clone()
+                };
+                cases.push(case::<f32>(
+                    &text,
+                    &format!("C{k}_{name}"),
+                    &source,
+                    variant,
+                    &mut generated,
+                ));
+            }
         }
     }
 
@@ -176,7 +243,7 @@ fn generated_controllers_compile_and_match() {
     std::fs::write(
         dir.join("Cargo.toml"),
         format!(
-            "[package]\nname = \"codegen-check\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[dependencies]\nfuzzy-core = {{ path = {:?} }}\n\n[workspace]\n",
+            "[package]\nname = \"codegen-check\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[dependencies]\nfuzzy-core = {{ path = {:?}, features = [\"micromath\"] }}\n\n[workspace]\n",
             core.display().to_string()
         ),
     )
@@ -219,8 +286,17 @@ fn generated_controllers_compile_and_match() {
     let mut lines = got.lines();
     let mut rows = 0;
     for c in &cases {
-        for (r, want) in c.rows.iter().zip(&c.want) {
-            assert_eq!(lines.next(), Some(want.as_str()), "{} at {r:?}", c.ident);
+        for (k, r) in c.rows.iter().enumerate() {
+            let line = lines.next().expect("a line per row");
+            match &c.want {
+                Some(want) => assert_eq!(line, want[k], "{} at {r:?}", c.ident),
+                None => assert!(
+                    line.split(' ')
+                        .all(|v| v.parse::<f64>().is_ok_and(f64::is_finite)),
+                    "{} at {r:?}: {line}",
+                    c.ident
+                ),
+            }
             rows += 1;
         }
     }

@@ -155,14 +155,16 @@ const fn check_literal(lit: Literal, var: usize, n_vars: usize, n_terms: usize) 
     }
 }
 
-/// The index checks of one rule (no arithmetic on `T`, so one generic `const fn`).
+/// The index checks of one rule (no arithmetic on `T`, so one generic `const fn`); an error
+/// names the variable at fault, if one is (`out_names`: the outputs' names).
 const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usize>(
     rule: &Rule<T, NI, NO>,
     inputs: &[Variable<T, NT>],
     out_terms: &[usize; NO],
+    out_names: &[Name; NO],
     n_outputs: usize,
     sugeno: bool,
-) -> Result<(), ErrorKind> {
+) -> Result<(), (ErrorKind, Name)> {
     let mut i = 0;
     while i < NI {
         let n_terms = if i < inputs.len() {
@@ -171,7 +173,12 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
             0
         };
         if !check_literal(rule.antecedent[i], i, inputs.len(), n_terms) {
-            return Err(ErrorKind::NoSuchTerm);
+            let name = if i < inputs.len() {
+                inputs[i].name
+            } else {
+                Name::EMPTY
+            };
+            return Err((ErrorKind::NoSuchTerm, name));
         }
         i += 1;
     }
@@ -180,10 +187,10 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
     while o < NO {
         let lit = rule.consequent[o];
         if !check_literal(lit, o, n_outputs, out_terms[o]) {
-            return Err(ErrorKind::NoSuchTerm);
+            return Err((ErrorKind::NoSuchTerm, out_names[o]));
         }
         if sugeno && matches!(lit, Literal::Not(_)) {
-            return Err(ErrorKind::NegatedSugenoConsequent);
+            return Err((ErrorKind::NegatedSugenoConsequent, out_names[o]));
         }
         any = any || !matches!(lit, Literal::Any);
         o += 1;
@@ -191,7 +198,7 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
     if any {
         Ok(())
     } else {
-        Err(ErrorKind::NoConsequent)
+        Err((ErrorKind::NoConsequent, Name::EMPTY))
     }
 }
 
@@ -324,6 +331,7 @@ macro_rules! impl_config {
                 &self,
                 math: bool,
                 out_terms: &[usize; NO],
+                out_names: &[Name; NO],
                 n_outputs: usize,
                 sugeno: bool,
             ) -> Result<(), ConfigError> {
@@ -354,9 +362,12 @@ macro_rules! impl_config {
                     if !(w >= 0.0 && w <= 1.0) {
                         return Err(ConfigError::rule(r, ErrorKind::WeightOutOfRange));
                     }
-                    if let Err(k) = check_rule_literals(rule, inputs, out_terms, n_outputs, sugeno)
+                    if let Err((k, name)) =
+                        check_rule_literals(rule, inputs, out_terms, out_names, n_outputs, sugeno)
                     {
-                        return Err(ConfigError::rule(r, k));
+                        let mut e = ConfigError::rule(r, k);
+                        e.variable = name;
+                        return Err(e);
                     }
                     r += 1;
                 }
@@ -425,7 +436,10 @@ macro_rules! impl_config {
             ) -> Self {
                 match Self::try_new(inputs, outputs, rules, ops, options) {
                     Ok(e) => e,
-                    Err(e) => panic!("{}", e.kind.message()),
+                    Err(e) => {
+                        let message = e.message();
+                        panic!("{}", message.as_str())
+                    }
                 }
             }
 
@@ -502,7 +516,10 @@ macro_rules! impl_config {
                     names[o] = var.name;
                     o += 1;
                 }
-                if let Err(e) = self.base.check(math, &out_terms, outputs.len(), false) {
+                if let Err(e) = self
+                    .base
+                    .check(math, &out_terms, &names, outputs.len(), false)
+                {
                     return Err(e);
                 }
                 check_no_fire(&self.no_fire, &names, outputs.len())
@@ -565,7 +582,10 @@ macro_rules! impl_config {
             ) -> Self {
                 match Self::try_new(inputs, outputs, rules, ops, options) {
                     Ok(e) => e,
-                    Err(e) => panic!("{}", e.kind.message()),
+                    Err(e) => {
+                        let message = e.message();
+                        panic!("{}", message.as_str())
+                    }
                 }
             }
 
@@ -592,7 +612,10 @@ macro_rules! impl_config {
                     o += 1;
                 }
                 let math = <M as Math<$t>>::AVAILABLE;
-                if let Err(e) = self.base.check(math, &out_terms, outputs.len(), true) {
+                if let Err(e) = self
+                    .base
+                    .check(math, &out_terms, &names, outputs.len(), true)
+                {
                     return Err(e);
                 }
                 check_no_fire(&self.no_fire, &names, outputs.len())

@@ -142,22 +142,136 @@ impl ConfigError {
     }
 }
 
+impl ConfigError {
+    /// What is wrong and where, as `Display` prints it, built in a `const fn`: the
+    /// compile-time error of an invalid `const` engine says the same as `try_new` at run time
+    /// (`rule 3, variable 'distance': a rule refers to a term the variable does not have`).
+    pub const fn message(&self) -> Message {
+        let mut m = Message::new();
+        match self.place {
+            Place::Engine => m = m.push("engine"),
+            Place::Input { index, term } => m = self.at_variable(m, "input ", index, term),
+            Place::Output { index, term } => m = self.at_variable(m, "output ", index, term),
+            Place::Rule { index } => {
+                m = m.push("rule ").push_count(index + 1);
+                if !self.variable.is_empty() {
+                    m = m
+                        .push(", variable '")
+                        .push(self.variable.as_str())
+                        .push("'");
+                }
+            }
+        }
+        m.push(": ").push(self.kind.message())
+    }
+
+    const fn at_variable(
+        &self,
+        m: Message,
+        what: &str,
+        index: usize,
+        term: Option<usize>,
+    ) -> Message {
+        let mut m = m
+            .push(what)
+            .push_count(index + 1)
+            .push(" '")
+            .push(self.variable.as_str())
+            .push("'");
+        if let Some(t) = term {
+            m = m
+                .push(", term ")
+                .push_count(t + 1)
+                .push(" '")
+                .push(self.term.as_str())
+                .push("'");
+        }
+        m
+    }
+}
+
 impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let var = |f: &mut fmt::Formatter<'_>, what: &str, i: usize, t: Option<usize>| {
-            write!(f, "{what} {} '{}'", i + 1, self.variable)?;
-            if let Some(t) = t {
-                write!(f, ", term {} '{}'", t + 1, self.term)?;
-            }
-            Ok(())
-        };
-        match self.place {
-            Place::Engine => f.write_str("engine")?,
-            Place::Input { index, term } => var(f, "input", index, term)?,
-            Place::Output { index, term } => var(f, "output", index, term)?,
-            Place::Rule { index } => write!(f, "rule {}", index + 1)?,
+        f.write_str(self.message().as_str())
+    }
+}
+
+/// The longest [`Message`], in bytes: room for two names of [`crate::NAME_CAPACITY`] bytes
+/// and the longest description.
+pub const MESSAGE_CAPACITY: usize = 256;
+
+/// A short text built in a `const fn` (no heap, no formatting machinery): what
+/// [`ConfigError::message`] returns. A longer text is cut at a character boundary.
+#[derive(Clone, Copy)]
+pub struct Message {
+    bytes: [u8; MESSAGE_CAPACITY],
+    len: usize,
+}
+
+impl Message {
+    pub(crate) const fn new() -> Self {
+        Self {
+            bytes: [0; MESSAGE_CAPACITY],
+            len: 0,
         }
-        write!(f, ": {}", self.kind.message())
+    }
+
+    /// `s` appended, whole characters only, as far as there is room.
+    pub(crate) const fn push(mut self, s: &str) -> Self {
+        let src = s.as_bytes();
+        let mut end = src.len();
+        if end > MESSAGE_CAPACITY - self.len {
+            end = MESSAGE_CAPACITY - self.len;
+            // Back to a character boundary (no continuation byte first).
+            while end > 0 && (src[end] & 0xC0) == 0x80 {
+                end -= 1;
+            }
+        }
+        let mut i = 0;
+        while i < end {
+            self.bytes[self.len] = src[i];
+            self.len += 1;
+            i += 1;
+        }
+        self
+    }
+
+    /// `n` in decimal appended.
+    pub(crate) const fn push_count(self, mut n: usize) -> Self {
+        let mut digits = [0u8; 20];
+        let mut k = digits.len();
+        loop {
+            k -= 1;
+            digits[k] = b'0' + (n % 10) as u8;
+            n /= 10;
+            if n == 0 {
+                break;
+            }
+        }
+        match core::str::from_utf8(digits.split_at(k).1) {
+            Ok(s) => self.push(s),
+            Err(_) => self,
+        }
+    }
+
+    /// The text.
+    pub const fn as_str(&self) -> &str {
+        match core::str::from_utf8(self.bytes.split_at(self.len).0) {
+            Ok(s) => s,
+            Err(_) => "",
+        }
+    }
+}
+
+impl fmt::Display for Message {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl fmt::Debug for Message {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self.as_str(), f)
     }
 }
 

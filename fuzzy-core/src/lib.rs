@@ -18,11 +18,12 @@ mod num;
 mod ops;
 mod rule;
 mod sugeno;
+mod table;
 mod variable;
 
 pub use defuzz::Defuzz;
 pub use engine::{Engine, Inference, InputPolicy, NoFire, State, Status};
-pub use error::{ConfigError, ErrorKind, Place};
+pub use error::{ConfigError, ErrorKind, MESSAGE_CAPACITY, Message, Place};
 #[cfg(feature = "fixed")]
 pub use fixed::Q16;
 pub use mamdani::{Mamdani, Options};
@@ -40,3 +41,9 @@ pub use ops::{
 pub use rule::{Connective, Literal, Rule, grid};
 pub use sugeno::{Crisp, Sugeno, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm};
 pub use variable::{Term, Variable};
+
+/// What [`rules!`] expands to (not a public API).
+#[doc(hidden)]
+pub mod __table {
+    pub use crate::table::{Names, Row, sugeno_output_names, table, variable_names};
+}

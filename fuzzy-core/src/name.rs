@@ -48,12 +48,23 @@ impl Name {
         }
     }
 
+    /// Whether the name is empty.
+    pub const fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
     /// The name as a string slice.
-    pub fn as_str(&self) -> &str {
-        let (used, _) = self
-            .bytes
-            .split_at(usize::from(self.len).min(NAME_CAPACITY));
-        core::str::from_utf8(used).unwrap_or("")
+    pub const fn as_str(&self) -> &str {
+        let len = self.len as usize;
+        let (used, _) = self.bytes.split_at(if len < NAME_CAPACITY {
+            len
+        } else {
+            NAME_CAPACITY
+        });
+        match core::str::from_utf8(used) {
+            Ok(s) => s,
+            Err(_) => "",
+        }
     }
 }
 

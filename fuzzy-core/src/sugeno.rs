@@ -175,6 +175,13 @@ impl<T: Copy, const NO: usize> SugenoOptions<T, NO> {
         self.inputs = p;
         self
     }
+    /// The same options with no-fire policy `nf` for output `output` (ignored if out of range).
+    pub const fn with_no_fire(mut self, output: usize, nf: NoFire<T>) -> Self {
+        if output < NO {
+            self.no_fire[output] = nf;
+        }
+        self
+    }
     /// The same options with no-fire policy `nf` for every output.
     pub const fn with_no_fire_all(mut self, nf: NoFire<T>) -> Self {
         self.no_fire = [nf; NO];
@@ -249,6 +256,14 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     /// The operator set.
     pub const fn ops(&self) -> &P {
         &self.ops
+    }
+    /// The input policy.
+    pub const fn input_policy(&self) -> InputPolicy {
+        self.base.input_policy
+    }
+    /// The no-fire policy of each output.
+    pub const fn no_fire(&self) -> &[NoFire<T>; NO] {
+        &self.no_fire
     }
 }
 

@@ -86,17 +86,14 @@ pub(crate) const fn any_smooth<T, const NT: usize>(vars: &[Variable<T, NT>]) -> 
 }
 
 impl<T: Copy, const NT: usize> Variable<T, NT> {
-    /// A variable with exactly `NT` terms.
+    /// A variable with the `K` terms `terms`: `K` may be fewer than the capacity `NT` (the
+    /// largest term count of the engine's variables). More than `NT` is reported when the
+    /// engine is built ([`crate::ErrorKind::TooManyTerms`]; a compile error in a `const`).
     ///
     /// # Panics
     /// If `name` is too long (a compile error in a `const`).
-    pub const fn new(name: &str, lo: T, hi: T, terms: [Term<T>; NT]) -> Self {
-        Self {
-            name: Name::new(name),
-            lo,
-            hi,
-            terms: Bounded::full(terms),
-        }
+    pub const fn new<const K: usize>(name: &str, lo: T, hi: T, terms: [Term<T>; K]) -> Self {
+        Self::with_terms(name, lo, hi, &terms)
     }
 
     /// A variable with `terms.len()` terms, which may be fewer than the capacity `NT`. More

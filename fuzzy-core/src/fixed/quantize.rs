@@ -159,7 +159,10 @@ where
     pub const fn quantize<M2>(engine: &Mamdani<f64, NI, NO, NT, NR, P, M2>) -> Self {
         match Self::try_quantize(engine) {
             Ok(e) => e,
-            Err(e) => panic!("{}", e.kind.message()),
+            Err(e) => {
+                let message = e.message();
+                panic!("{}", message.as_str())
+            }
         }
     }
 }
@@ -240,7 +243,10 @@ where
     pub const fn quantize<M2>(engine: &Sugeno<f64, NI, NO, NT, NR, P, M2>) -> Self {
         match Self::try_quantize(engine) {
             Ok(e) => e,
-            Err(e) => panic!("{}", e.kind.message()),
+            Err(e) => {
+                let message = e.message();
+                panic!("{}", message.as_str())
+            }
         }
     }
 }
