@@ -1,19 +1,25 @@
-//! From commanded wheel speeds to motor drivers: PWM duty cycle and direction through the
-//! `embedded-hal` 1.0 traits [`SetDutyCycle`] and [`OutputPin`].
+//! From commanded wheel speeds, or duty cycles, to motor drivers: PWM duty cycle and
+//! direction through the `embedded-hal` 1.0 traits [`SetDutyCycle`] and [`OutputPin`].
 //!
-//! Each wheel is an H-bridge in *phase/enable* mode (DRV8833, DRV8871, TB6612FNG with one input
-//! tied, L298N with an inverter, ...): a PWM input sets the magnitude, a digital input the
-//! direction. The adapter is open loop: duty = |ω| / `full_scale_radps` × the PWM's maximum
-//! duty, rounded to nearest and capped at 100 %; a NaN command stops the motor. Pick
-//! `full_scale_radps` as the wheel speed the motor reaches at 100 % duty on your supply (the
-//! [`WheelLimits`](diffdrive::WheelLimits) already keep commands at or below the limit).
+//! Each wheel is an H-bridge channel: a PWM input sets the magnitude, the direction comes from
+//! one pin (a *phase/enable* driver: DRV8835 in PH/EN mode, DRV8876, DRV8871 with an
+//! inverter) or from two (*IN1/IN2*: TB6612FNG, L298N, whose pins [`InputPair`] drives). The
+//! adapter is open loop:
+//! - **wheel speeds** ([`Drive::apply`], what the navigator commands): duty = |ω| /
+//!   `full_scale_radps` × the PWM's maximum duty; pick `full_scale_radps` as the wheel speed
+//!   the motor reaches at 100 % duty on your supply (the
+//!   [`WheelLimits`](diffdrive::WheelLimits) already keep commands at or below the limit);
+//! - **duty fractions** ([`Drive::apply_duty`], for a controller whose outputs are duty in
+//!   [−1, 1], such as a line follower's): duty = |d| × the maximum, capped at 100 %.
+//!
+//! Both round to nearest; a negative value drives backwards; NaN stops the motor.
 //!
 //! ```
 //! use core::convert::Infallible;
 //! use embedded_hal::digital::{ErrorType as PinErrorType, OutputPin};
 //! use embedded_hal::pwm::{ErrorType, SetDutyCycle};
 //! use fuzzydrive::diffdrive::WheelSpeeds;
-//! use fuzzydrive::motor_driver::{Drive, Forward, Motor};
+//! use fuzzydrive::motor_driver::{Drive, Duty, Forward, InputPair, Motor};
 //!
 //! // Stand-ins for a HAL's PWM channel and GPIO pin.
 //! struct Pwm(u16);
@@ -29,31 +35,62 @@
 //!     fn set_high(&mut self) -> Result<(), Infallible> { self.0 = true; Ok(()) }
 //! }
 //!
-//! // The left motor is mounted mirrored: its "forward" is the low level.
+//! // Phase/enable: one direction pin per wheel. The left motor is mounted mirrored: its
+//! // "forward" is the low level.
 //! let right = Motor::new(Pwm(0), Pin(false), Forward::High);
 //! let left = Motor::new(Pwm(0), Pin(false), Forward::Low);
 //! let mut drive = Drive::new(right, left, 10.0_f32).unwrap();
 //! let [r, l] = drive.apply(WheelSpeeds::new(5.0, -2.5)).unwrap();
 //! assert_eq!((r.duty, r.forward), (500, true));
 //! assert_eq!((l.duty, l.forward), (250, false));
+//! // The same drive commanded in duty: left and right by name.
+//! let [r, l] = drive.apply_duty(Duty { left: 0.75, right: -0.2 }).unwrap();
+//! assert_eq!((r.duty, r.forward, l.duty, l.forward), (200, false, 750, true));
 //! let (right, left) = drive.release();
-//! assert_eq!((right.release().1 .0, left.release().1 .0), (true, true));
+//! assert_eq!((right.release().1 .0, left.release().1 .0), (false, false));
+//!
+//! // IN1/IN2 (a TB6612FNG or L298N channel): forward is IN1 high, IN2 low.
+//! let mut motor = Motor::new(Pwm(0), InputPair::new(Pin(false), Pin(false)), Forward::High);
+//! let _ = motor.set_duty(-0.5_f32);
+//! let (pwm, pins) = motor.release();
+//! let (in1, in2) = pins.release();
+//! assert_eq!((pwm.0, in1.0, in2.0), (500, false, true));
 //! ```
+//!
+//! # Wiring a TB6612FNG
+//!
+//! A common dual H-bridge for small robots (2.5–13.5 V motor supply, 1.2 A per channel); the
+//! L298N is wired the same way (ENA/ENB for PWMA/PWMB, no STBY; 5 V logic, a 2 V drop).
+//!
+//! | TB6612FNG | connect to | |
+//! |-----------|------------|-|
+//! | PWMA, PWMB | a PWM channel each (right, left) | 1–20 kHz; above 20 kHz the driver's switching losses grow |
+//! | AIN1, AIN2 | two GPIO outputs: `InputPair::new(ain1, ain2)` | right wheel's direction |
+//! | BIN1, BIN2 | two GPIO outputs: `InputPair::new(bin1, bin2)` | left wheel's direction |
+//! | STBY | a GPIO output held high (or VCC) | low puts both channels to sleep: a hardware stop |
+//! | VCC | the MCU's 3.3 V | logic supply |
+//! | VM | the motor battery | with a 10 µF+ capacitor close to the pin |
+//! | GND | battery and MCU ground together | |
+//! | AO1/AO2, BO1/BO2 | the right and left motors | swap a motor's wires, or use `Forward::Low`, if it turns backwards |
+//!
+//! With `Forward::High` a positive command drives IN1 high and IN2 low; with a duty of 0 the
+//! channel brakes (PWM low, as the driver's truth table has it).
 //!
 //! # Wiring it to a real HAL
 //!
 //! Any HAL that implements `embedded-hal` 1.0 fits; for example with `rp2040-hal` (PWM slice 0
-//! for both wheels, GPIO 2 and 3 for the directions):
+//! for both wheels, GPIO 2–5 for the TB6612FNG's direction inputs):
 //!
 //! ```ignore
 //! let mut pwm = pwm_slices.pwm0;
-//! pwm.set_top(999); // 125 MHz / 1000 = 125 kHz; use set_div_int to slow it down
+//! pwm.set_top(6249); // 125 MHz / 6250 = 20 kHz
 //! pwm.enable();
 //! let (a, b) = (&mut pwm.channel_a, &mut pwm.channel_b);
 //! a.output_to(pins.gpio0);
 //! b.output_to(pins.gpio1);
-//! let right = Motor::new(a, pins.gpio2.into_push_pull_output(), Forward::High);
-//! let left = Motor::new(b, pins.gpio3.into_push_pull_output(), Forward::Low);
+//! let out = |p: Pin<_, _, _>| p.into_push_pull_output();
+//! let right = Motor::new(a, InputPair::new(out(pins.gpio2), out(pins.gpio3)), Forward::High);
+//! let left = Motor::new(b, InputPair::new(out(pins.gpio4), out(pins.gpio5)), Forward::Low);
 //! let mut drive = Drive::new(right, left, 10.0_f32)?;
 //! loop {
 //!     let decision = navigator.update(measured_pose(), &goal);
@@ -96,9 +133,15 @@ impl MotorCommand {
     /// The command for wheel speed `speed_radps` when `full_scale_radps` (> 0) gives duty
     /// `max_duty`: duty rounded to nearest, capped at `max_duty`; NaN gives 0 (forward).
     pub fn for_speed<T: Float>(speed_radps: T, full_scale_radps: T, max_duty: u16) -> Self {
+        Self::for_duty(speed_radps / full_scale_radps, max_duty)
+    }
+
+    /// The command for duty fraction `duty` (1: full forward, −1: full backward): duty
+    /// `|duty| × max_duty` rounded to nearest, capped at `max_duty`; NaN gives 0 (forward).
+    pub fn for_duty<T: Float>(duty: T, max_duty: u16) -> Self {
         // NaN is not less than 0: forward (and duty 0 below).
-        let forward = speed_radps.partial_cmp(&T::ZERO) != Some(core::cmp::Ordering::Less);
-        let magnitude = speed_radps.abs() / full_scale_radps;
+        let forward = duty.partial_cmp(&T::ZERO) != Some(core::cmp::Ordering::Less);
+        let magnitude = duty.abs();
         // NaN fails the comparison: stop.
         let fraction = if magnitude >= T::ZERO {
             magnitude.min_of(T::ONE)
@@ -176,10 +219,107 @@ impl<P: SetDutyCycle, D: OutputPin> Motor<P, D> {
         Ok(())
     }
 
-    /// The PWM and the pin back.
+    /// Sets the motor for duty fraction `duty` in [−1, 1] ([`MotorCommand::for_duty`]).
+    ///
+    /// # Errors
+    /// As [`Motor::set`].
+    pub fn set_duty<T: Float>(&mut self, duty: T) -> Result<(), MotorError<P::Error, D::Error>> {
+        self.set(MotorCommand::for_duty(duty, self.max_duty()))
+    }
+
+    /// The PWM and the direction pin(s) back.
     pub fn release(self) -> (P, D) {
         (self.pwm, self.direction)
     }
+}
+
+/// What [`Drive`] needs of each wheel's motor: implemented by [`Motor`], and by your own type
+/// for a driver that is not a PWM and pins (a smart motor controller on a bus, a simulator).
+pub trait WheelMotor {
+    /// A failure to set the motor.
+    type Error;
+    /// The largest duty cycle (100 %).
+    fn max_duty(&self) -> u16;
+    /// Sets direction and duty cycle.
+    ///
+    /// # Errors
+    /// The driver's failure.
+    fn set(&mut self, command: MotorCommand) -> Result<(), Self::Error>;
+    /// What the motor was last set to.
+    fn last(&self) -> MotorCommand;
+}
+
+impl<P: SetDutyCycle, D: OutputPin> WheelMotor for Motor<P, D> {
+    type Error = MotorError<P::Error, D::Error>;
+    fn max_duty(&self) -> u16 {
+        Motor::max_duty(self)
+    }
+    fn set(&mut self, command: MotorCommand) -> Result<(), Self::Error> {
+        Motor::set(self, command)
+    }
+    fn last(&self) -> MotorCommand {
+        Motor::last(self)
+    }
+}
+
+/// The two direction inputs of an IN1/IN2 H-bridge channel (TB6612FNG, L298N) as one
+/// direction pin: high is IN1 high and IN2 low, low the reverse. The pin going low is set
+/// first, so both are never high together on a change of direction.
+#[derive(Debug)]
+pub struct InputPair<A, B> {
+    in1: A,
+    in2: B,
+}
+
+impl<A: OutputPin, B: OutputPin> InputPair<A, B> {
+    /// The channel's IN1 and IN2 pins.
+    pub fn new(in1: A, in2: B) -> Self {
+        Self { in1, in2 }
+    }
+
+    /// The pins back (IN1, IN2).
+    pub fn release(self) -> (A, B) {
+        (self.in1, self.in2)
+    }
+}
+
+/// A failure of one pin of an [`InputPair`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InputPairError<A, B> {
+    /// Setting IN1 failed.
+    In1(A),
+    /// Setting IN2 failed.
+    In2(B),
+}
+
+impl<A: fmt::Debug, B: fmt::Debug> embedded_hal::digital::Error for InputPairError<A, B> {
+    fn kind(&self) -> embedded_hal::digital::ErrorKind {
+        embedded_hal::digital::ErrorKind::Other
+    }
+}
+
+impl<A: OutputPin, B: OutputPin> embedded_hal::digital::ErrorType for InputPair<A, B> {
+    type Error = InputPairError<A::Error, B::Error>;
+}
+
+impl<A: OutputPin, B: OutputPin> OutputPin for InputPair<A, B> {
+    fn set_low(&mut self) -> Result<(), Self::Error> {
+        self.in1.set_low().map_err(InputPairError::In1)?;
+        self.in2.set_high().map_err(InputPairError::In2)
+    }
+    fn set_high(&mut self) -> Result<(), Self::Error> {
+        self.in2.set_low().map_err(InputPairError::In2)?;
+        self.in1.set_high().map_err(InputPairError::In1)
+    }
+}
+
+/// Duty fractions of both wheels in [−1, 1] (named, so that the order cannot be mixed up).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Duty<T> {
+    /// The left wheel's duty (positive: forward).
+    pub left: T,
+    /// The right wheel's duty.
+    pub right: T,
 }
 
 /// A failure of the right or the left motor.
@@ -205,43 +345,23 @@ impl<R: fmt::Display + fmt::Debug, L: fmt::Display + fmt::Debug> core::error::Er
 {
 }
 
-/// Both wheels of a differential drive.
+/// Both wheels of a differential drive: two [`WheelMotor`]s, usually [`Motor`]s.
 #[derive(Debug)]
-pub struct Drive<T, PR, DR, PL, DL> {
-    right: Motor<PR, DR>,
-    left: Motor<PL, DL>,
+pub struct Drive<T, R, L> {
+    right: R,
+    left: L,
     full_scale_radps: T,
 }
 
-/// The error of [`Drive::apply`] for these parts.
-pub type ApplyError<PR, DR, PL, DL> = DriveError<
-    MotorError<
-        <PR as embedded_hal::pwm::ErrorType>::Error,
-        <DR as embedded_hal::digital::ErrorType>::Error,
-    >,
-    MotorError<
-        <PL as embedded_hal::pwm::ErrorType>::Error,
-        <DL as embedded_hal::digital::ErrorType>::Error,
-    >,
->;
+/// The error of [`Drive::apply`] for motors `R` (right) and `L` (left).
+pub type ApplyError<R, L> = DriveError<<R as WheelMotor>::Error, <L as WheelMotor>::Error>;
 
-impl<T, PR, DR, PL, DL> Drive<T, PR, DR, PL, DL>
-where
-    T: Float,
-    PR: SetDutyCycle,
-    DR: OutputPin,
-    PL: SetDutyCycle,
-    DL: OutputPin,
-{
+impl<T: Float, R: WheelMotor, L: WheelMotor> Drive<T, R, L> {
     /// Both motors; a wheel speed of `full_scale_radps` gives 100 % duty.
     ///
     /// # Errors
     /// [`ConfigError::Invalid`] naming `full_scale_radps` unless it is finite and > 0.
-    pub fn new(
-        right: Motor<PR, DR>,
-        left: Motor<PL, DL>,
-        full_scale_radps: T,
-    ) -> Result<Self, ConfigError> {
+    pub fn new(right: R, left: L, full_scale_radps: T) -> Result<Self, ConfigError> {
         check(
             positive(full_scale_radps),
             "full_scale_radps",
@@ -254,17 +374,44 @@ where
         })
     }
 
-    /// Sets both motors for `speeds` (right first); returns what each was set to.
+    /// Both motors commanded in duty fractions only ([`Drive::apply_duty`]; a wheel speed of
+    /// 1 is 100 % duty for [`Drive::apply`]).
+    pub fn for_duty(right: R, left: L) -> Self {
+        Self {
+            right,
+            left,
+            full_scale_radps: T::ONE,
+        }
+    }
+
+    /// Sets both motors for `speeds` (right first); returns what each was set to (right,
+    /// left).
     ///
     /// # Errors
     /// The first motor that failed (the other may not have been updated).
-    pub fn apply(
-        &mut self,
-        speeds: WheelSpeeds<T>,
-    ) -> Result<[MotorCommand; 2], ApplyError<PR, DR, PL, DL>> {
+    pub fn apply(&mut self, speeds: WheelSpeeds<T>) -> Result<[MotorCommand; 2], ApplyError<R, L>> {
         let fs = self.full_scale_radps;
         let r = MotorCommand::for_speed(speeds.right_radps, fs, self.right.max_duty());
         let l = MotorCommand::for_speed(speeds.left_radps, fs, self.left.max_duty());
+        self.set(r, l)
+    }
+
+    /// Sets both motors for duty fractions `duty`; returns what each was set to (right,
+    /// left, as [`Drive::apply`]).
+    ///
+    /// # Errors
+    /// As [`Drive::apply`].
+    pub fn apply_duty(&mut self, duty: Duty<T>) -> Result<[MotorCommand; 2], ApplyError<R, L>> {
+        let r = MotorCommand::for_duty(duty.right, self.right.max_duty());
+        let l = MotorCommand::for_duty(duty.left, self.left.max_duty());
+        self.set(r, l)
+    }
+
+    fn set(
+        &mut self,
+        r: MotorCommand,
+        l: MotorCommand,
+    ) -> Result<[MotorCommand; 2], ApplyError<R, L>> {
         self.right.set(r).map_err(DriveError::Right)?;
         self.left.set(l).map_err(DriveError::Left)?;
         Ok([self.right.last(), self.left.last()])
@@ -274,18 +421,14 @@ where
     ///
     /// # Errors
     /// As [`Drive::apply`].
-    pub fn stop(&mut self) -> Result<(), ApplyError<PR, DR, PL, DL>> {
+    pub fn stop(&mut self) -> Result<(), ApplyError<R, L>> {
         let (r, l) = (self.right.last(), self.left.last());
-        self.right
-            .set(MotorCommand { duty: 0, ..r })
-            .map_err(DriveError::Right)?;
-        self.left
-            .set(MotorCommand { duty: 0, ..l })
-            .map_err(DriveError::Left)
+        self.set(MotorCommand { duty: 0, ..r }, MotorCommand { duty: 0, ..l })
+            .map(|_| ())
     }
 
     /// The motors back (right, left).
-    pub fn release(self) -> (Motor<PR, DR>, Motor<PL, DL>) {
+    pub fn release(self) -> (R, L) {
         (self.right, self.left)
     }
 }
@@ -333,5 +476,18 @@ mod tests {
             MotorCommand::for_speed(1e9_f64, 10.0, u16::MAX).duty,
             u16::MAX
         );
+    }
+
+    #[test]
+    fn duty_fractions_are_speeds_over_the_full_scale() {
+        for w in [-12.0_f32, -5.0, -0.0049, 0.0, 0.33, 7.77, 10.0, 31.0, f32::NAN] {
+            assert_eq!(
+                MotorCommand::for_duty(w / 10.0, 1000),
+                MotorCommand::for_speed(w, 10.0, 1000),
+                "{w}"
+            );
+        }
+        assert_eq!(MotorCommand::for_duty(-1.5_f64, 255).duty, 255);
+        assert!(!MotorCommand::for_duty(-0.5_f64, 255).forward);
     }
 }

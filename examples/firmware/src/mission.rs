@@ -163,7 +163,10 @@ impl OutputPin for RecordingPin {
 
 /// Both wheels through the adapter into the stand-ins. The right motor drives forward on a
 /// high level, the (mirrored) left one on a low level.
-pub type StandInDrive = Drive<f32, RecordingPwm, RecordingPin, RecordingPwm, RecordingPin>;
+pub type StandInDrive = Drive<f32, StandInMotor, StandInMotor>;
+
+/// One wheel's motor: a recording PWM and direction pin.
+pub type StandInMotor = Motor<RecordingPwm, RecordingPin>;
 
 /// The adapter around fresh stand-ins: [`FULL_SCALE_RADPS`] is 100 % duty.
 pub fn stand_in_drive() -> StandInDrive {
