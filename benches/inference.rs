@@ -59,12 +59,12 @@ fn paper(c: &mut Criterion) {
     bench!("exact_f32", PAPER_F32, f32);
     bench!(
         "centroid101_f64",
-        PAPER.with_options(sampled(Defuzz::MATLAB)).unwrap(),
+        PAPER.with_options(sampled(Defuzz::MATLAB)),
         f64
     );
     bench!(
         "centroid101_f32",
-        PAPER_F32.with_options(sampled32(Defuzz::MATLAB)).unwrap(),
+        PAPER_F32.with_options(sampled32(Defuzz::MATLAB)),
         f32
     );
     bench!("exact_q16", PAPER_Q16, Q16);

@@ -36,12 +36,10 @@ fn peers(c: &mut Criterion) {
         ("centroid101", Defuzz::Centroid { points: 101 }),
         ("centroid1000", Defuzz::Centroid { points: 1000 }),
     ] {
-        let engine = SEED
-            .with_options(Options {
-                defuzz,
-                ..SEED.options()
-            })
-            .expect("valid");
+        let engine = SEED.with_options(Options {
+            defuzz,
+            ..SEED.options()
+        });
         let mut i = 0;
         g.bench_function(name, |b| {
             b.iter(|| {

@@ -763,16 +763,13 @@ mod tests {
     #[test]
     fn clamping_changes_nothing_in_range() {
         use core::f64::consts::PI;
-        let unclamped = PAPER
-            .with_options(PAPER.options().with_inputs(fuzzy_core::InputPolicy::AsIs))
-            .unwrap();
-        let unclamped_f32 = PAPER_F32
-            .with_options(
-                PAPER_F32
-                    .options()
-                    .with_inputs(fuzzy_core::InputPolicy::AsIs),
-            )
-            .unwrap();
+        let unclamped =
+            PAPER.with_options(PAPER.options().with_inputs(fuzzy_core::InputPolicy::AsIs));
+        let unclamped_f32 = PAPER_F32.with_options(
+            PAPER_F32
+                .options()
+                .with_inputs(fuzzy_core::InputPolicy::AsIs),
+        );
         for i in 0..=400 {
             for j in 0..=300 {
                 let a = -PI + 2.0 * PI * f64::from(i) / 400.0;

@@ -42,13 +42,10 @@ pub type PaperControllerQ16 = Mamdani<Q16, 2, 2, 3, 9, Ops, NoMath>;
 pub const PAPER_Q16: PaperControllerQ16 = PaperControllerQ16::quantize(&PAPER);
 
 /// [`PAPER_Q16`] with MATLAB's 101-point centroid instead of the exact one.
-pub const PAPER_Q16_SAMPLED: PaperControllerQ16 = match PAPER_Q16.with_options(Options {
+pub const PAPER_Q16_SAMPLED: PaperControllerQ16 = PAPER_Q16.with_options(Options {
     defuzz: Defuzz::MATLAB,
     ..PAPER_Q16.options()
-}) {
-    Ok(e) => e,
-    Err(_) => panic!("the sampled options are valid"),
-};
+});
 
 /// The shape of [`AGILE_Q16`]: as [`AgileController`](crate::controllers::AgileController),
 /// in [`Q16`].

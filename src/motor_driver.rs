@@ -480,7 +480,17 @@ mod tests {
 
     #[test]
     fn duty_fractions_are_speeds_over_the_full_scale() {
-        for w in [-12.0_f32, -5.0, -0.0049, 0.0, 0.33, 7.77, 10.0, 31.0, f32::NAN] {
+        for w in [
+            -12.0_f32,
+            -5.0,
+            -0.0049,
+            0.0,
+            0.33,
+            7.77,
+            10.0,
+            31.0,
+            f32::NAN,
+        ] {
             assert_eq!(
                 MotorCommand::for_duty(w / 10.0, 1000),
                 MotorCommand::for_speed(w, 10.0, 1000),

@@ -97,5 +97,4 @@ fn rebuild_with(defuzz: Defuzz) -> PaperController<f64> {
         defuzz,
         ..SEED.options()
     })
-    .expect("valid")
 }

@@ -119,7 +119,7 @@ fn paper_controller_on_a_grid() {
         defuzz: Defuzz::MATLAB,
         ..PAPER.options()
     });
-    let sampled = grid_error(&sampled_f64.unwrap(), &PAPER_Q16_SAMPLED, 133);
+    let sampled = grid_error(&sampled_f64, &PAPER_Q16_SAMPLED, 133);
     println!(
         "paper controller, 134 x 134 grid: max |Q16 - f64| exact {exact:.3e} rad/s ({:.1e} of \
          the range), 101-point centroid {sampled:.3e} rad/s ({:.1e} of the range)",
@@ -159,12 +159,10 @@ fn paper_controller_next_to_the_angle_vertices() {
         }
         worst
     }
-    let sampled_f64 = PAPER
-        .with_options(Options {
-            defuzz: Defuzz::MATLAB,
-            ..PAPER.options()
-        })
-        .unwrap();
+    let sampled_f64 = PAPER.with_options(Options {
+        defuzz: Defuzz::MATLAB,
+        ..PAPER.options()
+    });
     for (name, worst) in [
         ("exact", worst(&PAPER, &PAPER_Q16)),
         ("101-point", worst(&sampled_f64, &PAPER_Q16_SAMPLED)),
@@ -285,12 +283,10 @@ fn maximum_methods_stay_in_the_output_range() {
         Defuzz::SmallestOfMaximum { points: 101 },
         Defuzz::LargestOfMaximum { points: 101 },
     ] {
-        let f = SEED
-            .with_options(Options {
-                defuzz,
-                ..SEED.options()
-            })
-            .unwrap();
+        let f = SEED.with_options(Options {
+            defuzz,
+            ..SEED.options()
+        });
         let q = Mamdani::<Q16, 2, 2, 3, 9, _, NoMath>::try_quantize(&f).unwrap();
         let y = q.eval(&[Q16::from_bits(-1235), Q16::from_bits(835_584)]);
         for (o, y) in y.iter().enumerate() {

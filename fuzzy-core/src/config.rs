@@ -444,8 +444,8 @@ macro_rules! impl_config {
             }
 
             /// The same engine with other options (defuzzifier, input and no-fire policies),
-            /// checked again.
-            pub const fn with_options(
+            /// checked again, or an error that names what the options break.
+            pub const fn try_with_options(
                 mut self,
                 options: Options<$t, NO>,
             ) -> Result<Self, ConfigError> {
@@ -453,6 +453,23 @@ macro_rules! impl_config {
                 self.base.input_policy = options.inputs;
                 self.no_fire = options.no_fire;
                 self.checked()
+            }
+
+            /// The same engine with other options, checked again: a `const` variant of a
+            /// `const` engine, for example with clamped inputs,
+            /// `const C: E = PAPER.with_options(PAPER.options().with_inputs(InputPolicy::Clamp));`.
+            ///
+            /// # Panics
+            /// If the options are invalid for the engine (see [`Mamdani::try_with_options`]);
+            /// in a `const` item that is a compile error whose message says what is wrong.
+            pub const fn with_options(self, options: Options<$t, NO>) -> Self {
+                match self.try_with_options(options) {
+                    Ok(e) => e,
+                    Err(e) => {
+                        let message = e.message();
+                        panic!("{}", message.as_str())
+                    }
+                }
             }
 
             /// The engine after every check, with what the checks prove recorded in it

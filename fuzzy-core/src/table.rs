@@ -533,4 +533,33 @@ mod tests {
             "rule 1: a rule refers to a term the variable does not have"
         );
     }
+
+    #[test]
+    fn with_options_is_checked_and_names_the_fault() {
+        use std::string::ToString;
+        const R: [Rule<f64, 2, 2>; 1] = rules![IN, OUT; [NB, PB] => [PB, NB]];
+        type E = Mamdani<f64, 2, 2, 3, 1>;
+        const EXACT: E = E::new(IN, OUT, R, Ops::MIN_MAX, Options::exact());
+        // A `const` variant of a `const` engine, without a `match`.
+        const CLAMPED: E = EXACT.with_options(
+            EXACT
+                .options()
+                .with_inputs(crate::InputPolicy::Clamp)
+                .with_no_fire_all(crate::NoFire::Value(0.0)),
+        );
+        assert_eq!(CLAMPED.input_policy(), crate::InputPolicy::Clamp);
+        assert_eq!(CLAMPED.eval(&[-9.0, 9.0]), EXACT.eval(&[-1.0, 1.0]));
+        let bad = Options {
+            defuzz: Defuzz::Centroid { points: 1 },
+            ..EXACT.options()
+        };
+        let want = "engine: a sampled defuzzifier needs at least 2 points";
+        assert_eq!(EXACT.try_with_options(bad).unwrap_err().to_string(), want);
+        assert_eq!(
+            message(|| {
+                let _ = EXACT.with_options(bad);
+            }),
+            want
+        );
+    }
 }
