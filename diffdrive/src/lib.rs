@@ -10,6 +10,7 @@ mod kinematics;
 mod limits;
 mod motor;
 mod noise;
+mod tracking;
 mod trajectory;
 
 pub use encoder::{Encoders, Odometry, Ticks};
@@ -22,4 +23,5 @@ pub use motor::{MotorModel, Motors};
 pub use noise::{
     DisturbanceConfig, Disturbances, Gaussian, PoseSigma, ProcessDisturbance, Push, Sigma,
 };
+pub use tracking::{TrackingErrors, tracking_errors};
 pub use trajectory::{Circle, FigureEight, Line, Reference, Trajectory};

@@ -4,8 +4,8 @@
 
 use core::f64::consts::PI;
 use diffdrive::{
-    Gaussian, Geometry, GoalErrors, Integrator, MotorModel, Motors, Pose, Saturation, Twist,
-    WheelLimits, WheelSpeeds, goal_errors, wrap_angle,
+    Gaussian, Geometry, GoalErrors, Integrator, MotorModel, Motors, Pose, Reference, Saturation,
+    TrackingErrors, Twist, WheelLimits, WheelSpeeds, goal_errors, tracking_errors, wrap_angle,
 };
 use proptest::prelude::*;
 
@@ -42,7 +42,46 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * (1.0 + a.abs().max(b.abs()))
 }
 
+/// `p` moved rigidly: rotated by `phi` about the origin, then shifted by (`dx`, `dy`).
+fn moved(p: Pose<f64>, phi: f64, dx: f64, dy: f64) -> Pose<f64> {
+    let (s, c) = phi.sin_cos();
+    Pose::new(
+        c * p.x_m - s * p.y_m + dx,
+        s * p.x_m + c * p.y_m + dy,
+        p.theta_rad + phi,
+    )
+}
+
 proptest! {
+    #[test]
+    fn tracking_errors_are_frame_free(
+        p in pose(), r in pose(), v in -2.0..2.0_f64, w in -3.0..3.0_f64,
+        phi in -10.0..10.0_f64, dx in -50.0..50.0_f64, dy in -50.0..50.0_f64,
+    ) {
+        // Moving the robot and its reference together leaves the error as it was.
+        let twist = Twist::new(v, w);
+        let e = tracking_errors(p, &Reference { pose: r, twist });
+        let f = tracking_errors(moved(p, phi, dx, dy), &Reference { pose: moved(r, phi, dx, dy), twist });
+        prop_assert!(close(e.e_x_m, f.e_x_m, 1e-9) && close(e.e_y_m, f.e_y_m, 1e-9), "{e:?} {f:?}");
+        prop_assert!(close(wrap_angle(e.e_theta_rad - f.e_theta_rad), 0.0, 1e-9));
+        prop_assert!(e.e_theta_rad > -PI && e.e_theta_rad <= PI);
+        // The distance is the distance between the positions.
+        let d = (r.x_m - p.x_m).hypot(r.y_m - p.y_m);
+        prop_assert!(close(e.distance_m(), d, 1e-12));
+    }
+
+    #[test]
+    fn tracking_errors_never_nan(
+        x in any_f64(), y in any_f64(), th in any_f64(), rx in any_f64(), rt in any_f64(), v in any_f64(),
+    ) {
+        let e = tracking_errors(Pose::new(x, y, th), &Reference { pose: Pose::new(rx, 0.5, rt), twist: Twist::new(v, 0.1) });
+        prop_assert!(e.e_x_m.is_finite() && e.e_y_m.is_finite() && e.e_theta_rad.is_finite());
+        prop_assert!(e.reference.pose.is_finite() && e.reference.twist.v_mps.is_finite());
+        if !(x.is_finite() && y.is_finite() && th.is_finite() && rx.is_finite() && rt.is_finite() && v.is_finite()) {
+            prop_assert_eq!(e, TrackingErrors::default());
+        }
+    }
+
     #[test]
     fn wheel_twist_round_trip(g in geometry(), r in speed(), l in speed()) {
         let w = WheelSpeeds::new(r, l);
