@@ -1,16 +1,23 @@
-//! Classical go-to-goal [`Controller`]s to compare the fuzzy one with, through the same
-//! [`Navigator`] and [`sim`](crate::sim) harness: proportional **move-to-point** and
-//! **move-to-pose** (Corke, *Robotics, Vision and Control*, §4.1.1; Siegwart & Nourbakhsh,
-//! *Autonomous Mobile Robots*, §3.6.2), written for the differential drive: each computes a
-//! body twist (v, ω) and turns it into wheel speeds with the robot's [`Geometry`]; the
-//! [`Navigator`] saturates them (our [`ROBOT`] with [`Saturation::TurnPriority`]: turning
-//! first, forward speed gets what is left).
+//! Classical [`Controller`]s to compare the fuzzy ones with, through the same [`Navigator`]
+//! and simulation harness ([`sim`](crate::sim), [`tracking`](crate::tracking)):
+//!
+//! - go-to-goal: proportional **move-to-point** and **move-to-pose** (Corke, *Robotics,
+//!   Vision and Control*, §4.1.1; Siegwart & Nourbakhsh, *Autonomous Mobile Robots*, §3.6.2);
+//! - trajectory tracking: **Kanayama** et al. (1990) and the **linear** (Samson-type) law of
+//!   Klančar et al., *Wheeled Mobile Robotics* (2017), example 3.9.
+//!
+//! Each is written for the differential drive: it computes a body twist (v, ω) and turns it
+//! into wheel speeds with the robot's [`Geometry`]; the [`Navigator`] saturates them (our
+//! [`ROBOT`] with [`Saturation::TurnPriority`]: turning first, forward speed gets what is
+//! left).
 //!
 //! [`Navigator`]: crate::navigator::Navigator
 //! [`ROBOT`]: crate::scenario::ROBOT
 //! [`Saturation::TurnPriority`]: diffdrive::Saturation::TurnPriority
 
-use diffdrive::{Float, Geometry, GoalErrors, Pose, Twist, WheelSpeeds, wrap_angle};
+use diffdrive::{
+    Float, Geometry, GoalErrors, Pose, TrackingErrors, Twist, WheelSpeeds, wrap_angle,
+};
 
 use crate::error::ConfigError;
 use crate::navigator::Controller;
@@ -186,6 +193,139 @@ impl<T: Float> Controller<T> for MoveToPose<T> {
     fn reset(&mut self) {}
 }
 
+/// `x` if it is finite and > 0, else [`ConfigError::Invalid`] naming `name`.
+fn gain<T: Float>(x: T, name: &'static str) -> Result<T, ConfigError> {
+    if x.is_finite() && x > T::ZERO {
+        Ok(x)
+    } else {
+        Err(ConfigError::invalid(name, "finite and > 0"))
+    }
+}
+
+/// Kanayama et al., *A stable tracking control method for an autonomous mobile robot* (ICRA
+/// 1990): with the [`TrackingErrors`] (e_x, e_y, e_θ) and the reference's twist (v_r, ω_r),
+///
+/// v = v_r cos e_θ + K_x e_x,  ω = ω_r + v_r (K_y e_y + K_θ sin e_θ).
+///
+/// Stable for K_x, K_y, K_θ > 0 and v_r > 0; the lateral loop (e_y, e_θ) linearised about
+/// the reference is s² + v_r K_θ s + v_r² K_y, critically damped for K_θ = 2√K_y at any
+/// reference speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Kanayama<T> {
+    geometry: Geometry<T>,
+    k_x: T,
+    k_y: T,
+    k_theta: T,
+}
+
+impl<T: Float> Kanayama<T> {
+    /// Gains `k_x` (1/s), `k_y` (1/m²) and `k_theta` (1/m) for a robot of `geometry`.
+    ///
+    /// # Errors
+    /// [`ConfigError::Invalid`] naming the first gain that is not finite and > 0.
+    pub fn try_new(geometry: Geometry<T>, k_x: T, k_y: T, k_theta: T) -> Result<Self, ConfigError> {
+        Ok(Self {
+            geometry,
+            k_x: gain(k_x, "k_x")?,
+            k_y: gain(k_y, "k_y")?,
+            k_theta: gain(k_theta, "k_theta")?,
+        })
+    }
+
+    /// The paper's gains, K_x = 10 /s, K_y = 6.4·10⁻³ /cm² = 64 /m², K_θ = 0.16 /cm = 16 /m
+    /// (critically damped: 16 = 2√64).
+    pub fn published(geometry: Geometry<T>) -> Self {
+        Self {
+            geometry,
+            k_x: T::from_f32(10.0),
+            k_y: T::from_f32(64.0),
+            k_theta: T::from_f32(16.0),
+        }
+    }
+
+    /// A soft set, K_x = 1 /s, K_y = 4 /m², K_θ = 4 /m (also critically damped): slower
+    /// transients, less of the measurement noise in the command.
+    pub fn soft(geometry: Geometry<T>) -> Self {
+        Self {
+            geometry,
+            k_x: T::ONE,
+            k_y: T::from_f32(4.0),
+            k_theta: T::from_f32(4.0),
+        }
+    }
+
+    /// The gains (K_x, K_y, K_θ).
+    pub fn gains(&self) -> [T; 3] {
+        [self.k_x, self.k_y, self.k_theta]
+    }
+}
+
+impl<T: Float> Controller<T, TrackingErrors<T>> for Kanayama<T> {
+    fn command(&mut self, e: &TrackingErrors<T>, _: &Pose<T>) -> WheelSpeeds<T> {
+        let r = e.reference.twist;
+        let twist = Twist::new(
+            r.v_mps * e.e_theta_rad.cos() + self.k_x * e.e_x_m,
+            r.omega_radps + r.v_mps * (self.k_y * e.e_y_m + self.k_theta * e.e_theta_rad.sin()),
+        );
+        self.geometry.wheel_speeds(twist)
+    }
+}
+
+/// The linear tracking law of Klančar et al., *Wheeled Mobile Robotics* (2017), example 3.9
+/// (a Samson-type law from the linearised error dynamics):
+///
+/// v = v_r cos e_θ + k_x e_x,  ω = ω_r + k_y e_y + k_θ e_θ,
+///
+/// with k_x = k_θ = 2ζ√(ω_r² + g v_r²) and k_y = g v_r, recomputed every step from the
+/// reference's twist. The book's ζ = 0.9 and g = 85 /m² are in SI units, as ours: no rescaling.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearTracker<T> {
+    geometry: Geometry<T>,
+    zeta: T,
+    g: T,
+}
+
+impl<T: Float> LinearTracker<T> {
+    /// Damping `zeta` and gain `g` (1/m²) for a robot of `geometry`.
+    ///
+    /// # Errors
+    /// [`ConfigError::Invalid`] naming `zeta` or `g` unless both are finite and > 0.
+    pub fn try_new(geometry: Geometry<T>, zeta: T, g: T) -> Result<Self, ConfigError> {
+        Ok(Self {
+            geometry,
+            zeta: gain(zeta, "zeta")?,
+            g: gain(g, "g")?,
+        })
+    }
+
+    /// The book's ζ = 0.9, g = 85 /m².
+    pub fn klancar(geometry: Geometry<T>) -> Self {
+        Self {
+            geometry,
+            zeta: T::from_i32(9) / T::from_i32(10),
+            g: T::from_f32(85.0),
+        }
+    }
+
+    /// The parameters (ζ, g).
+    pub fn gains(&self) -> [T; 2] {
+        [self.zeta, self.g]
+    }
+}
+
+impl<T: Float> Controller<T, TrackingErrors<T>> for LinearTracker<T> {
+    fn command(&mut self, e: &TrackingErrors<T>, _: &Pose<T>) -> WheelSpeeds<T> {
+        let r = e.reference.twist;
+        let (v_r, w_r) = (r.v_mps, r.omega_radps);
+        let k = T::TWO * self.zeta * (w_r * w_r + self.g * v_r * v_r).sqrt();
+        let twist = Twist::new(
+            v_r * e.e_theta_rad.cos() + k * e.e_x_m,
+            w_r + self.g * v_r * e.e_y_m + k * e.e_theta_rad,
+        );
+        self.geometry.wheel_speeds(twist)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -233,5 +373,50 @@ mod tests {
         let mut c = MoveToPose::standard(g, 3.0).unwrap();
         let w = c.command(&behind, &Pose::default());
         assert!(w.right_radps + w.left_radps < 0.0, "backwards: {w:?}");
+    }
+
+    #[test]
+    #[expect(clippy::float_cmp, reason = "the presets are exact constants")]
+    fn trackers_follow_the_feed_forward_and_correct_towards_the_reference() {
+        use diffdrive::Reference;
+        let g = ROBOT.geometry;
+        let twist = Twist::new(0.5, 0.2);
+        let on = TrackingErrors {
+            reference: Reference {
+                pose: Pose::default(),
+                twist,
+            },
+            ..TrackingErrors::default()
+        };
+        let left = TrackingErrors { e_y_m: 0.1, ..on };
+        let ahead = TrackingErrors { e_x_m: 0.1, ..on };
+        let ff = g.wheel_speeds(twist);
+        let mut k = Kanayama::published(g);
+        let mut l = LinearTracker::klancar(g);
+        for c in [
+            &mut k as &mut dyn Controller<f64, TrackingErrors<f64>>,
+            &mut l,
+        ] {
+            let w = c.command(&on, &Pose::default());
+            assert!((w.right_radps - ff.right_radps).abs() < 1e-12, "{w:?}");
+            assert!((w.left_radps - ff.left_radps).abs() < 1e-12, "{w:?}");
+            // The reference to the left: turn left more; ahead: faster.
+            let w = c.command(&left, &Pose::default());
+            assert!(w.right_radps - w.left_radps > ff.right_radps - ff.left_radps);
+            let w = c.command(&ahead, &Pose::default());
+            assert!(w.right_radps + w.left_radps > ff.right_radps + ff.left_radps);
+        }
+        let name = |r: Result<Kanayama<f64>, ConfigError>| r.err().map(|e| e.parameter());
+        assert_eq!(name(Kanayama::try_new(g, 1.0, 0.0, 1.0)), Some("k_y"));
+        assert_eq!(name(Kanayama::try_new(g, f64::NAN, 1.0, 1.0)), Some("k_x"));
+        assert_eq!(name(Kanayama::try_new(g, 1.0, 1.0, -1.0)), Some("k_theta"));
+        assert_eq!(
+            LinearTracker::try_new(g, 0.9, f64::INFINITY)
+                .err()
+                .map(|e| e.parameter()),
+            Some("g")
+        );
+        assert_eq!(Kanayama::published(g).gains(), [10.0, 64.0, 16.0]);
+        assert_eq!(LinearTracker::<f64>::klancar(g).gains(), [0.9, 85.0]);
     }
 }

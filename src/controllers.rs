@@ -96,7 +96,7 @@
 //! * Inputs are clamped ([`InputPolicy::Clamp`]), as [`PAPER`]'s; no rule fires only for a
 //!   NaN input, and then both wheels get 0.
 
-use diffdrive::{GoalErrors, Pose, WheelSpeeds};
+use diffdrive::{Float, Geometry, GoalErrors, Pose, TrackingErrors, Twist, WheelSpeeds};
 use fuzzy_core::{
     Defuzz, Engine, InputPolicy, Literal, Mamdani, Max, Mf, NoFire, NoMath, Ops, Options, Product,
     Real, Rule, Sum, Term, Variable, grid,
@@ -593,6 +593,166 @@ pub const AGILE: AgileController<f64> = agile_controller!(f64, core::f64::consts
 
 /// [`AGILE`] in `f32`.
 pub const AGILE_F32: AgileController<f32> = agile_controller!(f32, core::f32::consts::PI);
+
+/// The fuzzy tracker's rule table: rows are the lateral error e_y (NB, NS, Z, PS, PB: the
+/// reference far right … far left), columns the heading error e_θ (the same terms), cells
+/// the turn correction u (9 terms, from N4 = −4 steps to P4 = +4 steps): the sum of the two
+/// errors' steps, so that u rises with each (checked monotone when this crate compiles).
+///
+/// | e_y \ e_θ | NB | NS | Z | PS | PB |
+/// |---|---|---|---|---|---|
+/// | **NB** | N4 | N3 | N2 | N1 | Z |
+/// | **NS** | N3 | N2 | N1 | Z | P1 |
+/// | **Z** | N2 | N1 | Z | P1 | P2 |
+/// | **PS** | N1 | Z | P1 | P2 | P3 |
+/// | **PB** | Z | P1 | P2 | P3 | P4 |
+pub const TRACKER_TABLE: [[u8; 5]; 5] = {
+    let mut t = [[0u8; 5]; 5];
+    let mut r = 0;
+    while r < 5 {
+        let mut c = 0;
+        while c < 5 {
+            t[r][c] = (r + c) as u8;
+            c += 1;
+        }
+        r += 1;
+    }
+    t
+};
+
+const _: () = {
+    use fuzzy_core::monotone::{Axis, Direction, grid_direction};
+    assert!(matches!(
+        grid_direction(&TRACKER_TABLE, Axis::Rows),
+        Direction::NonDecreasing
+    ));
+    assert!(matches!(
+        grid_direction(&TRACKER_TABLE, Axis::Columns),
+        Direction::NonDecreasing
+    ));
+};
+
+/// The shape of [`TRACKER`]: 2 inputs (e_y and e_θ, 5 terms each), 1 output (the turn
+/// correction u, 9 terms), 25 rules; product AND and implication, sum aggregation (with the
+/// strong partitions below, the exact centroid is the bilinear interpolation of the cell
+/// values); no math backend.
+pub type TrackerEngine<T> = Mamdani<T, 2, 1, 9, 25, Ops<Product, Max, Product, Sum>, NoMath>;
+
+macro_rules! tracker_engine {
+    ($t:ty) => {{
+        // Steps of the inputs (0.1 m, 0.15 rad) and of the output (0.8 /m): near the
+        // reference u ≈ 8 e_y + 5.3 e_θ, and it saturates at twice those steps (0.2 m,
+        // 0.3 rad), |u| ≤ 3.2 /m.
+        macro_rules! five {
+            ($name:literal, $range:expr, $s:expr) => {
+                Variable::new(
+                    $name,
+                    -$range,
+                    $range,
+                    [
+                        Term::new("NB", Mf::left_shoulder(-2.0 * $s, -$s)),
+                        Term::new("NS", Mf::triangle(-2.0 * $s, -$s, 0.0)),
+                        Term::new("Z", Mf::triangle(-$s, 0.0, $s)),
+                        Term::new("PS", Mf::triangle(0.0, $s, 2.0 * $s)),
+                        Term::new("PB", Mf::right_shoulder($s, 2.0 * $s)),
+                    ],
+                )
+            };
+        }
+        const U: $t = 0.8;
+        macro_rules! step {
+            ($name:literal, $k:expr) => {{
+                const K: $t = $k as $t;
+                Term::new($name, Mf::triangle((K - 1.0) * U, K * U, (K + 1.0) * U))
+            }};
+        }
+        TrackerEngine::<$t>::new(
+            [five!("e_y", 2.0, 0.1), five!("e_theta", 3.2, 0.15)],
+            [Variable::new(
+                "u",
+                -5.0 * U,
+                5.0 * U,
+                [
+                    step!("N4", -4),
+                    step!("N3", -3),
+                    step!("N2", -2),
+                    step!("N1", -1),
+                    step!("Z", 0),
+                    step!("P1", 1),
+                    step!("P2", 2),
+                    step!("P3", 3),
+                    step!("P4", 4),
+                ],
+            )],
+            grid(0, [0, 1, 2, 3, 4], 1, [0, 1, 2, 3, 4], [TRACKER_TABLE]),
+            Ops {
+                and: Product,
+                or: Max,
+                imp: Product,
+                agg: Sum,
+            },
+            Options::new(Defuzz::ExactCentroid)
+                .with_inputs(InputPolicy::Clamp)
+                .with_no_fire_all(NoFire::Value(0.0)),
+        )
+    }};
+}
+
+/// The fuzzy tracker's engine in `f64` (a hand design; see [`Tracker`]).
+pub const TRACKER: TrackerEngine<f64> = tracker_engine!(f64);
+
+/// [`TRACKER`] in `f32`.
+pub const TRACKER_F32: TrackerEngine<f32> = tracker_engine!(f32);
+
+/// A fuzzy trajectory tracker: an engine with inputs (e_y, e_θ) and output u, 1/m (as
+/// [`TRACKER`]), correcting the reference's feed-forward twist (v_r, ω_r) as Kanayama's law
+/// does, with the fuzzy surface u in place of K_y e_y + K_θ sin e_θ:
+///
+/// v = v_r cos e_θ + k_x e_x,  ω = ω_r + v_r u(e_y, e_θ).
+///
+/// The surface is linear near the reference and saturates for large errors, so that a large
+/// offset asks for a turn the wheels can give (the classical laws with their published gains
+/// ask for far more, and the saturated command can lose the reference).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tracker<E, T> {
+    /// The engine.
+    pub engine: E,
+    geometry: Geometry<T>,
+    k_x: T,
+}
+
+impl<E, T: Float> Tracker<E, T> {
+    /// `engine` for a robot of `geometry`, with k_x = 1 /s.
+    pub fn new(engine: E, geometry: Geometry<T>) -> Self {
+        Self {
+            engine,
+            geometry,
+            k_x: T::ONE,
+        }
+    }
+}
+
+impl<T, E> Controller<T, TrackingErrors<T>> for Tracker<E, T>
+where
+    T: Float,
+    E: Engine<2, 1>,
+    E::Num: EngineNum<T>,
+{
+    #[inline]
+    fn command(&mut self, e: &TrackingErrors<T>, _: &Pose<T>) -> WheelSpeeds<T> {
+        let x = [
+            EngineNum::from_plant(e.e_y_m),
+            EngineNum::from_plant(e.e_theta_rad),
+        ];
+        let [u] = self.engine.eval(&x);
+        let r = e.reference.twist;
+        let twist = Twist::new(
+            r.v_mps * e.e_theta_rad.cos() + self.k_x * e.e_x_m,
+            r.omega_radps + r.v_mps * u.to_plant(),
+        );
+        self.geometry.wheel_speeds(twist)
+    }
+}
 
 /// A fuzzy engine as a go-to-goal [`Controller`]: `[angle_error_rad, distance_m]` in
 /// ([`ANGLE_ERROR`], [`DISTANCE`]), `[right, left]` wheel speeds out ([`RIGHT`], [`LEFT`]).

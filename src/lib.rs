@@ -16,3 +16,4 @@ pub mod motor_driver;
 pub mod navigator;
 pub mod scenario;
 pub mod sim;
+pub mod tracking;

@@ -59,8 +59,9 @@
 //!
 //! # Wiring a TB6612FNG
 //!
-//! A common dual H-bridge for small robots (2.5–13.5 V motor supply, 1.2 A per channel); the
-//! L298N is wired the same way (ENA/ENB for PWMA/PWMB, no STBY; 5 V logic, a 2 V drop).
+//! A common dual H-bridge for small robots (2.5–13.5 V motor supply, 1.2 A per channel). The
+//! L298N takes the same connections (ENA/ENB for PWMA/PWMB, no STBY; 5 V logic, a 2 V drop),
+//! but with its enable input low a channel coasts where the TB6612FNG brakes.
 //!
 //! | TB6612FNG | connect to | |
 //! |-----------|------------|-|
@@ -88,9 +89,10 @@
 //! let (a, b) = (&mut pwm.channel_a, &mut pwm.channel_b);
 //! a.output_to(pins.gpio0);
 //! b.output_to(pins.gpio1);
-//! let out = |p: Pin<_, _, _>| p.into_push_pull_output();
-//! let right = Motor::new(a, InputPair::new(out(pins.gpio2), out(pins.gpio3)), Forward::High);
-//! let left = Motor::new(b, InputPair::new(out(pins.gpio4), out(pins.gpio5)), Forward::Low);
+//! let (ain1, ain2) = (pins.gpio2.into_push_pull_output(), pins.gpio3.into_push_pull_output());
+//! let (bin1, bin2) = (pins.gpio4.into_push_pull_output(), pins.gpio5.into_push_pull_output());
+//! let right = Motor::new(a, InputPair::new(ain1, ain2), Forward::High);
+//! let left = Motor::new(b, InputPair::new(bin1, bin2), Forward::Low);
 //! let mut drive = Drive::new(right, left, 10.0_f32)?;
 //! loop {
 //!     let decision = navigator.update(measured_pose(), &goal);

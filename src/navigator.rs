@@ -2,7 +2,8 @@
 //! [`Simulation`](crate::sim::Simulation).
 //!
 //! `no_std`, no allocation, generic over `f32`/`f64`. A [`Navigator`] turns a measured pose into
-//! a saturated wheel-speed command for a [`Target`] (a fixed [`Goal`]), with a [`Controller`]
+//! a saturated wheel-speed command for a [`Target`] (a fixed [`Goal`], or a trajectory's
+//! [`Reference`] at the time of the step), with a [`Controller`]
 //! (the paper's fuzzy one through [`Fuzzy`](crate::controllers::Fuzzy), or a [baseline](crate::baselines)).
 //!
 //! # One control step
@@ -44,7 +45,10 @@
 //! its steady-state noise is √(g/(2−g)) ≈ 0.16 of the measurement's (σ ≈ 8 mm for 5 cm) and
 //! its time constant T_c/g = 0.2 s.
 
-use diffdrive::{Float, GoalErrors, Motors, Pose, WheelSpeeds, goal_errors, wrap_angle};
+use diffdrive::{
+    Float, GoalErrors, Motors, Pose, Reference, TrackingErrors, WheelSpeeds, goal_errors,
+    tracking_errors, wrap_angle,
+};
 
 use crate::error::{ConfigError, check, non_negative};
 use crate::scenario::Robot;
@@ -90,6 +94,20 @@ impl<T: Float> Target<T> for Goal<T> {
 
     fn remaining_m(&self, error: &GoalErrors<T>) -> Option<T> {
         Some(error.distance_m)
+    }
+}
+
+/// A reference of a trajectory at the time of the control step (`trajectory.at(t)`): the
+/// [`TrackingErrors`] of the estimate ([`tracking_errors`]); tracking never arrives.
+impl<T: Float> Target<T> for Reference<T> {
+    type Error = TrackingErrors<T>;
+
+    fn error(&self, estimate: &Pose<T>) -> TrackingErrors<T> {
+        tracking_errors(*estimate, self)
+    }
+
+    fn remaining_m(&self, _: &TrackingErrors<T>) -> Option<T> {
+        None
     }
 }
 

@@ -104,14 +104,69 @@ pub struct Simulation<T, C, const P: usize = 0> {
     robot: Robot<T>,
     scenario: Scenario<T, P>,
     navigator: Navigator<T, C>,
-    disturbances: Disturbances<T, P>,
-    motors: Motors<T>,
-    pose: Pose<T>,
-    plant_dt_s: T,
-    substeps: T,
+    plant: Plant<T, P>,
     step: u32,
     done: bool,
     metrics: Metrics<T>,
+}
+
+/// The world around the navigator (state): the true pose, the motors and the disturbances;
+/// shared by the go-to-goal [`Simulation`] and the tracking one
+/// ([`crate::tracking::TrackSimulation`]).
+#[derive(Clone, Debug)]
+pub(crate) struct Plant<T, const P: usize> {
+    robot: Robot<T>,
+    disturbances: Disturbances<T, P>,
+    motors: Motors<T>,
+    pub(crate) pose: Pose<T>,
+    plant_dt_s: T,
+    substeps: T,
+}
+
+impl<T: Float, const P: usize> Plant<T, P> {
+    /// `robot` at rest at `start`, disturbed by `disturbances`.
+    pub(crate) fn new(robot: Robot<T>, disturbances: Disturbances<T, P>, start: Pose<T>) -> Self {
+        Self {
+            robot,
+            disturbances,
+            motors: Motors::new(robot.motor),
+            pose: start,
+            plant_dt_s: robot.plant_dt_s(),
+            substeps: T::from_i32(i32::try_from(robot.plant_substeps).unwrap_or(1)),
+        }
+    }
+
+    /// The sensor's reading of the true pose (measurement noise over one control period).
+    pub(crate) fn measure(&mut self) -> Pose<T> {
+        self.disturbances
+            .measure(self.pose, self.robot.control_period_s)
+    }
+
+    /// The actual wheel speeds now.
+    pub(crate) fn wheels(&self) -> WheelSpeeds<T> {
+        self.motors.speeds()
+    }
+
+    /// Holds `command` over one control period of plant steps; returns the mean and the last
+    /// actual wheel speeds.
+    pub(crate) fn hold(&mut self, command: WheelSpeeds<T>) -> (WheelSpeeds<T>, WheelSpeeds<T>) {
+        let (mut sum_r, mut sum_l) = (T::ZERO, T::ZERO);
+        let mut wheels = self.motors.speeds();
+        for _ in 0..self.robot.plant_substeps {
+            let d = self.disturbances.process(self.plant_dt_s);
+            wheels = d.apply_to_wheels(self.motors.step(command, self.plant_dt_s));
+            sum_r = sum_r + wheels.right_radps;
+            sum_l = sum_l + wheels.left_radps;
+            let twist = self.robot.geometry.twist(wheels);
+            self.pose = d.apply_to_pose(self.pose.step(
+                twist,
+                self.plant_dt_s,
+                self.robot.integrator,
+            ));
+        }
+        let mean = WheelSpeeds::new(sum_r / self.substeps, sum_l / self.substeps);
+        (mean, wheels)
+    }
 }
 
 impl<T: Float, C: Controller<T>, const P: usize> Simulation<T, C, P> {
@@ -141,11 +196,7 @@ impl<T: Float, C: Controller<T>, const P: usize> Simulation<T, C, P> {
             robot,
             scenario,
             navigator,
-            disturbances,
-            motors: Motors::new(robot.motor),
-            pose: scenario.start,
-            plant_dt_s: robot.plant_dt_s(),
-            substeps: T::from_i32(i32::try_from(robot.plant_substeps).unwrap_or(1)),
+            plant: Plant::new(robot, disturbances, scenario.start),
             step: 0,
             done: false,
             metrics: Metrics::new(
@@ -199,56 +250,35 @@ impl<T: Float, C: Controller<T>, const P: usize> Simulation<T, C, P> {
         let tc = self.robot.control_period_s;
         let t = T::from_i32(i32::try_from(self.step).unwrap_or(i32::MAX)) * tc;
         let goal = self.scenario.goal();
-        let true_errors = goal.error(&self.pose);
+        let true_errors = goal.error(&self.plant.pose);
         self.metrics
             .observe_pose(self.step, t, true_errors.distance_m);
 
-        let measured = self.disturbances.measure(self.pose, tc);
+        let measured = self.plant.measure();
         let decision = self.navigator.update(measured, &goal);
         let settled = self.metrics.observe_decision(t, &decision);
         let mut record = Record {
             step: self.step,
             time_s: t,
-            pose: self.pose,
+            pose: self.plant.pose,
             true_errors,
             measured,
             decision,
-            wheels: self.motors.speeds(),
+            wheels: self.plant.wheels(),
         };
         if settled || t >= self.scenario.max_time_s {
             self.done = true;
-            self.metrics.finish(settled, self.motors.speeds());
+            self.metrics.finish(settled, self.plant.wheels());
             return Some(record);
         }
 
-        let start = self.pose;
-        let (mean, last) = self.hold(decision.command);
+        let start = self.plant.pose;
+        let (mean, last) = self.plant.hold(decision.command);
         record.wheels = mean;
         self.metrics
-            .observe_period(start, self.pose, decision.command, last, tc);
+            .observe_period(start, self.plant.pose, decision.command, last, tc);
         self.step = self.step.saturating_add(1);
         Some(record)
-    }
-
-    /// Holds `command` over one control period of plant steps; returns the mean and the last
-    /// actual wheel speeds.
-    fn hold(&mut self, command: WheelSpeeds<T>) -> (WheelSpeeds<T>, WheelSpeeds<T>) {
-        let (mut sum_r, mut sum_l) = (T::ZERO, T::ZERO);
-        let mut wheels = self.motors.speeds();
-        for _ in 0..self.robot.plant_substeps {
-            let d = self.disturbances.process(self.plant_dt_s);
-            wheels = d.apply_to_wheels(self.motors.step(command, self.plant_dt_s));
-            sum_r = sum_r + wheels.right_radps;
-            sum_l = sum_l + wheels.left_radps;
-            let twist = self.robot.geometry.twist(wheels);
-            self.pose = d.apply_to_pose(self.pose.step(
-                twist,
-                self.plant_dt_s,
-                self.robot.integrator,
-            ));
-        }
-        let mean = WheelSpeeds::new(sum_r / self.substeps, sum_l / self.substeps);
-        (mean, wheels)
     }
 }
 

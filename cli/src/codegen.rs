@@ -253,19 +253,33 @@ fn policies<T: Debug + Copy + PartialEq>(inputs: InputPolicy, no_fire: &[NoFire<
     s
 }
 
+/// Whether `s` is a Rust path such as `::fuzzy_core` or `fuzzydrive::fuzzy_core`.
+pub fn is_path(s: &str) -> bool {
+    let s = s.strip_prefix("::").unwrap_or(s);
+    !s.is_empty()
+        && s.split("::")
+            .all(|seg| is_identifier(seg) || matches!(seg, "crate" | "self" | "super"))
+}
+
+/// The path of `fuzzy-core` in generated code by default.
+pub const FUZZY_CORE: &str = "::fuzzy_core";
+
 /// Rust source of `pub const <ident>: …` equal to `fis` (the same engine with zero-sized
 /// operators, its input and no-fire policies), with a header that names `source`.
 /// `math` is the backend (default: [`MathBackend::None`] when every shape is piecewise
-/// linear, else [`MathBackend::Libm`]).
+/// linear, else [`MathBackend::Libm`]); `krate` the path of `fuzzy-core` in the code that
+/// includes it ([`FUZZY_CORE`], or `fuzzydrive::fuzzy_core` in a crate that depends on the
+/// facade only).
 ///
 /// # Errors
-/// If `ident` is not a Rust identifier, or `math` is [`MathBackend::None`] and a shape is
-/// smooth (the message names it).
+/// If `ident` is not a Rust identifier or `krate` not a path, or `math` is
+/// [`MathBackend::None`] and a shape is smooth (the message names it).
 pub fn generate<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     fis: &Fis<T, NI, NO, NT, NR>,
     ident: &str,
     source: &str,
     math: Option<MathBackend>,
+    krate: &str,
 ) -> Result<String, Error>
 where
     T: FisReal + 'static,
@@ -275,6 +289,12 @@ where
             "'{ident}' is not a Rust identifier for the const item"
         )));
     }
+    if !is_path(krate) {
+        return Err(Error::new(format!(
+            "--crate '{krate}': not a Rust path (for example fuzzydrive::fuzzy_core)"
+        )));
+    }
+    let k = krate;
     let smooth = first_smooth(fis);
     let math = match (math, &smooth) {
         (Some(MathBackend::None), Some(at)) => {
@@ -352,11 +372,11 @@ where
             );
             let _ = writeln!(
                 s,
-                "pub const {ident}: ::fuzzy_core::Mamdani<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::Ops<::fuzzy_core::{a}, ::fuzzy_core::{o}, ::fuzzy_core::{i}, ::fuzzy_core::{g}>, ::fuzzy_core::{m_ty}> = {{"
+                "pub const {ident}: {k}::Mamdani<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, {k}::Ops<{k}::{a}, {k}::{o}, {k}::{i}, {k}::{g}>, {k}::{m_ty}> = {{"
             );
             let _ = write!(
                 s,
-                "    use ::fuzzy_core::*;\n    Mamdani::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, Ops<{a}, {o}, {i}, {g}>, {m_ty}>::new(\n        [\n"
+                "    use {k}::*;\n    Mamdani::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, Ops<{a}, {o}, {i}, {g}>, {m_ty}>::new(\n        [\n"
             );
             for v in m.inputs() {
                 variable(v, &mut s);
@@ -404,11 +424,11 @@ where
             );
             let _ = writeln!(
                 s,
-                "pub const {ident}: ::fuzzy_core::Sugeno<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, ::fuzzy_core::AndOr<::fuzzy_core::{a}, ::fuzzy_core::{o}>, ::fuzzy_core::{m_ty}> = {{"
+                "pub const {ident}: {k}::Sugeno<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, {k}::AndOr<{k}::{a}, {k}::{o}>, {k}::{m_ty}> = {{"
             );
             let _ = write!(
                 s,
-                "    use ::fuzzy_core::*;\n    Sugeno::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, AndOr<{a}, {o}>, {m_ty}>::new(\n        [\n"
+                "    use {k}::*;\n    Sugeno::<{ty}, {n_in}, {n_out}, {nt}, {n_rules}, AndOr<{a}, {o}>, {m_ty}>::new(\n        [\n"
             );
             for v in e.inputs() {
                 variable(v, &mut s);

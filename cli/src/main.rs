@@ -78,6 +78,10 @@ enum Command {
         /// feature of its name.
         #[arg(long, value_name = "BACKEND", value_parser = ["none", "libm", "micromath"])]
         math: Option<String>,
+        /// The path of `fuzzy-core` in the code that includes the output: `fuzzydrive::fuzzy_core`
+        /// in a crate that depends on `fuzzydrive` only.
+        #[arg(long = "crate", value_name = "PATH", default_value = codegen::FUZZY_CORE)]
+        krate: String,
         #[command(flatten)]
         defuzz: DefuzzArgs,
         #[command(flatten)]
@@ -236,8 +240,9 @@ struct PolicyArgs {
     #[arg(long)]
     clamp: bool,
     /// An output's value when no rule fires for it: midpoint (MATLAB), hold (the previous
-    /// row's value; eval only, elsewhere the midpoint) or a number such as 0; one for every
-    /// output, or a comma-separated list with one per output.
+    /// output: the previous row's in eval, `NoFire::Hold` for `step` in codegen's output; the
+    /// midpoint in surface and bench, which are stateless) or a number such as 0; one for
+    /// every output, or a comma-separated list with one per output.
     #[arg(
         long,
         value_name = "midpoint|hold|VALUE[,...]",
@@ -515,6 +520,7 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             name,
             f32,
             math,
+            krate,
             defuzz,
             policy,
         } => {
@@ -533,11 +539,11 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             let text = if f32 {
                 let m = load::<f32>(&model, defuzz, &policy)?;
                 let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
-                codegen::generate(&*m, &ident, &source, math)?
+                codegen::generate(&*m, &ident, &source, math, &krate)?
             } else {
                 let m = load::<f64>(&model, defuzz, &policy)?;
                 let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
-                codegen::generate(&*m, &ident, &source, math)?
+                codegen::generate(&*m, &ident, &source, math, &krate)?
             };
             let mut out = io::stdout().lock();
             if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {

@@ -206,8 +206,8 @@ impl Policy {
 /// `model` with input and no-fire policy `policy` (its defuzzifier kept).
 ///
 /// # Errors
-/// A no-fire value the number type cannot hold (for example beyond `f32`'s range), or
-/// A list of no-fire values whose length is neither 1 nor the number of outputs.
+/// A no-fire value the number type cannot hold (for example beyond `f32`'s range), or a
+/// list of no-fire values whose length is neither 1 nor the number of outputs.
 pub fn with_policy<T: FisReal>(
     model: Box<Model<T>>,
     policy: &Policy,

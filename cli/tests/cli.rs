@@ -1011,6 +1011,21 @@ fn codegen_writes_the_policies_and_picks_no_math_for_piecewise_linear_models() {
     let r = run(&["codegen", p, "--math", "micromath"], b"");
     assert_ok(&r);
     assert!(r.stdout.contains(", ::fuzzy_core::Micromath> = {"));
+    // In a crate that depends on the facade only.
+    let r = run(&["codegen", p, "--crate", "fuzzydrive::fuzzy_core"], b"");
+    assert_ok(&r);
+    assert!(
+        r.stdout
+            .contains("pub const FEET_IN_RANGE: fuzzydrive::fuzzy_core::Mamdani<")
+    );
+    assert!(r.stdout.contains("    use fuzzydrive::fuzzy_core::*;"));
+    assert!(
+        !r.stdout.contains("::fuzzy_core::Ops") || r.stdout.contains("fuzzydrive::fuzzy_core::Ops")
+    );
+    assert_fails(
+        &run(&["codegen", p, "--crate", "fuzzy-core"], b""),
+        &["--crate 'fuzzy-core': not a Rust path"],
+    );
     // A smooth model: libm by default, and `none` is refused naming the shape.
     let smooth = fixture("features_mamdani.fis");
     let s = smooth.to_str().unwrap();

@@ -89,7 +89,16 @@ where
         &variant.policy,
     )
     .expect("policy");
-    out.push_str(&generate(&*model, ident, source, variant.math).expect("generate"));
+    out.push_str(
+        &generate(
+            &*model,
+            ident,
+            source,
+            variant.math,
+            fuzzydrive_cli::codegen::FUZZY_CORE,
+        )
+        .expect("generate"),
+    );
     out.push('\n');
     let ranges: Vec<(f64, f64)> = model
         .inputs()

@@ -5,9 +5,11 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use fuzzydrive::baselines::{MoveToPoint, MoveToPose};
-use fuzzydrive::controllers::{AGILE, AgileController, Fuzzy, PAPER, PaperController};
-use fuzzydrive::diffdrive::{GoalErrors, Pose, WheelSpeeds};
+use fuzzydrive::baselines::{Kanayama, LinearTracker, MoveToPoint, MoveToPose};
+use fuzzydrive::controllers::{
+    AGILE, AgileController, Fuzzy, PAPER, PaperController, TRACKER, Tracker, TrackerEngine,
+};
+use fuzzydrive::diffdrive::{GoalErrors, Pose, TrackingErrors, WheelSpeeds};
 use fuzzydrive::navigator::{Controller, NavigatorConfig};
 use fuzzydrive::scenario::{NEAR_GOALS, ROBOT, Scenario};
 use fuzzydrive::sim::{Record, Simulation, Summary};
@@ -187,8 +189,8 @@ type Err = Box<dyn std::error::Error>;
 
 const W: u32 = 800;
 const H: u32 = 600;
-const LIGHT: RGBColor = RGBColor(160, 160, 160);
-const ORANGE: RGBColor = RGBColor(230, 120, 0);
+pub const LIGHT: RGBColor = RGBColor(160, 160, 160);
+pub const ORANGE: RGBColor = RGBColor(230, 120, 0);
 
 fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
@@ -279,9 +281,74 @@ pub fn plot_trajectory(
 
 /// A figure of stacked panels sharing the time axis; each panel has curves (label, colour,
 /// values).
-type Curve<'a> = (&'a str, RGBColor, Vec<(f64, f64)>);
+pub type Curve<'a> = (&'a str, RGBColor, Vec<(f64, f64)>);
 
-fn plot_panels(path: &Path, title: &str, panels: &[(&str, Vec<Curve<'_>>)]) -> Result<(), Err> {
+/// The reference's colour in the tracking figures.
+pub const REFERENCE: RGBColor = RED;
+/// The robot's colour.
+pub const ROBOT_COLOUR: RGBColor = BLUE;
+/// The measurements' colour.
+pub const MEASURED: RGBColor = LIGHT;
+
+/// An x–y figure of `paths` (label, colour, points; the first drawn first), equal scales.
+pub fn plot_paths(path: &Path, title: &str, paths: &[Curve<'_>]) -> Result<(), Err> {
+    let root = SVGBackend::new(path, (W, H)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (x0, x1) = range(paths.iter().flat_map(|c| c.2.iter().map(|p| p.0)), 0.08);
+    let (y0, y1) = range(paths.iter().flat_map(|c| c.2.iter().map(|p| p.1)), 0.08);
+    // Equal scales: widen the narrower span.
+    let (cx, cy, half) = (
+        (x0 + x1) / 2.0,
+        (y0 + y1) / 2.0,
+        ((x1 - x0) / 2.0).max((y1 - y0) / 2.0 * f64::from(W) / f64::from(H)),
+    );
+    let half_y = half * f64::from(H) / f64::from(W);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(cx - half..cx + half, cy - half_y..cy + half_y)?;
+    chart
+        .configure_mesh()
+        .x_desc("X position (m)")
+        .y_desc("Y position (m)")
+        .draw()?;
+    for (label, colour, points) in paths {
+        let colour = *colour;
+        if colour == MEASURED {
+            chart
+                .draw_series(
+                    points
+                        .iter()
+                        .step_by(5)
+                        .map(|&p| Circle::new(p, 1, colour.filled())),
+                )?
+                .label(*label)
+                .legend(move |(x, y)| Circle::new((x + 10, y), 2, colour.filled()));
+        } else {
+            chart
+                .draw_series(LineSeries::new(
+                    points.iter().copied(),
+                    colour.stroke_width(2),
+                ))?
+                .label(*label)
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
+                });
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+pub fn plot_panels(path: &Path, title: &str, panels: &[(&str, Vec<Curve<'_>>)]) -> Result<(), Err> {
     let root = SVGBackend::new(path, (W, 250 * panels.len() as u32 + 40)).into_drawing_area();
     root.fill(&WHITE)?;
     let (top, body) = root.split_vertically(40);
@@ -453,4 +520,56 @@ impl Stats {
             max: v[n - 1],
         }
     }
+}
+
+/// A tracking controller of the examples: the fuzzy tracker or a classical law.
+#[derive(Clone, Copy, Debug)]
+pub enum TrackController {
+    Fuzzy(Tracker<&'static TrackerEngine<f64>, f64>),
+    Kanayama(Kanayama<f64>),
+    Linear(LinearTracker<f64>),
+}
+
+impl TrackController {
+    /// The fuzzy tracker ([`TRACKER`]) for our robot.
+    pub fn fuzzy() -> Self {
+        Self::Fuzzy(Tracker::new(&TRACKER, ROBOT.geometry))
+    }
+
+    /// The gains, empty for the fuzzy tracker.
+    pub fn gains(&self) -> Vec<f64> {
+        match self {
+            Self::Fuzzy(_) => vec![],
+            Self::Kanayama(k) => k.gains().to_vec(),
+            Self::Linear(l) => l.gains().to_vec(),
+        }
+    }
+}
+
+impl Controller<f64, TrackingErrors<f64>> for TrackController {
+    fn command(&mut self, e: &TrackingErrors<f64>, estimate: &Pose<f64>) -> WheelSpeeds<f64> {
+        match self {
+            Self::Fuzzy(c) => c.command(e, estimate),
+            Self::Kanayama(c) => c.command(e, estimate),
+            Self::Linear(c) => c.command(e, estimate),
+        }
+    }
+}
+
+/// The tracking controllers every comparison runs, by name: the fuzzy tracker, and each
+/// classical law with its published gains and with a soft set.
+pub fn track_controllers() -> Vec<(&'static str, TrackController)> {
+    let g = ROBOT.geometry;
+    vec![
+        ("fuzzy", TrackController::fuzzy()),
+        (
+            "kanayama-soft",
+            TrackController::Kanayama(Kanayama::soft(g)),
+        ),
+        (
+            "kanayama-published",
+            TrackController::Kanayama(Kanayama::published(g)),
+        ),
+        ("linear", TrackController::Linear(LinearTracker::klancar(g))),
+    ]
 }

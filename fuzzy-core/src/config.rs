@@ -606,6 +606,34 @@ macro_rules! impl_config {
                 }
             }
 
+            /// The same engine with other options (method, input and no-fire policies),
+            /// checked again, or an error that names what the options break.
+            pub const fn try_with_options(
+                mut self,
+                options: SugenoOptions<$t, NO>,
+            ) -> Result<Self, ConfigError> {
+                self.method = options.method;
+                self.base.input_policy = options.inputs;
+                self.no_fire = options.no_fire;
+                self.checked()
+            }
+
+            /// The same engine with other options, checked again (see
+            /// [`Mamdani::with_options`]).
+            ///
+            /// # Panics
+            /// If the options are invalid for the engine; in a `const` item that is a compile
+            /// error whose message says what is wrong.
+            pub const fn with_options(self, options: SugenoOptions<$t, NO>) -> Self {
+                match self.try_with_options(options) {
+                    Ok(e) => e,
+                    Err(e) => {
+                        let message = e.message();
+                        panic!("{}", message.as_str())
+                    }
+                }
+            }
+
             /// Every check, on an assembled engine.
             pub(crate) const fn check(&self) -> Result<(), ConfigError> {
                 if let Err(k) = check_count(self.outputs.given(), NO) {

@@ -261,6 +261,14 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     pub const fn input_policy(&self) -> InputPolicy {
         self.base.input_policy
     }
+    /// The options the engine runs with.
+    pub const fn options(&self) -> SugenoOptions<T, NO> {
+        SugenoOptions {
+            method: self.method,
+            inputs: self.base.input_policy,
+            no_fire: self.no_fire,
+        }
+    }
     /// The no-fire policy of each output.
     pub const fn no_fire(&self) -> &[NoFire<T>; NO] {
         &self.no_fire

@@ -210,6 +210,9 @@ const fn side<T, const N: usize, const NT: usize>(
                 }
                 fail(m.push(")"));
             }
+            if t > u8::MAX as usize {
+                fail(at_rule(r).push("a rule can name only the first 256 terms of a variable"));
+            }
             if negated {
                 Literal::Not(t as u8)
             } else {
@@ -300,7 +303,8 @@ pub const fn table<T: Real, const NI: usize, const NO: usize, const NT: usize, c
 /// and one per output, in the order of the variables, where a literal is a term name (an
 /// identifier, or a string such as `"very far"`), `!name` for "is not" and `_` for "don't
 /// care" (an input) or "no conclusion" (an output). Inputs are joined by AND (`,` or `&`), or
-/// by OR when written with `|`. A weight follows as `@ 0.5`. `INPUTS` and `OUTPUTS` are the
+/// by OR when written with `|`. A weight follows as `@ 0.5` (any expression of the number
+/// type: `@ W` for a constant `W`). `INPUTS` and `OUTPUTS` are the
 /// arrays of [`Variable`]s the engine is built from (for a Sugeno engine write
 /// `rules![sugeno: INPUTS, OUTPUTS; …]`, the outputs being [`SugenoOutput`]s).
 ///
@@ -361,36 +365,41 @@ pub const fn table<T: Real, const NI: usize, const NO: usize, const NT: usize, c
 /// ```
 #[macro_export]
 macro_rules! rules {
-    (sugeno: $inputs:expr, $outputs:expr; $($rows:tt)*) => {
-        $crate::__rules_rows!(
+    (sugeno: $inputs:expr, $outputs:expr;
+        $( [$($a:tt)*] => [$($c:tt)*] $(@ $w:expr)? ),* $(,)?) => {
+        $crate::__table::table(
             &$crate::__table::variable_names(&$inputs),
-            &$crate::__table::sugeno_output_names(&$outputs);
-            []
-            $($rows)*
+            &$crate::__table::sugeno_output_names(&$outputs),
+            [$((
+                ::core::stringify!($($a)*),
+                ::core::stringify!($($c)*),
+                $crate::__rules_weight!($($w)?),
+            )),*],
         )
     };
-    ($inputs:expr, $outputs:expr; $($rows:tt)*) => {
-        $crate::__rules_rows!(
+    ($inputs:expr, $outputs:expr;
+        $( [$($a:tt)*] => [$($c:tt)*] $(@ $w:expr)? ),* $(,)?) => {
+        $crate::__table::table(
             &$crate::__table::variable_names(&$inputs),
-            &$crate::__table::variable_names(&$outputs);
-            []
-            $($rows)*
+            &$crate::__table::variable_names(&$outputs),
+            [$((
+                ::core::stringify!($($a)*),
+                ::core::stringify!($($c)*),
+                $crate::__rules_weight!($($w)?),
+            )),*],
         )
     };
 }
 
-/// The rows of [`rules!`], one at a time (a weight is an optional `@ expr` before the comma).
+/// The weight of a row of [`rules!`]: `None`, or `Some(w)`.
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __rules_rows {
-    ($i:expr, $o:expr; [$($done:tt)*]) => {
-        $crate::__table::table($i, $o, [$($done)*])
+macro_rules! __rules_weight {
+    () => {
+        ::core::option::Option::None
     };
-    ($i:expr, $o:expr; [$($done:tt)*] [$($a:tt)*] => [$($c:tt)*] @ $w:literal $(, $($rest:tt)*)?) => {
-        $crate::__rules_rows!($i, $o; [$($done)* (stringify!($($a)*), stringify!($($c)*), Some($w)),] $($($rest)*)?)
-    };
-    ($i:expr, $o:expr; [$($done:tt)*] [$($a:tt)*] => [$($c:tt)*] $(, $($rest:tt)*)?) => {
-        $crate::__rules_rows!($i, $o; [$($done)* (stringify!($($a)*), stringify!($($c)*), None),] $($($rest)*)?)
+    ($w:expr) => {
+        ::core::option::Option::Some($w)
     };
 }
 
@@ -472,6 +481,32 @@ mod tests {
     }
 
     #[test]
+    fn weights_are_expressions_and_tables_can_be_long() {
+        const W: f64 = 0.125;
+        const R: [Rule<f64, 2, 2>; 2] =
+            rules![IN, OUT; [NB, PB] => [PB, _] @ W, [PB, NB] => [NB, NB] @ 2.0 * W];
+        assert_eq!((R[0].weight(), R[1].weight()), (0.125, 0.25));
+        // 300 rows (a 3-input table of 7 × 7 × 6), past the macro recursion limit of 128.
+        macro_rules! many {
+            ($($n:literal)*) => { rules![IN, OUT; $( [NB, PB] => [PB, NB] @ $n as f64 / 300.0, )*] };
+        }
+        const LONG: [Rule<f64, 2, 2>; 300] = many!(
+            1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30
+            31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60
+            61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90
+            91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120
+            121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150
+            151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180
+            181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210
+            211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240
+            241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270
+            271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300
+        );
+        assert_eq!(LONG[299].weight(), 1.0);
+        assert_eq!(LONG[0].antecedent(), &[Literal::Is(0), Literal::Is(1)]);
+    }
+
+    #[test]
     fn errors_name_rule_variable_and_term() {
         let cases: [(fn(), &str); 5] = [
             (
@@ -531,6 +566,43 @@ mod tests {
         assert_eq!(
             MESSAGE.as_str(),
             "rule 1: a rule refers to a term the variable does not have"
+        );
+    }
+
+    #[test]
+    fn sugeno_tables_and_options() {
+        use crate::{Crisp, InputPolicy, Sugeno, SugenoOptions, SugenoOutput, SugenoTerm};
+        const OUT: [SugenoOutput<f64, 2, 3>; 1] = [SugenoOutput::with_terms(
+            "u",
+            -1.0,
+            1.0,
+            &[
+                SugenoTerm::new("neg", Crisp::Constant(-1.0)),
+                SugenoTerm::new("pos", Crisp::Constant(1.0)),
+            ],
+        )];
+        type S = Sugeno<f64, 2, 1, 3, 2>;
+        const E: S = S::new(
+            IN,
+            OUT,
+            rules![sugeno: IN, OUT; [NB, _] => [pos], [PB, _] => [neg]],
+            crate::AndOr::PRODUCT_PROBOR,
+            SugenoOptions::matlab(),
+        );
+        const CLAMPED: S = E.with_options(E.options().with_inputs(InputPolicy::Clamp));
+        assert_eq!(CLAMPED.input_policy(), InputPolicy::Clamp);
+        assert_eq!(CLAMPED.eval(&[-5.0, 0.0]), E.eval(&[-1.0, 0.0]));
+        assert_eq!(E.eval(&[-1.0, 0.0]), [1.0]);
+    }
+
+    #[test]
+    fn more_terms_than_the_capacity_name_the_variable() {
+        let got = message(|| {
+            let _: Variable<f64, 2> = Variable::new("offset", -1.0, 1.0, TERMS);
+        });
+        assert_eq!(
+            got,
+            "variable 'offset': 3 terms, more than the engine's term capacity 2"
         );
     }
 

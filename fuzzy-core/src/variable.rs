@@ -87,12 +87,22 @@ pub(crate) const fn any_smooth<T, const NT: usize>(vars: &[Variable<T, NT>]) -> 
 
 impl<T: Copy, const NT: usize> Variable<T, NT> {
     /// A variable with the `K` terms `terms`: `K` may be fewer than the capacity `NT` (the
-    /// largest term count of the engine's variables). More than `NT` is reported when the
-    /// engine is built ([`crate::ErrorKind::TooManyTerms`]; a compile error in a `const`).
+    /// largest term count of the engine's variables).
     ///
     /// # Panics
-    /// If `name` is too long (a compile error in a `const`).
+    /// If `name` is too long or `K > NT` (compile errors in a `const`, the second naming the
+    /// variable: `variable 'offset': 6 terms, more than the engine's term capacity 5`).
     pub const fn new<const K: usize>(name: &str, lo: T, hi: T, terms: [Term<T>; K]) -> Self {
+        if K > NT {
+            let m = crate::error::Message::new()
+                .push("variable '")
+                .push(name)
+                .push("': ")
+                .push_count(K)
+                .push(" terms, more than the engine's term capacity ")
+                .push_count(NT);
+            panic!("{}", m.as_str())
+        }
         Self::with_terms(name, lo, hi, &terms)
     }
 

@@ -12,6 +12,8 @@
 //!   implement.
 //! * [`goal`]: the closed-loop go-to-goal task ([`goal::GoToGoal`]), a battery of simulated
 //!   runs scoring a fuzzy engine or a classical law's gains ([`goal::Law`]) on one cost.
+//! * [`track`]: the closed-loop tracking task ([`track::Track`]), the same for the fuzzy
+//!   tracker's engine and the classical tracking laws ([`track::TrackLaw`]).
 
 pub mod data;
 mod error;
@@ -19,6 +21,7 @@ pub mod goal;
 pub mod optim;
 pub mod space;
 pub mod task;
+pub mod track;
 
 pub use data::{Dataset, FitTask, Metric};
 pub use error::TuneError;
