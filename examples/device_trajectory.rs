@@ -34,8 +34,9 @@ device_trajectory: the firmware's closed loop (paper case B, f32 plant) on the h
 USAGE: cargo run --release --example device_trajectory -- [OPTIONS]
 
 OPTIONS:
-  --controller NAME   f32 (PAPER_F32, default), q16 (PAPER_Q16), agile-f32 (AGILE_F32) or
-                      agile-q16 (AGILE_Q16)
+  --controller NAME   f32 (PAPER_F32, default), q16 (PAPER_Q16), agile-f32 (AGILE_F32),
+                      agile-q16 (AGILE_Q16), track-f32 (TRACKER_F32 on the figure-eight) or
+                      track-q16 (TRACKER_Q16)
   --seed N            disturbance seed (default 1, as the firmware)
   --compare FILE      compare with the trace the firmware printed (lines starting with '#' are
                       ignored); exit 1 unless they are bit-identical

@@ -33,7 +33,8 @@ OPTIONS:
                        (half-width 3 m, period 40 s; default); all start at the origin
   --controller NAME    fuzzy (controllers::TRACKER, default), kanayama or linear
   --gains A,B[,C]      the classical gains: kanayama K_x,K_y,K_theta (default the soft set
-                       1,4,4; the published one is 10,64,16), linear zeta,g (default 0.9,85)
+                       1,4,4; the published one is 10,64,16), linear zeta,g (default the
+                       tuned 0.584,5.86; the book's is 0.9,85)
   --disturbance        case B's process and measurement noise
   --noise-scale S      multiply every disturbance σ by S (default 1; implies --disturbance)
   --seed N             seed of the disturbances (default 1)
@@ -145,7 +146,7 @@ fn main() {
             Choice::Linear(match &gains {
                 Some(v) => LinearTracker::try_new(g, v[0], v[1])
                     .unwrap_or_else(|e| fail(&format!("--gains: {e}"))),
-                None => LinearTracker::klancar(g),
+                None => LinearTracker::tuned(g),
             })
         }
         other => fail(&format!(

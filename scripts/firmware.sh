@@ -9,7 +9,8 @@
 #  3. runs the same mission on the host (`examples/device_trajectory.rs`) and compares: every
 #     pairing bit for bit (the README's "bit-identical in every pairing"), and every trace's
 #     summary against the README's figures (goal reached at 36.46 s, 0.0497 m from it; AGILE
-#     at 25.73 s, 0.0261 m);
+#     at 25.73 s, 0.0261 m; the fuzzy tracker on the figure-eight, Q16 and f32, a steady RMS
+#     error of 6.53 mm);
 #  4. checks the control step is panic-free: `panic_free` runs case B through the navigator,
 #     controller and motor adapter, and its linked binary has no panic handler and no
 #     `core::panicking` function; no binary links an allocator.
@@ -66,6 +67,9 @@ run thumbv6m-none-eabi "$out/m0-f32.log" --features f32
 # AGILE, the recommended go-to-goal controller: Q16 on the M0, f32 on the M4F.
 run thumbv6m-none-eabi "$out/m0-agile-q16.log" --features agile
 run thumbv7em-none-eabihf "$out/m4f-agile-f32.log" --features agile
+# The fuzzy tracker on the figure-eight under case B's noise: Q16 on the M0, f32 on the M4F.
+run thumbv6m-none-eabi "$out/m0-track-q16.log" --features track
+run thumbv7em-none-eabihf "$out/m4f-track-f32.log" --features track
 
 echo "==> panic-freedom of the control step"
 # The feature runs above rebuilt the default binaries' dependencies only; rebuild the default set.
@@ -106,8 +110,10 @@ host=target/release/examples/device_trajectory
 "$host" --controller f32 >"$out/host-f32.log"
 "$host" --controller agile-q16 >"$out/host-agile-q16.log"
 "$host" --controller agile-f32 >"$out/host-agile-f32.log"
+"$host" --controller track-q16 >"$out/host-track-q16.log"
+"$host" --controller track-f32 >"$out/host-track-f32.log"
 status=0
-for pair in m0-q16:q16 m4f-q16:q16 m4f-f32:f32 m0-f32:f32 m0-agile-q16:agile-q16 m4f-agile-f32:agile-f32; do
+for pair in m0-q16:q16 m4f-q16:q16 m4f-f32:f32 m0-f32:f32 m0-agile-q16:agile-q16 m4f-agile-f32:agile-f32 m0-track-q16:track-q16 m4f-track-f32:track-f32; do
   log=${pair%%:*}
   "$host" --controller "${pair##*:}" --compare "$out/$log.log" || status=1
 done
@@ -134,4 +140,18 @@ arrival() {
 # AGILE's (examples/firmware/README.md), host and device, f32 and Q16.
 arrival 36.46 0.0497 host-q16 host-f32 m0-q16 m4f-q16 m4f-f32 m0-f32
 arrival 25.73 0.0261 host-agile-q16 host-agile-f32 m0-agile-q16 m4f-agile-f32
+# tracking STEADY_MM LOG...: every trace's summary reports a steady RMS error of STEADY_MM
+# (2 decimals, in mm), as the READMEs quote it.
+tracking() {
+  local want=$1 log summary steady
+  shift
+  for log in "$@"; do
+    summary=$(grep '^summary' "$out/$log.log") || fail "$log: no summary line"
+    steady=$(sed -n 's/.* rms_error_steady_m=\([^ ]*\).*/\1/p' <<<"$summary")
+    [ "$(awk -v x="$steady" 'BEGIN { printf "%.2f", x * 1000 }')" = "$want" ] ||
+      fail "$log: steady RMS error ${steady:-?} m, the READMEs say $want mm"
+  done
+  echo "  $*: figure-eight tracked with a steady RMS error of $want mm"
+}
+tracking 6.53 host-track-q16 host-track-f32 m0-track-q16 m4f-track-f32
 echo "firmware.sh: all checks passed"

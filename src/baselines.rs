@@ -307,6 +307,18 @@ impl<T: Float> LinearTracker<T> {
         }
     }
 
+    /// ζ = 0.584, g = 5.86 /m²: what the tuner finds on the tracking cost
+    /// (`fuzzydrive_tune::track::Track`, from the book's values; README, "Tracking"), the
+    /// default of the comparisons. The book's g = 85 asks for turns far beyond our robot's
+    /// wheel limit from an offset start, and the saturated robot loses the reference.
+    pub fn tuned(geometry: Geometry<T>) -> Self {
+        Self {
+            geometry,
+            zeta: T::from_i32(584) / T::from_i32(1000),
+            g: T::from_i32(586) / T::from_i32(100),
+        }
+    }
+
     /// The parameters (ζ, g).
     pub fn gains(&self) -> [T; 2] {
         [self.zeta, self.g]

@@ -640,9 +640,9 @@ pub type TrackerEngine<T> = Mamdani<T, 2, 1, 9, 25, Ops<Product, Max, Product, S
 
 macro_rules! tracker_engine {
     ($t:ty) => {{
-        // Steps of the inputs (0.1 m, 0.15 rad) and of the output (0.8 /m): near the
-        // reference u ≈ 8 e_y + 5.3 e_θ, and it saturates at twice those steps (0.2 m,
-        // 0.3 rad), |u| ≤ 3.2 /m.
+        // Steps of the inputs (0.15 m, 0.1 rad) and of the output (0.8 /m): near the
+        // reference u ≈ 5.3 e_y + 8 e_θ, and it saturates at twice those steps (0.3 m,
+        // 0.2 rad), |u| ≤ 3.2 /m.
         macro_rules! five {
             ($name:literal, $range:expr, $s:expr) => {
                 Variable::new(
@@ -667,7 +667,7 @@ macro_rules! tracker_engine {
             }};
         }
         TrackerEngine::<$t>::new(
-            [five!("e_y", 2.0, 0.1), five!("e_theta", 3.2, 0.15)],
+            [five!("e_y", 2.0, 0.15), five!("e_theta", 3.2, 0.1)],
             [Variable::new(
                 "u",
                 -5.0 * U,

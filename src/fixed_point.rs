@@ -32,7 +32,7 @@
 
 use fuzzy_core::{Defuzz, Mamdani, Max, NoMath, Ops, Options, Product, Q16, Sum};
 
-use crate::controllers::{AGILE, PAPER};
+use crate::controllers::{AGILE, PAPER, TRACKER, TrackerEngine};
 
 /// The shape of [`PAPER_Q16`]: as [`PaperController`](crate::controllers::PaperController),
 /// in [`Q16`], without a math backend.
@@ -53,6 +53,10 @@ pub type AgileControllerQ16 = Mamdani<Q16, 2, 2, 7, 20, Ops<Product, Max, Produc
 
 /// [`AGILE`] in [`Q16`] (every parameter rounded to the nearest step), exact centroid.
 pub const AGILE_Q16: AgileControllerQ16 = AgileControllerQ16::quantize(&AGILE);
+
+/// The fuzzy tracker's engine [`TRACKER`] quantised to [`Q16`] (for a core without an FPU);
+/// [`Tracker`](crate::controllers::Tracker) feeds it the tracking errors rounded to Q16.
+pub const TRACKER_Q16: TrackerEngine<Q16> = TrackerEngine::<Q16>::quantize(&TRACKER);
 
 #[cfg(test)]
 mod tests {

@@ -29,6 +29,7 @@ OPTIONS:
   --optimizer NAME    de (default), cmaes, pso, tlbo
   --budget N          cost evaluations (default 300)
   --seed N            the optimiser's seed (default 1)
+  --smoothness W      the weight of the command variation in the cost (default 0.2)
   --out DIR           where NAME.json (and fuzzy.fis) go (default out/tune_track)
   -h, --help          this text
 ";
@@ -86,6 +87,7 @@ fn main() {
         ..Settings::default()
     };
     let mut out = PathBuf::from("out/tune_track");
+    let mut smoothness: Option<f64> = None;
     let mut parser = lexopt::Parser::from_env();
     while let Some(arg) = parser.next().unwrap_or_else(|e| fail(&e.to_string())) {
         use lexopt::Arg::{Long, Short};
@@ -109,6 +111,9 @@ fn main() {
             }
             Long("budget") => settings.budget = num(&value_of(&mut parser, "--budget"), "--budget"),
             Long("seed") => settings.seed = num(&value_of(&mut parser, "--seed"), "--seed"),
+            Long("smoothness") => {
+                smoothness = Some(num(&value_of(&mut parser, "--smoothness"), "--smoothness"))
+            }
             Long("out") => out = PathBuf::from(value_of(&mut parser, "--out")),
             Short('h') | Long("help") => {
                 print!("{HELP}");
@@ -119,7 +124,11 @@ fn main() {
     }
     std::fs::create_dir_all(&out)
         .unwrap_or_else(|e| fail(&format!("cannot create {}: {e}", out.display())));
-    let (tuning, evaluation) = (Track::TUNING, Track::EVALUATION);
+    let (mut tuning, mut evaluation) = (Track::TUNING, Track::EVALUATION);
+    if let Some(w) = smoothness {
+        tuning.smoothness = w;
+        evaluation.smoothness = w;
+    }
     let mut progress = |p: &Progress| {
         eprint!(
             "\r{} evaluations, best {:.4}   ",
@@ -154,6 +163,7 @@ fn main() {
                 .unwrap_or_else(|e| fail(&format!("cannot write {}: {e}", rust.display())));
             serde_json::json!({
                 "controller": "fuzzy",
+                "smoothness": tuning.smoothness,
                 "free": space.names(),
                 "initial": tuned.outcome.initial_cost,
                 "tuned": tuned.outcome.cost,
@@ -188,6 +198,7 @@ fn main() {
                 .collect();
             serde_json::json!({
                 "controller": controller,
+                "smoothness": tuning.smoothness,
                 "names": start.names(),
                 "presets": presets,
                 "tuned_gains": tuned.system.gains(),

@@ -8,7 +8,8 @@
 //!
 //! The features `f32` and `q16` force a number type on either target; the feature `agile` runs
 //! [`AGILE`](fuzzydrive::controllers::AGILE) (`AGILE_F32` or `AGILE_Q16`) instead of the
-//! paper's controller.
+//! paper's controller, the feature `track` the fuzzy tracker on the figure-eight
+//! (`TRACKER_F32` or `TRACKER_Q16`).
 #![no_std]
 
 pub mod board;
@@ -25,11 +26,13 @@ pub const CONTROLLER: Controller = {
     } else {
         !(cfg!(feature = "f32") || cfg!(target_abi = "eabihf"))
     };
-    match (cfg!(feature = "agile"), q16) {
-        (false, false) => Controller::F32,
-        (false, true) => Controller::Q16,
-        (true, false) => Controller::AgileF32,
-        (true, true) => Controller::AgileQ16,
+    match (cfg!(feature = "track"), cfg!(feature = "agile"), q16) {
+        (true, _, false) => Controller::TrackF32,
+        (true, _, true) => Controller::TrackQ16,
+        (false, false, false) => Controller::F32,
+        (false, false, true) => Controller::Q16,
+        (false, true, false) => Controller::AgileF32,
+        (false, true, true) => Controller::AgileQ16,
     }
 };
 

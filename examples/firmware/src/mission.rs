@@ -1,5 +1,5 @@
-//! The device check: the paper's case B in closed loop, the motor adapter driven from it, and
-//! the trace both sides print.
+//! The device check: the paper's case B in closed loop (or the figure-eight tracked by the fuzzy
+//! tracker), the motor adapter driven from it, and the trace both sides print.
 //!
 //! This file is shared: the firmware compiles it as a module of its library, and the host
 //! program `examples/device_trajectory.rs` of the main workspace includes it with `#[path]`.
@@ -24,19 +24,26 @@
 //!   decided at t_k and the PWM duty (0..=[`MAX_DUTY`]) it was turned into;
 //! * `summary ...` and `motors ...`: the run's [`Summary`] and the stand-ins' records;
 //! * `result PASS` or `result FAIL` ([`Outcome::passed`]).
+//!
+//! The tracking controllers ([`Controller::TrackF32`], [`Controller::TrackQ16`]) run the
+//! figure-eight of [`Course::figure_eight`] for 60 s under case B's noise with the same seed
+//! ([`TrackSimulation`]); their `s` lines are the same columns and their summary is the
+//! run's [`TrackSummary`]. They pass with a steady RMS error below 2 cm.
 
 use core::convert::Infallible;
 use core::fmt::{self, Write};
 
 use embedded_hal::digital::{self, OutputPin};
 use embedded_hal::pwm::{self, SetDutyCycle};
-use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32};
+use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32, TRACKER_F32, Tracker};
+use fuzzydrive::diffdrive::TrackingErrors;
 use fuzzydrive::error::ConfigError;
-use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16};
+use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, TRACKER_Q16};
 use fuzzydrive::motor_driver::{Drive, Forward, Motor};
 use fuzzydrive::navigator::{self, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
 use fuzzydrive::sim::{Record, Simulation, Summary};
+use fuzzydrive::tracking::{Course, TrackRecord, TrackSimulation, TrackSummary, TrackTask};
 
 /// The disturbance seed of the device check (the README's case B uses seed 1 too).
 pub const SEED: u64 = 1;
@@ -63,6 +70,10 @@ pub enum Controller {
     AgileF32,
     /// [`AGILE_Q16`]: the same in Q16.16, as [`Controller::Q16`] runs the paper's.
     AgileQ16,
+    /// [`TRACKER_F32`]: the fuzzy tracker on the figure-eight, `f32`.
+    TrackF32,
+    /// [`TRACKER_Q16`]: the same in Q16.16.
+    TrackQ16,
 }
 
 impl Controller {
@@ -73,6 +84,8 @@ impl Controller {
             Controller::Q16 => "q16",
             Controller::AgileF32 => "agile-f32",
             Controller::AgileQ16 => "agile-q16",
+            Controller::TrackF32 => "track-f32",
+            Controller::TrackQ16 => "track-q16",
         }
     }
 
@@ -83,6 +96,8 @@ impl Controller {
             "q16" => Some(Controller::Q16),
             "agile-f32" => Some(Controller::AgileF32),
             "agile-q16" => Some(Controller::AgileQ16),
+            "track-f32" => Some(Controller::TrackF32),
+            "track-q16" => Some(Controller::TrackQ16),
             _ => None,
         }
     }
@@ -94,6 +109,10 @@ impl Controller {
             Controller::Q16 => "PAPER_Q16 (Q16.16 fixed point, exact centroid)",
             Controller::AgileF32 => "AGILE_F32 (f32, exact centroid)",
             Controller::AgileQ16 => "AGILE_Q16 (Q16.16 fixed point, exact centroid)",
+            Controller::TrackF32 => "TRACKER_F32 (f32, exact centroid), figure-eight",
+            Controller::TrackQ16 => {
+                "TRACKER_Q16 (Q16.16 fixed point, exact centroid), figure-eight"
+            }
         }
     }
 }
@@ -186,9 +205,9 @@ pub fn stand_in_drive() -> StandInDrive {
     }
 }
 
-/// What a run ended with.
+/// What a go-to-goal run ended with.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Outcome {
+pub struct GoalOutcome {
     /// The closed loop's metrics.
     pub summary: Summary<f32>,
     /// The right motor's PWM and direction pin at the end.
@@ -197,11 +216,34 @@ pub struct Outcome {
     pub left: (RecordingPwm, RecordingPin),
 }
 
+/// What a tracking run ended with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrackOutcome {
+    /// The closed loop's metrics.
+    pub summary: TrackSummary<f32>,
+    /// The right motor's PWM and direction pin at the end.
+    pub right: (RecordingPwm, RecordingPin),
+    /// The left motor's.
+    pub left: (RecordingPwm, RecordingPin),
+}
+
+/// What a run ended with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Outcome {
+    /// Go to the goal.
+    Goal(GoalOutcome),
+    /// Track the figure-eight.
+    Track(TrackOutcome),
+}
+
 impl Outcome {
-    /// The goal was reached (judged on the true state) and both motors are at 0 % duty at the
-    /// end.
+    /// Go-to-goal: the goal was reached (judged on the true state) and both motors are at 0 %
+    /// duty at the end. Tracking: the steady RMS error is below 2 cm.
     pub fn passed(&self) -> bool {
-        self.summary.reached && self.right.0.duty == 0 && self.left.0.duty == 0
+        match self {
+            Self::Goal(o) => o.summary.reached && o.right.0.duty == 0 && o.left.0.duty == 0,
+            Self::Track(o) => o.summary.rms_error_steady_m < 0.02,
+        }
     }
 }
 
@@ -234,9 +276,15 @@ impl fmt::Display for Failure {
 /// # Errors
 /// [`Failure`] if the configuration is rejected or `out` fails.
 pub fn run(out: &mut impl Write, controller: Controller, seed: u64) -> Result<Outcome, Failure> {
+    let task = match controller {
+        Controller::TrackF32 | Controller::TrackQ16 => {
+            "tracking the figure-eight under case B's noise"
+        }
+        _ => "case B of the paper",
+    };
     writeln!(
         out,
-        "case B of the paper, seed {seed}, controller {} = {}",
+        "{task}, seed {seed}, controller {} = {}",
         controller.name(),
         controller.description()
     )?;
@@ -250,7 +298,81 @@ pub fn run(out: &mut impl Write, controller: Controller, seed: u64) -> Result<Ou
         Controller::Q16 => run_with(out, Fuzzy::new(&PAPER_Q16), seed),
         Controller::AgileF32 => run_with(out, Fuzzy::new(&AGILE_F32), seed),
         Controller::AgileQ16 => run_with(out, Fuzzy::new(&AGILE_Q16), seed),
+        Controller::TrackF32 => {
+            track_with(out, Tracker::new(&TRACKER_F32, ROBOT_F32.geometry), seed)
+        }
+        Controller::TrackQ16 => {
+            track_with(out, Tracker::new(&TRACKER_Q16, ROBOT_F32.geometry), seed)
+        }
     }
+}
+
+fn track_with<C: navigator::Controller<f32, TrackingErrors<f32>>>(
+    out: &mut impl Write,
+    controller: C,
+    seed: u64,
+) -> Result<Outcome, Failure> {
+    let task = TrackTask::on(Course::figure_eight()).with_noise(1.0, seed);
+    let mut sim = TrackSimulation::try_new(ROBOT_F32, task, NavigatorConfig::default(), controller)
+        .map_err(Failure::Config)?;
+    let mut drive = stand_in_drive();
+    let mut last: Option<(TrackRecord<f32>, u16, u16)> = None;
+    while let Some(record) = sim.step() {
+        let Ok([right, left]) = drive.apply(record.decision.command);
+        if record.step % SAMPLE_EVERY == 0 {
+            track_sample(out, &record, right.duty, left.duty)?;
+        }
+        last = Some((record, right.duty, left.duty));
+    }
+    if let Some((r, right, left)) = last.filter(|(r, ..)| r.step % SAMPLE_EVERY != 0) {
+        track_sample(out, &r, right, left)?;
+    }
+    let summary = sim.summary();
+    let (right, left) = drive.release();
+    let outcome = TrackOutcome {
+        summary,
+        right: right.release(),
+        left: left.release(),
+    };
+    let s = &outcome.summary;
+    writeln!(
+        out,
+        "summary rms_error_m={:?} rms_error_steady_m={:?} max_error_steady_m={:?} \
+         rms_heading_error_rad={:?} control_effort={:?} command_variation={:?} \
+         saturated_fraction={:?} duration_s={:?} steps={}",
+        s.rms_error_m,
+        s.rms_error_steady_m,
+        s.max_error_steady_m,
+        s.rms_heading_error_rad,
+        s.control_effort,
+        s.command_variation,
+        s.saturated_fraction,
+        s.duration_s,
+        s.steps
+    )?;
+    write_motors(out, &outcome.right, &outcome.left)?;
+    let outcome = Outcome::Track(outcome);
+    writeln!(
+        out,
+        "result {}",
+        if outcome.passed() { "PASS" } else { "FAIL" }
+    )?;
+    Ok(outcome)
+}
+
+/// One `s` line of a tracking run.
+fn track_sample(
+    out: &mut impl Write,
+    r: &TrackRecord<f32>,
+    duty_right: u16,
+    duty_left: u16,
+) -> fmt::Result {
+    let (p, c) = (r.pose, r.decision.command);
+    writeln!(
+        out,
+        "s {} {:?} {:?} {:?} {:?} {:?} {:?} {duty_right} {duty_left}",
+        r.step, r.time_s, p.x_m, p.y_m, p.theta_rad, c.right_radps, c.left_radps
+    )
 }
 
 fn run_with<C: navigator::Controller<f32>>(
@@ -274,13 +396,13 @@ fn run_with<C: navigator::Controller<f32>>(
     }
     let summary = sim.summary();
     let (right, left) = drive.release();
-    let outcome = Outcome {
+    let outcome = GoalOutcome {
         summary,
         right: right.release(),
         left: left.release(),
     };
     write_summary(out, &outcome)?;
-    Ok(outcome)
+    Ok(Outcome::Goal(outcome))
 }
 
 /// One `s` line.
@@ -294,7 +416,7 @@ fn sample(out: &mut impl Write, r: &Record<f32>, duty_right: u16, duty_left: u16
 }
 
 /// The `summary`, `motors` and `result` lines.
-fn write_summary(out: &mut impl Write, o: &Outcome) -> fmt::Result {
+fn write_summary(out: &mut impl Write, o: &GoalOutcome) -> fmt::Result {
     let s = &o.summary;
     write!(out, "summary reached={} time_to_goal_s=", s.reached)?;
     match s.time_to_goal_s {
@@ -312,7 +434,18 @@ fn write_summary(out: &mut impl Write, o: &Outcome) -> fmt::Result {
         s.duration_s,
         s.steps
     )?;
-    for (name, (pwm, pin)) in [("right", o.right), ("left", o.left)] {
+    write_motors(out, &o.right, &o.left)?;
+    let passed = Outcome::Goal(*o).passed();
+    writeln!(out, "result {}", if passed { "PASS" } else { "FAIL" })
+}
+
+/// The `motors` lines.
+fn write_motors(
+    out: &mut impl Write,
+    right: &(RecordingPwm, RecordingPin),
+    left: &(RecordingPwm, RecordingPin),
+) -> fmt::Result {
+    for (name, (pwm, pin)) in [("right", right), ("left", left)] {
         writeln!(
             out,
             "motors {name} duty_writes={} final_duty={} max_duty={} direction_pin_high={} \
@@ -320,5 +453,5 @@ fn write_summary(out: &mut impl Write, o: &Outcome) -> fmt::Result {
             pwm.writes, pwm.duty, pwm.max_duty, pin.high, pin.changes
         )?;
     }
-    writeln!(out, "result {}", if o.passed() { "PASS" } else { "FAIL" })
+    Ok(())
 }

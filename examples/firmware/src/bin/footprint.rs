@@ -7,8 +7,8 @@
 use core::hint::black_box;
 
 use cortex_m_rt::entry;
-use fuzzydrive::controllers::{AGILE_F32, PAPER_F32};
-use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16};
+use fuzzydrive::controllers::{AGILE_F32, PAPER_F32, TRACKER_F32};
+use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, TRACKER_Q16};
 use fuzzydrive::fuzzy_core::Q16;
 use fuzzydrive_firmware::{CONTROLLER, Controller, board};
 
@@ -37,6 +37,18 @@ fn infer_agile_q16(x: [Q16; 2]) -> [Q16; 2] {
     AGILE_Q16.eval(&x)
 }
 
+/// One inference of [`TRACKER_F32`].
+#[inline(never)]
+fn infer_tracker_f32(x: [f32; 2]) -> [f32; 1] {
+    TRACKER_F32.eval(&x)
+}
+
+/// One inference of [`TRACKER_Q16`].
+#[inline(never)]
+fn infer_tracker_q16(x: [Q16; 2]) -> [Q16; 1] {
+    TRACKER_Q16.eval(&x)
+}
+
 #[entry]
 fn main() -> ! {
     match CONTROLLER {
@@ -56,6 +68,15 @@ fn main() -> ! {
             black_box(infer_agile_q16(black_box([
                 Q16::from_bits(19_661),
                 Q16::from_int(12),
+            ])));
+        }
+        Controller::TrackF32 => {
+            black_box(infer_tracker_f32(black_box([0.05, -0.02])));
+        }
+        Controller::TrackQ16 => {
+            black_box(infer_tracker_q16(black_box([
+                Q16::from_bits(3_277),
+                Q16::from_bits(-1_311),
             ])));
         }
     }
