@@ -18,7 +18,7 @@ use common::{
     LIGHT, MEASURED, ORANGE, REFERENCE, ROBOT_COLOUR, TrackController as Choice, fail, numbers,
 };
 use fuzzydrive::baselines::{Kanayama, LinearTracker};
-use fuzzydrive::diffdrive::{Pose, TrackingErrors};
+use fuzzydrive::diffdrive::{Pose, TrackingErrors, WheelSpeeds};
 use fuzzydrive::navigator::NavigatorConfig;
 use fuzzydrive::scenario::ROBOT;
 use fuzzydrive::tracking::{Course, TrackRecord, TrackSimulation, TrackSummary, TrackTask};
@@ -324,44 +324,33 @@ fn plot_errors(path: &Path, what: &str, records: &[TrackRecord<f64>]) -> Result<
 /// feed-forward.
 fn plot_wheels(path: &Path, what: &str, records: &[TrackRecord<f64>]) -> Result<(), Err> {
     let g = ROBOT.geometry;
-    let ff = |r: &TrackRecord<f64>| g.wheel_speeds(r.true_errors.reference.twist);
-    let right = vec![
-        (
-            "actual (mean per 10 ms)",
-            LIGHT,
-            series(records, |r| r.wheels.right_radps),
-        ),
-        (
-            "feed-forward",
-            REFERENCE,
-            series(records, |r| ff(r).right_radps),
-        ),
-        (
-            "commanded",
-            ROBOT_COLOUR,
-            series(records, |r| r.decision.command.right_radps),
-        ),
-    ];
-    let left = vec![
-        (
-            "actual (mean per 10 ms)",
-            LIGHT,
-            series(records, |r| r.wheels.left_radps),
-        ),
-        (
-            "feed-forward",
-            REFERENCE,
-            series(records, |r| ff(r).left_radps),
-        ),
-        (
-            "commanded",
-            ROBOT_COLOUR,
-            series(records, |r| r.decision.command.left_radps),
-        ),
-    ];
+    let wheel = |pick: fn(WheelSpeeds<f64>) -> f64| {
+        vec![
+            (
+                "actual (mean per 10 ms)",
+                LIGHT,
+                series(records, |r| pick(r.wheels)),
+            ),
+            (
+                "feed-forward",
+                REFERENCE,
+                series(records, |r| {
+                    pick(g.wheel_speeds(r.true_errors.reference.twist))
+                }),
+            ),
+            (
+                "commanded",
+                ROBOT_COLOUR,
+                series(records, |r| pick(r.decision.command)),
+            ),
+        ]
+    };
     common::plot_panels(
         path,
         &format!("Wheel speeds: {what}"),
-        &[("right wheel (rad/s)", right), ("left wheel (rad/s)", left)],
+        &[
+            ("right wheel (rad/s)", wheel(|w| w.right_radps)),
+            ("left wheel (rad/s)", wheel(|w| w.left_radps)),
+        ],
     )
 }

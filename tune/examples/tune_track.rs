@@ -12,7 +12,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use fuzzy_core::fis::{Fis, write_mamdani};
+use fuzzy_core::fis::Fis;
 use fuzzy_core::{Mamdani, Ops};
 use fuzzydrive::controllers::TRACKER;
 use fuzzydrive_tune::track::{Track, TrackLaw};
@@ -50,11 +50,7 @@ where
     I: fuzzy_core::fis::MatlabName,
     G: fuzzy_core::fis::MatlabName,
 {
-    let mut text = String::new();
-    write_mamdani(&fuzzy_core::Name::new(name), e, &mut text).expect("a String takes any text");
-    let fis = Fis::parse(&text).unwrap_or_else(|err| fail(&format!("{name} as .fis: {err}")));
-    fis.with_options(e.options())
-        .unwrap_or_else(|err| fail(&format!("{name}: {err}")))
+    fuzzydrive_tune::fis_of(name, e).unwrap_or_else(|err| fail(&err.to_string()))
 }
 
 /// The tuned input sets as the Rust of `Term::new` lines.

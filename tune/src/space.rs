@@ -898,3 +898,29 @@ fn order_error(a: &Param, b: &Param) -> TuneError {
         ),
     }
 }
+
+/// The `const` engine `engine` as a run-time `.fis` system named `name` with the same
+/// semantics (its options: input policy, no-fire values, defuzzifier), the start of a tuning
+/// run.
+///
+/// # Errors
+/// [`TuneError::Model`] if the written text does not read back (it always does for an engine
+/// the crate built) or the options are rejected.
+pub fn fis_of<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>(
+    name: &str,
+    engine: &fuzzy_core::Mamdani<f64, NI, NO, NT, NR, fuzzy_core::Ops<A, O, I, G>, M>,
+) -> Result<Fis<f64, NI, NO, NT, NR>, TuneError>
+where
+    A: fuzzy_core::fis::MatlabName,
+    O: fuzzy_core::fis::MatlabName,
+    I: fuzzy_core::fis::MatlabName,
+    G: fuzzy_core::fis::MatlabName,
+{
+    let mut text = String::new();
+    fuzzy_core::fis::write_mamdani(&fuzzy_core::Name::new(name), engine, &mut text)
+        .map_err(|_| TuneError::Model(format!("{name}: cannot write it as .fis text")))?;
+    Fis::parse(&text)
+        .map_err(|e| TuneError::Model(format!("{name} as .fis: {e}")))?
+        .with_options(engine.options())
+        .map_err(|e| TuneError::Model(format!("{name}: {e}")))
+}

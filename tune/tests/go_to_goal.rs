@@ -2,7 +2,7 @@
 //! lowers the battery cost; the classical laws' gains tune on the same cost; rejected
 //! candidates cost +∞. Small batteries and budgets (the README shows the full runs).
 
-use fuzzy_core::fis::{Fis, write_mamdani};
+use fuzzy_core::fis::Fis;
 use fuzzy_core::monotone::{Direction, check_surface};
 use fuzzydrive::battery::Battery;
 use fuzzydrive::controllers::PAPER;
@@ -14,12 +14,7 @@ type Paper = Fis<f64, 2, 2, 3, 9>;
 
 /// PAPER as a run-time system with its `const` semantics (clamped inputs, exact centroid).
 fn paper() -> Paper {
-    let mut text = String::new();
-    write_mamdani(&fuzzy_core::Name::new("paper"), &PAPER, &mut text).unwrap();
-    Paper::parse(&text)
-        .unwrap()
-        .with_options(PAPER.options())
-        .unwrap()
+    fuzzydrive_tune::fis_of("paper", &PAPER).unwrap()
 }
 
 /// 12 runs: 2 of case B, 6 goals close by, 4 random.
@@ -157,9 +152,7 @@ fn strong_partitions_stay_strong() {
         .unwrap()
         .with_options(AGILE.options())
         .unwrap();
-    let mut text = String::new();
-    write_mamdani(&fuzzy_core::Name::new("agile"), &AGILE, &mut text).unwrap();
-    let shipped = Fis::<f64, 2, 2, 7, 20>::parse(&text).unwrap();
+    let shipped = fuzzydrive_tune::fis_of("agile", &AGILE).unwrap();
     let (mirror, same) = Spec::detect_symmetry(&start);
     let spec = Spec {
         free: Some(vec!["angle_error".into(), "distance".into()]),
