@@ -12,8 +12,9 @@
 #     at 25.73 s, 0.0261 m; the fuzzy tracker on the figure-eight, Q16 and f32, a steady RMS
 #     error of 6.53 mm);
 #  4. checks the control step is panic-free: `panic_free` runs case B through the navigator,
-#     controller and motor adapter, and its linked binary has no panic handler and no
-#     `core::panicking` function; no binary links an allocator.
+#     controller and motor adapter (and, with the feature track, the figure-eight through the
+#     fuzzy tracker), and its linked binary has no panic handler and no `core::panicking`
+#     function; no binary links an allocator.
 #
 # Exits non-zero on the first failure. Traces go to out/firmware/.
 set -euo pipefail
@@ -99,7 +100,16 @@ for t in "${targets[@]}"; do
   if "$nm" -C "$elf" | grep -E 'rust_begin_unwind|core::panicking'; then
     fail "$t: AGILE's control loop can panic: $elf links the panic machinery (above)"
   fi
-  echo "  $t: panic_free (the paper's controllers and AGILE's) links control_step and no panic handler, no core::panicking; no allocator in any binary; no math library for a piecewise-linear controller"
+  # And the fuzzy tracker's control step (the feature track; it replaces the binary again).
+  cargo build --release --locked -q --target "$t" --bin panic_free --features track
+  symbols=$("$nm" -C "$elf")
+  grep -q 'track_step' <<<"$symbols" || fail "$t: track_step is not in $elf"
+  if grep -E 'rust_begin_unwind|core::panicking' <<<"$symbols"; then
+    fail "$t: the tracking loop can panic: $elf links the panic machinery (above)"
+  fi
+  timeout 600 cargo run --release --locked -q --target "$t" --bin panic_free --features track ||
+    fail "$t: panic_free --features track did not track the figure-eight"
+  echo "  $t: panic_free (the paper's controllers, AGILE's and the fuzzy tracker's) links control_step and track_step and no panic handler, no core::panicking; no allocator in any binary; no math library for a piecewise-linear controller"
 done
 
 echo "==> host against device"

@@ -9,6 +9,10 @@
 //! whole loop is covered. Nothing is formatted (the formatting machinery has panic paths of its
 //! own); the verdict is the exit status and a fixed line.
 //!
+//! With the feature `track`, `track_step` instead: the same navigator with the fuzzy tracker
+//! (`TRACKER_F32` and `TRACKER_Q16`) against the figure-eight's reference at the step's time,
+//! fed by the tracking simulation of the firmware's tracking run.
+//!
 //! The linker removes every function that nothing calls, so if any path of the loop could
 //! panic, the handler would be in the binary. It is not: the optimiser proved every bounds
 //! check, division and `unwrap` on the way unreachable.
@@ -19,12 +23,13 @@ use core::hint::black_box;
 
 use cortex_m_rt::entry;
 use cortex_m_semihosting::hio;
-use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32};
-use fuzzydrive::diffdrive::Pose;
-use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16};
+use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32, TRACKER_F32, Tracker};
+use fuzzydrive::diffdrive::{Pose, Reference, TrackingErrors, Trajectory};
+use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, TRACKER_Q16};
 use fuzzydrive::navigator::{self, Decision, Goal, Navigator, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
 use fuzzydrive::sim::Simulation;
+use fuzzydrive::tracking::{Course, TrackSimulation, TrackTask};
 use fuzzydrive_firmware::mission::{self, StandInDrive};
 use fuzzydrive_firmware::{CONTROLLER, Controller, board};
 
@@ -65,6 +70,41 @@ fn run<C: navigator::Controller<f32> + Copy>(controller: C) -> bool {
     same && at_rest && sim.summary().reached
 }
 
+/// One control step of the tracking robot: decide against the reference, set both motors.
+#[inline(never)]
+fn track_step<C: navigator::Controller<f32, TrackingErrors<f32>>>(
+    navigator: &mut Navigator<f32, C>,
+    drive: &mut StandInDrive,
+    measured: Pose<f32>,
+    reference: &Reference<f32>,
+) -> Decision<f32, TrackingErrors<f32>> {
+    let decision = navigator.update(measured, reference);
+    let Ok(_) = drive.apply(decision.command);
+    decision
+}
+
+/// The firmware's tracking run to the end, the robot's side through [`track_step`]; `true`
+/// if every decision was the simulation's and the steady RMS error is below 2 cm.
+fn run_track<C: navigator::Controller<f32, TrackingErrors<f32>> + Copy>(controller: C) -> bool {
+    let course = Course::<f32>::figure_eight();
+    let task = TrackTask::on(course).with_noise(1.0, black_box(mission::SEED));
+    let config = NavigatorConfig::default();
+    let Ok(mut sim) = TrackSimulation::try_new(ROBOT_F32, task, config, controller) else {
+        return false;
+    };
+    let Ok(mut navigator) = Navigator::new(ROBOT_F32, config, controller) else {
+        return false;
+    };
+    let mut drive = mission::stand_in_drive();
+    let mut same = true;
+    while let Some(record) = sim.step() {
+        let reference = course.at(record.time_s);
+        let decision = track_step(&mut navigator, &mut drive, record.measured, &reference);
+        same &= decision.command == record.decision.command;
+    }
+    same && sim.summary().rms_error_steady_m < 0.02
+}
+
 #[entry]
 fn main() -> ! {
     // Both number types of the build's design are linked (the choice goes through
@@ -73,17 +113,21 @@ fn main() -> ! {
         black_box(CONTROLLER),
         Controller::Q16 | Controller::AgileQ16
     );
-    let passed = match (cfg!(feature = "agile"), q16) {
-        (false, false) => run(Fuzzy::new(&PAPER_F32)),
-        (false, true) => run(Fuzzy::new(&PAPER_Q16)),
-        (true, false) => run(Fuzzy::new(&AGILE_F32)),
-        (true, true) => run(Fuzzy::new(&AGILE_Q16)),
+    let q16 = q16 || matches!(black_box(CONTROLLER), Controller::TrackQ16);
+    let g = ROBOT_F32.geometry;
+    let passed = match (cfg!(feature = "track"), cfg!(feature = "agile"), q16) {
+        (true, _, false) => run_track(Tracker::new(&TRACKER_F32, g)),
+        (true, _, true) => run_track(Tracker::new(&TRACKER_Q16, g)),
+        (false, false, false) => run(Fuzzy::new(&PAPER_F32)),
+        (false, false, true) => run(Fuzzy::new(&PAPER_Q16)),
+        (false, true, false) => run(Fuzzy::new(&AGILE_F32)),
+        (false, true, true) => run(Fuzzy::new(&AGILE_Q16)),
     };
     if let Ok(mut out) = hio::hstdout() {
-        let _ = out.write_all(if passed {
-            b"panic_free: case B reached through control_step, motors at rest\n"
-        } else {
-            b"panic_free: FAILED\n"
+        let _ = out.write_all(match (passed, cfg!(feature = "track")) {
+            (true, false) => b"panic_free: case B reached through control_step, motors at rest\n",
+            (true, true) => b"panic_free: the figure-eight tracked through track_step\n",
+            (false, _) => b"panic_free: FAILED\n",
         });
     }
     board::exit(passed)
