@@ -13,7 +13,6 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use fuzzy_core::fis::Fis;
-use fuzzy_core::{Mamdani, Ops};
 use fuzzydrive::controllers::TRACKER;
 use fuzzydrive_tune::track::{Track, TrackLaw};
 use fuzzydrive_tune::{FisSpace, Optimizer, Progress, Settings, Spec, Task, tune};
@@ -37,20 +36,6 @@ OPTIONS:
 fn fail(msg: &str) -> ! {
     eprintln!("error: {msg}");
     std::process::exit(2)
-}
-
-/// A `const` engine as a run-time `.fis` system with the same semantics.
-fn fis_of<const NT: usize, const NR: usize, A, O, I, G, M>(
-    name: &str,
-    e: &Mamdani<f64, 2, 1, NT, NR, Ops<A, O, I, G>, M>,
-) -> Fis<f64, 2, 1, NT, NR>
-where
-    A: fuzzy_core::fis::MatlabName,
-    O: fuzzy_core::fis::MatlabName,
-    I: fuzzy_core::fis::MatlabName,
-    G: fuzzy_core::fis::MatlabName,
-{
-    fuzzydrive_tune::fis_of(name, e).unwrap_or_else(|err| fail(&err.to_string()))
 }
 
 /// The tuned input sets as the Rust of `Term::new` lines.
@@ -133,7 +118,8 @@ fn main() {
     };
     let report = match controller.as_str() {
         "fuzzy" => {
-            let start = fis_of("tracker", &TRACKER);
+            let start = fuzzydrive_tune::fis_of("tracker", &TRACKER)
+                .unwrap_or_else(|e| fail(&e.to_string()));
             let (mirror, _) = Spec::detect_symmetry(&start);
             let spec = Spec {
                 free: Some(vec!["e_y".into(), "e_theta".into()]),

@@ -36,13 +36,13 @@ use core::fmt::{self, Write};
 use embedded_hal::digital::{self, OutputPin};
 use embedded_hal::pwm::{self, SetDutyCycle};
 use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32, TRACKER_F32, Tracker};
-use fuzzydrive::diffdrive::TrackingErrors;
+use fuzzydrive::diffdrive::{Pose, TrackingErrors, WheelSpeeds};
 use fuzzydrive::error::ConfigError;
 use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, TRACKER_Q16};
 use fuzzydrive::motor_driver::{Drive, Forward, Motor};
 use fuzzydrive::navigator::{self, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
-use fuzzydrive::sim::{Record, Simulation, Summary};
+use fuzzydrive::sim::{Simulation, Summary};
 use fuzzydrive::tracking::{Course, TrackRecord, TrackSimulation, TrackSummary, TrackTask};
 
 /// The disturbance seed of the device check (the README's case B uses seed 1 too).
@@ -320,12 +320,26 @@ fn track_with<C: navigator::Controller<f32, TrackingErrors<f32>>>(
     while let Some(record) = sim.step() {
         let Ok([right, left]) = drive.apply(record.decision.command);
         if record.step % SAMPLE_EVERY == 0 {
-            track_sample(out, &record, right.duty, left.duty)?;
+            sample(
+                out,
+                (record.step, record.time_s),
+                record.pose,
+                record.decision.command,
+                right.duty,
+                left.duty,
+            )?;
         }
         last = Some((record, right.duty, left.duty));
     }
     if let Some((r, right, left)) = last.filter(|(r, ..)| r.step % SAMPLE_EVERY != 0) {
-        track_sample(out, &r, right, left)?;
+        sample(
+            out,
+            (r.step, r.time_s),
+            r.pose,
+            r.decision.command,
+            right,
+            left,
+        )?;
     }
     let summary = sim.summary();
     let (right, left) = drive.release();
@@ -360,21 +374,6 @@ fn track_with<C: navigator::Controller<f32, TrackingErrors<f32>>>(
     Ok(outcome)
 }
 
-/// One `s` line of a tracking run.
-fn track_sample(
-    out: &mut impl Write,
-    r: &TrackRecord<f32>,
-    duty_right: u16,
-    duty_left: u16,
-) -> fmt::Result {
-    let (p, c) = (r.pose, r.decision.command);
-    writeln!(
-        out,
-        "s {} {:?} {:?} {:?} {:?} {:?} {:?} {duty_right} {duty_left}",
-        r.step, r.time_s, p.x_m, p.y_m, p.theta_rad, c.right_radps, c.left_radps
-    )
-}
-
 fn run_with<C: navigator::Controller<f32>>(
     out: &mut impl Write,
     controller: C,
@@ -391,7 +390,14 @@ fn run_with<C: navigator::Controller<f32>>(
     while let Some(record) = sim.step() {
         let Ok([right, left]) = drive.apply(record.decision.command);
         if record.step % SAMPLE_EVERY == 0 || sim.is_done() {
-            sample(out, &record, right.duty, left.duty)?;
+            sample(
+                out,
+                (record.step, record.time_s),
+                record.pose,
+                record.decision.command,
+                right.duty,
+                left.duty,
+            )?;
         }
     }
     let summary = sim.summary();
@@ -406,12 +412,18 @@ fn run_with<C: navigator::Controller<f32>>(
 }
 
 /// One `s` line.
-fn sample(out: &mut impl Write, r: &Record<f32>, duty_right: u16, duty_left: u16) -> fmt::Result {
-    let (p, c) = (r.pose, r.decision.command);
+fn sample(
+    out: &mut impl Write,
+    (step, time_s): (u32, f32),
+    p: Pose<f32>,
+    c: WheelSpeeds<f32>,
+    duty_right: u16,
+    duty_left: u16,
+) -> fmt::Result {
     writeln!(
         out,
-        "s {} {:?} {:?} {:?} {:?} {:?} {:?} {duty_right} {duty_left}",
-        r.step, r.time_s, p.x_m, p.y_m, p.theta_rad, c.right_radps, c.left_radps
+        "s {step} {time_s:?} {:?} {:?} {:?} {:?} {:?} {duty_right} {duty_left}",
+        p.x_m, p.y_m, p.theta_rad, c.right_radps, c.left_radps
     )
 }
 

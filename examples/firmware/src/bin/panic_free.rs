@@ -111,9 +111,8 @@ fn main() -> ! {
     // `black_box`); the other design is not (`cfg!` is a constant).
     let q16 = matches!(
         black_box(CONTROLLER),
-        Controller::Q16 | Controller::AgileQ16
+        Controller::Q16 | Controller::AgileQ16 | Controller::TrackQ16
     );
-    let q16 = q16 || matches!(black_box(CONTROLLER), Controller::TrackQ16);
     let g = ROBOT_F32.geometry;
     let passed = match (cfg!(feature = "track"), cfg!(feature = "agile"), q16) {
         (true, _, false) => run_track(Tracker::new(&TRACKER_F32, g)),
