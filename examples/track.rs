@@ -32,9 +32,9 @@ OPTIONS:
   --reference NAME     line (0.5 m/s along x), circle (radius 2 m, 0.5 m/s) or figure8
                        (half-width 3 m, period 40 s; default); all start at the origin
   --controller NAME    fuzzy (controllers::TRACKER, default), kanayama or linear
-  --gains A,B[,C]      the classical gains: kanayama K_x,K_y,K_theta (default the soft set
-                       1,4,4; the published one is 10,64,16), linear zeta,g (default the
-                       tuned 0.584,5.86; the book's is 0.9,85)
+  --gains A,B[,C]      the classical gains: kanayama K_x,K_y,K_theta (default the tuned
+                       0.913,5.49,3.42; the soft set is 1,4,4, the published 10,64,16),
+                       linear zeta,g (default the tuned 0.466,5.66; the book's is 0.9,85)
   --disturbance        case B's process and measurement noise
   --noise-scale S      multiply every disturbance σ by S (default 1; implies --disturbance)
   --seed N             seed of the disturbances (default 1)
@@ -138,7 +138,7 @@ fn main() {
             Choice::Kanayama(match &gains {
                 Some(v) => Kanayama::try_new(g, v[0], v[1], v[2])
                     .unwrap_or_else(|e| fail(&format!("--gains: {e}"))),
-                None => Kanayama::soft(g),
+                None => Kanayama::tuned(g),
             })
         }
         "linear" => {

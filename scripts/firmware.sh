@@ -10,7 +10,7 @@
 #     pairing bit for bit (the README's "bit-identical in every pairing"), and every trace's
 #     summary against the README's figures (goal reached at 36.46 s, 0.0497 m from it; AGILE
 #     at 25.73 s, 0.0261 m; the fuzzy tracker on the figure-eight, Q16 and f32, a steady RMS
-#     error of 6.53 mm);
+#     error of 6.89 mm);
 #  4. checks the control step is panic-free: `panic_free` runs case B through the navigator,
 #     controller and motor adapter (and, with the feature track, the figure-eight through the
 #     fuzzy tracker), and its linked binary has no panic handler and no `core::panicking`
@@ -163,5 +163,5 @@ tracking() {
   done
   echo "  $*: figure-eight tracked with a steady RMS error of $want mm"
 }
-tracking 6.53 host-track-q16 host-track-f32 m0-track-q16 m4f-track-f32
+tracking 6.89 host-track-q16 host-track-f32 m0-track-q16 m4f-track-f32
 echo "firmware.sh: all checks passed"

@@ -254,6 +254,20 @@ impl<T: Float> Kanayama<T> {
         }
     }
 
+    /// K_x = 0.913 /s, K_y = 5.49 /m², K_θ = 3.42 /m: what the tuner finds on the tracking
+    /// cost from the soft set (`fuzzydrive_tune::track::Track`, the fuzzy tracker's cost and
+    /// budget; README, "Trajectory tracking"), the default of the comparisons. Under-damped
+    /// (K_θ = 1.46√K_y): it trades some overshoot from an offset for less measurement noise
+    /// in the command.
+    pub fn tuned(geometry: Geometry<T>) -> Self {
+        Self {
+            geometry,
+            k_x: T::from_i32(913) / T::from_i32(1000),
+            k_y: T::from_i32(549) / T::from_i32(100),
+            k_theta: T::from_i32(342) / T::from_i32(100),
+        }
+    }
+
     /// The gains (K_x, K_y, K_θ).
     pub fn gains(&self) -> [T; 3] {
         [self.k_x, self.k_y, self.k_theta]
@@ -307,15 +321,16 @@ impl<T: Float> LinearTracker<T> {
         }
     }
 
-    /// ζ = 0.584, g = 5.86 /m²: what the tuner finds on the tracking cost
-    /// (`fuzzydrive_tune::track::Track`, from the book's values; README, "Tracking"), the
-    /// default of the comparisons. The book's g = 85 asks for turns far beyond our robot's
-    /// wheel limit from an offset start, and the saturated robot loses the reference.
+    /// ζ = 0.466, g = 5.66 /m²: what the tuner finds on the tracking cost
+    /// (`fuzzydrive_tune::track::Track`, from the book's values, with the fuzzy tracker's
+    /// budget; README, "Trajectory tracking"), the default of the comparisons. The book's
+    /// g = 85 asks for turns far beyond our robot's wheel limit from an offset start, and the
+    /// saturated robot loses the reference.
     pub fn tuned(geometry: Geometry<T>) -> Self {
         Self {
             geometry,
-            zeta: T::from_i32(584) / T::from_i32(1000),
-            g: T::from_i32(586) / T::from_i32(100),
+            zeta: T::from_i32(466) / T::from_i32(1000),
+            g: T::from_i32(566) / T::from_i32(100),
         }
     }
 

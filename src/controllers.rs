@@ -633,55 +633,61 @@ const _: () = {
 };
 
 /// The shape of [`TRACKER`]: 2 inputs (e_y and e_θ, 5 terms each), 1 output (the turn
-/// correction u, 9 terms), 25 rules; product AND and implication, sum aggregation (with the
-/// strong partitions below, the exact centroid is the bilinear interpolation of the cell
-/// values); no math backend.
+/// correction u, 9 terms), 25 rules; product AND and implication, sum aggregation, exact
+/// centroid; no math backend.
 pub type TrackerEngine<T> = Mamdani<T, 2, 1, 9, 25, Ops<Product, Max, Product, Sum>, NoMath>;
 
 macro_rules! tracker_engine {
     ($t:ty) => {{
-        // Steps of the inputs (0.15 m, 0.1 rad) and of the output (0.8 /m): near the
-        // reference u ≈ 5.3 e_y + 8 e_θ, and it saturates at twice those steps (0.3 m,
-        // 0.2 rad), |u| ≤ 3.2 /m.
+        // The sets are strong partitions mirrored about 0 (each foot on its neighbour's
+        // peak), so only the positive peaks are numbers: tuned in closed loop from the hand
+        // design of docs/figures/tuning/tracker_start.fis (peaks 0.15, 0.3 m; 0.1, 0.2 rad;
+        // u in steps of 0.8 /m) by tune_track (DE, 1000 evaluations, seed 1), rounded to 4
+        // decimals.
         macro_rules! five {
-            ($name:literal, $range:expr, $s:expr) => {
+            ($name:literal, $range:expr, $near:expr, $far:expr) => {
                 Variable::new(
                     $name,
                     -$range,
                     $range,
                     [
-                        Term::new("NB", Mf::left_shoulder(-2.0 * $s, -$s)),
-                        Term::new("NS", Mf::triangle(-2.0 * $s, -$s, 0.0)),
-                        Term::new("Z", Mf::triangle(-$s, 0.0, $s)),
-                        Term::new("PS", Mf::triangle(0.0, $s, 2.0 * $s)),
-                        Term::new("PB", Mf::right_shoulder($s, 2.0 * $s)),
+                        Term::new("NB", Mf::left_shoulder(-$far, -$near)),
+                        Term::new("NS", Mf::triangle(-$far, -$near, 0.0)),
+                        Term::new("Z", Mf::triangle(-$near, 0.0, $near)),
+                        Term::new("PS", Mf::triangle(0.0, $near, $far)),
+                        Term::new("PB", Mf::right_shoulder($near, $far)),
                     ],
                 )
             };
         }
-        const U: $t = 0.8;
+        // u's peaks from N4 to P4, between the range ends ±4 /m.
+        const C: [$t; 11] = [
+            -4.0, -3.9939, -3.9649, -2.9162, -2.9162, 0.0, 2.9162, 2.9162, 3.9649, 3.9939, 4.0,
+        ];
         macro_rules! step {
-            ($name:literal, $k:expr) => {{
-                const K: $t = $k as $t;
-                Term::new($name, Mf::triangle((K - 1.0) * U, K * U, (K + 1.0) * U))
-            }};
+            ($name:literal, $k:expr) => {
+                Term::new($name, Mf::triangle(C[$k], C[$k + 1], C[$k + 2]))
+            };
         }
         TrackerEngine::<$t>::new(
-            [five!("e_y", 2.0, 0.15), five!("e_theta", 3.2, 0.1)],
+            [
+                five!("e_y", 2.0, 0.2483, 0.2483),
+                five!("e_theta", 3.2, 0.2003, 1.7681),
+            ],
             [Variable::new(
                 "u",
-                -5.0 * U,
-                5.0 * U,
+                C[0],
+                C[10],
                 [
-                    step!("N4", -4),
-                    step!("N3", -3),
-                    step!("N2", -2),
-                    step!("N1", -1),
-                    step!("Z", 0),
-                    step!("P1", 1),
-                    step!("P2", 2),
-                    step!("P3", 3),
-                    step!("P4", 4),
+                    step!("N4", 0),
+                    step!("N3", 1),
+                    step!("N2", 2),
+                    step!("N1", 3),
+                    step!("Z", 4),
+                    step!("P1", 5),
+                    step!("P2", 6),
+                    step!("P3", 7),
+                    step!("P4", 8),
                 ],
             )],
             grid(0, [0, 1, 2, 3, 4], 1, [0, 1, 2, 3, 4], [TRACKER_TABLE]),
@@ -698,7 +704,32 @@ macro_rules! tracker_engine {
     }};
 }
 
-/// The fuzzy tracker's engine in `f64` (a hand design; see [`Tracker`]).
+/// The fuzzy tracker's engine in `f64`: its sets tuned in closed loop on the tracking cost
+/// (`fuzzydrive_tune::track::Track::TUNING`; see [`Tracker`] and the README's "Trajectory
+/// tracking"). With the rule table [`TRACKER_TABLE`] it gives a surface soft near the
+/// reference and stiffer away from it:
+///
+/// | e_y (e_θ = 0) | 0.01 m | 0.1 m | 0.2 m | 0.24 m | ≥ 0.25 m |
+/// |---|---|---|---|---|---|
+/// | u, 1/m | 0.040 | 0.49 | 1.31 | 1.82 | 3.27 |
+///
+/// | e_θ (e_y = 0) | 0.01 rad | 0.1 rad | 0.2 rad | 0.5 rad | 1 rad | ≥ 1.77 rad |
+/// |---|---|---|---|---|---|---|
+/// | u, 1/m | 0.050 | 0.65 | 1.94 | 2.05 | 2.30 | 3.27 |
+///
+/// (u rises 4.0 e_y + 4.9 e_θ near the reference, where the tuned Kanayama law has
+/// K_y = 5.49, K_θ = 3.42.) The tuner merged e_y's NS and NB peaks at 0.248 m, so the surface steps there, from
+/// 1.8 to 3.3 /m: a robot that far off the reference turns towards it as hard as the table
+/// allows. Every output set lies inside ±4 /m, so |u| < 4.
+///
+/// ```
+/// use fuzzy_core::Engine;
+/// use fuzzydrive::controllers::TRACKER;
+/// let u = |e_y: f64, e_theta: f64| TRACKER.eval(&[e_y, e_theta])[0];
+/// assert!((u(0.1, 0.0) - 0.49).abs() < 0.01 && (u(0.0, 0.2) - 1.94).abs() < 0.01);
+/// assert!(u(0.24, 0.0) < 1.9 && u(0.25, 0.0) > 3.2);
+/// assert_eq!(u(-0.1, -0.2), -u(0.1, 0.2)); // mirrored
+/// ```
 pub const TRACKER: TrackerEngine<f64> = tracker_engine!(f64);
 
 /// [`TRACKER`] in `f32`.
@@ -710,9 +741,10 @@ pub const TRACKER_F32: TrackerEngine<f32> = tracker_engine!(f32);
 ///
 /// v = v_r cos e_θ + k_x e_x,  ω = ω_r + v_r u(e_y, e_θ).
 ///
-/// The surface is linear near the reference and saturates for large errors, so that a large
-/// offset asks for a turn the wheels can give (the classical laws with their published gains
-/// ask for far more, and the saturated command can lose the reference).
+/// [`TRACKER`]'s surface is soft near the reference, stiffer away from it and bounded
+/// (|u| < 4 /m), so that a large offset asks for a turn the wheels can give (the classical
+/// laws with their published gains ask for far more, and the saturated command can lose the
+/// reference).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tracker<E, T> {
     /// The engine.

@@ -1,6 +1,6 @@
 //! Trajectory tracking in closed loop (a small battery, in the dev profile): the fuzzy tracker
 //! and the classical laws through the same navigator, plant and noise. The README's tracking
-//! figures come from `examples/track.rs` and `scripts/track_monte_carlo.sh`; the limits here
+//! figures come from `examples/track.rs` and `examples/track_monte_carlo.rs`; the limits here
 //! are a margin over what was measured.
 
 use fuzzydrive::baselines::{Kanayama, LinearTracker};
@@ -26,9 +26,10 @@ fn short(task: TrackTask<f64, Course<f64>>) -> TrackTask<f64, Course<f64>> {
     }
 }
 
-/// From 0.5 m across and 0.5 rad off, each side, the fuzzy tracker and the soft Kanayama
-/// gains converge on every reference: steady RMS below 2 cm without noise (measured: at most
-/// 3.3 mm, the figure-eight's lag).
+/// From 0.5 m across and 0.5 rad off, each side, the three default controllers (the fuzzy
+/// tracker, Kanayama's and the linear law with their tuned gains) converge on every
+/// reference: steady RMS below 2 cm without noise (measured: at most 3.8 mm, the
+/// figure-eight's lag of the feed-forward through the motors).
 #[test]
 fn offset_starts_converge() {
     let g = ROBOT.geometry;
@@ -36,8 +37,9 @@ fn offset_starts_converge() {
         for (across, heading) in [(0.5, 0.5), (-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5)] {
             let task = short(TrackTask::on(course).with_offset(across, heading));
             let fuzzy = run(task, Tracker::new(&TRACKER, g));
-            let soft = run(task, Kanayama::soft(g));
-            for (name, s) in [("fuzzy", fuzzy), ("kanayama soft", soft)] {
+            let kanayama = run(task, Kanayama::tuned(g));
+            let linear = run(task, LinearTracker::tuned(g));
+            for (name, s) in [("fuzzy", fuzzy), ("kanayama", kanayama), ("linear", linear)] {
                 assert!(
                     s.rms_error_steady_m < 0.02 && s.max_error_steady_m < 0.03,
                     "{name} on {} from ({across}, {heading}): {s:?}",
@@ -71,34 +73,51 @@ fn published_gains_lose_the_reference_from_an_offset() {
     );
 }
 
-/// On the reference under case-B noise, the fuzzy tracker's steady RMS is below the soft
-/// Kanayama gains' (measured over 3 references × 4 seeds: 6.7 mm against 7.4 mm), and its
-/// command variation within 1.3× (measured 1.24×: the 1.2× is not met yet).
+/// On the reference under case-B noise (3 references × seeds 0–7, 60 s as in the Monte
+/// Carlo), against the better classical tracker (Kanayama's law with its tuned gains; the
+/// linear law is behind both): the fuzzy tracker's steady RMS error is no larger, and its
+/// command variation and control effort are within the 1.2×. Measured on this
+/// battery: RMS 0.981 ×, variation 0.998 ×, effort 1.000 ×. The margin is small (the
+/// 1000-seed means: 0.97–0.98 ×), so the battery is not smaller: on 2 seeds of 30 s the
+/// fuzzy tracker is 1.7 % behind.
 #[test]
 fn under_noise_on_the_reference() {
+    const SEEDS: u64 = 8;
     let g = ROBOT.geometry;
-    let (mut fuzzy, mut soft) = ((0.0, 0.0), (0.0, 0.0));
+    // (steady RMS, command variation, control effort), summed over the runs.
+    let mut sums = [[0.0; 3]; 3];
     for course in Course::<f64>::all() {
-        for seed in 1..=2 {
-            let task = short(TrackTask::on(course).with_noise(1.0, seed));
-            let f = run(task, Tracker::new(&TRACKER, g));
-            let k = run(task, Kanayama::soft(g));
-            assert!(f.rms_error_steady_m < 0.02, "{f:?}");
-            fuzzy = (
-                fuzzy.0 + f.rms_error_steady_m,
-                fuzzy.1 + f.command_variation,
-            );
-            soft = (soft.0 + k.rms_error_steady_m, soft.1 + k.command_variation);
+        for seed in 0..SEEDS {
+            let task = TrackTask::on(course).with_noise(1.0, seed);
+            let runs = [
+                run(task, Tracker::new(&TRACKER, g)),
+                run(task, Kanayama::tuned(g)),
+                run(task, LinearTracker::tuned(g)),
+            ];
+            assert!(runs[0].rms_error_steady_m < 0.02, "{:?}", runs[0]);
+            for (sum, s) in sums.iter_mut().zip(&runs) {
+                sum[0] += s.rms_error_steady_m;
+                sum[1] += s.command_variation;
+                sum[2] += s.control_effort;
+            }
         }
     }
-    assert!(
-        fuzzy.0 < soft.0,
-        "steady RMS: fuzzy {fuzzy:?}, kanayama soft {soft:?}"
+    let [fuzzy, kanayama, linear] = sums;
+    let ratio = |k: usize| fuzzy[k] / kanayama[k];
+    eprintln!(
+        "fuzzy / kanayama: RMS {:.4}, variation {:.4}, effort {:.4}; linear / kanayama RMS {:.4}",
+        ratio(0),
+        ratio(1),
+        ratio(2),
+        linear[0] / kanayama[0]
     );
+    assert!(linear[0] > kanayama[0], "{linear:?} {kanayama:?}");
     assert!(
-        fuzzy.1 < 1.3 * soft.1,
-        "command variation: fuzzy {fuzzy:?}, soft {soft:?}"
+        ratio(0) <= 1.0,
+        "steady RMS: fuzzy {fuzzy:?}, kanayama {kanayama:?}"
     );
+    assert!(ratio(1) < 1.2, "command variation: {fuzzy:?}, {kanayama:?}");
+    assert!(ratio(2) < 1.2, "control effort: {fuzzy:?}, {kanayama:?}");
 }
 
 /// NaN and ±∞ in the measured pose or in time: never a panic, never a NaN command.

@@ -95,7 +95,9 @@ where
     parse_text(&text, &path.display().to_string())
 }
 
-/// Parses `.fis` text; `origin` names it in messages.
+/// Parses `.fis` text; `origin` names it in messages. What reads but may not be what the
+/// author meant (a repeated `MF2` label, read by position as MATLAB does) is printed to
+/// stderr as `fuzzydrive: origin:line: warning: …`.
 ///
 /// # Errors
 /// As [`load`].
@@ -103,7 +105,10 @@ pub fn parse_text<T: FisReal>(text: &str, origin: &str) -> Result<Box<Model<T>>,
 where
     DefaultMath: Math<T>,
 {
-    match Model::<T>::parse(text) {
+    let warn = |w: fuzzy_core::fis::FisWarning| {
+        eprintln!("fuzzydrive: {origin}:{}: warning: {}", w.line, w.kind);
+    };
+    match Model::<T>::parse_with_warnings(text, warn) {
         Ok(m) => Ok(Box::new(m)),
         Err(e) => {
             let capacity = matches!(e.kind, fuzzy_core::fis::FisErrorKind::TooMany { .. });

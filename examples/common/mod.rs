@@ -558,13 +558,12 @@ impl Controller<f64, TrackingErrors<f64>> for TrackController {
 
 /// The tracking controllers every comparison runs, by name: the fuzzy tracker, and each
 /// classical law with its default gains (the best of its presets and the tuned gains on the
-/// evaluation battery: Kanayama's soft set, the linear law's tuned one) and its published
-/// ones.
+/// evaluation battery: the tuned gains of both) and its published ones.
 pub fn track_controllers() -> Vec<(&'static str, TrackController)> {
     let g = ROBOT.geometry;
     vec![
         ("fuzzy", TrackController::fuzzy()),
-        ("kanayama", TrackController::Kanayama(Kanayama::soft(g))),
+        ("kanayama", TrackController::Kanayama(Kanayama::tuned(g))),
         (
             "kanayama-published",
             TrackController::Kanayama(Kanayama::published(g)),

@@ -1,11 +1,11 @@
 //! Tunes a tracking controller in closed loop on [`Track::TUNING`] and evaluates it before and
-//! after on [`Track::EVALUATION`]: the fuzzy tracker's input sets (e_y and e_θ kept mirrored
-//! strong partitions: only the peaks move), or a classical law's gains, on the same cost and
-//! budget. The last stdout line is a JSON report (also written to OUT/NAME.json); for the
+//! after on [`Track::EVALUATION`]: the fuzzy tracker's sets (e_y, e_θ and u kept strong
+//! partitions mirrored about 0: only the positive peaks move; the rule table stays), or a
+//! classical law's gains, on the same cost and budget. The last stdout line is a JSON report (also written to OUT/NAME.json); for the
 //! fuzzy tracker OUT/fuzzy.fis and the tuned sets as Rust.
 //!
 //! ```text
-//! cargo run --release -p fuzzydrive-tune --example tune_track -- --controller fuzzy --budget 400
+//! cargo run --release -p fuzzydrive-tune --example tune_track -- --controller fuzzy --start docs/figures/tuning/tracker_start.fis
 //! cargo run --release -p fuzzydrive-tune --example tune_track -- --controller kanayama
 //! ```
 
@@ -26,9 +26,12 @@ OPTIONS:
   --controller NAME   fuzzy (controllers::TRACKER's input sets), kanayama (from the soft
                       gains 1,4,4) or linear (from Klancar's 0.9,85)
   --optimizer NAME    de (default), cmaes, pso, tlbo
-  --budget N          cost evaluations (default 300)
+  --budget N          cost evaluations (default 1000)
   --seed N            the optimiser's seed (default 1)
   --smoothness W      the weight of the command variation in the cost (default 0.2)
+  --start FILE.fis    fuzzy: start from these sets (the shapes, rules and options of
+                      controllers::TRACKER; default TRACKER itself); the shipped TRACKER
+                      was tuned from docs/figures/tuning/tracker_start.fis
   --out DIR           where NAME.json (and fuzzy.fis) go (default out/tune_track)
   -h, --help          this text
 ";
@@ -61,14 +64,48 @@ fn rust_terms<const NT: usize, const NR: usize>(f: &Fis<f64, 2, 1, NT, NR>) -> S
     out
 }
 
+/// The sets of the file at `path` with `builtin`'s shapes, rules and options (a `.fis`
+/// file has no input policy or no-fire value); exits naming what differs.
+fn start_from<const NT: usize, const NR: usize>(
+    path: &std::path::Path,
+    builtin: &Fis<f64, 2, 1, NT, NR>,
+) -> Fis<f64, 2, 1, NT, NR> {
+    let text = std::fs::read_to_string(path)
+        .unwrap_or_else(|e| fail(&format!("cannot read {}: {e}", path.display())));
+    let fis = Fis::<f64, 2, 1, NT, NR>::parse(&text)
+        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+    let fuzzy_core::fis::FisEngine::Mamdani(m) = &builtin.engine else {
+        fail("the fuzzy tracker is a Mamdani system")
+    };
+    let fis = fis
+        .with_options(m.options())
+        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+    let shape = |f: &Fis<f64, 2, 1, NT, NR>| {
+        let kinds = |v: &[fuzzy_core::Variable<f64, NT>]| -> Vec<_> {
+            v.iter()
+                .flat_map(|v| v.terms().iter().map(|t| (t.name, t.mf.kind())))
+                .collect()
+        };
+        (kinds(f.inputs()), kinds(f.mamdani_outputs()), f.n_rules())
+    };
+    if shape(&fis) != shape(builtin) {
+        fail(&format!(
+            "{}: not shaped like controllers::TRACKER (the same terms, shapes and rules)",
+            path.display()
+        ));
+    }
+    fis
+}
+
 fn main() {
     let mut controller = "fuzzy".to_owned();
     let mut settings = Settings {
-        budget: 300,
+        budget: 1000,
         ..Settings::default()
     };
     let mut out = PathBuf::from("out/tune_track");
     let mut smoothness: Option<f64> = None;
+    let mut start_file: Option<PathBuf> = None;
     let mut parser = lexopt::Parser::from_env();
     while let Some(arg) = parser.next().unwrap_or_else(|e| fail(&e.to_string())) {
         use lexopt::Arg::{Long, Short};
@@ -96,6 +133,7 @@ fn main() {
                 smoothness = Some(num(&value_of(&mut parser, "--smoothness"), "--smoothness"))
             }
             Long("out") => out = PathBuf::from(value_of(&mut parser, "--out")),
+            Long("start") => start_file = Some(PathBuf::from(value_of(&mut parser, "--start"))),
             Short('h') | Long("help") => {
                 print!("{HELP}");
                 return;
@@ -118,12 +156,21 @@ fn main() {
     };
     let report = match controller.as_str() {
         "fuzzy" => {
-            let start = fuzzydrive_tune::fis_of("tracker", &TRACKER)
+            let builtin = fuzzydrive_tune::fis_of("tracker", &TRACKER)
                 .unwrap_or_else(|e| fail(&e.to_string()));
-            let (mirror, _) = Spec::detect_symmetry(&start);
+            let start = match &start_file {
+                None => builtin,
+                Some(path) => start_from(path, &builtin),
+            };
+            // Every variable mirrors about 0 and stays a strong partition: the peaks of
+            // e_y's and e_θ's positive terms and of u's positive steps move (the table
+            // stays the sum of steps; the surface may bend).
+            let (mut mirror, _) = Spec::detect_symmetry(&start);
+            mirror.push(("u".into(), 0.0));
+            let all = vec!["e_y".into(), "e_theta".into(), "u".into()];
             let spec = Spec {
-                free: Some(vec!["e_y".into(), "e_theta".into()]),
-                partition: vec!["e_y".into(), "e_theta".into()],
+                free: Some(all.clone()),
+                partition: all,
                 mirror,
                 monotone: true,
                 ..Spec::default()
@@ -137,6 +184,9 @@ fn main() {
             let tuned = tune(&space, &tuning, &settings, &mut progress)
                 .unwrap_or_else(|e| fail(&e.to_string()));
             eprintln!();
+            let first = out.join("fuzzy_start.fis");
+            std::fs::write(&first, start.to_string())
+                .unwrap_or_else(|e| fail(&format!("cannot write {}: {e}", first.display())));
             let fis = out.join("fuzzy.fis");
             std::fs::write(&fis, tuned.system.to_string())
                 .unwrap_or_else(|e| fail(&format!("cannot write {}: {e}", fis.display())));
@@ -162,10 +212,15 @@ fn main() {
             } else {
                 TrackLaw::KLANCAR
             };
+            // The published presets, and the shipped default (the tuned gains, rounded).
             let presets: &[TrackLaw] = if controller == "kanayama" {
-                &[TrackLaw::KANAYAMA_SOFT, TrackLaw::KANAYAMA_PUBLISHED]
+                &[
+                    TrackLaw::KANAYAMA_SOFT,
+                    TrackLaw::KANAYAMA_PUBLISHED,
+                    TrackLaw::KANAYAMA_TUNED,
+                ]
             } else {
-                &[TrackLaw::KLANCAR]
+                &[TrackLaw::KLANCAR, TrackLaw::LINEAR_TUNED]
             };
             let tuned = tune(&start.space(), &tuning, &settings, &mut progress)
                 .unwrap_or_else(|e| fail(&e.to_string()));

@@ -17,7 +17,7 @@
 //!   order; user bounds that contradict it are errors.
 //! * **Edges** ([`Spec::pin_edges`], on by default): a position that lies exactly on its
 //!   range's end stays there, so a shoulder stays a shoulder.
-//! * **Symmetry** ([`Spec::mirror`], [`Spec::same`]): an input's terms mirror each other
+//! * **Symmetry** ([`Spec::mirror`], [`Spec::same`]): a variable's terms mirror each other
 //!   about a centre (term k and term n−1−k: `[a b c]` ↔ `[2m−c 2m−b 2m−a]`), and an output
 //!   can copy another's shapes. A go-to-goal controller's left wheel mirrors its right about
 //!   angle error 0 when the angle error's sets mirror about 0 and the two wheel outputs share
@@ -87,7 +87,7 @@ const fn mirrored(kind: MfKind) -> Option<MfKind> {
     }
 }
 
-/// Inputs that mirror about a centre: `(name, centre)`.
+/// Variables (inputs or Mamdani outputs) that mirror about a centre: `(name, centre)`.
 pub type Mirrors = Vec<(String, f64)>;
 /// Outputs that copy another's sets: `(leader, follower)`.
 pub type Copies = Vec<(String, String)>;
@@ -104,7 +104,8 @@ pub struct Spec {
     pub bounds: Vec<(String, f64, f64)>,
     /// Keep a position that lies exactly on its range's end there (default `true`).
     pub pin_edges: bool,
-    /// Inputs (by name) whose terms mirror each other about the given centre.
+    /// Variables (inputs or Mamdani outputs, by name) whose terms mirror each other about
+    /// the given centre.
     pub mirror: Mirrors,
     /// Output pairs `(leader, follower)` (by name): the follower takes the leader's shapes.
     pub same: Copies,
@@ -377,25 +378,22 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
         }
         // Symmetry ties.
         for (name, centre) in &spec.mirror {
-            let (output, v) =
-                find_var(name)
-                    .filter(|&(o, _)| !o)
-                    .ok_or_else(|| TuneError::Parameter {
-                        name: name.clone(),
-                        reason: "no such input to mirror".into(),
-                    })?;
+            let (output, v) = find_var(name).ok_or_else(|| TuneError::Parameter {
+                name: name.clone(),
+                reason: "no such variable to mirror".into(),
+            })?;
             let var = variable(fis, output, v);
             let (lo, hi) = var.range();
             if ((lo + hi) / 2.0 - centre).abs() > 1e-9 * (hi - lo) {
                 return Err(TuneError::Model(format!(
-                    "input '{name}' cannot mirror about {centre}: its range [{lo}, {hi}] is not symmetric about it"
+                    "'{name}' cannot mirror about {centre}: its range [{lo}, {hi}] is not symmetric about it"
                 )));
             }
             let terms = var.terms();
             let n = terms.len();
             let base = params
                 .iter()
-                .position(|p| p.slot.variable == v && !p.slot.output)
+                .position(|p| p.slot.variable == v && p.slot.output == output)
                 .unwrap_or(0);
             let offsets: Vec<usize> = terms
                 .iter()
@@ -410,7 +408,7 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
                 let (a, b) = (terms[k].mf.kind(), terms[m].mf.kind());
                 if mirrored(a) != Some(b) {
                     return Err(TuneError::Model(format!(
-                        "input '{name}': term '{}' ({}) cannot mirror term '{}' ({}); mirroring needs piecewise-linear or spline shapes that match",
+                        "'{name}': term '{}' ({}) cannot mirror term '{}' ({}); mirroring needs piecewise-linear or spline shapes that match",
                         terms[m].name.as_str(),
                         b.matlab_name(),
                         terms[k].name.as_str(),
@@ -423,7 +421,7 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
                     let want = 2.0 * centre - params[leader].start;
                     if (params[follower].start - want).abs() > 1e-9 * (hi - lo) {
                         return Err(TuneError::Model(format!(
-                            "input '{name}' is not symmetric about {centre}: {} is {} but mirrors {} = {} (expected {want})",
+                            "'{name}' is not symmetric about {centre}: {} is {} but mirrors {} = {} (expected {want})",
                             params[follower].name,
                             params[follower].start,
                             params[leader].name,

@@ -65,13 +65,14 @@ pub struct Track {
 }
 
 impl Track {
-    /// The tuning battery: per reference 2 noisy runs (seeds 0, 1) and 2 offset starts, 30 s
-    /// each (12 runs); weights 1, 1, 0.2, 100.
+    /// The tuning battery: per reference 10 noisy runs (seeds 0 to 9) and 2 offset starts,
+    /// 60 s each (36 runs: the mix of the evaluation battery, a sixth of the runs from an
+    /// offset); weights 1, 1, 0.2, 100.
     pub const TUNING: Self = Self {
-        noisy: 2,
+        noisy: 10,
         offsets: 2,
         first_seed: 0,
-        duration_s: 30.0,
+        duration_s: 60.0,
         error: 1.0,
         effort: 1.0,
         smoothness: 0.2,
@@ -224,8 +225,19 @@ impl TrackLaw {
         k_y: 4.0,
         k_theta: 4.0,
     };
+    /// The tuned Kanayama gains, `Kanayama::tuned` (0.913, 5.49, 3.42): the default.
+    pub const KANAYAMA_TUNED: Self = Self::Kanayama {
+        k_x: 0.913,
+        k_y: 5.49,
+        k_theta: 3.42,
+    };
     /// Klančar's ζ = 0.9, g = 85.
     pub const KLANCAR: Self = Self::Linear { zeta: 0.9, g: 85.0 };
+    /// The tuned linear law, `LinearTracker::tuned` (ζ 0.466, g 5.66): the default.
+    pub const LINEAR_TUNED: Self = Self::Linear {
+        zeta: 0.466,
+        g: 5.66,
+    };
 
     /// `kanayama` or `linear`.
     pub const fn name(&self) -> &'static str {
@@ -312,5 +324,23 @@ impl Task<TrackLaw> for Track {
             Some(c) => self.cost_of(|| c),
             None => f64::INFINITY,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_tuned_presets_are_the_shipped_defaults() {
+        let g = ROBOT.geometry;
+        assert_eq!(
+            TrackLaw::KANAYAMA_TUNED.gains(),
+            Kanayama::tuned(g).gains().to_vec()
+        );
+        assert_eq!(
+            TrackLaw::LINEAR_TUNED.gains(),
+            LinearTracker::tuned(g).gains().to_vec()
+        );
     }
 }

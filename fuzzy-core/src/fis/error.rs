@@ -1,9 +1,11 @@
 //! The errors of reading a `.fis` file: [`FisError`] (the line) and [`FisErrorKind`] (what is
-//! wrong there), with their messages.
+//! wrong there), with their messages; and what the reader accepts but reports,
+//! [`FisWarning`].
 
 use core::fmt;
 
 use crate::error::ConfigError;
+use crate::name::Name;
 
 /// A `.fis` file that cannot be read: the 1-based line and what is wrong there.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -58,14 +60,19 @@ pub enum FisErrorKind {
     BadInteger,
     /// A name longer than [`crate::NAME_CAPACITY`] bytes.
     NameTooLong,
-    /// `Type` is neither `mamdani` nor `sugeno`.
-    UnknownType,
-    /// A method name this key does not know (the key is given).
-    UnknownMethod(&'static str),
+    /// `Type` is neither `mamdani` nor `sugeno` (the name given).
+    UnknownType(Name),
+    /// A method name this key does not know.
+    UnknownMethod {
+        /// The key (`"AndMethod"`, …).
+        key: &'static str,
+        /// The name given.
+        name: Name,
+    },
     /// A method that exists but not for this type of system (the key is given).
     MethodForOtherType(&'static str),
-    /// A membership function type this parser does not know.
-    UnknownMf,
+    /// A membership function type this parser does not know (the name given).
+    UnknownMf(Name),
     /// A membership function type that is not allowed here (e.g. `linear` on an input, or
     /// `trimf` on a Sugeno output).
     MfForOtherType,
@@ -97,7 +104,8 @@ pub enum FisErrorKind {
         /// What the file contains.
         found: usize,
     },
-    /// An `MFk` line with `k` = 0 or beyond `NumMFs`.
+    /// An `MFk` line beyond `NumMFs` (the membership functions count by position, as MATLAB
+    /// reads them; `index` is the position).
     MfIndex {
         /// The `k`.
         index: usize,
@@ -128,6 +136,16 @@ pub enum FisErrorKind {
         /// The variable's `NumMFs`.
         terms: usize,
     },
+    /// A method given as `''` (fuzzylite writes that when no rule uses it) that a rule needs:
+    /// AND or OR joining two antecedents, implication and aggregation in a Mamdani system.
+    EmptyMethod {
+        /// The key (`"AndMethod"`, …).
+        key: &'static str,
+        /// The first rule (1-based) that needs it.
+        rule: usize,
+    },
+    /// Something other readers write that this one does not support yet; the text says what.
+    Unsupported(&'static str),
     /// The engine's configuration checks reject the system.
     Config(ConfigError),
 }
@@ -158,12 +176,22 @@ impl fmt::Display for FisErrorKind {
             Self::NameTooLong => {
                 write!(f, "name longer than {} bytes", crate::name::NAME_CAPACITY)
             }
-            Self::UnknownType => f.write_str("Type must be 'mamdani' or 'sugeno'"),
-            Self::UnknownMethod(key) => write!(f, "unknown {key}"),
+            Self::UnknownType(name) => {
+                write!(f, "Type '{name}': this reader knows 'mamdani' and 'sugeno'")
+            }
+            Self::UnknownMethod { key, name } => {
+                let known = match key {
+                    "AndMethod" | "ImpMethod" => "min, prod",
+                    "OrMethod" => "max, probor, sum",
+                    "AggMethod" => "max, sum, probor",
+                    _ => "centroid, bisector, mom, som, lom, wtaver, wtsum",
+                };
+                write!(f, "unknown {key} '{name}' (this reader knows {known})")
+            }
             Self::MethodForOtherType(key) => {
                 write!(f, "this {key} belongs to the other system type (mamdani/sugeno)")
             }
-            Self::UnknownMf => f.write_str("unknown membership function type"),
+            Self::UnknownMf(name) => write!(f, "unknown membership function type '{name}'"),
             Self::MfForOtherType => f.write_str(
                 "membership function type not allowed here (Sugeno outputs are 'constant' or 'linear', inputs and Mamdani outputs are shapes)",
             ),
@@ -177,7 +205,9 @@ impl fmt::Display for FisErrorKind {
             Self::CountMismatch { what, declared, found } => {
                 write!(f, "{what}={declared} but the file has {found}")
             }
-            Self::MfIndex { index, count } => write!(f, "MF{index} is not in MF1..MF{count}"),
+            Self::MfIndex { index, count } => {
+                write!(f, "membership function {index} of a section with NumMFs={count}")
+            }
             Self::MissingMf(k) => write!(f, "the section starting here has no MF{k}"),
             Self::RuleLength { part, expected, found } => {
                 write!(f, "rule has {found} {part} index(es) where {expected} are needed")
@@ -188,6 +218,10 @@ impl fmt::Display for FisErrorKind {
                 "rule refers to MF {term} of {} {variable}, which has {terms}",
                 if input { "input" } else { "output" }
             ),
+            Self::EmptyMethod { key, rule } => {
+                write!(f, "{key} is empty, but rule {rule} needs it")
+            }
+            Self::Unsupported(what) => write!(f, "not supported: {what}"),
             Self::Config(e) => write!(f, "{e}"),
         }
     }
@@ -200,3 +234,46 @@ impl fmt::Display for FisError {
 }
 
 impl core::error::Error for FisError {}
+
+/// Something in a `.fis` file that reads (as MATLAB reads it) but may not say what its
+/// author meant: the line and what.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct FisWarning {
+    /// The 1-based line.
+    pub line: usize,
+    /// What.
+    pub kind: FisWarningKind,
+}
+
+/// What a [`FisWarning`] reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum FisWarningKind {
+    /// An `MFk` key whose `k` is not its position in the section (a repeated or skipped
+    /// label): MATLAB reads the membership functions by position, and so does this reader.
+    MfOutOfOrder {
+        /// The `k` of the label.
+        label: usize,
+        /// The 1-based position, which is the term's index.
+        position: usize,
+    },
+}
+
+impl fmt::Display for FisWarningKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::MfOutOfOrder { label, position } => write!(
+                f,
+                "MF{label} is membership function {position} of its section; read by position, as MATLAB does, as MF{position}"
+            ),
+        }
+    }
+}
+
+impl fmt::Display for FisWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "line {}: warning: {}", self.line, self.kind)
+    }
+}

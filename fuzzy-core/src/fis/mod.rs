@@ -20,6 +20,23 @@
 //!   Every key MATLAB's `writefis` writes is required (except `Version`, which is optional and
 //!   not checked); unknown keys are errors, not ignored, so that nothing changes the numbers
 //!   silently.
+//! * Numbers as MATLAB's reader takes them: a whole number may be written as a decimal
+//!   (`NumMFs=2.000`, rule indices and connections `1.000`, as fuzzylite writes them), and a
+//!   number may be a constant expression as MATLAB's own example files use: an optional
+//!   sign, then decimals and `pi` joined by `*` and `/` (`pi`, `-pi/4`, `2*pi`, `1/3`),
+//!   evaluated in `f64`.
+//! * Membership functions are read by position, as MATLAB reads them: the k-th `MFn` line of a
+//!   section is term k whatever its label says; a label that disagrees (a repeated `MF2=`) is
+//!   reported as a [`FisWarning`] ([`Fis::parse_with_warnings`]).
+//! * fuzzylite's keys: `Enabled=1` on any variable (`Enabled=0`, a disabled variable, is
+//!   [`FisErrorKind::Unsupported`]); on an output `Default=x` (the value when no rule fires,
+//!   [`crate::NoFire::Value`]; `Default=nan` keeps MATLAB's midpoint, since an engine here
+//!   never returns NaN), `LockPrevious=1` ([`crate::NoFire::Hold`], which wins over
+//!   `Default`) and `LockRange` (a Mamdani output is always within its range; `LockRange=1`
+//!   on a Sugeno output is unsupported). The writer does not write them back.
+//! * A method may be empty (`AndMethod=''`, which fuzzylite writes when no rule uses it) as
+//!   long as no rule needs it: AND or OR joining two or more antecedents, implication and
+//!   aggregation in a Mamdani system with rules ([`FisErrorKind::EmptyMethod`] otherwise).
 //! * `Type`: `mamdani` or `sugeno`.
 //! * Methods: `AndMethod` `min`/`prod`; `OrMethod` `max`/`probor`/`sum`; `ImpMethod`
 //!   `min`/`prod`; `AggMethod` `max`/`sum`/`probor`; `DefuzzMethod`
@@ -47,7 +64,8 @@
 //! * Rules: `a1 … an, c1 … cm (weight) : connection`, connection 1 = AND, 2 = OR; index 0 is
 //!   "don't care" (antecedent) or "no contribution" (consequent), a negative index is NOT.
 //!   Octave's spacing variants are accepted; without the comma the first `n` indices are the
-//!   antecedent.
+//!   antecedent. An index with a fraction is fuzzylite's code for a hedge (`1.2`: very …),
+//!   which is [`FisErrorKind::Unsupported`].
 //! * Variables with `NumMFs=0` are allowed where fuzzy-core allows them: Sugeno inputs (used
 //!   only by `linear` consequents). Sugeno outputs may have an empty range `[c c]` (its only use
 //!   is the no-fire value `c`).
@@ -76,7 +94,7 @@ use crate::ops::{
 use crate::sugeno::Sugeno;
 use crate::variable::Variable;
 
-pub use error::{FisError, FisErrorKind};
+pub use error::{FisError, FisErrorKind, FisWarning, FisWarningKind};
 pub use write::{write, write_mamdani, write_sugeno};
 
 /// The Mamdani engine a `.fis` file becomes: operators chosen at run time.
@@ -171,7 +189,36 @@ where
     /// keys, methods or shapes, counts that disagree with the sections, a capacity exceeded,
     /// or a configuration the engine's checks reject.
     pub fn parse(text: &str) -> Result<Self, FisError> {
-        parse::parse(text)
+        parse::parse(text, &mut |_| {})
+    }
+
+    /// [`Fis::parse`], calling `warn` for each [`FisWarning`]: what reads, as MATLAB reads
+    /// it, but may not be what the author meant (for example a repeated `MF2` label).
+    ///
+    /// ```
+    /// # #[cfg(feature = "libm")] {
+    /// use fuzzy_core::fis::{Fis, FisWarningKind};
+    /// let text = "[System]\nName='t'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\nNumRules=1\n\
+    ///             AndMethod='min'\nOrMethod='max'\nImpMethod='min'\nAggMethod='max'\n\
+    ///             DefuzzMethod='centroid'\n[Input1]\nName='x'\nRange=[0 1]\nNumMFs=2\n\
+    ///             MF1='lo':'trimf',[0 0 1]\nMF1='hi':'trimf',[0 1 1]\n\
+    ///             [Output1]\nName='y'\nRange=[0 1]\nNumMFs=1\nMF1='a':'trimf',[0 0.5 1]\n\
+    ///             [Rules]\n2, 1 (1) : 1\n";
+    /// let mut warnings = Vec::new();
+    /// let fis = Fis::<f64, 1, 1, 2, 1>::parse_with_warnings(text, |w| warnings.push(w)).unwrap();
+    /// assert_eq!(fis.inputs()[0].terms()[1].name.as_str(), "hi");
+    /// assert_eq!(warnings[0].line, 17);
+    /// assert_eq!(warnings[0].kind, FisWarningKind::MfOutOfOrder { label: 1, position: 2 });
+    /// # }
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Fis::parse`].
+    pub fn parse_with_warnings(
+        text: &str,
+        mut warn: impl FnMut(FisWarning),
+    ) -> Result<Self, FisError> {
+        parse::parse(text, &mut warn)
     }
 
     /// The same system with Mamdani defuzzifier `defuzz` (for example
@@ -613,13 +660,25 @@ mod tests {
             (K::BadNumber, "not a number"),
             (K::BadInteger, "not a whole number in range"),
             (K::NameTooLong, "name longer than 32 bytes"),
-            (K::UnknownType, "Type must be 'mamdani' or 'sugeno'"),
-            (K::UnknownMethod("ImpMethod"), "unknown ImpMethod"),
+            (
+                K::UnknownType(Name::new("tsukamoto")),
+                "Type 'tsukamoto': this reader knows 'mamdani' and 'sugeno'",
+            ),
+            (
+                K::UnknownMethod {
+                    key: "AndMethod",
+                    name: Name::new("einstein_product"),
+                },
+                "unknown AndMethod 'einstein_product' (this reader knows min, prod)",
+            ),
             (
                 K::MethodForOtherType("DefuzzMethod"),
                 "this DefuzzMethod belongs to the other system type (mamdani/sugeno)",
             ),
-            (K::UnknownMf, "unknown membership function type"),
+            (
+                K::UnknownMf(Name::new("rampmf")),
+                "unknown membership function type 'rampmf'",
+            ),
             (
                 K::ParamCount {
                     expected: 3,
@@ -644,7 +703,10 @@ mod tests {
                 },
                 "NumRules=3 but the file has 4",
             ),
-            (K::MfIndex { index: 4, count: 3 }, "MF4 is not in MF1..MF3"),
+            (
+                K::MfIndex { index: 4, count: 3 },
+                "membership function 4 of a section with NumMFs=3",
+            ),
             (K::MissingMf(2), "the section starting here has no MF2"),
             (
                 K::RuleLength {

@@ -10,11 +10,12 @@ mod lex;
 mod tests;
 
 use lex::{
-    bracket, end, integer, is, mf_parts, number, params, quoted_only, strip_comment, tokens,
+    bracket, end, integer, is, mf_parts, number, params, quoted_only, strip_comment, tokens, whole,
 };
 
-use super::{Fis, FisError, FisErrorKind, FisReal};
+use super::{Fis, FisError, FisErrorKind, FisReal, FisWarning, FisWarningKind};
 use crate::bounded::Bounded;
+use crate::engine::NoFire;
 use crate::mf::{Mf, MfKind};
 use crate::name::Name;
 use crate::num::Math;
@@ -65,7 +66,15 @@ struct VarLines<const NT: usize> {
     range: usize,
     num_mfs_line: usize,
     num_mfs: usize,
+    /// The lines of the `MFk` keys, by position in the section (as MATLAB reads them).
     mf: [usize; NT],
+    /// How many `MFk` keys the section has had so far.
+    mfs_seen: usize,
+    /// fuzzylite's keys: `Enabled`, and on an output `Default`, `LockPrevious`, `LockRange`.
+    enabled: usize,
+    default: usize,
+    lock_previous: usize,
+    lock_range: usize,
 }
 
 impl<const NT: usize> VarLines<NT> {
@@ -76,6 +85,11 @@ impl<const NT: usize> VarLines<NT> {
         num_mfs_line: 0,
         num_mfs: 0,
         mf: [0; NT],
+        mfs_seen: 0,
+        enabled: 0,
+        default: 0,
+        lock_previous: 0,
+        lock_range: 0,
     };
 }
 
@@ -93,6 +107,19 @@ struct System {
     agg: At<AggMethod>,
     defuzz: At<DefuzzName>,
     version: usize,
+    /// The lines of `AndMethod=''`, `OrMethod=''`, `ImpMethod=''`, `AggMethod=''` (0: not
+    /// empty): fuzzylite writes an empty method that no rule uses; the rules are checked
+    /// not to need it once read.
+    empty: EmptyMethods,
+}
+
+/// The lines of the methods given as `''` (0: not empty).
+#[derive(Clone, Copy, Debug, Default)]
+struct EmptyMethods {
+    and: usize,
+    or: usize,
+    imp: usize,
+    agg: usize,
 }
 
 struct Parser<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize> {
@@ -103,6 +130,8 @@ struct Parser<T, const NI: usize, const NO: usize, const NT: usize, const NR: us
     m_outs: [Variable<T, NT>; NO],
     s_outs: [SugenoOutput<T, NI, NT>; NO],
     out_lines: [VarLines<NT>; NO],
+    /// Each output's value when no rule fires: fuzzylite's `Default` and `LockPrevious`.
+    no_fire: [NoFire<T>; NO],
     rules: [Rule<T, NI, NO>; NR],
     rule_lines: [usize; NR],
     n_rules: usize,
@@ -123,6 +152,7 @@ struct OverCapacity {
 
 pub(super) fn parse<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M>(
     text: &str,
+    warn: &mut dyn FnMut(FisWarning),
 ) -> Res<Fis<T, NI, NO, NT, NR, M>>
 where
     T: FisReal,
@@ -132,7 +162,7 @@ where
     // Editors on Windows may start a UTF-8 file with a byte order mark.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (i, raw) in text.lines().enumerate() {
-        p.line(i.saturating_add(1), raw)?;
+        p.line(i.saturating_add(1), raw, warn)?;
     }
     p.finish()
 }
@@ -143,7 +173,7 @@ fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> 
     let Some(kind) = MfKind::from_matlab_name(ty) else {
         return match ty {
             "constant" | "linear" => Ok(None),
-            _ => fail(line, FisErrorKind::UnknownMf),
+            _ => fail(line, FisErrorKind::UnknownMf(name_of(ty))),
         };
     };
     let needed = kind.arity();
@@ -159,6 +189,15 @@ fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> 
         );
     }
     Ok(Some(Mf::from_params(kind, p)))
+}
+
+/// `s` as a [`Name`] (it came from one, so it fits).
+fn name_of(s: &str) -> Name {
+    Name::try_new(s).unwrap_or(Name::EMPTY)
+}
+
+const fn unknown_method(key: &'static str, name: Name) -> FisErrorKind {
+    FisErrorKind::UnknownMethod { key, name }
 }
 
 /// A Sugeno output function: `constant [c …]` or `linear [p1 … pn c]` for `n_in` inputs.
@@ -200,11 +239,25 @@ fn crisp<T: FisReal, const NI: usize>(
 
 /// A rule index: 0 don't care, `k` term `k − 1`, `−k` its negation; `Err(k)` with the
 /// absolute index if it is beyond the term capacity `cap` (no variable has that term).
+///
+/// An index is a number, as MATLAB's reader takes it: fuzzylite writes `1.000`. A fraction
+/// other than 0 is fuzzylite's code for a hedge (`.2` very, `.05` somewhat, …), which this
+/// reader refuses by name.
 fn literal(tok: &str, cap: usize, line: usize) -> Res<Result<Literal, usize>> {
-    let k: i64 = tok.parse().map_err(|_| FisError {
-        line,
-        kind: FisErrorKind::BadInteger,
-    })?;
+    let Some(k) = whole(tok) else {
+        // Not whole, but a number within ±2⁵³: it has a fraction.
+        let kind = if tok
+            .parse::<f64>()
+            .is_ok_and(|x| x.abs() < 9_007_199_254_740_992.0)
+        {
+            FisErrorKind::Unsupported(
+                "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any)",
+            )
+        } else {
+            FisErrorKind::BadInteger
+        };
+        return fail(line, kind);
+    };
     let abs = k.unsigned_abs();
     if abs == 0 {
         return Ok(Ok(Literal::Any));
@@ -257,6 +310,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             m_outs: [var; NO],
             s_outs: [s_out; NO],
             out_lines: [VarLines::NONE; NO],
+            no_fire: [NoFire::Midpoint; NO],
             rules: [rule; NR],
             rule_lines: [0; NR],
             n_rules: 0,
@@ -277,7 +331,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         self.sys.n_out.map_or(0, |n| n.0)
     }
 
-    fn line(&mut self, no: usize, raw: &str) -> Res<()> {
+    fn line(&mut self, no: usize, raw: &str, warn: &mut dyn FnMut(FisWarning)) -> Res<()> {
         let line = raw.trim();
         if line.is_empty() || line.starts_with('%') || line.starts_with('#') {
             return Ok(());
@@ -295,8 +349,8 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 let (key, value) = (key.trim(), value.trim());
                 match section {
                     Section::System => self.system_key(no, key, value),
-                    Section::Input(i) => self.var_key(no, key, value, true, i),
-                    Section::Output(o) => self.var_key(no, key, value, false, o),
+                    Section::Input(i) => self.var_key(no, key, value, (true, i), warn),
+                    Section::Output(o) => self.var_key(no, key, value, (false, o), warn),
                     Section::Rules => Ok(()),
                 }
             }
@@ -408,6 +462,28 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         }
         let method = |_key: &'static str| quoted_only(value, no);
         let s = &mut self.sys;
+        // An empty method (fuzzylite writes one that no rule uses) is recorded; the rules are
+        // checked not to need it once read (given twice, with a name too: `finish`).
+        let empty_line = if is(key, "AndMethod") {
+            Some(&mut s.empty.and)
+        } else if is(key, "OrMethod") {
+            Some(&mut s.empty.or)
+        } else if is(key, "ImpMethod") {
+            Some(&mut s.empty.imp)
+        } else if is(key, "AggMethod") {
+            Some(&mut s.empty.agg)
+        } else {
+            None
+        };
+        if let Some(line) = empty_line {
+            if quoted_only(value, no).is_ok_and(|m| m.as_str().is_empty()) {
+                if *line != 0 {
+                    return fail(no, FisErrorKind::DuplicateKey);
+                }
+                *line = no;
+                return Ok(());
+            }
+        }
         if is(key, "Name") {
             set(&mut s.name, quoted_only(value, no)?, no)
         } else if is(key, "Type") {
@@ -417,7 +493,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             } else if is(ty.as_str(), "sugeno") {
                 FisType::Sugeno
             } else {
-                return fail(no, FisErrorKind::UnknownType);
+                return fail(no, FisErrorKind::UnknownType(ty));
             };
             set(&mut s.ty, ty, no)
         } else if is(key, "Version") {
@@ -437,7 +513,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             let m = match m.as_str() {
                 n if is(n, "min") => AndMethod::Min,
                 n if is(n, "prod") => AndMethod::Product,
-                _ => return fail(no, FisErrorKind::UnknownMethod("AndMethod")),
+                _ => return fail(no, unknown_method("AndMethod", m)),
             };
             set(&mut s.and, m, no)
         } else if is(key, "OrMethod") {
@@ -446,7 +522,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 n if is(n, "max") => OrMethod::Max,
                 n if is(n, "probor") => OrMethod::ProbOr,
                 n if is(n, "sum") => OrMethod::BoundedSum,
-                _ => return fail(no, FisErrorKind::UnknownMethod("OrMethod")),
+                _ => return fail(no, unknown_method("OrMethod", m)),
             };
             set(&mut s.or, m, no)
         } else if is(key, "ImpMethod") {
@@ -454,7 +530,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             let m = match m.as_str() {
                 n if is(n, "min") => ImpMethod::Min,
                 n if is(n, "prod") => ImpMethod::Product,
-                _ => return fail(no, FisErrorKind::UnknownMethod("ImpMethod")),
+                _ => return fail(no, unknown_method("ImpMethod", m)),
             };
             set(&mut s.imp, m, no)
         } else if is(key, "AggMethod") {
@@ -463,7 +539,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 n if is(n, "max") => AggMethod::Max,
                 n if is(n, "sum") => AggMethod::Sum,
                 n if is(n, "probor") => AggMethod::ProbOr,
-                _ => return fail(no, FisErrorKind::UnknownMethod("AggMethod")),
+                _ => return fail(no, unknown_method("AggMethod", m)),
             };
             set(&mut s.agg, m, no)
         } else if is(key, "DefuzzMethod") {
@@ -476,7 +552,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 n if is(n, "lom") => DefuzzName::Lom,
                 n if is(n, "wtaver") => DefuzzName::WtAver,
                 n if is(n, "wtsum") => DefuzzName::WtSum,
-                _ => return fail(no, FisErrorKind::UnknownMethod("DefuzzMethod")),
+                _ => return fail(no, unknown_method("DefuzzMethod", m)),
             };
             set(&mut s.defuzz, m, no)
         } else {
@@ -484,7 +560,14 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         }
     }
 
-    fn var_key(&mut self, no: usize, key: &str, value: &str, input: bool, index: usize) -> Res<()> {
+    fn var_key(
+        &mut self,
+        no: usize,
+        key: &str,
+        value: &str,
+        (input, index): (bool, usize),
+        warn: &mut dyn FnMut(FisWarning),
+    ) -> Res<()> {
         let sugeno_out = !input && self.ty() == FisType::Sugeno;
         let n_in = self.n_in();
         let lines = if input {
@@ -545,27 +628,27 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             .and_then(|_| key.get(2..))
             .and_then(|k| k.parse::<usize>().ok())
         {
-            let Some(slot) = k.checked_sub(1).and_then(|i| lines.mf.get_mut(i)) else {
+            // MATLAB reads the membership functions by position, whatever their labels say.
+            let position = lines.mfs_seen.saturating_add(1);
+            let Some(slot) = lines.mf.get_mut(position - 1) else {
                 return fail(
                     no,
-                    if k == 0 {
-                        FisErrorKind::MfIndex {
-                            index: 0,
-                            count: lines.num_mfs,
-                        }
-                    } else {
-                        FisErrorKind::TooMany {
-                            what: "membership functions",
-                            found: k,
-                            capacity: NT,
-                        }
+                    FisErrorKind::TooMany {
+                        what: "membership functions",
+                        found: position,
+                        capacity: NT,
                     },
                 );
             };
-            if *slot != 0 {
-                return fail(no, FisErrorKind::DuplicateKey);
-            }
             *slot = no;
+            lines.mfs_seen = position;
+            if k != position {
+                warn(FisWarning {
+                    line: no,
+                    kind: FisWarningKind::MfOutOfOrder { label: k, position },
+                });
+            }
+            let k = position;
             let (name, ty, inside) = mf_parts(value, no)?;
             let ty = ty.as_str();
             let mf = shape::<T>(ty, inside, no)?;
@@ -575,6 +658,8 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 _ => return fail(no, FisErrorKind::MfForOtherType),
             };
             term = Some((k - 1, name, payload));
+        } else if let Some(fuzzylite) = self.fuzzylite_key(no, key, value, input, index)? {
+            return Ok(fuzzylite);
         } else {
             return fail(no, FisErrorKind::UnknownKey);
         }
@@ -623,6 +708,86 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         Ok(())
     }
 
+    /// fuzzylite's keys of a variable's section: `Enabled=1` (a disabled variable is not
+    /// supported), and on an output `Default` (the value when no rule fires: a number, or
+    /// `nan` for none, which reads as MATLAB's midpoint), `LockPrevious` (1: hold the previous
+    /// value when no rule fires, [`NoFire::Hold`]) and `LockRange` (1: keep the output in its
+    /// range, which a Mamdani output always is). `Ok(None)` if `key` is none of them.
+    fn fuzzylite_key(
+        &mut self,
+        no: usize,
+        key: &str,
+        value: &str,
+        input: bool,
+        index: usize,
+    ) -> Res<Option<()>> {
+        let sugeno = self.ty() == FisType::Sugeno;
+        let (lines, no_fire) = if input {
+            (self.in_lines.get_mut(index), None)
+        } else {
+            (self.out_lines.get_mut(index), self.no_fire.get_mut(index))
+        };
+        let Some(lines) = lines else {
+            return fail(no, FisErrorKind::UnknownSection);
+        };
+        let flag = |value: &str| -> Res<bool> {
+            match whole(strip_comment(value).trim()) {
+                Some(0) => Ok(false),
+                Some(1) => Ok(true),
+                _ => fail(no, FisErrorKind::Syntax("0 or 1")),
+            }
+        };
+        let once = |slot: &mut usize| -> Res<()> {
+            if *slot != 0 {
+                return fail(no, FisErrorKind::DuplicateKey);
+            }
+            *slot = no;
+            Ok(())
+        };
+        if is(key, "Enabled") {
+            once(&mut lines.enabled)?;
+            if !flag(value)? {
+                return fail(
+                    no,
+                    FisErrorKind::Unsupported("a disabled variable (Enabled=0)"),
+                );
+            }
+            return Ok(Some(()));
+        }
+        let Some(no_fire) = no_fire else {
+            return Ok(None);
+        };
+        if is(key, "Default") {
+            once(&mut lines.default)?;
+            let v = strip_comment(value).trim();
+            if !is(v, "nan") {
+                let x = number::<T>(v, no)?;
+                // LockPrevious=1 wins, in whichever order the two come.
+                if !matches!(no_fire, NoFire::Hold) {
+                    *no_fire = NoFire::Value(x);
+                }
+            }
+        } else if is(key, "LockPrevious") {
+            once(&mut lines.lock_previous)?;
+            if flag(value)? {
+                *no_fire = NoFire::Hold;
+            }
+        } else if is(key, "LockRange") {
+            once(&mut lines.lock_range)?;
+            if flag(value)? && sugeno {
+                return fail(
+                    no,
+                    FisErrorKind::Unsupported(
+                        "LockRange=1 on a Sugeno output (fuzzylite's lock-range: clamping the output to its range)",
+                    ),
+                );
+            }
+        } else {
+            return Ok(None);
+        }
+        Ok(Some(()))
+    }
+
     fn rule(&mut self, no: usize, line: &str) -> Res<()> {
         let (n_in, n_out) = (self.n_in(), self.n_out());
         if let Some((declared, _)) = self.sys.n_rules {
@@ -645,11 +810,11 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 FisErrorKind::Syntax("': connection' at the end of the rule"),
             );
         };
-        let connective = match conn.trim().parse::<i64>() {
-            Ok(1) => Connective::And,
-            Ok(2) => Connective::Or,
-            Ok(_) => return fail(no, FisErrorKind::BadConnection),
-            Err(_) => return fail(no, FisErrorKind::BadInteger),
+        let connective = match whole(conn.trim()) {
+            Some(1) => Connective::And,
+            Some(2) => Connective::Or,
+            Some(_) => return fail(no, FisErrorKind::BadConnection),
+            None => return fail(no, FisErrorKind::BadInteger),
         };
         let Some((indices, weight)) = left.split_once('(') else {
             return fail(no, FisErrorKind::Syntax("'(weight)' before the ':'"));

@@ -9,8 +9,8 @@ use crate::error::{ConfigError, ErrorKind, Place};
 use crate::fis::{Fis, FisEngine, FisError, FisErrorKind, FisReal};
 use crate::mamdani::{Mamdani, Options};
 use crate::num::Math;
-use crate::ops::{AndOr, Ops};
-use crate::rule::Literal;
+use crate::ops::{AggMethod, AndMethod, AndOr, ImpMethod, Ops, OrMethod};
+use crate::rule::{Connective, Literal};
 use crate::sugeno::{Sugeno, SugenoMethod, SugenoOptions};
 
 impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
@@ -34,26 +34,36 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         need(s.n_in.is_some(), "NumInputs")?;
         need(s.n_out.is_some(), "NumOutputs")?;
         need(s.n_rules.is_some(), "NumRules")?;
-        need(s.and.is_some(), "AndMethod")?;
-        need(s.or.is_some(), "OrMethod")?;
-        need(s.imp.is_some(), "ImpMethod")?;
-        need(s.agg.is_some(), "AggMethod")?;
+        let e = s.empty;
+        need(s.and.is_some() || e.and != 0, "AndMethod")?;
+        need(s.or.is_some() || e.or != 0, "OrMethod")?;
+        need(s.imp.is_some() || e.imp != 0, "ImpMethod")?;
+        need(s.agg.is_some() || e.agg != 0, "AggMethod")?;
         need(s.defuzz.is_some(), "DefuzzMethod")?;
+        // A method given both empty and by name.
+        for (named, empty) in [
+            (s.and.map(|m| m.1), e.and),
+            (s.or.map(|m| m.1), e.or),
+            (s.imp.map(|m| m.1), e.imp),
+            (s.agg.map(|m| m.1), e.agg),
+        ] {
+            if let Some(line) = named.filter(|_| empty != 0) {
+                return fail(line.max(empty), FisErrorKind::DuplicateKey);
+            }
+        }
         let (Some((name, _)), Some((ty, _)), Some((n_in, in_line)), Some((n_out, out_line))) =
             (s.name, s.ty, s.n_in, s.n_out)
         else {
             return fail(h, FisErrorKind::NoSystem);
         };
-        let (
-            Some((n_rules, rules_line)),
-            Some((and, _)),
-            Some((or, _)),
-            Some((imp, _)),
-            Some((agg, _)),
-        ) = (s.n_rules, s.and, s.or, s.imp, s.agg)
-        else {
+        let Some((n_rules, rules_line)) = s.n_rules else {
             return fail(h, FisErrorKind::NoSystem);
         };
+        // An empty method stands as MATLAB's default until a rule is found to need it.
+        let and = s.and.map_or(AndMethod::Min, |m| m.0);
+        let or = s.or.map_or(OrMethod::Max, |m| m.0);
+        let imp = s.imp.map_or(ImpMethod::Min, |m| m.0);
+        let agg = s.agg.map_or(AggMethod::Max, |m| m.0);
         let Some((defuzz, defuzz_line)) = s.defuzz else {
             return fail(h, FisErrorKind::NoSystem);
         };
@@ -180,6 +190,38 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             }
         }
 
+        // Empty methods no rule needs: AND and OR join two or more antecedents, a Mamdani
+        // system implies and aggregates with every rule.
+        let rules = self.rules.iter().take(self.n_rules).enumerate();
+        for (r, rule) in rules {
+            let joined = rule
+                .antecedent
+                .iter()
+                .take(n_in)
+                .filter(|l| !matches!(l, Literal::Any))
+                .count()
+                >= 2;
+            let mamdani = ty == FisType::Mamdani;
+            for (line, key, needed) in [
+                (
+                    e.and,
+                    "AndMethod",
+                    joined && rule.connective == Connective::And,
+                ),
+                (
+                    e.or,
+                    "OrMethod",
+                    joined && rule.connective == Connective::Or,
+                ),
+                (e.imp, "ImpMethod", mamdani),
+                (e.agg, "AggMethod", mamdani),
+            ] {
+                if line != 0 && needed {
+                    return fail(line, FisErrorKind::EmptyMethod { key, rule: r + 1 });
+                }
+            }
+        }
+
         let locate = |e: &ConfigError| -> usize {
             let var_line = |lines: Option<&VarLines<NT>>, term: Option<usize>| {
                 let Some(l) = lines else { return h };
@@ -225,7 +267,10 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     Bounded::first(self.m_outs, n_out),
                     Bounded::first(self.rules, n_rules),
                     Ops { and, or, imp, agg },
-                    Options::new(d),
+                    Options {
+                        no_fire: self.no_fire,
+                        ..Options::new(d)
+                    },
                 );
                 FisEngine::Mamdani(T::check_mamdani(e).map_err(config)?)
             }
@@ -245,7 +290,10 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     Bounded::first(self.s_outs, n_out),
                     Bounded::first(self.rules, n_rules),
                     AndOr { and, or },
-                    SugenoOptions::matlab().with_method(method),
+                    SugenoOptions {
+                        no_fire: self.no_fire,
+                        ..SugenoOptions::matlab().with_method(method)
+                    },
                 );
                 T::check_sugeno(&mut e).map_err(config)?;
                 FisEngine::Sugeno(e)

@@ -101,11 +101,73 @@ pub(super) fn tokens(inside: &str) -> impl Iterator<Item = &str> + Clone {
         .filter(|t| !t.is_empty())
 }
 
+/// A number: a decimal, or a constant expression as MATLAB's own example files write them
+/// (`pi`, `-pi/4`, `2*pi`, `1/3`: an optional sign, then numbers and `pi` joined by `*` and
+/// `/`, evaluated left to right in `f64`). A decimal is read exactly as [`FisReal`] reads it.
 pub(super) fn number<T: FisReal>(s: &str, line: usize) -> Res<T> {
-    T::parse_decimal(s).ok_or(FisError {
-        line,
-        kind: FisErrorKind::BadNumber,
-    })
+    T::parse_decimal(s)
+        .or_else(|| expression(s).map(T::from_f64))
+        .ok_or(FisError {
+            line,
+            kind: FisErrorKind::BadNumber,
+        })
+}
+
+/// The value of a constant expression (see [`number`]); `None` if `s` is not one or its
+/// value is not finite.
+fn expression(s: &str) -> Option<f64> {
+    let (negative, body) = match s.as_bytes().first() {
+        Some(b'-') => (true, s.get(1..)?),
+        Some(b'+') => (false, s.get(1..)?),
+        _ => (false, s),
+    };
+    let factor = |f: &str| -> Option<f64> {
+        if is(f, "pi") {
+            Some(core::f64::consts::PI)
+        } else {
+            // A factor is an unsigned decimal (`2*-pi` is no expression MATLAB's files use;
+            // `inf` and `nan` are no constants).
+            let first = f.bytes().next()?;
+            (first.is_ascii_digit() || first == b'.')
+                .then(|| f.parse::<f64>().ok())
+                .flatten()
+        }
+    };
+    let mut value = 1.0;
+    let mut op = b'*';
+    let mut rest = body;
+    loop {
+        let at = rest.find(['*', '/']).unwrap_or(rest.len());
+        let x = factor(rest.get(..at)?)?;
+        value = if op == b'*' { value * x } else { value / x };
+        let Some(&next) = rest.as_bytes().get(at) else {
+            break;
+        };
+        op = next;
+        rest = rest.get(at + 1..)?;
+    }
+    let value = if negative { -value } else { value };
+    value.is_finite().then_some(value)
+}
+
+/// A whole number written as MATLAB's reader takes one: `3`, `-2`, or a decimal with a zero
+/// fraction such as `3.000` or `2e1` (fuzzylite writes rule indices so). `None` otherwise,
+/// or beyond ±2⁵³.
+pub(super) fn whole(s: &str) -> Option<i64> {
+    if let Ok(k) = s.parse::<i64>() {
+        return Some(k);
+    }
+    let x = s.parse::<f64>().ok()?;
+    const LIMIT: f64 = 9_007_199_254_740_992.0; // 2^53
+    if !(-LIMIT..=LIMIT).contains(&x) {
+        return None;
+    }
+    #[expect(clippy::cast_possible_truncation, reason = "in range: checked above")]
+    let k = x as i64;
+    #[expect(clippy::cast_precision_loss, reason = "|k| <= 2^53 is exact in f64")]
+    #[expect(clippy::float_cmp, reason = "whether x is exactly whole")]
+    let exact = k as f64 == x;
+    exact.then_some(k)
 }
 
 /// The first four numbers of a parameter list (the rest are checked to be numbers) and how
@@ -126,11 +188,11 @@ pub(super) fn params<T: FisReal>(
     Ok((p, n))
 }
 
+/// A count: a whole number ≥ 0 (see [`whole`]).
 pub(super) fn integer(s: &str, line: usize) -> Res<usize> {
-    strip_comment(s)
-        .trim()
-        .parse::<usize>()
-        .map_err(|_| FisError {
+    whole(strip_comment(s).trim())
+        .and_then(|k| usize::try_from(k).ok())
+        .ok_or(FisError {
             line,
             kind: FisErrorKind::BadInteger,
         })

@@ -6,8 +6,11 @@ extern crate std;
 use std::string::{String, ToString};
 use std::vec::Vec;
 
-use super::super::{Fis, FisError, FisErrorKind};
+use super::super::{Fis, FisError, FisErrorKind, FisWarning, FisWarningKind};
+use crate::engine::NoFire;
 use crate::error::{ErrorKind, Place};
+use crate::name::Name;
+use crate::rule::Literal;
 
 /// 2 inputs, 1 output, 3 terms, 4 rules: the base file fills every capacity but the
 /// rules, so each "too many" is one step away.
@@ -230,6 +233,8 @@ fn keys() {
     fails_at(&t, FisErrorKind::DuplicateKey, "Range=[0 40]");
     let t = insert_after(BASE, "NumMFs=2", "NumMFs=2 % again");
     fails_at(&t, FisErrorKind::DuplicateKey, "NumMFs=2 % again");
+    // The membership functions are read by position (as MATLAB does): a third one where
+    // NumMFs=2 is one too many, whatever its label.
     let t = insert_after(
         BASE,
         "MF2='delicious':'trapmf',[7 9 10 10]",
@@ -237,7 +242,7 @@ fn keys() {
     );
     fails_at(
         &t,
-        FisErrorKind::DuplicateKey,
+        FisErrorKind::MfIndex { index: 3, count: 2 },
         "MF1='also':'trapmf',[0 0 1 3]",
     );
     // Required keys: reported on the header of the section that lacks them.
@@ -358,7 +363,9 @@ fn numbers_and_integers() {
         "NumInputs=two",
         FisErrorKind::BadInteger,
     );
-    edit_fails(BASE, "NumMFs=2", "NumMFs=2.0", FisErrorKind::BadInteger);
+    edit_fails(BASE, "NumMFs=2", "NumMFs=2.5", FisErrorKind::BadInteger);
+    edit_fails(BASE, "NumMFs=2", "NumMFs=-2", FisErrorKind::BadInteger);
+    edit_fails(BASE, "NumMFs=2", "NumMFs=nan", FisErrorKind::BadInteger);
     edit_fails(BASE, "NumRules=3", "NumRules=-3", FisErrorKind::BadInteger);
     edit_fails(
         BASE,
@@ -376,7 +383,9 @@ fn numbers_and_integers() {
         BASE,
         "1 1, 1 (1) : 2",
         "1 1.5, 1 (1) : 2",
-        FisErrorKind::BadInteger,
+        FisErrorKind::Unsupported(
+            "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any)",
+        ),
     );
     // Commas, extra blanks and exponents are fine.
     let t = replace(BASE, "Range=[0 30]", "Range=[ 0.0e0 , 3e1 ]");
@@ -423,7 +432,7 @@ fn methods_and_type() {
         BASE,
         "Type='mamdani'",
         "Type='tsk'",
-        FisErrorKind::UnknownType,
+        FisErrorKind::UnknownType(Name::new("tsk")),
     );
     for (line, key) in [
         ("AndMethod='minimum'", "AndMethod"),
@@ -446,7 +455,9 @@ fn methods_and_type() {
         ]
         .concat();
         let t = replace(BASE, &old, line);
-        fails_at(&t, FisErrorKind::UnknownMethod(key), line);
+        let name = line.split('\'').nth(1).unwrap();
+        let name = Name::new(name);
+        fails_at(&t, FisErrorKind::UnknownMethod { key, name }, line);
     }
     // Names are case-insensitive (MATLAB's strcmpi is not used, but Octave's files differ).
     F::parse(&replace(BASE, "AndMethod='min'", "AndMethod='PROD'")).unwrap();
@@ -467,7 +478,10 @@ fn methods_and_type() {
         SUGENO,
         "AggMethod='sum'",
         "AggMethod='average'",
-        FisErrorKind::UnknownMethod("AggMethod"),
+        FisErrorKind::UnknownMethod {
+            key: "AggMethod",
+            name: Name::new("average"),
+        },
     );
 }
 
@@ -560,19 +574,29 @@ fn capacities_and_counts() {
         "NumRules=3",
     );
     // MF lines against NumMFs.
+    // (By position: the section has 2 of its 3.)
     let t = delete(BASE, "MF2='good':'gaussmf',[1.5 5]");
-    fails_at(&t, FisErrorKind::MissingMf(2), "[Input1]");
+    fails_at(&t, FisErrorKind::MissingMf(3), "[Input1]");
     let t = replace(BASE, "NumMFs=2", "NumMFs=1");
     fails_at(
         &t,
         FisErrorKind::MfIndex { index: 2, count: 1 },
         "MF2='delicious':'trapmf',[7 9 10 10]",
     );
-    edit_fails(
+    // A label out of order reads by position, with a warning.
+    let t = replace(
         BASE,
         "MF1='rancid':'trapmf',[0 0 1 3]",
         "MF0='rancid':'trapmf',[0 0 1 3]",
-        FisErrorKind::MfIndex { index: 0, count: 2 },
+    );
+    let mut warnings = Vec::new();
+    F::parse_with_warnings(&t, |w| warnings.push(w.kind)).unwrap();
+    assert_eq!(
+        warnings,
+        [FisWarningKind::MfOutOfOrder {
+            label: 0,
+            position: 1
+        }]
     );
 }
 
@@ -582,7 +606,7 @@ fn membership_functions() {
         BASE,
         "MF1='cheap':'trimf',[0 5 10]",
         "MF1='cheap':'triangle',[0 5 10]",
-        FisErrorKind::UnknownMf,
+        FisErrorKind::UnknownMf(Name::new("triangle")),
     );
     // Too few parameters for every MATLAB shape; extra parameters are accepted.
     for (ty, needed) in [
@@ -993,7 +1017,10 @@ fn layout_variants() {
 #[test]
 fn error_text_names_the_line_and_the_problem() {
     let t = replace(BASE, "AndMethod='min'", "AndMethod='minimum'");
-    assert_eq!(fails(&t).to_string(), "line 9: unknown AndMethod");
+    assert_eq!(
+        fails(&t).to_string(),
+        "line 9: unknown AndMethod 'minimum' (this reader knows min, prod)"
+    );
     let t = replace(BASE, "1 1, 1 (1) : 2", "4 1, 1 (1) : 2");
     assert_eq!(
         fails(&t).to_string(),
@@ -1016,4 +1043,161 @@ fn error_text_names_the_line_and_the_problem() {
         fails(&t).to_string(),
         "line 6: 3 inputs: more than this engine's capacity of 2"
     );
+}
+
+/// `.fis` as other tools write it: fuzzylite's numbers for indices and counts, its extra
+/// keys and empty methods, MATLAB's constant expressions and labels read by position.
+#[test]
+#[expect(
+    clippy::float_cmp,
+    reason = "the same system gives exactly the same outputs"
+)]
+fn files_as_written_in_the_wild() {
+    let parse = |t: &str| F::parse(t).unwrap_or_else(|e| panic!("{e}\n{t}"));
+    let base = parse(BASE);
+    // fuzzylite writes every index, weight and connection as a decimal.
+    let mut t = String::from(BASE);
+    for (old, new) in [
+        ("1 1, 1 (1) : 2", "1.000 1.000 , 1.000 (1.000) : 2.000"),
+        ("2 0, 2 (1) : 1", "2.000 0.000 , 2.000 (1.000) : 1"),
+        ("NumMFs=2", "NumMFs = 2.000"),
+        ("NumInputs=2", "NumInputs = 2"),
+    ] {
+        t = replace(&t, old, new);
+    }
+    let f = parse(&t);
+    assert_eq!(f.eval(&[3.0, 8.0]), base.eval(&[3.0, 8.0]));
+    let rules = |f: &F| match &f.engine {
+        crate::fis::FisEngine::Mamdani(m) => m.rules().to_vec(),
+        crate::fis::FisEngine::Sugeno(s) => s.rules().to_vec(),
+    };
+    assert_eq!(rules(&f), rules(&base));
+    // Negated indices as decimals.
+    let t = replace(BASE, "2 0, 2 (1) : 1", "-2.0 0, 2 (1) : 1");
+    assert_eq!(rules(&parse(&t))[1].antecedent[0], Literal::Not(1));
+
+    // MATLAB's constant expressions.
+    for (text, value) in [
+        ("pi", core::f64::consts::PI),
+        ("-pi/4", -core::f64::consts::FRAC_PI_4),
+        ("2*pi", 2.0 * core::f64::consts::PI),
+        ("PI/2", core::f64::consts::FRAC_PI_2),
+        ("1/4", 0.25),
+        ("3*2/4", 1.5),
+        ("+0.5e1*2", 10.0),
+    ] {
+        let t = replace(BASE, "Range=[0 30]", &["Range=[-40 ", text, "]"].concat());
+        assert_eq!(parse(&t).output(0).unwrap().1, (-40.0, value), "{text}");
+    }
+    for bad in ["pi/0", "2*-pi", "pi*", "*pi", "2pi", "pi/x", "--pi", "(pi)"] {
+        let new = ["Range=[-40 ", bad, "]"].concat();
+        edit_fails(BASE, "Range=[0 30]", &new, FisErrorKind::BadNumber);
+    }
+
+    // fuzzylite's extra keys: Enabled on any variable, Default, LockPrevious and LockRange
+    // on an output.
+    let t = insert_after(BASE, "Name='service'", "Enabled=1");
+    let t = insert_after(
+        &t,
+        "Name='tip'",
+        "Enabled=1.000\nDefault=nan\nLockPrevious=0\nLockRange=0",
+    );
+    let f = parse(&t);
+    assert_eq!(f.eval(&[3.0, 8.0]), base.eval(&[3.0, 8.0]));
+    let no_fire = |t: &str| match parse(t).engine {
+        crate::fis::FisEngine::Mamdani(m) => m.no_fire[0],
+        crate::fis::FisEngine::Sugeno(s) => s.no_fire[0],
+    };
+    assert_eq!(no_fire(&t), NoFire::Midpoint);
+    let t = insert_after(BASE, "Name='tip'", "Default=7.5");
+    assert_eq!(no_fire(&t), NoFire::Value(7.5));
+    for keys in ["Default=7.5\nLockPrevious=1", "LockPrevious=1\nDefault=7.5"] {
+        let t = insert_after(BASE, "Name='tip'", keys);
+        assert_eq!(no_fire(&t), NoFire::Hold, "{keys}");
+    }
+    let t = insert_after(BASE, "Name='tip'", "LockRange=1");
+    parse(&t);
+    let t = insert_after(SUGENO, "Name='y'", "Default=0.25");
+    assert_eq!(no_fire(&t), NoFire::Value(0.25));
+    let t = insert_after(SUGENO, "Name='y'", "LockRange=1");
+    fails_at(
+        &t,
+        FisErrorKind::Unsupported(
+            "LockRange=1 on a Sugeno output (fuzzylite's lock-range: clamping the output to its range)",
+        ),
+        "LockRange=1",
+    );
+    let t = insert_after(BASE, "Name='service'", "Enabled=0");
+    fails_at(
+        &t,
+        FisErrorKind::Unsupported("a disabled variable (Enabled=0)"),
+        "Enabled=0",
+    );
+    let t = insert_after(BASE, "Name='service'", "Enabled=2");
+    fails_at(&t, FisErrorKind::Syntax("0 or 1"), "Enabled=2");
+    let t = insert_after(BASE, "Name='tip'", "Default=7\nDefault=8");
+    fails_at(&t, FisErrorKind::DuplicateKey, "Default=8");
+    let t = insert_after(BASE, "Name='tip'", "Default=x");
+    fails_at(&t, FisErrorKind::BadNumber, "Default=x");
+    // Only outputs have Default.
+    let t = insert_after(BASE, "Name='service'", "Default=1");
+    fails_at(&t, FisErrorKind::UnknownKey, "Default=1");
+
+    // An empty method is fine while no rule needs it: the base's AND rule has one
+    // antecedent, its first OR rule two.
+    let t = replace(BASE, "AndMethod='min'", "AndMethod = ''");
+    assert_eq!(parse(&t).eval(&[3.0, 8.0]), base.eval(&[3.0, 8.0]));
+    let t = replace(BASE, "OrMethod='max'", "OrMethod=''");
+    fails_at(
+        &t,
+        FisErrorKind::EmptyMethod {
+            key: "OrMethod",
+            rule: 1,
+        },
+        "OrMethod=''",
+    );
+    let t = replace(BASE, "ImpMethod='min'", "ImpMethod=''");
+    fails_at(
+        &t,
+        FisErrorKind::EmptyMethod {
+            key: "ImpMethod",
+            rule: 1,
+        },
+        "ImpMethod=''",
+    );
+    let t = insert_after(BASE, "AndMethod='min'", "AndMethod=''");
+    fails_at(&t, FisErrorKind::DuplicateKey, "AndMethod=''");
+    let t = replace(BASE, "AndMethod='min'", "AndMethod=''\nAndMethod=''");
+    assert_eq!(fails(&t).kind, FisErrorKind::DuplicateKey);
+    // A Sugeno system neither implies nor aggregates.
+    let t = replace(SUGENO, "ImpMethod='prod'", "ImpMethod=''");
+    let t = replace(&t, "AggMethod='sum'", "AggMethod=''");
+    parse(&t);
+
+    // Membership functions by position, with a warning where a label disagrees.
+    let t = replace(
+        BASE,
+        "MF2='delicious':'trapmf',[7 9 10 10]",
+        "MF1='delicious':'trapmf',[7 9 10 10]",
+    );
+    let mut warnings = Vec::new();
+    let f = F::parse_with_warnings(&t, |w| warnings.push(w)).unwrap();
+    assert_eq!(f.eval(&[3.0, 8.0]), base.eval(&[3.0, 8.0]));
+    assert_eq!(
+        warnings,
+        [FisWarning {
+            line: line_of(&t, "MF1='delicious':'trapmf',[7 9 10 10]"),
+            kind: FisWarningKind::MfOutOfOrder {
+                label: 1,
+                position: 2
+            }
+        }]
+    );
+    assert_eq!(
+        warnings[0].to_string(),
+        "line 28: warning: MF1 is membership function 2 of its section; read by position, as MATLAB does, as MF2"
+    );
+    let mut none = 0;
+    F::parse_with_warnings(BASE, |_| none += 1).unwrap();
+    assert_eq!(none, 0);
 }
