@@ -1,6 +1,6 @@
 //! Many seeded tracking runs: every reference (line, circle, figure-eight) × every tracking
-//! controller (the fuzzy tracker; Kanayama with its soft and its published gains; the linear
-//! law with the book's), on the same seeds, in parallel. From on the reference under case-B
+//! controller (the fuzzy tracker; Kanayama and the linear law with their tuned and their
+//! published gains), on the same seeds, in parallel. From on the reference under case-B
 //! noise, and (with `--offsets`) from the four offset starts (±0.5 m across, ±0.5 rad) without
 //! noise. Prints a markdown table; the last line on stdout is a JSON summary.
 //!

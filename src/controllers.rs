@@ -596,8 +596,9 @@ pub const AGILE_F32: AgileController<f32> = agile_controller!(f32, core::f32::co
 
 /// The fuzzy tracker's rule table: rows are the lateral error e_y (NB, NS, Z, PS, PB: the
 /// reference far right … far left), columns the heading error e_θ (the same terms), cells
-/// the turn correction u (9 terms, from N4 = −4 steps to P4 = +4 steps): the sum of the two
-/// errors' steps, so that u rises with each (checked monotone when this crate compiles).
+/// the turn correction u (9 terms, N4 … Z … P4, in order): the cell of row r and column c is
+/// term r + c, the sum of the two errors' steps, so that u rises with each (checked monotone
+/// when this crate compiles).
 ///
 /// | e_y \ e_θ | NB | NS | Z | PS | PB |
 /// |---|---|---|---|---|---|
@@ -717,9 +718,10 @@ macro_rules! tracker_engine {
 /// |---|---|---|---|---|---|---|
 /// | u, 1/m | 0.050 | 0.65 | 1.94 | 2.05 | 2.30 | 3.27 |
 ///
-/// (u rises 4.0 e_y + 4.9 e_θ near the reference, where the tuned Kanayama law has
-/// K_y = 5.49, K_θ = 3.42.) The tuner merged e_y's NS and NB peaks at 0.248 m, so the surface steps there, from
-/// 1.8 to 3.3 /m: a robot that far off the reference turns towards it as hard as the table
+/// (Over the first 0.01 m and 0.01 rad, u rises 4.0 e_y and 5.0 e_θ, where the tuned
+/// Kanayama law has K_y = 5.49, K_θ = 3.42.) The tuner merged e_y's NS and NB peaks at
+/// 0.2483 m, so the surface steps there, from 1.94 to 3.27 /m (at that very point both sets
+/// are 1: 2.29): a robot that far off the reference turns towards it as hard as the table
 /// allows. Every output set lies inside ±4 /m, so |u| < 4.
 ///
 /// ```

@@ -28,8 +28,9 @@ fn short(task: TrackTask<f64, Course<f64>>) -> TrackTask<f64, Course<f64>> {
 
 /// From 0.5 m across and 0.5 rad off, each side, the three default controllers (the fuzzy
 /// tracker, Kanayama's and the linear law with their tuned gains) converge on every
-/// reference: steady RMS below 2 cm without noise (measured: at most 3.8 mm, the
-/// figure-eight's lag of the feed-forward through the motors).
+/// reference: steady RMS below 2 cm without noise (measured over these 30 s runs: at most
+/// 4.1 mm, the linear law on the figure-eight, where the feed-forward lags through the
+/// motors).
 #[test]
 fn offset_starts_converge() {
     let g = ROBOT.geometry;

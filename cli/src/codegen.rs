@@ -140,6 +140,7 @@ fn and_name(a: AndMethod) -> &'static str {
     match a {
         AndMethod::Min => "Min",
         AndMethod::Product => "Product",
+        AndMethod::EinsteinProduct => "EinsteinProduct",
     }
 }
 fn or_name(o: OrMethod) -> &'static str {
@@ -147,6 +148,7 @@ fn or_name(o: OrMethod) -> &'static str {
         OrMethod::Max => "Max",
         OrMethod::ProbOr => "ProbOr",
         OrMethod::BoundedSum => "BoundedSum",
+        OrMethod::EinsteinSum => "EinsteinSum",
     }
 }
 fn imp_name(i: ImpMethod) -> &'static str {

@@ -242,21 +242,24 @@ struct PolicyArgs {
     /// An output's value when no rule fires for it: midpoint (MATLAB), hold (the previous
     /// output: the previous row's in eval, `NoFire::Hold` for `step` in codegen's output; the
     /// midpoint in surface and bench, which are stateless) or a number such as 0; one for
-    /// every output, or a comma-separated list with one per output.
+    /// every output, or a comma-separated list with one per output. Default: the file's
+    /// (MATLAB's midpoint, unless fuzzylite's `Default` or `LockPrevious` key says otherwise).
     #[arg(
         long,
         value_name = "midpoint|hold|VALUE[,...]",
-        default_value = "midpoint",
         allow_hyphen_values = true
     )]
-    no_fire: String,
+    no_fire: Option<String>,
 }
 
 impl PolicyArgs {
     fn policy(&self) -> Result<model::Policy, Error> {
         Ok(model::Policy {
             clamp: self.clamp,
-            no_fire: model::Policy::parse_no_fire(&self.no_fire)?,
+            no_fire: match &self.no_fire {
+                Some(s) => model::Policy::parse_no_fire(s)?,
+                None => Vec::new(),
+            },
         })
     }
 }

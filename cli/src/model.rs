@@ -181,7 +181,8 @@ pub struct Policy {
     /// feet beyond the range: past them no rule fires).
     pub clamp: bool,
     /// The value of an output when no rule fires for it: one policy for every output, or one
-    /// per output (empty: the midpoint, as MATLAB).
+    /// per output (empty: the file's, which is MATLAB's midpoint unless fuzzylite's `Default`
+    /// or `LockPrevious` says otherwise).
     pub no_fire: Vec<NoFire<f64>>,
 }
 
@@ -228,21 +229,23 @@ where
             model.name
         )));
     }
-    if !policy.clamp && policy.no_fire.iter().all(|nf| *nf == NoFire::Midpoint) {
+    if !policy.clamp && policy.no_fire.is_empty() {
         return Ok(model);
     }
-    let defuzz = match &model.engine {
-        FisEngine::Mamdani(m) => m.defuzz(),
-        FisEngine::Sugeno(_) => Defuzz::MATLAB,
+    // The file's own no-fire values stand where `--no-fire` gives none.
+    let (defuzz, file) = match &model.engine {
+        FisEngine::Mamdani(m) => (m.defuzz(), *m.no_fire()),
+        FisEngine::Sugeno(s) => (Defuzz::MATLAB, *s.no_fire()),
     };
     let mut options = fuzzy_core::Options::new(defuzz).with_inputs(if policy.clamp {
         InputPolicy::Clamp
     } else {
         InputPolicy::AsIs
     });
-    for o in 0..n_out {
+    for (o, &from_file) in file.iter().enumerate().take(n_out) {
         let nf = match policy.no_fire.get(o).or(policy.no_fire.first()) {
-            None | Some(NoFire::Midpoint) => NoFire::Midpoint,
+            None => from_file,
+            Some(NoFire::Midpoint) => NoFire::Midpoint,
             Some(NoFire::Hold) => NoFire::Hold,
             Some(&NoFire::Value(v)) => NoFire::Value(T::from_f64(v)),
         };

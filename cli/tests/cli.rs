@@ -923,6 +923,37 @@ fn eval_beyond(extra: &[&str]) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// fuzzylite's `Default` on an output is the file's no-fire value; `--clamp` keeps it (as
+/// the options `codegen` writes show) and `--no-fire` overrides it.
+#[test]
+fn a_files_default_survives_clamp() {
+    let text = std::fs::read_to_string(fixture("feet_in_range.fis")).unwrap();
+    let text = text.replacen("Name='steer'", "Name='steer'\nDefault=0.75", 1);
+    let dir = TempDir::new("default");
+    let path = dir.file("default.fis", &text);
+    let p = path.to_str().unwrap();
+    let eval = |extra: &[&str]| -> Vec<f64> {
+        let mut args = vec!["eval", p];
+        args.extend_from_slice(extra);
+        let r = run(&args, b"-1.5 0.5\n");
+        assert_ok(&r);
+        r.stdout
+            .split_whitespace()
+            .map(|v| v.parse().unwrap())
+            .collect()
+    };
+    // Past the range no rule fires: steer takes the file's Default, throttle the midpoint.
+    assert_eq!(eval(&[]), [0.75, 0.5]);
+    assert_eq!(eval(&["--no-fire", "0"]), [0.0, 0.0]);
+    let r = run(&["codegen", p, "--clamp"], b"");
+    assert_ok(&r);
+    assert!(
+        r.stdout.contains("NoFire::Value(0.75)") && r.stdout.contains("InputPolicy::Clamp"),
+        "{}",
+        r.stdout
+    );
+}
+
 #[test]
 fn clamp_and_no_fire_choose_what_happens_past_the_range() {
     // MATLAB: past the range no rule fires, the outputs are their midpoints (no steering).

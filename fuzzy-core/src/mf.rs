@@ -143,6 +143,24 @@ pub enum Mf<T> {
         /// Foot.
         b: T,
     },
+    /// fuzzylite's `Spike` (`spikemf [center width]`, `spike.cpp`):
+    /// exp(−|10 (x − center) / width|), a sharp peak of 1 at `center`.
+    Spike {
+        /// Where the peak is.
+        center: T,
+        /// The width (its sign does not matter; not 0).
+        width: T,
+    },
+    /// fuzzylite's `Concave` (`concavemf [inflection end]`, `concave.cpp`): for
+    /// inflection ≤ end, (end − inflection) / (2 end − inflection − x) below `end` and 1 from
+    /// `end` on (0.5 at `inflection`); mirrored, falling to the right of `end`, for
+    /// inflection > end.
+    Concave {
+        /// Where the degree is 0.5.
+        inflection: T,
+        /// Where the degree reaches 1.
+        end: T,
+    },
 }
 
 impl<T> Mf<T> {
@@ -211,6 +229,14 @@ impl<T> Mf<T> {
     pub const fn z(a: T, b: T) -> Self {
         Self::Z { a, b }
     }
+    /// fuzzylite's `spikemf [center width]`.
+    pub const fn spike(center: T, width: T) -> Self {
+        Self::Spike { center, width }
+    }
+    /// fuzzylite's `concavemf [inflection end]`.
+    pub const fn concave(inflection: T, end: T) -> Self {
+        Self::Concave { inflection, end }
+    }
 
     /// The shape, without its parameters.
     pub const fn kind(&self) -> MfKind {
@@ -230,6 +256,8 @@ impl<T> Mf<T> {
             Self::Pi { .. } => MfKind::Pi,
             Self::S { .. } => MfKind::S,
             Self::Z { .. } => MfKind::Z,
+            Self::Spike { .. } => MfKind::Spike,
+            Self::Concave { .. } => MfKind::Concave,
         }
     }
 
@@ -251,7 +279,15 @@ impl<T: Copy> Mf<T> {
             | Self::Gauss { sigma: a, c: b }
             | Self::Sigmoid { a, c: b }
             | Self::S { a, b }
-            | Self::Z { a, b } => [a, b, b, b],
+            | Self::Z { a, b }
+            | Self::Spike {
+                center: a,
+                width: b,
+            }
+            | Self::Concave {
+                inflection: a,
+                end: b,
+            } => [a, b, b, b],
             Self::Triangle { a, b, c } | Self::Bell { a, b, c } => [a, b, c, c],
             Self::Trapezoid { a, b, c, d }
             | Self::Pi { a, b, c, d }
@@ -296,6 +332,8 @@ impl<T: Copy> Mf<T> {
             MfKind::Pi => Self::pi(a, b, c, d),
             MfKind::S => Self::s(a, b),
             MfKind::Z => Self::z(a, b),
+            MfKind::Spike => Self::spike(a, b),
+            MfKind::Concave => Self::concave(a, b),
         }
     }
 }
@@ -335,6 +373,10 @@ pub enum MfKind {
     S,
     /// [`Mf::Z`].
     Z,
+    /// [`Mf::Spike`].
+    Spike,
+    /// [`Mf::Concave`].
+    Concave,
 }
 
 /// One row of the shape table ([`MfKind::row`]).
@@ -355,7 +397,7 @@ struct Row {
 
 impl MfKind {
     /// Every shape, in the order of [`Mf`]'s variants.
-    pub const ALL: [Self; 15] = [
+    pub const ALL: [Self; 17] = [
         Self::Triangle,
         Self::Trapezoid,
         Self::LeftShoulder,
@@ -371,6 +413,8 @@ impl MfKind {
         Self::Pi,
         Self::S,
         Self::Z,
+        Self::Spike,
+        Self::Concave,
     ];
 
     /// The largest [`MfKind::arity`] of any shape.
@@ -400,11 +444,15 @@ impl MfKind {
             Self::Pi            => r("pimf",                    M, 4, "pi",             false, (1, 2)),
             Self::S             => r("smf",                     M, 2, "s",              false, (1, 1)),
             Self::Z             => r("zmf",                     M, 2, "z",              false, (0, 0)),
+            // fuzzylite's, under fuzzylite's .fis names
+            Self::Spike         => r("spikemf",                 F, 2, "spike",          false, (0, 0)),
+            Self::Concave       => r("concavemf",               F, 2, "concave",        false, (1, 1)),
         }
     }
 
-    /// The `.fis` type name: MATLAB's (`"trimf"`, `"gaussmf"`, ...), or
-    /// `"fuzzydrive_leftshoulder"` and the like for shapes MATLAB lacks.
+    /// The `.fis` type name: MATLAB's (`"trimf"`, `"gaussmf"`, ...), fuzzylite's for its
+    /// shapes (`"spikemf"`, `"concavemf"`), or `"fuzzydrive_leftshoulder"` and the like for
+    /// shapes both lack.
     pub const fn matlab_name(self) -> &'static str {
         self.row().matlab_name
     }
@@ -584,6 +632,20 @@ impl<T: Real> Mf<T> {
             Self::Pi { a, b, c, d } => s_spline(x, a, b) * z_spline(x, c, d),
             Self::S { a, b } => s_spline(x, a, b),
             Self::Z { a, b } => z_spline(x, a, b),
+            Self::Spike { center, width } => {
+                let ten = T::from_u32(10);
+                M::exp(-(ten * (x - center) / width).abs())
+            }
+            Self::Concave { inflection, end } => {
+                // concave.cpp; the denominators exceed |end − inflection| ≥ 0 where used.
+                if inflection <= end && x < end {
+                    (end - inflection) / (end + end - inflection - x)
+                } else if inflection > end && x > end {
+                    (inflection - end) / (inflection - end - end + x)
+                } else {
+                    one
+                }
+            }
         }
     }
 
@@ -689,6 +751,44 @@ mod tests {
         mf.eval::<Libm>(x)
     }
 
+    /// fuzzylite's spike and concave, at points computed by hand from `spike.cpp` and
+    /// `concave.cpp`.
+    #[test]
+    fn fuzzylites_spike_and_concave() {
+        let spike = Mf::spike(1.0, 2.0);
+        assert_eq!(mu(spike, 1.0), 1.0);
+        // exp(−|10 · 0.2 / 2|) = e⁻¹, either side, and for a negative width too.
+        let e1 = (-1.0f64).exp();
+        for x in [0.8, 1.2] {
+            assert!((mu(spike, x) - e1).abs() < 1e-15);
+            assert!((mu(Mf::spike(1.0, -2.0), x) - e1).abs() < 1e-15);
+        }
+        assert_eq!(mu(spike, f64::INFINITY), 0.0);
+        // Rising: 0.5 at the inflection, 1 from `end` on, (e − i) / (2e − i − x) below.
+        let up = Mf::concave(1.0, 2.0);
+        assert_eq!(mu(up, 1.0), 0.5);
+        assert_eq!(mu(up, 0.0), 1.0 / 3.0);
+        assert_eq!((mu(up, 2.0), mu(up, 5.0)), (1.0, 1.0));
+        assert_eq!(mu(up, f64::NEG_INFINITY), 0.0);
+        // Falling: the mirror image.
+        let down = Mf::concave(2.0, 1.0);
+        assert_eq!(mu(down, 2.0), 0.5);
+        assert_eq!(mu(down, 3.0), 1.0 / 3.0);
+        assert_eq!((mu(down, 1.0), mu(down, -5.0)), (1.0, 1.0));
+        // inflection = end: a step to 1 at `end`.
+        assert_eq!(
+            (
+                mu(Mf::concave(1.0, 1.0), 0.5),
+                mu(Mf::concave(1.0, 1.0), 1.0)
+            ),
+            (0.0, 1.0)
+        );
+        // They need a math backend (spike: exp; concave is rational but not piecewise linear).
+        assert!(!spike.is_piecewise_linear() && !up.is_piecewise_linear());
+        assert_eq!(MfKind::from_matlab_name("spikemf"), Some(MfKind::Spike));
+        assert_eq!(MfKind::from_matlab_name("concavemf"), Some(MfKind::Concave));
+    }
+
     /// For checked piecewise-linear shapes the unguarded degree is the guarded one, at every
     /// kind of point: vertices, between them, beyond them, infinite and NaN.
     #[test]
@@ -741,11 +841,11 @@ mod tests {
 
     /// The shape table agrees with `Mf`: each kind round-trips through its parameters (the
     /// unused ones repeating the last), its name finds it again, and exactly the shapes
-    /// MATLAB lacks carry the `fuzzydrive_` prefix.
+    /// MATLAB lacks carry the `fuzzydrive_` prefix or fuzzylite's name.
     #[test]
     fn kind_table_agrees_with_mf() {
         let p = [1.0, 2.0, 3.0, 4.0];
-        assert_eq!(MfKind::ALL.len(), MfKind::Z as usize + 1);
+        assert_eq!(MfKind::ALL.len(), MfKind::Concave as usize + 1);
         for (i, kind) in MfKind::ALL.into_iter().enumerate() {
             assert_eq!(kind as usize, i, "ALL is in declaration order");
             let n = kind.arity();
@@ -755,8 +855,9 @@ mod tests {
             assert_eq!(mf.params()[..n], p[..n], "{kind:?}");
             assert!(mf.params()[n..].iter().all(|&x| x == p[n - 1]), "{kind:?}");
             assert_eq!(MfKind::from_matlab_name(kind.matlab_name()), Some(kind));
+            let fuzzylites = matches!(kind, MfKind::Spike | MfKind::Concave);
             let ours = kind.matlab_name().starts_with("fuzzydrive_");
-            assert_eq!(kind.in_matlab(), !ours, "{kind:?}");
+            assert_eq!(kind.in_matlab(), !ours && !fuzzylites, "{kind:?}");
         }
         assert_eq!(MfKind::from_matlab_name("constant"), None);
     }

@@ -90,6 +90,34 @@ pub struct BoundedSum;
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Sum;
 
+/// Einstein product `ab / (2 − (a + b − ab))`: AND (t-norm; Octave's `einstein_product`,
+/// fuzzylite's `EinsteinProduct`). Between the product and the drastic product.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct EinsteinProduct;
+/// Einstein sum `(a + b) / (1 + ab)`: OR (s-norm; Octave's `einstein_sum`, fuzzylite's
+/// `EinsteinSum`). Between the probabilistic OR and the bounded sum.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct EinsteinSum;
+
+impl<T: Real> TNorm<T> for EinsteinProduct {
+    #[inline]
+    fn and(&self, a: T, b: T) -> T {
+        // For degrees in [0, 1] the denominator is in [1, 2]: never 0.
+        let ab = a * b;
+        ab / (T::ONE + T::ONE - (a + b - ab))
+    }
+}
+impl<T: Real> SNorm<T> for EinsteinSum {
+    #[inline]
+    fn or(&self, a: T, b: T) -> T {
+        (a + b) / (T::ONE + a * b)
+    }
+}
+
 impl<T: Real> TNorm<T> for Min {
     #[inline]
     fn and(&self, a: T, b: T) -> T {
@@ -188,6 +216,8 @@ pub enum AndMethod {
     Min,
     /// [`Product`].
     Product,
+    /// [`EinsteinProduct`].
+    EinsteinProduct,
 }
 /// OR chosen at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -200,6 +230,8 @@ pub enum OrMethod {
     ProbOr,
     /// [`BoundedSum`].
     BoundedSum,
+    /// [`EinsteinSum`].
+    EinsteinSum,
 }
 /// Implication chosen at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -230,6 +262,7 @@ impl<T: Real> TNorm<T> for AndMethod {
         match self {
             Self::Min => Min.and(a, b),
             Self::Product => Product.and(a, b),
+            Self::EinsteinProduct => EinsteinProduct.and(a, b),
         }
     }
 }
@@ -240,6 +273,7 @@ impl<T: Real> SNorm<T> for OrMethod {
             Self::Max => Max.or(a, b),
             Self::ProbOr => ProbOr.or(a, b),
             Self::BoundedSum => BoundedSum.or(a, b),
+            Self::EinsteinSum => EinsteinSum.or(a, b),
         }
     }
 }

@@ -5,8 +5,9 @@
 )]
 
 use fuzzy_core::{
-    AggMethod, Aggregation, AndMethod, BoundedSum, Defuzz, ImpMethod, Literal, Mamdani, Max, Mf,
-    Min, Ops, Options, OrMethod, ProbOr, Product, Rule, SNorm, Sum, TNorm, Term, Variable,
+    AggMethod, Aggregation, AndMethod, BoundedSum, Defuzz, EinsteinProduct, EinsteinSum, ImpMethod,
+    Literal, Mamdani, Max, Mf, Min, Ops, Options, OrMethod, ProbOr, Product, Rule, SNorm, Sum,
+    TNorm, Term, Variable,
 };
 use proptest::prelude::*;
 
@@ -38,6 +39,8 @@ fn shape() -> impl Strategy<Value = Mf<f64>> {
         (p(), p(), p(), p()).prop_map(|(a, b, c, d)| Mf::pi(a, b, c, d)),
         (p(), p()).prop_map(|(a, b)| Mf::s(a, b)),
         (p(), p()).prop_map(|(a, b)| Mf::z(a, b)),
+        (p(), nz()).prop_map(|(c, w)| Mf::spike(c, w)),
+        (p(), p()).prop_map(|(i, e)| Mf::concave(i, e)),
     ]
 }
 
@@ -61,22 +64,26 @@ proptest! {
     /// T-norm laws: commutative, monotone, 1 is neutral, 0 absorbs, bounded by min.
     #[test]
     fn t_norm_laws(a in degree(), b in degree(), c in degree()) {
-        for t in [AndMethod::Min, AndMethod::Product] {
+        for t in [AndMethod::Min, AndMethod::Product, AndMethod::EinsteinProduct] {
             prop_assert_eq!(t.and(a, b), t.and(b, a));
-            prop_assert_eq!(t.and(a, 1.0), a);
+            // (Einstein's a·1 / (2 − (a + 1 − a)) may be an ulp off a.)
+            prop_assert!((t.and(a, 1.0) - a).abs() <= 1e-16, "{t:?}");
             prop_assert_eq!(t.and(a, 0.0), 0.0);
-            prop_assert!(t.and(a, b) <= a.min(b));
+            prop_assert!(t.and(a, b) <= a.min(b) + 1e-16);
             prop_assert!((t.and(t.and(a, b), c) - t.and(a, t.and(b, c))).abs() < 1e-15);
-            if b <= c { prop_assert!(t.and(a, b) <= t.and(a, c)); }
+            if b <= c { prop_assert!(t.and(a, b) <= t.and(a, c) + 1e-16); }
         }
+        // The Einstein product lies between the drastic product and the product.
+        prop_assert!(EinsteinProduct.and(a, b) <= a * b + 1e-16);
         prop_assert_eq!(Min.and(a, b), AndMethod::Min.and(a, b));
         prop_assert_eq!(Product.and(a, b), AndMethod::Product.and(a, b));
+        prop_assert_eq!(EinsteinProduct.and(a, b), AndMethod::EinsteinProduct.and(a, b));
     }
 
     /// S-norm laws: commutative, monotone, 0 is neutral, 1 absorbs, bounded below by max.
     #[test]
     fn s_norm_laws(a in degree(), b in degree(), c in degree()) {
-        for s in [OrMethod::Max, OrMethod::ProbOr, OrMethod::BoundedSum] {
+        for s in [OrMethod::Max, OrMethod::ProbOr, OrMethod::BoundedSum, OrMethod::EinsteinSum] {
             prop_assert_eq!(s.or(a, b), s.or(b, a));
             prop_assert_eq!(s.or(a, 0.0), a);
             prop_assert!((s.or(a, 1.0) - 1.0).abs() < 1e-15);
@@ -88,6 +95,10 @@ proptest! {
         prop_assert_eq!(Max.or(a, b), OrMethod::Max.or(a, b));
         prop_assert_eq!(ProbOr.or(a, b), OrMethod::ProbOr.or(a, b));
         prop_assert_eq!(BoundedSum.or(a, b), OrMethod::BoundedSum.or(a, b));
+        prop_assert_eq!(EinsteinSum.or(a, b), OrMethod::EinsteinSum.or(a, b));
+        // The Einstein sum lies between the probabilistic OR and the bounded sum.
+        prop_assert!(EinsteinSum.or(a, b) >= ProbOr.or(a, b) - 1e-16);
+        prop_assert!(EinsteinSum.or(a, b) <= BoundedSum.or(a, b) + 1e-16);
         prop_assert_eq!(Sum.aggregate(a, b), AggMethod::Sum.aggregate(a, b));
     }
 }

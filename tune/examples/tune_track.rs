@@ -1,11 +1,12 @@
-//! Tunes a tracking controller in closed loop on [`Track::TUNING`] and evaluates it before and
-//! after on [`Track::EVALUATION`]: the fuzzy tracker's sets (e_y, e_θ and u kept strong
+//! Tunes a tracking controller in closed loop on [`Track::TUNING`] and evaluates it before
+//! and after on [`Track::EVALUATION`]: the fuzzy tracker's sets (e_y, e_θ and u kept strong
 //! partitions mirrored about 0: only the positive peaks move; the rule table stays), or a
 //! classical law's gains, on the same cost and budget. The last stdout line is a JSON report (also written to OUT/NAME.json); for the
 //! fuzzy tracker OUT/fuzzy.fis and the tuned sets as Rust.
 //!
 //! ```text
-//! cargo run --release -p fuzzydrive-tune --example tune_track -- --controller fuzzy --start docs/figures/tuning/tracker_start.fis
+//! cargo run --release -p fuzzydrive-tune --example tune_track -- \
+//!     --controller fuzzy --start docs/figures/tuning/tracker_start.fis
 //! cargo run --release -p fuzzydrive-tune --example tune_track -- --controller kanayama
 //! ```
 
@@ -23,7 +24,7 @@ tune_track: tune a tracking controller in closed loop
 USAGE: cargo run --release -p fuzzydrive-tune --example tune_track -- [OPTIONS]
 
 OPTIONS:
-  --controller NAME   fuzzy (controllers::TRACKER's input sets), kanayama (from the soft
+  --controller NAME   fuzzy (controllers::TRACKER's sets), kanayama (from the soft
                       gains 1,4,4) or linear (from Klancar's 0.9,85)
   --optimizer NAME    de (default), cmaes, pso, tlbo
   --budget N          cost evaluations (default 1000)
@@ -41,10 +42,10 @@ fn fail(msg: &str) -> ! {
     std::process::exit(2)
 }
 
-/// The tuned input sets as the Rust of `Term::new` lines.
+/// The tuned sets (inputs and output) as the Rust of `Term::new` lines.
 fn rust_terms<const NT: usize, const NR: usize>(f: &Fis<f64, 2, 1, NT, NR>) -> String {
     let mut out = String::new();
-    for v in f.inputs() {
+    for v in f.inputs().iter().chain(f.mamdani_outputs()) {
         let _ = writeln!(out, "// {}", v.name());
         for t in v.terms() {
             let n = t.mf.kind().arity();
@@ -80,17 +81,29 @@ fn start_from<const NT: usize, const NR: usize>(
     let fis = fis
         .with_options(m.options())
         .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+    // The same variables (names, ranges, term names and shapes), rules and operators.
     let shape = |f: &Fis<f64, 2, 1, NT, NR>| {
         let kinds = |v: &[fuzzy_core::Variable<f64, NT>]| -> Vec<_> {
             v.iter()
-                .flat_map(|v| v.terms().iter().map(|t| (t.name, t.mf.kind())))
+                .flat_map(|v| {
+                    let head = (*v.name(), v.range());
+                    v.terms().iter().map(move |t| (head, t.name, t.mf.kind()))
+                })
                 .collect()
         };
-        (kinds(f.inputs()), kinds(f.mamdani_outputs()), f.n_rules())
+        let fuzzy_core::fis::FisEngine::Mamdani(m) = &f.engine else {
+            return None;
+        };
+        Some((
+            kinds(f.inputs()),
+            kinds(f.mamdani_outputs()),
+            m.rules().to_vec(),
+            *m.ops(),
+        ))
     };
     if shape(&fis) != shape(builtin) {
         fail(&format!(
-            "{}: not shaped like controllers::TRACKER (the same terms, shapes and rules)",
+            "{}: not shaped like controllers::TRACKER (the same variables, ranges, terms, shapes, rules and operators)",
             path.display()
         ));
     }

@@ -68,6 +68,9 @@ fn roles(kind: MfKind) -> (&'static [Role], &'static [usize]) {
         MfKind::Bell => (&[W, S, P], &[2]),
         MfKind::Sigmoid => (&[S, P], &[1]),
         MfKind::DiffSigmoid | MfKind::ProdSigmoid => (&[S, P, S, P], &[1, 3]),
+        MfKind::Spike => (&[P, W], &[0]),
+        // Either order is a shape (rising or falling): neither is kept ordered.
+        MfKind::Concave => (&[P, P], &[]),
     }
 }
 
@@ -394,7 +397,7 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
             let base = params
                 .iter()
                 .position(|p| p.slot.variable == v && p.slot.output == output)
-                .unwrap_or(0);
+                .ok_or_else(|| TuneError::Model(format!("'{name}' has no parameters to mirror")))?;
             let offsets: Vec<usize> = terms
                 .iter()
                 .scan(base, |at, t| {

@@ -181,8 +181,9 @@ impl fmt::Display for FisErrorKind {
             }
             Self::UnknownMethod { key, name } => {
                 let known = match key {
-                    "AndMethod" | "ImpMethod" => "min, prod",
-                    "OrMethod" => "max, probor, sum",
+                    "AndMethod" => "min, prod, einstein_product",
+                    "ImpMethod" => "min, prod",
+                    "OrMethod" => "max, probor, sum, einstein_sum",
                     "AggMethod" => "max, sum, probor",
                     _ => "centroid, bisector, mom, som, lom, wtaver, wtsum",
                 };
@@ -208,7 +209,10 @@ impl fmt::Display for FisErrorKind {
             Self::MfIndex { index, count } => {
                 write!(f, "membership function {index} of a section with NumMFs={count}")
             }
-            Self::MissingMf(k) => write!(f, "the section starting here has no MF{k}"),
+            Self::MissingMf(k) => write!(
+                f,
+                "the section starting here has no membership function {k} (they count by position)"
+            ),
             Self::RuleLength { part, expected, found } => {
                 write!(f, "rule has {found} {part} index(es) where {expected} are needed")
             }

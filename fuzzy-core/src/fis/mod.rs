@@ -6,7 +6,8 @@
 //! terms per variable and `NR` rules. Nothing is allocated: the engine is built in place, and
 //! a file that exceeds a capacity, or is malformed in any way, gives a [`FisError`] with the
 //! line number and what is wrong. [`write()`] (or `Display` of a [`Fis`]) turns an engine back
-//! into `.fis` text; parse → write → parse gives the same engine. A parsed engine is `==` to
+//! into `.fis` text; parse → write → parse gives the same engine (except for fuzzylite's
+//! no-fire keys, which the writer does not write). A parsed engine is `==` to
 //! the same system built in Rust (`try_new` with `Variable::with_terms`, MATLAB's options).
 //!
 //! # What is read, and how
@@ -38,7 +39,9 @@
 //!   long as no rule needs it: AND or OR joining two or more antecedents, implication and
 //!   aggregation in a Mamdani system with rules ([`FisErrorKind::EmptyMethod`] otherwise).
 //! * `Type`: `mamdani` or `sugeno`.
-//! * Methods: `AndMethod` `min`/`prod`; `OrMethod` `max`/`probor`/`sum`; `ImpMethod`
+//! * Methods: `AndMethod` `min`/`prod`/`einstein_product`; `OrMethod`
+//!   `max`/`probor`/`sum`/`einstein_sum` (the Einstein operators as Octave's
+//!   fuzzy-logic-toolkit and fuzzylite write them; not as implication or aggregation yet); `ImpMethod`
 //!   `min`/`prod`; `AggMethod` `max`/`sum`/`probor`; `DefuzzMethod`
 //!   `centroid`/`bisector`/`mom`/`som`/`lom` (Mamdani) or `wtaver`/`wtsum` (Sugeno).
 //!   * `OrMethod='sum'` is not a built-in MATLAB OR: MATLAB calls its `sum` on the operands,
@@ -88,8 +91,8 @@ use crate::mf::Mf;
 use crate::name::Name;
 use crate::num::{DefaultMath, Math, Real};
 use crate::ops::{
-    AggMethod, AndMethod, AndOr, BoundedSum, ImpMethod, Max, Min, Ops, OrMethod, ProbOr, Product,
-    Sum,
+    AggMethod, AndMethod, AndOr, BoundedSum, EinsteinProduct, EinsteinSum, ImpMethod, Max, Min,
+    Ops, OrMethod, ProbOr, Product, Sum,
 };
 use crate::sugeno::Sugeno;
 use crate::variable::Variable;
@@ -572,7 +575,16 @@ macro_rules! matlab_name {
         })*
     };
 }
-matlab_name!(Min => "min", Product => "prod", Max => "max", ProbOr => "probor", BoundedSum => "sum", Sum => "sum");
+matlab_name!(
+    Min => "min",
+    Product => "prod",
+    Max => "max",
+    ProbOr => "probor",
+    BoundedSum => "sum",
+    Sum => "sum",
+    EinsteinProduct => "einstein_product",
+    EinsteinSum => "einstein_sum",
+);
 
 /// The run-time enums name each variant as its zero-sized operator does.
 macro_rules! matlab_enum_name {
@@ -587,8 +599,8 @@ macro_rules! matlab_enum_name {
     };
 }
 matlab_enum_name! {
-    AndMethod { Min, Product }
-    OrMethod { Max, ProbOr, BoundedSum }
+    AndMethod { Min, Product, EinsteinProduct }
+    OrMethod { Max, ProbOr, BoundedSum, EinsteinSum }
     ImpMethod { Min, Product }
     AggMethod { Max, Sum, ProbOr }
 }
@@ -666,10 +678,10 @@ mod tests {
             ),
             (
                 K::UnknownMethod {
-                    key: "AndMethod",
+                    key: "ImpMethod",
                     name: Name::new("einstein_product"),
                 },
-                "unknown AndMethod 'einstein_product' (this reader knows min, prod)",
+                "unknown ImpMethod 'einstein_product' (this reader knows min, prod)",
             ),
             (
                 K::MethodForOtherType("DefuzzMethod"),
@@ -707,7 +719,10 @@ mod tests {
                 K::MfIndex { index: 4, count: 3 },
                 "membership function 4 of a section with NumMFs=3",
             ),
-            (K::MissingMf(2), "the section starting here has no MF2"),
+            (
+                K::MissingMf(2),
+                "the section starting here has no membership function 2 (they count by position)",
+            ),
             (
                 K::RuleLength {
                     part: "antecedent",
@@ -757,7 +772,7 @@ mod tests {
         };
         assert_eq!(
             e.to_string(),
-            "line 17: the section starting here has no MF2"
+            "line 17: the section starting here has no membership function 2 (they count by position)"
         );
         let _: &dyn core::error::Error = &e;
     }

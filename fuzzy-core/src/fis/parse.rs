@@ -70,7 +70,8 @@ struct VarLines<const NT: usize> {
     mf: [usize; NT],
     /// How many `MFk` keys the section has had so far.
     mfs_seen: usize,
-    /// fuzzylite's keys: `Enabled`, and on an output `Default`, `LockPrevious`, `LockRange`.
+    /// fuzzylite's keys: `Enabled`, and on an output `Default`, `LockPrevious` (or
+    /// `LockValid`), `LockRange`.
     enabled: usize,
     default: usize,
     lock_previous: usize,
@@ -173,6 +174,7 @@ fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> 
     let Some(kind) = MfKind::from_matlab_name(ty) else {
         return match ty {
             "constant" | "linear" => Ok(None),
+            "rampmf" | "rectmf" => fuzzylite_shape(ty, inside, line).map(Some),
             _ => fail(line, FisErrorKind::UnknownMf(name_of(ty))),
         };
     };
@@ -189,6 +191,43 @@ fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> 
         );
     }
     Ok(Some(Mf::from_params(kind, p)))
+}
+
+/// fuzzylite's shapes that are fuzzy-core's under another name (fuzzylite's `Ramp` and
+/// `Rectangle`, `ramp.cpp` and `rectangle.cpp`): `rampmf [start end]` is 0 at `start` rising
+/// (or, for `end < start`, falling) linearly to 1 at `end` and 1 beyond, a right (left)
+/// shoulder; `rectmf [start end]` is 1 on [start, end]. fuzzylite writes a term's height as
+/// a third parameter when it is not 1; a height other than 1 is refused, and so is a ramp
+/// with `start = end`, which fuzzylite makes 0 everywhere.
+fn fuzzylite_shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Mf<T>> {
+    let (p, n) = params::<T>(inside, line)?;
+    if !(2..=3).contains(&n) {
+        return fail(
+            line,
+            FisErrorKind::ParamCount {
+                expected: 2,
+                found: n,
+            },
+        );
+    }
+    if n == 3 && p[2] != T::ONE {
+        return fail(
+            line,
+            FisErrorKind::Unsupported("a term height other than 1 (fuzzylite's third parameter)"),
+        );
+    }
+    let (a, b) = (p[0], p[1]);
+    Ok(match ty {
+        "rectmf" => Mf::rectangle(a, b),
+        _ if a < b => Mf::right_shoulder(a, b),
+        _ if b < a => Mf::left_shoulder(b, a),
+        _ => {
+            return fail(
+                line,
+                FisErrorKind::Unsupported("rampmf with start = end (0 everywhere in fuzzylite)"),
+            );
+        }
+    })
 }
 
 /// `s` as a [`Name`] (it came from one, so it fits).
@@ -476,10 +515,20 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             None
         };
         if let Some(line) = empty_line {
+            // Given before, empty or by name.
+            let named = if is(key, "AndMethod") {
+                s.and.is_some()
+            } else if is(key, "OrMethod") {
+                s.or.is_some()
+            } else if is(key, "ImpMethod") {
+                s.imp.is_some()
+            } else {
+                s.agg.is_some()
+            };
+            if *line != 0 || named {
+                return fail(no, FisErrorKind::DuplicateKey);
+            }
             if quoted_only(value, no).is_ok_and(|m| m.as_str().is_empty()) {
-                if *line != 0 {
-                    return fail(no, FisErrorKind::DuplicateKey);
-                }
                 *line = no;
                 return Ok(());
             }
@@ -513,6 +562,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             let m = match m.as_str() {
                 n if is(n, "min") => AndMethod::Min,
                 n if is(n, "prod") => AndMethod::Product,
+                n if is(n, "einstein_product") => AndMethod::EinsteinProduct,
                 _ => return fail(no, unknown_method("AndMethod", m)),
             };
             set(&mut s.and, m, no)
@@ -522,6 +572,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 n if is(n, "max") => OrMethod::Max,
                 n if is(n, "probor") => OrMethod::ProbOr,
                 n if is(n, "sum") => OrMethod::BoundedSum,
+                n if is(n, "einstein_sum") => OrMethod::EinsteinSum,
                 _ => return fail(no, unknown_method("OrMethod", m)),
             };
             set(&mut s.or, m, no)
@@ -630,6 +681,15 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         {
             // MATLAB reads the membership functions by position, whatever their labels say.
             let position = lines.mfs_seen.saturating_add(1);
+            if lines.num_mfs_line != 0 && position > lines.num_mfs {
+                return fail(
+                    no,
+                    FisErrorKind::MfIndex {
+                        index: position,
+                        count: lines.num_mfs,
+                    },
+                );
+            }
             let Some(slot) = lines.mf.get_mut(position - 1) else {
                 return fail(
                     no,
@@ -759,15 +819,21 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         };
         if is(key, "Default") {
             once(&mut lines.default)?;
+            // A number, or NaN (`nan`, `-nan`: fuzzylite's "none", which reads as MATLAB's
+            // midpoint); not infinite.
             let v = strip_comment(value).trim();
-            if !is(v, "nan") {
-                let x = number::<T>(v, no)?;
+            let x = number::<T>(v, no)?;
+            if !x.is_nan() {
+                if !x.is_finite() {
+                    return fail(no, FisErrorKind::Syntax("a finite number, or nan for none"));
+                }
                 // LockPrevious=1 wins, in whichever order the two come.
                 if !matches!(no_fire, NoFire::Hold) {
                     *no_fire = NoFire::Value(x);
                 }
             }
-        } else if is(key, "LockPrevious") {
+        } else if is(key, "LockPrevious") || is(key, "LockValid") {
+            // (fuzzylite 4 wrote `LockValid` for the same.)
             once(&mut lines.lock_previous)?;
             if flag(value)? {
                 *no_fire = NoFire::Hold;

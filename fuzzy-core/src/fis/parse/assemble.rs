@@ -40,17 +40,6 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         need(s.imp.is_some() || e.imp != 0, "ImpMethod")?;
         need(s.agg.is_some() || e.agg != 0, "AggMethod")?;
         need(s.defuzz.is_some(), "DefuzzMethod")?;
-        // A method given both empty and by name.
-        for (named, empty) in [
-            (s.and.map(|m| m.1), e.and),
-            (s.or.map(|m| m.1), e.or),
-            (s.imp.map(|m| m.1), e.imp),
-            (s.agg.map(|m| m.1), e.agg),
-        ] {
-            if let Some(line) = named.filter(|_| empty != 0) {
-                return fail(line.max(empty), FisErrorKind::DuplicateKey);
-            }
-        }
         let (Some((name, _)), Some((ty, _)), Some((n_in, in_line)), Some((n_out, out_line))) =
             (s.name, s.ty, s.n_in, s.n_out)
         else {

@@ -150,9 +150,9 @@ fn expression(s: &str) -> Option<f64> {
     value.is_finite().then_some(value)
 }
 
-/// A whole number written as MATLAB's reader takes one: `3`, `-2`, or a decimal with a zero
-/// fraction such as `3.000` or `2e1` (fuzzylite writes rule indices so). `None` otherwise,
-/// or beyond ±2⁵³.
+/// A whole number written as MATLAB's reader takes one: `3`, `-2` (any `i64`), or a decimal
+/// with a zero fraction such as `3.000` or `2e1` (fuzzylite writes rule indices so) within
+/// ±2⁵³. `None` otherwise.
 pub(super) fn whole(s: &str) -> Option<i64> {
     if let Ok(k) = s.parse::<i64>() {
         return Some(k);

@@ -9,6 +9,7 @@ use std::vec::Vec;
 use super::super::{Fis, FisError, FisErrorKind, FisWarning, FisWarningKind};
 use crate::engine::NoFire;
 use crate::error::{ErrorKind, Place};
+use crate::mf::Mf;
 use crate::name::Name;
 use crate::rule::Literal;
 
@@ -532,6 +533,15 @@ fn capacities_and_counts() {
         "MF3='generous':'trimf',[20 25 30]",
         "MF4='lavish':'trimf',[25 30 30]",
     );
+    // One more than NumMFs=3 is that, not a capacity problem (the capacity is 3 too).
+    fails_at(
+        &t,
+        FisErrorKind::MfIndex { index: 4, count: 3 },
+        "MF4='lavish':'trimf',[25 30 30]",
+    );
+    // Without NumMFs first, the 4th is past the capacity.
+    let t = t.replacen("Range=[0 30]\nNumMFs=3\n", "Range=[0 30]\n", 1);
+    let t = insert_after(&t, "MF4='lavish':'trimf',[25 30 30]", "NumMFs=3");
     fails_at(
         &t,
         FisErrorKind::TooMany {
@@ -1019,7 +1029,7 @@ fn error_text_names_the_line_and_the_problem() {
     let t = replace(BASE, "AndMethod='min'", "AndMethod='minimum'");
     assert_eq!(
         fails(&t).to_string(),
-        "line 9: unknown AndMethod 'minimum' (this reader knows min, prod)"
+        "line 9: unknown AndMethod 'minimum' (this reader knows min, prod, einstein_product)"
     );
     let t = replace(BASE, "1 1, 1 (1) : 2", "4 1, 1 (1) : 2");
     assert_eq!(
@@ -1139,6 +1149,16 @@ fn files_as_written_in_the_wild() {
     fails_at(&t, FisErrorKind::DuplicateKey, "Default=8");
     let t = insert_after(BASE, "Name='tip'", "Default=x");
     fails_at(&t, FisErrorKind::BadNumber, "Default=x");
+    let t = insert_after(BASE, "Name='tip'", "Default=-inf");
+    fails_at(
+        &t,
+        FisErrorKind::Syntax("a finite number, or nan for none"),
+        "Default=-inf",
+    );
+    let t = insert_after(BASE, "Name='tip'", "Default=-nan");
+    assert_eq!(no_fire(&t), NoFire::Midpoint);
+    let t = insert_after(BASE, "Name='tip'", "LockValid=1");
+    assert_eq!(no_fire(&t), NoFire::Hold);
     // Only outputs have Default.
     let t = insert_after(BASE, "Name='service'", "Default=1");
     fails_at(&t, FisErrorKind::UnknownKey, "Default=1");
@@ -1169,6 +1189,10 @@ fn files_as_written_in_the_wild() {
     fails_at(&t, FisErrorKind::DuplicateKey, "AndMethod=''");
     let t = replace(BASE, "AndMethod='min'", "AndMethod=''\nAndMethod=''");
     assert_eq!(fails(&t).kind, FisErrorKind::DuplicateKey);
+    // Empty, then by name: the second line, before any later error.
+    let t = replace(BASE, "AndMethod='min'", "AndMethod=''\nAndMethod='prod'");
+    let t = replace(&t, "Range=[0 30]", "Range=[0 x]");
+    fails_at(&t, FisErrorKind::DuplicateKey, "AndMethod='prod'");
     // A Sugeno system neither implies nor aggregates.
     let t = replace(SUGENO, "ImpMethod='prod'", "ImpMethod=''");
     let t = replace(&t, "AggMethod='sum'", "AggMethod=''");
@@ -1200,4 +1224,70 @@ fn files_as_written_in_the_wild() {
     let mut none = 0;
     F::parse_with_warnings(BASE, |_| none += 1).unwrap();
     assert_eq!(none, 0);
+
+    // Octave's Einstein operators, as AND and OR; written back by name.
+    let t = replace(BASE, "AndMethod='min'", "AndMethod='einstein_product'");
+    let t = replace(&t, "OrMethod='max'", "OrMethod='einstein_sum'");
+    let f = parse(&t);
+    let text = f.to_string();
+    assert!(
+        text.contains("AndMethod='einstein_product'") && text.contains("OrMethod='einstein_sum'")
+    );
+    assert_eq!(F::parse(&text).unwrap(), f);
+    // Rule 1 is `service poor OR food rancid` (OR of 2 antecedents): its strength is the
+    // Einstein sum of the two degrees, so the output differs from max's.
+    assert_ne!(f.eval(&[1.0, 2.0]), base.eval(&[1.0, 2.0]));
+    edit_fails(
+        BASE,
+        "ImpMethod='min'",
+        "ImpMethod='einstein_product'",
+        FisErrorKind::UnknownMethod {
+            key: "ImpMethod",
+            name: Name::new("einstein_product"),
+        },
+    );
+
+    // fuzzylite's rampmf and rectmf are fuzzy-core's shoulders and rectangle.
+    let mf = |new: &str| {
+        let t = replace(BASE, "MF1='cheap':'trimf',[0 5 10]", new);
+        match parse(&t).engine {
+            crate::fis::FisEngine::Mamdani(_) => parse(&t).mamdani_outputs()[0].terms()[0].mf,
+            crate::fis::FisEngine::Sugeno(_) => unreachable!(),
+        }
+    };
+    assert_eq!(
+        mf("MF1='cheap':'rampmf',[0 10]"),
+        Mf::right_shoulder(0.0, 10.0)
+    );
+    assert_eq!(
+        mf("MF1='cheap':'rampmf',[10 0 1]"),
+        Mf::left_shoulder(0.0, 10.0)
+    );
+    assert_eq!(mf("MF1='cheap':'rectmf',[0 10]"), Mf::rectangle(0.0, 10.0));
+    for (new, kind) in [
+        (
+            "MF1='cheap':'rampmf',[5 5]",
+            FisErrorKind::Unsupported("rampmf with start = end (0 everywhere in fuzzylite)"),
+        ),
+        (
+            "MF1='cheap':'rectmf',[0 10 0.5]",
+            FisErrorKind::Unsupported("a term height other than 1 (fuzzylite's third parameter)"),
+        ),
+        (
+            "MF1='cheap':'rampmf',[0]",
+            FisErrorKind::ParamCount {
+                expected: 2,
+                found: 1,
+            },
+        ),
+        ("MF1='cheap':'rectmf',[10 0]", FisErrorKind::BadNumber),
+    ] {
+        let e = fails(&replace(BASE, "MF1='cheap':'trimf',[0 5 10]", new));
+        if !matches!(kind, FisErrorKind::BadNumber) {
+            assert_eq!(e.kind, kind, "{new}");
+        } else {
+            // An inverted rectangle is the engine's error, on the line.
+            assert!(matches!(e.kind, FisErrorKind::Config(_)), "{new}: {e}");
+        }
+    }
 }
