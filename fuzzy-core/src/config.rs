@@ -46,6 +46,8 @@ const fn check_mf(mf: &Mf<f64>, math: bool) -> Result<(), ErrorKind> {
         Mf::Gauss2 { sigma1, sigma2, .. } => sigma1 == 0.0 || sigma2 == 0.0,
         Mf::Bell { a, .. } => a == 0.0,
         Mf::Spike { width, .. } => width == 0.0,
+        // (A negative width has an empty support: 0 everywhere.)
+        Mf::Cosine { width, .. } => width <= 0.0,
         _ => false,
     };
     if zero_width {

@@ -87,7 +87,9 @@ impl ErrorKind {
             Self::Unordered => {
                 "shape parameters are out of order (trimf needs a <= b <= c, trapmf a <= b <= c <= d, shoulders and rectangles a <= b)"
             }
-            Self::ZeroWidth => "a width parameter (gaussmf sigma, gbellmf a) is zero",
+            Self::ZeroWidth => {
+                "a width parameter (gaussmf sigma, gbellmf a, spikemf width) is zero (or a cosinemf width not > 0)"
+            }
             Self::NeedsMathBackend => {
                 "a smooth membership function needs a math backend (enable feature `libm` or `micromath`)"
             }

@@ -151,6 +151,14 @@ pub enum Mf<T> {
         /// The width (its sign does not matter; not 0).
         width: T,
     },
+    /// fuzzylite's `Cosine` (`cosinemf [center width]`, `cosine.cpp`):
+    /// ½ (1 + cos(2π (x − center) / width)) within `width` / 2 of `center`, 0 beyond.
+    Cosine {
+        /// Where the peak is.
+        center: T,
+        /// The support's width (> 0).
+        width: T,
+    },
     /// fuzzylite's `Concave` (`concavemf [inflection end]`, `concave.cpp`): for
     /// inflection ≤ end, (end − inflection) / (2 end − inflection − x) below `end` and 1 from
     /// `end` on (0.5 at `inflection`); mirrored, falling to the right of `end`, for
@@ -233,6 +241,10 @@ impl<T> Mf<T> {
     pub const fn spike(center: T, width: T) -> Self {
         Self::Spike { center, width }
     }
+    /// fuzzylite's `cosinemf [center width]`.
+    pub const fn cosine(center: T, width: T) -> Self {
+        Self::Cosine { center, width }
+    }
     /// fuzzylite's `concavemf [inflection end]`.
     pub const fn concave(inflection: T, end: T) -> Self {
         Self::Concave { inflection, end }
@@ -257,6 +269,7 @@ impl<T> Mf<T> {
             Self::S { .. } => MfKind::S,
             Self::Z { .. } => MfKind::Z,
             Self::Spike { .. } => MfKind::Spike,
+            Self::Cosine { .. } => MfKind::Cosine,
             Self::Concave { .. } => MfKind::Concave,
         }
     }
@@ -281,6 +294,10 @@ impl<T: Copy> Mf<T> {
             | Self::S { a, b }
             | Self::Z { a, b }
             | Self::Spike {
+                center: a,
+                width: b,
+            }
+            | Self::Cosine {
                 center: a,
                 width: b,
             }
@@ -333,6 +350,7 @@ impl<T: Copy> Mf<T> {
             MfKind::S => Self::s(a, b),
             MfKind::Z => Self::z(a, b),
             MfKind::Spike => Self::spike(a, b),
+            MfKind::Cosine => Self::cosine(a, b),
             MfKind::Concave => Self::concave(a, b),
         }
     }
@@ -375,6 +393,8 @@ pub enum MfKind {
     Z,
     /// [`Mf::Spike`].
     Spike,
+    /// [`Mf::Cosine`].
+    Cosine,
     /// [`Mf::Concave`].
     Concave,
 }
@@ -397,7 +417,7 @@ struct Row {
 
 impl MfKind {
     /// Every shape, in the order of [`Mf`]'s variants.
-    pub const ALL: [Self; 17] = [
+    pub const ALL: [Self; 18] = [
         Self::Triangle,
         Self::Trapezoid,
         Self::LeftShoulder,
@@ -414,6 +434,7 @@ impl MfKind {
         Self::S,
         Self::Z,
         Self::Spike,
+        Self::Cosine,
         Self::Concave,
     ];
 
@@ -446,6 +467,7 @@ impl MfKind {
             Self::Z             => r("zmf",                     M, 2, "z",              false, (0, 0)),
             // fuzzylite's, under fuzzylite's .fis names
             Self::Spike         => r("spikemf",                 F, 2, "spike",          false, (0, 0)),
+            Self::Cosine        => r("cosinemf",                F, 2, "cosine",         false, (0, 0)),
             Self::Concave       => r("concavemf",               F, 2, "concave",        false, (1, 1)),
         }
     }
@@ -636,6 +658,15 @@ impl<T: Real> Mf<T> {
                 let ten = T::from_u32(10);
                 M::exp(-(ten * (x - center) / width).abs())
             }
+            Self::Cosine { center, width } => {
+                let half = T::HALF * width;
+                if x < center - half || x > center + half {
+                    zero
+                } else {
+                    let pi = T::from_f64(core::f64::consts::PI);
+                    T::HALF * (one + M::cos((pi + pi) * (x - center) / width))
+                }
+            }
             Self::Concave { inflection, end } => {
                 // concave.cpp; the denominators exceed |end − inflection| ≥ 0 where used.
                 if inflection <= end && x < end {
@@ -751,8 +782,8 @@ mod tests {
         mf.eval::<Libm>(x)
     }
 
-    /// fuzzylite's spike and concave, at points computed by hand from `spike.cpp` and
-    /// `concave.cpp`.
+    /// fuzzylite's spike, concave and cosine, at points computed by hand from `spike.cpp`,
+    /// `concave.cpp` and `cosine.cpp`.
     #[test]
     fn fuzzylites_spike_and_concave() {
         let spike = Mf::spike(1.0, 2.0);
@@ -787,6 +818,12 @@ mod tests {
         assert!(!spike.is_piecewise_linear() && !up.is_piecewise_linear());
         assert_eq!(MfKind::from_matlab_name("spikemf"), Some(MfKind::Spike));
         assert_eq!(MfKind::from_matlab_name("concavemf"), Some(MfKind::Concave));
+        // Cosine: 1 at the centre, ½ at a quarter width, 0 from half a width on.
+        let cos = Mf::cosine(1.0, 2.0);
+        assert_eq!(mu(cos, 1.0), 1.0);
+        assert!((mu(cos, 1.5) - 0.5).abs() < 1e-15 && (mu(cos, 0.5) - 0.5).abs() < 1e-15);
+        assert!(mu(cos, 2.0).abs() < 1e-15 && mu(cos, 0.0).abs() < 1e-15);
+        assert_eq!((mu(cos, 2.01), mu(cos, -3.0)), (0.0, 0.0));
     }
 
     /// For checked piecewise-linear shapes the unguarded degree is the guarded one, at every
@@ -855,7 +892,7 @@ mod tests {
             assert_eq!(mf.params()[..n], p[..n], "{kind:?}");
             assert!(mf.params()[n..].iter().all(|&x| x == p[n - 1]), "{kind:?}");
             assert_eq!(MfKind::from_matlab_name(kind.matlab_name()), Some(kind));
-            let fuzzylites = matches!(kind, MfKind::Spike | MfKind::Concave);
+            let fuzzylites = matches!(kind, MfKind::Spike | MfKind::Cosine | MfKind::Concave);
             let ours = kind.matlab_name().starts_with("fuzzydrive_");
             assert_eq!(kind.in_matlab(), !ours && !fuzzylites, "{kind:?}");
         }

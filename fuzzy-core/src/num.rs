@@ -136,6 +136,8 @@ pub trait Math<T> {
     fn exp(x: T) -> T;
     /// xʸ for x ≥ 0.
     fn powf(x: T, y: T) -> T;
+    /// cos x (radians).
+    fn cos(x: T) -> T;
 }
 
 /// No transcendental functions: only piecewise-linear shapes can be used.
@@ -152,6 +154,11 @@ impl<T: Real> Math<T> for NoMath {
     /// Never called: configurations that would need it are rejected. Returns 0.
     #[inline]
     fn powf(_: T, _: T) -> T {
+        T::ZERO
+    }
+    /// Never called: configurations that would need it are rejected. Returns 0.
+    #[inline]
+    fn cos(_: T) -> T {
         T::ZERO
     }
 }
@@ -171,6 +178,10 @@ impl Math<f64> for Libm {
     fn powf(x: f64, y: f64) -> f64 {
         libm::pow(x, y)
     }
+    #[inline]
+    fn cos(x: f64) -> f64 {
+        libm::cos(x)
+    }
 }
 
 #[cfg(feature = "libm")]
@@ -182,6 +193,10 @@ impl Math<f32> for Libm {
     #[inline]
     fn powf(x: f32, y: f32) -> f32 {
         libm::powf(x, y)
+    }
+    #[inline]
+    fn cos(x: f32) -> f32 {
+        libm::cosf(x)
     }
 }
 
@@ -202,6 +217,10 @@ impl Math<f64> for Micromath {
     #[inline]
     fn powf(x: f64, y: f64) -> f64 {
         f64::from(<Self as Math<f32>>::powf(x as f32, y as f32))
+    }
+    #[inline]
+    fn cos(x: f64) -> f64 {
+        f64::from(<Self as Math<f32>>::cos(x as f32))
     }
 }
 
@@ -241,6 +260,10 @@ impl Math<f32> for Micromath {
         } else {
             f32::NAN
         }
+    }
+    #[inline]
+    fn cos(x: f32) -> f32 {
+        micromath::F32(x).cos().0
     }
 }
 

@@ -40,6 +40,7 @@ fn shape() -> impl Strategy<Value = Mf<f64>> {
         (p(), p()).prop_map(|(a, b)| Mf::s(a, b)),
         (p(), p()).prop_map(|(a, b)| Mf::z(a, b)),
         (p(), nz()).prop_map(|(c, w)| Mf::spike(c, w)),
+        (p(), 0.01f64..5.0).prop_map(|(c, w)| Mf::cosine(c, w)),
         (p(), p()).prop_map(|(i, e)| Mf::concave(i, e)),
     ]
 }

@@ -70,7 +70,8 @@ where
     fuzzydrive_tune::fis_of(name, e).unwrap_or_else(|err| fail(&err.to_string()))
 }
 
-/// `builtin`, or the sets of the file at `path` with `builtin`'s semantics (options).
+/// `builtin`, or the sets of the file at `path` with `builtin`'s semantics (options; it must
+/// be shaped like `builtin`: [`fuzzydrive_tune::sets_from`]).
 fn start_from<const NT: usize, const NR: usize>(
     path: Option<&std::path::Path>,
     builtin: Fis<f64, 2, 2, NT, NR>,
@@ -80,29 +81,8 @@ fn start_from<const NT: usize, const NR: usize>(
     };
     let text = std::fs::read_to_string(path)
         .unwrap_or_else(|e| fail(&format!("cannot read {}: {e}", path.display())));
-    let fis = Fis::<f64, 2, 2, NT, NR>::parse(&text)
-        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
-    let fuzzy_core::fis::FisEngine::Mamdani(m) = &builtin.engine else {
-        fail("the built-in controllers are Mamdani systems")
-    };
-    let fis = fis
-        .with_options(m.options())
-        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
-    let same = |f: &Fis<f64, 2, 2, NT, NR>| {
-        let kinds = |v: &[fuzzy_core::Variable<f64, NT>]| -> Vec<_> {
-            v.iter()
-                .flat_map(|v| v.terms().iter().map(|t| (t.name, t.mf.kind())))
-                .collect()
-        };
-        (kinds(f.inputs()), kinds(f.mamdani_outputs()), f.n_rules())
-    };
-    if same(&fis) != same(&builtin) {
-        fail(&format!(
-            "{}: not the controller's terms, shapes and rule count",
-            path.display()
-        ));
-    }
-    fis
+    fuzzydrive_tune::sets_from(&text, &builtin)
+        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())))
 }
 
 struct Evaluation {

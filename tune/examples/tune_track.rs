@@ -65,49 +65,16 @@ fn rust_terms<const NT: usize, const NR: usize>(f: &Fis<f64, 2, 1, NT, NR>) -> S
     out
 }
 
-/// The sets of the file at `path` with `builtin`'s shapes, rules and options (a `.fis`
-/// file has no input policy or no-fire value); exits naming what differs.
+/// The sets of the file at `path` with `builtin`'s semantics (it must be shaped like
+/// `builtin`: [`fuzzydrive_tune::sets_from`]); exits naming what is wrong.
 fn start_from<const NT: usize, const NR: usize>(
     path: &std::path::Path,
     builtin: &Fis<f64, 2, 1, NT, NR>,
 ) -> Fis<f64, 2, 1, NT, NR> {
     let text = std::fs::read_to_string(path)
         .unwrap_or_else(|e| fail(&format!("cannot read {}: {e}", path.display())));
-    let fis = Fis::<f64, 2, 1, NT, NR>::parse(&text)
-        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
-    let fuzzy_core::fis::FisEngine::Mamdani(m) = &builtin.engine else {
-        fail("the fuzzy tracker is a Mamdani system")
-    };
-    let fis = fis
-        .with_options(m.options())
-        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
-    // The same variables (names, ranges, term names and shapes), rules and operators.
-    let shape = |f: &Fis<f64, 2, 1, NT, NR>| {
-        let kinds = |v: &[fuzzy_core::Variable<f64, NT>]| -> Vec<_> {
-            v.iter()
-                .flat_map(|v| {
-                    let head = (*v.name(), v.range());
-                    v.terms().iter().map(move |t| (head, t.name, t.mf.kind()))
-                })
-                .collect()
-        };
-        let fuzzy_core::fis::FisEngine::Mamdani(m) = &f.engine else {
-            return None;
-        };
-        Some((
-            kinds(f.inputs()),
-            kinds(f.mamdani_outputs()),
-            m.rules().to_vec(),
-            *m.ops(),
-        ))
-    };
-    if shape(&fis) != shape(builtin) {
-        fail(&format!(
-            "{}: not shaped like controllers::TRACKER (the same variables, ranges, terms, shapes, rules and operators)",
-            path.display()
-        ));
-    }
-    fis
+    fuzzydrive_tune::sets_from(&text, builtin)
+        .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())))
 }
 
 fn main() {

@@ -26,5 +26,5 @@ pub mod track;
 pub use data::{Dataset, FitTask, Metric};
 pub use error::TuneError;
 pub use optim::{Bounds, Optimizer, Outcome, Progress, Settings, minimize};
-pub use space::{FisSpace, Spec, fis_of};
+pub use space::{FisSpace, Spec, fis_of, sets_from};
 pub use task::{Task, Tuned, tune};

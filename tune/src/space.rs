@@ -68,7 +68,7 @@ fn roles(kind: MfKind) -> (&'static [Role], &'static [usize]) {
         MfKind::Bell => (&[W, S, P], &[2]),
         MfKind::Sigmoid => (&[S, P], &[1]),
         MfKind::DiffSigmoid | MfKind::ProdSigmoid => (&[S, P, S, P], &[1, 3]),
-        MfKind::Spike => (&[P, W], &[0]),
+        MfKind::Spike | MfKind::Cosine => (&[P, W], &[0]),
         // Either order is a shape (rising or falling): neither is kept ordered.
         MfKind::Concave => (&[P, P], &[]),
     }
@@ -897,6 +897,55 @@ fn order_error(a: &Param, b: &Param) -> TuneError {
             "contradicts the shape's order: {} must not exceed {}, but their bounds are [{}, {}] and [{}, {}]",
             a.name, b.name, a.lo, a.hi, b.lo, b.hi
         ),
+    }
+}
+
+/// The `.fis` system in `text` with the semantics (options) of `builtin`, for starting a
+/// tuning run from other sets: a `.fis` file has no input policy or no-fire value. The file
+/// must be shaped like `builtin`: the same variables (names and ranges), term names and
+/// shapes, rules and operators; only the shapes' parameters may differ.
+///
+/// # Errors
+/// [`TuneError::Model`] naming the parse error, or what is not shaped like `builtin`.
+pub fn sets_from<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    text: &str,
+    builtin: &Fis<f64, NI, NO, NT, NR>,
+) -> Result<Fis<f64, NI, NO, NT, NR>, TuneError> {
+    let FisEngine::Mamdani(m) = &builtin.engine else {
+        return Err(TuneError::Model(
+            "the built-in system is not Mamdani".into(),
+        ));
+    };
+    let fis = Fis::<f64, NI, NO, NT, NR>::parse(text)
+        .map_err(|e| TuneError::Model(e.to_string()))?
+        .with_options(m.options())
+        .map_err(|e| TuneError::Model(e.to_string()))?;
+    let shape = |f: &Fis<f64, NI, NO, NT, NR>| {
+        let kinds = |v: &[fuzzy_core::Variable<f64, NT>]| -> Vec<_> {
+            v.iter()
+                .flat_map(|v| {
+                    let head = (*v.name(), v.range());
+                    v.terms().iter().map(move |t| (head, t.name, t.mf.kind()))
+                })
+                .collect()
+        };
+        let FisEngine::Mamdani(m) = &f.engine else {
+            return None;
+        };
+        Some((
+            kinds(f.inputs()),
+            kinds(f.mamdani_outputs()),
+            m.rules().to_vec(),
+            *m.ops(),
+        ))
+    };
+    if shape(&fis) == shape(builtin) {
+        Ok(fis)
+    } else {
+        Err(TuneError::Model(format!(
+            "not shaped like '{}' (the same variables, ranges, terms, shapes, rules and operators)",
+            builtin.name
+        )))
     }
 }
 

@@ -64,6 +64,11 @@
 //!   `fuzzydrive_rightshoulder [a b]`, `fuzzydrive_rectangle [a b]` and
 //!   `fuzzydrive_singleton [c]` (exactly that many parameters); the parser reads them back.
 //!   MATLAB does not know these names (a user could supply m-files of that name).
+//!   fuzzylite's shapes: `spikemf [center width]`, `cosinemf [center width]` and
+//!   `concavemf [inflection end]` ([`Mf::Spike`], [`Mf::Cosine`], [`Mf::Concave`], written
+//!   back under these names, which fuzzylite reads), and `rampmf [start end]` and
+//!   `rectmf [start end]`, read as the shoulder and the rectangle they are (a third
+//!   parameter, fuzzylite's height, must be 1).
 //! * Rules: `a1 … an, c1 … cm (weight) : connection`, connection 1 = AND, 2 = OR; index 0 is
 //!   "don't care" (antecedent) or "no contribution" (consequent), a negative index is NOT.
 //!   Octave's spacing variants are accepted; without the comma the first `n` indices are the

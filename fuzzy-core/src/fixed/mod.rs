@@ -316,6 +316,9 @@ impl Math<Q16> for crate::num::Libm {
     fn powf(x: Q16, y: Q16) -> Q16 {
         Q16::from_f64(libm::pow(x.to_f64(), y.to_f64()))
     }
+    fn cos(x: Q16) -> Q16 {
+        Q16::from_f64(libm::cos(x.to_f64()))
+    }
 }
 
 /// Smooth shapes in `Q16` through `micromath`'s `f32` approximations.
@@ -326,6 +329,9 @@ impl Math<Q16> for crate::num::Micromath {
     }
     fn powf(x: Q16, y: Q16) -> Q16 {
         Q16::from_f32(<Self as Math<f32>>::powf(x.to_f32(), y.to_f32()))
+    }
+    fn cos(x: Q16) -> Q16 {
+        Q16::from_f32(<Self as Math<f32>>::cos(x.to_f32()))
     }
 }
 
