@@ -401,6 +401,11 @@ where
         self.sums.summary
     }
 
+    /// Whether the run has ended.
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
     /// One control step: measure, decide, then (unless the run ends here) hold the command
     /// over one control period. `None` once the run has ended. Never panics.
     pub fn step(&mut self) -> Option<TrackRecord<T>> {

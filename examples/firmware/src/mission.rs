@@ -43,7 +43,7 @@ use fuzzydrive::motor_driver::{Drive, Forward, Motor};
 use fuzzydrive::navigator::{self, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
 use fuzzydrive::sim::{Simulation, Summary};
-use fuzzydrive::tracking::{Course, TrackRecord, TrackSimulation, TrackSummary, TrackTask};
+use fuzzydrive::tracking::{Course, TrackSimulation, TrackSummary, TrackTask};
 
 /// The disturbance seed of the device check (the README's case B uses seed 1 too).
 pub const SEED: u64 = 1;
@@ -316,10 +316,9 @@ fn track_with<C: navigator::Controller<f32, TrackingErrors<f32>>>(
     let mut sim = TrackSimulation::try_new(ROBOT_F32, task, NavigatorConfig::default(), controller)
         .map_err(Failure::Config)?;
     let mut drive = stand_in_drive();
-    let mut last: Option<(TrackRecord<f32>, u16, u16)> = None;
     while let Some(record) = sim.step() {
         let Ok([right, left]) = drive.apply(record.decision.command);
-        if record.step % SAMPLE_EVERY == 0 {
+        if record.step % SAMPLE_EVERY == 0 || sim.is_done() {
             sample(
                 out,
                 (record.step, record.time_s),
@@ -329,17 +328,6 @@ fn track_with<C: navigator::Controller<f32, TrackingErrors<f32>>>(
                 left.duty,
             )?;
         }
-        last = Some((record, right.duty, left.duty));
-    }
-    if let Some((r, right, left)) = last.filter(|(r, ..)| r.step % SAMPLE_EVERY != 0) {
-        sample(
-            out,
-            (r.step, r.time_s),
-            r.pose,
-            r.decision.command,
-            right,
-            left,
-        )?;
     }
     let summary = sim.summary();
     let (right, left) = drive.release();

@@ -10,7 +10,8 @@ mod lex;
 mod tests;
 
 use lex::{
-    bracket, end, integer, is, mf_parts, number, params, quoted_only, strip_comment, tokens, whole,
+    WHOLE_LIMIT, bracket, end, integer, is, mf_parts, number, params, quoted_only, strip_comment,
+    tokens, whole,
 };
 
 use super::{Fis, FisError, FisErrorKind, FisReal, FisWarning, FisWarningKind};
@@ -285,10 +286,7 @@ fn crisp<T: FisReal, const NI: usize>(
 fn literal(tok: &str, cap: usize, line: usize) -> Res<Result<Literal, usize>> {
     let Some(k) = whole(tok) else {
         // Not whole, but a number within ±2⁵³: it has a fraction.
-        let kind = if tok
-            .parse::<f64>()
-            .is_ok_and(|x| x.abs() < 9_007_199_254_740_992.0)
-        {
+        let kind = if tok.parse::<f64>().is_ok_and(|x| x.abs() < WHOLE_LIMIT) {
             FisErrorKind::Unsupported(
                 "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any)",
             )
@@ -503,28 +501,20 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         let s = &mut self.sys;
         // An empty method (fuzzylite writes one that no rule uses) is recorded; the rules are
         // checked not to need it once read (given twice, with a name too: `finish`).
-        let empty_line = if is(key, "AndMethod") {
-            Some(&mut s.empty.and)
+        // (The line of an empty one, and whether it was given by name.)
+        let method_key = if is(key, "AndMethod") {
+            Some((&mut s.empty.and, s.and.is_some()))
         } else if is(key, "OrMethod") {
-            Some(&mut s.empty.or)
+            Some((&mut s.empty.or, s.or.is_some()))
         } else if is(key, "ImpMethod") {
-            Some(&mut s.empty.imp)
+            Some((&mut s.empty.imp, s.imp.is_some()))
         } else if is(key, "AggMethod") {
-            Some(&mut s.empty.agg)
+            Some((&mut s.empty.agg, s.agg.is_some()))
         } else {
             None
         };
-        if let Some(line) = empty_line {
+        if let Some((line, named)) = method_key {
             // Given before, empty or by name.
-            let named = if is(key, "AndMethod") {
-                s.and.is_some()
-            } else if is(key, "OrMethod") {
-                s.or.is_some()
-            } else if is(key, "ImpMethod") {
-                s.imp.is_some()
-            } else {
-                s.agg.is_some()
-            };
             if *line != 0 || named {
                 return fail(no, FisErrorKind::DuplicateKey);
             }

@@ -153,13 +153,15 @@ fn expression(s: &str) -> Option<f64> {
 /// A whole number written as MATLAB's reader takes one: `3`, `-2` (any `i64`), or a decimal
 /// with a zero fraction such as `3.000` or `2e1` (fuzzylite writes rule indices so) within
 /// ±2⁵³. `None` otherwise.
+/// 2⁵³: beyond it every `f64` is whole, so a decimal's fraction cannot be seen.
+pub(super) const WHOLE_LIMIT: f64 = 9_007_199_254_740_992.0;
+
 pub(super) fn whole(s: &str) -> Option<i64> {
     if let Ok(k) = s.parse::<i64>() {
         return Some(k);
     }
     let x = s.parse::<f64>().ok()?;
-    const LIMIT: f64 = 9_007_199_254_740_992.0; // 2^53
-    if !(-LIMIT..=LIMIT).contains(&x) {
+    if !(-WHOLE_LIMIT..=WHOLE_LIMIT).contains(&x) {
         return None;
     }
     #[expect(clippy::cast_possible_truncation, reason = "in range: checked above")]
