@@ -1,89 +1,96 @@
-// Times fuzzylite 6.0 on the controller of conformance/exact/seed.fis over the same fixed
-// inputs as our criterion benchmark (benches/peers.rs), and measures its error against the
-// exact reference grid. Part of benches/peers/run.sh; prints one line per resolution:
-//   fuzzylite <resolution> <ns_per_inference> <max_abs_error_vs_exact_grid>
+// Times fuzzylite 6.0 on a .fis model over fixed inputs (one row of input values per line,
+// as `cargo bench --bench runtime -- --write-models DIR` writes them), with the centroid at
+// each resolution given; with --grid, also its error against an exact reference grid (rows
+// `input1,input2,output1,output2`). Part of benches/peers/run.sh; prints one line per
+// resolution:
+//   fuzzylite <model> <resolution> <ns_per_inference> <max_abs_error_vs_grid or nan>
 #include <fl/Headers.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-struct Row { double angle, distance, right, left; };
-
-static std::vector<Row> read_grid(const std::string& path) {
+static std::vector<std::vector<double>> read_rows(const std::string& path, char sep, bool header) {
     std::ifstream in(path);
+    if (!in) {
+        std::fprintf(stderr, "cannot read %s\n", path.c_str());
+        std::exit(2);
+    }
     std::string line;
-    std::getline(in, line);  // header
-    std::vector<Row> rows;
+    if (header) std::getline(in, line);
+    std::vector<std::vector<double>> rows;
     while (std::getline(in, line)) {
         if (line.empty()) continue;
-        Row r{};
-        char c;
+        std::replace(line.begin(), line.end(), sep, ' ');
         std::istringstream s(line);
-        s >> r.angle >> c >> r.distance >> c >> r.right >> c >> r.left;
-        rows.push_back(r);
+        std::vector<double> row;
+        double v;
+        while (s >> v) row.push_back(v);
+        rows.push_back(row);
     }
     return rows;
 }
 
 int main(int argc, char** argv) {
-    if (argc < 3) {
-        std::fprintf(stderr, "usage: %s seed.fis reference_grid.csv [resolution...]\n", argv[0]);
+    std::string grid_path;
+    int a = 1;
+    if (argc > 2 && std::strcmp(argv[1], "--grid") == 0) {
+        grid_path = argv[2];
+        a = 3;
+    }
+    if (argc - a < 2) {
+        std::fprintf(stderr, "usage: %s [--grid GRID.csv] MODEL.fis INPUTS [resolution...]\n", argv[0]);
         return 2;
     }
+    const std::string model = argv[a];
+    const std::vector<std::vector<double>> inputs = read_rows(argv[a + 1], ' ', false);
     std::vector<int> resolutions;
-    for (int i = 3; i < argc; ++i) resolutions.push_back(std::atoi(argv[i]));
+    for (int i = a + 2; i < argc; ++i) resolutions.push_back(std::atoi(argv[i]));
     if (resolutions.empty()) resolutions = {101, 1000};
 
-    std::unique_ptr<fl::Engine> engine(fl::FisImporter().fromFile(argv[1]));
-    fl::InputVariable* angle = engine->getInputVariable(0);
-    fl::InputVariable* distance = engine->getInputVariable(1);
-    fl::OutputVariable* right = engine->getOutputVariable(0);
-    fl::OutputVariable* left = engine->getOutputVariable(1);
-    const std::vector<Row> grid = read_grid(argv[2]);
-
-    // The same 1024 inputs as benches/peers.rs: a golden-ratio (R2) sequence over the ranges.
-    std::vector<std::pair<double, double>> inputs;
-    for (unsigned i = 0; i < 1024; ++i) {
-        double u = std::fmod(i * 0.6180339887498949, 1.0);
-        double v = std::fmod(i * 0.7548776662466928, 1.0);
-        inputs.emplace_back((u * 2.0 - 1.0) * 3.1416, v * 25.0);
-    }
+    std::unique_ptr<fl::Engine> engine(fl::FisImporter().fromFile(model));
+    const std::size_t ni = engine->numberOfInputVariables();
+    const std::size_t no = engine->numberOfOutputVariables();
+    std::string name = model.substr(model.find_last_of('/') + 1);
+    name = name.substr(0, name.find_last_of('.'));
 
     for (int resolution : resolutions) {
-        right->setDefuzzifier(new fl::Centroid(resolution));
-        left->setDefuzzifier(new fl::Centroid(resolution));
+        for (std::size_t o = 0; o < no; ++o)
+            engine->getOutputVariable(o)->setDefuzzifier(new fl::Centroid(resolution));
 
-        double max_err = 0.0;
-        for (const Row& r : grid) {
-            angle->setValue(r.angle);
-            distance->setValue(r.distance);
-            engine->process();
-            max_err = std::max({max_err, std::fabs(right->getValue() - r.right),
-                                std::fabs(left->getValue() - r.left)});
+        double max_err = NAN;
+        if (!grid_path.empty()) {
+            max_err = 0.0;
+            for (const auto& r : read_rows(grid_path, ',', true)) {
+                for (std::size_t i = 0; i < ni; ++i) engine->getInputVariable(i)->setValue(r[i]);
+                engine->process();
+                for (std::size_t o = 0; o < no; ++o)
+                    max_err = std::max(max_err, std::fabs(engine->getOutputVariable(o)->getValue() - r[ni + o]));
+            }
         }
 
-        // Median of 15 batches of one pass over the inputs.
+        // Median of 5 batches of one pass over the inputs (benches/peers/run.sh calls this
+        // in turn with our engines, several times).
         std::vector<double> batches;
         double sink = 0.0;
-        for (int b = 0; b < 15; ++b) {
+        for (int b = 0; b < 5; ++b) {
             auto t0 = std::chrono::steady_clock::now();
             for (const auto& x : inputs) {
-                angle->setValue(x.first);
-                distance->setValue(x.second);
+                for (std::size_t i = 0; i < ni; ++i) engine->getInputVariable(i)->setValue(x[i]);
                 engine->process();
-                sink += right->getValue() + left->getValue();
+                for (std::size_t o = 0; o < no; ++o) sink += engine->getOutputVariable(o)->getValue();
             }
             auto t1 = std::chrono::steady_clock::now();
             batches.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / inputs.size());
         }
         std::sort(batches.begin(), batches.end());
-        std::printf("fuzzylite %d %.1f %.3e\n", resolution, batches[batches.size() / 2], max_err);
+        std::printf("fuzzylite %s %d %.1f %.3e\n", name.c_str(), resolution, batches[batches.size() / 2], max_err);
         if (sink == 42.0) std::printf(" ");  // keep the work observable
     }
     return 0;

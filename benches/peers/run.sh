@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
-# Peer comparison, in one run on one machine: fuzzylite 6.0 (Debian's libfuzzylite-dev) at
-# centroid resolutions 101 and 1000, scikit-fuzzy (if it installs) at 101 and 1001 points, and
-# our criterion benchmark of the same controller (conformance/exact/seed.fis) over the same
-# 1024 fixed inputs. Prints a Markdown table: ns per inference, ratio to ours, and max error
-# against the exact reference grid. Usage: bash benches/peers/run.sh  (needs root for apt-get)
+# Peer comparison, in one run on one machine, interleaved: fuzzylite 6.0 (Debian's
+# libfuzzylite-dev) at centroid resolutions 101 and 1000 and our engines (benches/runtime.rs:
+# the `const`-style engine and the run-time `Fis` that `fuzzydrive` builds from a file) take
+# turns, ROUNDS times, on the same models and the same inputs; each ratio is the median of the
+# per-round ratios. Models: the controller of conformance/exact/seed.fis (as our writer writes
+# it) and full rule grids of 9 to 625 rules. scikit-fuzzy (if it installs from PyPI) runs once
+# on the seed controller. Prints two Markdown tables.
+# Usage: bash benches/peers/run.sh [ROUNDS]   (default 5; needs root for apt-get)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+rounds="${1:-5}"
 shared="../shared/conformance/exact"
 [ -f "$shared/seed.fis" ] || { echo "SKIPPED: $shared is absent"; exit 0; }
 work="target/peers"
+rm -rf "$work"
 mkdir -p "$work"
 
 if ! pkg-config --exists fuzzylite 2>/dev/null; then
@@ -17,35 +22,89 @@ if ! pkg-config --exists fuzzylite 2>/dev/null; then
 fi
 g++ -O2 -std=c++11 benches/peers/fuzzylite_bench.cpp -o "$work/fuzzylite_bench" $(pkg-config --cflags --libs fuzzylite)
 
-echo "running fuzzylite..." >&2
-"$work/fuzzylite_bench" "$shared/seed.fis" "$shared/reference_grid.csv" 101 1000 > "$work/results.txt"
+echo "building our side..." >&2
+cargo bench --locked --bench runtime -- --write-models "$work/models" >/dev/null 2>"$work/build.log" \
+  || { cat "$work/build.log"; exit 1; }
+models="seed grid_9 grid_49 grid_125 grid_343 grid_625"
+
+for r in $(seq "$rounds"); do
+  echo "round $r of $rounds..." >&2
+  for m in $models; do
+    grid=()
+    [ "$m" = seed ] && grid=(--grid "$shared/reference_grid.csv")
+    "$work/fuzzylite_bench" "${grid[@]}" "$work/models/$m.fis" "$work/models/$m.inputs" 101 1000 \
+      | sed "s/^/$r /" >> "$work/fuzzylite.txt"
+  done
+  cargo bench --locked --bench runtime -- --rounds 3 --json 2>/dev/null | sed "s/^/$r /" >> "$work/ours.txt"
+done
 
 if python3 -c "import skfuzzy, numpy, scipy, networkx, packaging" 2>/dev/null \
    || python3 -m pip install -q scikit-fuzzy numpy scipy networkx packaging >/dev/null 2>&1; then
   echo "running scikit-fuzzy (about a minute)..." >&2
-  python3 benches/peers/skfuzzy_bench.py "$shared/reference_grid.csv" 101 1001 >> "$work/results.txt" || true
+  python3 benches/peers/skfuzzy_bench.py "$shared/reference_grid.csv" "$work/models/seed.inputs" 101 1001 \
+    > "$work/skfuzzy.txt" || true
 else
   echo "scikit-fuzzy did not install; left out" >&2
+  : > "$work/skfuzzy.txt"
 fi
 
-echo "running fuzzydrive (criterion)..." >&2
-cargo bench --bench peers --locked -- --noplot >/dev/null
 # Our error against the grid, from the conformance test (exact centroid, f64).
 err=$(cargo test --release --locked --test exact_reference exact_centroid_f64 -- --nocapture 2>/dev/null \
       | sed -n 's/.*max abs error \([^ ]*\) .*/\1/p' | head -1)
 
-python3 - "$work/results.txt" "${err:-nan}" <<'PY'
-import datetime, json, os, subprocess, sys
-rows = [l.split() for l in open(sys.argv[1]) if l.strip()]
-ours = json.load(open("target/criterion/seed_controller/exact/new/estimates.json"))["median"]["point_estimate"]
+python3 - "$work" "${err:-nan}" <<'PY'
+import collections, datetime, json, os, statistics, subprocess, sys
+work, our_err = sys.argv[1], sys.argv[2]
+fl = collections.defaultdict(dict)       # (model, res) -> {round: ns}
+fl_err = {}
+for line in open(f"{work}/fuzzylite.txt"):
+    r, _, model, res, ns, err = line.split()
+    fl[(model, int(res))][int(r)] = float(ns)
+    fl_err[(model, int(res))] = float(err)
+ours = collections.defaultdict(dict)     # (model, engine, defuzz) -> {round: ns}
+rules = {}
+for line in open(f"{work}/ours.txt"):
+    r, j = line.split(" ", 1)
+    j = json.loads(j)
+    ours[(j["model"], j["engine"], j["defuzz"])][int(r)] = j["ns"]
+    rules[j["model"]] = j["rules"]
+
+def med(d):
+    return statistics.median(d.values())
+
+def ratio(num, den):
+    """Median over the rounds of num/den (both measured in the same round)."""
+    rs = [num[r] / den[r] for r in num if r in den]
+    return statistics.median(rs) if rs else float("nan")
+
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
 rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
-print(f"Measured {datetime.date.today()} on {cpu} ({os.cpu_count()} cores), {rustc}, same inputs for all:\n")
-print("| engine | defuzzifier | ns per inference (both outputs) | ours is faster by | max abs error vs exact grid |")
-print("|---|---|---|---|---|")
-print(f"| fuzzydrive (f64) | exact centroid | {ours:.0f} | — | {sys.argv[2]} |")
-for name, res, ns, err in rows:
-    ns = float(ns)
-    label = {"fuzzylite": "fuzzylite 6.0", "skfuzzy": "scikit-fuzzy"}.get(name, name)
-    print(f"| {label} | centroid, {res} samples | {ns:,.0f} | {ns / ours:,.0f}× | {float(err):.1e} |")
+n_rounds = len({r for d in fl.values() for r in d})
+print(f"Measured {datetime.date.today()} on {cpu} ({os.cpu_count()} cores), {rustc}, same inputs for all, "
+      f"{n_rounds} interleaved rounds:\n")
+print("| engine | defuzzifier | ns per inference (both outputs) | fuzzylite at 101 samples / ours | at 1000 / ours | max abs error vs exact grid |")
+print("|---|---|---|---|---|---|")
+labels = {"typed": "fuzzydrive, `const` engine (f64)", "standard": "fuzzydrive, `.fis` read at run time (f64)"}
+for engine in ("typed", "standard"):
+    for defuzz, label in (("exact", "exact centroid"), ("101", "centroid, 101 points"), ("1000", "centroid, 1000 points")):
+        o = ours[("seed", engine, defuzz)]
+        err = our_err if defuzz == "exact" else "—"
+        print(f"| {labels[engine]} | {label} | {med(o):,.0f} | {ratio(fl[('seed', 101)], o):,.1f}× | "
+              f"{ratio(fl[('seed', 1000)], o):,.0f}× | {err} |")
+for res in (101, 1000):
+    print(f"| fuzzylite 6.0 | centroid, {res} samples | {med(fl[('seed', res)]):,.0f} | | | {fl_err[('seed', res)]:.1e} |")
+for line in open(f"{work}/skfuzzy.txt"):
+    _, res, ns, err = line.split()
+    print(f"| scikit-fuzzy | centroid, {res} samples | {float(ns):,.0f} | | | {float(err):.1e} |")
+
+print("\nBy size (full rule grids; ours with the exact centroid; the run-time engine in the tool's "
+      "standard tier up to 256 rules, in its large tier beyond):\n")
+print("| rules | fuzzylite, 101 samples | fuzzylite, 1000 | ours, `const` | ours, run time | `const` vs fuzzylite 101 / 1000 | run time vs fuzzylite 101 / 1000 |")
+print("|---|---|---|---|---|---|---|")
+for model in ("grid_9", "grid_49", "grid_125", "grid_343", "grid_625"):
+    t = ours[(model, "typed", "exact")]
+    rt = ours[(model, "standard", "exact")] or ours[(model, "large", "exact")]
+    f1, f2 = fl[(model, 101)], fl[(model, 1000)]
+    print(f"| {rules[model]} | {med(f1):,.0f} ns | {med(f2):,.0f} ns | {med(t):,.0f} ns | {med(rt):,.0f} ns | "
+          f"{ratio(f1, t):,.0f}× / {ratio(f2, t):,.0f}× | {ratio(f1, rt):,.0f}× / {ratio(f2, rt):,.0f}× |")
 PY

@@ -1,6 +1,7 @@
 """Times scikit-fuzzy on the controller of conformance/exact/seed.fis (the same sets and rules,
 written with skfuzzy.control) over the same fixed inputs as the other peers, and measures its
-error against the exact reference grid. Part of benches/peers/run.sh; prints one line per
+error against the exact reference grid. Part of benches/peers/run.sh (arguments: the grid,
+the inputs file, the resolutions); prints one line per
 output-universe resolution:  skfuzzy <points> <ns_per_inference> <max_abs_error_vs_exact_grid>
 """
 import sys
@@ -45,12 +46,11 @@ def build(points):
 
 
 def main():
-    grid_path = sys.argv[1]
-    resolutions = [int(x) for x in sys.argv[2:]] or [101, 1001]
+    grid_path, inputs_path = sys.argv[1], sys.argv[2]
+    resolutions = [int(x) for x in sys.argv[3:]] or [101, 1001]
     grid = np.loadtxt(grid_path, delimiter=",", skiprows=1)
-    i = np.arange(1024)
-    inputs = list(zip(((i * 0.6180339887498949) % 1.0 * 2.0 - 1.0) * 3.1416,
-                      (i * 0.7548776662466928) % 1.0 * 25.0))
+    # The inputs of the other engines (`cargo bench --bench runtime -- --write-models`).
+    inputs = [tuple(row) for row in np.loadtxt(inputs_path)]
     for points in resolutions:
         sim = build(points)
 

@@ -7,8 +7,6 @@ use fuzzy_core::{Engine, Real};
 use rand_core::{Rng as _, SeedableRng as _};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use crate::model::{MAX_INPUTS, MAX_OUTPUTS};
-
 /// The seed of the benchmark's inputs: every run, on every machine, times the same inputs.
 pub const SEED: u64 = 0x5EED_F022_D21E;
 
@@ -40,14 +38,17 @@ impl Report {
 
 /// `count` input vectors drawn uniformly from each input's range with the fixed [`SEED`]
 /// (entries past the engine's inputs are 0).
-pub fn inputs<T: Real, E>(engine: &E, count: usize) -> Vec<[T; MAX_INPUTS]>
+pub fn inputs<T: Real, E, const NI: usize, const NO: usize>(
+    engine: &E,
+    count: usize,
+) -> Vec<[T; NI]>
 where
-    E: Engine<MAX_INPUTS, MAX_OUTPUTS, Num = T>,
+    E: Engine<NI, NO, Num = T>,
 {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(SEED);
     (0..count)
         .map(|_| {
-            let mut x = [T::ZERO; MAX_INPUTS];
+            let mut x = [T::ZERO; NI];
             for (i, xi) in x.iter_mut().enumerate().take(engine.input_count()) {
                 // 53 random bits → [0, 1).
                 let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
@@ -62,9 +63,14 @@ where
 /// Times `iterations` inferences of `engine` over [`inputs`]`(engine, n_inputs)`, `rounds`
 /// times after one warm-up round. Every output is fed to [`black_box`], so nothing is
 /// optimised away.
-pub fn run<T: Real, E>(engine: &E, n_inputs: usize, iterations: u64, rounds: usize) -> Report
+pub fn run<T: Real, E, const NI: usize, const NO: usize>(
+    engine: &E,
+    n_inputs: usize,
+    iterations: u64,
+    rounds: usize,
+) -> Report
 where
-    E: Engine<MAX_INPUTS, MAX_OUTPUTS, Num = T>,
+    E: Engine<NI, NO, Num = T>,
 {
     let xs = inputs(engine, n_inputs.max(1));
     let round = || {

@@ -5,9 +5,9 @@ use std::collections::VecDeque;
 use std::io::Write;
 
 use fuzzy_core::Status;
-use fuzzy_core::fis::FisEngine;
+use fuzzy_core::fis::{Fis, FisEngine};
 
-use crate::model::{Error, MAX_INPUTS, Model, defuzz_name};
+use crate::model::{Error, defuzz_name};
 use crate::monotone::{Trend, rule_table};
 
 /// The default number of grid points per input: at most 1001 and at most 20 000 points in all.
@@ -32,7 +32,10 @@ pub struct Gap {
 }
 
 /// Per output, the regions of the `grid^n` input grid where no rule fires, largest first.
-pub fn gaps(model: &Model, grid: usize) -> Vec<Vec<Gap>> {
+pub fn gaps<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    model: &Fis<f64, NI, NO, NT, NR>,
+    grid: usize,
+) -> Vec<Vec<Gap>> {
     let inputs = model.inputs();
     let n = inputs.len();
     let grid = grid.max(2);
@@ -56,7 +59,7 @@ pub fn gaps(model: &Model, grid: usize) -> Vec<Vec<Gap>> {
             *d = rest % grid;
             rest /= grid;
         }
-        let mut x = [0.0; MAX_INPUTS];
+        let mut x = [0.0; NI];
         for (i, &k) in idx.iter().enumerate() {
             x[i] = axes[i][k];
         }
@@ -115,7 +118,11 @@ pub fn gaps(model: &Model, grid: usize) -> Vec<Vec<Gap>> {
 ///
 /// # Errors
 /// I/O.
-pub fn run(model: &Model, grid: Option<usize>, mut out: impl Write) -> Result<usize, Error> {
+pub fn run<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    model: &Fis<f64, NI, NO, NT, NR>,
+    grid: Option<usize>,
+    mut out: impl Write,
+) -> Result<usize, Error> {
     let inputs = model.inputs();
     let n_out = model.n_outputs();
     let kind = match &model.engine {

@@ -3,8 +3,9 @@
 use std::io::{BufRead, Write};
 
 use fuzzy_core::Engine;
+use fuzzy_core::fis::Fis;
 
-use crate::model::{Error, MAX_INPUTS, Model};
+use crate::model::Error;
 
 /// Reads rows of input values (separated by blanks and/or commas; blank lines are skipped)
 /// from `input` and writes, per row, the outputs separated by single spaces in shortest
@@ -13,7 +14,11 @@ use crate::model::{Error, MAX_INPUTS, Model};
 ///
 /// # Errors
 /// A row that is not `n` numbers (the message names the line), or an I/O error.
-pub fn run(model: &Model, input: impl BufRead, mut output: impl Write) -> Result<(), Error> {
+pub fn run<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    model: &Fis<f64, NI, NO, NT, NR>,
+    input: impl BufRead,
+    mut output: impl Write,
+) -> Result<(), Error> {
     let n_in = model.inputs().len();
     let n_out = model.n_outputs();
     let mut state = model.state();
@@ -42,7 +47,7 @@ pub fn run(model: &Model, input: impl BufRead, mut output: impl Write) -> Result
 ///
 /// # Errors
 /// A value that is not a number, or not exactly `n` values.
-pub fn parse_row(line: &str, n: usize) -> Result<Option<[f64; MAX_INPUTS]>, String> {
+pub fn parse_row<const NI: usize>(line: &str, n: usize) -> Result<Option<[f64; NI]>, String> {
     let tokens: Vec<&str> = line
         .split(|c: char| c.is_whitespace() || c == ',')
         .filter(|t| !t.is_empty())
@@ -56,7 +61,7 @@ pub fn parse_row(line: &str, n: usize) -> Result<Option<[f64; MAX_INPUTS]>, Stri
             tokens.len()
         ));
     }
-    let mut x = [0.0; MAX_INPUTS];
+    let mut x = [0.0; NI];
     for (slot, tok) in x.iter_mut().zip(&tokens) {
         *slot = tok
             .parse::<f64>()

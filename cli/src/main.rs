@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
-use fuzzy_core::fis::Format;
-use fuzzydrive_cli::model::{self, MAX_INPUTS};
+use fuzzy_core::fis::{Fis, Format};
+use fuzzydrive_cli::model::{self, Tiered};
 use fuzzydrive_cli::{DefuzzChoice, Error, bench, check, codegen, eval, surface, tune};
 
 /// Evaluate, plot, check and compile MATLAB Fuzzy Logic Toolbox `.fis` files.
@@ -276,18 +276,25 @@ impl PolicyArgs {
     }
 }
 
-/// Loads `path` with the defuzzifier and policies of the command line.
-fn load<T: fuzzy_core::fis::FisReal>(
+/// Loads `path` with capacities `NI`, `NO`, `NT` and `NR`, and with the defuzzifier and
+/// policies of the command line.
+fn load<
+    T: fuzzy_core::fis::FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+>(
     path: &Path,
     defuzz: DefuzzArgs,
     policy: &PolicyArgs,
-) -> Result<Box<model::Model<T>>, Error>
+) -> Result<Box<Fis<T, NI, NO, NT, NR>>, Error>
 where
     fuzzy_core::DefaultMath: fuzzy_core::Math<T>,
 {
     let policy = policy.policy()?;
     model::with_policy(
-        model::with_defuzz(model::load::<T>(path)?, defuzz.choice())?,
+        model::with_defuzz(model::load_in::<T, NI, NO, NT, NR>(path)?, defuzz.choice())?,
         &policy,
     )
 }
@@ -444,13 +451,39 @@ fn run_tune(a: TuneArgs) -> Result<(), Error> {
 
 fn run(command: Command) -> Result<ExitCode, Error> {
     match command {
-        Command::Tune(a) => run_tune(a)?,
+        // The tuner works in the standard tier.
+        Command::Tune(a) => {
+            run_tune(a)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        command => model::in_tiers(Run(&command)),
+    }
+}
+
+/// A command other than `tune`, for [`model::in_tiers`]: every arm reads its model before it
+/// writes anything.
+struct Run<'a>(&'a Command);
+
+impl Tiered<ExitCode> for Run<'_> {
+    fn run<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+        &self,
+    ) -> Result<ExitCode, Error> {
+        run_in::<NI, NO, NT, NR>(self.0)
+    }
+}
+
+/// `command` with capacities `NI`, `NO`, `NT` and `NR`.
+fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    command: &Command,
+) -> Result<ExitCode, Error> {
+    match command {
+        Command::Tune(_) => unreachable!("`run` runs the tuner"),
         Command::Eval {
             model,
             defuzz,
             policy,
         } => {
-            let m = load::<f64>(&model, defuzz, &policy)?;
+            let m = load::<f64, NI, NO, NT, NR>(model, *defuzz, policy)?;
             if io::stdin().is_terminal() {
                 eprintln!(
                     "fuzzydrive: reading rows of {} value(s) from stdin ({}); end with Ctrl-D",
@@ -481,24 +514,24 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             defuzz,
             policy,
         } => {
-            let m = load::<f64>(&model, defuzz, &policy)?;
+            let m = load::<f64, NI, NO, NT, NR>(model, *defuzz, policy)?;
             if m.inputs().len() < 2 {
                 return Err(Error::new(format!(
                     "a surface needs two inputs; '{}' has one",
                     m.name
                 )));
             }
-            let (xi, yi) = (model::input_index(&m, &x)?, model::input_index(&m, &y)?);
-            let oi = model::output_index(&m, &output)?;
-            let mut fixed = [0.0; MAX_INPUTS];
+            let (xi, yi) = (model::input_index(&*m, x)?, model::input_index(&*m, y)?);
+            let oi = model::output_index(&*m, output)?;
+            let mut fixed = [0.0; NI];
             for (slot, v) in fixed.iter_mut().zip(m.inputs()) {
                 *slot = (v.range().0 + v.range().1) / 2.0;
             }
-            for spec in &at {
+            for spec in at {
                 let Some((name, value)) = spec.split_once('=') else {
                     return Err(Error::new(format!("--at '{spec}': expected INPUT=VALUE")));
                 };
-                let i = model::input_index(&m, name.trim())?;
+                let i = model::input_index(&*m, name.trim())?;
                 if i == xi || i == yi {
                     return Err(Error::new(format!(
                         "--at '{spec}': '{}' is an axis of the surface (--x/--y), not a fixed input",
@@ -510,7 +543,7 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                     .parse()
                     .map_err(|_| Error::new(format!("--at '{spec}': '{value}' is not a number")))?;
             }
-            let s = surface::compute(&m, xi, yi, oi, usize::from(grid), &fixed)?;
+            let s = surface::compute(&*m, xi, yi, oi, usize::from(*grid), &fixed)?;
             if let Some(path) = &plot {
                 let title = format!(
                     "{}: {} over {} and {}",
@@ -551,14 +584,18 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                 Some("libm") => Some(codegen::MathBackend::Libm),
                 Some(_) => Some(codegen::MathBackend::Micromath),
             };
-            let text = if f32 {
-                let m = load::<f32>(&model, defuzz, &policy)?;
-                let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
-                codegen::generate(&*m, &ident, &source, math, &krate)?
+            let text = if *f32 {
+                let m = load::<f32, NI, NO, NT, NR>(model, *defuzz, policy)?;
+                let ident = name
+                    .clone()
+                    .unwrap_or_else(|| codegen::const_name(m.name.as_str()));
+                codegen::generate(&*m, &ident, &source, math, krate)?
             } else {
-                let m = load::<f64>(&model, defuzz, &policy)?;
-                let ident = name.unwrap_or_else(|| codegen::const_name(m.name.as_str()));
-                codegen::generate(&*m, &ident, &source, math, &krate)?
+                let m = load::<f64, NI, NO, NT, NR>(model, *defuzz, policy)?;
+                let ident = name
+                    .clone()
+                    .unwrap_or_else(|| codegen::const_name(m.name.as_str()));
+                codegen::generate(&*m, &ident, &source, math, krate)?
             };
             let mut out = io::stdout().lock();
             if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
@@ -578,7 +615,7 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                     ))
                 })?,
             };
-            let m = model::load::<f64>(&model)?;
+            let m = model::load_in::<f64, NI, NO, NT, NR>(model)?;
             let mut text = String::new();
             m.write_as(format, &mut text).map_err(|_| {
                 Error::new(format!(
@@ -595,7 +632,7 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                         .map_err(Error::from),
                 )?;
             } else {
-                model::write_atomically(&out, &text)?;
+                model::write_atomically(out, &text)?;
             }
         }
         Command::Check {
@@ -603,11 +640,11 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             grid,
             strict,
         } => {
-            let m = model::load::<f64>(&model)?;
+            let m = model::load_in::<f64, NI, NO, NT, NR>(model)?;
             let mut out = io::stdout().lock();
             let mut warnings = 0;
-            ok_if_closed(check::run(&m, grid.map(usize::from), &mut out).map(|w| warnings = w))?;
-            if strict && warnings > 0 {
+            ok_if_closed(check::run(&*m, grid.map(usize::from), &mut out).map(|w| warnings = w))?;
+            if *strict && warnings > 0 {
                 return Err(Error::new(format!("{warnings} warning(s) (--strict)")));
             }
         }
@@ -621,18 +658,18 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             defuzz,
             policy,
         } => {
-            let (n_inputs, rounds) = (inputs as usize, rounds as usize);
-            let ((sentence, summary), report) = if f32 {
-                let m = load::<f32>(&model, defuzz, &policy)?;
+            let (n_inputs, rounds) = (*inputs as usize, *rounds as usize);
+            let ((sentence, summary), report) = if *f32 {
+                let m = load::<f32, NI, NO, NT, NR>(model, *defuzz, policy)?;
                 (
-                    bench_summary(&m, "f32"),
-                    bench::run(&*m, n_inputs, iterations, rounds),
+                    bench_summary(&*m, "f32"),
+                    bench::run(&*m, n_inputs, *iterations, rounds),
                 )
             } else {
-                let m = load::<f64>(&model, defuzz, &policy)?;
+                let m = load::<f64, NI, NO, NT, NR>(model, *defuzz, policy)?;
                 (
-                    bench_summary(&m, "f64"),
-                    bench::run(&*m, n_inputs, iterations, rounds),
+                    bench_summary(&*m, "f64"),
+                    bench::run(&*m, n_inputs, *iterations, rounds),
                 )
             };
             let (median, min, max) = (
@@ -641,7 +678,7 @@ fn run(command: Command) -> Result<ExitCode, Error> {
                 report.rounds_ns[report.rounds_ns.len() - 1],
             );
             let file = model.display().to_string();
-            if json {
+            if *json {
                 println!(
                     "{{\"model\":{file:?},{summary},\"inputs\":{},\"iterations\":{},\"rounds\":{},\"ns_per_inference\":{median:.2},\"min_ns\":{min:.2},\"max_ns\":{max:.2}}}",
                     report.inputs,
@@ -663,8 +700,14 @@ fn run(command: Command) -> Result<ExitCode, Error> {
 }
 
 /// The model's kind, number type, defuzzifier and size, as a sentence and as JSON members.
-fn bench_summary<T: fuzzy_core::fis::FisReal>(
-    m: &model::Model<T>,
+fn bench_summary<
+    T: fuzzy_core::fis::FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+>(
+    m: &Fis<T, NI, NO, NT, NR>,
     number: &str,
 ) -> (String, String) {
     let defuzz = match &m.engine {

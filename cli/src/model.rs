@@ -3,26 +3,54 @@
 use std::fmt;
 use std::path::Path;
 
-use fuzzy_core::fis::{Fis, FisEngine, FisReal};
+use fuzzy_core::fis::{Fis, FisEngine, FisReal, LargeFis, StandardFis};
 use fuzzy_core::{DefaultMath, Defuzz, InputPolicy, Math, NoFire};
 
-/// The most inputs a model may have.
+/// The most inputs a model may have in the standard tier ([`Model`]).
 pub const MAX_INPUTS: usize = 8;
-/// The most outputs a model may have.
+/// The most outputs a model may have in the standard tier.
 pub const MAX_OUTPUTS: usize = 4;
-/// The most membership functions a variable may have (a Sugeno output often has one per rule).
+/// The most membership functions a variable may have in the standard tier (a Sugeno output
+/// often has one per rule).
 pub const MAX_TERMS: usize = 64;
-/// The most rules a model may have.
+/// The most rules a model may have in the standard tier.
 pub const MAX_RULES: usize = 256;
 
-/// A model read from a `.fis` file, with this tool's capacities.
-pub type Model<T = f64> = Fis<T, MAX_INPUTS, MAX_OUTPUTS, MAX_TERMS, MAX_RULES>;
+/// The most inputs a model may have at all (the large tier, [`LargeModel`]).
+pub const LARGE_INPUTS: usize = 16;
+/// The most outputs a model may have at all.
+pub const LARGE_OUTPUTS: usize = 8;
+/// The most membership functions a variable may have at all: a rule names a term by one byte.
+pub const LARGE_TERMS: usize = 255;
+/// The most rules a model may have at all: 4 inputs of 8 terms, a full grid, is 4096.
+pub const LARGE_RULES: usize = 4096;
+
+/// A model read from a `.fis` or FLL file, in the standard tier of this tool's capacities
+/// (83 KB, what nearly every model needs).
+///
+/// A model beyond it is read in the large tier ([`LargeModel`], about 1 MB): every command
+/// is generic over the capacities, and the tool tries the standard tier first. Inference
+/// costs what the model holds, not what the tier has room for (`benches/runtime.rs`).
+pub type Model<T = f64> = StandardFis<T>;
+
+/// A model beyond the standard tier: up to [`LARGE_INPUTS`] inputs, [`LARGE_OUTPUTS`]
+/// outputs, [`LARGE_TERMS`] terms per variable and [`LARGE_RULES`] rules.
+pub type LargeModel<T = f64> = LargeFis<T>;
+
+// The tiers' capacities are those of `fuzzy_core`'s types (a mismatch does not compile).
+const _: fn(Model) -> Fis<f64, MAX_INPUTS, MAX_OUTPUTS, MAX_TERMS, MAX_RULES> = |m| m;
+const _: fn(LargeModel) -> Fis<f64, LARGE_INPUTS, LARGE_OUTPUTS, LARGE_TERMS, LARGE_RULES> = |m| m;
+
+/// The stack of the thread that reads and runs a model: a large-tier model is about 1 MB
+/// and the parser holds a few copies of it.
+pub const STACK_BYTES: usize = 64 << 20;
 
 /// A failure with a message for the user (printed as `fuzzydrive: <message>`).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Error {
     message: String,
     io: Option<std::io::ErrorKind>,
+    capacity: bool,
 }
 
 impl Error {
@@ -31,6 +59,7 @@ impl Error {
         Self {
             message: message.into(),
             io: None,
+            capacity: false,
         }
     }
 
@@ -38,6 +67,12 @@ impl Error {
     /// a failure.
     pub fn is_broken_pipe(&self) -> bool {
         self.io == Some(std::io::ErrorKind::BrokenPipe)
+    }
+
+    /// Whether a model did not fit the capacities it was read with (a larger tier may hold
+    /// it).
+    pub fn is_capacity(&self) -> bool {
+        self.capacity
     }
 }
 
@@ -54,6 +89,7 @@ impl From<std::io::Error> for Error {
         Self {
             message: e.to_string(),
             io: Some(e.kind()),
+            capacity: false,
         }
     }
 }
@@ -70,12 +106,25 @@ pub enum DefuzzChoice {
     Exact,
 }
 
-/// Reads and parses `path`.
+/// Reads and parses `path` in the standard tier ([`Model`]).
 ///
 /// # Errors
 /// The file cannot be read, or it is not a valid `.fis` file within this tool's capacities
 /// (the message gives `path:line:` and what is wrong).
 pub fn load<T: FisReal>(path: &Path) -> Result<Box<Model<T>>, Error>
+where
+    DefaultMath: Math<T>,
+{
+    load_in(path)
+}
+
+/// As [`load`], with capacities `NI`, `NO`, `NT` and `NR`.
+///
+/// # Errors
+/// As [`load`]; [`Error::is_capacity`] tells a model beyond these capacities.
+pub fn load_in<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    path: &Path,
+) -> Result<Box<Fis<T, NI, NO, NT, NR>>, Error>
 where
     DefaultMath: Math<T>,
 {
@@ -92,11 +141,11 @@ where
             bytes.get(at).copied().unwrap_or(0)
         ))
     })?;
-    parse_text(&text, &path.display().to_string())
+    parse_text_in(&text, &path.display().to_string())
 }
 
-/// Parses `.fis` or FLL text, whichever it is by content ([`fuzzy_core::fis::Format::of`]);
-/// `origin` names it in messages. What reads but may not be what the
+/// Parses `.fis` or FLL text, whichever it is by content ([`fuzzy_core::fis::Format::of`]),
+/// in the standard tier; `origin` names it in messages. What reads but may not be what the
 /// author meant (a repeated `MF2` label, read by position as MATLAB does) is printed to
 /// stderr as `fuzzydrive: origin:line: warning: …`.
 ///
@@ -106,23 +155,81 @@ pub fn parse_text<T: FisReal>(text: &str, origin: &str) -> Result<Box<Model<T>>,
 where
     DefaultMath: Math<T>,
 {
+    parse_text_in(text, origin)
+}
+
+/// As [`parse_text`], with capacities `NI`, `NO`, `NT` and `NR`.
+///
+/// # Errors
+/// As [`load`]; [`Error::is_capacity`] tells a model beyond these capacities.
+pub fn parse_text_in<
+    T: FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+>(
+    text: &str,
+    origin: &str,
+) -> Result<Box<Fis<T, NI, NO, NT, NR>>, Error>
+where
+    DefaultMath: Math<T>,
+{
     let warn = |w: fuzzy_core::fis::FisWarning| {
         eprintln!("fuzzydrive: {origin}:{}: warning: {}", w.line, w.kind);
     };
-    match Model::<T>::parse_any(text, warn) {
+    match Fis::<T, NI, NO, NT, NR>::parse_any(text, warn) {
         Ok(m) => Ok(Box::new(m)),
         Err(e) => {
             let capacity = matches!(e.kind, fuzzy_core::fis::FisErrorKind::TooMany { .. });
             let hint = if capacity {
                 format!(
-                    " (fuzzydrive handles at most {MAX_INPUTS} inputs, {MAX_OUTPUTS} outputs, {MAX_TERMS} membership functions per variable and {MAX_RULES} rules)"
+                    " (fuzzydrive reads at most {NI} inputs, {NO} outputs, {NT} membership functions per variable and {NR} rules)"
                 )
             } else {
                 String::new()
             };
-            Err(Error::new(format!("{origin}:{}: {}{hint}", e.line, e.kind)))
+            let mut error = Error::new(format!("{origin}:{}: {}{hint}", e.line, e.kind));
+            error.capacity = capacity;
+            Err(error)
         }
     }
+}
+
+/// Runs `f` with the standard tier's capacities, and again with the large tier's if a model
+/// it reads is beyond the standard tier ([`Error::is_capacity`]), on a thread with a stack
+/// of [`STACK_BYTES`]. `f` must read its model before it writes anything.
+///
+/// # Errors
+/// `f`'s, or a thread that cannot start.
+pub fn in_tiers<R: Send>(f: impl Tiered<R> + Sync) -> Result<R, Error> {
+    std::thread::scope(|scope| {
+        std::thread::Builder::new()
+            .stack_size(STACK_BYTES)
+            .spawn_scoped(scope, || {
+                match f.run::<MAX_INPUTS, MAX_OUTPUTS, MAX_TERMS, MAX_RULES>() {
+                    Err(e) if e.is_capacity() => {
+                        f.run::<LARGE_INPUTS, LARGE_OUTPUTS, LARGE_TERMS, LARGE_RULES>()
+                    }
+                    other => other,
+                }
+            })
+            .map_err(|e| Error::new(format!("cannot start a thread: {e}")))?
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+    })
+}
+
+/// Work generic over a tier's capacities (see [`in_tiers`]).
+pub trait Tiered<R> {
+    /// Does the work with capacities `NI`, `NO`, `NT` and `NR`.
+    ///
+    /// # Errors
+    /// Any; one with [`Error::is_capacity`] from reading the model makes [`in_tiers`] try
+    /// the next tier.
+    fn run<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+        &self,
+    ) -> Result<R, Error>;
 }
 
 /// `model` with the defuzzifier `choice`.
@@ -131,10 +238,10 @@ where
 /// `--points`/`--exact` on a Sugeno model, `--exact` on a method other than `centroid`, or a
 /// defuzzifier the model's shapes do not allow (the exact centroid needs piecewise-linear
 /// output shapes).
-pub fn with_defuzz<T: FisReal>(
-    model: Box<Model<T>>,
+pub fn with_defuzz<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    model: Box<Fis<T, NI, NO, NT, NR>>,
     choice: DefuzzChoice,
-) -> Result<Box<Model<T>>, Error>
+) -> Result<Box<Fis<T, NI, NO, NT, NR>>, Error>
 where
     DefaultMath: Math<T>,
 {
@@ -215,10 +322,10 @@ impl Policy {
 /// # Errors
 /// A no-fire value the number type cannot hold (for example beyond `f32`'s range), or a
 /// list of no-fire values whose length is neither 1 nor the number of outputs.
-pub fn with_policy<T: FisReal>(
-    model: Box<Model<T>>,
+pub fn with_policy<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    model: Box<Fis<T, NI, NO, NT, NR>>,
     policy: &Policy,
-) -> Result<Box<Model<T>>, Error>
+) -> Result<Box<Fis<T, NI, NO, NT, NR>>, Error>
 where
     DefaultMath: Math<T>,
 {
@@ -275,7 +382,16 @@ pub fn defuzz_name(d: Defuzz) -> &'static str {
 ///
 /// # Errors
 /// No such input.
-pub fn input_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Error> {
+pub fn input_index<
+    T: FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+>(
+    model: &Fis<T, NI, NO, NT, NR>,
+    spec: &str,
+) -> Result<usize, Error> {
     let names: Vec<&str> = model.inputs().iter().map(|v| v.name().as_str()).collect();
     find(&names, spec)
         .ok_or_else(|| Error::new(format!("no input '{spec}' (inputs: {})", names.join(", "))))
@@ -285,7 +401,16 @@ pub fn input_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Er
 ///
 /// # Errors
 /// No such output.
-pub fn output_index<T: FisReal>(model: &Model<T>, spec: &str) -> Result<usize, Error> {
+pub fn output_index<
+    T: FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+>(
+    model: &Fis<T, NI, NO, NT, NR>,
+    spec: &str,
+) -> Result<usize, Error> {
     let names: Vec<&str> = (0..model.n_outputs())
         .filter_map(|o| model.output(o))
         .map(|(n, _)| n.as_str())

@@ -10,10 +10,8 @@
 //! care" on the varying input are not used. This says nothing about the behaviour between
 //! rule centres; it only finds rule tables that contradict monotonicity.
 
-use fuzzy_core::fis::FisEngine;
+use fuzzy_core::fis::{Fis, FisEngine};
 use fuzzy_core::{Connective, Crisp, Literal, Mf};
-
-use crate::model::Model;
 
 /// What the rule table says about one output along one input.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -70,7 +68,9 @@ fn position(mf: &Mf<f64>, lo: f64, hi: f64) -> f64 {
 }
 
 /// `trend[o][i]`: the trend of output `o` along input `i` by the rule table.
-pub fn rule_table(model: &Model) -> Vec<Vec<Trend>> {
+pub fn rule_table<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    model: &Fis<f64, NI, NO, NT, NR>,
+) -> Vec<Vec<Trend>> {
     let inputs = model.inputs();
     let in_pos: Vec<Vec<f64>> = inputs
         .iter()

@@ -5,7 +5,9 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use crate::model::{Error, MAX_INPUTS, Model};
+use fuzzy_core::fis::Fis;
+
+use crate::model::Error;
 
 /// An output sampled on a grid of two inputs (the others held fixed).
 #[derive(Debug, Clone, PartialEq)]
@@ -33,13 +35,13 @@ fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 ///
 /// # Errors
 /// If `x == y`.
-pub fn compute(
-    model: &Model,
+pub fn compute<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    model: &Fis<f64, NI, NO, NT, NR>,
     x: usize,
     y: usize,
     output: usize,
     grid: usize,
-    fixed: &[f64; MAX_INPUTS],
+    fixed: &[f64; NI],
 ) -> Result<Surface, Error> {
     if x == y {
         return Err(Error::new("the two inputs of a surface must differ"));

@@ -174,7 +174,17 @@ pub fn run(
     options: &Options,
     progress: &mut (dyn FnMut(&Progress) + Send),
 ) -> Result<Report, Error> {
-    let m = model::with_defuzz(model::load::<f64>(&options.model)?, options.defuzz)?;
+    // The tuner works in the standard tier (its search spaces copy the model).
+    let m = model::load::<f64>(&options.model).map_err(|e| {
+        if e.is_capacity() {
+            Error::new(format!(
+                "{e}; `tune` works within these (the other commands read larger models)"
+            ))
+        } else {
+            e
+        }
+    })?;
+    let m = model::with_defuzz(m, options.defuzz)?;
     let origin = options.model.display().to_string();
     let in_model = |e: TuneError| Error::new(format!("{origin}: {e}"));
     let (spec, mut notes) = spec(options, &m)?;

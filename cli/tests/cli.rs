@@ -441,7 +441,8 @@ fn bad_files_give_a_message_with_the_line() {
         "MF2='cruise':'trimf',[0.7 0.5 0.3]",
     );
     let rule = good.replace("2 2, 2 2 (0.8) : 1", "2 2, 2 7 (0.8) : 1");
-    let many = good.replace("NumInputs=2", "NumInputs=9");
+    // Beyond the large tier (16 inputs); 9 is read in the large tier.
+    let many = good.replace("NumInputs=2", "NumInputs=17");
     let latin1: Vec<u8> = good
         .replace("Name='speed'", "Name='v\u{e4}'")
         .bytes()
@@ -488,10 +489,10 @@ fn bad_files_give_a_message_with_the_line() {
             dir.file("many.fis", &many),
             vec![
                 format!(
-                    "many.fis:{}: 9 inputs: more than this engine's capacity of 8",
+                    "many.fis:{}: 17 inputs: more than this engine's capacity of 16",
                     line_of(&many, "NumInputs")
                 ),
-                "fuzzydrive handles at most 8 inputs".into(),
+                "fuzzydrive reads at most 16 inputs".into(),
             ],
         ),
         (
@@ -1158,4 +1159,134 @@ fn convert_between_fis_and_fll() {
         &["bad.fll:4:", "unknown membership function type 'Blob'"],
     );
     assert!(!out.exists());
+}
+
+/// A Mamdani system with `ni` inputs of `nt` triangles each on [0, 1], one output of `nt`
+/// triangles on [0, 10], and every combination of input terms as a rule (`nt^ni` rules),
+/// concluding the term of the rounded mean index.
+fn grid_fis(ni: usize, nt: usize) -> String {
+    let step = 1.0 / (nt - 1) as f64;
+    let tri = |lo: f64, step: f64, k: usize| {
+        let p = lo + step * k as f64;
+        format!("[{} {} {}]", p - step, p, p + step)
+    };
+    let var = |section: &str, name: &str, hi: f64| {
+        let mut s = format!("[{section}]\nName='{name}'\nRange=[0 {hi}]\nNumMFs={nt}\n");
+        for k in 0..nt {
+            s += &format!("MF{}='t{k}':'trimf',{}\n", k + 1, tri(0.0, step * hi, k));
+        }
+        s + "\n"
+    };
+    let n_rules = nt.pow(ni as u32);
+    let mut s = format!(
+        "[System]\nName='grid'\n{HEADER}NumInputs={ni}\nNumOutputs=1\nNumRules={n_rules}\n\n"
+    );
+    for i in 0..ni {
+        s += &var(&format!("Input{}", i + 1), &format!("x{i}"), 1.0);
+    }
+    s += &var("Output1", "z", 10.0);
+    s += "[Rules]\n";
+    for r in 0..n_rules {
+        let (mut rest, mut sum) = (r, 0);
+        let mut terms = Vec::new();
+        for _ in 0..ni {
+            terms.push((rest % nt + 1).to_string());
+            sum += rest % nt;
+            rest /= nt;
+        }
+        s += &format!("{}, {} (1) : 1\n", terms.join(" "), (sum + ni / 2) / ni + 1);
+    }
+    s
+}
+
+#[test]
+fn models_beyond_the_standard_tier_read_in_the_large_tier() {
+    let dir = TempDir::new("large");
+    // 343 rules (more than the standard tier's 256), and 9 inputs (more than its 8).
+    for (ni, nt) in [(3, 7), (9, 2)] {
+        let text = grid_fis(ni, nt);
+        let path = dir.file(&format!("grid_{ni}_{nt}.fis"), &text);
+        let err = model::parse_text::<f64>(&text, "t").unwrap_err();
+        assert!(err.is_capacity(), "{err}");
+        // The library's numbers, in the large tier (about 1 MB: parsed on a large stack).
+        let rows: Vec<Vec<f64>> = (0..40)
+            .map(|k| {
+                (0..ni)
+                    .map(|i| ((k * (i + 3)) % 41) as f64 / 40.0)
+                    .collect()
+            })
+            .collect();
+        let want: Vec<String> = std::thread::Builder::new()
+            .stack_size(model::STACK_BYTES)
+            .spawn({
+                let (text, rows) = (text.clone(), rows.clone());
+                move || {
+                    let m = model::parse_text_in::<
+                        f64,
+                        { model::LARGE_INPUTS },
+                        { model::LARGE_OUTPUTS },
+                        { model::LARGE_TERMS },
+                        { model::LARGE_RULES },
+                    >(&text, "t")
+                    .unwrap();
+                    assert_eq!(m.n_rules(), nt.pow(ni as u32));
+                    rows.iter()
+                        .map(|row| {
+                            let mut x = [0.0; model::LARGE_INPUTS];
+                            x[..row.len()].copy_from_slice(row);
+                            format!("{:?}", m.eval(&x)[0])
+                        })
+                        .collect()
+                }
+            })
+            .unwrap()
+            .join()
+            .unwrap();
+        let r = run(
+            &[OsStr::new("eval"), path.as_os_str()],
+            rows_text(&rows).as_bytes(),
+        );
+        assert_ok(&r);
+        assert_eq!(r.stdout.lines().collect::<Vec<_>>(), want, "{ni} inputs");
+        // Every command that reads a model reads it.
+        for args in [
+            vec!["check", "--grid", "2"],
+            vec!["bench", "--iterations", "20", "--rounds", "1", "--exact"],
+            vec!["codegen"],
+            vec!["surface", "--grid", "3"],
+        ] {
+            let mut a: Vec<&OsStr> = vec![OsStr::new(args[0]), path.as_os_str()];
+            a.extend(args[1..].iter().map(OsStr::new));
+            let r = run(&a, b"");
+            assert_ok(&r);
+        }
+        let fll = dir.0.join(format!("grid_{ni}_{nt}.fll"));
+        assert_ok(&run(
+            &[OsStr::new("convert"), path.as_os_str(), fll.as_os_str()],
+            b"",
+        ));
+        let r = run(
+            &[OsStr::new("eval"), fll.as_os_str()],
+            rows_text(&rows).as_bytes(),
+        );
+        assert_ok(&r);
+        assert_eq!(
+            r.stdout.lines().collect::<Vec<_>>(),
+            want,
+            "{ni} inputs, FLL"
+        );
+    }
+    // Beyond the large tier: the limit named.
+    let huge = grid_fis(1, 256);
+    let path = dir.file("huge.fis", &huge);
+    assert_fails(
+        &run(&[OsStr::new("check"), path.as_os_str()], b""),
+        &[
+            &format!(
+                "huge.fis:{}: 256 membership functions",
+                huge.lines().position(|l| l == "NumMFs=256").unwrap() + 1
+            ),
+            "at most 16 inputs, 8 outputs, 255 membership functions per variable and 4096 rules",
+        ],
+    );
 }

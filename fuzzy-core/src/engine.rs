@@ -3,6 +3,8 @@
 
 use core::fmt;
 
+use heapless::Vec;
+
 use crate::bounded::Bounded;
 use crate::num::{Math, NoMath, Real};
 use crate::ops::{SNorm, TNorm};
@@ -272,30 +274,39 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         out
     }
 
-    /// Fuzzifies the prepared inputs `x` and returns every rule's firing strength.
+    /// Fuzzifies the prepared inputs `x` and writes every rule's firing strength to `w`
+    /// (emptied first).
+    ///
+    /// The work and the memory written follow the model's own counts (inputs, terms, rules),
+    /// not the capacities: an engine with room for 256 rules that holds 9 fills 9 strengths.
+    /// Written through `&mut`, not returned: a returned vector is copied whole.
     #[inline]
     pub(crate) fn strengths<A: TNorm<T>, O: SNorm<T>, M: Math<T>>(
         &self,
         and: &A,
         or: &O,
         x: &[T; NI],
-    ) -> [T; NR] {
-        let mut mu = [[T::ZERO; NT]; NI];
+        w: &mut Strengths<T, NR>,
+    ) {
+        // Built at run time, not from a constant: a constant array of empty vectors is written
+        // out whole (every capacity), a vector built here sets its length alone.
+        let mut mu: [Vec<T, NT>; NI] = core::array::from_fn(|_| Vec::new());
         for ((m, var), &xi) in mu.iter_mut().zip(&self.inputs).zip(x) {
-            *m = if self.smooth {
-                var.degrees::<M>(xi)
+            if self.smooth {
+                var.degrees_into::<M>(xi, m);
             } else {
-                var.degrees::<NoMath>(xi)
-            };
+                var.degrees_into::<NoMath>(xi, m);
+            }
         }
-        let mut w = [T::ZERO; NR];
-        let degree = |lit: Literal, mu_i: &[T; NT]| match lit {
+        w.clear();
+        let degree = |lit: Literal, mu_i: &[T]| match lit {
             Literal::Any => None,
             Literal::Is(t) => Some(mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)),
             Literal::Not(t) => Some(T::ONE - mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)),
         };
-        for (wr, rule) in w.iter_mut().zip(&self.rules) {
-            let literals = rule.antecedent.iter().zip(&mu);
+        let n_inputs = self.inputs.len();
+        for rule in &self.rules {
+            let literals = rule.antecedent.iter().zip(&mu).take(n_inputs);
             let acc = match rule.connective {
                 Connective::And => literals
                     .filter_map(|(&lit, m)| degree(lit, m))
@@ -305,13 +316,34 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                     .fold(T::ZERO, |acc, d| or.or(acc, d)),
             };
             // Weights are usually 1: no multiplication then.
-            *wr = if rule.weight == T::ONE {
+            let wr = if rule.weight == T::ONE {
                 acc
             } else {
                 acc * rule.weight
             };
+            // At most `NR` rules: never full.
+            let _ = w.push(wr);
         }
-        w
+    }
+}
+
+/// Every rule's firing strength, in rule order: as many as the engine has rules.
+pub(crate) type Strengths<T, const NR: usize> = Vec<T, NR>;
+
+impl<T: Real, const NO: usize, const NR: usize> Inference<T, NO, NR> {
+    /// The inference of `outputs` with `status` and rule `strengths` (strengths past the rule
+    /// count are 0).
+    #[inline]
+    pub(crate) fn new(outputs: [T; NO], status: [Status; NO], strengths: &[T]) -> Self {
+        let mut all = [T::ZERO; NR];
+        for (a, &w) in all.iter_mut().zip(strengths) {
+            *a = w;
+        }
+        Self {
+            outputs,
+            status,
+            strengths: all,
+        }
     }
 }
 

@@ -7,7 +7,8 @@ use heapless::Vec;
 use crate::bounded::Bounded;
 use crate::defuzz::{Aggregate, Defuzz, Implied};
 use crate::engine::{
-    Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
+    Inference, InputPolicy, NoFire, RuleBase, State, Status, Strengths, fallback, impl_engine,
+    settle,
 };
 use crate::num::{DefaultMath, Math, NoMath, Real};
 use crate::ops::{AggShape, Aggregation, Implication, MamdaniOps, Ops};
@@ -175,7 +176,7 @@ where
     #[inline]
     #[must_use]
     pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
-        self.run(x, None, false).outputs
+        self.run(x, None, false, &mut Strengths::new()).0
     }
 
     /// Outputs, their status and every rule's firing strength for inputs `x` (stateless;
@@ -183,15 +184,18 @@ where
     #[inline]
     #[must_use]
     pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
-        self.run(x, None, true)
+        let mut strengths = Strengths::new();
+        let (outputs, status) = self.run(x, None, true, &mut strengths);
+        Inference::new(outputs, status, &strengths)
     }
 
     /// As [`Mamdani::infer`], holding outputs in `state` for [`NoFire::Hold`].
     #[inline]
     pub fn step(&self, state: &mut State<T, NO>, x: &[T; NI]) -> Inference<T, NO, NR> {
-        let out = self.run(x, Some(&state.last), true);
-        state.last = out.outputs;
-        out
+        let mut strengths = Strengths::new();
+        let (outputs, status) = self.run(x, Some(&state.last), true, &mut strengths);
+        state.last = outputs;
+        Inference::new(outputs, status, &strengths)
     }
 
     /// A fresh [`State`]: each output's no-fire value (the midpoint for `Hold`).
@@ -207,32 +211,41 @@ where
     /// The inference; `with_status: false` (for [`Mamdani::eval`], which drops the status) skips
     /// the scan that tells `NonFinite` from `NoRuleFired` (a call the optimiser cannot remove
     /// by itself: it adds some 90 bytes to a Cortex-M4F firmware that only calls `eval`).
+    /// Returns the outputs and their status, and writes the rules' strengths to `strengths`.
+    ///
+    /// Scratch space is built at run time, not from constants, and written through `&mut`,
+    /// not returned: a constant array of empty vectors is written out whole (every capacity)
+    /// and a returned one copied whole, which made a model with 9 rules in an engine with
+    /// room for 256 cost twice its own (measured, `benches/runtime.rs`).
     fn run(
         &self,
         x: &[T; NI],
         previous: Option<&[T; NO]>,
         with_status: bool,
-    ) -> Inference<T, NO, NR> {
+        strengths: &mut Strengths<T, NR>,
+    ) -> ([T; NO], [Status; NO]) {
         let x = self.base.prepare(x);
-        let strengths = self
-            .base
-            .strengths::<_, _, M>(self.ops.and(), self.ops.or(), &x);
+        self.base
+            .strengths::<_, _, M>(self.ops.and(), self.ops.or(), &x, strengths);
+        let strengths = &*strengths;
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];
         // Under max aggregation, max(imp(w1, μ), imp(w2, μ)) = imp(max(w1, w2), μ): one set per
         // term and output, gathered for all outputs in one pass over the rules.
         // Plain `if` and `matches!` (no `then`, no `PartialEq` call): the optimiser folds a
         // `const` engine's choices at every opt-level, "z" included.
-        let term_strengths = if matches!(self.ops.agg().shape(), AggShape::Envelope) {
-            Some(self.term_strengths(&strengths))
-        } else {
-            None
-        };
+        let envelope = matches!(self.ops.agg().shape(), AggShape::Envelope);
+        let mut is: [Vec<T, NT>; NO] = core::array::from_fn(|_| Vec::new());
+        let mut not: [Vec<T, NT>; NO] = core::array::from_fn(|_| Vec::new());
+        if envelope {
+            self.term_strengths(strengths, &mut is, &mut not);
+        }
         for o in 0..self.outputs.len() {
             let var = &self.outputs[o];
-            let raw = match &term_strengths {
-                Some((is, not)) => self.output_per_term(o, &is[o], &not[o]),
-                None => self.output(o, &strengths),
+            let raw = if envelope {
+                self.output_per_term(o, &is[o], &not[o])
+            } else {
+                self.output(o, strengths)
             };
             // A held value (`State::last` is public) that is finite is limited to the range:
             // a Mamdani output never leaves it. `fallback` makes any other the midpoint.
@@ -243,15 +256,11 @@ where
             };
             (outputs[o], status[o]) = settle(
                 raw,
-                || with_status && self.fired(o, &strengths),
+                || with_status && self.fired(o, strengths),
                 || fallback(self.no_fire[o], var.lo, var.hi, held()),
             );
         }
-        Inference {
-            outputs,
-            status,
-            strengths,
-        }
+        (outputs, status)
     }
 
     /// Whether a rule fired for output `o`: one whose strength in `w` is above 0 and that
@@ -261,7 +270,7 @@ where
     /// engine, it unrolls over the rules and costs some 400 bytes of Cortex-M0 flash).
     #[cold]
     #[inline(never)]
-    fn fired(&self, o: usize, w: &[T; NR]) -> bool {
+    fn fired(&self, o: usize, w: &[T]) -> bool {
         self.base.rules.iter().zip(w).any(|(rule, &wr)| {
             wr > T::ZERO
                 && matches!(
@@ -272,18 +281,23 @@ where
     }
 
     /// Per output and term, the largest strength of the rules that conclude the term (`is`)
-    /// or its complement (`not`).
+    /// or its complement (`not`): one entry per term of each output, written to `is` and `not`
+    /// (empty before).
     #[inline]
-    fn term_strengths(&self, w: &[T; NR]) -> ([[T; NT]; NO], [[T; NT]; NO]) {
+    fn term_strengths(&self, w: &[T], is: &mut [Vec<T, NT>; NO], not: &mut [Vec<T, NT>; NO]) {
         let zero = T::ZERO;
-        let mut is = [[zero; NT]; NO];
-        let mut not = [[zero; NT]; NO];
+        for ((is, not), var) in is.iter_mut().zip(not.iter_mut()).zip(&self.outputs) {
+            // At most `NT` terms: `resize` always succeeds.
+            let _ = is.resize(var.terms().len(), zero);
+            let _ = not.resize(var.terms().len(), zero);
+        }
         for (rule, &wr) in self.base.rules.iter().zip(w) {
             // Most rules do not fire (a partition's terms overlap only neighbours).
             if wr <= zero {
                 continue;
             }
-            for ((lit, is), not) in rule.consequent.iter().zip(&mut is).zip(&mut not) {
+            let consequent = rule.consequent.iter().take(self.outputs.len());
+            for ((lit, is), not) in consequent.zip(is.iter_mut()).zip(not.iter_mut()) {
                 match *lit {
                     Literal::Is(t) => raise(is, t, wr),
                     Literal::Not(t) => raise(not, t, wr),
@@ -291,22 +305,16 @@ where
                 }
             }
         }
-        (is, not)
     }
 
     /// The defuzzified output over `var` whose terms have strengths `is` (and complements
     /// `not`), or `None` if none is non-zero.
     #[inline]
-    fn output_per_term(&self, o: usize, is: &[T; NT], not: &[T; NT]) -> Option<T> {
+    fn output_per_term(&self, o: usize, is: &[T], not: &[T]) -> Option<T> {
         let var = self.outputs.get(o)?;
-        let n_terms = var.terms().len();
         if self.chained && matches!(self.defuzz, Defuzz::ExactCentroid) && self.exact_ops() {
             // No rule negates a term of a chained output: `not` is all zero.
-            let sets = is
-                .iter()
-                .take(n_terms)
-                .enumerate()
-                .filter(|(_, w)| **w > T::ZERO);
+            let sets = is.iter().enumerate().filter(|(_, w)| **w > T::ZERO);
             let sets = sets.map(|(term, &w)| Implied {
                 term,
                 negated: false,
@@ -314,22 +322,28 @@ where
             });
             return self.aggregate(var).chained_centroid(sets);
         }
-        let count = is[..n_terms]
-            .iter()
-            .chain(&not[..n_terms])
-            .filter(|&&s| s > T::ZERO)
-            .count();
+        let count = is.iter().chain(not).filter(|&&s| s > T::ZERO).count();
         // Few sets (the usual case): smaller working arrays, measurably faster.
         if count <= SMALL {
-            self.defuzz_sets(o, &implied_sets::<T, NT, SMALL>(is, not, n_terms))
+            self.defuzz_sets(o, &implied_sets::<T, SMALL>(is, not))
         } else {
-            self.defuzz_sets(o, &implied_sets::<T, NT, NR>(is, not, n_terms))
+            self.defuzz_many(o, is, not)
         }
     }
 
+    /// As `output_per_term` with more than `SMALL` sets. Out of line, as `output`: its
+    /// working array has room for `NR` sets, and in the caller's frame it would be probed
+    /// page by page on every call (a quarter of an inference of a 9-rule model in an engine
+    /// with room for 4096 rules, measured).
+    #[inline(never)]
+    fn defuzz_many(&self, o: usize, is: &[T], not: &[T]) -> Option<T> {
+        self.defuzz_sets(o, &implied_sets::<T, NR>(is, not))
+    }
+
     /// The defuzzified output `o` under sum or probabilistic-sum aggregation (one implied set
-    /// per rule), or `None` if no rule contributes to it.
-    fn output(&self, o: usize, w: &[T; NR]) -> Option<T> {
+    /// per rule), or `None` if no rule contributes to it. Out of line: see `defuzz_many`.
+    #[inline(never)]
+    fn output(&self, o: usize, w: &[T]) -> Option<T> {
         let zero = T::ZERO;
         let rules = self.base.rules.iter().zip(w);
         let consequent = |rule: &Rule<T, NI, NO>| rule.consequent.get(o).copied();
@@ -408,13 +422,9 @@ impl_engine!(
 /// The implied sets of one output under max aggregation: term `t` with strength `is[t]`, and
 /// its complement with `not[t]`, for every non-zero strength (the first `K` of them).
 #[inline]
-fn implied_sets<T: Real, const NT: usize, const K: usize>(
-    is: &[T; NT],
-    not: &[T; NT],
-    n_terms: usize,
-) -> Vec<Implied<T>, K> {
+fn implied_sets<T: Real, const K: usize>(is: &[T], not: &[T]) -> Vec<Implied<T>, K> {
     let mut sets = Vec::new();
-    for (t, (&a, &b)) in is.iter().zip(not).enumerate().take(n_terms) {
+    for (t, (&a, &b)) in is.iter().zip(not).enumerate() {
         for (strength, negated) in [(a, false), (b, true)] {
             if strength > T::ZERO {
                 let set = Implied {

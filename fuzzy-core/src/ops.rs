@@ -45,6 +45,17 @@ pub trait Implication<T>: Copy {
     /// other t-norms: curved sets (Einstein, Hamacher), jumps (drastic, nilpotent), or kinks
     /// the exact centroid does not track (bounded difference).
     fn piecewise_linear(&self) -> bool;
+    /// `mu[j] = self.imply(w, mu[j])` for every `j`: for a choice made at run time
+    /// ([`ImpMethod`]), one dispatch for a whole run of samples instead of one per sample.
+    #[inline]
+    fn imply_all(&self, w: T, mu: &mut [T])
+    where
+        T: Copy,
+    {
+        for m in mu {
+            *m = self.imply(w, *m);
+        }
+    }
 }
 
 /// How an aggregated set behaves between the kinks of its members (for the exact centroid).
@@ -67,6 +78,17 @@ pub trait Aggregation<T>: Copy {
     fn aggregate(&self, acc: T, mu: T) -> T;
     /// The shape class of the result.
     fn shape(&self) -> AggShape;
+    /// `acc[j] = self.aggregate(acc[j], mu[j])` for every `j` (see
+    /// [`Implication::imply_all`]).
+    #[inline]
+    fn aggregate_all(&self, acc: &mut [T], mu: &[T])
+    where
+        T: Copy,
+    {
+        for (a, &m) in acc.iter_mut().zip(mu) {
+            *a = self.aggregate(*a, m);
+        }
+    }
 }
 
 /// Minimum: AND (t-norm) and clipping implication.
@@ -561,6 +583,18 @@ impl<T: Real> Implication<T> for ImpMethod {
     fn piecewise_linear(&self) -> bool {
         matches!(self, Self::Min | Self::Product)
     }
+    #[inline]
+    fn imply_all(&self, w: T, mu: &mut [T]) {
+        match self {
+            Self::Min => Min.imply_all(w, mu),
+            Self::Product => Product.imply_all(w, mu),
+            Self::EinsteinProduct => EinsteinProduct.imply_all(w, mu),
+            Self::HamacherProduct => HamacherProduct.imply_all(w, mu),
+            Self::BoundedDifference => BoundedDifference.imply_all(w, mu),
+            Self::DrasticProduct => DrasticProduct.imply_all(w, mu),
+            Self::NilpotentMinimum => NilpotentMinimum.imply_all(w, mu),
+        }
+    }
 }
 impl<T: Real> Aggregation<T> for AggMethod {
     #[inline]
@@ -584,6 +618,20 @@ impl<T: Real> Aggregation<T> for AggMethod {
             Self::Sum => AggShape::Linear,
             Self::ProbOr => AggShape::Polynomial,
             _ => AggShape::General,
+        }
+    }
+    #[inline]
+    fn aggregate_all(&self, acc: &mut [T], mu: &[T]) {
+        match self {
+            Self::Max => Max.aggregate_all(acc, mu),
+            Self::Sum => Sum.aggregate_all(acc, mu),
+            Self::ProbOr => ProbOr.aggregate_all(acc, mu),
+            Self::BoundedSum => BoundedSum.aggregate_all(acc, mu),
+            Self::EinsteinSum => EinsteinSum.aggregate_all(acc, mu),
+            Self::HamacherSum => HamacherSum.aggregate_all(acc, mu),
+            Self::DrasticSum => DrasticSum.aggregate_all(acc, mu),
+            Self::NilpotentMaximum => NilpotentMaximum.aggregate_all(acc, mu),
+            Self::NormalizedSum => NormalizedSum.aggregate_all(acc, mu),
         }
     }
 }

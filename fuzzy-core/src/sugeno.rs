@@ -4,7 +4,8 @@ use core::marker::PhantomData;
 
 use crate::bounded::Bounded;
 use crate::engine::{
-    Inference, InputPolicy, NoFire, RuleBase, State, Status, fallback, impl_engine, settle,
+    Inference, InputPolicy, NoFire, RuleBase, State, Status, Strengths, fallback, impl_engine,
+    settle,
 };
 use crate::name::Name;
 use crate::num::{DefaultMath, Math, Real};
@@ -286,22 +287,25 @@ where
     #[inline]
     #[must_use]
     pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
-        self.run(x, None).outputs
+        self.run(x, None, &mut Strengths::new()).0
     }
 
     /// Outputs, their status and every rule's firing strength (stateless).
     #[inline]
     #[must_use]
     pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
-        self.run(x, None)
+        let mut strengths = Strengths::new();
+        let (outputs, status) = self.run(x, None, &mut strengths);
+        Inference::new(outputs, status, &strengths)
     }
 
     /// As [`Sugeno::infer`], holding outputs in `state` for [`NoFire::Hold`].
     #[inline]
     pub fn step(&self, state: &mut State<T, NO>, x: &[T; NI]) -> Inference<T, NO, NR> {
-        let out = self.run(x, Some(&state.last));
-        state.last = out.outputs;
-        out
+        let mut strengths = Strengths::new();
+        let (outputs, status) = self.run(x, Some(&state.last), &mut strengths);
+        state.last = outputs;
+        Inference::new(outputs, status, &strengths)
     }
 
     /// A fresh [`State`].
@@ -314,18 +318,24 @@ where
         State { last }
     }
 
-    fn run(&self, x: &[T; NI], previous: Option<&[T; NO]>) -> Inference<T, NO, NR> {
+    /// The outputs and their status; the rules' strengths are written to `strengths` (see
+    /// `Mamdani::run`).
+    fn run(
+        &self,
+        x: &[T; NI],
+        previous: Option<&[T; NO]>,
+        strengths: &mut Strengths<T, NR>,
+    ) -> ([T; NO], [Status; NO]) {
         let x = &self.base.prepare(x);
-        let strengths = self
-            .base
-            .strengths::<_, _, M>(self.ops.and(), self.ops.or(), x);
+        self.base
+            .strengths::<_, _, M>(self.ops.and(), self.ops.or(), x, strengths);
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];
         let n_inputs = self.base.inputs.len();
         for o in 0..self.outputs.len() {
             let var = &self.outputs[o];
             let (mut num, mut den) = (T::ZERO, T::ZERO);
-            for (rule, &w) in self.base.rules.iter().zip(&strengths) {
+            for (rule, &w) in self.base.rules.iter().zip(strengths.iter()) {
                 let Literal::Is(t) = rule.consequent[o] else {
                     continue;
                 };
@@ -362,11 +372,7 @@ where
                 || fallback(self.no_fire[o], var.lo, var.hi, prev),
             );
         }
-        Inference {
-            outputs,
-            status,
-            strengths,
-        }
+        (outputs, status)
     }
 }
 

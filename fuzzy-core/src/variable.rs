@@ -156,11 +156,15 @@ impl<T: Real, const NT: usize> Variable<T, NT> {
         self.per_term(|mf| mf.eval::<M>(x))
     }
 
-    /// As [`Variable::fuzzify`], for a variable that passed the configuration checks
-    /// ([`Mf::degree`](crate::mf::Mf)).
+    /// The membership degree of `x` in each term, into `mu` (emptied first; one entry per
+    /// term), for a variable that passed the configuration checks ([`Mf::degree`](crate::mf::Mf)).
     #[inline]
-    pub(crate) fn degrees<M: Math<T>>(&self, x: T) -> [T; NT] {
-        self.per_term(|mf| mf.degree::<M>(x))
+    pub(crate) fn degrees_into<M: Math<T>>(&self, x: T, mu: &mut heapless::Vec<T, NT>) {
+        mu.clear();
+        for term in self.terms() {
+            // At most `NT` terms: never full.
+            let _ = mu.push(term.mf.degree::<M>(x));
+        }
     }
 
     /// `f` of each term's shape (entries past the term count are 0).

@@ -8,6 +8,68 @@ use crate::mf::Mf;
 use crate::num::{Math, Real};
 use crate::ops::{Aggregation, Implication};
 
+/// Samples evaluated together (see `sampled`).
+const CHUNK: usize = 16;
+
+/// A set as `sampled` evaluates it: shape, strength, negation, and the interval outside
+/// which it is 0.
+type Live<T> = (Mf<T>, T, bool, T, T);
+
+/// Calls `f(i, x, μ)` for each sample `i` at `x` of the aggregate of `live` under `imp` and
+/// `agg` (`grid`: range ends, step and number of samples), until `f` returns `false`.
+///
+/// The samples go in runs of `CHUNK`: per run, each set's shape over the samples where it
+/// can be non-zero (a contiguous stretch: the sample points increase), then the implication
+/// and the aggregation over that stretch at once. The result is the same as sample by
+/// sample, set by set; a run-time operator choice ([`ImpMethod`](crate::ImpMethod),
+/// [`AggMethod`](crate::AggMethod)) is dispatched once per stretch instead of once per
+/// sample (the 101-point centroid of a `.fis` model took 1.8 times its `const` engine's time
+/// before, measured with `benches/runtime.rs`).
+///
+/// Inlined, its four passes' working arrays can add up in one frame (a few hundred bytes of
+/// stack on a Cortex-M control step, hence the short runs); out of line, it changed the
+/// optimiser's choices around the exact centroid, which then took twice as long on the host
+/// (measured with `benches/runtime.rs`).
+#[inline]
+fn samples<T: Real, I: Implication<T>, G: Aggregation<T>, M: Math<T>, const K: usize>(
+    imp: I,
+    agg: G,
+    live: &Vec<Live<T>, K>,
+    (lo, hi, step, points): (T, T, T, u32),
+    mut f: impl FnMut(u32, T, T) -> bool,
+) {
+    let mut start = 0;
+    while start < points {
+        let n = (points - start).min(CHUNK as u32) as usize;
+        let mut xs = [T::ZERO; CHUNK];
+        let mut ys = [T::ZERO; CHUNK];
+        let mut ms = [T::ZERO; CHUNK];
+        for (j, x) in xs.iter_mut().take(n).enumerate() {
+            *x = T::grid_point(lo, hi, step, start + j as u32, points - 1);
+        }
+        let xs = &xs[..n];
+        for &(mf, w, negated, s0, s1) in live {
+            let a = xs.iter().position(|&x| x >= s0).unwrap_or(n);
+            let b = xs.iter().rposition(|&x| x <= s1).map_or(0, |b| b + 1);
+            if a >= b {
+                continue;
+            }
+            for (m, &x) in ms[a..b].iter_mut().zip(&xs[a..b]) {
+                let v = mf.eval::<M>(x);
+                *m = if negated { T::ONE - v } else { v };
+            }
+            imp.imply_all(w, &mut ms[a..b]);
+            agg.aggregate_all(&mut ys[a..b], &ms[a..b]);
+        }
+        for (j, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
+            if !f(start + j as u32, x, y) {
+                return;
+            }
+        }
+        start += n as u32;
+    }
+}
+
 impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'_, T, I, G, NT> {
     /// A sampled defuzzifier (MATLAB's `fis.c` semantics) of the aggregate of `sets`, or `None` if
     /// μ is zero at every sample. The result is within the output range; a NaN (defensive: none
@@ -25,7 +87,7 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
         // Per set: its shape, strength, negation and where it can be non-zero. A piecewise-linear
         // term that is 0 at both ends is 0 outside its first and last vertex, and 0 is neutral for
         // every aggregation, so those samples need no evaluation.
-        let mut live = Vec::<(Mf<T>, T, bool, T, T), K>::new();
+        let mut live = Vec::<Live<T>, K>::new();
         for set in sets {
             let Some(term) = var.terms.get(set.term) else {
                 continue;
@@ -41,37 +103,26 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
                 break;
             }
         }
-        let mu = |i: u32| {
-            let x = T::grid_point(lo, hi, step, i, points - 1);
-            let mut y = T::ZERO;
-            for &(mf, w, negated, s0, s1) in &live {
-                if x < s0 || x > s1 {
-                    continue;
-                }
-                let m = mf.eval::<M>(x);
-                let m = if negated { T::ONE - m } else { m };
-                y = agg.aggregate(y, imp.imply(w, m));
-            }
-            (x, y)
-        };
+        let grid = (lo, hi, step, points);
         match method {
             Defuzz::ExactCentroid | Defuzz::Centroid { .. } => {
                 // Σμx/Σμ as MATLAB sums it, but in the exact centroid's frame (x − mid, scaled to
                 // at most ±8), so that no range, in no number type, overflows the sum.
                 let frame = Frame::new(lo, hi);
                 let (mut total, mut sum) = (T::ZERO, T::ZERO);
-                for i in 0..points {
-                    let (x, y) = mu(i);
+                samples::<T, I, G, M, K>(*imp, *agg, &live, grid, |_, x, y| {
                     total = total + y;
                     sum = sum + y * frame.to(x);
-                }
+                    true
+                });
                 (total > T::ZERO).then(|| frame.back(sum / total).clamp_to(lo, hi))
             }
             Defuzz::Bisector { .. } => {
                 let mut total = T::ZERO;
-                for i in 0..points {
-                    total = total + mu(i).1;
-                }
+                samples::<T, I, G, M, K>(*imp, *agg, &live, grid, |_, _, y| {
+                    total = total + y;
+                    true
+                });
                 // No area, or a NaN sum (defensive: none is known to arise), is no value; the
                 // engine then gives the no-fire value (a NaN would otherwise pass every sample
                 // and give `hi`).
@@ -80,36 +131,36 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
                 }
                 let half = total.half();
                 let mut run = T::ZERO;
-                for i in 0..points {
-                    let (x, y) = mu(i);
+                let mut at = hi;
+                samples::<T, I, G, M, K>(*imp, *agg, &live, grid, |_, x, y| {
                     run = run + y;
                     if run >= half {
-                        return Some(x);
+                        at = x;
+                        return false;
                     }
-                }
-                Some(hi)
+                    true
+                });
+                Some(at)
             }
             Defuzz::MeanOfMaximum { .. }
             | Defuzz::SmallestOfMaximum { .. }
             | Defuzz::LargestOfMaximum { .. } => {
                 let mut best = T::ZERO;
-                for i in 0..points {
-                    let y = mu(i).1;
+                let mut nan = false;
+                samples::<T, I, G, M, K>(*imp, *agg, &live, grid, |_, _, y| {
                     // A NaN sample (defensive: none is known to arise) leaves no maximum.
-                    if y.is_nan() {
-                        return None;
-                    }
+                    nan = y.is_nan();
                     best = best.max(y);
-                }
-                if best <= T::ZERO {
+                    !nan
+                });
+                if nan || best <= T::ZERO {
                     return None;
                 }
                 let (mut sum_i, mut count) = (0u32, 0u32);
                 let mut chosen: Option<T> = None;
-                for i in 0..points {
-                    let (x, y) = mu(i);
+                samples::<T, I, G, M, K>(*imp, *agg, &live, grid, |i, x, y| {
                     if y < best {
-                        continue;
+                        return true;
                     }
                     sum_i += i;
                     count += 1;
@@ -121,7 +172,8 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
                     if better {
                         chosen = Some(x);
                     }
-                }
+                    true
+                });
                 // Clamped: `lo + step · i` can pass `hi` by a rounding of `step` (in Q16, step 0.1
                 // is 0.1000061, so the top sample on [0, 10] is 10.0006; in f64 a few ulps), and an
                 // output never leaves its range.

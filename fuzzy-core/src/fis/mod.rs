@@ -230,6 +230,21 @@ pub struct Fis<
     pub engine: FisEngine<T, NI, NO, NT, NR, M>,
 }
 
+/// A system read at run time on a host, with room for what nearly every model needs: 8
+/// inputs, 4 outputs, 64 terms per variable, 256 rules (83 KB in `f64`). The `fuzzydrive`
+/// tool's standard tier.
+///
+/// Inference costs what the model holds, not what the capacities have room for: the
+/// paper-shaped controller of 9 rules takes about as long in this type as in one sized for
+/// it exactly (`benches/runtime.rs`).
+pub type StandardFis<T = f64, M = DefaultMath> = Fis<T, 8, 4, 64, 256, M>;
+
+/// A system too large for [`StandardFis`]: 16 inputs, 8 outputs, 255 terms per variable (a
+/// rule names a term by one byte), 4096 rules (a full grid of 4 inputs with 8 terms each).
+/// About 1 MB in `f64`: keep it in a `Box`, and parse it on a thread with a stack of a few
+/// megabytes (the `fuzzydrive` tool's large tier gives 64 MB).
+pub type LargeFis<T = f64, M = DefaultMath> = Fis<T, 16, 8, 255, 4096, M>;
+
 /// The two text formats of a fuzzy system: MATLAB's `.fis` and fuzzylite's FLL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Format {
@@ -1209,5 +1224,49 @@ mod tests {
         assert!(!f.is_mamdani());
         assert_eq!(f.with_defuzz(Defuzz::ExactCentroid).unwrap(), f);
         assert_eq!(f.eval(&[0.5]), [1.5, 0.0]);
+    }
+
+    /// The same model in an engine sized for it and in the standard tier's capacities gives
+    /// the same numbers bit for bit, `infer`'s strengths included (past the rule count: 0):
+    /// the work follows the model's counts, and no slot past them is read.
+    #[test]
+    fn capacities_do_not_change_the_numbers() {
+        fn check<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(text: &str) {
+            let tight = Fis::<f64, NI, NO, NT, NR>::parse(text).unwrap();
+            let wide = <StandardFis>::parse(text).unwrap();
+            let n = tight.inputs().len();
+            let (mut state_t, mut state_w) = (tight.state(), wide.state());
+            let specials = [f64::NAN, f64::INFINITY, -f64::INFINITY, -1e300, 1e-310];
+            for k in 0..400usize {
+                let mut x = [0.0; NI];
+                let mut xw = [0.0; 8];
+                for i in 0..n {
+                    let (lo, hi) = tight.inputs()[i].range();
+                    let v = if k % 37 == 36 {
+                        specials[(k / 37 + i) % specials.len()]
+                    } else {
+                        let u = ((k * (2 * i + 3) + i) % 23) as f64 / 22.0;
+                        lo - 0.1 * (hi - lo) + 1.2 * (hi - lo) * u
+                    };
+                    (x[i], xw[i]) = (v, v);
+                }
+                let (a, b) = (tight.infer(&x), wide.infer(&xw));
+                for o in 0..NO {
+                    assert_eq!(a.outputs[o].to_bits(), b.outputs[o].to_bits(), "{x:?}");
+                    assert_eq!(a.status[o], b.status[o]);
+                }
+                assert!(b.outputs[NO..].iter().all(|&y| y == 0.0));
+                for (r, &w) in b.strengths.iter().enumerate() {
+                    let want = a.strengths.get(r).copied().unwrap_or(0.0);
+                    assert_eq!(w.to_bits(), want.to_bits(), "rule {r} at {x:?}");
+                }
+                let (a, b) = (tight.step(&mut state_t, &x), wide.step(&mut state_w, &xw));
+                assert_eq!(a.outputs[..], b.outputs[..NO]);
+            }
+        }
+        check::<2, 2, 5, 5>(include_str!("testdata/all_features.fis"));
+        check::<3, 2, 2, 3>(include_str!("testdata/sugeno_linear.fis"));
+        check::<2, 1, 3, 3>(include_str!("testdata/tipper.fis"));
+        check::<1, 2, 3, 4>(TWO_OUT);
     }
 }

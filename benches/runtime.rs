@@ -1,0 +1,368 @@
+//! A model read at run time against the same model as types, in interleaved rounds.
+//!
+//! For each model, three engines of it over the same 1024 inputs: its `const`-style engine
+//! (capacities and operators in the types, as `fuzzydrive codegen` writes it), and the
+//! [`Fis`](fuzzy_core::fis::Fis) that `fuzzydrive` builds from its `.fis` text (operators chosen at run time) in
+//! the tool's standard tier ([`StandardFis`]; models of at most 256 rules) and its large
+//! tier ([`LargeFis`]). The rounds go engine by engine in turn, so that the machine's drift
+//! (2–4× over hours here) falls on all of them alike; the ratio is the median of the
+//! per-round ratios.
+//!
+//! The models: the controller of `conformance/exact/seed.fis` (`controllers::SEED`, 2 inputs
+//! of 3 terms, 2 outputs, 9 rules) and a ladder of full rule grids (triangular partitions,
+//! one output, min/max, exact centroid) with 9, 49, 125, 343 and 625 rules.
+//!
+//! ```text
+//! cargo bench --bench runtime                         # the Markdown table
+//! cargo bench --bench runtime -- --rounds 1 --json    # one round, one JSON line per engine
+//! cargo bench --bench runtime -- --write-models DIR   # each model as DIR/NAME.fis, with its
+//!                                                     # inputs as DIR/NAME.inputs (for
+//!                                                     # benches/peers/run.sh)
+//! ```
+#![allow(missing_docs, reason = "a benchmark binary")]
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use fuzzy_core::fis::{LargeFis, StandardFis, write_mamdani};
+use fuzzy_core::{
+    Defuzz, Engine, Literal, Mamdani, Max, Mf, Min, Name, NoMath, Ops, Options, Rule, Term,
+    Variable,
+};
+use fuzzydrive::controllers::SEED;
+
+/// The number of distinct input vectors, cycled through.
+const INPUTS: usize = 1024;
+
+/// `count` points of the R_d sequence (Roberts 2018) over `ranges`: point `i` has coordinate
+/// `k` at `frac(0.5 + i / g^(k+1))` of range `k`, `g` the positive root of `x^(d+1) = x + 1`.
+/// Low-discrepancy: it covers the input space evenly without clustering.
+fn inputs<const NI: usize>(ranges: &[(f64, f64)]) -> Vec<[f64; NI]> {
+    let d = ranges.len() as i32;
+    let mut g = 2.0_f64;
+    for _ in 0..50 {
+        g -= (g.powi(d + 1) - g - 1.0) / (f64::from(d + 1) * g.powi(d) - 1.0);
+    }
+    (0..INPUTS)
+        .map(|i| {
+            let mut x = [0.0; NI];
+            for (k, (xk, &(lo, hi))) in x.iter_mut().zip(ranges).enumerate() {
+                let u = (0.5 + i as f64 / g.powi(k as i32 + 1)).fract();
+                *xk = lo + (hi - lo) * u;
+            }
+            x
+        })
+        .collect()
+}
+
+/// Nanoseconds per inference of one pass of `reps` × the inputs.
+fn time<E: Engine<NI, NO, Num = f64>, const NI: usize, const NO: usize>(
+    e: &E,
+    xs: &[[f64; NI]],
+    reps: usize,
+) -> f64 {
+    let start = Instant::now();
+    for _ in 0..reps {
+        for x in xs {
+            black_box(e.eval(black_box(x)));
+        }
+    }
+    start.elapsed().as_secs_f64() * 1e9 / (reps * xs.len()) as f64
+}
+
+/// A row of results: per engine, the ns per inference of every round.
+struct Row {
+    model: String,
+    rules: usize,
+    defuzz: &'static str,
+    engines: Vec<(&'static str, Vec<f64>)>,
+}
+
+/// Times `typed` against the same model read from `text` in both tiers (the standard tier
+/// only if the model fits it), `rounds` interleaved rounds.
+fn compare<E, const NI: usize, const NO: usize>(
+    model: &str,
+    defuzz: &'static str,
+    typed: &E,
+    text: &str,
+    rounds: usize,
+) -> Row
+where
+    E: Engine<NI, NO, Num = f64>,
+{
+    let d = match defuzz {
+        "exact" => Defuzz::ExactCentroid,
+        "101" => Defuzz::Centroid { points: 101 },
+        _ => Defuzz::Centroid { points: 1000 },
+    };
+    let standard = <StandardFis>::parse(text)
+        .ok()
+        .map(|f| Box::new(f.with_defuzz(d).expect("defuzzifier")));
+    let large = Box::new(
+        <LargeFis>::parse(text)
+            .expect("the model reads in the large tier")
+            .with_defuzz(d)
+            .expect("defuzzifier"),
+    );
+    let ranges: Vec<(f64, f64)> = (0..typed.input_count())
+        .map(|i| typed.input_range(i).expect("range"))
+        .collect();
+    let xs: Vec<[f64; NI]> = inputs(&ranges);
+    let widen =
+        |x: &[f64; NI]| core::array::from_fn::<f64, 16, _>(|k| x.get(k).map_or(0.0, |v| *v));
+    let xs_large: Vec<[f64; 16]> = xs.iter().map(widen).collect();
+    let xs_standard: Vec<[f64; 8]> = xs
+        .iter()
+        .map(|x| core::array::from_fn(|k| x.get(k).map_or(0.0, |v| *v)))
+        .collect();
+    // The engines agree: the same model, the same numbers.
+    for (x, xl) in xs.iter().zip(&xs_large) {
+        let (a, b) = (typed.eval(x), large.eval(xl));
+        for o in 0..NO {
+            assert!(
+                (a[o] - b[o]).abs() <= 1e-9 * (1.0 + a[o].abs()),
+                "{model}: {a:?} vs {b:?}"
+            );
+        }
+    }
+    // About 5 ms per engine and round.
+    let probe = time(typed, &xs, 1).max(1.0);
+    let reps = ((5e6 / (probe * INPUTS as f64)) as usize).clamp(1, 200);
+    let mut engines = vec![
+        ("typed", Vec::new()),
+        ("standard", Vec::new()),
+        ("large", Vec::new()),
+    ];
+    for _ in 0..rounds {
+        engines[0].1.push(time(typed, &xs, reps));
+        if let Some(s) = &standard {
+            engines[1].1.push(time(&**s, &xs_standard, reps));
+        }
+        engines[2].1.push(time(&*large, &xs_large, reps));
+    }
+    Row {
+        model: model.to_owned(),
+        rules: typed.rule_count(),
+        defuzz,
+        engines,
+    }
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n == 0 {
+        f64::NAN
+    } else if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        (v[n / 2 - 1] + v[n / 2]) / 2.0
+    }
+}
+
+/// A full rule grid over `NI` inputs of `NT` evenly spaced triangles on [0, 1] each, one
+/// output of `NT` triangles on [0, 10], consequent the rounded mean of the antecedent terms.
+fn ladder<const NI: usize, const NT: usize, const NR: usize>()
+-> Mamdani<f64, NI, 1, NT, NR, Ops<Min, Max, Min, Max>, NoMath> {
+    let var = |name: &str, lo: f64, hi: f64| {
+        let step = (hi - lo) / (NT - 1) as f64;
+        Variable::<f64, NT>::new(
+            name,
+            lo,
+            hi,
+            core::array::from_fn::<_, NT, _>(|k| {
+                let p = lo + step * k as f64;
+                Term::new("t", Mf::triangle(p - step, p, p + step))
+            }),
+        )
+    };
+    let rules: [Rule<f64, NI, 1>; NR] = core::array::from_fn(|r| {
+        let mut rest = r;
+        let mut sum = 0;
+        let antecedent = core::array::from_fn(|_| {
+            let t = rest % NT;
+            rest /= NT;
+            sum += t;
+            Literal::Is(t as u8)
+        });
+        let out = (sum + NI / 2) / NI;
+        Rule::new(antecedent, [Literal::Is(out as u8)])
+    });
+    let names = ["a", "b", "c", "d", "e", "f", "g", "h"];
+    Mamdani::<f64, NI, 1, NT, NR, _, NoMath>::try_new(
+        core::array::from_fn(|i| var(names[i], 0.0, 1.0)),
+        [var("z", 0.0, 10.0)],
+        rules,
+        Ops::MIN_MAX,
+        Options::exact(),
+    )
+    .expect("a valid ladder model")
+}
+
+fn text_of<const NI: usize, const NO: usize, const NT: usize, const NR: usize, A, O, I, G, M>(
+    name: &str,
+    e: &Mamdani<f64, NI, NO, NT, NR, Ops<A, O, I, G>, M>,
+) -> String
+where
+    A: fuzzy_core::fis::OperatorName,
+    O: fuzzy_core::fis::OperatorName,
+    I: fuzzy_core::fis::OperatorName,
+    G: fuzzy_core::fis::OperatorName,
+{
+    let mut text = String::new();
+    write_mamdani(&Name::new(name), e, &mut text).expect("writes");
+    text
+}
+
+fn main() {
+    // A large-tier system is about 1 MB and its parser holds several copies.
+    std::thread::Builder::new()
+        .stack_size(256 << 20)
+        .spawn(run)
+        .expect("a thread")
+        .join()
+        .expect("the benchmark");
+}
+
+fn run() {
+    let mut rounds = 15;
+    let mut json = false;
+    let mut write_to = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--rounds" => {
+                rounds = args
+                    .next()
+                    .and_then(|v| v.parse().ok())
+                    .expect("--rounds N")
+            }
+            "--json" => json = true,
+            "--write-models" => write_to = Some(args.next().expect("--write-models DIR")),
+            // `cargo bench` passes `--bench`.
+            _ => {}
+        }
+    }
+
+    let seed_text = text_of("seed", &SEED);
+    let l9 = ladder::<2, 3, 9>();
+    let l49 = ladder::<2, 7, 49>();
+    let l125 = ladder::<3, 5, 125>();
+    let l343 = ladder::<3, 7, 343>();
+    let l625 = ladder::<4, 5, 625>();
+    let ladders = [
+        ("grid_9", text_of("grid_9", &l9)),
+        ("grid_49", text_of("grid_49", &l49)),
+        ("grid_125", text_of("grid_125", &l125)),
+        ("grid_343", text_of("grid_343", &l343)),
+        ("grid_625", text_of("grid_625", &l625)),
+    ];
+
+    if let Some(dir) = write_to {
+        std::fs::create_dir_all(&dir).expect("create the folder");
+        let write = |name: &str, text: &str, ranges: &[(f64, f64)]| {
+            std::fs::write(format!("{dir}/{name}.fis"), text).expect("write");
+            let rows: Vec<String> = inputs::<16>(ranges)
+                .iter()
+                .map(|x| {
+                    let v: Vec<String> =
+                        x[..ranges.len()].iter().map(|v| format!("{v:?}")).collect();
+                    v.join(" ")
+                })
+                .collect();
+            std::fs::write(format!("{dir}/{name}.inputs"), rows.join("\n") + "\n").expect("write");
+        };
+        write(
+            "seed",
+            &seed_text,
+            &[SEED.input_range(0).unwrap(), SEED.input_range(1).unwrap()],
+        );
+        for (k, (name, text)) in ladders.iter().enumerate() {
+            let n = [2, 2, 3, 3, 4][k];
+            write(name, text, &vec![(0.0, 1.0); n]);
+        }
+        return;
+    }
+
+    // The seed controller's `const` engine samples as the options say.
+    let seed = |d: Defuzz| {
+        SEED.with_options(Options {
+            defuzz: d,
+            ..SEED.options()
+        })
+    };
+    let mut rows = vec![
+        compare(
+            "seed",
+            "exact",
+            &seed(Defuzz::ExactCentroid),
+            &seed_text,
+            rounds,
+        ),
+        compare(
+            "seed",
+            "101",
+            &seed(Defuzz::Centroid { points: 101 }),
+            &seed_text,
+            rounds,
+        ),
+        compare(
+            "seed",
+            "1000",
+            &seed(Defuzz::Centroid { points: 1000 }),
+            &seed_text,
+            rounds,
+        ),
+    ];
+    rows.push(compare("grid_9", "exact", &l9, &ladders[0].1, rounds));
+    rows.push(compare("grid_49", "exact", &l49, &ladders[1].1, rounds));
+    rows.push(compare("grid_125", "exact", &l125, &ladders[2].1, rounds));
+    rows.push(compare("grid_343", "exact", &l343, &ladders[3].1, rounds));
+    rows.push(compare("grid_625", "exact", &l625, &ladders[4].1, rounds));
+
+    if json {
+        for r in &mut rows {
+            for (engine, ns) in &mut r.engines {
+                if !ns.is_empty() {
+                    println!(
+                        "{{\"model\":\"{}\",\"defuzz\":\"{}\",\"rules\":{},\"engine\":\"{engine}\",\"ns\":{:.2}}}",
+                        r.model,
+                        r.defuzz,
+                        r.rules,
+                        median(ns)
+                    );
+                }
+            }
+        }
+        return;
+    }
+    println!(
+        "| model | rules | defuzzifier | typed (`const`) | run time, standard tier | run time, large tier |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for r in &mut rows {
+        let typed = r.engines[0].1.clone();
+        let cell = |ns: &[f64]| {
+            if ns.is_empty() {
+                return "— (over 256 rules)".to_owned();
+            }
+            let mut ratios: Vec<f64> = ns.iter().zip(&typed).map(|(a, b)| a / b).collect();
+            let mut ns = ns.to_vec();
+            format!("{:.0} ns ({:.2}×)", median(&mut ns), median(&mut ratios))
+        };
+        let mut t = typed.clone();
+        println!(
+            "| {} | {} | {} | {:.0} ns | {} | {} |",
+            r.model,
+            r.rules,
+            match r.defuzz {
+                "exact" => "exact centroid",
+                "101" => "centroid, 101 points",
+                _ => "centroid, 1000 points",
+            },
+            median(&mut t),
+            cell(&r.engines[1].1),
+            cell(&r.engines[2].1)
+        );
+    }
+}
