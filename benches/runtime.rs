@@ -95,9 +95,12 @@ where
         "101" => Defuzz::Centroid { points: 101 },
         _ => Defuzz::Centroid { points: 1000 },
     };
-    let standard = <StandardFis>::parse(text)
-        .ok()
-        .map(|f| Box::new(f.with_defuzz(d).expect("defuzzifier")));
+    // Beyond the standard tier's capacities: no standard-tier engine (any other error fails).
+    let standard = match <StandardFis>::parse(text) {
+        Ok(f) => Some(Box::new(f.with_defuzz(d).expect("defuzzifier"))),
+        Err(e) if matches!(e.kind, fuzzy_core::fis::FisErrorKind::TooMany { .. }) => None,
+        Err(e) => panic!("{model}: {e}"),
+    };
     let large = Box::new(
         <LargeFis>::parse(text)
             .expect("the model reads in the large tier")
@@ -115,14 +118,19 @@ where
         .iter()
         .map(|x| core::array::from_fn(|k| x.get(k).map_or(0.0, |v| *v)))
         .collect();
-    // The engines agree: the same model, the same numbers.
-    for (x, xl) in xs.iter().zip(&xs_large) {
+    // The engines agree: the same model, the same numbers (the typed engine to the rounding
+    // of the `.fis` text's numbers; the two tiers bit for bit).
+    for ((x, xl), x8) in xs.iter().zip(&xs_large).zip(&xs_standard) {
         let (a, b) = (typed.eval(x), large.eval(xl));
+        let c = standard.as_ref().map(|s| s.eval(x8));
         for o in 0..NO {
             assert!(
                 (a[o] - b[o]).abs() <= 1e-9 * (1.0 + a[o].abs()),
                 "{model}: {a:?} vs {b:?}"
             );
+            if let Some(c) = c {
+                assert_eq!(b[o].to_bits(), c[o].to_bits(), "{model}: both tiers");
+            }
         }
     }
     // About 5 ms per engine and round.

@@ -10,13 +10,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
-static std::vector<std::vector<double>> read_rows(const std::string& path, char sep, bool header) {
+// The rows of `path` (values separated by `sep`), each with at least `width` values.
+static std::vector<std::vector<double>> read_rows(const std::string& path, char sep, bool header,
+                                                  std::size_t width) {
     std::ifstream in(path);
     if (!in) {
         std::fprintf(stderr, "cannot read %s\n", path.c_str());
@@ -32,6 +36,10 @@ static std::vector<std::vector<double>> read_rows(const std::string& path, char 
         std::vector<double> row;
         double v;
         while (s >> v) row.push_back(v);
+        if (row.size() < width) {
+            std::fprintf(stderr, "%s: a row has %zu values, not %zu\n", path.c_str(), row.size(), width);
+            std::exit(2);
+        }
         rows.push_back(row);
     }
     return rows;
@@ -49,7 +57,6 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string model = argv[a];
-    const std::vector<std::vector<double>> inputs = read_rows(argv[a + 1], ' ', false);
     std::vector<int> resolutions;
     for (int i = a + 2; i < argc; ++i) resolutions.push_back(std::atoi(argv[i]));
     if (resolutions.empty()) resolutions = {101, 1000};
@@ -57,6 +64,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<fl::Engine> engine(fl::FisImporter().fromFile(model));
     const std::size_t ni = engine->numberOfInputVariables();
     const std::size_t no = engine->numberOfOutputVariables();
+    const std::vector<std::vector<double>> inputs = read_rows(argv[a + 1], ' ', false, ni);
     std::string name = model.substr(model.find_last_of('/') + 1);
     name = name.substr(0, name.find_last_of('.'));
 
@@ -67,12 +75,17 @@ int main(int argc, char** argv) {
         double max_err = NAN;
         if (!grid_path.empty()) {
             max_err = 0.0;
-            for (const auto& r : read_rows(grid_path, ',', true)) {
+            bool nan = false;
+            for (const auto& r : read_rows(grid_path, ',', true, ni + no)) {
                 for (std::size_t i = 0; i < ni; ++i) engine->getInputVariable(i)->setValue(r[i]);
                 engine->process();
-                for (std::size_t o = 0; o < no; ++o)
-                    max_err = std::max(max_err, std::fabs(engine->getOutputVariable(o)->getValue() - r[ni + o]));
+                for (std::size_t o = 0; o < no; ++o) {
+                    const double d = std::fabs(engine->getOutputVariable(o)->getValue() - r[ni + o]);
+                    nan = nan || std::isnan(d);
+                    max_err = std::max(max_err, d);
+                }
             }
+            if (nan) max_err = NAN;  // an output that is NaN somewhere has no error bound
         }
 
         // Median of 5 batches of one pass over the inputs (benches/peers/run.sh calls this

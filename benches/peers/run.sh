@@ -35,7 +35,8 @@ for r in $(seq "$rounds"); do
     "$work/fuzzylite_bench" "${grid[@]}" "$work/models/$m.fis" "$work/models/$m.inputs" 101 1000 \
       | sed "s/^/$r /" >> "$work/fuzzylite.txt"
   done
-  cargo bench --locked --bench runtime -- --rounds 3 --json 2>/dev/null | sed "s/^/$r /" >> "$work/ours.txt"
+  cargo bench --locked --bench runtime -- --rounds 3 --json 2>"$work/bench.log" \
+    | sed "s/^/$r /" >> "$work/ours.txt" || { cat "$work/bench.log"; exit 1; }
 done
 
 if python3 -c "import skfuzzy, numpy, scipy, networkx, packaging" 2>/dev/null \

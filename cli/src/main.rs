@@ -276,8 +276,24 @@ impl PolicyArgs {
     }
 }
 
-/// Loads `path` with capacities `NI`, `NO`, `NT` and `NR`, and with the defuzzifier and
-/// policies of the command line.
+/// The model `source` (the text of `path`) with capacities `NI`, `NO`, `NT` and `NR`.
+fn parse<
+    T: fuzzy_core::fis::FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+>(
+    source: &str,
+    path: &Path,
+) -> Result<Box<Fis<T, NI, NO, NT, NR>>, Error>
+where
+    fuzzy_core::DefaultMath: fuzzy_core::Math<T>,
+{
+    model::parse_text_in::<T, NI, NO, NT, NR>(source, &path.display().to_string())
+}
+
+/// As [`parse`], with the defuzzifier and policies of the command line.
 fn load<
     T: fuzzy_core::fis::FisReal,
     const NI: usize,
@@ -285,6 +301,7 @@ fn load<
     const NT: usize,
     const NR: usize,
 >(
+    source: &str,
     path: &Path,
     defuzz: DefuzzArgs,
     policy: &PolicyArgs,
@@ -294,7 +311,7 @@ where
 {
     let policy = policy.policy()?;
     model::with_policy(
-        model::with_defuzz(model::load_in::<T, NI, NO, NT, NR>(path)?, defuzz.choice())?,
+        model::with_defuzz(parse::<T, NI, NO, NT, NR>(source, path)?, defuzz.choice())?,
         &policy,
     )
 }
@@ -456,25 +473,45 @@ fn run(command: Command) -> Result<ExitCode, Error> {
             run_tune(a)?;
             Ok(ExitCode::SUCCESS)
         }
-        command => model::in_tiers(Run(&command)),
+        command => {
+            // Read once: each tier parses the same text (a pipe cannot be read twice).
+            let source = model::read_text(command.model())?;
+            model::in_tiers(Run(&command, &source))
+        }
     }
 }
 
-/// A command other than `tune`, for [`model::in_tiers`]: every arm reads its model before it
-/// writes anything.
-struct Run<'a>(&'a Command);
+/// A command other than `tune` and its model's text, for [`model::in_tiers`]: every arm
+/// parses its model before it writes anything.
+struct Run<'a>(&'a Command, &'a str);
 
 impl Tiered<ExitCode> for Run<'_> {
     fn run<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
         &self,
     ) -> Result<ExitCode, Error> {
-        run_in::<NI, NO, NT, NR>(self.0)
+        run_in::<NI, NO, NT, NR>(self.0, self.1)
     }
 }
 
-/// `command` with capacities `NI`, `NO`, `NT` and `NR`.
+impl Command {
+    /// The model file of the command.
+    fn model(&self) -> &Path {
+        match self {
+            Command::Tune(a) => &a.model,
+            Command::Eval { model, .. }
+            | Command::Surface { model, .. }
+            | Command::Codegen { model, .. }
+            | Command::Convert { model, .. }
+            | Command::Check { model, .. }
+            | Command::Bench { model, .. } => model,
+        }
+    }
+}
+
+/// `command`, whose model's text is `source`, with capacities `NI`, `NO`, `NT` and `NR`.
 fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     command: &Command,
+    source: &str,
 ) -> Result<ExitCode, Error> {
     match command {
         Command::Tune(_) => unreachable!("`run` runs the tuner"),
@@ -483,7 +520,7 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
             defuzz,
             policy,
         } => {
-            let m = load::<f64, NI, NO, NT, NR>(model, *defuzz, policy)?;
+            let m = load::<f64, NI, NO, NT, NR>(source, model, *defuzz, policy)?;
             if io::stdin().is_terminal() {
                 eprintln!(
                     "fuzzydrive: reading rows of {} value(s) from stdin ({}); end with Ctrl-D",
@@ -514,7 +551,7 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
             defuzz,
             policy,
         } => {
-            let m = load::<f64, NI, NO, NT, NR>(model, *defuzz, policy)?;
+            let m = load::<f64, NI, NO, NT, NR>(source, model, *defuzz, policy)?;
             if m.inputs().len() < 2 {
                 return Err(Error::new(format!(
                     "a surface needs two inputs; '{}' has one",
@@ -572,7 +609,7 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
             defuzz,
             policy,
         } => {
-            let source = format!(
+            let file = format!(
                 "`{}`",
                 model
                     .file_name()
@@ -585,17 +622,17 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
                 Some(_) => Some(codegen::MathBackend::Micromath),
             };
             let text = if *f32 {
-                let m = load::<f32, NI, NO, NT, NR>(model, *defuzz, policy)?;
+                let m = load::<f32, NI, NO, NT, NR>(source, model, *defuzz, policy)?;
                 let ident = name
                     .clone()
                     .unwrap_or_else(|| codegen::const_name(m.name.as_str()));
-                codegen::generate(&*m, &ident, &source, math, krate)?
+                codegen::generate(&*m, &ident, &file, math, krate)?
             } else {
-                let m = load::<f64, NI, NO, NT, NR>(model, *defuzz, policy)?;
+                let m = load::<f64, NI, NO, NT, NR>(source, model, *defuzz, policy)?;
                 let ident = name
                     .clone()
                     .unwrap_or_else(|| codegen::const_name(m.name.as_str()));
-                codegen::generate(&*m, &ident, &source, math, krate)?
+                codegen::generate(&*m, &ident, &file, math, krate)?
             };
             let mut out = io::stdout().lock();
             if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
@@ -615,7 +652,7 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
                     ))
                 })?,
             };
-            let m = model::load_in::<f64, NI, NO, NT, NR>(model)?;
+            let m = parse::<f64, NI, NO, NT, NR>(source, model)?;
             let mut text = String::new();
             m.write_as(format, &mut text).map_err(|_| {
                 Error::new(format!(
@@ -640,7 +677,7 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
             grid,
             strict,
         } => {
-            let m = model::load_in::<f64, NI, NO, NT, NR>(model)?;
+            let m = parse::<f64, NI, NO, NT, NR>(source, model)?;
             let mut out = io::stdout().lock();
             let mut warnings = 0;
             ok_if_closed(check::run(&*m, grid.map(usize::from), &mut out).map(|w| warnings = w))?;
@@ -660,13 +697,13 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
         } => {
             let (n_inputs, rounds) = (*inputs as usize, *rounds as usize);
             let ((sentence, summary), report) = if *f32 {
-                let m = load::<f32, NI, NO, NT, NR>(model, *defuzz, policy)?;
+                let m = load::<f32, NI, NO, NT, NR>(source, model, *defuzz, policy)?;
                 (
                     bench_summary(&*m, "f32"),
                     bench::run(&*m, n_inputs, *iterations, rounds),
                 )
             } else {
-                let m = load::<f64, NI, NO, NT, NR>(model, *defuzz, policy)?;
+                let m = load::<f64, NI, NO, NT, NR>(source, model, *defuzz, policy)?;
                 (
                     bench_summary(&*m, "f64"),
                     bench::run(&*m, n_inputs, *iterations, rounds),

@@ -20,8 +20,9 @@ pub const MAX_RULES: usize = 256;
 pub const LARGE_INPUTS: usize = 16;
 /// The most outputs a model may have at all.
 pub const LARGE_OUTPUTS: usize = 8;
-/// The most membership functions a variable may have at all: a rule names a term by one byte.
-pub const LARGE_TERMS: usize = 255;
+/// The most membership functions a variable may have at all: a rule names a term by one byte
+/// (`Literal::Is(u8)`, terms 0 to 255).
+pub const LARGE_TERMS: usize = 256;
 /// The most rules a model may have at all: 4 inputs of 8 terms, a full grid, is 4096.
 pub const LARGE_RULES: usize = 4096;
 
@@ -128,9 +129,17 @@ pub fn load_in<T: FisReal, const NI: usize, const NO: usize, const NT: usize, co
 where
     DefaultMath: Math<T>,
 {
+    parse_text_in(&read_text(path)?, &path.display().to_string())
+}
+
+/// The text of `path`.
+///
+/// # Errors
+/// The file cannot be read, or it is not UTF-8 (the message names the line).
+pub fn read_text(path: &Path) -> Result<String, Error> {
     let bytes = std::fs::read(path)
         .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
+    String::from_utf8(bytes).map_err(|e| {
         // Name the line: a file saved in a legacy encoding (names with `ä` in Latin-1) fails here.
         let bytes = e.as_bytes();
         let at = e.utf8_error().valid_up_to();
@@ -140,8 +149,7 @@ where
             path.display(),
             bytes.get(at).copied().unwrap_or(0)
         ))
-    })?;
-    parse_text_in(&text, &path.display().to_string())
+    })
 }
 
 /// Parses `.fis` or FLL text, whichever it is by content ([`fuzzy_core::fis::Format::of`]),
@@ -175,13 +183,28 @@ pub fn parse_text_in<
 where
     DefaultMath: Math<T>,
 {
-    let warn = |w: fuzzy_core::fis::FisWarning| {
-        eprintln!("fuzzydrive: {origin}:{}: warning: {}", w.line, w.kind);
-    };
-    match Fis::<T, NI, NO, NT, NR>::parse_any(text, warn) {
+    let mut warnings = Vec::new();
+    let parsed = Fis::<T, NI, NO, NT, NR>::parse_any(text, |w| warnings.push(w));
+    // A model too large for these capacities prints its warnings when a tier reads it (see
+    // [`in_tiers`]), not once per tier tried.
+    let capacity = matches!(
+        &parsed,
+        Err(e) if matches!(
+            e.kind,
+            fuzzy_core::fis::FisErrorKind::TooMany {
+                what: "inputs" | "outputs" | "membership functions" | "rules",
+                ..
+            }
+        )
+    );
+    if !capacity {
+        for w in &warnings {
+            eprintln!("fuzzydrive: {origin}:{}: warning: {}", w.line, w.kind);
+        }
+    }
+    match parsed {
         Ok(m) => Ok(Box::new(m)),
         Err(e) => {
-            let capacity = matches!(e.kind, fuzzy_core::fis::FisErrorKind::TooMany { .. });
             let hint = if capacity {
                 format!(
                     " (fuzzydrive reads at most {NI} inputs, {NO} outputs, {NT} membership functions per variable and {NR} rules)"
@@ -198,7 +221,8 @@ where
 
 /// Runs `f` with the standard tier's capacities, and again with the large tier's if a model
 /// it reads is beyond the standard tier ([`Error::is_capacity`]), on a thread with a stack
-/// of [`STACK_BYTES`]. `f` must read its model before it writes anything.
+/// of [`STACK_BYTES`]. `f` must parse its model before it writes anything, and read its file
+/// once, before (a pipe cannot be read twice).
 ///
 /// # Errors
 /// `f`'s, or a thread that cannot start.

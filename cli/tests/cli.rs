@@ -1276,17 +1276,24 @@ fn models_beyond_the_standard_tier_read_in_the_large_tier() {
             "{ni} inputs, FLL"
         );
     }
+    // Read once, parsed in each tier: a large model through a pipe, and its warnings (a
+    // label out of order, read by position as MATLAB does) printed once, not once per tier.
+    let text = grid_fis(3, 7).replacen("MF2='t1'", "MF3='t1'", 1);
+    let r = run(&["check", "/dev/stdin", "--grid", "2"], text.as_bytes());
+    assert_ok(&r);
+    assert_eq!(r.stderr.matches("warning").count(), 1, "{}", r.stderr);
+    assert!(r.stdout.contains("343 rule(s)"), "{}", r.stdout);
     // Beyond the large tier: the limit named.
-    let huge = grid_fis(1, 256);
+    let huge = grid_fis(1, 257);
     let path = dir.file("huge.fis", &huge);
     assert_fails(
         &run(&[OsStr::new("check"), path.as_os_str()], b""),
         &[
             &format!(
-                "huge.fis:{}: 256 membership functions",
-                huge.lines().position(|l| l == "NumMFs=256").unwrap() + 1
+                "huge.fis:{}: 257 membership functions",
+                huge.lines().position(|l| l == "NumMFs=257").unwrap() + 1
             ),
-            "at most 16 inputs, 8 outputs, 255 membership functions per variable and 4096 rules",
+            "at most 16 inputs, 8 outputs, 256 membership functions per variable and 4096 rules",
         ],
     );
 }

@@ -69,6 +69,9 @@ pub trait Real:
     /// `lo + step·i`, the way MATLAB places a sampled defuzzifier's points. Fixed-point types
     /// override it to round once from the exact position, so a rounded `step` does not drift
     /// across the range (the last sample is then `hi` exactly).
+    ///
+    /// An override must not decrease as `i` grows, nor give NaN for a valid range: the sampled
+    /// defuzzifiers take the samples where a set can be non-zero as one stretch.
     #[inline]
     fn grid_point(lo: Self, hi: Self, step: Self, i: u32, n: u32) -> Self {
         let _ = (hi, n);

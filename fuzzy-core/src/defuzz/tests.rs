@@ -2,6 +2,10 @@
 //! ones, the sum of sets against the sweep, and chained outputs never needing the sweep; and
 //! the defensive NaN path from every defuzzifier to the engine's no-fire value.
 
+extern crate std;
+
+use std::format;
+
 use super::Aggregate;
 use super::Defuzz;
 use super::Implied;
@@ -322,4 +326,217 @@ fn a_nan_strength_never_gives_a_number() {
         check!(Product, Max);
     }
     assert_eq!(checked, 2 * methods.len());
+}
+
+/// The sampled defuzzifiers as they were written before they sampled in runs (one sample at
+/// a time, each set skipped outside its support), for `sampled_in_runs_matches_sample_by_sample`.
+fn sampled_one_by_one<T, I, G, const NT: usize>(
+    var: &Variable<T, NT>,
+    imp: I,
+    agg: G,
+    method: Defuzz,
+    sets: &[Implied<T>],
+) -> Option<T>
+where
+    T: crate::num::Real,
+    I: crate::ops::Implication<T>,
+    G: Aggregation<T>,
+    DefaultMath: crate::num::Math<T>,
+{
+    let points = u32::from(method.points().unwrap_or(2).max(2));
+    let (lo, hi) = (var.lo, var.hi);
+    let step = (hi - lo) / T::from_u32(points - 1);
+    let mut live = std::vec::Vec::new();
+    for set in sets {
+        let Some(term) = var.terms.get(set.term) else {
+            continue;
+        };
+        let (mut s0, mut s1) = (lo, hi);
+        if let Some(pl) = term.mf.piecewise_linear() {
+            if !set.negated && pl.ys[0] <= T::ZERO && pl.ys[pl.n - 1] <= T::ZERO {
+                (s0, s1) = (pl.xs[0], pl.xs[pl.n - 1]);
+            }
+        }
+        live.push((term.mf, set.w, set.negated, s0, s1));
+    }
+    let mu = |i: u32| {
+        let x = T::grid_point(lo, hi, step, i, points - 1);
+        let mut y = T::ZERO;
+        for &(mf, w, negated, s0, s1) in &live {
+            if x < s0 || x > s1 {
+                continue;
+            }
+            let m = mf.eval::<DefaultMath>(x);
+            let m = if negated { T::ONE - m } else { m };
+            y = agg.aggregate(y, imp.imply(w, m));
+        }
+        (x, y)
+    };
+    match method {
+        Defuzz::ExactCentroid | Defuzz::Centroid { .. } => {
+            let frame = Frame::new(lo, hi);
+            let (mut total, mut sum) = (T::ZERO, T::ZERO);
+            for i in 0..points {
+                let (x, y) = mu(i);
+                total = total + y;
+                sum = sum + y * frame.to(x);
+            }
+            (total > T::ZERO).then(|| frame.back(sum / total).clamp_to(lo, hi))
+        }
+        Defuzz::Bisector { .. } => {
+            let mut total = T::ZERO;
+            for i in 0..points {
+                total = total + mu(i).1;
+            }
+            if total <= T::ZERO || total.is_nan() {
+                return None;
+            }
+            let half = total.half();
+            let mut run = T::ZERO;
+            for i in 0..points {
+                let (x, y) = mu(i);
+                run = run + y;
+                if run >= half {
+                    return Some(x);
+                }
+            }
+            Some(hi)
+        }
+        _ => {
+            let mut best = T::ZERO;
+            for i in 0..points {
+                let y = mu(i).1;
+                if y.is_nan() {
+                    return None;
+                }
+                best = best.max(y);
+            }
+            if best <= T::ZERO {
+                return None;
+            }
+            let (mut sum_i, mut count) = (0u32, 0u32);
+            let mut chosen: Option<T> = None;
+            for i in 0..points {
+                let (x, y) = mu(i);
+                if y < best {
+                    continue;
+                }
+                sum_i += i;
+                count += 1;
+                let better = match (method, chosen) {
+                    (_, None) => true,
+                    (Defuzz::SmallestOfMaximum { .. }, Some(c)) => x.abs() < c.abs(),
+                    (_, Some(c)) => x.abs() > c.abs(),
+                };
+                if better {
+                    chosen = Some(x);
+                }
+            }
+            let at = match method {
+                Defuzz::MeanOfMaximum { .. } => {
+                    Some(lo + step * (T::from_u32(sum_i) / T::from_u32(count.max(1))))
+                }
+                _ => chosen,
+            };
+            at.map(|x| x.clamp_to(lo, hi))
+        }
+    }
+}
+
+/// Sampling in runs gives the same numbers, bit for bit, as sampling one point at a time:
+/// every implication × aggregation (the run-time enums, whose dispatch the runs hoist),
+/// every sampled method, point counts on both sides of a run's length, negated sets, shapes
+/// reaching beyond the range, in `f64`, `f32` and (with `fixed`) `Q16`.
+#[test]
+fn sampled_in_runs_matches_sample_by_sample() {
+    use crate::ops::{AggMethod, ImpMethod};
+    fn check<T: crate::num::Real + core::fmt::Debug>(r: &mut Lcg)
+    where
+        DefaultMath: crate::num::Math<T>,
+    {
+        let convert = T::from_f64;
+        let imps = [
+            ImpMethod::Min,
+            ImpMethod::Product,
+            ImpMethod::EinsteinProduct,
+            ImpMethod::HamacherProduct,
+            ImpMethod::BoundedDifference,
+            ImpMethod::DrasticProduct,
+            ImpMethod::NilpotentMinimum,
+        ];
+        let aggs = [
+            AggMethod::Max,
+            AggMethod::Sum,
+            AggMethod::ProbOr,
+            AggMethod::BoundedSum,
+            AggMethod::EinsteinSum,
+            AggMethod::HamacherSum,
+            AggMethod::DrasticSum,
+            AggMethod::NilpotentMaximum,
+            AggMethod::NormalizedSum,
+        ];
+        let mut compared = 0;
+        for case in 0..40 {
+            let terms: [Term<T>; 4] = core::array::from_fn(|_| {
+                // Vertices over and beyond [0, 10]; equal ones make jumps.
+                let mut v = [0.0; 4];
+                for x in &mut v {
+                    *x = (r.unit() * 14.0 - 2.0).round() / 2.0;
+                }
+                v.sort_by(f64::total_cmp);
+                let c = |k: usize| convert(v[k]);
+                let mf = match (r.unit() * 5.0) as u32 {
+                    0 => Mf::triangle(c(0), c(1), c(2)),
+                    1 => Mf::trapezoid(c(0), c(1), c(2), c(3)),
+                    2 => Mf::left_shoulder(c(0), c(1)),
+                    3 => Mf::right_shoulder(c(2), c(3)),
+                    _ => Mf::rectangle(c(0), convert(v[3].max(v[0] + 0.5))),
+                };
+                Term::new("t", mf)
+            });
+            let var = Variable::<T, 4>::with_terms("z", convert(0.0), convert(10.0), &terms);
+            let n_sets = 1 + case % 4;
+            let mut sets = heapless::Vec::<Implied<T>, 4>::new();
+            for k in 0..n_sets {
+                let _ = sets.push(Implied {
+                    term: (k + case) % 4,
+                    negated: r.unit() < 0.2,
+                    w: convert(0.05 + 0.95 * r.unit()),
+                });
+            }
+            let points = [2u16, 3, 15, 16, 17, 33, 101, 257][case % 8];
+            let methods = [
+                Defuzz::Centroid { points },
+                Defuzz::Bisector { points },
+                Defuzz::MeanOfMaximum { points },
+                Defuzz::SmallestOfMaximum { points },
+                Defuzz::LargestOfMaximum { points },
+            ];
+            for imp in imps {
+                for agg in aggs {
+                    let aggregate = Aggregate {
+                        var: &var,
+                        imp: &imp,
+                        agg: &agg,
+                    };
+                    for method in methods {
+                        let got = aggregate.sampled::<DefaultMath, 4>(method, &sets);
+                        let want = sampled_one_by_one(&var, imp, agg, method, &sets);
+                        assert_eq!(
+                            format!("{got:?}"),
+                            format!("{want:?}"),
+                            "{imp:?} {agg:?} {method:?} case {case}"
+                        );
+                        compared += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(compared, 40 * 7 * 9 * 5);
+    }
+    let mut r = Lcg(29);
+    check::<f64>(&mut r);
+    check::<f32>(&mut r);
+    #[cfg(feature = "fixed")]
+    check::<crate::Q16>(&mut r);
 }

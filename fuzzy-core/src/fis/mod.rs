@@ -239,11 +239,11 @@ pub struct Fis<
 /// it exactly (`benches/runtime.rs`).
 pub type StandardFis<T = f64, M = DefaultMath> = Fis<T, 8, 4, 64, 256, M>;
 
-/// A system too large for [`StandardFis`]: 16 inputs, 8 outputs, 255 terms per variable (a
+/// A system too large for [`StandardFis`]: 16 inputs, 8 outputs, 256 terms per variable (a
 /// rule names a term by one byte), 4096 rules (a full grid of 4 inputs with 8 terms each).
 /// About 1 MB in `f64`: keep it in a `Box`, and parse it on a thread with a stack of a few
 /// megabytes (the `fuzzydrive` tool's large tier gives 64 MB).
-pub type LargeFis<T = f64, M = DefaultMath> = Fis<T, 16, 8, 255, 4096, M>;
+pub type LargeFis<T = f64, M = DefaultMath> = Fis<T, 16, 8, 256, 4096, M>;
 
 /// The two text formats of a fuzzy system: MATLAB's `.fis` and fuzzylite's FLL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -1230,6 +1230,7 @@ mod tests {
     /// the same numbers bit for bit, `infer`'s strengths included (past the rule count: 0):
     /// the work follows the model's counts, and no slot past them is read.
     #[test]
+    #[cfg(any(feature = "libm", feature = "micromath"))] // the files have smooth shapes
     fn capacities_do_not_change_the_numbers() {
         fn check<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(text: &str) {
             let tight = Fis::<f64, NI, NO, NT, NR>::parse(text).unwrap();
