@@ -47,19 +47,23 @@ fn samples<T: Real, I: Implication<T>, G: Aggregation<T>, M: Math<T>, const K: u
         for (j, x) in xs.iter_mut().take(n).enumerate() {
             *x = T::grid_point(lo, hi, step, start + j as u32, points - 1);
         }
-        let xs = &xs[..n];
+        // `get`, not indexing: the optimiser cannot always prove the bounds, and a firmware's
+        // control step must link no panic (`scripts/firmware.sh` checks).
+        let xs = xs.get(..n).unwrap_or(&[]);
         for &(mf, w, negated, s0, s1) in live {
             let a = xs.iter().position(|&x| x >= s0).unwrap_or(n);
             let b = xs.iter().rposition(|&x| x <= s1).map_or(0, |b| b + 1);
-            if a >= b {
+            let (Some(stretch), Some(at), Some(acc)) =
+                (ms.get_mut(a..b), xs.get(a..b), ys.get_mut(a..b))
+            else {
                 continue;
-            }
-            for (m, &x) in ms[a..b].iter_mut().zip(&xs[a..b]) {
+            };
+            for (m, &x) in stretch.iter_mut().zip(at) {
                 let v = mf.eval::<M>(x);
                 *m = if negated { T::ONE - v } else { v };
             }
-            imp.imply_all(w, &mut ms[a..b]);
-            agg.aggregate_all(&mut ys[a..b], &ms[a..b]);
+            imp.imply_all(w, stretch);
+            agg.aggregate_all(acc, stretch);
         }
         for (j, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
             if !f(start + j as u32, x, y) {
