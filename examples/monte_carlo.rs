@@ -196,9 +196,10 @@ fn main() {
         "command variation {:.1} ± {:.1} rad/s; time to goal / lower bound {:.3} (max {:.3})",
         variation.mean, variation.std, to_bound.mean, to_bound.max
     );
+    let faults = results.iter().filter(|(_, s)| s.fault.is_some()).count();
     if !failed.is_empty() {
         println!(
-            "failed seeds (first 20): {:?}",
+            "failed seeds (first 20): {:?}; {faults} stopped by a navigator fault",
             &failed[..failed.len().min(20)]
         );
     }
@@ -213,6 +214,7 @@ fn main() {
         "reached": ok.len(),
         "success_rate": ok.len() as f64 / runs.max(1) as f64,
         "failed_seeds": &failed[..failed.len().min(20)],
+        "faults": faults,
         "time_to_goal_s": time,
         "final_error_m": error,
         "max_final_error_m": worst_error,

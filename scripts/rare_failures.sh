@@ -18,7 +18,7 @@ read -r -a noise <<<"${NOISE:-1 3}"
 cargo build --release --locked -q --example monte_carlo
 out=target/rare_failures
 mkdir -p "$out"
-printf '| controller | noise | runs | failures | 95 %% upper bound on the failure rate | failed seeds (first 20) | wall s |\n|---|---|---|---|---|---|---|\n'
+printf '| controller | noise | runs | failures | of which navigator faults | 95 %% upper bound on the failure rate | failed seeds (first 20) | wall s |\n|---|---|---|---|---|---|---|---|\n'
 for c in "${controllers[@]}"; do
   for k in "${noise[@]}"; do
     json=$(target/release/examples/monte_carlo --runs "$runs" --controller "$c" \
@@ -39,7 +39,7 @@ lo, hi = max(fails / n, 1e-300), 1.0 - 1e-16
 for _ in range(100):
     mid = (lo + hi) / 2
     lo, hi = (mid, hi) if cdf(mid) > 0.05 else (lo, mid)
-print(f"| {r['controller']} | {r['noise_scale']}× | {n} | {fails} | {hi:.2e} | {r['failed_seeds'] or '—'} | {r['wall_time_s']:.0f} |")
+print(f"| {r['controller']} | {r['noise_scale']}× | {n} | {fails} | {r['faults']} | {hi:.2e} | {r['failed_seeds'] or '—'} | {r['wall_time_s']:.0f} |")
 PY
   done
 done

@@ -12,6 +12,10 @@
 # no function pointers, so that is where such an address comes from. The exception entry the
 # core itself pushes is not included. Prints the depth and the deepest path; "unbounded" and
 # exit status 1 on recursion or on a call through a register with no such address.
+#
+# With `-v reach=1` it prints instead every function the matching functions can reach, one
+# mangled name per line (themselves included): `| grep panicking` tells whether a control
+# step can panic in a binary that links a panic handler for other code.
 
 function regs(list, n, parts, i, r, lohi) {
   # "{r4, r5, lr}" or "{d8-d9}" -> register count
@@ -46,6 +50,13 @@ function add_call(f, t) {
     seen[f, t] = 1
     calls[f, ++ncalls[f]] = t
   }
+}
+
+# Marks f and everything it calls as reached.
+function visit(f, i) {
+  if (f in reached) return
+  reached[f] = 1
+  for (i = 1; i <= ncalls[f]; i++) visit(calls[f, i])
 }
 
 # The depth of f (memoised), with the path in `via`.
@@ -145,6 +156,16 @@ END {
       print "stack.awk: a call through a register in " f " to no function it loads: " by_register[f] > "/dev/stderr"
       failed = 1
     }
+  }
+  if (reach) {
+    n = 0
+    for (f in frame) if (index(f, root)) { visit(f); n++ }
+    if (n == 0) {
+      print "stack.awk: no function matches " root > "/dev/stderr"
+      exit 1
+    }
+    for (f in reached) print f
+    exit failed
   }
   # Several functions may match (instances of a generic function): the deepest of them.
   total = -1

@@ -10,6 +10,7 @@ pub use fuzzy_core;
 pub mod baselines;
 #[cfg(feature = "libm")]
 pub mod battery;
+pub mod control_loop;
 pub mod controllers;
 pub mod error;
 #[cfg(feature = "fixed")]

@@ -8,18 +8,23 @@
 //!
 //! # One control step
 //!
-//! [`Navigator::update`], with the pose measured at t_k:
+//! [`Navigator::update`], with the pose measured at t_k (or [`Navigator::update_with`], with a
+//! [`Measurement`]: a pose or none, the wheel speeds if the robot measures them, the time since
+//! the previous step):
 //!
-//! 1. updates the pose estimate ([`Feedback`]);
+//! 1. predicts the pose from the previous estimate and the last command (the robot's motor
+//!    model and kinematics over the elapsed time), checks the measurement against the
+//!    prediction and the wheels against the motor model ([faults](self#faults)), and updates
+//!    the pose estimate ([`Feedback`]);
 //! 2. asks the target for the error of the estimate ([`Target::error`]; for a [`Goal`] its
 //!    [`GoalErrors`]);
 //! 3. applies the [`Arrival`] latch to the distance the target has left
 //!    ([`Target::remaining_m`]);
-//! 4. unless arrived, asks the [`Controller`] for wheel speeds and saturates them
-//!    ([`Robot::limits`], [`Robot::saturation`]); arrived, it commands zero and resets the
-//!    controller.
+//! 4. unless arrived or faulted, asks the [`Controller`] for wheel speeds and saturates them
+//!    ([`Robot::limits`], [`Robot::saturation`]); arrived or faulted, it commands zero and
+//!    resets the controller.
 //!
-//! The [`Decision`] holds the estimate, the error, the command and the latch.
+//! The [`Decision`] holds the estimate, the error, the command, the latch and the fault.
 //!
 //! # Arrival
 //!
@@ -44,10 +49,36 @@
 //! by `gain` × (measurement − prediction). It needs no extra sensor; with gain 0.05 at 100 Hz
 //! its steady-state noise is √(g/(2−g)) ≈ 0.16 of the measurement's (σ ≈ 8 mm for 5 cm) and
 //! its time constant T_c/g = 0.2 s.
+//!
+//! # Faults
+//!
+//! What a robot meets, what the navigator does about it ([`Supervision`] holds the limits), and
+//! the closed-loop test that shows it (`tests/faults.rs`). Each fault **latches**: from that
+//! step on the command is zero on both wheels (duty 0 through
+//! [`motor_driver`](crate::motor_driver)), the controller is reset, and the [`Decision`] names
+//! the [`Fault`] until [`Navigator::clear_fault`]; the estimate is then taken afresh from the
+//! next measurement.
+//!
+//! | fault | how it shows | what the navigator does |
+//! |---|---|---|
+//! | lost measurement (no pose, or a non-finite one, for k steps) | [`Measurement::pose`] is `None` | steers on its prediction (dead reckoning) for up to [`Supervision::max_coast_s`]; beyond, [`Fault::MeasurementLost`] |
+//! | measurement jump (a pose that teleports) | the pose is more than [`Supervision::max_jump_m`] from the prediction | rejects it and coasts as for a lost one; if the jump persists beyond `max_coast_s`, [`Fault::MeasurementJump`] |
+//! | control period overrun | [`Measurement::elapsed_s`] over [`Supervision::max_elapsed_periods`] periods (or not a positive number) | predicts over the true elapsed time below the limit; beyond, [`Fault::Overrun`] |
+//! | stalled encoder, stuck wheel | a wheel measured turning less than a quarter as far as the motor model predicts, over [`Supervision::wheel_window_s`] | [`Fault::WheelStalled`] |
+//! | reversed encoder (or motor wiring) | as for a stall, with the wheel measured turning the other way at the last step | [`Fault::WheelReversed`] |
+//!
+//! The wheel checks need measured wheel speeds ([`Measurement::wheels`], from encoders:
+//! [`Odometry::read`](diffdrive::Odometry::read)); they look only at a wheel the model predicts
+//! turning at [`Supervision::wheel_min_radps`] or faster, so a robot at rest never trips them.
+//! Without wheel sensing a stuck wheel goes unseen by the navigator. The defaults never trip
+//! in the paper's scenarios at 1× and 3× noise (the pose gate is 15σ of the default
+//! measurement noise, 5σ at 3×).
+
+use core::fmt;
 
 use diffdrive::{
-    Float, GoalErrors, Motors, Pose, Reference, TrackingErrors, WheelSpeeds, goal_errors,
-    tracking_errors, wrap_angle,
+    Float, GoalErrors, Motors, OdometryReading, Pose, Reference, TrackingErrors, WheelSpeeds,
+    goal_errors, tracking_errors, wrap_angle,
 };
 
 use crate::error::{ConfigError, check, non_negative};
@@ -165,6 +196,72 @@ pub struct Arrival<T> {
     pub resume_radius_m: T,
 }
 
+/// The limits of the fault checks (see the [module docs](self#faults)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Supervision<T> {
+    /// The longest stretch without an accepted pose that the navigator steers on its
+    /// prediction, s (≥ 0); beyond, [`Fault::MeasurementLost`] (or [`Fault::MeasurementJump`]).
+    pub max_coast_s: T,
+    /// A pose farther than this from the prediction is rejected as a jump, m (> 0; +∞: none
+    /// is).
+    pub max_jump_m: T,
+    /// A step more than this many control periods after the previous one is an overrun
+    /// ([`Fault::Overrun`]; ≥ 1, +∞: never).
+    pub max_elapsed_periods: T,
+    /// The wheel checks look at a wheel the model predicts turning at least this fast, rad/s
+    /// (> 0; +∞: never).
+    pub wheel_min_radps: T,
+    /// ... over windows this long, s (> 0, finite).
+    pub wheel_window_s: T,
+}
+
+impl<T: Float> Default for Supervision<T> {
+    /// Coast for at most 0.2 s (20 steps at 100 Hz, 20 cm at 1 m/s); reject a pose 0.75 m off
+    /// the prediction (15σ of case B's measurement noise); an overrun beyond 5 periods; wheels
+    /// checked above 3 rad/s (under a third of the paper's wheel limit) over 0.1 s.
+    fn default() -> Self {
+        Self {
+            max_coast_s: T::from_f32(0.2),
+            max_jump_m: T::from_f32(0.75),
+            max_elapsed_periods: T::from_i32(5),
+            wheel_min_radps: T::from_i32(3),
+            wheel_window_s: T::from_f32(0.1),
+        }
+    }
+}
+
+impl<T: Float> Supervision<T> {
+    /// Checks every value.
+    ///
+    /// # Errors
+    /// [`ConfigError::Invalid`] naming the parameter.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        check(
+            non_negative(self.max_coast_s),
+            "max_coast_s",
+            "finite and ≥ 0",
+        )?;
+        check(self.max_jump_m > T::ZERO, "max_jump_m", "> 0 (+∞: off)")?;
+        check(
+            self.max_elapsed_periods >= T::ONE,
+            "max_elapsed_periods",
+            "≥ 1 (+∞: off)",
+        )?;
+        check(
+            self.wheel_min_radps > T::ZERO,
+            "wheel_min_radps",
+            "> 0 (+∞: off)",
+        )?;
+        check(
+            self.wheel_window_s.is_finite() && self.wheel_window_s > T::ZERO,
+            "wheel_window_s",
+            "finite and > 0",
+        )
+    }
+}
+
 /// The navigator's configuration.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -174,11 +271,13 @@ pub struct NavigatorConfig<T> {
     pub feedback: Feedback<T>,
     /// Arrival latch.
     pub arrival: Arrival<T>,
+    /// Fault checks.
+    pub supervision: Supervision<T>,
 }
 
 impl<T: Float> Default for NavigatorConfig<T> {
     /// Smoothed feedback with gain 0.05; stop at 0.05 m (half the 0.1 m tolerance), resume
-    /// beyond 0.25 m.
+    /// beyond 0.25 m; the default [`Supervision`].
     fn default() -> Self {
         Self {
             feedback: Feedback::Smoothed {
@@ -188,6 +287,7 @@ impl<T: Float> Default for NavigatorConfig<T> {
                 stop_radius_m: T::from_f32(0.05),
                 resume_radius_m: T::from_f32(0.25),
             },
+            supervision: Supervision::default(),
         }
     }
 }
@@ -204,8 +304,10 @@ impl<T: Float> NavigatorConfig<T> {
     /// Checks every value.
     ///
     /// # Errors
-    /// [`ConfigError::Invalid`] naming `gain`, `stop_radius_m` or `resume_radius_m`.
+    /// [`ConfigError::Invalid`] naming `gain`, `stop_radius_m`, `resume_radius_m` or a
+    /// [`Supervision`] parameter.
     pub fn validate(&self) -> Result<(), ConfigError> {
+        self.supervision.validate()?;
         if let Feedback::Smoothed { gain } = self.feedback {
             check(gain > T::ZERO && gain <= T::ONE, "gain", "in (0, 1]")?;
         }
@@ -223,6 +325,100 @@ impl<T: Float> NavigatorConfig<T> {
     }
 }
 
+/// What the robot sensed for one control step (see [`Navigator::update_with`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Measurement<T> {
+    /// The measured pose; `None` when the sensor gave no reading this period (a non-finite
+    /// pose counts as none).
+    pub pose: Option<Pose<T>>,
+    /// The measured mean wheel speeds since the previous step (from encoders), rad/s; `None`
+    /// without wheel sensing (the wheel checks then rest).
+    pub wheels: Option<WheelSpeeds<T>>,
+    /// Time since the previous step, s: the control period when on time (at the first step,
+    /// pass the control period).
+    pub elapsed_s: T,
+}
+
+impl<T> Measurement<T> {
+    /// A pose measured `elapsed_s` after the previous step, without wheel sensing.
+    pub const fn pose(pose: Pose<T>, elapsed_s: T) -> Self {
+        Self {
+            pose: Some(pose),
+            wheels: None,
+            elapsed_s,
+        }
+    }
+
+    /// No reading this period.
+    pub const fn missing(elapsed_s: T) -> Self {
+        Self {
+            pose: None,
+            wheels: None,
+            elapsed_s,
+        }
+    }
+
+    /// Encoder odometry read `elapsed_s` after the previous step: its pose and wheel speeds.
+    pub fn odometry(reading: OdometryReading<T>, elapsed_s: T) -> Self {
+        Self {
+            pose: Some(reading.pose),
+            wheels: Some(reading.wheels),
+            elapsed_s,
+        }
+    }
+}
+
+/// One of the robot's wheels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Wheel {
+    /// The right wheel.
+    Right,
+    /// The left wheel.
+    Left,
+}
+
+/// A fault the navigator detected (see the [module docs](self#faults)); it latches the
+/// command at zero until [`Navigator::clear_fault`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum Fault {
+    /// No pose for longer than [`Supervision::max_coast_s`].
+    MeasurementLost,
+    /// Poses rejected as jumps (farther than [`Supervision::max_jump_m`] from the prediction)
+    /// for longer than [`Supervision::max_coast_s`].
+    MeasurementJump,
+    /// A step more than [`Supervision::max_elapsed_periods`] control periods after the
+    /// previous one, or an elapsed time that is not a positive number.
+    Overrun,
+    /// The wheel turned less than a quarter as far as the motor model predicts: a stalled
+    /// encoder or a stuck wheel.
+    WheelStalled(Wheel),
+    /// The wheel turned the other way: a reversed encoder (or motor wiring).
+    WheelReversed(Wheel),
+}
+
+impl fmt::Display for Fault {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let side = |w: &Wheel| match w {
+            Wheel::Right => "right",
+            Wheel::Left => "left",
+        };
+        match self {
+            Self::MeasurementLost => f.write_str("no pose measurement for too long"),
+            Self::MeasurementJump => f.write_str("the pose measurement jumped and stayed off"),
+            Self::Overrun => f.write_str("the control period overran"),
+            Self::WheelStalled(w) => write!(f, "the {} wheel stalled", side(w)),
+            Self::WheelReversed(w) => write!(f, "the {} wheel turned backwards", side(w)),
+        }
+    }
+}
+
 /// What the navigator decided in one control step; `E` is the [`Target::Error`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -236,6 +432,8 @@ pub struct Decision<T, E = GoalErrors<T>> {
     pub command: WheelSpeeds<T>,
     /// Whether the arrival latch is on (the command is then zero).
     pub arrived: bool,
+    /// The latched fault, if any (the command is then zero).
+    pub fault: Option<Fault>,
 }
 
 /// The on-robot side: pose estimate, arrival latch, controller and saturation (state).
@@ -252,6 +450,87 @@ pub struct Navigator<T, C> {
     estimate: Option<Pose<T>>,
     last_command: WheelSpeeds<T>,
     arrived: bool,
+    fault: Option<Fault>,
+    /// Time since the last accepted pose, s, and whether the last reading was a jump.
+    coast_s: T,
+    jumped: bool,
+    /// The wheel checks' windows: right, left.
+    wheels: [WheelWindow<T>; 2],
+}
+
+/// One wheel's check window (state): its length so far and the predicted and measured wheel
+/// angles over it.
+#[derive(Clone, Copy, Debug)]
+struct WheelWindow<T> {
+    length_s: T,
+    predicted_rad: T,
+    measured_rad: T,
+}
+
+impl<T: Float> WheelWindow<T> {
+    /// One step of `dt_s` with the wheel predicted at `predicted` and measured at `measured`,
+    /// rad/s: the fault once a full window shows less than a quarter of the predicted angle.
+    fn step(
+        &mut self,
+        predicted: T,
+        measured: T,
+        dt_s: T,
+        s: &Supervision<T>,
+    ) -> Option<WheelFault> {
+        let turned_back = predicted * self.predicted_rad < T::ZERO;
+        // (A NaN prediction is not checked.)
+        let checked = predicted.abs() >= s.wheel_min_radps;
+        if !checked || turned_back {
+            *self = Self::default_in();
+            if !checked {
+                return None;
+            }
+        }
+        let measured = if measured.is_finite() {
+            measured
+        } else {
+            T::ZERO
+        };
+        self.length_s = self.length_s + dt_s;
+        self.predicted_rad = self.predicted_rad + predicted * dt_s;
+        self.measured_rad = self.measured_rad + measured * dt_s;
+        // Half a step of slack: ten steps of 0.01 s add up to a little less than 0.1.
+        if self.length_s < s.wheel_window_s - dt_s * T::HALF {
+            return None;
+        }
+        let along = |x: T| if predicted < T::ZERO { -x } else { x };
+        let quarter = |x: T| x.abs() * T::HALF * T::HALF;
+        let short = along(self.measured_rad) < quarter(self.predicted_rad);
+        *self = Self::default_in();
+        // Which way the wheel turns now tells a reversed wheel from a stalled one, also when
+        // the window began before the fault.
+        match (short, along(measured) <= -quarter(predicted)) {
+            (false, _) => None,
+            (true, true) => Some(WheelFault::Reversed),
+            (true, false) => Some(WheelFault::Stalled),
+        }
+    }
+
+    fn default_in() -> Self {
+        Self {
+            length_s: T::ZERO,
+            predicted_rad: T::ZERO,
+            measured_rad: T::ZERO,
+        }
+    }
+}
+
+/// Whether a measurement (`dx_m`, `dy_m`) from the prediction (both finite) is a jump:
+/// farther than `max_jump_m`, compared squared (no square root; a difference too large to
+/// square is +∞, a jump unless the gate is off).
+fn is_jump<T: Float>(dx_m: T, dy_m: T, max_jump_m: T) -> bool {
+    dx_m * dx_m + dy_m * dy_m > max_jump_m * max_jump_m
+}
+
+#[derive(Clone, Copy)]
+enum WheelFault {
+    Stalled,
+    Reversed,
 }
 
 impl<T: Float, C> Navigator<T, C> {
@@ -274,6 +553,10 @@ impl<T: Float, C> Navigator<T, C> {
             estimate: None,
             last_command: WheelSpeeds::ZERO,
             arrived: false,
+            fault: None,
+            coast_s: T::ZERO,
+            jumped: false,
+            wheels: [WheelWindow::default_in(); 2],
         })
     }
 
@@ -287,71 +570,194 @@ impl<T: Float, C> Navigator<T, C> {
         self.arrived
     }
 
+    /// The latched fault, if any.
+    pub fn fault(&self) -> Option<Fault> {
+        self.fault
+    }
+
+    /// Clears a latched fault (an operator's decision): control resumes at the next step, on
+    /// an estimate taken afresh from the next measured pose.
+    pub fn clear_fault(&mut self) {
+        self.fault = None;
+        self.estimate = None;
+        self.coast_s = T::ZERO;
+        self.jumped = false;
+        self.wheels = [WheelWindow::default_in(); 2];
+    }
+
     /// One control step (see the [module docs](self#one-control-step)): the decision for the
-    /// pose `measured` now and `target`. Call once per control period. Never panics.
+    /// pose `measured` now, one control period after the previous step, and `target`. Call
+    /// once per control period. Never panics.
+    ///
+    /// The same as [`update_with`](Self::update_with) with
+    /// [`Measurement::pose`]`(measured, control_period_s)`.
     #[must_use = "the decision's command is what the motors must be set to"]
     pub fn update<K>(&mut self, measured: Pose<T>, target: &K) -> Decision<T, K::Error>
     where
         K: Target<T>,
         C: Controller<T, K::Error>,
     {
-        let estimate = self.estimate(measured);
-        let errors = target.error(&estimate);
+        let period_s = self.robot.control_period_s;
+        self.update_with(Measurement::pose(measured, period_s), target)
+    }
+
+    /// One control step on what the robot sensed: a pose or none, the wheel speeds if it
+    /// measures them, the time since the previous step. Checks them for
+    /// [faults](self#faults). Never panics.
+    ///
+    /// ```
+    /// use fuzzydrive::controllers::{AGILE, Fuzzy};
+    /// use fuzzydrive::navigator::{Fault, Goal, Measurement, Navigator, NavigatorConfig};
+    /// use fuzzydrive::scenario::ROBOT;
+    /// use fuzzydrive::diffdrive::{Pose, WheelSpeeds};
+    ///
+    /// let mut nav = Navigator::new(ROBOT, NavigatorConfig::default(), Fuzzy::new(AGILE)).unwrap();
+    /// let goal = Goal::new(20.0, 15.0);
+    /// let d = nav.update_with(Measurement::pose(Pose::default(), 0.01), &goal);
+    /// assert!(d.fault.is_none() && d.command != WheelSpeeds::ZERO);
+    /// // The sensor goes quiet: the navigator steers on its prediction for 0.2 s, then stops.
+    /// let mut steps = 0;
+    /// while nav.update_with(Measurement::missing(0.01), &goal).fault.is_none() {
+    ///     steps += 1;
+    /// }
+    /// assert_eq!((steps, nav.fault()), (20, Some(Fault::MeasurementLost)));
+    /// let d = nav.update_with(Measurement::pose(Pose::default(), 0.01), &goal);
+    /// assert_eq!(d.command, WheelSpeeds::ZERO, "latched until cleared");
+    /// ```
+    #[must_use = "the decision's command is what the motors must be set to"]
+    pub fn update_with<K>(
+        &mut self,
+        measurement: Measurement<T>,
+        target: &K,
+    ) -> Decision<T, K::Error>
+    where
+        K: Target<T>,
+        C: Controller<T, K::Error>,
+    {
+        let estimate = self.sense(&measurement);
+        let errors = target.error(&estimate.unwrap_or_default());
         let a = self.config.arrival;
-        self.arrived = match target.remaining_m(&errors) {
-            None => false,
-            Some(d) if self.arrived => d <= a.resume_radius_m,
-            Some(d) => d <= a.stop_radius_m,
+        self.arrived = match (estimate, target.remaining_m(&errors)) {
+            (None, _) | (_, None) => false,
+            (_, Some(d)) if self.arrived => d <= a.resume_radius_m,
+            (_, Some(d)) => d <= a.stop_radius_m,
         };
-        let command = if self.arrived {
-            self.controller.reset();
-            WheelSpeeds::ZERO
-        } else {
-            let raw = self.controller.command(&errors, &estimate);
-            self.robot.limits.saturate(raw, self.robot.saturation)
+        let command = match estimate {
+            Some(e) if !self.arrived && self.fault.is_none() => {
+                let raw = self.controller.command(&errors, &e);
+                self.robot.limits.saturate(raw, self.robot.saturation)
+            }
+            _ => {
+                self.controller.reset();
+                WheelSpeeds::ZERO
+            }
         };
         self.last_command = command;
         Decision {
-            estimate,
+            estimate: estimate.unwrap_or_default(),
             errors,
             command,
             arrived: self.arrived,
+            fault: self.fault,
         }
     }
 
-    /// The new estimate from `measured` (and the last command).
-    fn estimate(&mut self, measured: Pose<T>) -> Pose<T> {
-        let gain = match (self.config.feedback, self.estimate) {
-            (Feedback::Raw, _) | (_, None) => None,
-            (Feedback::Smoothed { gain }, Some(_)) => Some(gain),
+    /// Latches `fault` unless one is latched already.
+    fn trip(&mut self, fault: Fault) {
+        self.fault = self.fault.or(Some(fault));
+    }
+
+    /// The new estimate from `m` (and the last command), with the fault checks; `None` until
+    /// a first pose is accepted.
+    fn sense(&mut self, m: &Measurement<T>) -> Option<Pose<T>> {
+        let s = self.config.supervision;
+        let period_s = self.robot.control_period_s;
+        let dt = m.elapsed_s;
+        let dt = if dt > T::ZERO && dt.is_finite() && dt <= s.max_elapsed_periods * period_s {
+            dt
+        } else {
+            self.trip(Fault::Overrun);
+            // Predict over one period: the elapsed time is unknown or out of bounds.
+            if dt > T::ZERO && dt.is_finite() {
+                dt
+            } else {
+                period_s
+            }
         };
         let before = self.motors.speeds();
-        let after = self
-            .motors
-            .step(self.last_command, self.robot.control_period_s);
-        let est = match (gain, self.estimate) {
-            (Some(g), Some(prev)) => {
-                let mean = WheelSpeeds::new(
-                    (before.right_radps + after.right_radps) * T::HALF,
-                    (before.left_radps + after.left_radps) * T::HALF,
-                );
-                let twist = self.robot.geometry.twist(mean);
-                let p = prev.step(twist, self.robot.control_period_s, self.robot.integrator);
-                let corrected = Pose::new(
-                    p.x_m + g * (measured.x_m - p.x_m),
-                    p.y_m + g * (measured.y_m - p.y_m),
-                    wrap_angle(p.theta_rad + g * wrap_angle(measured.theta_rad - p.theta_rad)),
-                );
-                if corrected.is_finite() {
-                    corrected
-                } else {
-                    measured
+        let after = self.motors.step(self.last_command, dt);
+        let mean = WheelSpeeds::new(
+            (before.right_radps + after.right_radps) * T::HALF,
+            (before.left_radps + after.left_radps) * T::HALF,
+        );
+        if let Some(w) = m.wheels {
+            let [right, left] = &mut self.wheels;
+            let found = [
+                (
+                    right.step(mean.right_radps, w.right_radps, dt, &s),
+                    Wheel::Right,
+                ),
+                (
+                    left.step(mean.left_radps, w.left_radps, dt, &s),
+                    Wheel::Left,
+                ),
+            ];
+            for (fault, wheel) in found {
+                match fault {
+                    Some(WheelFault::Stalled) => self.trip(Fault::WheelStalled(wheel)),
+                    Some(WheelFault::Reversed) => self.trip(Fault::WheelReversed(wheel)),
+                    None => {}
                 }
             }
-            _ => measured,
+        }
+        let predicted = self.estimate.map(|prev| {
+            let twist = self.robot.geometry.twist(mean);
+            prev.step(twist, dt, self.robot.integrator)
+        });
+        let measured = m.pose.filter(Pose::is_finite);
+        let accepted = match (measured, predicted) {
+            (Some(p), Some(q)) if is_jump(p.x_m - q.x_m, p.y_m - q.y_m, s.max_jump_m) => {
+                self.jumped = true;
+                None
+            }
+            (p, _) => {
+                self.jumped = false;
+                p
+            }
         };
+        let est = match (accepted, predicted) {
+            (Some(measured), Some(p)) => match self.config.feedback {
+                Feedback::Raw => measured,
+                Feedback::Smoothed { gain: g } => {
+                    let corrected = Pose::new(
+                        p.x_m + g * (measured.x_m - p.x_m),
+                        p.y_m + g * (measured.y_m - p.y_m),
+                        wrap_angle(p.theta_rad + g * wrap_angle(measured.theta_rad - p.theta_rad)),
+                    );
+                    if corrected.is_finite() {
+                        corrected
+                    } else {
+                        measured
+                    }
+                }
+            },
+            (Some(measured), None) => measured,
+            (None, p) => {
+                self.coast_s = self.coast_s + dt;
+                if self.coast_s > s.max_coast_s + dt * T::HALF {
+                    self.trip(if self.jumped {
+                        Fault::MeasurementJump
+                    } else {
+                        Fault::MeasurementLost
+                    });
+                }
+                self.estimate = p.filter(Pose::is_finite).or(self.estimate);
+                return self.estimate;
+            }
+        };
+        self.coast_s = T::ZERO;
         self.estimate = Some(est);
-        est
+        self.estimate
     }
 }
 

@@ -35,7 +35,7 @@
 use diffdrive::{Disturbances, Float, GoalErrors, Motors, Pose, WheelSpeeds, wrap_angle};
 
 use crate::error::{ConfigError, check};
-use crate::navigator::{Controller, Decision, Navigator, NavigatorConfig, Target};
+use crate::navigator::{Controller, Decision, Fault, Navigator, NavigatorConfig, Target};
 use crate::scenario::{Robot, Scenario};
 
 /// One control step of a [`Simulation`].
@@ -96,6 +96,9 @@ pub struct Summary<T> {
     pub final_command: WheelSpeeds<T>,
     /// The actual wheel speeds at the end (noise included).
     pub final_wheels: WheelSpeeds<T>,
+    /// The first fault the navigator latched ([faults](crate::navigator#faults)); the robot
+    /// stopped there.
+    pub fault: Option<Fault>,
 }
 
 /// The closed-loop simulation (state); an [`Iterator`] over [`Record`]s.
@@ -324,6 +327,7 @@ impl<T: Float> Metrics<T> {
                 steps: 0,
                 final_command: WheelSpeeds::ZERO,
                 final_wheels: WheelSpeeds::ZERO,
+                fault: None,
             },
         }
     }
@@ -341,6 +345,7 @@ impl<T: Float> Metrics<T> {
     /// The navigator's decision at `t`, s; `true` once the run has settled (success).
     fn observe_decision<E>(&mut self, t: T, decision: &Decision<T, E>) -> bool {
         since(&mut self.arrived_since, decision.arrived, t);
+        self.summary.fault = self.summary.fault.or(decision.fault);
         let (now, before) = (decision.command, self.summary.final_command);
         self.summary.command_variation = self.summary.command_variation
             + (now.right_radps - before.right_radps).abs()

@@ -146,6 +146,45 @@ impl<T: Float> Odometry<T> {
     /// Reads the counters and returns the updated pose. Any read rate works; the
     /// arc between two reads is taken as one constant twist.
     pub fn update(&mut self, ticks: Ticks) -> Pose<T> {
+        self.advance(ticks);
+        self.pose
+    }
+
+    /// Reads the counters `elapsed_s` after the previous read: the updated pose and the
+    /// mean wheel speeds over the interval (the tick differences × 2π/N ÷ `elapsed_s`),
+    /// what a [navigator](https://docs.rs/fuzzydrive) checks the wheels with.
+    ///
+    /// Never panics: for a NaN, infinite, zero or negative `elapsed_s` the pose is updated
+    /// and the speeds are zero.
+    ///
+    /// ```
+    /// use diffdrive::{Geometry, Odometry, Pose, Ticks};
+    /// let g = Geometry::<f64>::new(0.05, 0.3);
+    /// let mut odo = Odometry::try_new(g, 1000, Ticks::default(), Pose::default()).unwrap();
+    /// let r = odo.read(Ticks { right: 10, left: 10 }, 0.01);
+    /// let radps = 10.0 * core::f64::consts::TAU / 1000.0 / 0.01;
+    /// assert!((r.wheels.right_radps - radps).abs() < 1e-12 && r.pose.x_m > 0.0);
+    /// ```
+    pub fn read(&mut self, ticks: Ticks, elapsed_s: T) -> OdometryReading<T> {
+        let angles = self.advance(ticks);
+        let wheels = if elapsed_s > T::ZERO && elapsed_s.is_finite() {
+            let w = WheelSpeeds::new(
+                angles.right_radps / elapsed_s,
+                angles.left_radps / elapsed_s,
+            );
+            if w.is_finite() { w } else { WheelSpeeds::ZERO }
+        } else {
+            WheelSpeeds::ZERO
+        };
+        OdometryReading {
+            pose: self.pose,
+            wheels,
+        }
+    }
+
+    /// Takes the counters: the pose moves by the arc of the tick differences, which are
+    /// returned as wheel angles, rad.
+    fn advance(&mut self, ticks: Ticks) -> WheelSpeeds<T> {
         let dr = ticks.right.wrapping_sub(self.last.right);
         let dl = ticks.left.wrapping_sub(self.last.left);
         self.last = ticks;
@@ -157,8 +196,20 @@ impl<T: Float> Odometry<T> {
         self.pose = self
             .pose
             .step(self.geometry.twist(angles), T::ONE, Integrator::ExactArc);
-        self.pose
+        angles
     }
+}
+
+/// What one [`Odometry::read`] gives: the pose and the mean wheel speeds since the
+/// previous read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct OdometryReading<T> {
+    /// The odometry pose.
+    pub pose: Pose<T>,
+    /// Mean wheel speeds over the interval, rad/s.
+    pub wheels: WheelSpeeds<T>,
 }
 
 #[cfg(all(test, feature = "libm"))]

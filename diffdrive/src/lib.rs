@@ -15,7 +15,7 @@ mod noise;
 mod tracking;
 mod trajectory;
 
-pub use encoder::{Encoders, Odometry, Ticks};
+pub use encoder::{Encoders, Odometry, OdometryReading, Ticks};
 pub use error::Error;
 pub use float::{Float, wrap_angle};
 pub use goal::{GoalErrors, goal_errors};

@@ -377,7 +377,9 @@ pub fn closed_loop(data: &[u8]) -> usize {
     use fuzzydrive::baselines::{MoveToPoint, MoveToPose};
     use fuzzydrive::controllers::{Fuzzy, PAPER};
     use fuzzydrive::diffdrive::{Geometry, Integrator, MotorModel, Pose, Saturation, WheelLimits};
-    use fuzzydrive::navigator::{Arrival, Controller, Feedback, Goal, Navigator, NavigatorConfig};
+    use fuzzydrive::navigator::{
+        Arrival, Controller, Feedback, Goal, Measurement, Navigator, NavigatorConfig, Supervision,
+    };
     use fuzzydrive::scenario::Robot;
 
     fn drive<C: Controller<f64> + Clone>(
@@ -405,12 +407,32 @@ pub fn closed_loop(data: &[u8]) -> usize {
         while steps < 256 && !u.0.is_empty() {
             steps += 1;
             let measured = Pose::new(u.value(20.0), u.value(15.0), u.value(3.2));
-            let d = navigator.update(measured, &goal);
+            let kind = u.byte();
+            let d = if kind & 1 == 0 {
+                navigator.update(measured, &goal)
+            } else {
+                // Any sensing: a pose or none, wheel speeds or none, any elapsed time.
+                let m = Measurement {
+                    pose: (kind & 2 == 0).then_some(measured),
+                    wheels: (kind & 4 == 0).then(|| {
+                        fuzzydrive::diffdrive::WheelSpeeds::new(u.value(10.0), u.value(10.0))
+                    }),
+                    elapsed_s: u.value(0.01),
+                };
+                navigator.update_with(m, &goal)
+            };
             assert!(
                 within(d.command),
                 "command {:?} for {measured:?}",
                 d.command
             );
+            assert!(
+                d.fault.is_none() || d.command == fuzzydrive::diffdrive::WheelSpeeds::ZERO,
+                "a fault stops: {d:?}"
+            );
+            if kind & 8 != 0 {
+                navigator.clear_fault();
+            }
         }
         steps
     }
@@ -507,6 +529,13 @@ pub fn closed_loop(data: &[u8]) -> usize {
         arrival: Arrival {
             stop_radius_m: u.positive(0.05),
             resume_radius_m: u.positive(0.25),
+        },
+        supervision: Supervision {
+            max_coast_s: u.positive(0.2),
+            max_jump_m: u.positive(0.75),
+            max_elapsed_periods: u.positive(5.0),
+            wheel_min_radps: u.positive(3.0),
+            wheel_window_s: u.positive(0.1),
         },
     };
     let choice = u.byte();

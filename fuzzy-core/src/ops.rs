@@ -208,8 +208,17 @@ impl<T: Real> SNorm<T> for HamacherSum {
         if a.max(b) >= T::ONE {
             return T::ONE;
         }
-        let ab = a * b;
-        (a + b - (ab + ab)) / (T::ONE - ab)
+        // 0 is neutral exactly.
+        if a.min(b) <= T::ZERO {
+            return a.max(b);
+        }
+        // In the dual form 1 − (1 − a)(1 − b) / (1 − ab), with 1 − ab = u + v − uv: the
+        // quotient of the formula above divides by 1 − ab, which cancels for a, b near 1
+        // (its associativity was 1e-12 off there); symmetric in a and b, so exactly
+        // commutative.
+        let (u, v) = (T::ONE - a, T::ONE - b);
+        let uv = u * v;
+        T::ONE - uv / (u + v - uv)
     }
 }
 impl<T: Real> TNorm<T> for BoundedDifference {

@@ -119,8 +119,7 @@ proptest! {
             prop_assert!((s.or(a, 1.0) - 1.0).abs() < 1e-15);
             prop_assert!(s.or(a, b) >= a.max(b) - 1e-15);
             prop_assert!(s.or(a, b) <= 1.0 + 1e-15);
-            // (The Hamacher sum's quotient loses a few more bits.)
-            let tol = if s == OrMethod::HamacherSum { 1e-13 } else { 1e-15 };
+            let tol = 1e-15;
             prop_assert!((s.or(s.or(a, b), c) - s.or(a, s.or(b, c))).abs() < tol, "{s:?}");
             if b <= c { prop_assert!(s.or(a, b) <= s.or(a, c) + 1e-15); }
         }

@@ -84,6 +84,13 @@ impl Track {
                 stop_radius_m: 0.05,
                 resume_radius_m: 0.25,
             },
+            supervision: fuzzydrive::navigator::Supervision {
+                max_coast_s: 0.2,
+                max_jump_m: 0.75,
+                max_elapsed_periods: 5.0,
+                wheel_min_radps: 3.0,
+                wheel_window_s: 0.1,
+            },
         },
     };
 

@@ -37,15 +37,16 @@ use core::hint::black_box;
 
 use cortex_m::peripheral::{SYST, syst::SystClkSource};
 use cortex_m_rt::entry;
+use fuzzydrive::control_loop::ControlLoop;
 use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32};
 use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, PAPER_Q16_SAMPLED};
 use fuzzydrive::fuzzy_core::Q16;
-use fuzzydrive::navigator::{self, Decision, Goal, Navigator, NavigatorConfig};
+use fuzzydrive::navigator::{self, Decision, Goal, Measurement, Navigator, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
 use fuzzydrive::sim::Simulation;
 use fuzzydrive_firmware::board::{self, BOARD, Host};
-use fuzzydrive_firmware::mission::{self, StandInDrive};
+use fuzzydrive_firmware::mission::{self, StandInMotor};
 
 /// Inputs (and control steps) measured per function.
 const N: u32 = 1024;
@@ -200,14 +201,14 @@ fn measure<X: Copy>(
     s
 }
 
+/// `panic_free`'s control step: the library's loop on a pose measurement.
 #[inline(never)]
 fn control_step<C: navigator::Controller<f32>>(
-    navigator: &mut Navigator<f32, C>,
-    drive: &mut StandInDrive,
+    robot: &mut ControlLoop<f32, C, StandInMotor, StandInMotor>,
     measured: Pose<f32>,
 ) -> Decision<f32> {
-    let decision = navigator.update(measured, &Goal::new(20.0, 15.0));
-    let Ok(_) = drive.apply(decision.command);
+    let m = Measurement::pose(measured, ROBOT_F32.control_period_s);
+    let Ok(decision) = robot.step(m, &Goal::new(20.0, 15.0));
     decision
 }
 
@@ -220,17 +221,15 @@ fn measure_step<C: navigator::Controller<f32> + Copy>(
     let mut s = Stats::EMPTY;
     let scenario = Scenario::<f32>::paper_case_b(mission::SEED);
     let config = NavigatorConfig::default();
-    let (Ok(sim), Ok(mut navigator)) = (
+    let (Ok(sim), Ok(navigator)) = (
         Simulation::try_new(ROBOT_F32, scenario, config, controller),
         Navigator::new(ROBOT_F32, config, controller),
     ) else {
         return s;
     };
-    let mut drive = mission::stand_in_drive();
+    let mut robot = ControlLoop::new(navigator, mission::stand_in_drive());
     for record in sim.take(N as usize) {
-        let t = ticks(record.measured, |m| {
-            control_step(&mut navigator, &mut drive, m)
-        });
+        let t = ticks(record.measured, |m| control_step(&mut robot, m));
         s.add(cal.instructions(t.saturating_sub(empty)));
     }
     s

@@ -2,7 +2,8 @@
 //! binary's symbol table has no panic handler (`rust_begin_unwind`) and no
 //! `core::panicking::*` function, while `control_step` is there.
 //!
-//! `control_step` is what the robot runs every 10 ms: the [`Navigator`] (pose estimate, goal
+//! `control_step` is what the robot runs every 10 ms: the library's [`ControlLoop::step`],
+//! the one the board firmwares run too: the [`Navigator`] (fault checks, pose estimate, goal
 //! errors, arrival latch, the paper's controller, saturation) and the motor adapter into the
 //! PWM stand-ins. `main` feeds it the measurements of the closed loop of case B (the
 //! [`Simulation`]'s plant and disturbances, also linked) until the goal is reached, so the
@@ -23,26 +24,29 @@ use core::hint::black_box;
 
 use cortex_m_rt::entry;
 use cortex_m_semihosting::hio;
+use fuzzydrive::control_loop::ControlLoop;
 use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32, TRACKER_F32, Tracker};
 use fuzzydrive::diffdrive::{Pose, Reference, TrackingErrors, Trajectory};
 use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, TRACKER_Q16};
-use fuzzydrive::navigator::{self, Decision, Goal, Navigator, NavigatorConfig};
+use fuzzydrive::navigator::{self, Decision, Goal, Measurement, Navigator, NavigatorConfig};
 use fuzzydrive::scenario::{ROBOT_F32, Scenario};
 use fuzzydrive::sim::Simulation;
 use fuzzydrive::tracking::{Course, TrackSimulation, TrackTask};
-use fuzzydrive_firmware::mission::{self, StandInDrive};
+use fuzzydrive_firmware::mission::{self, StandInMotor};
 use fuzzydrive_firmware::{CONTROLLER, Controller, board};
+
+/// The robot's loop: the navigator and the stand-in motors.
+type Robot<C> = ControlLoop<f32, C, StandInMotor, StandInMotor>;
 
 /// One control step of the robot: decide, then set both motors.
 #[inline(never)]
 fn control_step<C: navigator::Controller<f32>>(
-    navigator: &mut Navigator<f32, C>,
-    drive: &mut StandInDrive,
+    robot: &mut Robot<C>,
     measured: Pose<f32>,
     goal: &Goal<f32>,
 ) -> Decision<f32> {
-    let decision = navigator.update(measured, goal);
-    let Ok(_) = drive.apply(decision.command);
+    let m = Measurement::pose(measured, ROBOT_F32.control_period_s);
+    let Ok(decision) = robot.step(m, goal);
     decision
 }
 
@@ -54,18 +58,18 @@ fn run<C: navigator::Controller<f32> + Copy>(controller: C) -> bool {
     let Ok(mut sim) = Simulation::try_new(ROBOT_F32, scenario, config, controller) else {
         return false;
     };
-    let Ok(mut navigator) = Navigator::new(ROBOT_F32, config, controller) else {
+    let Ok(navigator) = Navigator::new(ROBOT_F32, config, controller) else {
         return false;
     };
-    let mut drive = mission::stand_in_drive();
+    let mut robot = ControlLoop::new(navigator, mission::stand_in_drive());
     let goal = scenario.goal();
     let mut same = true;
     while let Some(record) = sim.step() {
         // The robot's own navigator sees the same measurement and must decide the same.
-        let decision = control_step(&mut navigator, &mut drive, record.measured, &goal);
+        let decision = control_step(&mut robot, record.measured, &goal);
         same &= decision.command == record.decision.command;
     }
-    let (right, left) = drive.release();
+    let (right, left) = robot.release().1.release();
     let at_rest = right.release().0.duty == 0 && left.release().0.duty == 0;
     same && at_rest && sim.summary().reached
 }
@@ -73,13 +77,12 @@ fn run<C: navigator::Controller<f32> + Copy>(controller: C) -> bool {
 /// One control step of the tracking robot: decide against the reference, set both motors.
 #[inline(never)]
 fn track_step<C: navigator::Controller<f32, TrackingErrors<f32>>>(
-    navigator: &mut Navigator<f32, C>,
-    drive: &mut StandInDrive,
+    robot: &mut Robot<C>,
     measured: Pose<f32>,
     reference: &Reference<f32>,
 ) -> Decision<f32, TrackingErrors<f32>> {
-    let decision = navigator.update(measured, reference);
-    let Ok(_) = drive.apply(decision.command);
+    let m = Measurement::pose(measured, ROBOT_F32.control_period_s);
+    let Ok(decision) = robot.step(m, reference);
     decision
 }
 
@@ -92,14 +95,14 @@ fn run_track<C: navigator::Controller<f32, TrackingErrors<f32>> + Copy>(controll
     let Ok(mut sim) = TrackSimulation::try_new(ROBOT_F32, task, config, controller) else {
         return false;
     };
-    let Ok(mut navigator) = Navigator::new(ROBOT_F32, config, controller) else {
+    let Ok(navigator) = Navigator::new(ROBOT_F32, config, controller) else {
         return false;
     };
-    let mut drive = mission::stand_in_drive();
+    let mut robot = ControlLoop::new(navigator, mission::stand_in_drive());
     let mut same = true;
     while let Some(record) = sim.step() {
         let reference = course.at(record.time_s);
-        let decision = track_step(&mut navigator, &mut drive, record.measured, &reference);
+        let decision = track_step(&mut robot, record.measured, &reference);
         same &= decision.command == record.decision.command;
     }
     same && sim.summary().rms_error_steady_m < 0.02
