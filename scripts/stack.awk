@@ -13,6 +13,10 @@
 # core itself pushes is not included. Prints the depth and the deepest path; "unbounded" and
 # exit status 1 on recursion or on a call through a register with no such address.
 #
+# `-v external=REGEX`: functions (mangled names) whose calls through a register leave the
+# binary (the RP2040's float and memory routines in its boot ROM, which cannot reach Rust's
+# panic machinery); their callees are not counted (the stack bound then excludes the ROM's).
+#
 # With `-v reach=1` it prints instead every function the matching functions can reach, one
 # mangled name per line (themselves included): `| grep panicking` tells whether a control
 # step can panic in a binary that links a panic handler for other code.
@@ -152,21 +156,24 @@ END {
         found = 1
       }
     }
-    if (!found) {
+    if (!found) unresolved[f] = 1
+  }
+  # What the matching functions reach; an unresolved call through a register matters there
+  # only (formatting code elsewhere in a binary has them).
+  n = 0
+  for (f in frame) if (index(f, root)) { visit(f); n++ }
+  if (n == 0) {
+    print "stack.awk: no function matches " root > "/dev/stderr"
+    exit 1
+  }
+  for (f in reached) {
+    if (reach) print f
+    if ((f in unresolved) && !(external != "" && f ~ external)) {
       print "stack.awk: a call through a register in " f " to no function it loads: " by_register[f] > "/dev/stderr"
       failed = 1
     }
   }
-  if (reach) {
-    n = 0
-    for (f in frame) if (index(f, root)) { visit(f); n++ }
-    if (n == 0) {
-      print "stack.awk: no function matches " root > "/dev/stderr"
-      exit 1
-    }
-    for (f in reached) print f
-    exit failed
-  }
+  if (reach) exit failed
   # Several functions may match (instances of a generic function): the deepest of them.
   total = -1
   for (f in frame) {

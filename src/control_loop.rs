@@ -78,8 +78,9 @@ impl<T: Float, C, R: WheelMotor, L: WheelMotor> ControlLoop<T, C, R, L> {
     /// to its command; on a fault, to 0 % duty. Never panics.
     ///
     /// # Errors
-    /// The motor driver's error; both motors were then set to 0 % duty (as far as they
-    /// take it), and the decision is lost for this period.
+    /// The motor driver's error; both motors were then told to stop ([`Drive::stop`]: each
+    /// tried, a motor whose direction pin failed set to 0 % duty), and the decision is lost for
+    /// this period.
     pub fn step<K>(
         &mut self,
         measurement: Measurement<T>,

@@ -209,12 +209,16 @@ impl<P: SetDutyCycle, D: OutputPin> Motor<P, D> {
     /// Sets the direction, then the duty cycle (capped at the maximum).
     ///
     /// # Errors
-    /// The first failure of the pin or the PWM.
+    /// The first failure of the pin or the PWM. If the direction pin fails, the duty is set
+    /// to 0 (a motor whose direction is unknown is stopped, as far as the PWM takes it).
     pub fn set(&mut self, command: MotorCommand) -> Result<(), MotorError<P::Error, D::Error>> {
         let high = command.forward == (self.forward == Forward::High);
-        self.direction
-            .set_state(PinState::from(high))
-            .map_err(MotorError::Direction)?;
+        if let Err(e) = self.direction.set_state(PinState::from(high)) {
+            if self.pwm.set_duty_cycle(0).is_ok() {
+                self.last.duty = 0;
+            }
+            return Err(MotorError::Direction(e));
+        }
         let duty = command.duty.min(self.pwm.max_duty_cycle());
         self.pwm.set_duty_cycle(duty).map_err(MotorError::Pwm)?;
         self.last = MotorCommand { duty, ..command };
@@ -419,14 +423,17 @@ impl<T: Float, R: WheelMotor, L: WheelMotor> Drive<T, R, L> {
         Ok([self.right.last(), self.left.last()])
     }
 
-    /// Both motors to 0 % duty (directions unchanged).
+    /// Both motors to 0 % duty (directions unchanged): both are tried, also when the right
+    /// one fails.
     ///
     /// # Errors
-    /// As [`Drive::apply`].
+    /// The first motor that failed.
     pub fn stop(&mut self) -> Result<(), ApplyError<R, L>> {
         let (r, l) = (self.right.last(), self.left.last());
-        self.set(MotorCommand { duty: 0, ..r }, MotorCommand { duty: 0, ..l })
-            .map(|_| ())
+        let right = self.right.set(MotorCommand { duty: 0, ..r });
+        let left = self.left.set(MotorCommand { duty: 0, ..l });
+        right.map_err(DriveError::Right)?;
+        left.map_err(DriveError::Left)
     }
 
     /// The motors back (right, left).
@@ -501,5 +508,62 @@ mod tests {
         }
         assert_eq!(MotorCommand::for_duty(-1.5_f64, 255).duty, 255);
         assert!(!MotorCommand::for_duty(-0.5_f64, 255).forward);
+    }
+
+    /// A PWM that records its duty; a pin that fails when told to.
+    struct Pwm(u16);
+    impl embedded_hal::pwm::ErrorType for Pwm {
+        type Error = core::convert::Infallible;
+    }
+    impl SetDutyCycle for Pwm {
+        fn max_duty_cycle(&self) -> u16 {
+            1000
+        }
+        fn set_duty_cycle(&mut self, duty: u16) -> Result<(), Self::Error> {
+            self.0 = duty;
+            Ok(())
+        }
+    }
+    struct Pin(bool);
+    #[derive(Debug)]
+    struct PinFailed;
+    impl embedded_hal::digital::Error for PinFailed {
+        fn kind(&self) -> embedded_hal::digital::ErrorKind {
+            embedded_hal::digital::ErrorKind::Other
+        }
+    }
+    impl embedded_hal::digital::ErrorType for Pin {
+        type Error = PinFailed;
+    }
+    impl OutputPin for Pin {
+        fn set_low(&mut self) -> Result<(), PinFailed> {
+            if self.0 { Err(PinFailed) } else { Ok(()) }
+        }
+        fn set_high(&mut self) -> Result<(), PinFailed> {
+            self.set_low()
+        }
+    }
+
+    #[test]
+    fn a_failing_direction_pin_stops_its_motor_and_stop_tries_both() {
+        let mut drive = Drive::new(
+            Motor::new(Pwm(0), Pin(false), Forward::High),
+            Motor::new(Pwm(0), Pin(false), Forward::Low),
+            10.0_f32,
+        )
+        .unwrap();
+        drive.apply(WheelSpeeds::new(5.0, 5.0)).unwrap();
+        let (mut right, left) = drive.release();
+        right.direction.0 = true;
+        let mut drive = Drive::new(right, left, 10.0).unwrap();
+        // The right pin fails: its duty goes to 0, and the left motor is still stopped.
+        assert!(matches!(
+            drive.apply(WheelSpeeds::new(5.0, 5.0)),
+            Err(DriveError::Right(MotorError::Direction(_)))
+        ));
+        assert!(matches!(drive.stop(), Err(DriveError::Right(_))));
+        let (right, left) = drive.release();
+        assert_eq!((right.pwm.0, left.pwm.0), (0, 0));
+        assert_eq!((right.last().duty, left.last().duty), (0, 0));
     }
 }

@@ -61,7 +61,7 @@
 //!
 //! | fault | how it shows | what the navigator does |
 //! |---|---|---|
-//! | lost measurement (no pose, or a non-finite one, for k steps) | [`Measurement::pose`] is `None` | steers on its prediction (dead reckoning) for up to [`Supervision::max_coast_s`]; beyond, [`Fault::MeasurementLost`] |
+//! | lost measurement (no pose, or a non-finite one, for k steps) | [`Measurement::pose`] is `None` | steers on its prediction (dead reckoning) for up to [`Supervision::max_coast_s`]; beyond, [`Fault::MeasurementLost`]. Before the first pose it commands zero and waits, without a fault |
 //! | measurement jump (a pose that teleports) | the pose is more than [`Supervision::max_jump_m`] from the prediction | rejects it and coasts as for a lost one; if the jump persists beyond `max_coast_s`, [`Fault::MeasurementJump`] |
 //! | control period overrun | [`Measurement::elapsed_s`] over [`Supervision::max_elapsed_periods`] periods (or not a positive number) | predicts over the true elapsed time below the limit; beyond, [`Fault::Overrun`] |
 //! | stalled encoder, stuck wheel | a wheel measured turning less than a quarter as far as the motor model predicts, over [`Supervision::wheel_window_s`] | [`Fault::WheelStalled`] |
@@ -336,8 +336,8 @@ pub struct Measurement<T> {
     /// The measured mean wheel speeds since the previous step (from encoders), rad/s; `None`
     /// without wheel sensing (the wheel checks then rest).
     pub wheels: Option<WheelSpeeds<T>>,
-    /// Time since the previous step, s: the control period when on time (at the first step,
-    /// pass the control period).
+    /// Time since the previous step, s: the control period when on time (not checked until a
+    /// first pose is accepted: at the start and after [`Navigator::clear_fault`]).
     pub elapsed_s: T,
 }
 
@@ -673,17 +673,14 @@ impl<T: Float, C> Navigator<T, C> {
         let s = self.config.supervision;
         let period_s = self.robot.control_period_s;
         let dt = m.elapsed_s;
-        let dt = if dt > T::ZERO && dt.is_finite() && dt <= s.max_elapsed_periods * period_s {
-            dt
-        } else {
+        let usable = dt > T::ZERO && dt.is_finite();
+        // Until a first pose is accepted (at the start, after `clear_fault`) the time since
+        // the previous step means nothing: it is not checked.
+        if self.estimate.is_some() && !(usable && dt <= s.max_elapsed_periods * period_s) {
             self.trip(Fault::Overrun);
-            // Predict over one period: the elapsed time is unknown or out of bounds.
-            if dt > T::ZERO && dt.is_finite() {
-                dt
-            } else {
-                period_s
-            }
-        };
+        }
+        // Predict over the elapsed time, or over one period if it is not a positive number.
+        let dt = if usable { dt } else { period_s };
         let before = self.motors.speeds();
         let after = self.motors.step(self.last_command, dt);
         let mean = WheelSpeeds::new(
@@ -742,6 +739,8 @@ impl<T: Float, C> Navigator<T, C> {
                 }
             },
             (Some(measured), None) => measured,
+            // No pose yet: nothing to coast on, and nothing to time (the command is zero).
+            (None, None) => return None,
             (None, p) => {
                 self.coast_s = self.coast_s + dt;
                 if self.coast_s > s.max_coast_s + dt * T::HALF {

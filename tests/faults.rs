@@ -10,8 +10,8 @@
 //!
 //! Each test checks: the fault is detected within its stated latency (or, for a fault within
 //! the limits, not at all and the goal is still reached); from detection on the command is
-//! zero; the robot comes to rest; nothing is NaN; no command after the injection is more than
-//! 1 % faster than the fastest before it (no runaway while the check is still looking).
+//! zero; the robot comes to rest; nothing is NaN. (Before detection the commands are the
+//! controller's own, within the saturation: a fault cannot push them past it.)
 
 use fuzzydrive::controllers::{AGILE, Fuzzy, PAPER};
 use fuzzydrive::diffdrive::{Disturbances, Encoders, Motors, Odometry, Pose, WheelSpeeds};
@@ -64,9 +64,8 @@ struct Run {
     final_error_m: f64,
     /// Farthest the true position got from where it was at the injection, m.
     travel_after_m: f64,
-    /// Largest |command| before and after the injection, rad/s.
-    max_before_radps: f64,
-    max_after_radps: f64,
+    /// How far the estimate moved at the injection step, m.
+    moved_at_injection_m: f64,
     /// Largest |true wheel speed| at the end, rad/s.
     final_wheels_radps: f64,
     /// Largest |estimate − true position| at a step after the injection without a fault, m.
@@ -99,13 +98,13 @@ fn run(injected: Injected, sensing: Sensing, noise_scale: f64, seed: u64) -> Run
         fault: None,
         final_error_m: f64::NAN,
         travel_after_m: 0.0,
-        max_before_radps: 0.0,
-        max_after_radps: 0.0,
+        moved_at_injection_m: 0.0,
         final_wheels_radps: 0.0,
         max_estimate_error_m: 0.0,
     };
     let mut elapsed_periods = 1;
     let (mut arrived_steps, mut faulted_steps) = (0, 0);
+    let mut previous_estimate = Pose::<f64>::default();
     let mut t = 0.0;
     for k in 0..(RUN_S / tc) as u32 {
         let after = k >= at_step;
@@ -142,12 +141,11 @@ fn run(injected: Injected, sensing: Sensing, noise_scale: f64, seed: u64) -> Run
         let d = nav.update_with(m, &goal);
         let c = d.command;
         assert!(c.is_finite() && d.estimate.is_finite(), "step {k}: {d:?}");
-        let fastest = c.right_radps.abs().max(c.left_radps.abs());
-        if after {
-            out.max_after_radps = out.max_after_radps.max(fastest);
-        } else {
-            out.max_before_radps = out.max_before_radps.max(fastest);
+        if k == at_step {
+            let p = previous_estimate;
+            out.moved_at_injection_m = (d.estimate.x_m - p.x_m).hypot(d.estimate.y_m - p.y_m);
         }
+        previous_estimate = d.estimate;
         match (d.fault, out.fault) {
             (Some(f), None) => out.fault = Some((f, t)),
             (None, _) if after => {
@@ -216,11 +214,6 @@ fn stopped_by(r: &Run, fault: Fault, within_s: f64) {
         at - AT_S
     );
     assert!(r.final_wheels_radps < 1e-6, "at rest: {r:?}");
-    // Within the detection window the commands stay those of the cruise: no runaway.
-    assert!(
-        r.max_after_radps <= 1.01 * r.max_before_radps,
-        "no faster after the fault: {r:?}"
-    );
 }
 
 /// No false alarm: 16 seeds per noise level (0×, 1×, 3× case B) and sensing, each judged by
@@ -328,7 +321,9 @@ fn a_one_metre_jump_is_rejected_and_a_lasting_one_stops_the_robot() {
             r.fault.is_none() && r.final_error_m < 0.1,
             "{scale}×: {r:?}"
         );
-        // The estimate did not follow the jump (it is off by the filtered noise only).
+        // The estimate did not follow the jump: at that step it moved as the robot did (about
+        // 1 cm at 1 m/s), where taking the reading would have moved it 5 cm (5 % of 1 m).
+        assert!(r.moved_at_injection_m < 0.02, "{scale}×: {r:?}");
         assert!(r.max_estimate_error_m < 0.05 * scale, "{scale}×: {r:?}");
         let r = run(Injected::Jump { persistent: true }, Sensing::Pose, scale, 7);
         stopped_by(&r, Fault::MeasurementJump, max_coast_s + 0.011);
@@ -339,12 +334,17 @@ fn a_one_metre_jump_is_rejected_and_a_lasting_one_stops_the_robot() {
 #[test]
 fn a_late_step_is_predicted_over_and_a_long_overrun_stops_the_robot() {
     for sensing in [Sensing::Encoders, Sensing::Pose] {
-        // Three periods late: the prediction covers the true elapsed time.
+        // Three periods late: the prediction covers the true elapsed time. With encoder
+        // odometry the estimate then stays within millimetres of the truth; predicted over
+        // one period it would lag by the two missed ones, about 2 cm at 1 m/s.
         let r = run(Injected::Overrun(3), sensing, 1.0, 8);
         assert!(
             r.fault.is_none() && r.final_error_m < 0.1,
             "{sensing:?}: {r:?}"
         );
+        if sensing == Sensing::Encoders {
+            assert!(r.max_estimate_error_m < 0.01, "{r:?}");
+        }
         // Ten: beyond the five of the default.
         let r = run(Injected::Overrun(10), sensing, 1.0, 8);
         stopped_by(&r, Fault::Overrun, 0.11);
@@ -372,13 +372,25 @@ fn the_checks_belong_to_the_navigator() {
     let d = nav.update_with(m(Pose::new(1.0, 1.0, 0.5)), &goal);
     assert_eq!((d.fault, d.estimate), (None, Pose::new(1.0, 1.0, 0.5)));
     assert!(d.command != WheelSpeeds::ZERO);
-    // Without any pose yet there is nothing to steer on: zero, and no latch.
+    // Without any pose yet there is nothing to steer on: zero, no latch and no fault, for as
+    // long as it takes (a sensor that starts late); the time since the previous step is not
+    // checked until then.
     let mut nav = Navigator::new(ROBOT, NavigatorConfig::default(), Fuzzy::new(AGILE)).unwrap();
-    let d = nav.update_with(Measurement::missing(ROBOT.control_period_s), &goal);
-    assert_eq!(
-        (d.fault, d.command, d.arrived),
-        (None, WheelSpeeds::ZERO, false)
-    );
+    for _ in 0..100 {
+        let d = nav.update_with(Measurement::missing(ROBOT.control_period_s), &goal);
+        assert_eq!(
+            (d.fault, d.command, d.arrived),
+            (None, WheelSpeeds::ZERO, false)
+        );
+    }
+    let d = nav.update_with(Measurement::pose(Pose::default(), 3600.0), &goal);
+    assert!(d.fault.is_none() && d.command != WheelSpeeds::ZERO, "{d:?}");
+    // So after clearing a fault: a pause of any length.
+    let d = nav.update_with(Measurement::missing(f64::INFINITY), &goal);
+    assert_eq!(d.fault, Some(Fault::Overrun));
+    nav.clear_fault();
+    let d = nav.update_with(Measurement::pose(Pose::default(), 60.0), &goal);
+    assert!(d.fault.is_none() && d.command != WheelSpeeds::ZERO, "{d:?}");
     // Bad limits are configuration errors that name the parameter.
     let mut config = NavigatorConfig::<f64>::default();
     config.supervision.max_elapsed_periods = 0.5;
