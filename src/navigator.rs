@@ -70,9 +70,12 @@
 //! The wheel checks need measured wheel speeds ([`Measurement::wheels`], from encoders:
 //! [`Odometry::read`](diffdrive::Odometry::read)); they look only at a wheel the model predicts
 //! turning at [`Supervision::wheel_min_radps`] or faster, so a robot at rest never trips them.
-//! Without wheel sensing a stuck wheel goes unseen by the navigator. The defaults never trip
-//! in the paper's scenarios at 1× and 3× noise (the pose gate is 15σ of the default
-//! measurement noise, 5σ at 3×).
+//! Without wheel sensing a stuck wheel goes unseen by the navigator. The defaults latched no
+//! fault in 6,000 closed-loop runs of the paper's case B at 0×, 1× and 3× noise
+//! (`tests/faults.rs`); the pose gate is 15σ of case B's measurement noise, so at 1× it never
+//! rejects a reading, and at 3× (5σ) rarely (a rejected reading is skipped, as a lost one).
+//! Until a first pose arrives (at the start, after [`Navigator::clear_fault`]) the navigator
+//! commands zero and checks neither the coast time nor the elapsed time.
 
 use core::fmt;
 

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Mutation testing (issue 19, part 2) with cargo-mutants: each mutant (an operator swapped, a
+# function body replaced by a default, a condition negated, ...) is built and the package's own
+# tests (unit, integration and doc tests) run against it; a mutant they do not notice is
+# "missed". Long: about 10 s per mutant on 2 cores; not in CI.
+#
+#   bash scripts/mutants.sh                         # diffdrive: kinematics, limits, motor, goal, encoder
+#   bash scripts/mutants.sh fuzzy-core fuzzy-core/src/fixed/arith.rs
+#   JOBS=2 bash scripts/mutants.sh ...              # parallel builds (default 1)
+#
+# Prints caught / missed / unviable / timeout and the missed mutants; the full report is in
+# target/mutants/PACKAGE/mutants.out.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+pkg=${1:-diffdrive}
+shift || true
+files=("$@")
+if [ ${#files[@]} -eq 0 ] && [ "$pkg" = diffdrive ]; then
+  files=(diffdrive/src/kinematics.rs diffdrive/src/limits.rs diffdrive/src/motor.rs
+    diffdrive/src/goal.rs diffdrive/src/encoder.rs)
+fi
+command -v cargo-mutants >/dev/null 2>&1 || cargo install cargo-mutants --locked --quiet
+args=()
+for f in "${files[@]}"; do args+=(--file "$f"); done
+out="target/mutants/$pkg"
+mkdir -p "$out"
+start=$SECONDS
+# cargo-mutants exits 2 when some mutant is missed: that is a result, not a failure here.
+cargo mutants -p "$pkg" ${args[@]+"${args[@]}"} --jobs "${JOBS:-1}" --timeout 300 \
+  --no-shuffle --output "$out" >"$out/log.txt" 2>&1 || [ $? -eq 2 ] || {
+  tail -20 "$out/log.txt"
+  exit 1
+}
+m="$out/mutants.out"
+count() { [ -f "$m/$1.txt" ] && wc -l <"$m/$1.txt" || echo 0; }
+caught=$(count caught) missed=$(count missed) unviable=$(count unviable) timeout=$(count timeout)
+viable=$((caught + missed + timeout))
+echo "$pkg ${files[*]:-(all files)}: $caught caught, $missed missed, $timeout timeout, $unviable unviable; $((viable > 0 ? (caught + timeout) * 1000 / viable : 0))‰ of viable mutants caught (a timeout counts as caught); $((SECONDS - start)) s"
+if [ "$missed" -gt 0 ]; then
+  echo "missed:"
+  sed 's/^/  /' "$m/missed.txt"
+fi
