@@ -52,9 +52,11 @@ for t in "${targets[@]}"; do
   runs=${runs:-0}
   total=$((total + runs))
   summary+=("$(printf '%-10s %12s runs in %5s s, %6s edges' "$t" "$runs" "$took" "$cov")")
+  # As it goes, so that a crash in a later target does not lose the figures of the earlier.
+  echo "${summary[-1]}"
   if [ "${FUZZ_CMIN:-0}" = 1 ]; then
     cargo +nightly fuzz cmin ${build[@]+"${build[@]}"} "$t" "corpus/$t" >/dev/null 2>&1
   fi
 done
+echo "total: $total executions, no crash:"
 printf '%s\n' "${summary[@]}"
-echo "total: $total executions, no crash"

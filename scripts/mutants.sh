@@ -7,9 +7,12 @@
 #   bash scripts/mutants.sh                         # diffdrive: kinematics, limits, motor, goal, encoder
 #   bash scripts/mutants.sh fuzzy-core fuzzy-core/src/fixed/arith.rs
 #   JOBS=2 bash scripts/mutants.sh ...              # parallel builds (default 1)
+#   ITERATE=1 bash scripts/mutants.sh               # only what the last run missed
+#   FEATURES=fixed TESTS=--lib bash scripts/mutants.sh fuzzy-core fuzzy-core/src/fixed/arith.rs
+#                                                   # a feature's module, the unit tests only
 #
 # Prints caught / missed / unviable / timeout and the missed mutants; the full report is in
-# target/mutants/PACKAGE/mutants.out.
+# target/mutants/PACKAGE/mutants.out (OUT_SUFFIX=-NAME keeps runs apart).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 pkg=${1:-diffdrive}
@@ -22,15 +25,29 @@ fi
 command -v cargo-mutants >/dev/null 2>&1 || cargo install cargo-mutants --locked --quiet
 args=()
 for f in "${files[@]}"; do args+=(--file "$f"); done
-out="target/mutants/$pkg"
+[ -n "${FEATURES:-}" ] && args+=(--features "$FEATURES")
+tests=()
+[ -n "${TESTS:-}" ] && read -r -a tests <<<"$TESTS"
+out="target/mutants/$pkg${OUT_SUFFIX:-}"
 mkdir -p "$out"
 start=$SECONDS
-# cargo-mutants exits 2 when some mutant is missed: that is a result, not a failure here.
-cargo mutants -p "$pkg" ${args[@]+"${args[@]}"} --jobs "${JOBS:-1}" --timeout 300 \
-  --no-shuffle --output "$out" >"$out/log.txt" 2>&1 || [ $? -eq 2 ] || {
-  tail -20 "$out/log.txt"
-  exit 1
-}
+# cargo-mutants exits 2 when some mutant is missed and 3 when some timed out: results, not
+# failures here.
+# Test helpers (`tests::…`) are not mutated. ITERATE=1 retests only what the last run in
+# the same output folder did not catch (after sharpening tests).
+extra=()
+[ "${ITERATE:-0}" = 1 ] && extra+=(--iterate)
+status=0
+cargo mutants -p "$pkg" ${args[@]+"${args[@]}"} --jobs "${JOBS:-1}" \
+  --no-shuffle --exclude-re 'tests::' ${extra[@]+"${extra[@]}"} --output "$out" \
+  ${tests[@]+-- "${tests[@]}"} >"$out/log.txt" 2>&1 || status=$?
+case $status in
+  0 | 2 | 3) ;;
+  *)
+    tail -20 "$out/log.txt"
+    exit 1
+    ;;
+esac
 m="$out/mutants.out"
 count() { [ -f "$m/$1.txt" ] && wc -l <"$m/$1.txt" || echo 0; }
 caught=$(count caught) missed=$(count missed) unviable=$(count unviable) timeout=$(count timeout)

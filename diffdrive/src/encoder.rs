@@ -252,6 +252,37 @@ mod tests {
     }
 
     #[test]
+    fn read_gives_the_wheel_speeds_and_zero_for_a_bad_interval() {
+        assert!(
+            (Encoders::<f64>::try_new(1000).unwrap().rad_per_tick() - 2.0 * PI / 1000.0).abs()
+                < 1e-18
+        );
+        let g = Geometry::<f64>::new(0.05, 0.3);
+        let mut odo = Odometry::try_new(g, 1000, Ticks::default(), Pose::default()).unwrap();
+        let per = 2.0 * PI / 1000.0 / 0.01;
+        let r = odo.read(
+            Ticks {
+                right: 10,
+                left: -20,
+            },
+            0.01,
+        );
+        assert!((r.wheels.right_radps - 10.0 * per).abs() < 1e-12, "{r:?}");
+        assert!((r.wheels.left_radps + 20.0 * per).abs() < 1e-12, "{r:?}");
+        let mut ticks = Ticks {
+            right: 10,
+            left: -20,
+        };
+        for bad in [0.0, -0.01, f64::NAN, f64::INFINITY] {
+            ticks.right += 5;
+            let before = odo.pose();
+            let r = odo.read(ticks, bad);
+            assert_eq!(r.wheels, WheelSpeeds::ZERO, "{bad}");
+            assert!(r.pose != before, "the pose still moves: {bad}");
+        }
+    }
+
+    #[test]
     fn odometry_follows_wrapping_counters() {
         let g = Geometry::<f64>::new(0.05, 0.3);
         let start = Ticks {

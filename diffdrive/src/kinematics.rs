@@ -465,6 +465,14 @@ mod tests {
     }
 
     #[test]
+    fn finite_means_both_components() {
+        assert!(Twist::new(1.0, -2.0).is_finite());
+        assert!(!Twist::new(f64::NAN, 0.0).is_finite());
+        assert!(!Twist::new(0.0, f64::INFINITY).is_finite());
+        assert!(!WheelSpeeds::new(0.0, f64::NAN).is_finite());
+    }
+
+    #[test]
     fn bad_steps_are_no_ops() {
         let p = Pose::new(1.0, -1.0, 0.5);
         let tw = Twist::new(1.0, 0.2);

@@ -188,6 +188,22 @@ mod tests {
         );
     }
 
+    /// The sum's sign decides which way the mean speed gives (its size is clipped away), so
+    /// these are cases where a wrong sum would change the sign.
+    #[test]
+    fn turn_priority_keeps_the_sign_of_the_mean_speed() {
+        for (r, l, expected) in [
+            (-7.0, 11.0, (-8.0, 10.0)),
+            (-4.0, 13.0, (-7.0, 10.0)),
+            (12.0, -4.0, (10.0, -6.0)),
+            (11.0, -7.0, (10.0, -8.0)),
+            (13.0, -4.0, (10.0, -7.0)),
+        ] {
+            let s = L.saturate(WheelSpeeds::new(r, l), Saturation::TurnPriority);
+            assert_eq!((s.right_radps, s.left_radps), expected, "({r}, {l})");
+        }
+    }
+
     #[test]
     fn huge_finite_commands_do_not_overflow() {
         let c = WheelSpeeds::new(f64::MAX, f64::MAX);

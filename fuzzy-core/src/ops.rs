@@ -753,6 +753,41 @@ impl<T, A: TNorm<T>, O: SNorm<T>> RuleOps<T> for AndOr<A, O> {
 mod tests {
     use super::*;
 
+    /// The branches of the norms that switch on a sum: below, at and above 1, and a tail
+    /// below the rounding step of 1 (each case one a wrong comparison or sum would change).
+    #[test]
+    fn thresholds_of_the_nilpotent_and_bounded_norms() {
+        assert_eq!(BoundedDifference.and(0.75f64, 0.5), 0.25);
+        assert_eq!(BoundedDifference.and(0.25f64, 0.5), 0.0);
+        assert_eq!(NilpotentMinimum.and(0.75f64, 0.5), 0.5);
+        assert_eq!(NilpotentMinimum.and(0.5f64, 0.5), 0.0);
+        assert_eq!(NilpotentMinimum.and(0.25f64, 0.5), 0.0);
+        assert_eq!(NilpotentMinimum.and(1e-20f64, 1.0), 1e-20);
+        assert_eq!(NilpotentMaximum.or(0.25f64, 0.5), 0.5);
+        assert_eq!(NilpotentMaximum.or(0.5f64, 0.5), 1.0);
+        assert_eq!(NilpotentMaximum.or(0.75f64, 0.5), 1.0);
+        assert_eq!(HamacherProduct.and(0.0f64, 0.0), 0.0);
+    }
+
+    /// The run-time choice finds the same kinks (where the implied set's polyline bends) as
+    /// the operator it names: the exact centroid of a `.fis` model needs them.
+    #[test]
+    fn run_time_kinks_are_the_operators() {
+        for (w, mu0, mu1) in [
+            (0.5f64, 0.0, 1.0),
+            (0.5, 1.0, 0.0),
+            (0.25, 0.5, 1.0),
+            (1.0, 0.0, 1.0),
+        ] {
+            assert_eq!(ImpMethod::Min.kink(w, mu0, mu1), Min.kink(w, mu0, mu1));
+            assert_eq!(
+                ImpMethod::Product.kink(w, mu0, mu1),
+                Product.kink(w, mu0, mu1)
+            );
+        }
+        assert_eq!(ImpMethod::Min.kink(0.5f64, 0.0, 1.0), Some((0.5, 0.5)));
+    }
+
     #[test]
     fn vectors() {
         let (a, b) = (0.25f64, 0.5f64);

@@ -144,7 +144,10 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
                     }
                     true
                 });
-                Some(at)
+                // Clamped, as the maxima below: the top sample `lo + step · i` can pass `hi`
+                // by a rounding of `step` (found by fuzzing: 10.000001 on [0, 10] at 313
+                // points in f32).
+                Some(at.clamp_to(lo, hi))
             }
             Defuzz::MeanOfMaximum { .. }
             | Defuzz::SmallestOfMaximum { .. }

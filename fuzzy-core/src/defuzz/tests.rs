@@ -397,7 +397,7 @@ where
                 let (x, y) = mu(i);
                 run = run + y;
                 if run >= half {
-                    return Some(x);
+                    return Some(x.clamp_to(lo, hi));
                 }
             }
             Some(hi)
@@ -447,6 +447,42 @@ where
 /// every implication × aggregation (the run-time enums, whose dispatch the runs hoist),
 /// every sampled method, point counts on both sides of a run's length, negated sets, shapes
 /// reaching beyond the range, in `f64`, `f32` and (with `fixed`) `Q16`.
+/// Every sampled method stays inside the output range at every sample count, also where the
+/// top sample `lo + step · (n − 1)` rounds past `hi` (the fuzzer found the bisector at
+/// 10.000001 on [0, 10] with 313 points in f32): a set that starts at `hi` has mass only at
+/// such a sample (or none: no value).
+#[test]
+fn sampled_results_stay_in_the_range() {
+    let terms = [Term::new("past", Mf::<f32>::triangle(10.0, 15.0, 20.0))];
+    let var = Variable::<f32, 1>::with_terms("z", 0.0, 10.0, &terms);
+    let mut sets = heapless::Vec::<Implied<f32>, 1>::new();
+    let _ = sets.push(Implied {
+        term: 0,
+        negated: false,
+        w: 1.0,
+    });
+    let aggregate = Aggregate {
+        var: &var,
+        imp: &Min,
+        agg: &Max,
+    };
+    for points in 2..=1000u16 {
+        for method in [
+            Defuzz::Centroid { points },
+            Defuzz::Bisector { points },
+            Defuzz::MeanOfMaximum { points },
+            Defuzz::SmallestOfMaximum { points },
+            Defuzz::LargestOfMaximum { points },
+        ] {
+            let y = aggregate.sampled::<DefaultMath, 1>(method, &sets);
+            assert!(
+                y.is_none_or(|y| (0.0..=10.0).contains(&y)),
+                "{method:?}: {y:?}"
+            );
+        }
+    }
+}
+
 #[test]
 fn sampled_in_runs_matches_sample_by_sample() {
     use crate::ops::{AggMethod, ImpMethod};

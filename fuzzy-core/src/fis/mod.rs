@@ -1229,6 +1229,39 @@ mod tests {
     /// The same model in an engine sized for it and in the standard tier's capacities gives
     /// the same numbers bit for bit, `infer`'s strengths included (past the rule count: 0):
     /// the work follows the model's counts, and no slot past them is read.
+    /// Found by fuzzing (`fuzz/seeds/eval_fis/found_bisector_output_terms_past_the_range.fll`,
+    /// reduced): in `f32` the top sample of a 313-point bisector on [0, 10] is 10.000001, and
+    /// the bisector returned it unclamped.
+    #[test]
+    #[cfg(any(feature = "libm", feature = "micromath"))] // gaussian terms
+    fn the_bisector_stays_in_the_output_range() {
+        let text = "Engine: tipper
+InputVariable: service
+  range: 0 10
+  term: poor Gaussian 0 1.5
+  term: good Gaussian 5 1.5
+  term: excellent Gaussian 10 1.5
+OutputVariable: tip
+  range: 0 10
+  aggregation: Maximum
+  defuzzifier: Bisector 313
+  default: 0
+  term: cheap Triangle 2 5 10
+  term: average Triangle 10 15 20
+RuleBlock:
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  rule: if service is poor then tip is cheap
+  rule: if service is good then tip is average
+";
+        let fis = StandardFis::<f32>::parse_fll(text).unwrap();
+        for x in [0.0, 2.5, 5.0, 7.5, 10.0] {
+            let y = fis.eval(&[x, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])[0];
+            assert!((0.0..=10.0).contains(&y), "{x}: {y}");
+        }
+    }
+
     #[test]
     #[cfg(any(feature = "libm", feature = "micromath"))] // the files have smooth shapes
     fn capacities_do_not_change_the_numbers() {

@@ -148,6 +148,22 @@ mod tests {
         Q16::from_bits(b)
     }
 
+    /// A product of exactly 2¹⁵ (2³¹ in bits) is one past `MAX`: it saturates; its negative
+    /// is `MIN` exactly. (1.5 × 21845.33… reaches 2³¹ through the sum of the partial
+    /// products, where 128 × 256 reaches it through the high halves alone.)
+    #[test]
+    fn the_product_at_the_edge_saturates() {
+        let (a, b) = (bits(98_304), bits(1_431_655_765));
+        assert_eq!(a.saturating_mul(b), Q16::MAX);
+        assert_eq!((-a).saturating_mul(b), Q16::MIN);
+        let (a, b) = (Q16::from_int(128), Q16::from_int(256));
+        assert_eq!(a.saturating_mul(b), Q16::MAX);
+        assert_eq!((-a).saturating_mul(b), Q16::MIN);
+        assert_eq!(a.saturating_mul(-b), Q16::MIN);
+        assert_eq!(bits(i32::MIN).saturating_mul(Q16::ONE), Q16::MIN);
+        assert_eq!(bits(i32::MIN).saturating_mul(-Q16::ONE), Q16::MAX);
+    }
+
     /// `×` and `÷` against the exact `f64` result, rounded and saturated, on awkward operands.
     #[test]
     fn mul_div_match_rounded_f64() {
