@@ -471,20 +471,27 @@ struct WheelWindow<T> {
 }
 
 impl<T: Float> WheelWindow<T> {
-    /// One step of `dt_s` with the wheel predicted at `predicted` and measured at `measured`,
+    /// Nothing seen yet.
+    const EMPTY: Self = Self {
+        length_s: T::ZERO,
+        predicted_rad: T::ZERO,
+        measured_rad: T::ZERO,
+    };
+
+    /// One step of `dt_s` with `wheel` predicted at `predicted` and measured at `measured`,
     /// rad/s: the fault once a full window shows less than a quarter of the predicted angle.
     fn step(
         &mut self,
-        predicted: T,
-        measured: T,
+        wheel: Wheel,
+        (predicted, measured): (T, T),
         dt_s: T,
         s: &Supervision<T>,
-    ) -> Option<WheelFault> {
+    ) -> Option<Fault> {
         let turned_back = predicted * self.predicted_rad < T::ZERO;
         // (A NaN prediction is not checked.)
         let checked = predicted.abs() >= s.wheel_min_radps;
         if !checked || turned_back {
-            *self = Self::default_in();
+            *self = Self::EMPTY;
             if !checked {
                 return None;
             }
@@ -504,21 +511,13 @@ impl<T: Float> WheelWindow<T> {
         let along = |x: T| if predicted < T::ZERO { -x } else { x };
         let quarter = |x: T| x.abs() * T::HALF * T::HALF;
         let short = along(self.measured_rad) < quarter(self.predicted_rad);
-        *self = Self::default_in();
+        *self = Self::EMPTY;
         // Which way the wheel turns now tells a reversed wheel from a stalled one, also when
         // the window began before the fault.
         match (short, along(measured) <= -quarter(predicted)) {
             (false, _) => None,
-            (true, true) => Some(WheelFault::Reversed),
-            (true, false) => Some(WheelFault::Stalled),
-        }
-    }
-
-    fn default_in() -> Self {
-        Self {
-            length_s: T::ZERO,
-            predicted_rad: T::ZERO,
-            measured_rad: T::ZERO,
+            (true, true) => Some(Fault::WheelReversed(wheel)),
+            (true, false) => Some(Fault::WheelStalled(wheel)),
         }
     }
 }
@@ -528,12 +527,6 @@ impl<T: Float> WheelWindow<T> {
 /// square is +∞, a jump unless the gate is off).
 fn is_jump<T: Float>(dx_m: T, dy_m: T, max_jump_m: T) -> bool {
     dx_m * dx_m + dy_m * dy_m > max_jump_m * max_jump_m
-}
-
-#[derive(Clone, Copy)]
-enum WheelFault {
-    Stalled,
-    Reversed,
 }
 
 impl<T: Float, C> Navigator<T, C> {
@@ -559,7 +552,7 @@ impl<T: Float, C> Navigator<T, C> {
             fault: None,
             coast_s: T::ZERO,
             jumped: false,
-            wheels: [WheelWindow::default_in(); 2],
+            wheels: [WheelWindow::EMPTY; 2],
         })
     }
 
@@ -585,7 +578,7 @@ impl<T: Float, C> Navigator<T, C> {
         self.estimate = None;
         self.coast_s = T::ZERO;
         self.jumped = false;
-        self.wheels = [WheelWindow::default_in(); 2];
+        self.wheels = [WheelWindow::EMPTY; 2];
     }
 
     /// One control step (see the [module docs](self#one-control-step)): the decision for the
@@ -693,21 +686,11 @@ impl<T: Float, C> Navigator<T, C> {
         if let Some(w) = m.wheels {
             let [right, left] = &mut self.wheels;
             let found = [
-                (
-                    right.step(mean.right_radps, w.right_radps, dt, &s),
-                    Wheel::Right,
-                ),
-                (
-                    left.step(mean.left_radps, w.left_radps, dt, &s),
-                    Wheel::Left,
-                ),
+                right.step(Wheel::Right, (mean.right_radps, w.right_radps), dt, &s),
+                left.step(Wheel::Left, (mean.left_radps, w.left_radps), dt, &s),
             ];
-            for (fault, wheel) in found {
-                match fault {
-                    Some(WheelFault::Stalled) => self.trip(Fault::WheelStalled(wheel)),
-                    Some(WheelFault::Reversed) => self.trip(Fault::WheelReversed(wheel)),
-                    None => {}
-                }
+            for fault in found.into_iter().flatten() {
+                self.trip(fault);
             }
         }
         let predicted = self.estimate.map(|prev| {
