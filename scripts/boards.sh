@@ -9,7 +9,8 @@
 #  2. checks from the linked binary that the control step cannot panic: no function that
 #     `control_step` can reach (`scripts/stack.awk -v reach=1` on the disassembly) is a panic
 #     function or the panic handler (the HAL's set-up code may panic; it runs before the loop
-#     and a panic resets the board into a stopped state);
+#     and a panic resets the board into a stopped state); on the Cortex-M0+ (all Q16.16), that
+#     none is a floating-point routine;
 #  3. prints flash (.boot2 + .vector_table + .text + .rodata + .data), static RAM (.data +
 #     .bss + .uninit) and the stack bound of the control step (`scripts/stack.awk`; on the
 #     RP2040 without the boot ROM's float routines), for the READMEs.
@@ -60,6 +61,12 @@ for b in "${boards[@]}"; do
     fail "$b: the control step's call graph could not be read"
   if grep -E 'panicking|rust_begin_unwind|panic_handler' <<<"$reached"; then
     fail "$b: the control step can reach the panic machinery (above)"
+  fi
+  # The Cortex-M0+ board runs the whole loop in Q16.16: its control step reaches no
+  # floating-point routine (soft float, or the boot ROM's).
+  if [ "$target" = thumbv6m-none-eabi ] &&
+    grep -E '__aeabi_[fd]|__(add|sub|mul|div|eq|ne|lt|le|gt|ge|un)[sd]f[23]|__float|__fix|rp2040_hal5float' <<<"$reached"; then
+    fail "$b: the control step reaches floating point (above)"
   fi
   stack=$(awk -v root=control_step -v external="$external" -f "$root/scripts/stack.awk" \
     "target/$b.dis" | cut -d' ' -f1)

@@ -29,14 +29,14 @@ if ! command -v qemu-system-arm >/dev/null; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends qemu-system-arm >/dev/null
 fi
-if command -v llvm-nm >/dev/null; then
-  nm=llvm-nm
+if command -v llvm-nm >/dev/null && command -v llvm-objdump >/dev/null; then
+  nm=llvm-nm objdump=llvm-objdump
 else
   command -v arm-none-eabi-nm >/dev/null || {
     apt-get update -qq
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends binutils-arm-none-eabi >/dev/null
   }
-  nm=arm-none-eabi-nm
+  nm=arm-none-eabi-nm objdump=arm-none-eabi-objdump
 fi
 
 fail() {
@@ -71,6 +71,9 @@ run thumbv7em-none-eabihf "$out/m4f-agile-f32.log" --features agile
 # The fuzzy tracker on the figure-eight under case B's noise: Q16 on the M0, f32 on the M4F.
 run thumbv6m-none-eabi "$out/m0-track-q16.log" --features track
 run thumbv7em-none-eabihf "$out/m4f-track-f32.log" --features track
+# Everything in Q16.16 (navigator, plant, noise, controller): no floating point, both cores.
+run thumbv6m-none-eabi "$out/m0-fixed.log" --features fixed
+run thumbv7em-none-eabihf "$out/m4f-fixed.log" --features fixed
 
 echo "==> panic-freedom of the control step"
 # The feature runs above rebuilt the default binaries' dependencies only; rebuild the default set.
@@ -109,7 +112,22 @@ for t in "${targets[@]}"; do
   fi
   timeout 600 cargo run --release --locked -q --target "$t" --bin panic_free --features track ||
     fail "$t: panic_free --features track did not track the figure-eight"
-  echo "  $t: panic_free (the paper's controllers, AGILE's and the fuzzy tracker's) links control_step and track_step and no panic handler, no core::panicking; no allocator in any binary; no math library for a piecewise-linear controller"
+  # The control step with everything in Q16: no panic, and no floating point at all (no
+  # soft-float routine on the M0, no FPU instruction on the M4F).
+  cargo build --release --locked -q --target "$t" --bin panic_free --features fixed
+  symbols=$("$nm" -C "$elf")
+  grep -q 'control_step' <<<"$symbols" || fail "$t: control_step is not in $elf (fixed)"
+  if grep -E 'rust_begin_unwind|core::panicking' <<<"$symbols"; then
+    fail "$t: the all-Q16 control loop can panic: $elf links the panic machinery (above)"
+  fi
+  if grep -E '__aeabi_[fd]|__(add|sub|mul|div|eq|ne|lt|le|gt|ge|un)[sd]f[23]|__float|__fix|__extend|__trunc' <<<"$symbols"; then
+    fail "$t: the all-Q16 build links a floating-point routine (above)"
+  fi
+  vfp=$("$objdump" -d --no-show-raw-insn "$elf" | grep -cE $'\tv(add|sub|mul|div|cvt|cmp|sqrt|abs|neg|fma|ldr|str|mov)' || true)
+  [ "$vfp" -eq 0 ] || fail "$t: the all-Q16 build has $vfp FPU instructions"
+  timeout 600 cargo run --release --locked -q --target "$t" --bin panic_free --features fixed ||
+    fail "$t: panic_free --features fixed did not reach the goal"
+  echo "  $t: panic_free (the paper's controllers, AGILE's and the fuzzy tracker's, and the all-Q16 loop) links control_step and track_step and no panic handler, no core::panicking; the all-Q16 loop no floating point; no allocator in any binary; no math library for a piecewise-linear controller"
 done
 
 echo "==> host against device"
@@ -122,8 +140,9 @@ host=target/release/examples/device_trajectory
 "$host" --controller agile-f32 >"$out/host-agile-f32.log"
 "$host" --controller track-q16 >"$out/host-track-q16.log"
 "$host" --controller track-f32 >"$out/host-track-f32.log"
+"$host" --controller fixed >"$out/host-fixed.log"
 status=0
-for pair in m0-q16:q16 m4f-q16:q16 m4f-f32:f32 m0-f32:f32 m0-agile-q16:agile-q16 m4f-agile-f32:agile-f32 m0-track-q16:track-q16 m4f-track-f32:track-f32; do
+for pair in m0-q16:q16 m4f-q16:q16 m4f-f32:f32 m0-f32:f32 m0-agile-q16:agile-q16 m4f-agile-f32:agile-f32 m0-track-q16:track-q16 m4f-track-f32:track-f32 m0-fixed:fixed m4f-fixed:fixed; do
   log=${pair%%:*}
   "$host" --controller "${pair##*:}" --compare "$out/$log.log" || status=1
 done
@@ -138,8 +157,9 @@ arrival() {
   shift 2
   for log in "$@"; do
     summary=$(grep '^summary' "$out/$log.log") || fail "$log: no summary line"
-    arrival=$(sed -n 's/.* time_to_goal_s=\([^ ]*\).*/\1/p' <<<"$summary")
-    final=$(sed -n 's/.* final_error_m=\([^ ]*\).*/\1/p' <<<"$summary")
+    # (A Q16 value prints as `Q16(x)`.)
+    arrival=$(sed -n 's/.* time_to_goal_s=\(Q16(\)\{0,1\}\([^ )]*\).*/\2/p' <<<"$summary")
+    final=$(sed -n 's/.* final_error_m=\(Q16(\)\{0,1\}\([^ )]*\).*/\2/p' <<<"$summary")
     [ "$arrival" = "$want_t" ] || fail "$log: goal reached at ${arrival:-?} s, the READMEs say $want_t s"
     [ "$(printf '%.4f' "$final")" = "$want_d" ] ||
       fail "$log: final distance ${final:-?} m, the READMEs say $want_d m"
@@ -150,6 +170,8 @@ arrival() {
 # AGILE's (examples/firmware/README.md), host and device, f32 and Q16.
 arrival 36.46 0.0497 host-q16 host-f32 m0-q16 m4f-q16 m4f-f32 m0-f32
 arrival 25.73 0.0261 host-agile-q16 host-agile-f32 m0-agile-q16 m4f-agile-f32
+# Everything in Q16.16 (examples/firmware/README.md).
+arrival 35.62042236328125 0.0434 host-fixed m0-fixed m4f-fixed
 # tracking STEADY_MM LOG...: every trace's summary reports a steady RMS error of STEADY_MM
 # (2 decimals, in mm), as the READMEs quote it.
 tracking() {

@@ -118,7 +118,7 @@ footprint() {
   echo "$flash $ram $(stack "$dir/footprint" "$function")"
 }
 
-all="f32_exact q16_exact q16_101 step_f32 step_q16 agile_f32 agile_q16"
+all="f32_exact q16_exact q16_101 step_f32 step_q16 step_fixed agile_f32 agile_q16"
 # shellcheck disable=SC2086
 cost "$m4f" release $all
 # shellcheck disable=SC2086
@@ -189,13 +189,16 @@ configuration as data.
 | Cortex-M4F (mps2-an386) | Q16.16, 101-point centroid | $(row "$r4" q16_101) | $(field "$r4" shared_q16_101 mean) | | |
 | Cortex-M0 (microbit) | Q16.16, 101-point centroid | $(row "$r0" q16_101) | $(field "$r0" shared_q16_101 mean) | | |
 | Cortex-M4F (mps2-an386) | whole control step, f32 | $(row "$r4" step_f32) | $(field "$r4" shared_step_f32 mean) | | |
-| Cortex-M0 (microbit) | whole control step, Q16.16 | $(row "$r0" step_q16) | $(field "$r0" shared_step_q16 mean) | | |
+| Cortex-M0 (microbit) | whole control step, Q16.16 controller, \`f32\` navigator | $(row "$r0" step_q16) | $(field "$r0" shared_step_q16 mean) | | |
+| Cortex-M0 (microbit) | whole control step, all Q16.16 (navigator too) | $(row "$r0" step_fixed) | $(field "$r0" shared_step_fixed mean) | ≤ 8,000 | $(yes_no "$(field "$r0" step_fixed mean)" 8000) |
+| Cortex-M4F (mps2-an386) | whole control step, all Q16.16 | $(row "$r4" step_fixed) | $(field "$r4" shared_step_fixed mean) | | |
 | Cortex-M4F (mps2-an386) | AGILE, f32, exact centroid | $(row "$r4" agile_f32) | $(field "$r4" shared_agile_f32 mean) | | |
 | Cortex-M0 (microbit) | AGILE, Q16.16, exact centroid | $(row "$r0" agile_q16) | $(field "$r0" shared_agile_q16 mean) | | |
 
 The control step is what the robot runs every 10 ms: pose estimate (complementary filter with
 the kinematics), goal errors, arrival latch, the controller, saturation and the motor adapter,
-over the first 1024 steps of case B.
+over the first 1024 steps of case B. "All Q16.16": the navigator too (\`ROBOT_Q16\`: CORDIC
+\`sin\`/\`cos\`/\`atan2\`, no floating point), fed by the Q16 simulation.
 
 **Flash and RAM of the controller** (\`footprint\` − \`footprint_baseline\`: one inference on
 opaque inputs, in the controller's number type as the cost is measured, with its share of the

@@ -150,8 +150,20 @@ impl MotorCommand {
         } else {
             T::ZERO
         };
-        let duty = fraction * T::from_i32(i32::from(max_duty)) + T::HALF;
-        let duty = u16::try_from(duty.to_i32()).unwrap_or(0).min(max_duty);
+        let m = i32::from(max_duty);
+        let scale = T::from_i32(m);
+        let duty = if scale.to_i32() == m {
+            (fraction * scale + T::HALF).to_i32()
+        } else {
+            // A type that cannot hold `max_duty` (Q16 above 32767): |duty|·m = 2a + |duty|·(m
+            // mod 2) with a = |duty|·⌊m/2⌋ (which it holds), a's whole part counted apart.
+            let a = fraction * T::from_i32(m >> 1);
+            // a ≥ 0: its whole part by truncation.
+            let whole = a.to_i32();
+            let rest = (a - T::from_i32(whole)) * T::TWO + fraction * T::from_i32(m & 1) + T::HALF;
+            whole.saturating_mul(2).saturating_add(rest.to_i32())
+        };
+        let duty = u16::try_from(duty).unwrap_or(0).min(max_duty);
         Self { duty, forward }
     }
 }
@@ -356,7 +368,9 @@ impl<R: fmt::Display + fmt::Debug, L: fmt::Display + fmt::Debug> core::error::Er
 pub struct Drive<T, R, L> {
     right: R,
     left: L,
-    full_scale_radps: T,
+    /// Duty fraction per rad/s: 1 / the full-scale speed (a product per wheel, not a
+    /// quotient: a division is dear on a core without an FPU).
+    duty_per_radps: T,
 }
 
 /// The error of [`Drive::apply`] for motors `R` (right) and `L` (left).
@@ -373,10 +387,13 @@ impl<T: Float, R: WheelMotor, L: WheelMotor> Drive<T, R, L> {
             "full_scale_radps",
             "finite and > 0",
         )?;
+        // Never 0 for a finite positive value, in any of the number types (the smallest
+        // inverses: 2.9e-39 in `f32`, 2⁻¹⁵ in `Q16`).
+        let duty_per_radps = T::ONE / full_scale_radps;
         Ok(Self {
             right,
             left,
-            full_scale_radps,
+            duty_per_radps,
         })
     }
 
@@ -386,7 +403,7 @@ impl<T: Float, R: WheelMotor, L: WheelMotor> Drive<T, R, L> {
         Self {
             right,
             left,
-            full_scale_radps: T::ONE,
+            duty_per_radps: T::ONE,
         }
     }
 
@@ -396,9 +413,9 @@ impl<T: Float, R: WheelMotor, L: WheelMotor> Drive<T, R, L> {
     /// # Errors
     /// The first motor that failed (the other may not have been updated).
     pub fn apply(&mut self, speeds: WheelSpeeds<T>) -> Result<[MotorCommand; 2], ApplyError<R, L>> {
-        let fs = self.full_scale_radps;
-        let r = MotorCommand::for_speed(speeds.right_radps, fs, self.right.max_duty());
-        let l = MotorCommand::for_speed(speeds.left_radps, fs, self.left.max_duty());
+        let k = self.duty_per_radps;
+        let r = MotorCommand::for_duty(speeds.right_radps * k, self.right.max_duty());
+        let l = MotorCommand::for_duty(speeds.left_radps * k, self.left.max_duty());
         self.set(r, l)
     }
 
@@ -485,6 +502,24 @@ mod tests {
             MotorCommand::for_speed(1e9_f64, 10.0, u16::MAX).duty,
             u16::MAX
         );
+    }
+
+    /// In Q16, whose largest value is below a 16-bit timer's 65535: the same duties as `f64`.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn q16_duty_for_any_pwm_resolution() {
+        use fuzzy_core::Q16;
+        for max_duty in [1000, 32767, 32768, 40000, u16::MAX] {
+            for k in -40..=40 {
+                let f = f64::from(k) / 32.0;
+                let want = MotorCommand::for_duty(Q16::from_f64(f).to_f64(), max_duty);
+                assert_eq!(
+                    MotorCommand::for_duty(Q16::from_f64(f), max_duty),
+                    want,
+                    "fraction {f}, max {max_duty}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -505,11 +505,11 @@ impl<T: Float> WheelWindow<T> {
         self.predicted_rad = self.predicted_rad + predicted * dt_s;
         self.measured_rad = self.measured_rad + measured * dt_s;
         // Half a step of slack: ten steps of 0.01 s add up to a little less than 0.1.
-        if self.length_s < s.wheel_window_s - dt_s * T::HALF {
+        if self.length_s < s.wheel_window_s - dt_s.half() {
             return None;
         }
         let along = |x: T| if predicted < T::ZERO { -x } else { x };
-        let quarter = |x: T| x.abs() * T::HALF * T::HALF;
+        let quarter = |x: T| x.abs().half().half();
         let short = along(self.measured_rad) < quarter(self.predicted_rad);
         *self = Self::EMPTY;
         // Which way the wheel turns now tells a reversed wheel from a stalled one, also when
@@ -680,8 +680,8 @@ impl<T: Float, C> Navigator<T, C> {
         let before = self.motors.speeds();
         let after = self.motors.step(self.last_command, dt);
         let mean = WheelSpeeds::new(
-            (before.right_radps + after.right_radps) * T::HALF,
-            (before.left_radps + after.left_radps) * T::HALF,
+            (before.right_radps + after.right_radps).half(),
+            (before.left_radps + after.left_radps).half(),
         );
         if let Some(w) = m.wheels {
             let [right, left] = &mut self.wheels;
@@ -729,7 +729,7 @@ impl<T: Float, C> Navigator<T, C> {
             (None, None) => return None,
             (None, p) => {
                 self.coast_s = self.coast_s + dt;
-                if self.coast_s > s.max_coast_s + dt * T::HALF {
+                if self.coast_s > s.max_coast_s + dt.half() {
                     self.trip(if self.jumped {
                         Fault::MeasurementJump
                     } else {

@@ -76,6 +76,27 @@ pub const ROBOT: Robot<f64> = robot!(f64);
 /// [`ROBOT`] in `f32`.
 pub const ROBOT_F32: Robot<f32> = robot!(f32);
 
+/// [`ROBOT`] in Q16.16 fixed point (feature `fixed`), each value the nearest
+/// [`Q16`](fuzzy_core::Q16): for a navigator that runs in integer arithmetic end to end. The
+/// simulated plant takes one step per control period (below).
+#[cfg(feature = "fixed")]
+pub const ROBOT_Q16: Robot<fuzzy_core::Q16> = {
+    use fuzzy_core::Q16;
+    Robot {
+        geometry: Geometry::<Q16>::new(Q16::from_f64(0.1), Q16::from_f64(0.5)),
+        limits: WheelLimits::<Q16>::new(Q16::from_f64(10.0)),
+        saturation: ROBOT.saturation,
+        motor: MotorModel::<Q16>::new(Q16::from_f64(0.05), Q16::from_f64(20.0)),
+        integrator: ROBOT.integrator,
+        control_period_s: Q16::from_f64(0.01),
+        // One plant step per control period: steps of 1 ms move the pose by some 60 steps of
+        // 2⁻¹⁶ and turn it by some 50, and rounding each of them drifts the Q16 plant away
+        // from the `f64` one (case A 1.2 s early at 10 substeps; 0.06 s at 1). The exact arc
+        // and the exact motor lag make one step per period as accurate for the model.
+        plant_substeps: 1,
+    }
+};
+
 impl<T: Float> Robot<T> {
     /// The plant step T_c / substeps, s.
     pub fn plant_dt_s(&self) -> T {

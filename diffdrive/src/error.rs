@@ -140,6 +140,35 @@ macro_rules! checks {
 checks!(f32, f32);
 checks!(f64, f64);
 
+/// The same checks for `Q16` (`fuzzy_core::Q16`), which is always finite; `Q16::MAX` is its
+/// "+∞" ([`Float::INFINITY`](crate::Float::INFINITY)).
+#[cfg(feature = "fixed")]
+pub(crate) mod q16 {
+    use super::Error;
+    use fuzzy_core::Q16;
+
+    /// > 0.
+    pub(crate) const fn positive(x: Q16, name: &'static str) -> Result<Q16, Error> {
+        if x.to_bits() > 0 {
+            Ok(x)
+        } else {
+            Err(Error::NonPositive(name))
+        }
+    }
+    /// ≥ 0.
+    pub(crate) const fn non_negative(x: Q16, name: &'static str) -> Result<Q16, Error> {
+        if x.to_bits() >= 0 {
+            Ok(x)
+        } else {
+            Err(Error::Negative(name))
+        }
+    }
+    /// > 0 (`Q16::MAX` included: "no limit").
+    pub(crate) const fn positive_or_inf(x: Q16, name: &'static str) -> Result<Q16, Error> {
+        positive(x, name)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

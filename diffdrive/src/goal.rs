@@ -51,10 +51,11 @@ pub fn goal_errors<T: Float>(pose: Pose<T>, goal_x_m: T, goal_y_m: T) -> GoalErr
     }
     let dx = goal_x_m - pose.x_m;
     let dy = goal_y_m - pose.y_m;
-    let distance_m = dx.hypot(dy); // ∞ (not NaN) if the difference overflows
+    // The distance is ∞ (not NaN) if the difference overflows.
+    let (distance_m, bearing_rad) = dx.polar(dy);
     let theta = wrap_angle(pose.theta_rad);
     let heading_rad = if distance_m > T::ZERO {
-        wrap_angle(dy.atan2(dx))
+        wrap_angle(bearing_rad)
     } else {
         theta
     };

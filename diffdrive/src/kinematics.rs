@@ -55,6 +55,8 @@ macro_rules! geometry_ctors {
 }
 geometry_ctors!(f32, f32);
 geometry_ctors!(f64, f64);
+#[cfg(feature = "fixed")]
+geometry_ctors!(fuzzy_core::Q16, q16);
 
 impl<T: Copy> Geometry<T> {
     /// Wheel radius r in metres.
@@ -78,7 +80,7 @@ impl<T: Float> Geometry<T> {
         let vr = self.wheel_radius_m * wheels.right_radps; // eq. 2
         let vl = self.wheel_radius_m * wheels.left_radps; // eq. 3
         Twist {
-            v_mps: (vr + vl) * T::HALF,                  // eq. 6
+            v_mps: (vr + vl).half(),                     // eq. 6
             omega_radps: (vr - vl) / self.track_width_m, // eq. 7
         }
     }
@@ -87,7 +89,7 @@ impl<T: Float> Geometry<T> {
     /// ωr = (v + ωd/2)/r, ωl = (v − ωd/2)/r. The inverse of [`twist`](Self::twist).
     #[inline]
     pub fn wheel_speeds(&self, twist: Twist<T>) -> WheelSpeeds<T> {
-        let half_turn = twist.omega_radps * self.track_width_m * T::HALF;
+        let half_turn = (twist.omega_radps * self.track_width_m).half();
         WheelSpeeds {
             right_radps: (twist.v_mps + half_turn) / self.wheel_radius_m, // eq. 4
             left_radps: (twist.v_mps - half_turn) / self.wheel_radius_m,  // eq. 5
@@ -165,9 +167,10 @@ impl<T: Float> Twist<T> {
     /// ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω.
     #[inline]
     pub fn pose_rate(&self, theta_rad: T) -> PoseRate<T> {
+        let (sin, cos) = theta_rad.sin_cos();
         PoseRate {
-            x_mps: self.v_mps * theta_rad.cos(),
-            y_mps: self.v_mps * theta_rad.sin(),
+            x_mps: self.v_mps * cos,
+            y_mps: self.v_mps * sin,
             theta_radps: self.omega_radps,
         }
     }
@@ -219,19 +222,10 @@ pub enum Integrator {
     Euler,
 }
 
-/// Below this |ω·dt/2| the chord uses the series of sin(h)/h.
-const SINC_SERIES_LIMIT: f32 = 1e-3;
-
-/// sin(h)/h, exact to rounding for every h (series near 0, no 0/0).
+/// sin(h)/h, exact to rounding for every h (series near 0, no 0/0), per number type.
 #[inline]
 fn sinc<T: Float>(h: T) -> T {
-    if h.abs() < T::from_f32(SINC_SERIES_LIMIT) {
-        let h2 = h * h;
-        // 1 − h²/6 + h⁴/120; the next term is below 2e-22 here.
-        T::ONE - h2 / T::from_f32(6.0) + h2 * h2 / T::from_f32(120.0)
-    } else {
-        h.sin() / h
-    }
+    T::sinc(h)
 }
 
 impl<T> Pose<T> {
@@ -294,12 +288,12 @@ impl<T: Float> Pose<T> {
     /// and for tiny |ω·dt| it is the same straight (mid-point) line.
     fn exact_arc(self, twist: Twist<T>, dt_s: T) -> Self {
         let dtheta = twist.omega_radps * dt_s;
-        let half = dtheta * T::HALF;
+        let half = dtheta.half();
         let chord = twist.v_mps * dt_s * sinc(half);
-        let heading = self.theta_rad + half;
+        let (sin, cos) = (self.theta_rad + half).sin_cos();
         Pose {
-            x_m: self.x_m + chord * heading.cos(),
-            y_m: self.y_m + chord * heading.sin(),
+            x_m: self.x_m + chord * cos,
+            y_m: self.y_m + chord * sin,
             theta_rad: self.theta_rad + dtheta,
         }
     }
@@ -308,7 +302,7 @@ impl<T: Float> Pose<T> {
         // The rate depends on θ only, and θ is linear in time for a constant
         // twist, so k2 = k3 and RK4 reduces to Simpson's rule on (cos θ, sin θ).
         let k1 = twist.pose_rate(self.theta_rad);
-        let k2 = twist.pose_rate(self.theta_rad + twist.omega_radps * dt_s * T::HALF);
+        let k2 = twist.pose_rate(self.theta_rad + (twist.omega_radps * dt_s).half());
         let k4 = twist.pose_rate(self.theta_rad + twist.omega_radps * dt_s);
         let w = dt_s / T::from_f32(6.0);
         let four = T::from_f32(4.0);
@@ -448,9 +442,9 @@ mod tests {
         let p = Pose::new(0.0, 0.0, 0.25).step(Twist::new(2.0, 1e-12), 0.5, Integrator::ExactArc);
         assert!(close(p.x_m, libm::cos(0.25), 1e-12) && close(p.y_m, libm::sin(0.25), 1e-12));
         // Continuity across the series threshold.
-        let h = f64::from(SINC_SERIES_LIMIT);
+        let h = f64::from(1e-3_f32);
         assert!(close(sinc(h * (1.0 - 1e-9)), sinc(h * (1.0 + 1e-9)), 1e-15));
-        let hf = SINC_SERIES_LIMIT;
+        let hf = 1e-3_f32;
         assert!((sinc(hf * 0.999_9) - sinc(hf * 1.000_1)).abs() <= 2.0 * f32::EPSILON);
     }
 

@@ -68,6 +68,8 @@ macro_rules! limits_ctors {
 }
 limits_ctors!(f32, f32);
 limits_ctors!(f64, f64);
+#[cfg(feature = "fixed")]
+limits_ctors!(fuzzy_core::Q16, q16);
 
 impl<T: Copy> WheelLimits<T> {
     /// The limit on |ω| of each wheel, rad/s.
@@ -99,8 +101,8 @@ impl<T: Float> WheelLimits<T> {
             }
             Saturation::TurnPriority => {
                 // Halve before adding: no overflow for any finite input.
-                let s = r * T::HALF + l * T::HALF;
-                let delta = (r * T::HALF - l * T::HALF).clamp_abs(m);
+                let s = r.half() + l.half();
+                let delta = (r.half() - l.half()).clamp_abs(m);
                 let s = s.clamp_abs(m - delta.abs());
                 (s + delta, s - delta)
             }

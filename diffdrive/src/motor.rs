@@ -28,12 +28,12 @@ pub struct MotorModel<T> {
 }
 
 macro_rules! motor_ctors {
-    ($t:ty, $c:ident) => {
+    ($t:ty, $c:ident, $zero:expr, $inf:expr) => {
         impl MotorModel<$t> {
             /// A motor that follows its command at once.
             pub const IDEAL: Self = Self {
-                time_constant_s: 0.0,
-                max_accel_radps2: <$t>::INFINITY,
+                time_constant_s: $zero,
+                max_accel_radps2: $inf,
             };
 
             /// Validates the model: `time_constant_s` finite and ≥ 0,
@@ -60,8 +60,15 @@ macro_rules! motor_ctors {
         crate::error::checked_new!(MotorModel<$t> as "MotorModel" { time_constant_s, max_accel_radps2 });
     };
 }
-motor_ctors!(f32, f32);
-motor_ctors!(f64, f64);
+motor_ctors!(f32, f32, 0.0, f32::INFINITY);
+motor_ctors!(f64, f64, 0.0, f64::INFINITY);
+#[cfg(feature = "fixed")]
+motor_ctors!(
+    fuzzy_core::Q16,
+    q16,
+    fuzzy_core::Q16::ZERO,
+    fuzzy_core::Q16::MAX
+);
 
 impl<T: Copy> MotorModel<T> {
     /// Time constant τ of the lag, s (0: none).
@@ -79,6 +86,10 @@ impl<T: Copy> MotorModel<T> {
 pub struct Motors<T> {
     model: MotorModel<T>,
     speeds: WheelSpeeds<T>,
+    /// The last step's length and its lag weight 1 − e^(−dt/τ): steps of one length (a
+    /// control period) need the exponential once (dearer than the rest of a step in `Q16` on a
+    /// core without an FPU).
+    lag: (T, T),
 }
 
 impl<T: Float> Motors<T> {
@@ -87,6 +98,7 @@ impl<T: Float> Motors<T> {
         Self {
             model,
             speeds: WheelSpeeds::ZERO,
+            lag: (T::ZERO, T::ZERO),
         }
     }
 
@@ -131,7 +143,14 @@ impl<T: Float> Motors<T> {
         let tau = self.model.time_constant_s;
         // Weight of the command and of the old speed; they add up to 1.
         let (a, b) = if tau > T::ZERO {
-            let a = -(-(dt_s / tau)).exp_m1();
+            // The same bits as computing it afresh (dt_s > 0, so never the initial 0).
+            let a = if self.lag.0 == dt_s {
+                self.lag.1
+            } else {
+                let a = -(-(dt_s / tau)).exp_m1();
+                self.lag = (dt_s, a);
+                a
+            };
             (a, T::ONE - a)
         } else {
             (T::ONE, T::ZERO)

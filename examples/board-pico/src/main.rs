@@ -1,10 +1,10 @@
 //! The paper's fuzzy controller in Q16.16 fixed point on a real robot: a Raspberry Pi Pico
 //! (RP2040, Cortex-M0+, no FPU), two quadrature wheel encoders decoded by the PIO, a
-//! TB6612FNG dual H-bridge.
+//! TB6612FNG dual H-bridge. The whole loop is in Q16.16 (no floating point anywhere).
 //!
 //! Every 10 ms (the 1 MHz hardware timer): read both encoder counts → the library's control
 //! step ([`ControlLoop::step_encoders`]: odometry, the navigator's fault checks, pose estimate,
-//! goal errors, the controller in Q16, saturation) → duty cycle and direction pins of both
+//! goal errors, the controller, saturation, all in Q16) → duty cycle and direction pins of both
 //! motors; one defmt line per decision. Wiring, flashing and what it logs: `README.md`.
 //!
 //! Safe stop: a navigator fault (a stalled, stuck or reversed wheel, an overrun) or a motor
@@ -25,9 +25,10 @@ use fuzzydrive::control_loop::ControlLoop;
 use fuzzydrive::controllers::Fuzzy;
 use fuzzydrive::diffdrive::{Odometry, Pose, Ticks};
 use fuzzydrive::fixed_point::PAPER_Q16;
+use fuzzydrive::fuzzy_core::Q16;
 use fuzzydrive::motor_driver::{ApplyError, Drive, Forward, InputPair, Motor, WheelMotor};
 use fuzzydrive::navigator::{self, Decision, Goal, Navigator, NavigatorConfig};
-use fuzzydrive::scenario::ROBOT_F32;
+use fuzzydrive::scenario::ROBOT_Q16;
 use hal::fugit::ExtU32;
 use hal::gpio::ValidFunction;
 use hal::gpio::bank0::Gpio22;
@@ -48,12 +49,12 @@ use rp2040_hal as hal;
 pub static BOOT2_FIRMWARE: [u8; 256] = rp2040_boot2::BOOT_LOADER_W25Q080;
 
 /// Where to go, m, from the start pose (0, 0) facing +x.
-const GOAL: Goal<f32> = Goal::new(2.0, 1.0);
+const GOAL: Goal<Q16> = Goal::new(Q16::from_int(2), Q16::from_int(1));
 /// Encoder ticks per wheel revolution after the ×4 quadrature count (for example a 12-line
 /// motor encoder behind a 30:1 gearbox: 12 × 4 × 30).
 const TICKS_PER_REV: u32 = 1440;
 /// The wheel speed at 100 % duty on your supply, rad/s.
-const FULL_SCALE_RADPS: f32 = 10.0;
+const FULL_SCALE_RADPS: Q16 = Q16::from_int(10);
 /// The Pico's crystal, Hz.
 const XTAL_HZ: u32 = 12_000_000;
 /// PWM frequency, Hz.
@@ -209,13 +210,13 @@ where
 /// in the linked binary that nothing this calls can panic.
 #[inline(never)]
 fn control_step<C, R, L>(
-    robot: &mut ControlLoop<f32, C, R, L>,
-    odometry: &mut Odometry<f32>,
+    robot: &mut ControlLoop<Q16, C, R, L>,
+    odometry: &mut Odometry<Q16>,
     ticks: Ticks,
-    elapsed_s: f32,
-) -> Result<Decision<f32>, ApplyError<R, L>>
+    elapsed_s: Q16,
+) -> Result<Decision<Q16>, ApplyError<R, L>>
 where
-    C: navigator::Controller<f32>,
+    C: navigator::Controller<Q16>,
     R: WheelMotor,
     L: WheelMotor,
 {
@@ -307,12 +308,12 @@ fn main() -> ! {
         left: left_encoder.count().wrapping_neg(),
     };
 
-    // The paper's controller in Q16.16 (`PAPER_Q16`: no soft-float inference); the navigator
-    // in `f32`.
+    // Everything in Q16.16: the paper's controller (`PAPER_Q16`), the navigator and the
+    // odometry (`ROBOT_Q16`). No floating point at all.
     let (Ok(drive), Ok(navigator)) = (
         Drive::new(right, left, FULL_SCALE_RADPS),
         Navigator::new(
-            ROBOT_F32,
+            ROBOT_Q16,
             NavigatorConfig::default(),
             Fuzzy::new(&PAPER_Q16),
         ),
@@ -321,7 +322,7 @@ fn main() -> ! {
     };
     let mut robot = ControlLoop::new(navigator, drive);
     let Ok(mut odometry) =
-        Odometry::try_new(ROBOT_F32.geometry, TICKS_PER_REV, ticks(), Pose::default())
+        Odometry::try_new(ROBOT_Q16.geometry, TICKS_PER_REV, ticks(), Pose::default())
     else {
         halt()
     };
@@ -340,7 +341,10 @@ fn main() -> ! {
         let now = timer.get_counter().ticks();
         // Drift-free, and after an overrun the next period starts now.
         next = (next + PERIOD_US).max(now + 1);
-        let elapsed_s = now.wrapping_sub(last) as f32 * 1e-6;
+        // µs to Q16 seconds without a division: × 2¹⁶/10⁶ = × 4295/2¹⁶ (8·10⁻⁶ high),
+        // capped at 0.5 s (far past the overrun limit), where the product still fits.
+        let us = now.wrapping_sub(last).min(500_000) as u32;
+        let elapsed_s = Q16::from_bits(((us * 4295 + (1 << 15)) >> 16) as i32);
         last = now;
         with_safety(|s| s.watchdog.feed());
         match control_step(&mut robot, &mut odometry, ticks(), elapsed_s) {

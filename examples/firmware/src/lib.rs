@@ -9,7 +9,8 @@
 //! The features `f32` and `q16` force a number type on either target; the feature `agile` runs
 //! [`AGILE`](fuzzydrive::controllers::AGILE) (`AGILE_F32` or `AGILE_Q16`) instead of the
 //! paper's controller, the feature `track` the fuzzy tracker on the figure-eight
-//! (`TRACKER_F32` or `TRACKER_Q16`).
+//! (`TRACKER_F32` or `TRACKER_Q16`), and the feature `fixed` the paper's controller with the
+//! navigator, plant and noise in Q16.16 as well ([`Controller::Fixed`]: no floating point).
 #![no_std]
 
 pub mod board;
@@ -27,6 +28,7 @@ pub const CONTROLLER: Controller = {
         !(cfg!(feature = "f32") || cfg!(target_abi = "eabihf"))
     };
     match (cfg!(feature = "track"), cfg!(feature = "agile"), q16) {
+        _ if cfg!(feature = "fixed") => Controller::Fixed,
         (true, _, false) => Controller::TrackF32,
         (true, _, true) => Controller::TrackQ16,
         (false, false, false) => Controller::F32,

@@ -36,12 +36,13 @@ use core::fmt::{self, Write};
 use embedded_hal::digital::{self, OutputPin};
 use embedded_hal::pwm::{self, SetDutyCycle};
 use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32, TRACKER_F32, Tracker};
-use fuzzydrive::diffdrive::{Pose, TrackingErrors, WheelSpeeds};
+use fuzzydrive::diffdrive::{Float, Pose, TrackingErrors, WheelSpeeds};
 use fuzzydrive::error::ConfigError;
 use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, TRACKER_Q16};
+use fuzzydrive::fuzzy_core::Q16;
 use fuzzydrive::motor_driver::{Drive, Forward, Motor};
 use fuzzydrive::navigator::{self, NavigatorConfig};
-use fuzzydrive::scenario::{ROBOT_F32, Scenario};
+use fuzzydrive::scenario::{ROBOT_F32, ROBOT_Q16, Robot, Scenario};
 use fuzzydrive::sim::{Simulation, Summary};
 use fuzzydrive::tracking::{Course, TrackSimulation, TrackSummary, TrackTask};
 
@@ -74,6 +75,9 @@ pub enum Controller {
     TrackF32,
     /// [`TRACKER_Q16`]: the same in Q16.16.
     TrackQ16,
+    /// [`PAPER_Q16`] with everything else in Q16.16 too: the navigator's estimate, goal errors
+    /// and motor model, the plant and its noise ([`ROBOT_Q16`]): integer arithmetic only.
+    Fixed,
 }
 
 impl Controller {
@@ -86,10 +90,11 @@ impl Controller {
             Controller::AgileQ16 => "agile-q16",
             Controller::TrackF32 => "track-f32",
             Controller::TrackQ16 => "track-q16",
+            Controller::Fixed => "fixed",
         }
     }
 
-    /// The controller named `name` (`f32`, `q16`, `agile-f32` or `agile-q16`).
+    /// The controller named by [`name`](Self::name).
     pub fn from_name(name: &str) -> Option<Self> {
         match name {
             "f32" => Some(Controller::F32),
@@ -98,6 +103,7 @@ impl Controller {
             "agile-q16" => Some(Controller::AgileQ16),
             "track-f32" => Some(Controller::TrackF32),
             "track-q16" => Some(Controller::TrackQ16),
+            "fixed" => Some(Controller::Fixed),
             _ => None,
         }
     }
@@ -112,6 +118,9 @@ impl Controller {
             Controller::TrackF32 => "TRACKER_F32 (f32, exact centroid), figure-eight",
             Controller::TrackQ16 => {
                 "TRACKER_Q16 (Q16.16 fixed point, exact centroid), figure-eight"
+            }
+            Controller::Fixed => {
+                "PAPER_Q16 with the navigator, plant and noise in Q16.16 too (ROBOT_Q16)"
             }
         }
     }
@@ -182,13 +191,13 @@ impl OutputPin for RecordingPin {
 
 /// Both wheels through the adapter into the stand-ins. The right motor drives forward on a
 /// high level, the (mirrored) left one on a low level.
-pub type StandInDrive = Drive<f32, StandInMotor, StandInMotor>;
+pub type StandInDrive<T = f32> = Drive<T, StandInMotor, StandInMotor>;
 
 /// One wheel's motor: a recording PWM and direction pin.
 pub type StandInMotor = Motor<RecordingPwm, RecordingPin>;
 
 /// The adapter around fresh stand-ins: [`FULL_SCALE_RADPS`] is 100 % duty.
-pub fn stand_in_drive() -> StandInDrive {
+pub fn stand_in_drive<T: Float>() -> StandInDrive<T> {
     let right = Motor::new(
         RecordingPwm::default(),
         RecordingPin::default(),
@@ -199,17 +208,18 @@ pub fn stand_in_drive() -> StandInDrive {
         RecordingPin::default(),
         Forward::Low,
     );
-    match Drive::new(right, left, FULL_SCALE_RADPS) {
+    match Drive::new(right, left, T::from_f32(FULL_SCALE_RADPS)) {
         Ok(drive) => drive,
         Err(_) => unreachable!("FULL_SCALE_RADPS is finite and > 0"),
     }
 }
 
-/// What a go-to-goal run ended with.
+/// What a go-to-goal run ended with (its numbers in `T`: `f32`, or [`Q16`] for
+/// [`Controller::Fixed`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GoalOutcome {
+pub struct GoalOutcome<T = f32> {
     /// The closed loop's metrics.
-    pub summary: Summary<f32>,
+    pub summary: Summary<T>,
     /// The right motor's PWM and direction pin at the end.
     pub right: (RecordingPwm, RecordingPin),
     /// The left motor's.
@@ -234,6 +244,8 @@ pub enum Outcome {
     Goal(GoalOutcome),
     /// Track the figure-eight.
     Track(TrackOutcome),
+    /// Go to the goal, everything in Q16.16.
+    GoalQ16(GoalOutcome<Q16>),
 }
 
 impl Outcome {
@@ -242,6 +254,7 @@ impl Outcome {
     pub fn passed(&self) -> bool {
         match self {
             Self::Goal(o) => o.summary.reached && o.right.0.duty == 0 && o.left.0.duty == 0,
+            Self::GoalQ16(o) => o.summary.reached && o.right.0.duty == 0 && o.left.0.duty == 0,
             Self::Track(o) => o.summary.rms_error_steady_m < 0.02,
         }
     }
@@ -294,10 +307,21 @@ pub fn run(out: &mut impl Write, controller: Controller, seed: u64) -> Result<Ou
          (every {SAMPLE_EVERY} control steps and the last)"
     )?;
     match controller {
-        Controller::F32 => run_with(out, Fuzzy::new(&PAPER_F32), seed),
-        Controller::Q16 => run_with(out, Fuzzy::new(&PAPER_Q16), seed),
-        Controller::AgileF32 => run_with(out, Fuzzy::new(&AGILE_F32), seed),
-        Controller::AgileQ16 => run_with(out, Fuzzy::new(&AGILE_Q16), seed),
+        Controller::F32 => {
+            run_with(out, ROBOT_F32, Fuzzy::new(&PAPER_F32), seed).map(Outcome::Goal)
+        }
+        Controller::Q16 => {
+            run_with(out, ROBOT_F32, Fuzzy::new(&PAPER_Q16), seed).map(Outcome::Goal)
+        }
+        Controller::AgileF32 => {
+            run_with(out, ROBOT_F32, Fuzzy::new(&AGILE_F32), seed).map(Outcome::Goal)
+        }
+        Controller::AgileQ16 => {
+            run_with(out, ROBOT_F32, Fuzzy::new(&AGILE_Q16), seed).map(Outcome::Goal)
+        }
+        Controller::Fixed => {
+            run_with(out, ROBOT_Q16, Fuzzy::new(&PAPER_Q16), seed).map(Outcome::GoalQ16)
+        }
         Controller::TrackF32 => {
             track_with(out, Tracker::new(&TRACKER_F32, ROBOT_F32.geometry), seed)
         }
@@ -362,13 +386,14 @@ fn track_with<C: navigator::Controller<f32, TrackingErrors<f32>>>(
     Ok(outcome)
 }
 
-fn run_with<C: navigator::Controller<f32>>(
+fn run_with<T: Float, C: navigator::Controller<T>>(
     out: &mut impl Write,
+    robot: Robot<T>,
     controller: C,
     seed: u64,
-) -> Result<Outcome, Failure> {
+) -> Result<GoalOutcome<T>, Failure> {
     let mut sim = Simulation::try_new(
-        ROBOT_F32,
+        robot,
         Scenario::paper_case_b(seed),
         NavigatorConfig::default(),
         controller,
@@ -396,15 +421,15 @@ fn run_with<C: navigator::Controller<f32>>(
         left: left.release(),
     };
     write_summary(out, &outcome)?;
-    Ok(Outcome::Goal(outcome))
+    Ok(outcome)
 }
 
 /// One `s` line.
-fn sample(
+fn sample<T: fmt::Debug>(
     out: &mut impl Write,
-    (step, time_s): (u32, f32),
-    p: Pose<f32>,
-    c: WheelSpeeds<f32>,
+    (step, time_s): (u32, T),
+    p: Pose<T>,
+    c: WheelSpeeds<T>,
     duty_right: u16,
     duty_left: u16,
 ) -> fmt::Result {
@@ -416,7 +441,7 @@ fn sample(
 }
 
 /// The `summary`, `motors` and `result` lines.
-fn write_summary(out: &mut impl Write, o: &GoalOutcome) -> fmt::Result {
+fn write_summary<T: fmt::Debug + Copy>(out: &mut impl Write, o: &GoalOutcome<T>) -> fmt::Result {
     let s = &o.summary;
     write!(out, "summary reached={} time_to_goal_s=", s.reached)?;
     match s.time_to_goal_s {
@@ -435,7 +460,7 @@ fn write_summary(out: &mut impl Write, o: &GoalOutcome) -> fmt::Result {
         s.steps
     )?;
     write_motors(out, &o.right, &o.left)?;
-    let passed = Outcome::Goal(*o).passed();
+    let passed = o.summary.reached && o.right.0.duty == 0 && o.left.0.duty == 0;
     writeln!(out, "result {}", if passed { "PASS" } else { "FAIL" })
 }
 

@@ -1,9 +1,11 @@
 //! The saturating Q16.16 fixed-point number type [`Q16`] (feature `fixed`).
 //!
 //! The type, its conversions and operators are here; the multiply and divide kernels are in
-//! [`arith`], and the conversion of `f64` engines to `Q16` ones in [`quantize`].
+//! [`arith`], the elementary functions (`sin_cos`, `atan2`, `hypot`, `sqrt`, `exp_m1`, `ln`, ...)
+//! in [`math`], and the conversion of `f64` engines to `Q16` ones in [`quantize`].
 
 mod arith;
+mod math;
 mod quantize;
 
 use core::fmt;
@@ -203,6 +205,11 @@ impl Q16 {
     /// `−self`, saturating (−[`Q16::MIN`] is [`Q16::MAX`]).
     pub const fn saturating_neg(self) -> Self {
         Self(self.0.saturating_neg())
+    }
+
+    /// |self|, saturating (|[`Q16::MIN`]| is [`Q16::MAX`]).
+    pub const fn abs(self) -> Self {
+        Self(self.0.saturating_abs())
     }
 }
 

@@ -13,12 +13,13 @@
 //! counts, not cycles.
 //!
 //! One measurement per build: set `FUZZYDRIVE_COST` to its name when building (`f32_exact`,
-//! `q16_exact`, `q16_101`, `step_f32`, `step_q16`, `agile_f32` or `agile_q16`), and the program
+//! `q16_exact`, `q16_101`, `step_f32`, `step_q16`, `step_fixed`, `agile_f32` or `agile_q16`),
+//! and the program
 //! measures only that. Its
 //! controller then has one call site, as in a firmware that flashes one controller, and the
 //! optimiser folds the `const` configuration into the code (which rules there are, which
 //! defuzzifier, which outputs are chained): that is the cost the README quotes. Without
-//! `FUZZYDRIVE_COST` it measures all seven in one program, where each engine's code is shared by
+//! `FUZZYDRIVE_COST` it measures all eight in one program, where each engine's code is shared by
 //! several call sites and runs on the configuration as data (`name=...` lines prefixed
 //! `shared_`).
 //!
@@ -27,7 +28,9 @@
 //! inputs spread over the input
 //! space (the low-discrepancy sequence of `benches/inference.rs`), and the whole control step
 //! (navigator, controller and motor adapter, as `panic_free` runs it) over the first 1024 control
-//! steps of case B. Output lines: `cost name=... n=... min=... mean=... max=...` (mean with one
+//! steps of case B: `step_f32` and `step_q16` with the navigator in `f32` (the controller in
+//! `f32` or Q16), `step_fixed` with everything in Q16 (navigator, controller, duty; the
+//! loop closed by the Q16 simulation). Output lines: `cost name=... n=... min=... mean=... max=...` (mean with one
 //! decimal), then `calibration ...` and `result PASS`.
 #![no_std]
 #![no_main]
@@ -43,7 +46,7 @@ use fuzzydrive::diffdrive::Pose;
 use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, PAPER_Q16_SAMPLED};
 use fuzzydrive::fuzzy_core::Q16;
 use fuzzydrive::navigator::{self, Decision, Goal, Measurement, Navigator, NavigatorConfig};
-use fuzzydrive::scenario::{ROBOT_F32, Scenario};
+use fuzzydrive::scenario::{ROBOT_F32, ROBOT_Q16, Scenario};
 use fuzzydrive::sim::Simulation;
 use fuzzydrive_firmware::board::{self, BOARD, Host};
 use fuzzydrive_firmware::mission::{self, StandInMotor};
@@ -77,12 +80,13 @@ const fn wanted(name: &str) -> bool {
 }
 
 /// The names of the measurements, in the order they run.
-const NAMES: [&str; 7] = [
+const NAMES: [&str; 8] = [
     "f32_exact",
     "q16_exact",
     "q16_101",
     "step_f32",
     "step_q16",
+    "step_fixed",
     "agile_f32",
     "agile_q16",
 ];
@@ -212,6 +216,40 @@ fn control_step<C: navigator::Controller<f32>>(
     decision
 }
 
+/// `control_step` with everything in Q16.16: the navigator's estimate, goal errors and
+/// motor model, the controller and the duty.
+#[inline(never)]
+fn control_step_fixed<C: navigator::Controller<Q16>>(
+    robot: &mut ControlLoop<Q16, C, StandInMotor, StandInMotor>,
+    measured: Pose<Q16>,
+) -> Decision<Q16> {
+    let m = Measurement::pose(measured, ROBOT_Q16.control_period_s);
+    let goal = Goal::new(Q16::from_int(20), Q16::from_int(15));
+    let Ok(decision) = robot.step(m, &goal);
+    decision
+}
+
+/// Instruction counts of the all-Q16 control step over the first 1024 control steps of case
+/// B, the loop closed in Q16 too.
+fn measure_step_fixed(cal: &Calibration, empty: u32) -> Stats {
+    let mut s = Stats::EMPTY;
+    let scenario = Scenario::<Q16>::paper_case_b(mission::SEED);
+    let config = NavigatorConfig::default();
+    let controller = Fuzzy::new(&PAPER_Q16);
+    let (Ok(sim), Ok(navigator)) = (
+        Simulation::try_new(ROBOT_Q16, scenario, config, controller),
+        Navigator::new(ROBOT_Q16, config, controller),
+    ) else {
+        return s;
+    };
+    let mut robot = ControlLoop::new(navigator, mission::stand_in_drive());
+    for record in sim.take(N as usize) {
+        let t = ticks(record.measured, |m| control_step_fixed(&mut robot, m));
+        s.add(cal.instructions(t.saturating_sub(empty)));
+    }
+    s
+}
+
 /// Instruction counts of the control step over the first 1024 control steps of case B.
 fn measure_step<C: navigator::Controller<f32> + Copy>(
     cal: &Calibration,
@@ -306,6 +344,11 @@ fn run(out: &mut Host, syst: &mut SYST) -> Result<bool, core::fmt::Error> {
     if const { wanted("step_q16") } {
         let s = measure_step(&cal, empty_step, Fuzzy::new(&PAPER_Q16));
         report(out, "step_q16", s)?;
+    }
+    if const { wanted("step_fixed") } {
+        let empty_fixed = ticks(Pose::new(Q16::ZERO, Q16::ZERO, Q16::ZERO), |p| p);
+        let s = measure_step_fixed(&cal, empty_fixed);
+        report(out, "step_fixed", s)?;
     }
     if const { wanted("agile_f32") } {
         report(

@@ -55,7 +55,7 @@ fn main() -> ! {
         Controller::F32 => {
             black_box(infer_f32(black_box([0.3, 12.0])));
         }
-        Controller::Q16 => {
+        Controller::Q16 | Controller::Fixed => {
             black_box(infer_q16(black_box([
                 Q16::from_bits(19_661),
                 Q16::from_int(12),

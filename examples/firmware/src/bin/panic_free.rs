@@ -10,6 +10,10 @@
 //! whole loop is covered. Nothing is formatted (the formatting machinery has panic paths of its
 //! own); the verdict is the exit status and a fixed line.
 //!
+//! With the feature `fixed`, `control_step` in Q16.16 throughout (navigator, controller,
+//! duty; the simulation closing the loop in Q16 too): the binary then links no floating-point
+//! routine at all, which `scripts/firmware.sh` checks.
+//!
 //! With the feature `track`, `track_step` instead: the same navigator with the fuzzy tracker
 //! (`TRACKER_F32` and `TRACKER_Q16`) against the figure-eight's reference at the step's time,
 //! fed by the tracking simulation of the firmware's tracking run.
@@ -26,47 +30,50 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::hio;
 use fuzzydrive::control_loop::ControlLoop;
 use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32, TRACKER_F32, Tracker};
-use fuzzydrive::diffdrive::{Pose, Reference, TrackingErrors, Trajectory};
+use fuzzydrive::diffdrive::{Float, Pose, Reference, TrackingErrors, Trajectory};
 use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, TRACKER_Q16};
 use fuzzydrive::navigator::{self, Decision, Goal, Measurement, Navigator, NavigatorConfig};
-use fuzzydrive::scenario::{ROBOT_F32, Scenario};
+use fuzzydrive::scenario::{ROBOT_F32, ROBOT_Q16, Robot as RobotConfig, Scenario};
 use fuzzydrive::sim::Simulation;
 use fuzzydrive::tracking::{Course, TrackSimulation, TrackTask};
 use fuzzydrive_firmware::mission::{self, StandInMotor};
 use fuzzydrive_firmware::{CONTROLLER, Controller, board};
 
 /// The robot's loop: the navigator and the stand-in motors.
-type Robot<C> = ControlLoop<f32, C, StandInMotor, StandInMotor>;
+type Robot<C, T = f32> = ControlLoop<T, C, StandInMotor, StandInMotor>;
 
 /// One control step of the robot: decide, then set both motors.
 #[inline(never)]
-fn control_step<C: navigator::Controller<f32>>(
-    robot: &mut Robot<C>,
-    measured: Pose<f32>,
-    goal: &Goal<f32>,
-) -> Decision<f32> {
-    let m = Measurement::pose(measured, ROBOT_F32.control_period_s);
+fn control_step<T: Float, C: navigator::Controller<T>>(
+    robot: &mut Robot<C, T>,
+    measured: Pose<T>,
+    goal: &Goal<T>,
+    period_s: T,
+) -> Decision<T> {
+    let m = Measurement::pose(measured, period_s);
     let Ok(decision) = robot.step(m, goal);
     decision
 }
 
-/// Case B to the end, the robot's side through [`control_step`]; `true` if the goal was
-/// reached and the motors are at rest.
-fn run<C: navigator::Controller<f32> + Copy>(controller: C) -> bool {
-    let scenario = Scenario::<f32>::paper_case_b(black_box(mission::SEED));
+/// Case B to the end with `robot` (`f32`, or everything in Q16 with the feature `fixed`), the
+/// robot's side through [`control_step`]; `true` if the goal was reached and the motors are
+/// at rest.
+fn run<T: Float, C: navigator::Controller<T> + Copy>(robot: RobotConfig<T>, controller: C) -> bool {
+    let scenario = Scenario::<T>::paper_case_b(black_box(mission::SEED));
     let config = NavigatorConfig::default();
-    let Ok(mut sim) = Simulation::try_new(ROBOT_F32, scenario, config, controller) else {
+    let Ok(mut sim) = Simulation::try_new(robot, scenario, config, controller) else {
         return false;
     };
-    let Ok(navigator) = Navigator::new(ROBOT_F32, config, controller) else {
+    let Ok(navigator) = Navigator::new(robot, config, controller) else {
         return false;
     };
+    let period_s = robot.control_period_s;
     let mut robot = ControlLoop::new(navigator, mission::stand_in_drive());
     let goal = scenario.goal();
     let mut same = true;
     while let Some(record) = sim.step() {
         // The robot's own navigator sees the same measurement and must decide the same.
-        let decision = control_step(&mut robot, record.measured, &goal);
+        let decision = control_step(&mut robot, record.measured, &goal, period_s);
         same &= decision.command == record.decision.command;
     }
     let (right, left) = robot.release().1.release();
@@ -118,12 +125,14 @@ fn main() -> ! {
     );
     let g = ROBOT_F32.geometry;
     let passed = match (cfg!(feature = "track"), cfg!(feature = "agile"), q16) {
+        // Everything in Q16: no floating point in the binary (`scripts/firmware.sh`).
+        _ if cfg!(feature = "fixed") => run(ROBOT_Q16, Fuzzy::new(&PAPER_Q16)),
         (true, _, false) => run_track(Tracker::new(&TRACKER_F32, g)),
         (true, _, true) => run_track(Tracker::new(&TRACKER_Q16, g)),
-        (false, false, false) => run(Fuzzy::new(&PAPER_F32)),
-        (false, false, true) => run(Fuzzy::new(&PAPER_Q16)),
-        (false, true, false) => run(Fuzzy::new(&AGILE_F32)),
-        (false, true, true) => run(Fuzzy::new(&AGILE_Q16)),
+        (false, false, false) => run(ROBOT_F32, Fuzzy::new(&PAPER_F32)),
+        (false, false, true) => run(ROBOT_F32, Fuzzy::new(&PAPER_Q16)),
+        (false, true, false) => run(ROBOT_F32, Fuzzy::new(&AGILE_F32)),
+        (false, true, true) => run(ROBOT_F32, Fuzzy::new(&AGILE_Q16)),
     };
     if let Ok(mut out) = hio::hstdout() {
         let _ = out.write_all(match (passed, cfg!(feature = "track")) {
