@@ -65,7 +65,7 @@ for b in "${boards[@]}"; do
   # The Cortex-M0+ board runs the whole loop in Q16.16: its control step reaches no
   # floating-point routine (soft float, or the boot ROM's).
   if [ "$target" = thumbv6m-none-eabi ] &&
-    grep -E '__aeabi_[fd]|__(add|sub|mul|div|eq|ne|lt|le|gt|ge|un)[sd]f[23]|__float|__fix|rp2040_hal5float' <<<"$reached"; then
+    grep -E '__aeabi_[fd]|__(add|sub|mul|div|eq|ne|lt|le|gt|ge)[sd]f[23]|__unord[sd]f2|__float|__fix|__extend|__trunc|rp2040_hal5float' <<<"$reached"; then
     fail "$b: the control step reaches floating point (above)"
   fi
   stack=$(awk -v root=control_step -v external="$external" -f "$root/scripts/stack.awk" \

@@ -120,10 +120,10 @@ for t in "${targets[@]}"; do
   if grep -E 'rust_begin_unwind|core::panicking' <<<"$symbols"; then
     fail "$t: the all-Q16 control loop can panic: $elf links the panic machinery (above)"
   fi
-  if grep -E '__aeabi_[fd]|__(add|sub|mul|div|eq|ne|lt|le|gt|ge|un)[sd]f[23]|__float|__fix|__extend|__trunc' <<<"$symbols"; then
+  if grep -E '__aeabi_[fd]|__(add|sub|mul|div|eq|ne|lt|le|gt|ge)[sd]f[23]|__unord[sd]f2|__float|__fix|__extend|__trunc' <<<"$symbols"; then
     fail "$t: the all-Q16 build links a floating-point routine (above)"
   fi
-  vfp=$("$objdump" -d --no-show-raw-insn "$elf" | grep -cE $'\tv(add|sub|mul|div|cvt|cmp|sqrt|abs|neg|fma|ldr|str|mov)' || true)
+  vfp=$("$objdump" -d --no-show-raw-insn "$elf" | grep -cE $'\tv(add|sub|mul|div|cvt|cmp|sqrt|abs|neg|fma|fms|mla|mls|ldr|str|ldm|stm|push|pop|mov|mrs|msr)' || true)
   [ "$vfp" -eq 0 ] || fail "$t: the all-Q16 build has $vfp FPU instructions"
   timeout 600 cargo run --release --locked -q --target "$t" --bin panic_free --features fixed ||
     fail "$t: panic_free --features fixed did not reach the goal"

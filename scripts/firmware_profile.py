@@ -11,7 +11,9 @@ execution is back there).
 Each translation block's instructions (from the `in_asm` part of the log) are counted every
 time it runs (`exec` lines), and attributed to the function that contains it; only while ROOT
 runs. Prints the instructions per call of ROOT by function, with each function's share and
-its calls per call of ROOT, and the total.
+its calls per call of ROOT, and the total. Counting stops when execution is back in
+CALLER: whatever ROOT's caller runs between calls must be in a function of that name (in
+the `cost` binary the measurement loops are inlined into `main`).
 """
 import bisect
 import collections
@@ -73,7 +75,10 @@ def main():
                 if block is None:
                     block = pc
                 count += 1
-                size[block] = count
+                # A block translated again at the same address (QEMU's one-instruction blocks
+                # around I/O under -icount) keeps the larger size: an overcount of those rare
+                # runs, not an undercount of the common ones.
+                size[block] = max(size.get(block, 0), count)
             else:
                 block = None
     if calls_of_root == 0:

@@ -87,6 +87,15 @@ pub(crate) fn non_negative<T: Float>(x: T) -> bool {
     x.is_finite() && x >= T::ZERO
 }
 
+/// Whether a run's clock, counted as the loops count it (`k` control periods of `period_s`:
+/// `T::from_i32(k) · period_s`), reaches `end_s`: at most 2³¹ − 1 periods, and within the
+/// number type's range (`Q16` saturates at 32,768: 327 s at 10 ms).
+pub(crate) fn clock_reaches<T: Float>(end_s: T, period_s: T) -> bool {
+    let periods = end_s / period_s;
+    let n = periods.to_i32().saturating_add(2);
+    periods <= T::from_i32(i32::MAX) && T::from_i32(n) * period_s >= end_s
+}
+
 #[cfg(test)]
 mod tests {
     extern crate std;

@@ -368,8 +368,9 @@ impl<R: fmt::Display + fmt::Debug, L: fmt::Display + fmt::Debug> core::error::Er
 pub struct Drive<T, R, L> {
     right: R,
     left: L,
-    /// Duty fraction per rad/s: 1 / the full-scale speed (a product per wheel, not a
-    /// quotient: a division is dear on a core without an FPU).
+    /// Duty fraction per rad/s, 1 / the full-scale speed: a product per wheel, not a quotient
+    /// (a division is dear on a core without an FPU: 457 of the M0's 11,593 instructions of
+    /// the all-`Q16` control step).
     duty_per_radps: T,
 }
 
@@ -413,6 +414,9 @@ impl<T: Float, R: WheelMotor, L: WheelMotor> Drive<T, R, L> {
     /// # Errors
     /// The first motor that failed (the other may not have been updated).
     pub fn apply(&mut self, speeds: WheelSpeeds<T>) -> Result<[MotorCommand; 2], ApplyError<R, L>> {
+        // In floating point the duty is that of `MotorCommand::for_speed` or a count apart (at
+        // a rounding boundary); in `Q16` the inverse is rounded to 2⁻¹⁶, so a duty is off by
+        // up to 2⁻¹⁷ × full scale (in rad/s) of the full duty: 3 counts of 65535 at 10 rad/s.
         let k = self.duty_per_radps;
         let r = MotorCommand::for_duty(speeds.right_radps * k, self.right.max_duty());
         let l = MotorCommand::for_duty(speeds.left_radps * k, self.left.max_duty());
@@ -509,6 +513,19 @@ mod tests {
     #[test]
     fn q16_duty_for_any_pwm_resolution() {
         use fuzzy_core::Q16;
+        /// A PWM of any resolution.
+        struct Wide(u16);
+        impl embedded_hal::pwm::ErrorType for Wide {
+            type Error = core::convert::Infallible;
+        }
+        impl SetDutyCycle for Wide {
+            fn max_duty_cycle(&self) -> u16 {
+                self.0
+            }
+            fn set_duty_cycle(&mut self, _: u16) -> Result<(), Self::Error> {
+                Ok(())
+            }
+        }
         for max_duty in [1000, 32767, 32768, 40000, u16::MAX] {
             for k in -40..=40 {
                 let f = f64::from(k) / 32.0;
@@ -518,6 +535,38 @@ mod tests {
                     want,
                     "fraction {f}, max {max_duty}"
                 );
+            }
+            // Through `Drive`, which multiplies by the inverse of the full scale (rounded to
+            // 2⁻¹⁶): within 2⁻¹⁷ × full scale of the full duty, plus the count of rounding.
+            for fs in [1, 10, 50] {
+                let mut drive = Drive::new(
+                    Motor::new(Wide(max_duty), Pin(false), Forward::High),
+                    Motor::new(Wide(max_duty), Pin(false), Forward::High),
+                    Q16::from_int(fs),
+                )
+                .unwrap();
+                for k in 0..=100 {
+                    let w = Q16::from_f64(f64::from(k) * f64::from(fs) / 97.0);
+                    let Ok([got, _]) = drive.apply(WheelSpeeds::new(w, w)) else {
+                        panic!("stand-ins do not fail")
+                    };
+                    let fraction = (w.to_f64() / f64::from(fs)).min(1.0);
+                    let exact = fraction * f64::from(max_duty);
+                    let bound = 1.0 + f64::from(fs) / 131_072.0 * f64::from(max_duty) * fraction;
+                    let err = (f64::from(got.duty) - exact).abs();
+                    assert!(err <= bound, "{w} of {fs} rad/s, max {max_duty}: {got:?}");
+                }
+            }
+            // A speed over the full scale: the quotient rounded to 2⁻¹⁶ once, so at most a
+            // count apart from the exact duty.
+            for fs in [1, 10, 50, 300] {
+                for k in 0..=100 {
+                    let w = Q16::from_f64(f64::from(k) * f64::from(fs) / 97.0);
+                    let got = MotorCommand::for_speed(w, Q16::from_int(fs), max_duty);
+                    let exact = (w.to_f64() / f64::from(fs)).min(1.0) * f64::from(max_duty);
+                    let err = (f64::from(got.duty) - exact.round()).abs();
+                    assert!(err <= 1.0, "{w} of {fs} rad/s, max {max_duty}: {got:?}");
+                }
             }
         }
     }

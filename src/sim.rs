@@ -34,7 +34,7 @@
 
 use diffdrive::{Disturbances, Float, GoalErrors, Motors, Pose, WheelSpeeds, wrap_angle};
 
-use crate::error::{ConfigError, check};
+use crate::error::{ConfigError, check, clock_reaches};
 use crate::navigator::{Controller, Decision, Fault, Navigator, NavigatorConfig, Target};
 use crate::scenario::{Robot, Scenario};
 
@@ -188,11 +188,11 @@ impl<T: Float, C: Controller<T>, const P: usize> Simulation<T, C, P> {
         let navigator = Navigator::new(robot, navigator, controller)?;
         let disturbances = Disturbances::try_new(scenario.disturbance, scenario.seed)
             .map_err(ConfigError::Disturbance)?;
-        let max_steps = scenario.max_time_s / robot.control_period_s;
         check(
-            max_steps <= T::from_i32(i32::MAX),
+            clock_reaches(scenario.max_time_s, robot.control_period_s),
             "max_time_s",
-            "at most 2³¹ − 1 control periods",
+            "at most 2³¹ − 1 control periods, within the number type's range (Q16: 327 s at \
+             10 ms)",
         )?;
         let start = scenario.goal().error(&scenario.start);
         Ok(Self {

@@ -26,7 +26,7 @@ use diffdrive::{
     TrackingErrors, Trajectory, WheelSpeeds, tracking_errors,
 };
 
-use crate::error::{ConfigError, check, non_negative, positive};
+use crate::error::{ConfigError, check, clock_reaches, non_negative, positive};
 use crate::navigator::{Controller, Decision, Navigator, NavigatorConfig};
 use crate::scenario::{Robot, case_b_disturbance_scaled};
 use crate::sim::Plant;
@@ -173,11 +173,11 @@ impl<T: Float, R: Trajectory<T>, const P: usize> TrackTask<T, R, P> {
     pub fn validate(&self, robot: &Robot<T>) -> Result<(), ConfigError> {
         check(self.start.is_finite(), "start", "finite")?;
         check(positive(self.duration_s), "duration_s", "finite and > 0")?;
-        let steps = self.duration_s / robot.control_period_s;
         check(
-            steps <= T::from_i32(i32::MAX),
+            clock_reaches(self.duration_s, robot.control_period_s),
             "duration_s",
-            "at most 2³¹ − 1 control periods",
+            "at most 2³¹ − 1 control periods, within the number type's range (Q16: 327 s at \
+             10 ms)",
         )?;
         check(
             non_negative(self.settle_s) && self.settle_s < self.duration_s,
@@ -185,7 +185,7 @@ impl<T: Float, R: Trajectory<T>, const P: usize> TrackTask<T, R, P> {
             "finite, ≥ 0 and < duration_s",
         )?;
         let limit = robot.limits.max_radps();
-        let n = steps.to_i32();
+        let n = (self.duration_s / robot.control_period_s).to_i32();
         for k in 0..=n {
             let r = self.reference.at(T::from_i32(k) * robot.control_period_s);
             let w = robot.geometry.wheel_speeds(r.twist);

@@ -138,3 +138,23 @@ fn faults_are_caught_in_q16() {
     assert_eq!(fault, Some(Fault::MeasurementLost));
     assert!((19..=21).contains(&steps), "{steps} steps");
 }
+
+/// `Q16` counts time up to 32,768 s·2⁰, and a run's clock is control periods: a run longer
+/// than 327 s at 10 ms could never end, and is refused when it is built.
+#[test]
+fn a_run_beyond_q16_time_is_refused() {
+    let mut scenario = Scenario::<Q16>::paper_case_a();
+    let build = |s| {
+        Simulation::try_new(
+            ROBOT_Q16,
+            s,
+            NavigatorConfig::default(),
+            Fuzzy::new(PAPER_Q16),
+        )
+        .map(|_| ())
+    };
+    scenario.max_time_s = Q16::from_int(400);
+    assert_eq!(build(scenario).unwrap_err().parameter(), "max_time_s");
+    scenario.max_time_s = Q16::from_int(300);
+    assert!(build(scenario).is_ok());
+}

@@ -22,12 +22,13 @@ pub struct Ticks {
     pub left: i32,
 }
 
-fn rad_per_tick<T: Float>(ticks_per_rev: u32) -> Result<T, Error> {
+/// The encoders' scale for `ticks_per_rev` counts per turn, in the form the number type holds
+/// precisely (`Sealed::tick_scale`: 2π/N in floating point, N/2π in `Q16`).
+fn tick_scale<T: Float>(ticks_per_rev: u32) -> Result<T, Error> {
     if ticks_per_rev == 0 {
         return Err(Error::NonPositive("ticks_per_rev"));
     }
-    let n = i32::try_from(ticks_per_rev).unwrap_or(i32::MAX);
-    Ok(T::TAU / T::from_i32(n))
+    T::tick_scale(ticks_per_rev).ok_or(Error::OutOfRange("ticks_per_rev"))
 }
 
 /// Most ticks one [`Encoders::turn`] call can add on a wheel (2³⁰).
@@ -48,7 +49,8 @@ const MAX_TICKS_PER_TURN: f32 = 1_073_741_824.0;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Encoders<T> {
-    rad_per_tick: T,
+    /// [`tick_scale`].
+    scale: T,
     ticks: Ticks,
     fraction: WheelSpeeds<T>,
 }
@@ -58,10 +60,11 @@ impl<T: Float> Encoders<T> {
     /// quadrature multiplication), counters at 0.
     ///
     /// # Errors
-    /// [`Error::NonPositive`]`("ticks_per_rev")` for 0.
+    /// [`Error::NonPositive`]`("ticks_per_rev")` for 0, [`Error::OutOfRange`] for more
+    /// ticks per radian than the number type holds (`Q16`: N above 205,887).
     pub fn try_new(ticks_per_rev: u32) -> Result<Self, Error> {
         Ok(Self {
-            rad_per_tick: rad_per_tick(ticks_per_rev)?,
+            scale: tick_scale(ticks_per_rev)?,
             ticks: Ticks::default(),
             fraction: WheelSpeeds::ZERO,
         })
@@ -69,7 +72,7 @@ impl<T: Float> Encoders<T> {
 
     /// Wheel angle per tick, 2π/N rad.
     pub fn rad_per_tick(&self) -> T {
-        self.rad_per_tick
+        T::rad_per_tick(self.scale)
     }
 
     /// The counters now.
@@ -88,7 +91,7 @@ impl<T: Float> Encoders<T> {
         }
         let limit = T::from_f32(MAX_TICKS_PER_TURN);
         let wheel = |count: &mut i32, fraction: &mut T, radps: T| {
-            let total = *fraction + (radps * dt_s / self.rad_per_tick).clamp_abs(limit);
+            let total = *fraction + T::rad_to_ticks(radps * dt_s, self.scale).clamp_abs(limit);
             let whole = total.floor();
             *fraction = total - whole;
             *count = count.wrapping_add(whole.to_i32());
@@ -114,7 +117,8 @@ impl<T: Float> Encoders<T> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Odometry<T> {
     geometry: Geometry<T>,
-    rad_per_tick: T,
+    /// [`tick_scale`].
+    scale: T,
     last: Ticks,
     pose: Pose<T>,
 }
@@ -123,7 +127,7 @@ impl<T: Float> Odometry<T> {
     /// Odometry starting at `pose` with the counters reading `ticks`.
     ///
     /// # Errors
-    /// [`Error::NonPositive`]`("ticks_per_rev")` for 0.
+    /// As [`Encoders::try_new`].
     pub fn try_new(
         geometry: Geometry<T>,
         ticks_per_rev: u32,
@@ -132,7 +136,7 @@ impl<T: Float> Odometry<T> {
     ) -> Result<Self, Error> {
         Ok(Self {
             geometry,
-            rad_per_tick: rad_per_tick(ticks_per_rev)?,
+            scale: tick_scale(ticks_per_rev)?,
             last: ticks,
             pose,
         })
@@ -189,8 +193,8 @@ impl<T: Float> Odometry<T> {
         let dl = ticks.left.wrapping_sub(self.last.left);
         self.last = ticks;
         let angles = WheelSpeeds::new(
-            T::from_i32(dr) * self.rad_per_tick,
-            T::from_i32(dl) * self.rad_per_tick,
+            T::ticks_to_rad(dr, self.scale),
+            T::ticks_to_rad(dl, self.scale),
         );
         // Wheel angles over the interval, as speeds over a 1 s "step".
         self.pose = self
@@ -317,5 +321,52 @@ mod tests {
             "{p:?} {truth:?}"
         );
         assert!((p.theta_rad - truth.theta_rad).abs() < 2e-3);
+    }
+
+    /// In `Q16` the scale is ticks per radian: a fine encoder counts as precisely as a coarse
+    /// one (with the angle of a tick in steps of 2⁻¹⁶, N = 16384 read 0.5 % short), and one
+    /// with more ticks per radian than `Q16` holds is refused.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn q16_odometry_is_exact_for_fine_encoders() {
+        use fuzzy_core::Q16;
+        let g = Geometry::<Q16>::new(Q16::from_f64(0.05), Q16::from_f64(0.3));
+        for n in [12, 1440, 2048, 16384, 65536, 205_887] {
+            let mut odo = Odometry::try_new(g, n, Ticks::default(), Pose::default()).unwrap();
+            // Ten turns of both wheels, in reads of a quarter turn (at most 30,000 ticks):
+            // long reads, so that rounding each read's arc to 2⁻¹⁶ m does not hide the scale.
+            let chunk = i64::from(n / 4).clamp(1, 30_000);
+            let total = 10 * i64::from(n);
+            let (mut at, mut reads) = (0i64, 0u32);
+            while at < total {
+                at = (at + chunk).min(total);
+                reads += 1;
+                let t = i32::try_from(at).unwrap();
+                odo.update(Ticks { right: t, left: t });
+            }
+            // The wheel radius as Q16 has it (0.05 is 0.0500030...).
+            let want = 10.0 * 2.0 * PI * g.wheel_radius_m().to_f64();
+            let got = odo.pose().x_m.to_f64();
+            // Each read rounds its angle and its arc once (half a step each, the angle times
+            // the radius): the bound, with the scale's own 6·10⁻¹⁰.
+            let bound = f64::from(reads) * (0.5 + 0.5 * 0.05) / 65536.0 + want * 1e-9;
+            assert!(
+                (got - want).abs() <= bound,
+                "N = {n}: {got} m, want {want} ± {bound}"
+            );
+            let rpt = Encoders::<Q16>::try_new(n).unwrap().rad_per_tick().to_f64();
+            assert!(
+                (rpt - 2.0 * PI / f64::from(n)).abs() <= 1.0 / 65536.0,
+                "N = {n}"
+            );
+        }
+        assert_eq!(
+            Encoders::<Q16>::try_new(205_888).map(|_| ()),
+            Err(Error::OutOfRange("ticks_per_rev"))
+        );
+        assert_eq!(
+            Encoders::<Q16>::try_new(0).map(|_| ()),
+            Err(Error::NonPositive("ticks_per_rev"))
+        );
     }
 }

@@ -18,6 +18,9 @@ pub enum Error {
     Negative(&'static str),
     /// The parameter is zero but must not be.
     Zero(&'static str),
+    /// The parameter is beyond what the number type can represent well enough (for example
+    /// more encoder ticks per radian than `Q16` holds).
+    OutOfRange(&'static str),
 }
 
 impl Error {
@@ -25,7 +28,11 @@ impl Error {
     #[must_use]
     pub const fn parameter(&self) -> &'static str {
         match *self {
-            Error::NonFinite(p) | Error::NonPositive(p) | Error::Negative(p) | Error::Zero(p) => p,
+            Error::NonFinite(p)
+            | Error::NonPositive(p)
+            | Error::Negative(p)
+            | Error::Zero(p)
+            | Error::OutOfRange(p) => p,
         }
     }
 
@@ -44,6 +51,7 @@ impl fmt::Display for Error {
             Error::NonPositive(p) => write!(f, "`{p}` must be greater than zero"),
             Error::Negative(p) => write!(f, "`{p}` must not be negative"),
             Error::Zero(p) => write!(f, "`{p}` must not be zero"),
+            Error::OutOfRange(p) => write!(f, "`{p}` is beyond what the number type represents"),
         }
     }
 }

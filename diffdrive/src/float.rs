@@ -24,6 +24,17 @@ pub(crate) mod sealed {
         /// steps make sin(h)/h of a small h coarse, and where the series' next term is below
         /// 2⁻¹⁸).
         fn sinc(h: Self) -> Self;
+        /// The encoders' scale for `ticks_per_rev` (≥ 1) counts per turn, in the form exact
+        /// enough for the type: the angle of a tick, 2π/N, in floating point; ticks per
+        /// radian, N/2π, in `Q16` (2π/N in whole steps of 2⁻¹⁶ would be off by up to half a
+        /// step: 0.5 % at N = 16384). `None` if the type cannot hold it.
+        fn tick_scale(ticks_per_rev: u32) -> Option<Self>;
+        /// `ticks` as a wheel angle, rad, on the scale of [`tick_scale`](Self::tick_scale).
+        fn ticks_to_rad(ticks: i32, scale: Self) -> Self;
+        /// A wheel angle, rad, in ticks (with a fraction), on that scale.
+        fn rad_to_ticks(rad: Self, scale: Self) -> Self;
+        /// The angle of one tick, rad, on that scale.
+        fn rad_per_tick(scale: Self) -> Self;
     }
 }
 
@@ -35,6 +46,12 @@ pub(crate) mod sealed {
 /// `fixed` feature is on, in integer arithmetic (CORDIC `sin`/`cos`/`atan2`/`hypot`
 /// within 2⁻¹⁶, correctly rounded `sqrt`; `Q16`'s methods state their accuracy). A `Q16` is never NaN or infinite: it saturates at ±32768, and
 /// [`Float::INFINITY`] is its largest value.
+///
+/// What that means for settings in `Q16`: a limit meant as "none" (`INFINITY`) is a finite
+/// one (an acceleration limit of `Q16::MAX` still caps a step of 10 ms at 327 rad/s, far above
+/// any wheel), a square above 32,768 saturates (the navigator's jump gate is off for a
+/// `max_jump_m` above 181 m), and where floating point would overflow to infinity (a pose
+/// step, a distance) `Q16` saturates instead.
 pub trait Float:
     sealed::Sealed
     + Copy
@@ -141,6 +158,23 @@ macro_rules! impl_float {
                 // The top `$bits` bits, plus one: k in 1..=2^bits, exact in $t.
                 let k = (rng.$next() >> $shift) + 1;
                 k as $t * (1.0 / (1u64 << $bits) as $t)
+            }
+            #[inline]
+            fn tick_scale(ticks_per_rev: u32) -> Option<Self> {
+                let n = i32::try_from(ticks_per_rev).unwrap_or(i32::MAX);
+                Some(<Self as Float>::TAU / n as $t)
+            }
+            #[inline]
+            fn ticks_to_rad(ticks: i32, scale: Self) -> Self {
+                ticks as $t * scale
+            }
+            #[inline]
+            fn rad_to_ticks(rad: Self, scale: Self) -> Self {
+                rad / scale
+            }
+            #[inline]
+            fn rad_per_tick(scale: Self) -> Self {
+                scale
             }
             #[inline]
             fn sinc(h: Self) -> Self {
@@ -270,6 +304,31 @@ mod q16 {
             use rand_core::Rng as _;
             Q16::from_bits(((rng.next_u32() >> 16) + 1) as i32)
         }
+        /// N/2π ticks per radian: 2¹⁶/2π in 2⁻¹⁶ is 683,565,275.6, so N·683,565,276/2¹⁶,
+        /// rounded, is N/2π within 2⁻¹⁶ plus 6·10⁻¹⁰ of it. `None` above N = 205,887 (more
+        /// than 32,767 ticks per radian).
+        #[inline]
+        fn tick_scale(ticks_per_rev: u32) -> Option<Self> {
+            let bits = (u64::from(ticks_per_rev) * 683_565_276 + (1 << 15)) >> 16;
+            i32::try_from(bits)
+                .ok()
+                .filter(|&b| b > 0)
+                .map(Q16::from_bits)
+        }
+        /// ticks ÷ (ticks per radian): one rounding (a `Q16` of more than 32,767 ticks
+        /// saturates).
+        #[inline]
+        fn ticks_to_rad(ticks: i32, scale: Self) -> Self {
+            Q16::from_int(ticks) / scale
+        }
+        #[inline]
+        fn rad_to_ticks(rad: Self, scale: Self) -> Self {
+            rad * scale
+        }
+        #[inline]
+        fn rad_per_tick(scale: Self) -> Self {
+            Q16::ONE / scale
+        }
         /// In integer arithmetic below |h| = 0.5 (within 2⁻¹⁶: the terms are rounded once,
         /// and h⁶/5040 < 2⁻¹⁸ there); `sin(h) / h` above.
         #[inline]
@@ -296,7 +355,7 @@ mod q16 {
         const TWO: Self = Q16::from_int(2);
         const HALF: Self = Q16::from_bits(1 << 15);
         const PI: Self = Q16::PI;
-        /// Exactly twice [`Q16::PI`] (one step above the nearest `Q16` to 2π).
+        /// Exactly twice [`Q16::PI`] (one step below the nearest `Q16` to 2π).
         const TAU: Self = Q16::from_bits(2 * Q16::PI.to_bits());
         /// `Q16::MAX`: a `Q16` saturates rather than overflowing to infinity.
         const INFINITY: Self = Q16::MAX;
@@ -520,8 +579,8 @@ mod q16_tests {
             a = a.step(t, 0.01, Integrator::ExactArc);
             b = b.step(tq, Q16::from_f64(0.01), Integrator::ExactArc);
         }
-        // 1000 steps of 0.0099945 s (the Q16 period) against 0.01 s: 0.48 mm of the 0.5 mm
-        // apart is the clock, the rest rounding.
+        // 1000 steps of 0.0099945 s (the Q16 period) against 0.01 s: 5.5 ms at 0.87 m/s, some
+        // 4.8 mm apart from the clock alone, the rest rounding.
         let d = libm::hypot(a.x_m - b.x_m.to_f64(), a.y_m - b.y_m.to_f64());
         assert!(d < 0.01, "{a:?} {b:?}");
         let e = goal_errors(b, Q16::from_int(20), Q16::from_int(15));

@@ -81,8 +81,9 @@ impl<T: Copy> MotorModel<T> {
     }
 }
 
-/// The state of both wheel motors: their actual speeds.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The state of both wheel motors: their actual speeds. (Equal when model and speeds are: the
+/// kept lag weight is not compared.)
+#[derive(Clone, Copy, Debug)]
 pub struct Motors<T> {
     model: MotorModel<T>,
     speeds: WheelSpeeds<T>,
@@ -90,6 +91,12 @@ pub struct Motors<T> {
     /// control period) need the exponential once (dearer than the rest of a step in `Q16` on a
     /// core without an FPU).
     lag: (T, T),
+}
+
+impl<T: PartialEq> PartialEq for Motors<T> {
+    fn eq(&self, other: &Self) -> bool {
+        self.model == other.model && self.speeds == other.speeds
+    }
 }
 
 impl<T: Float> Motors<T> {

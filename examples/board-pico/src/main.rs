@@ -1,6 +1,7 @@
 //! The paper's fuzzy controller in Q16.16 fixed point on a real robot: a Raspberry Pi Pico
 //! (RP2040, Cortex-M0+, no FPU), two quadrature wheel encoders decoded by the PIO, a
-//! TB6612FNG dual H-bridge. The whole loop is in Q16.16 (no floating point anywhere).
+//! TB6612FNG dual H-bridge. The whole loop is in Q16.16 (no floating point in the control
+//! step).
 //!
 //! Every 10 ms (the 1 MHz hardware timer): read both encoder counts → the library's control
 //! step ([`ControlLoop::step_encoders`]: odometry, the navigator's fault checks, pose estimate,
@@ -309,7 +310,7 @@ fn main() -> ! {
     };
 
     // Everything in Q16.16: the paper's controller (`PAPER_Q16`), the navigator and the
-    // odometry (`ROBOT_Q16`). No floating point at all.
+    // odometry (`ROBOT_Q16`). No floating point in the control step.
     let (Ok(drive), Ok(navigator)) = (
         Drive::new(right, left, FULL_SCALE_RADPS),
         Navigator::new(

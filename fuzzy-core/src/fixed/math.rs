@@ -10,7 +10,7 @@
 //! * `floor`, `remainder`: exact.
 //!
 //! Accuracy against `libm` in `f64` is tested in this module (dense sweeps) and by property
-//! tests (`tests/properties.rs`). Nothing here panics, for any operand: results outside the
+//! tests (`tests/fixed_math.rs`). Nothing here panics, for any operand: results outside the
 //! range saturate, and where the real function has no value (`ln` of x ≤ 0, `sqrt` of x < 0,
 //! `remainder` by 0) the result is documented on the function.
 
