@@ -834,6 +834,9 @@ mod tests {
             ),
             (0.0, 1.0)
         );
+        assert_eq!(mu(Mf::concave(1.0, 1.0), 2.0), 1.0);
+        // (e − i) / (2e − i − x) with e = 3: 2 / 5 at 0.
+        assert_eq!(mu(Mf::concave(1.0, 3.0), 0.0), 0.4);
         // They need a math backend (spike: exp; concave is rational but not piecewise linear).
         assert!(!spike.is_piecewise_linear() && !up.is_piecewise_linear());
         assert_eq!(MfKind::from_matlab_name("spikemf"), Some(MfKind::Spike));
@@ -844,6 +847,14 @@ mod tests {
         assert!((mu(cos, 1.5) - 0.5).abs() < 1e-15 && (mu(cos, 0.5) - 0.5).abs() < 1e-15);
         assert!(mu(cos, 2.0).abs() < 1e-15 && mu(cos, 0.0).abs() < 1e-15);
         assert_eq!((mu(cos, 2.01), mu(cos, -3.0)), (0.0, 0.0));
+        // An eighth of a width off the centre: ½ (1 + cos(π/4)) = (2 + √2) / 4, either side.
+        let wide = Mf::cosine(1.0, 4.0);
+        for x in [1.5, 0.5] {
+            assert!(
+                (mu(wide, x) - (2.0 + 2f64.sqrt()) / 4.0).abs() < 1e-15,
+                "{x}"
+            );
+        }
     }
 
     /// For checked piecewise-linear shapes the unguarded degree is the guarded one, at every
@@ -919,6 +930,76 @@ mod tests {
         assert_eq!(MfKind::from_matlab_name("constant"), None);
     }
 
+    /// Each kind's constructor name is the snake-case of its variant (`DiffSigmoid` is
+    /// `Mf::diff_sigmoid`), as code generators write it.
+    #[test]
+    fn constructor_names_are_the_constructors() {
+        extern crate std;
+        use std::string::String;
+        for kind in MfKind::ALL {
+            let mut snake = String::new();
+            for (i, ch) in std::format!("{kind:?}").chars().enumerate() {
+                if ch.is_ascii_uppercase() && i > 0 {
+                    snake.push('_');
+                }
+                snake.push(ch.to_ascii_lowercase());
+            }
+            assert_eq!(kind.constructor(), snake, "{kind:?}");
+        }
+        assert_eq!(MfKind::Gauss2.constructor(), "gauss2");
+        assert_eq!(MfKind::LeftShoulder.constructor(), "left_shoulder");
+    }
+
+    /// Where each shape sits ([`crate::monotone::position`]) for parameters `[1, 2, 3, 4]`:
+    /// the peak, the middle of a plateau, a centre or crossover, or where a shoulder or
+    /// spline reaches 1.
+    #[test]
+    fn position_of_each_kind() {
+        let want = [
+            (MfKind::Triangle, 2.0),      // peak b
+            (MfKind::Trapezoid, 2.5),     // middle of the plateau [b, c]
+            (MfKind::LeftShoulder, 1.0),  // end of the plateau b
+            (MfKind::RightShoulder, 2.0), // start of the plateau b
+            (MfKind::Rectangle, 1.5),     // middle of [a, b]
+            (MfKind::Singleton, 1.0),     // c
+            (MfKind::Gauss, 2.0),         // centre c
+            (MfKind::Gauss2, 3.0),        // middle of [c1, c2]
+            (MfKind::Bell, 3.0),          // centre c
+            (MfKind::Sigmoid, 2.0),       // crossover c
+            (MfKind::DiffSigmoid, 3.0),   // middle of the crossovers c1, c2
+            (MfKind::ProdSigmoid, 3.0),   // middle of the crossovers c1, c2
+            (MfKind::Pi, 2.5),            // middle of the top [b, c]
+            (MfKind::S, 2.0),             // top b
+            (MfKind::Z, 1.0),             // top a
+            (MfKind::Spike, 1.0),         // centre
+            (MfKind::Cosine, 1.0),        // centre
+            (MfKind::Concave, 2.0),       // end (where it reaches 1)
+        ];
+        assert_eq!(want.len(), MfKind::ALL.len());
+        for (kind, x) in want {
+            let mf = Mf::from_params(kind, [1.0, 2.0, 3.0, 4.0]);
+            assert_eq!(crate::monotone::position(&mf), x, "{kind:?}");
+        }
+    }
+
+    /// Without a math backend every smooth shape is 0 everywhere: nothing is computed from
+    /// `NoMath`'s placeholder zeros (which would make a sigmoid or a bell 1 everywhere, and
+    /// `gauss2mf` 1 between its centres).
+    #[test]
+    fn smooth_shapes_are_zero_without_a_backend() {
+        for kind in MfKind::ALL {
+            let mf = Mf::from_params(kind, [1.0, 2.0, 3.0, 4.0]);
+            for x in [0.0, 1.0, 2.5, 3.0, 10.0] {
+                let y = mf.eval::<NoMath>(x);
+                if mf.is_piecewise_linear() {
+                    assert_eq!(y, mu(mf, x), "{kind:?} at {x}");
+                } else {
+                    assert_eq!(y, 0.0, "{kind:?} at {x}");
+                }
+            }
+        }
+    }
+
     /// (shape, x, expected) computed by hand from MATLAB's m-files.
     #[test]
     fn matlab_vectors() {
@@ -967,6 +1048,8 @@ mod tests {
             (Mf::bell(2.0, 0.0, 6.0), 6.0, 0.5),
             (Mf::bell(2.0, 0.0, 6.0), 7.0, 0.5),
             (Mf::bell(2.0, -1.0, 6.0), 6.0, 0.0),
+            // b < 0 away from c: 1/(1 + |4/2|^-2) = 1/(1 + 1/4).
+            (Mf::bell(2.0, -1.0, 6.0), 10.0, 0.8),
             (Mf::sigmoid(2.0, 4.0), 4.0, 0.5),
             (Mf::sigmoid(2.0, 4.0), 5.0, 0.880_797_077_977_882_3),
             (
@@ -1003,6 +1086,19 @@ mod tests {
                 "{mf:?} at {x}: got {got}, want {want}"
             );
         }
+    }
+
+    /// `gbellmf` with b < 0 is 0 at its centre (MATLAB's 1/(1 + 0^(2b)) = 1/(1 + ∞)). In
+    /// `Q16` the ∞ saturates (1/(1 + 32768) would be 2⁻¹⁵): only the special case gives 0.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn q16_bell_with_a_negative_exponent_is_zero_at_its_centre() {
+        use crate::Q16;
+        let q = Q16::from_f64;
+        let bell = |b| Mf::bell(q(2.0), q(b), q(6.0));
+        assert_eq!(bell(-1.0).eval::<Libm>(q(6.0)), Q16::ZERO);
+        assert_eq!(bell(-1.0).eval::<Libm>(q(10.0)), q(0.8));
+        assert_eq!(bell(0.0).eval::<Libm>(q(6.0)), q(0.5));
     }
 
     #[test]
