@@ -70,7 +70,7 @@ fn shape(r: &mut Lcg) -> Mf<f64> {
     // Vertices spread over and beyond [0, 10]; equal ones make jumps.
     let mut v = [0.0; 4];
     for x in &mut v {
-        *x = (r.unit() * 14.0 - 2.0).round() / 2.0;
+        *x = (r.unit() * 28.0 - 4.0).round() / 2.0;
     }
     v.sort_by(f64::total_cmp);
     match (r.unit() * 5.0) as u32 {
@@ -517,7 +517,7 @@ fn sampled_in_runs_matches_sample_by_sample() {
                 // Vertices over and beyond [0, 10]; equal ones make jumps.
                 let mut v = [0.0; 4];
                 for x in &mut v {
-                    *x = (r.unit() * 14.0 - 2.0).round() / 2.0;
+                    *x = (r.unit() * 28.0 - 4.0).round() / 2.0;
                 }
                 v.sort_by(f64::total_cmp);
                 let c = |k: usize| convert(v[k]);
@@ -575,4 +575,109 @@ fn sampled_in_runs_matches_sample_by_sample() {
     check::<f32>(&mut r);
     #[cfg(feature = "fixed")]
     check::<crate::Q16>(&mut r);
+}
+
+/// MATLAB's `som` and `lom` take the lowest sample where several have the same |x| (`min`
+/// and `max` return the first index): on [−1.5, 1.5] with 4 points (−1.5, −0.5, 0.5, 1.5, all
+/// exact), a set that is 1 on the middle two gives −0.5 for both, and one that is 1 on all
+/// four gives −0.5 (som), −1.5 (lom) and the middle 0 (mom).
+#[test]
+fn maxima_ties_take_the_lowest_sample() {
+    for (mf, som, lom, mom) in [
+        (Mf::rectangle(-1.0, 1.0), -0.5, -0.5, 0.0),
+        (Mf::rectangle(-2.0, 2.0), -0.5, -1.5, 0.0),
+    ] {
+        let var = Variable::<f64, 1>::with_terms("z", -1.5, 1.5, &[Term::new("t", mf)]);
+        let mut sets = heapless::Vec::<Implied<f64>, 1>::new();
+        let _ = sets.push(Implied {
+            term: 0,
+            negated: false,
+            w: 1.0,
+        });
+        let aggregate = Aggregate {
+            var: &var,
+            imp: &Min,
+            agg: &Max,
+        };
+        let points = 4;
+        let at = |method| aggregate.sampled::<DefaultMath, 1>(method, &sets);
+        assert_eq!(
+            at(Defuzz::SmallestOfMaximum { points }),
+            Some(som),
+            "{mf:?}"
+        );
+        assert_eq!(at(Defuzz::LargestOfMaximum { points }), Some(lom), "{mf:?}");
+        assert_eq!(at(Defuzz::MeanOfMaximum { points }), Some(mom), "{mf:?}");
+    }
+}
+
+/// The centroid of the polyline through `pts` (per piece: 2∫μ = h·(y0 + y1),
+/// 6∫xμ = h·(x0·(2y0 + y1) + x1·(y0 + 2y1))).
+fn polyline_centroid(pts: &[(f64, f64)]) -> f64 {
+    let (mut area2, mut moment6) = (0.0, 0.0);
+    for w in pts.windows(2) {
+        let ((x0, y0), (x1, y1)) = (w[0], w[1]);
+        let h = x1 - x0;
+        area2 += h * (y0 + y1);
+        moment6 += h * (x0 * (2.0 * y0 + y1) + x1 * (y0 + 2.0 * y1));
+    }
+    moment6 / (3.0 * area2)
+}
+
+/// The sweep's walk along the upper envelope of max aggregation where lines cross the top
+/// one together or one after the other, on [0, 4] under product implication. On [2, 3] a
+/// plateau scaled to 0.5 (first set) is crossed by the ramps of `right_shoulder(2, 3)` (0 to
+/// 1) and of the third set:
+/// - `right_shoulder(1.5, 3.5)` (0.25 to 0.75) crosses it where the first does, at 2.5; the
+///   envelope goes on along the steeper, to 1 at 3;
+/// - `right_shoulder(0.25, 4.25)` (0.4375 to 0.6875) crosses it first, at 2.25, though
+///   less steep; the steeper one crosses that at 2 + 7/12.
+#[test]
+fn sweep_follows_the_envelope_where_lines_cross_together_or_in_turn() {
+    let plateau = Term::new("plateau", Mf::trapezoid(-1.0, 0.0, 4.0, 5.0));
+    let steep = Term::new("steep", Mf::right_shoulder(2.0, 3.0));
+    let cases = [
+        (
+            Mf::right_shoulder(1.5, 3.5),
+            [(0.0, 0.5), (2.5, 0.5), (3.0, 1.0), (4.0, 1.0)].as_slice(),
+        ),
+        (
+            Mf::right_shoulder(0.25, 4.25),
+            [
+                (0.0, 0.5),
+                (2.25, 0.5),
+                (2.0 + 7.0 / 12.0, 7.0 / 12.0),
+                (3.0, 1.0),
+                (4.0, 1.0),
+            ]
+            .as_slice(),
+        ),
+    ];
+    for (third, envelope) in cases {
+        let terms = [plateau, steep, Term::new("third", third)];
+        let var = Variable::<f64, 3>::with_terms("y", 0.0, 4.0, &terms);
+        let aggregate = Aggregate {
+            var: &var,
+            imp: &Product,
+            agg: &Max,
+        };
+        let want = polyline_centroid(envelope);
+        // Both orders of the two ramps among the sets.
+        for order in [[0, 1, 2], [0, 2, 1]] {
+            let mut sets = heapless::Vec::<Implied<f64>, 3>::new();
+            for term in order {
+                let w = if term == 0 { 0.5 } else { 1.0 };
+                let _ = sets.push(Implied {
+                    term,
+                    negated: false,
+                    w,
+                });
+            }
+            let got = aggregate.sweep_centroid(&Frame::new(0.0, 4.0), &sets);
+            assert!(
+                got.is_some_and(|c| (c - want).abs() < 1e-12),
+                "{third:?} {order:?}: {got:?}, want {want}"
+            );
+        }
+    }
 }
