@@ -781,6 +781,131 @@ mod tests {
         }
     }
 
+    /// Two inputs, two outputs, three rules, the first with a negated antecedent.
+    fn two_by_two() -> Mamdani<f64, 2, 2, 2, 3> {
+        let tri = |a, b, c| Mf::triangle(a, b, c);
+        Mamdani::<f64, 2, 2, 2, 3>::try_new(
+            [
+                Variable::new(
+                    "x0",
+                    0.0,
+                    10.0,
+                    [
+                        Term::new("low", Mf::left_shoulder(0.0, 10.0)),
+                        Term::new("high", Mf::right_shoulder(0.0, 10.0)),
+                    ],
+                ),
+                Variable::new(
+                    "x1",
+                    -1.0,
+                    1.0,
+                    [
+                        Term::new("neg", Mf::left_shoulder(-1.0, 1.0)),
+                        Term::new("pos", Mf::right_shoulder(-1.0, 1.0)),
+                    ],
+                ),
+            ],
+            [
+                Variable::new(
+                    "y0",
+                    0.0,
+                    30.0,
+                    [
+                        Term::new("a", tri(0.0, 10.0, 20.0)),
+                        Term::new("b", tri(10.0, 20.0, 30.0)),
+                    ],
+                ),
+                Variable::new(
+                    "y1",
+                    -5.0,
+                    5.0,
+                    [
+                        Term::new("a", tri(-5.0, -2.0, 1.0)),
+                        Term::new("b", tri(-1.0, 2.0, 5.0)),
+                    ],
+                ),
+            ],
+            [
+                Rule::new(
+                    [Literal::Not(0), Literal::Any],
+                    [Literal::Is(0), Literal::Any],
+                ),
+                Rule::new(
+                    [Literal::Is(0), Literal::Is(1)],
+                    [Literal::Is(1), Literal::Is(0)],
+                ),
+                Rule::new(
+                    [Literal::Any, Literal::Is(0)],
+                    [Literal::Any, Literal::Is(1)],
+                ),
+            ],
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap()
+    }
+
+    /// A negated antecedent's degree is 1 − μ: "x0 is not low" at 2.5, where low is 0.75.
+    #[test]
+    fn a_negated_antecedent_is_the_complement() {
+        let e = two_by_two();
+        // Rule 1: min(low 0.75, pos 0.5); rule 2: neg 0.5.
+        assert_eq!(e.infer(&[2.5, 0.0]).strengths, [0.25, 0.5, 0.5]);
+        assert_eq!(e.infer(&[10.0, 0.0]).strengths, [1.0, 0.0, 0.5]);
+    }
+
+    /// A reference to an engine is an engine ([`Engine`] for `&E`) that answers as the engine
+    /// itself: its counts, its variables' ranges (`None` past the last), and its results.
+    #[test]
+    #[expect(
+        clippy::needless_borrows_for_generic_args,
+        reason = "the implementation for references is what is checked"
+    )]
+    fn a_reference_is_the_same_engine() {
+        type Ranges = [Option<(f64, f64)>; 3];
+        fn describe<E: crate::Engine<2, 2, Num = f64>>(
+            e: E,
+        ) -> (usize, usize, usize, Ranges, Ranges) {
+            (
+                e.input_count(),
+                e.output_count(),
+                e.rule_count(),
+                core::array::from_fn(|i| e.input_range(i)),
+                core::array::from_fn(|o| e.output_range(o)),
+            )
+        }
+        fn results<E: crate::Engine<2, 2, Num = f64>>(
+            e: E,
+            x: [f64; 2],
+        ) -> ([f64; 2], E::Inference) {
+            let mut state = e.state();
+            (e.eval(&x), e.step(&mut state, &x))
+        }
+        let e = two_by_two();
+        let want = (
+            2,
+            2,
+            3,
+            [Some((0.0, 10.0)), Some((-1.0, 1.0)), None],
+            [Some((0.0, 30.0)), Some((-5.0, 5.0)), None],
+        );
+        assert_eq!(describe(&e), want);
+        assert_eq!(describe(&&e), want);
+        let x = [2.5, 0.0];
+        let (eval, step) = results(&e, x);
+        assert_eq!(eval, e.eval(&x));
+        assert_eq!(step, e.infer(&x));
+    }
+
+    /// `Options::with_no_fire` sets one output's policy and ignores an output past the last.
+    #[test]
+    fn with_no_fire_ignores_an_output_out_of_range() {
+        let o = Options::<f64, 2>::exact().with_no_fire(1, NoFire::Hold);
+        assert_eq!(o.no_fire, [NoFire::Midpoint, NoFire::Hold]);
+        let o = o.with_no_fire(2, NoFire::Value(1.0));
+        assert_eq!(o.no_fire, [NoFire::Midpoint, NoFire::Hold]);
+    }
+
     #[test]
     fn input_policy_clamp() {
         let e = |p| one_rule(Mf::triangle(0.5, 1.0, 1.5), Options::exact().with_inputs(p));
