@@ -648,6 +648,70 @@ mod tests {
         assert!((run(Defuzz::LargestOfMaximum { points: 11 }) - 6.0).abs() < 1e-12);
     }
 
+    /// Under max aggregation more than `SMALL` (4) implied sets of one output (three terms
+    /// and two complements here) all count: MATLAB's 101-point centroid of
+    /// max over the rules of min(w, μ), computed here sample by sample.
+    #[test]
+    fn more_sets_than_the_small_working_array() {
+        let rules = [
+            (0, false, 0.9),
+            (1, false, 0.6),
+            (2, false, 0.3),
+            (0, true, 0.2),
+            (1, true, 0.1),
+        ];
+        // Max, or (`sum`: the per-rule path) the sum.
+        let matlab = |agg: fn(f64, f64) -> f64| {
+            let (mut total, mut sum) = (0.0, 0.0);
+            for i in 0..=100 {
+                let x = 0.1 * f64::from(i);
+                let mut mu = 0.0f64;
+                for (t, negated, w) in rules {
+                    let m = SETS[usize::from(t)].eval::<NoMath>(x);
+                    mu = agg(mu, w.min(if negated { 1.0 - m } else { m }));
+                }
+                total += mu;
+                sum += mu * x;
+            }
+            sum / total
+        };
+        let e: One<5> = single(SETS, rules, Ops::MIN_MAX, Defuzz::MATLAB);
+        let (got, want) = (e.eval(&[0.5])[0], matlab(f64::max));
+        assert!((got - want).abs() < 1e-12, "max: {got} vs {want}");
+        let ops = Ops {
+            and: Min,
+            or: Max,
+            imp: Min,
+            agg: Sum,
+        };
+        let e: One<5, Min, Sum> = single(SETS, rules, ops, Defuzz::MATLAB);
+        let (got, want) = (e.eval(&[0.5])[0], matlab(|a, b| a + b));
+        assert!((got - want).abs() < 1e-12, "sum: {got} vs {want}");
+    }
+
+    /// A smooth output term is sampled with the engine's math backend: MATLAB's 101-point
+    /// centroid of min(0.8, gaussmf(x, [1 3])) on [0, 10], computed here sample by sample.
+    #[cfg(feature = "libm")]
+    #[test]
+    fn a_smooth_output_term_is_sampled_with_the_backend() {
+        let gauss = Mf::gauss(1.0, 3.0);
+        let (mut total, mut sum) = (0.0, 0.0);
+        for i in 0..=100 {
+            let x = 0.1 * f64::from(i);
+            let mu = gauss.eval::<crate::num::Libm>(x).min(0.8);
+            total += mu;
+            sum += mu * x;
+        }
+        let want = sum / total;
+        let out = [gauss, SETS[1], SETS[2]];
+        let e: One<1> = single(out, [(0, false, 0.8)], Ops::MIN_MAX, Defuzz::MATLAB);
+        let got = e.infer(&[0.5]);
+        assert_eq!(got.status, [Status::Fired]);
+        assert!((got.outputs[0] - want).abs() < 1e-12, "{got:?} vs {want}");
+        // Slightly right of the centre 3: the left tail is cut at 0.
+        assert!(want > 3.0 && want < 3.1, "{want}");
+    }
+
     /// The input term of [`one_rule`] that fires below 0.5.
     const LOW: Mf<f64> = Mf::triangle(0.0, 0.0, 0.5);
 
