@@ -446,6 +446,44 @@ mod tests {
         assert_eq!(out.status, [Status::Fired]);
     }
 
+    /// The weighted average divides by the sum of the strengths where it is not 1: with the
+    /// first rule's weight 0.5, x = 2.5 gives w = (0.375, 0.25) and
+    /// (0.375 · 1 + 0.25 · 5) / 0.625 = 2.6; the weighted sum is 1.625.
+    #[test]
+    fn weighted_average_divides_by_the_total_strength() {
+        for (method, want) in [
+            (SugenoMethod::WeightedAverage, 2.6),
+            (SugenoMethod::WeightedSum, 1.625),
+        ] {
+            let e = engine(method, false);
+            let mut rules = [e.rules()[0], e.rules()[1]];
+            rules[0] = rules[0].with_weight(0.5);
+            let e = E::try_new(
+                [e.inputs()[0]],
+                [e.outputs()[0]],
+                rules,
+                *e.ops(),
+                e.options(),
+            )
+            .unwrap();
+            let out = e.infer(&[2.5]);
+            assert_eq!(out.strengths, [0.375, 0.25]);
+            assert_eq!(out.outputs, [want], "{method:?}");
+        }
+    }
+
+    /// `SugenoOptions::with_no_fire` sets one output's policy and ignores an output past the
+    /// last.
+    #[test]
+    fn with_no_fire_ignores_an_output_out_of_range() {
+        let o = SugenoOptions::<f64, 2>::matlab().with_no_fire(1, NoFire::Hold);
+        assert_eq!(o.no_fire, [NoFire::Midpoint, NoFire::Hold]);
+        let o = o
+            .with_no_fire(0, NoFire::Value(1.0))
+            .with_no_fire(2, NoFire::Midpoint);
+        assert_eq!(o.no_fire, [NoFire::Value(1.0), NoFire::Hold]);
+    }
+
     #[test]
     fn no_fire_and_non_finite() {
         let e = engine(SugenoMethod::WeightedAverage, true);
