@@ -4,16 +4,16 @@
     firmware_profile.py ELF_SYMBOLS LOG ROOT [CALLER]
 
 ELF_SYMBOLS: `llvm-nm -n ELF` output; LOG: `qemu-system-arm -d in_asm,exec,nochain -D LOG`;
-ROOT: a substring of the (mangled) name of the function to profile; CALLER: a substring of the
-name of the function that calls it (default `cortex_m_rt_main`: the profile of ROOT ends when
-execution is back there).
+ROOT: a substring of the (mangled) name of the function to profile; CALLER: substrings of the
+names of the functions that call it, separated by `|` (default `cortex_m_rt_main|measure`:
+the profile of ROOT ends when execution is back in one of them).
 
 Each translation block's instructions (from the `in_asm` part of the log) are counted every
 time it runs (`exec` lines), and attributed to the function that contains it; only while ROOT
 runs. Prints the instructions per call of ROOT by function, with each function's share and
 its calls per call of ROOT, and the total. Counting stops when execution is back in
-CALLER: whatever ROOT's caller runs between calls must be in a function of that name (in
-the `cost` binary the measurement loops are inlined into `main`).
+a CALLER: whatever ROOT's caller runs between calls must be in a function of such a name (in
+the `cost` binary the measurement loops are `measure`, `measure_step` or inlined into `main`).
 """
 import bisect
 import collections
@@ -23,7 +23,7 @@ import sys
 
 def main():
     symbols, log, root = sys.argv[1:4]
-    caller = sys.argv[4] if len(sys.argv) > 4 else "cortex_m_rt_main"
+    callers = (sys.argv[4] if len(sys.argv) > 4 else "cortex_m_rt_main|measure").split("|")
     syms = []
     with open(symbols) as f:
         for line in f:
@@ -60,7 +60,7 @@ def main():
                 if pc in roots:
                     inside = True
                     calls_of_root += 1
-                elif caller in fn:
+                elif any(c in fn for c in callers):
                     inside = False
                 if inside:
                     per[fn] += size.get(pc, 0)

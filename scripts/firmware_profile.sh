@@ -7,15 +7,16 @@
 #   bash scripts/firmware_profile.sh                                  # the all-Q16 control step, M0
 #   bash scripts/firmware_profile.sh step_f32 control_step thumbv7em-none-eabihf
 #   bash scripts/firmware_profile.sh q16_exact infer_q16
+# (`control_step`: the measured build links one instance of it.)
 #
 # The log is large (about 2 GB for the control step: out/firmware/profile.log, deleted after).
-# Instruction counts from the log, not SysTick: about 10 % below `firmware_cost.sh`'s, which
-# also count the measurement window's own call and copies.
+# Instruction counts from the log, not SysTick: within 1 % of `firmware_cost.sh`'s (11,105
+# against 11,135 for the control step), which also count the measurement window's own call.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 measurement=${1:-step_fixed}
-function=${2:-control_step_fixed}
+function=${2:-control_step}
 target=${3:-thumbv6m-none-eabi}
 out="$root/out/firmware"
 mkdir -p "$out"

@@ -384,7 +384,7 @@ mod q16 {
         }
         #[inline]
         fn abs(self) -> Self {
-            if self < Q16::ZERO { -self } else { self }
+            Q16::abs(self)
         }
         /// A shift, rounded as `× 0.5` is (to nearest, ties away from zero).
         #[inline]

@@ -226,6 +226,13 @@ pub struct GoalOutcome<T = f32> {
     pub left: (RecordingPwm, RecordingPin),
 }
 
+impl<T> GoalOutcome<T> {
+    /// The goal was reached (judged on the true state) and both motors are at 0 % duty.
+    pub fn passed(&self) -> bool {
+        self.summary.reached && self.right.0.duty == 0 && self.left.0.duty == 0
+    }
+}
+
 /// What a tracking run ended with.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrackOutcome {
@@ -253,8 +260,8 @@ impl Outcome {
     /// duty at the end. Tracking: the steady RMS error is below 2 cm.
     pub fn passed(&self) -> bool {
         match self {
-            Self::Goal(o) => o.summary.reached && o.right.0.duty == 0 && o.left.0.duty == 0,
-            Self::GoalQ16(o) => o.summary.reached && o.right.0.duty == 0 && o.left.0.duty == 0,
+            Self::Goal(o) => o.passed(),
+            Self::GoalQ16(o) => o.passed(),
             Self::Track(o) => o.summary.rms_error_steady_m < 0.02,
         }
     }
@@ -460,8 +467,7 @@ fn write_summary<T: fmt::Debug + Copy>(out: &mut impl Write, o: &GoalOutcome<T>)
         s.steps
     )?;
     write_motors(out, &o.right, &o.left)?;
-    let passed = o.summary.reached && o.right.0.duty == 0 && o.left.0.duty == 0;
-    writeln!(out, "result {}", if passed { "PASS" } else { "FAIL" })
+    writeln!(out, "result {}", if o.passed() { "PASS" } else { "FAIL" })
 }
 
 /// The `motors` lines.

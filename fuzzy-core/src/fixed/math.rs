@@ -380,13 +380,18 @@ mod tests {
         assert_eq!(s, -Q16::ONE);
     }
 
-    #[test]
-    fn atan2_within_a_step() {
-        let vals: Vec<i32> = (-40i32..=40)
+    /// Vector components (bits) of every size and sign: powers of two, a spread, the extremes.
+    fn components() -> Vec<i32> {
+        (-40i32..=40)
             .map(|k| k.signum() * (1i32 << (k.unsigned_abs().min(31) as i32 - 1).max(0)))
             .chain((-300..=300).map(|k| k * 7_919))
             .chain([i32::MIN, i32::MAX, 1, -1, 3, -3])
-            .collect();
+            .collect()
+    }
+
+    #[test]
+    fn atan2_within_a_step() {
+        let vals = components();
         let mut w = (0.0, 0, 0);
         for &y in &vals {
             for &x in &vals {
@@ -411,11 +416,7 @@ mod tests {
     /// Both parts of `polar` (so `hypot` and `atan2`) on vectors of every size and direction.
     #[test]
     fn polar_within_its_bounds() {
-        let vals: Vec<i32> = (-40i32..=40)
-            .map(|k| k.signum() * (1i32 << (k.unsigned_abs().min(31) as i32 - 1).max(0)))
-            .chain((-300..=300).map(|k| k * 7_919))
-            .chain([i32::MIN, i32::MAX, 1, -1, 3, -3])
-            .collect();
+        let vals = components();
         let (mut worst_r, mut worst_a) = ((0.0, 0, 0), (0.0, 0, 0));
         for &y in &vals {
             for &x in &vals {

@@ -42,11 +42,11 @@ use cortex_m::peripheral::{SYST, syst::SystClkSource};
 use cortex_m_rt::entry;
 use fuzzydrive::control_loop::ControlLoop;
 use fuzzydrive::controllers::{AGILE_F32, Fuzzy, PAPER_F32};
-use fuzzydrive::diffdrive::Pose;
+use fuzzydrive::diffdrive::{Float, Pose};
 use fuzzydrive::fixed_point::{AGILE_Q16, PAPER_Q16, PAPER_Q16_SAMPLED};
 use fuzzydrive::fuzzy_core::Q16;
 use fuzzydrive::navigator::{self, Decision, Goal, Measurement, Navigator, NavigatorConfig};
-use fuzzydrive::scenario::{ROBOT_F32, ROBOT_Q16, Scenario};
+use fuzzydrive::scenario::{ROBOT_F32, ROBOT_Q16, Robot, Scenario};
 use fuzzydrive::sim::Simulation;
 use fuzzydrive_firmware::board::{self, BOARD, Host};
 use fuzzydrive_firmware::mission::{self, StandInMotor};
@@ -205,69 +205,43 @@ fn measure<X: Copy>(
     s
 }
 
-/// `panic_free`'s control step: the library's loop on a pose measurement.
+/// `panic_free`'s control step: the library's loop on a pose measurement (`f32`, or with
+/// everything in Q16.16: the navigator's estimate, goal errors and motor model, the
+/// controller and the duty).
 #[inline(never)]
-fn control_step<C: navigator::Controller<f32>>(
-    robot: &mut ControlLoop<f32, C, StandInMotor, StandInMotor>,
-    measured: Pose<f32>,
-) -> Decision<f32> {
-    let m = Measurement::pose(measured, ROBOT_F32.control_period_s);
-    let Ok(decision) = robot.step(m, &Goal::new(20.0, 15.0));
+fn control_step<T: Float, C: navigator::Controller<T>>(
+    robot: &mut ControlLoop<T, C, StandInMotor, StandInMotor>,
+    measured: Pose<T>,
+    period_s: T,
+    goal: &Goal<T>,
+) -> Decision<T> {
+    let Ok(decision) = robot.step(Measurement::pose(measured, period_s), goal);
     decision
 }
 
-/// `control_step` with everything in Q16.16: the navigator's estimate, goal errors and
-/// motor model, the controller and the duty.
-#[inline(never)]
-fn control_step_fixed<C: navigator::Controller<Q16>>(
-    robot: &mut ControlLoop<Q16, C, StandInMotor, StandInMotor>,
-    measured: Pose<Q16>,
-) -> Decision<Q16> {
-    let m = Measurement::pose(measured, ROBOT_Q16.control_period_s);
-    let goal = Goal::new(Q16::from_int(20), Q16::from_int(15));
-    let Ok(decision) = robot.step(m, &goal);
-    decision
-}
-
-/// Instruction counts of the all-Q16 control step over the first 1024 control steps of case
-/// B, the loop closed in Q16 too.
-fn measure_step_fixed(cal: &Calibration, empty: u32) -> Stats {
-    let mut s = Stats::EMPTY;
-    let scenario = Scenario::<Q16>::paper_case_b(mission::SEED);
-    let config = NavigatorConfig::default();
-    let controller = Fuzzy::new(&PAPER_Q16);
-    let (Ok(sim), Ok(navigator)) = (
-        Simulation::try_new(ROBOT_Q16, scenario, config, controller),
-        Navigator::new(ROBOT_Q16, config, controller),
-    ) else {
-        return s;
-    };
-    let mut robot = ControlLoop::new(navigator, mission::stand_in_drive());
-    for record in sim.take(N as usize) {
-        let t = ticks(record.measured, |m| control_step_fixed(&mut robot, m));
-        s.add(cal.instructions(t.saturating_sub(empty)));
-    }
-    s
-}
-
-/// Instruction counts of the control step over the first 1024 control steps of case B.
-fn measure_step<C: navigator::Controller<f32> + Copy>(
+/// Instruction counts of the control step over the first 1024 control steps of case B, the
+/// loop closed by the simulation in the robot's number type.
+fn measure_step<T: Float, C: navigator::Controller<T> + Copy>(
     cal: &Calibration,
     empty: u32,
+    robot_config: Robot<T>,
     controller: C,
 ) -> Stats {
     let mut s = Stats::EMPTY;
-    let scenario = Scenario::<f32>::paper_case_b(mission::SEED);
+    let scenario = Scenario::<T>::paper_case_b(mission::SEED);
     let config = NavigatorConfig::default();
     let (Ok(sim), Ok(navigator)) = (
-        Simulation::try_new(ROBOT_F32, scenario, config, controller),
-        Navigator::new(ROBOT_F32, config, controller),
+        Simulation::try_new(robot_config, scenario, config, controller),
+        Navigator::new(robot_config, config, controller),
     ) else {
         return s;
     };
+    let (period_s, goal) = (robot_config.control_period_s, scenario.goal());
     let mut robot = ControlLoop::new(navigator, mission::stand_in_drive());
     for record in sim.take(N as usize) {
-        let t = ticks(record.measured, |m| control_step(&mut robot, m));
+        let t = ticks(record.measured, |m| {
+            control_step(&mut robot, m, period_s, &goal)
+        });
         s.add(cal.instructions(t.saturating_sub(empty)));
     }
     s
@@ -338,16 +312,16 @@ fn run(out: &mut Host, syst: &mut SYST) -> Result<bool, core::fmt::Error> {
         report(out, "q16_101", s)?;
     }
     if const { wanted("step_f32") } {
-        let s = measure_step(&cal, empty_step, Fuzzy::new(&PAPER_F32));
+        let s = measure_step(&cal, empty_step, ROBOT_F32, Fuzzy::new(&PAPER_F32));
         report(out, "step_f32", s)?;
     }
     if const { wanted("step_q16") } {
-        let s = measure_step(&cal, empty_step, Fuzzy::new(&PAPER_Q16));
+        let s = measure_step(&cal, empty_step, ROBOT_F32, Fuzzy::new(&PAPER_Q16));
         report(out, "step_q16", s)?;
     }
     if const { wanted("step_fixed") } {
         let empty_fixed = ticks(Pose::new(Q16::ZERO, Q16::ZERO, Q16::ZERO), |p| p);
-        let s = measure_step_fixed(&cal, empty_fixed);
+        let s = measure_step(&cal, empty_fixed, ROBOT_Q16, Fuzzy::new(&PAPER_Q16));
         report(out, "step_fixed", s)?;
     }
     if const { wanted("agile_f32") } {
