@@ -106,6 +106,11 @@ fn literals(lits: &[Literal]) -> String {
             Literal::Any => "Literal::Any".to_string(),
             Literal::Is(t) => format!("Literal::Is({t})"),
             Literal::Not(t) => format!("Literal::Not({t})"),
+            // Needs `fuzzy-core`'s feature `hedges` where the code is compiled.
+            Literal::Hedged(t, h) => {
+                let names: Vec<String> = h.iter().map(|h| format!("Hedge::{h:?}")).collect();
+                format!("Literal::Hedged({t}, Hedges::new(&[{}]))", names.join(", "))
+            }
         })
         .collect();
     format!("[{}]", parts.join(", "))

@@ -656,7 +656,7 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
             let mut text = String::new();
             m.write_as(format, &mut text).map_err(|_| {
                 Error::new(format!(
-                    "{}: a name holds a control character, which .fis cannot hold",
+                    "{}: a name holds a control character, or a rule's hedges have no .fis code (fuzzylite's codes name one hedge, or very very, with not outside), which .fis cannot hold",
                     model.display()
                 ))
             })?;

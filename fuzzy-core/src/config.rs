@@ -155,7 +155,16 @@ const fn check_literal(lit: Literal, var: usize, n_vars: usize, n_terms: usize) 
     match lit {
         Literal::Any => true,
         Literal::Is(t) | Literal::Not(t) => var < n_vars && (t as usize) < n_terms,
+        #[cfg(feature = "hedges")]
+        Literal::Hedged(t, _) => var < n_vars && (t as usize) < n_terms,
     }
+}
+
+/// Whether a literal's hedges need a square root that the backend lacks (`math`: whether
+/// there is one).
+#[cfg(feature = "hedges")]
+const fn lacks_math(lit: Literal, math: bool) -> bool {
+    matches!(lit, Literal::Hedged(_, h) if h.needs_math()) && !math
 }
 
 /// The index checks of one rule (no arithmetic on `T`, so one generic `const fn`); an error
@@ -167,7 +176,9 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
     out_names: &[Name; NO],
     n_outputs: usize,
     sugeno: bool,
+    math: bool,
 ) -> Result<(), (ErrorKind, Name)> {
+    let _ = math;
     let mut i = 0;
     while i < NI {
         let n_terms = if i < inputs.len() {
@@ -183,6 +194,10 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
             };
             return Err((ErrorKind::NoSuchTerm, name));
         }
+        #[cfg(feature = "hedges")]
+        if lacks_math(rule.antecedent[i], math) {
+            return Err((ErrorKind::NeedsMathBackend, inputs[i].name));
+        }
         i += 1;
     }
     let mut any = false;
@@ -194,6 +209,14 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
         }
         if sugeno && matches!(lit, Literal::Not(_)) {
             return Err((ErrorKind::NegatedSugenoConsequent, out_names[o]));
+        }
+        #[cfg(feature = "hedges")]
+        if matches!(lit, Literal::Hedged(_, h) if h.has_not()) {
+            return Err((ErrorKind::NegatedHedgedConsequent, out_names[o]));
+        }
+        #[cfg(feature = "hedges")]
+        if lacks_math(lit, math) {
+            return Err((ErrorKind::NeedsMathBackend, out_names[o]));
         }
         any = any || !matches!(lit, Literal::Any);
         o += 1;
@@ -365,9 +388,9 @@ macro_rules! impl_config {
                     if !(w >= 0.0 && w <= 1.0) {
                         return Err(ConfigError::rule(r, ErrorKind::WeightOutOfRange));
                     }
-                    if let Err((k, name)) =
-                        check_rule_literals(rule, inputs, out_terms, out_names, n_outputs, sugeno)
-                    {
+                    if let Err((k, name)) = check_rule_literals(
+                        rule, inputs, out_terms, out_names, n_outputs, sugeno, math,
+                    ) {
                         let mut e = ConfigError::rule(r, k);
                         e.variable = name;
                         return Err(e);

@@ -303,6 +303,10 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
             Literal::Any => None,
             Literal::Is(t) => Some(mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)),
             Literal::Not(t) => Some(T::ONE - mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)),
+            #[cfg(feature = "hedges")]
+            Literal::Hedged(t, h) => {
+                Some(h.apply::<T, M>(mu_i.get(usize::from(t)).copied().unwrap_or(T::ZERO)))
+            }
         };
         let n_inputs = self.inputs.len();
         for rule in &self.rules {

@@ -75,6 +75,9 @@ pub enum ErrorKind {
     TooManyPoints,
     /// A Sugeno rule negates its consequent, which has no meaning for a crisp rule output.
     NegatedSugenoConsequent,
+    /// A consequent's hedges include `not` (feature `hedges`): a consequent's hedges change
+    /// the rule's strength, and `not` would fire the term where the rule does not.
+    NegatedHedgedConsequent,
 }
 
 impl ErrorKind {
@@ -94,7 +97,7 @@ impl ErrorKind {
                 "a width parameter (gaussmf sigma, gbellmf a, spikemf width) is zero (or a cosinemf width not > 0)"
             }
             Self::NeedsMathBackend => {
-                "a smooth membership function needs a math backend (enable feature `libm` or `micromath`)"
+                "a smooth membership function (or the hedge somewhat or seldom) needs a math backend (enable feature `libm` or `micromath`)"
             }
             Self::NoTerms => "a variable has no terms",
             Self::TooManyTerms => "a variable has more terms than the engine's term capacity",
@@ -113,6 +116,9 @@ impl ErrorKind {
             Self::ZeroArea => "a singleton output term has no area; a centroid would ignore it",
             Self::TooFewPoints => "a sampled defuzzifier needs at least 2 points",
             Self::NegatedSugenoConsequent => "a Sugeno rule cannot negate its consequent",
+            Self::NegatedHedgedConsequent => {
+                "a consequent's hedges cannot include 'not' (a Mamdani consequent's complement is 'not' alone)"
+            }
         }
     }
 }

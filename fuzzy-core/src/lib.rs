@@ -12,6 +12,8 @@ mod error;
 pub mod fis;
 #[cfg(feature = "fixed")]
 mod fixed;
+#[cfg(feature = "hedges")]
+mod hedge;
 mod mamdani;
 mod mf;
 pub mod monotone;
@@ -28,6 +30,8 @@ pub use engine::{Engine, Inference, InputPolicy, NoFire, State, Status};
 pub use error::{ConfigError, ErrorKind, MESSAGE_CAPACITY, Message, Place};
 #[cfg(feature = "fixed")]
 pub use fixed::Q16;
+#[cfg(feature = "hedges")]
+pub use hedge::{Hedge, Hedges};
 pub use mamdani::{Mamdani, Options};
 pub use mf::{Mf, MfKind};
 pub use name::{NAME_CAPACITY, Name};

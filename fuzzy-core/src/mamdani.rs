@@ -272,11 +272,7 @@ where
     #[inline(never)]
     fn fired(&self, o: usize, w: &[T]) -> bool {
         self.base.rules.iter().zip(w).any(|(rule, &wr)| {
-            wr > T::ZERO
-                && matches!(
-                    rule.consequent.get(o),
-                    Some(Literal::Is(_) | Literal::Not(_))
-                )
+            wr > T::ZERO && !matches!(rule.consequent.get(o), Some(Literal::Any) | None)
         })
     }
 
@@ -301,6 +297,9 @@ where
                 match *lit {
                     Literal::Is(t) => raise(is, t, wr),
                     Literal::Not(t) => raise(not, t, wr),
+                    // fuzzylite's consequent hedges: the rule's strength for this output.
+                    #[cfg(feature = "hedges")]
+                    Literal::Hedged(t, h) => raise(is, t, h.apply::<T, M>(wr)),
                     Literal::Any => {}
                 }
             }
@@ -350,9 +349,11 @@ where
         // At most one set per rule: `NR` never fills up.
         let mut sets = Vec::<Implied<T>, NR>::new();
         for (rule, &wr) in rules {
-            let (term, negated) = match consequent(rule) {
-                Some(Literal::Is(t)) => (t, false),
-                Some(Literal::Not(t)) => (t, true),
+            let (term, negated, wr) = match consequent(rule) {
+                Some(Literal::Is(t)) => (t, false, wr),
+                Some(Literal::Not(t)) => (t, true, wr),
+                #[cfg(feature = "hedges")]
+                Some(Literal::Hedged(t, h)) if wr > zero => (t, false, h.apply::<T, M>(wr)),
                 _ => continue,
             };
             if wr > zero {

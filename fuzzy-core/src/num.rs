@@ -141,6 +141,14 @@ pub trait Math<T> {
     fn powf(x: T, y: T) -> T;
     /// cos x (radians).
     fn cos(x: T) -> T;
+    /// √x for x ≥ 0 (the hedges `somewhat` and `seldom`); by default `powf(x, ½)`.
+    #[inline]
+    fn sqrt(x: T) -> T
+    where
+        T: Real,
+    {
+        Self::powf(x, T::ONE.half())
+    }
 }
 
 /// No transcendental functions: only piecewise-linear shapes can be used.
@@ -185,6 +193,10 @@ impl Math<f64> for Libm {
     fn cos(x: f64) -> f64 {
         libm::cos(x)
     }
+    #[inline]
+    fn sqrt(x: f64) -> f64 {
+        libm::sqrt(x)
+    }
 }
 
 #[cfg(feature = "libm")]
@@ -200,6 +212,10 @@ impl Math<f32> for Libm {
     #[inline]
     fn cos(x: f32) -> f32 {
         libm::cosf(x)
+    }
+    #[inline]
+    fn sqrt(x: f32) -> f32 {
+        libm::sqrtf(x)
     }
 }
 
@@ -224,6 +240,10 @@ impl Math<f64> for Micromath {
     #[inline]
     fn cos(x: f64) -> f64 {
         f64::from(<Self as Math<f32>>::cos(x as f32))
+    }
+    #[inline]
+    fn sqrt(x: f64) -> f64 {
+        f64::from(<Self as Math<f32>>::sqrt(x as f32))
     }
 }
 
@@ -267,6 +287,15 @@ impl Math<f32> for Micromath {
     #[inline]
     fn cos(x: f32) -> f32 {
         micromath::F32(x).cos().0
+    }
+    /// micromath's approximate square root; 0 below 0.
+    #[inline]
+    fn sqrt(x: f32) -> f32 {
+        if x > 0.0 {
+            micromath::F32(x).sqrt().0
+        } else {
+            0.0
+        }
     }
 }
 

@@ -12,8 +12,27 @@ pub enum Literal {
     Any,
     /// "is term `i`" (0-based term index). MATLAB's index `i + 1`.
     Is(u8),
-    /// "is not term `i`": 1 − μ. MATLAB's index `−(i + 1)`.
+    /// "is not term `i`": 1 − μ. MATLAB's index `−(i + 1)`. In a Mamdani consequent, the
+    /// complement of the term's set, as MATLAB implies it.
     Not(u8),
+    /// "is h₁ h₂ … term `i`" (feature `hedges`): in an antecedent the chain applied to the
+    /// term's degree; in a consequent, to the rule's strength for this output, as fuzzylite
+    /// does (there `not` is refused: use [`Literal::Not`] for MATLAB's complement). See
+    /// [`Hedges`](crate::Hedges); [`Literal::hedged`] makes one.
+    #[cfg(feature = "hedges")]
+    Hedged(u8, crate::hedge::Hedges),
+}
+
+#[cfg(feature = "hedges")]
+impl Literal {
+    /// Term `t` under `hedges`: [`Literal::Is`] if there are none, else [`Literal::Hedged`].
+    pub const fn hedged(t: u8, hedges: crate::hedge::Hedges) -> Self {
+        if hedges.is_empty() {
+            Self::Is(t)
+        } else {
+            Self::Hedged(t, hedges)
+        }
+    }
 }
 
 /// How a rule combines its antecedents.

@@ -336,8 +336,12 @@ where
             let var = &self.outputs[o];
             let (mut num, mut den) = (T::ZERO, T::ZERO);
             for (rule, &w) in self.base.rules.iter().zip(strengths.iter()) {
-                let Literal::Is(t) = rule.consequent[o] else {
-                    continue;
+                let (t, w) = match rule.consequent[o] {
+                    Literal::Is(t) => (t, w),
+                    // fuzzylite's consequent hedges: the rule's strength for this output.
+                    #[cfg(feature = "hedges")]
+                    Literal::Hedged(t, h) => (t, h.apply::<T, M>(w)),
+                    _ => continue,
                 };
                 let Some(term) = var.terms().get(usize::from(t)) else {
                     continue;

@@ -295,11 +295,17 @@ fn crisp<T: FisReal, const NI: usize>(
 /// reader refuses by name.
 fn literal(tok: &str, cap: usize, line: usize) -> Res<Result<Literal, usize>> {
     let Some(k) = whole(tok) else {
+        #[cfg(feature = "hedges")]
+        if let Some(lit) = hedged_index(tok, cap) {
+            return Ok(lit);
+        }
         // Not whole, but a number within ±2⁵³: it has a fraction.
         let kind = if tok.parse::<f64>().is_ok_and(|x| x.abs() < WHOLE_LIMIT) {
-            FisErrorKind::Unsupported(
-                "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any)",
-            )
+            FisErrorKind::Unsupported(if cfg!(feature = "hedges") {
+                "a rule index with a fraction that is not one of fuzzylite's hedge codes (.01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very; .99 any is not read)"
+            } else {
+                "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any; read with the feature `hedges`)"
+            })
         } else {
             FisErrorKind::BadInteger
         };
@@ -317,6 +323,69 @@ fn literal(tok: &str, cap: usize, line: usize) -> Res<Result<Literal, usize>> {
     } else {
         Literal::Not(term)
     }))
+}
+
+/// A rule index with fuzzylite's hedge code as its fraction (`2.3`: term 2, extremely;
+/// `-2.3`: not extremely), as [`literal`] returns it; `None` if `tok` is no such index.
+#[cfg(feature = "hedges")]
+fn hedged_index(tok: &str, cap: usize) -> Option<Result<Literal, usize>> {
+    use crate::hedge::{Hedge, Hedges, from_fis_fraction};
+    let x = tok.parse::<f64>().ok()?;
+    let a = x.abs();
+    if !(1.0..WHOLE_LIMIT).contains(&a) {
+        return None;
+    }
+    // The whole part: 1 <= a < 2^53, so the conversions are exact.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "1 <= a < 2^53: the whole part, exactly"
+    )]
+    let k = a as u64;
+    #[expect(clippy::cast_precision_loss, reason = "k < 2^53 is exact in f64")]
+    let mut h = from_fis_fraction(a - k as f64)?;
+    if x < 0.0 {
+        h = h.then(Hedges::new(&[Hedge::Not]))?;
+    }
+    let k = usize::try_from(k).unwrap_or(usize::MAX);
+    match u8::try_from(k - 1).ok().filter(|&t| usize::from(t) < cap) {
+        Some(t) => Some(Ok(Literal::Hedged(t, h))),
+        None => Some(Err(k)),
+    }
+}
+
+/// fuzzylite reads a conclusion's hedges as applying to the later conclusions of the rule too
+/// (its `Consequent::modify` hedges the rule's degree in place, output after output): each
+/// output's literal gets the chain it has in effect. `Err` for a negated conclusion after a
+/// hedged one, or more hedges than a chain holds.
+#[cfg(feature = "hedges")]
+fn carry_hedges(consequent: &mut [Literal]) -> Result<(), &'static str> {
+    use crate::hedge::Hedges;
+    let mut carried = Hedges::NONE;
+    for lit in consequent {
+        *lit = match *lit {
+            Literal::Any => continue,
+            Literal::Not(_) if carried.is_empty() => continue,
+            Literal::Not(_) => {
+                return Err(
+                    "a negated conclusion after a hedged one (fuzzylite would carry the hedges into it)",
+                );
+            }
+            Literal::Is(t) => Literal::hedged(t, carried),
+            Literal::Hedged(_, h) if h.has_not() => {
+                return Err(
+                    "'not' with a hedge in a conclusion (a negative index with a fraction)",
+                );
+            }
+            Literal::Hedged(t, h) => {
+                carried = carried.then(h).ok_or(
+                    "more than 5 hedges on one conclusion, with those fuzzylite carries from the earlier conclusions",
+                )?;
+                Literal::Hedged(t, carried)
+            }
+        };
+    }
+    Ok(())
 }
 
 impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
@@ -981,6 +1050,10 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     found: n_c,
                 },
             );
+        }
+        #[cfg(feature = "hedges")]
+        if let Err(why) = carry_hedges(&mut rule.consequent) {
+            return fail(no, FisErrorKind::Unsupported(why));
         }
         let (Some(slot), Some(line_slot)) = (
             self.rules.get_mut(self.n_rules),

@@ -248,6 +248,25 @@ impl<W: Write + ?Sized> Out<'_, W> {
         Ok(())
     }
 
+    /// A rule index: 0, `k`, `−k`, or with fuzzylite's hedge code as its fraction (`2.3`).
+    fn index(&mut self, lit: Literal, consequent: bool) -> fmt::Result {
+        let _ = consequent;
+        match lit {
+            Literal::Any => self.0.write_char('0'),
+            Literal::Is(t) => write!(self.0, "{}", u16::from(t) + 1),
+            Literal::Not(t) => write!(self.0, "-{}", u16::from(t) + 1),
+            #[cfg(feature = "hedges")]
+            Literal::Hedged(t, h) => {
+                let (negated, code) = crate::hedge::fis_code(h).ok_or(fmt::Error)?;
+                if negated && consequent {
+                    return Err(fmt::Error);
+                }
+                let sign = if negated { "-" } else { "" };
+                write!(self.0, "{sign}{}.{code}", u16::from(t) + 1)
+            }
+        }
+    }
+
     fn rules<T: FisReal, const NI: usize, const NO: usize>(
         &mut self,
         rules: &[Rule<T, NI, NO>],
@@ -256,20 +275,41 @@ impl<W: Write + ?Sized> Out<'_, W> {
     ) -> fmt::Result {
         self.0.write_str("\n[Rules]\n")?;
         for rule in rules {
-            let index = |lit: &Literal| match *lit {
-                Literal::Any => 0,
-                Literal::Is(t) => i32::from(t) + 1,
-                Literal::Not(t) => -(i32::from(t) + 1),
-            };
             for (j, lit) in rule.antecedent.iter().take(n_in).enumerate() {
                 if j > 0 {
                     self.0.write_char(' ')?;
                 }
-                write!(self.0, "{}", index(lit))?;
+                self.index(*lit, false)?;
             }
             self.0.write_str(",")?;
+            // fuzzylite reads a conclusion's hedges as applying to the later conclusions too
+            // (see `crate::hedge`): each column writes what its chain adds to the last one's.
+            #[cfg(feature = "hedges")]
+            let mut carried = crate::hedge::Hedges::NONE;
             for lit in rule.consequent.iter().take(n_out) {
-                write!(self.0, " {}", index(lit))?;
+                self.0.write_char(' ')?;
+                #[cfg(feature = "hedges")]
+                {
+                    let chain = match *lit {
+                        Literal::Any => {
+                            self.0.write_char('0')?;
+                            continue;
+                        }
+                        Literal::Hedged(_, h) => h,
+                        Literal::Is(_) | Literal::Not(_) => crate::hedge::Hedges::NONE,
+                    };
+                    // A column whose chain does not extend the carried one cannot be written.
+                    let own = chain.after(carried).ok_or(fmt::Error)?;
+                    if matches!(lit, Literal::Not(_)) && !carried.is_empty() {
+                        return Err(fmt::Error);
+                    }
+                    carried = chain;
+                    if let Literal::Hedged(t, _) = *lit {
+                        self.index(Literal::hedged(t, own), true)?;
+                        continue;
+                    }
+                }
+                self.index(*lit, true)?;
             }
             self.0.write_str(" (")?;
             self.num(rule.weight)?;

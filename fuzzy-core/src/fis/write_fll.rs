@@ -381,10 +381,8 @@ impl<W: Write + ?Sized> Out<'_, W> {
             self.0.write_str("  rule: if")?;
             let mut first = true;
             for (i, (v, lit)) in inputs.iter().zip(&rule.antecedent).enumerate() {
-                let (negated, t) = match *lit {
-                    Literal::Any => continue,
-                    Literal::Is(t) => (false, t),
-                    Literal::Not(t) => (true, t),
+                let Some((t, hedges)) = hedge_words(*lit) else {
+                    continue;
                 };
                 if !first {
                     self.0.write_str(match rule.connective {
@@ -394,7 +392,7 @@ impl<W: Write + ?Sized> Out<'_, W> {
                 }
                 first = false;
                 let term_names = v.terms().iter().map(|t| t.name);
-                self.proposition((input_names(), i), negated, (term_names, usize::from(t)))?;
+                self.proposition((input_names(), i), hedges, (term_names, usize::from(t)))?;
             }
             if first {
                 // No input named: an AND of nothing is 1, fuzzylite's `any`; an OR of nothing
@@ -408,17 +406,15 @@ impl<W: Write + ?Sized> Out<'_, W> {
             }
             self.0.write_str(" then")?;
             let mut first = true;
-            for (o, lit) in rule.consequent.iter().enumerate().take(outputs().count()) {
-                let (negated, t) = match *lit {
-                    Literal::Any => continue,
-                    Literal::Is(t) => (false, t),
-                    Literal::Not(t) => (true, t),
+            for (o, lit) in conclusions(&rule.consequent, outputs().count())? {
+                let Some((t, hedges)) = hedge_words(lit) else {
+                    continue;
                 };
                 if !first {
                     self.0.write_str(" and")?;
                 }
                 first = false;
-                self.proposition((outputs(), o), negated, (terms(o), usize::from(t)))?;
+                self.proposition((outputs(), o), hedges, (terms(o), usize::from(t)))?;
             }
             if rule.weight != T::ONE {
                 self.0.write_str(" with ")?;
@@ -432,15 +428,82 @@ impl<W: Write + ?Sized> Out<'_, W> {
     fn proposition(
         &mut self,
         (variables, v): (impl Iterator<Item = Name> + Clone, usize),
-        negated: bool,
+        hedges: impl Iterator<Item = &'static str>,
         (terms, t): (impl Iterator<Item = Name> + Clone, usize),
     ) -> fmt::Result {
         self.0.write_char(' ')?;
         self.label(variables, v)?;
-        self.0
-            .write_str(if negated { " is not " } else { " is " })?;
+        self.0.write_str(" is ")?;
+        for h in hedges {
+            self.0.write_str(h)?;
+            self.0.write_char(' ')?;
+        }
         self.label(terms, t)
     }
+}
+
+/// A literal's term and the hedge words before it (`None` for `Any`).
+fn hedge_words(lit: Literal) -> Option<(u8, impl Iterator<Item = &'static str>)> {
+    #[cfg(feature = "hedges")]
+    let (t, hedges) = match lit {
+        Literal::Any => return None,
+        Literal::Is(t) => (t, crate::hedge::Hedges::NONE),
+        Literal::Not(t) => (t, crate::hedge::Hedges::new(&[crate::hedge::Hedge::Not])),
+        Literal::Hedged(t, h) => (t, h),
+    };
+    #[cfg(feature = "hedges")]
+    return Some((t, hedges.iter().map(crate::hedge::Hedge::name)));
+    #[cfg(not(feature = "hedges"))]
+    match lit {
+        Literal::Any => None,
+        Literal::Is(t) => Some((t, None.into_iter())),
+        Literal::Not(t) => Some((t, Some("not").into_iter())),
+    }
+}
+
+/// The conclusions of a rule in the order to write them, each with the hedges it adds to the
+/// ones before it: fuzzylite carries a conclusion's hedges on to the later conclusions of the
+/// same rule (see `crate::hedge`), so the chains are written shortest first, each the
+/// continuation of the last. `Err` if they do not nest that way (no FLL text reads as them).
+fn conclusions<const NO: usize>(
+    consequent: &[Literal; NO],
+    n: usize,
+) -> Result<impl Iterator<Item = (usize, Literal)>, fmt::Error> {
+    #[cfg(feature = "hedges")]
+    {
+        use crate::hedge::Hedges;
+        let chain = |lit: Literal| match lit {
+            Literal::Hedged(_, h) => h.len(),
+            _ => 0,
+        };
+        // Insertion sort by chain length (stable): the outputs in writing order.
+        let mut order: [usize; NO] = core::array::from_fn(|o| o);
+        let n = n.min(NO);
+        for i in 1..n {
+            let mut j = i;
+            while j > 0 && chain(consequent[order[j - 1]]) > chain(consequent[order[j]]) {
+                order.swap(j - 1, j);
+                j -= 1;
+            }
+        }
+        let mut out = [(0usize, Literal::Any); NO];
+        let mut carried = Hedges::NONE;
+        for (slot, &o) in out.iter_mut().zip(&order).take(n) {
+            let lit = consequent[o];
+            *slot = match lit {
+                Literal::Hedged(t, h) => {
+                    let own = h.after(carried).ok_or(fmt::Error)?;
+                    carried = h;
+                    (o, Literal::hedged(t, own))
+                }
+                Literal::Is(_) | Literal::Not(_) if !carried.is_empty() => return Err(fmt::Error),
+                _ => (o, lit),
+            };
+        }
+        Ok(out.into_iter().take(n))
+    }
+    #[cfg(not(feature = "hedges"))]
+    Ok(consequent.iter().copied().enumerate().take(n))
 }
 
 /// Lets a `W: Write + ?Sized` be used as `&mut dyn Write`.

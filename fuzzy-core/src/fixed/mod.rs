@@ -326,6 +326,10 @@ impl Math<Q16> for crate::num::Libm {
     fn cos(x: Q16) -> Q16 {
         Q16::from_f64(libm::cos(x.to_f64()))
     }
+    /// The integer square root (correctly rounded): no `f64`.
+    fn sqrt(x: Q16) -> Q16 {
+        x.sqrt()
+    }
 }
 
 /// Smooth shapes in `Q16` through `micromath`'s `f32` approximations.
@@ -339,6 +343,10 @@ impl Math<Q16> for crate::num::Micromath {
     }
     fn cos(x: Q16) -> Q16 {
         Q16::from_f32(<Self as Math<f32>>::cos(x.to_f32()))
+    }
+    /// The integer square root (correctly rounded).
+    fn sqrt(x: Q16) -> Q16 {
+        x.sqrt()
     }
 }
 

@@ -809,15 +809,21 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             if words.next() != Some("is") {
                 return syntax("'is' after the variable");
             }
-            let (negated, term) = self.fll_hedged_term(&mut words, no, true, i)?;
+            let (chain, term) = self.fll_hedged_term(&mut words, no, true, i)?;
+            let negated = chain.is_not();
+            if term.is_none() && !(chain.is_empty() || negated) {
+                return fail(
+                    no,
+                    FisErrorKind::Unsupported("hedges other than 'not' on 'any'"),
+                );
+            }
             let lit = match term {
                 None => {
                     any = true;
                     never |= negated;
                     Literal::Any
                 }
-                Some(t) if negated => Literal::Not(t),
-                Some(t) => Literal::Is(t),
+                Some(t) => chain.literal(t),
             };
             match seen.get_mut(i) {
                 Some(s) if *s => {
@@ -869,6 +875,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             rule.connective = Connective::Or;
         }
         let mut seen = [false; NO];
+        let mut carried = Chain::default();
         loop {
             let Some(var) = words.next() else {
                 return syntax("a variable after 'then' or 'and'");
@@ -889,9 +896,13 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             if words.next() != Some("is") {
                 return syntax("'is' after the variable");
             }
-            let (negated, term) = self.fll_hedged_term(&mut words, no, false, o)?;
+            let (chain, term) = self.fll_hedged_term(&mut words, no, false, o)?;
             let Some(t) = term else {
                 return fail(no, FisErrorKind::Unsupported("'any' in a consequent"));
+            };
+            let lit = match chain.conclusion(t, &mut carried) {
+                Ok(lit) => lit,
+                Err(why) => return fail(no, FisErrorKind::Unsupported(why)),
             };
             match seen.get_mut(o) {
                 Some(s) if *s => {
@@ -904,11 +915,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 None => {}
             }
             if let Some(slot) = rule.consequent.get_mut(o) {
-                *slot = if negated {
-                    Literal::Not(t)
-                } else {
-                    Literal::Is(t)
-                };
+                *slot = lit;
             }
             match words.next() {
                 None => break,
@@ -942,32 +949,27 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         Ok(())
     }
 
-    /// The hedges and the term after `is`: whether `not` came, and the term's index (`None`
-    /// for `any`, which has no term).
+    /// The hedges and the term after `is`: the hedges as written, and the term's index
+    /// (`None` for `any`, which has no term).
     fn fll_hedged_term<'a>(
         &self,
         words: &mut impl Iterator<Item = &'a str>,
         no: usize,
         input: bool,
         v: usize,
-    ) -> Res<(bool, Option<u8>)> {
-        let mut negated = false;
+    ) -> Res<(Chain, Option<u8>)> {
+        let mut chain = Chain::default();
         loop {
             let Some(w) = words.next() else {
                 return fail(no, FisErrorKind::Syntax("a term after 'is'"));
             };
             match w {
-                "not" if !negated => negated = true,
-                "not" => return fail(no, FisErrorKind::Unsupported("'not not' in a rule")),
-                "any" if input => return Ok((negated, None)),
+                "any" if input => return Ok((chain, None)),
                 "any" => return fail(no, FisErrorKind::Unsupported("'any' in a consequent")),
-                "very" | "somewhat" | "extremely" | "seldom" => {
-                    return fail(
-                        no,
-                        FisErrorKind::Unsupported(
-                            "hedges other than 'not' and 'any' (very, somewhat, extremely, seldom)",
-                        ),
-                    );
+                "not" | "very" | "somewhat" | "extremely" | "seldom" => {
+                    if let Err(why) = chain.push(w) {
+                        return fail(no, FisErrorKind::Unsupported(why));
+                    }
                 }
                 term => {
                     let terms = if input {
@@ -988,7 +990,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                             },
                         );
                     };
-                    return Ok((negated, Some(k)));
+                    return Ok((chain, Some(k)));
                 }
             }
         }
@@ -1138,3 +1140,95 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
 #[cfg(all(test, feature = "libm"))]
 #[expect(clippy::float_cmp, reason = "round trips and these outputs are exact")]
 mod tests;
+
+/// The hedges of one proposition, as written (feature `hedges`: any chain of fuzzylite's
+/// hedges; without it, `not` alone).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Chain {
+    #[cfg(feature = "hedges")]
+    hedges: crate::hedge::Hedges,
+    #[cfg(not(feature = "hedges"))]
+    not: bool,
+}
+
+impl Chain {
+    /// Appends hedge `word` (one of fuzzylite's names).
+    fn push(&mut self, word: &str) -> Result<(), &'static str> {
+        #[cfg(feature = "hedges")]
+        {
+            use crate::hedge::{Hedge, Hedges};
+            let h = Hedge::from_name(word).ok_or("an unknown hedge")?;
+            // Written outermost first: the new one is inside the ones before.
+            self.hedges = Hedges::new(&[h])
+                .then(self.hedges)
+                .ok_or("more than 5 hedges on one term")?;
+            Ok(())
+        }
+        #[cfg(not(feature = "hedges"))]
+        match word {
+            "not" if !self.not => {
+                self.not = true;
+                Ok(())
+            }
+            "not" => Err("'not not' in a rule (hedges need the feature `hedges`)"),
+            _ => Err(
+                "hedges other than 'not' and 'any' (very, somewhat, extremely, seldom; with the feature `hedges` they are read)",
+            ),
+        }
+    }
+
+    fn is_empty(self) -> bool {
+        self == Self::default()
+    }
+
+    /// Whether it is `not` alone.
+    fn is_not(self) -> bool {
+        #[cfg(feature = "hedges")]
+        return self.hedges == crate::hedge::Hedges::new(&[crate::hedge::Hedge::Not]);
+        #[cfg(not(feature = "hedges"))]
+        self.not
+    }
+
+    /// Term `t` under these hedges, in an antecedent.
+    fn literal(self, t: u8) -> Literal {
+        if self.is_not() {
+            return Literal::Not(t);
+        }
+        #[cfg(feature = "hedges")]
+        return Literal::hedged(t, self.hedges);
+        #[cfg(not(feature = "hedges"))]
+        Literal::Is(t)
+    }
+
+    /// Term `t` under these hedges in a conclusion, after the hedges `carried` from the
+    /// earlier conclusions of the rule: fuzzylite's `Consequent::modify` hedges the rule's
+    /// degree in place, so a conclusion's hedges apply to every later one too. `not` alone
+    /// is MATLAB's complement ([`Literal::Not`]) and carries nothing.
+    fn conclusion(self, t: u8, carried: &mut Self) -> Result<Literal, &'static str> {
+        if self.is_not() {
+            return if carried.is_empty() {
+                Ok(Literal::Not(t))
+            } else {
+                Err(
+                    "'not' in a conclusion after a hedged one (fuzzylite would carry the hedges into it)",
+                )
+            };
+        }
+        #[cfg(feature = "hedges")]
+        {
+            if self.hedges.has_not() {
+                return Err("'not' with other hedges in a conclusion");
+            }
+            carried.hedges = carried
+                .hedges
+                .then(self.hedges)
+                .ok_or("more than 5 hedges on one conclusion, with those fuzzylite carries from the earlier conclusions")?;
+            Ok(Literal::hedged(t, carried.hedges))
+        }
+        #[cfg(not(feature = "hedges"))]
+        {
+            let _ = carried;
+            Ok(Literal::Is(t))
+        }
+    }
+}

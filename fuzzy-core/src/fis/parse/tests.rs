@@ -384,9 +384,11 @@ fn numbers_and_integers() {
         BASE,
         "1 1, 1 (1) : 2",
         "1 1.5, 1 (1) : 2",
-        FisErrorKind::Unsupported(
-            "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any)",
-        ),
+        FisErrorKind::Unsupported(if cfg!(feature = "hedges") {
+            "a rule index with a fraction that is not one of fuzzylite's hedge codes (.01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very; .99 any is not read)"
+        } else {
+            "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any; read with the feature `hedges`)"
+        }),
     );
     // Commas, extra blanks and exponents are fine.
     let t = replace(BASE, "Range=[0 30]", "Range=[ 0.0e0 , 3e1 ]");

@@ -348,6 +348,7 @@ fn each_error_on_its_line() {
     assert!(
         matches!(fails_at(r, "rule: if service is great then tip is average"), K::UnknownTerm { term, .. } if term.as_str() == "great")
     );
+    #[cfg(not(feature = "hedges"))]
     assert!(u(fails_at(
         r,
         "rule: if service is very good then tip is average"
