@@ -367,6 +367,12 @@ macro_rules! impl_config {
                 if let Err(k) = check_count(self.rules.given(), NR) {
                     return Err(ConfigError::engine(k));
                 }
+                if let Some(t) = self.firing_floor {
+                    let t = $key(t);
+                    if !(t >= 0.0 && t <= 1.0) {
+                        return Err(ConfigError::engine(ErrorKind::FloorOutOfRange));
+                    }
+                }
                 let inputs = self.inputs.as_slice();
                 let mut i = 0;
                 while i < inputs.len() {
@@ -467,6 +473,14 @@ macro_rules! impl_config {
                         panic!("{}", message.as_str())
                     }
                 }
+            }
+
+            /// The same engine with its rules firing only above strength `floor` (weight
+            /// included), checked again: fuzzylite fires a rule only from its tolerance, 10⁻⁶,
+            /// up (`fis::FUZZYLITE_FIRING_FLOOR`). `Err` if `floor` is not in [0, 1].
+            pub const fn try_with_firing_floor(mut self, floor: $t) -> Result<Self, ConfigError> {
+                self.base.firing_floor = Some(floor);
+                self.checked()
             }
 
             /// The same engine with other options (defuzzifier, input and no-fire policies),
@@ -630,6 +644,14 @@ macro_rules! impl_config {
                         panic!("{}", message.as_str())
                     }
                 }
+            }
+
+            /// The same engine with its rules firing only above strength `floor` (weight
+            /// included), checked again: fuzzylite fires a rule only from its tolerance, 10⁻⁶,
+            /// up (`fis::FUZZYLITE_FIRING_FLOOR`). `Err` if `floor` is not in [0, 1].
+            pub const fn try_with_firing_floor(mut self, floor: $t) -> Result<Self, ConfigError> {
+                self.base.firing_floor = Some(floor);
+                self.checked()
             }
 
             /// The same engine with other options (method, input and no-fire policies),

@@ -256,6 +256,12 @@ pub(crate) struct RuleBase<T, const NI: usize, const NO: usize, const NT: usize,
     /// shapes with [`NoMath`]: a `const` engine folds the flag, and then links no math backend
     /// whatever `M` is (its smooth arms are never reached). One flag, as `Mamdani::chained`.
     pub(crate) smooth: bool,
+    /// A rule fires only if its strength (weight included) is above this; `None`, the
+    /// default, is 0, as in MATLAB. fuzzylite fires a rule only from its tolerance, 10⁻⁶, up:
+    /// the FLL reader sets the largest `f64` below it. Applied after the rule loop, to the
+    /// strengths, so an engine without one pays a single branch per inference (a `const`
+    /// engine none).
+    pub(crate) firing_floor: Option<T>,
 }
 
 impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
@@ -327,6 +333,13 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
             };
             // At most `NR` rules: never full.
             let _ = w.push(wr);
+        }
+        if let Some(floor) = self.firing_floor {
+            for wr in w.iter_mut() {
+                if *wr <= floor {
+                    *wr = T::ZERO;
+                }
+            }
         }
     }
 }

@@ -78,6 +78,8 @@ pub enum ErrorKind {
     /// A consequent's hedges include `not` (feature `hedges`): a consequent's hedges change
     /// the rule's strength, and `not` would fire the term where the rule does not.
     NegatedHedgedConsequent,
+    /// A firing floor (the strength a rule must exceed to fire) is not in [0, 1], or NaN.
+    FloorOutOfRange,
 }
 
 impl ErrorKind {
@@ -116,6 +118,9 @@ impl ErrorKind {
             Self::ZeroArea => "a singleton output term has no area; a centroid would ignore it",
             Self::TooFewPoints => "a sampled defuzzifier needs at least 2 points",
             Self::NegatedSugenoConsequent => "a Sugeno rule cannot negate its consequent",
+            Self::FloorOutOfRange => {
+                "a firing floor (the strength a rule must exceed) is not in [0, 1]"
+            }
             Self::NegatedHedgedConsequent => {
                 "a consequent's hedges cannot include 'not' (a Mamdani consequent's complement is 'not' alone)"
             }

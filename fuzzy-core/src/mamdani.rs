@@ -117,6 +117,7 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 rules,
                 input_policy: options.inputs,
                 smooth: true,
+                firing_floor: None,
             },
             outputs,
             ops,
@@ -154,6 +155,11 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     /// The no-fire policy of each output.
     pub const fn no_fire(&self) -> &[NoFire<T>; NO] {
         &self.no_fire
+    }
+    /// The strength a rule must exceed to fire, if one is set (see
+    /// [`Mamdani::try_with_firing_floor`]).
+    pub const fn firing_floor(&self) -> Option<T> {
+        self.base.firing_floor
     }
     /// The options the engine runs with.
     pub const fn options(&self) -> Options<T, NO> {
@@ -349,11 +355,14 @@ where
         // At most one set per rule: `NR` never fills up.
         let mut sets = Vec::<Implied<T>, NR>::new();
         for (rule, &wr) in rules {
+            if wr <= zero {
+                continue;
+            }
             let (term, negated, wr) = match consequent(rule) {
                 Some(Literal::Is(t)) => (t, false, wr),
                 Some(Literal::Not(t)) => (t, true, wr),
                 #[cfg(feature = "hedges")]
-                Some(Literal::Hedged(t, h)) if wr > zero => (t, false, h.apply::<T, M>(wr)),
+                Some(Literal::Hedged(t, h)) => (t, false, h.apply::<T, M>(wr)),
                 _ => continue,
             };
             if wr > zero {

@@ -229,6 +229,7 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 rules,
                 input_policy: options.inputs,
                 smooth: true,
+                firing_floor: None,
             },
             outputs,
             ops,
@@ -261,6 +262,11 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     /// The input policy.
     pub const fn input_policy(&self) -> InputPolicy {
         self.base.input_policy
+    }
+    /// The strength a rule must exceed to fire, if one is set (see
+    /// [`Sugeno::try_with_firing_floor`]).
+    pub const fn firing_floor(&self) -> Option<T> {
+        self.base.firing_floor
     }
     /// The options the engine runs with.
     pub const fn options(&self) -> SugenoOptions<T, NO> {
@@ -336,6 +342,9 @@ where
             let var = &self.outputs[o];
             let (mut num, mut den) = (T::ZERO, T::ZERO);
             for (rule, &w) in self.base.rules.iter().zip(strengths.iter()) {
+                if w <= T::ZERO {
+                    continue;
+                }
                 let (t, w) = match rule.consequent[o] {
                     Literal::Is(t) => (t, w),
                     // fuzzylite's consequent hedges: the rule's strength for this output.
@@ -346,9 +355,7 @@ where
                 let Some(term) = var.terms().get(usize::from(t)) else {
                     continue;
                 };
-                if w <= T::ZERO {
-                    continue;
-                }
+                // (A hedge may round a strength to 0: it then adds nothing.)
                 let z = match term.f {
                     Crisp::Constant(c) => c,
                     Crisp::Linear { coeffs, offset } => {

@@ -75,11 +75,15 @@ fn in_output_ranges<
 }
 
 /// `f` written as FLL reads back, writes the same FLL text again, and evaluates exactly as
-/// `f` at the corners, the middle and mixed points of its input ranges.
+/// `f` at the corners, the middle and mixed points of its input ranges, once `f` fires rules
+/// as fuzzylite does (as FLL reads: `FUZZYLITE_FIRING_FLOOR`).
 fn check_fll_round_trip<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     f: &Fis<f64, NI, NO, NT, NR>,
 ) -> Result<(), TestCaseError> {
     let text = f.fll().to_string();
+    let f = &f
+        .with_firing_floor(Some(fuzzy_core::fis::FUZZYLITE_FIRING_FLOOR))
+        .map_err(|e| TestCaseError::fail(format!("{e}")))?;
     let g = Fis::<f64, NI, NO, NT, NR>::parse_fll(&text)
         .map_err(|e| TestCaseError::fail(format!("FLL does not read back: {e}\n{text}")))?;
     prop_assert_eq!(g.fll().to_string(), text.as_str());

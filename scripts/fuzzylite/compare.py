@@ -100,7 +100,9 @@ for path in files:
     else:
         counts[ext, "disagree"] += 1
         print(f"disagree: {rel}: max error {err:.2e} of the range ({skipped} NaN outputs skipped)")
-    # Round trips: FLL -> FLL (twice the same text), .fis -> FLL -> .fis; all evaluate as the file.
+    # Round trips: FLL -> FLL (twice the same text), .fis -> FLL -> .fis; each result in the
+    # file's own format evaluates as the file. (A .fis file's FLL need not: FLL fires rules as
+    # fuzzylite does, only from strength 1e-6 up, .fis as MATLAB does.)
     base = os.path.join(work, re.sub(r"[^A-Za-z0-9.]", "_", rel))
     steps = [(path, base + ".1.fll"), (base + ".1.fll", base + ".2.fll")]
     if ext == "fis":
@@ -112,7 +114,7 @@ for path in files:
             print(f"convert fails: {rel}: {c.stderr.strip()}")
             ok = False
             break
-        if our_eval(dst, stdin).stdout != mine_r.stdout:
+        if dst.endswith("." + ext) and our_eval(dst, stdin).stdout != mine_r.stdout:
             print(f"round trip changes the outputs: {rel} -> {os.path.basename(dst)}")
             ok = False
     if ok and open(base + ".1.fll").read() != open(base + ".2.fll").read():

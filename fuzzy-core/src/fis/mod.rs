@@ -177,6 +177,11 @@ pub use error::{FisError, FisErrorKind, FisWarning, FisWarningKind};
 pub use write::{write, write_mamdani, write_sugeno};
 pub use write_fll::{write_fll, write_fll_mamdani, write_fll_sugeno};
 
+/// The largest `f64` below fuzzylite's tolerance 10⁻⁶ (`fuzzylite::macheps`): fuzzylite fires
+/// a rule only if its strength, weight included, is at least 10⁻⁶ (its `Op::isGt(degree, 0)`),
+/// that is above this; a system read from FLL does the same ([`Fis::firing_floor`]).
+pub const FUZZYLITE_FIRING_FLOOR: f64 = 9.999_999_999_999_997e-7;
+
 /// The Mamdani engine a `.fis` file becomes: operators chosen at run time.
 pub type FisMamdani<
     T,
@@ -439,6 +444,37 @@ where
             FisEngine::Sugeno(mut s) => {
                 s.base.input_policy = options.inputs;
                 s.no_fire = options.no_fire;
+                T::check_sugeno(&mut s)?;
+                FisEngine::Sugeno(s)
+            }
+        };
+        Ok(self)
+    }
+
+    /// The strength a rule must exceed to fire, if one is set: fuzzylite's,
+    /// [`FUZZYLITE_FIRING_FLOOR`], for a system read from FLL; none for `.fis`, where every
+    /// rule above 0 fires, as in MATLAB. (A rule's strength at or below it reads as 0 in
+    /// `Inference::strengths`.)
+    pub fn firing_floor(&self) -> Option<T> {
+        match &self.engine {
+            FisEngine::Mamdani(m) => m.base.firing_floor,
+            FisEngine::Sugeno(s) => s.base.firing_floor,
+        }
+    }
+
+    /// The same system with its rules firing only above strength `floor` (`None`: above 0),
+    /// for example fuzzylite's rule activation ([`FUZZYLITE_FIRING_FLOOR`]) for a `.fis` file.
+    ///
+    /// # Errors
+    /// `ErrorKind::FloorOutOfRange` if it is not in [0, 1].
+    pub fn with_firing_floor(mut self, floor: Option<T>) -> Result<Self, ConfigError> {
+        self.engine = match self.engine {
+            FisEngine::Mamdani(mut m) => {
+                m.base.firing_floor = floor;
+                FisEngine::Mamdani(T::check_mamdani(m)?)
+            }
+            FisEngine::Sugeno(mut s) => {
+                s.base.firing_floor = floor;
                 T::check_sugeno(&mut s)?;
                 FisEngine::Sugeno(s)
             }

@@ -120,6 +120,10 @@ const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const 
         rules: Bounded::first(rules, b.rules.given()),
         input_policy: b.input_policy,
         smooth: true,
+        firing_floor: match b.firing_floor {
+            Some(t) => Some(q(t)),
+            None => None,
+        },
     }
 }
 

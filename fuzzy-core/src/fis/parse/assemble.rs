@@ -240,6 +240,10 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         } else {
             InputPolicy::AsIs
         };
+        // FLL follows fuzzylite, which fires a rule only from its tolerance, 10⁻⁶, up.
+        let floor = s
+            .fll
+            .then(|| T::from_f64(crate::fis::FUZZYLITE_FIRING_FLOOR));
         let engine = match ty {
             FisType::Mamdani => {
                 let points = if s.fll { s.points } else { 101 };
@@ -256,7 +260,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                         );
                     }
                 };
-                let e = Mamdani::assemble(
+                let mut e = Mamdani::assemble(
                     Bounded::first(self.inputs, n_in),
                     Bounded::first(self.m_outs, n_out),
                     Bounded::first(self.rules, n_rules),
@@ -267,6 +271,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                         ..Options::new(d)
                     },
                 );
+                e.base.firing_floor = floor;
                 FisEngine::Mamdani(T::check_mamdani(e).map_err(config)?)
             }
             FisType::Sugeno => {
@@ -291,6 +296,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                         ..SugenoOptions::matlab().with_method(method)
                     },
                 );
+                e.base.firing_floor = floor;
                 T::check_sugeno(&mut e).map_err(config)?;
                 FisEngine::Sugeno(e)
             }

@@ -52,16 +52,42 @@ fn fails_at(old: &str, new: &str) -> FisErrorKind {
 fn fuzzylite_text_is_the_matlab_engine() {
     let fll = F::parse_fll(TIPPER_FLL).unwrap();
     let fis = F::parse(TIPPER_FIS).unwrap();
-    // The same system: FLL's rules by name, its parameter order and its resolution.
-    assert_eq!(fll, fis);
+    // The same system: FLL's rules by name, its parameter order and its resolution; FLL
+    // with fuzzylite's firing threshold, `.fis` with MATLAB's (none).
+    assert_eq!(fll.firing_floor(), Some(crate::fis::FUZZYLITE_FIRING_FLOOR));
+    assert_eq!(
+        crate::fis::FUZZYLITE_FIRING_FLOOR.to_bits() + 1,
+        1e-6f64.to_bits()
+    );
+    assert_eq!(fis.firing_floor(), None);
+    let fuzzylite = fis
+        .with_firing_floor(Some(crate::fis::FUZZYLITE_FIRING_FLOOR))
+        .unwrap();
+    assert_eq!(fll, fuzzylite);
+    assert_eq!(fll.with_firing_floor(None).unwrap(), fis);
     assert_eq!(Format::of(TIPPER_FLL), Format::Fll);
-    assert_eq!(F::parse_any(TIPPER_FLL, |_| {}).unwrap(), fis);
+    assert_eq!(F::parse_any(TIPPER_FLL, |_| {}).unwrap(), fuzzylite);
     assert_eq!(F::parse_any(TIPPER_FIS, |_| {}).unwrap(), fis);
     // Written as FLL and read again, and as .fis: the same engine.
-    assert_eq!(F::parse_fll(&fis.fll().to_string()).unwrap(), fis);
+    assert_eq!(F::parse_fll(&fis.fll().to_string()).unwrap(), fuzzylite);
     let mut text = String::new();
     fll.write_as(Format::Fis, &mut text).unwrap();
     assert_eq!(F::parse(&text).unwrap(), fis);
+    // At (0, 0) the rule `service is excellent or food is delicious` has strength e^(-22.2)
+    // (a Gaussian's tail): below fuzzylite's 1e-6, it does not fire in FLL, where its
+    // strength reads as 0.
+    let x = [0.0, 0.0];
+    assert_ne!(fll.eval(&x), fis.eval(&x));
+    let w = fis.infer(&x).strengths[2];
+    assert!(w > 0.0 && w < 1e-6, "{w}");
+    assert_eq!(fll.infer(&x).strengths[2], 0.0);
+    // Without that rule, the same output.
+    let without = TIPPER_FIS.replace("3 2, 3 (1) : 2", "3 2, 3 (0) : 2");
+    assert_ne!(without, TIPPER_FIS);
+    assert_eq!(fll.eval(&x), F::parse(&without).unwrap().eval(&x));
+    let e = fis.with_firing_floor(Some(1.5)).unwrap_err();
+    assert_eq!(e.kind, crate::ErrorKind::FloorOutOfRange);
+    assert!(fis.with_firing_floor(Some(f64::NAN)).is_err());
     assert_eq!(Format::from_extension("a/b.FLL"), Some(Format::Fll));
     assert_eq!(Format::from_extension("b.fis"), Some(Format::Fis));
     assert_eq!(Format::from_extension("b.txt"), None);
@@ -119,7 +145,10 @@ fn singletons_are_triangles() {
         F::parse(&TIPPER_FIS.replace("'trimf',[10 15 20]", "'fuzzydrive_singleton',[15]")).unwrap();
     let text = fis.fll().to_string();
     assert!(text.contains("term: average Triangle 15 15 15\n"), "{text}");
-    let back = F::parse_fll(&text).unwrap();
+    let back = F::parse_fll(&text)
+        .unwrap()
+        .with_firing_floor(None)
+        .unwrap();
     assert_eq!(
         back.mamdani_outputs()[0].terms()[1].mf,
         Mf::triangle(15.0, 15.0, 15.0)
@@ -238,7 +267,7 @@ fn writer_makes_names_fll_words_and_unique() {
     assert!(fll.contains("InputVariable: service_level\n"), "{fll}");
     assert!(fll.contains("term: cheap_3 Triangle 20 25 30\n"), "{fll}");
     assert!(fll.contains("then tip is cheap_3\n"), "{fll}");
-    let back = F::parse_fll(&fll).unwrap();
+    let back = F::parse_fll(&fll).unwrap().with_firing_floor(None).unwrap();
     for x in [[0.0, 0.0], [5.0, 3.0], [10.0, 10.0]] {
         assert_eq!(back.eval(&x), fis.eval(&x));
     }
