@@ -11,8 +11,8 @@
 //! * [`closed_loop`]: the navigator and the simulator with arbitrary configurations and
 //!   measurements.
 
-use fuzzy_core::fis::{Fis, FisEngine, FisReal};
-use fuzzy_core::{DefaultMath, Engine, Math, Q16, Real, Status};
+use fuzzy_core::fis::{Fis, FisEngine, FisReal, Format};
+use fuzzy_core::{DefaultMath, Engine, Literal, Math, Q16, Real, Status};
 
 /// The model text before the first NUL byte of `data` (if it is UTF-8) and the bytes after it.
 fn split(data: &[u8]) -> Option<(&str, &[u8])> {
@@ -71,6 +71,20 @@ pub fn parse_fis(data: &[u8]) {
     }
 }
 
+/// Each rule's antecedent and consequent literals.
+fn fis_rules<T: FisReal>(
+    fis: &Model<T>,
+) -> Box<dyn Iterator<Item = ([Literal; NI], [Literal; NO])> + '_> {
+    match &fis.engine {
+        FisEngine::Mamdani(m) => {
+            Box::new(m.rules().iter().map(|r| (*r.antecedent(), *r.consequent())))
+        }
+        FisEngine::Sugeno(s) => {
+            Box::new(s.rules().iter().map(|r| (*r.antecedent(), *r.consequent())))
+        }
+    }
+}
+
 fn fll_round_trip<T: FisReal>(text: &str)
 where
     DefaultMath: Math<T>,
@@ -86,8 +100,18 @@ where
         written,
         "FLL text not a fixed point"
     );
-    Model::<T>::parse(&fis.to_string())
-        .unwrap_or_else(|e| panic!("its .fis text does not read: {e}\n{fis}"));
+    // `.fis` holds every system FLL does but hedge chains without one of fuzzylite's codes.
+    if fis.writable_as(Format::Fis) {
+        let fis_text = fis.to_string();
+        Model::<T>::parse(&fis_text)
+            .unwrap_or_else(|e| panic!("its .fis text does not read: {e}\n{fis_text}"));
+    } else {
+        let hedged = |l: &Literal| matches!(l, Literal::Hedged(..));
+        assert!(
+            fis_rules(&fis).any(|(a, c)| a.iter().chain(&c).any(hedged)),
+            "FLL without hedges that .fis cannot write:\n{written}"
+        );
+    }
     for x in spread(&fis) {
         let (y, z) = (fis.eval(&x), again.eval(&x));
         assert_eq!(

@@ -210,6 +210,9 @@ MF2='one':'constant',[1]
 fn chains_fis_cannot_hold_are_an_error_when_written() {
     let f = F::parse_fll(&fll("if x is somewhat very a then y is one and z is one")).unwrap();
     assert!(f.write_as(Format::Fis, &mut String::new()).is_err());
+    assert!(!f.writable_as(Format::Fis) && f.writable_as(Format::Fll));
+    let g = F::parse_fll(&fll("if x is not very a then y is very one and z is one")).unwrap();
+    assert!(g.writable_as(Format::Fis) && g.writable_as(Format::Fll));
     // FLL holds any chain.
     let mut out = String::new();
     f.write_as(Format::Fll, &mut out).unwrap();

@@ -669,6 +669,21 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         FllText(self)
     }
 
+    /// Whether [`Fis::write_as`] in `format` succeeds (on a writer that does not fail
+    /// itself): `.fis` cannot hold a name with a control character (a line break, say) or, with
+    /// the feature `hedges`, a hedge chain that fuzzylite's `.fis` codes do not name
+    /// (`somewhat very`, say); FLL cannot hold consequent hedges that do not nest (which no
+    /// reader makes; see `Literal::Hedged`).
+    pub fn writable_as(&self, format: Format) -> bool {
+        struct Sink;
+        impl fmt::Write for Sink {
+            fn write_str(&mut self, _: &str) -> fmt::Result {
+                Ok(())
+            }
+        }
+        self.write_as(format, &mut Sink).is_ok()
+    }
+
     /// The system as text in `format`.
     ///
     /// # Errors
@@ -686,7 +701,9 @@ impl<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M> f
 where
     T: FisReal,
 {
-    /// The `.fis` text of the system (see [`write()`]).
+    /// The `.fis` text of the system (see [`write()`]). It fails, so `to_string` panics, for a
+    /// system that `.fis` cannot hold ([`Fis::writable_as`] says which): use
+    /// [`Fis::write_as`] where one can come about.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write(self, f)
     }
