@@ -880,7 +880,9 @@ struct EngineSpec {
 
 fn engine_spec(n_in: usize, n_out: usize, n_rules: usize) -> impl Strategy<Value = EngineSpec> {
     let weight = prop_oneof![Just(1.0), Just(0.0), 0.0f64..=1.0];
-    let lits = |n: usize| prop::collection::vec((0u8..3, any::<Index>()), n);
+    // Code 3, with the feature `hedges`: a hedged term.
+    let codes = if cfg!(feature = "hedges") { 4 } else { 3 };
+    let lits = move |n: usize| prop::collection::vec((0u8..codes, any::<Index>()), n);
     let rules = prop::collection::vec((lits(n_in), lits(n_out), any::<bool>(), weight), n_rules);
     let methods = (0u8..2, 0u8..3, 0u8..2, 0u8..3, 0u8..5);
     any::<bool>().prop_flat_map(move |mamdani| {
@@ -902,17 +904,58 @@ fn engine_spec(n_in: usize, n_out: usize, n_rules: usize) -> impl Strategy<Value
     })
 }
 
-fn literal(code: u8, term: Index, n_terms: usize, negate_ok: bool) -> Literal {
+fn literal(code: u8, term: Index, n_terms: usize, negate_ok: bool, antecedent: bool) -> Literal {
     if n_terms == 0 {
         return Literal::Any;
     }
     let t = u8::try_from(term.index(n_terms)).unwrap();
+    let _ = antecedent;
     match code {
         1 => Literal::Is(t),
         2 if negate_ok => Literal::Not(t),
         2 => Literal::Is(t),
+        #[cfg(feature = "hedges")]
+        3 => {
+            // Chains `.fis` codes name (`not` outside only in an antecedent).
+            use fuzzy_core::Hedge::{Extremely, Not, Seldom, Somewhat, Very};
+            let chains: [&[fuzzy_core::Hedge]; 8] = [
+                &[Very],
+                &[Somewhat],
+                &[Extremely],
+                &[Seldom],
+                &[Very, Very],
+                &[Not, Seldom],
+                &[Not, Extremely],
+                &[Not, Very, Very],
+            ];
+            let n = if antecedent { 8 } else { 5 };
+            Literal::Hedged(t, fuzzy_core::Hedges::new(chains[term.index(n * 8) / 8]))
+        }
         _ => Literal::Any,
     }
+}
+
+/// fuzzylite carries a conclusion's hedges on to the later ones: the consequent as the
+/// readers give it (each output's chain in effect), from one in which each output's hedges
+/// are its own.
+fn carried(consequent: &mut [Literal]) {
+    #[cfg(feature = "hedges")]
+    {
+        let mut carried = fuzzy_core::Hedges::NONE;
+        for lit in consequent {
+            *lit = match *lit {
+                Literal::Hedged(t, own) => {
+                    carried = carried.then(own).unwrap();
+                    Literal::Hedged(t, carried)
+                }
+                Literal::Is(t) | Literal::Not(t) if !carried.is_empty() => {
+                    Literal::Hedged(t, carried)
+                }
+                other => other,
+            };
+        }
+    }
+    let _ = consequent;
 }
 
 /// The engine of `spec`, with capacities that fit it exactly (`try_new` needs that).
@@ -928,13 +971,14 @@ fn build<const NI: usize, const NO: usize, const NR: usize>(
     let rules: [Rule<f64, NI, NO>; NR] = std::array::from_fn(|r| {
         let (ante, cons, or, w) = &spec.rules[r];
         let a = std::array::from_fn(|i| {
-            literal(ante[i].0, ante[i].1, spec.inputs[i].terms.len(), true)
+            literal(ante[i].0, ante[i].1, spec.inputs[i].terms.len(), true, true)
         });
         let mut c: [Literal; NO] =
-            std::array::from_fn(|o| literal(cons[o].0, cons[o].1, out_terms(o), mamdani));
+            std::array::from_fn(|o| literal(cons[o].0, cons[o].1, out_terms(o), mamdani, false));
         if c.iter().all(|l| *l == Literal::Any) {
             c[0] = Literal::Is(0);
         }
+        carried(&mut c);
         let rule = Rule::new(a, c).with_weight(*w);
         if *or {
             rule.with_connective(Connective::Or)
