@@ -111,6 +111,9 @@ fn literals(lits: &[Literal]) -> String {
                 let names: Vec<String> = h.iter().map(|h| format!("Hedge::{h:?}")).collect();
                 format!("Literal::Hedged({t}, Hedges::new(&[{}]))", names.join(", "))
             }
+            // A literal of a later fuzzy-core: its `Debug` text, which does not compile, so
+            // the generated code fails loudly rather than meaning something else.
+            other => format!("{other:?}"),
         })
         .collect();
     format!("[{}]", parts.join(", "))
@@ -225,7 +228,9 @@ impl MathBackend {
     }
 }
 
-/// The first smooth shape of `fis`, described for a message (`input 1 'x', term 2 'g'`).
+/// The first thing of `fis` that needs a math backend, described for a message (`input 1
+/// 'x', term 2 'g'`): a smooth shape, a Tsukamoto inverse with a logarithm or square root, a
+/// hedge with a square root.
 fn first_smooth<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     fis: &Fis<T, NI, NO, NT, NR>,
 ) -> Option<String> {
@@ -246,10 +251,45 @@ fn first_smooth<T: FisReal, const NI: usize, const NO: usize, const NT: usize, c
         })
     };
     let inputs = find("input", &mut fis.inputs().iter());
-    match &fis.engine {
+    let shapes = match &fis.engine {
         FisEngine::Mamdani(m) => inputs.or_else(|| find("output", &mut m.outputs().iter())),
-        FisEngine::Sugeno(_) => inputs,
-    }
+        FisEngine::Sugeno(s) => inputs.or_else(|| {
+            // A Tsukamoto term whose inverse takes a logarithm or a square root.
+            s.outputs().iter().enumerate().find_map(|(o, v)| {
+                v.terms().iter().enumerate().find_map(|(k, t)| match t.f {
+                    Crisp::Tsukamoto(mf) if mf.tsukamoto_needs_math() => Some(format!(
+                        "output {} '{}', term {} '{}' (its Tsukamoto inverse)",
+                        o + 1,
+                        v.name(),
+                        k + 1,
+                        t.name
+                    )),
+                    _ => None,
+                })
+            })
+        }),
+    };
+    shapes.or_else(|| {
+        // A hedge that takes a square root (`somewhat`, `seldom`).
+        let rules: Vec<(Vec<Literal>, Vec<Literal>)> = match &fis.engine {
+            FisEngine::Mamdani(m) => m
+                .rules()
+                .iter()
+                .map(|r| (r.antecedent().to_vec(), r.consequent().to_vec()))
+                .collect(),
+            FisEngine::Sugeno(s) => s
+                .rules()
+                .iter()
+                .map(|r| (r.antecedent().to_vec(), r.consequent().to_vec()))
+                .collect(),
+        };
+        rules.iter().enumerate().find_map(|(r, (a, c))| {
+            a.iter()
+                .chain(c)
+                .any(|l| matches!(l, Literal::Hedged(_, h) if h.needs_math()))
+                .then(|| format!("rule {}, a hedge somewhat or seldom", r + 1))
+        })
+    })
 }
 
 /// `.with_inputs(..)` and `.with_no_fire(..)` for options other than MATLAB's.
@@ -325,7 +365,7 @@ where
     let math = match (math, &smooth) {
         (Some(MathBackend::None), Some(at)) => {
             return Err(Error::new(format!(
-                "--math none: {at} is smooth and needs a math backend (--math libm or micromath)"
+                "--math none: {at} needs a math backend (--math libm or micromath)"
             )));
         }
         (Some(m), _) => m,
@@ -423,7 +463,9 @@ where
                 defuzz(m.defuzz()),
                 policies(m.input_policy(), &m.no_fire()[..n_out])
             );
-            s.push_str("    )\n};\n");
+            s.push_str("    )\n");
+            floor(m.firing_floor(), &mut s);
+            s.push_str("};\n");
         }
         FisEngine::Sugeno(e) => {
             let nt = max_terms(
@@ -472,6 +514,7 @@ where
                 for t in v.terms() {
                     let f = match t.f {
                         Crisp::Constant(c) => format!("Crisp::Constant({})", num(c)),
+                        Crisp::Tsukamoto(m) => format!("Crisp::Tsukamoto({})", mf(&m)),
                         Crisp::Linear { coeffs, offset } => {
                             let cs: Vec<String> = coeffs[..n_in].iter().map(|&c| num(c)).collect();
                             format!(
@@ -501,8 +544,18 @@ where
                 "        SugenoOptions::matlab().with_method({method}){},",
                 policies(e.input_policy(), &e.no_fire()[..n_out])
             );
-            s.push_str("    )\n};\n");
+            s.push_str("    )\n");
+            floor(e.firing_floor(), &mut s);
+            s.push_str("};\n");
         }
     }
     Ok(s)
+}
+
+/// `.with_firing_floor(x)` for an engine that has one (a system read from FLL fires rules
+/// as fuzzylite does).
+fn floor<T: Debug + Copy>(floor: Option<T>, s: &mut String) {
+    if let Some(x) = floor {
+        let _ = writeln!(s, "    .with_firing_floor({})", num(x));
+    }
 }

@@ -103,6 +103,11 @@ pub fn rule_table<const NI: usize, const NO: usize, const NT: usize, const NR: u
                         Crisp::Linear { coeffs, offset } => {
                             offset + coeffs.iter().zip(&mid).map(|(c, x)| c * x).sum::<f64>()
                         }
+                        // Where the shape reaches 1: the term's place among the others.
+                        Crisp::Tsukamoto(m) => {
+                            let (lo, hi) = v.range();
+                            m.tsukamoto::<fuzzy_core::NoMath>(1.0, lo, hi)
+                        }
                     })
                     .collect()
             })

@@ -240,7 +240,7 @@ pub fn run(
             r.train_rmse = Some((rmse(&train, &m), rmse(&train, &tuned.system)));
             r.validation_rmse =
                 (!valid.is_empty()).then(|| (rmse(&valid, &m), rmse(&valid, &tuned.system)));
-            (r, text_as(&tuned.system, &options.out))
+            (r, text_as(&tuned.system, &options.out)?)
         }
         Job::GoToGoal(task) => {
             let (ni, no) = (m.inputs().len(), m.n_outputs());
@@ -250,8 +250,24 @@ pub fn run(
                 )));
             }
             // The same system at the task's shape (2 inputs, 2 outputs): the writer's text
-            // reads back exactly, and the defuzzifier chosen goes with it.
-            let mut g = Fis::<f64, 2, 2, MAX_TERMS, MAX_RULES>::parse(&m.to_string())
+            // reads back exactly (`.fis`, or FLL for what `.fis` cannot hold, such as some
+            // hedges), with the firing floor and the defuzzifier chosen.
+            let format = if m.writable_as(Format::Fis) {
+                Format::Fis
+            } else {
+                Format::Fll
+            };
+            let mut text = String::new();
+            m.write_as(format, &mut text)
+                .map_err(|_| Error::new(format!("{origin}: cannot be written as .fis or FLL")))?;
+            let mut g = Fis::<f64, 2, 2, MAX_TERMS, MAX_RULES>::parse_any(&text, |_| {})
+                .and_then(|g| {
+                    g.with_firing_floor(m.firing_floor())
+                        .map_err(|e| fuzzy_core::fis::FisError {
+                            line: 0,
+                            kind: fuzzy_core::fis::FisErrorKind::Config(e),
+                        })
+                })
                 .map_err(|e| Error::new(format!("{origin}: {e}")))?;
             if let fuzzy_core::fis::FisEngine::Mamdani(e) = &m.engine {
                 g = g
@@ -264,7 +280,7 @@ pub fn run(
             let before = task.score_engine(&g);
             let mut r = report(before.cost, &tuned.outcome, "go-to-goal", notes);
             r.scores = Some((before, task.score_engine(&tuned.system)));
-            (r, text_as(&tuned.system, &options.out))
+            (r, text_as(&tuned.system, &options.out)?)
         }
     };
     crate::model::write_atomically(&options.out, &text)?;
@@ -313,11 +329,16 @@ fn spec(options: &Options, m: &model::Model) -> Result<(Spec, Vec<String>), Erro
 fn text_as<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     system: &Fis<T, NI, NO, NT, NR>,
     path: &Path,
-) -> String {
+) -> Result<String, Error> {
     let format = Format::from_extension(&path.to_string_lossy()).unwrap_or(Format::Fis);
     let mut text = String::new();
-    // Writing to a String fails only for a `.fis` name with a control character, which
-    // the parser refused before.
-    let _ = system.write_as(format, &mut text);
-    text
+    // Writing to a String fails only for what the format cannot hold: in `.fis`, hedges
+    // without one of fuzzylite's codes (names with control characters the parser refused).
+    system.write_as(format, &mut text).map_err(|_| {
+        Error::new(format!(
+            "{}: the tuned system's hedges cannot be written as .fis (write .fll instead)",
+            path.display()
+        ))
+    })?;
+    Ok(text)
 }

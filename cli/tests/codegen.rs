@@ -40,6 +40,8 @@ fn fixtures() -> Vec<PathBuf> {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/features_sugeno.fis"),
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/feet_in_range.fis"),
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/norms_mamdani.fis"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/hedges_floor.fll"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/tsukamoto.fll"),
     ];
     let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/conformance/matlab");
     match std::fs::read_dir(&shared) {
@@ -253,7 +255,7 @@ fn generated_controllers_compile_and_match() {
     std::fs::write(
         dir.join("Cargo.toml"),
         format!(
-            "[package]\nname = \"codegen-check\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[dependencies]\nfuzzy-core = {{ path = {:?}, features = [\"micromath\"] }}\n\n[workspace]\n",
+            "[package]\nname = \"codegen-check\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[dependencies]\nfuzzy-core = {{ path = {:?}, features = [\"micromath\", \"hedges\"] }}\n\n[workspace]\n",
             core.display().to_string()
         ),
     )

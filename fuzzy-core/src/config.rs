@@ -160,6 +160,13 @@ const fn check_literal(lit: Literal, var: usize, n_vars: usize, n_terms: usize) 
     }
 }
 
+/// Whether a hedged literal is in its one form: valid bits, not empty, not `not` alone
+/// (those are `Is` and `Not`).
+#[cfg(feature = "hedges")]
+const fn bad_hedges(lit: Literal) -> bool {
+    matches!(lit, Literal::Hedged(_, h) if !h.is_valid() || h.is_empty() || h.is_not())
+}
+
 /// Whether a literal's hedges need a square root that the backend lacks (`math`: whether
 /// there is one).
 #[cfg(feature = "hedges")]
@@ -195,6 +202,10 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
             return Err((ErrorKind::NoSuchTerm, name));
         }
         #[cfg(feature = "hedges")]
+        if bad_hedges(rule.antecedent[i]) {
+            return Err((ErrorKind::BadHedges, inputs[i].name));
+        }
+        #[cfg(feature = "hedges")]
         if lacks_math(rule.antecedent[i], math) {
             return Err((ErrorKind::NeedsMathBackend, inputs[i].name));
         }
@@ -209,6 +220,10 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
         }
         if sugeno && matches!(lit, Literal::Not(_)) {
             return Err((ErrorKind::NegatedSugenoConsequent, out_names[o]));
+        }
+        #[cfg(feature = "hedges")]
+        if bad_hedges(lit) {
+            return Err((ErrorKind::BadHedges, out_names[o]));
         }
         #[cfg(feature = "hedges")]
         if matches!(lit, Literal::Hedged(_, h) if h.has_not()) {
@@ -319,7 +334,7 @@ macro_rules! impl_config {
         }
 
         impl<const NI: usize, const NT: usize> SugenoOutput<$t, NI, NT> {
-            const fn check(&self) -> Result<(), (Option<usize>, ErrorKind)> {
+            const fn check(&self, math: bool) -> Result<(), (Option<usize>, ErrorKind)> {
                 if let Err(k) = check_sugeno_range($key(self.lo), $key(self.hi), $max) {
                     return Err((None, k));
                 }
@@ -331,6 +346,24 @@ macro_rules! impl_config {
                 while i < terms.len() {
                     let ok = match terms[i].f {
                         Crisp::Constant(c) => finite($key(c)),
+                        Crisp::Tsukamoto(mf) => {
+                            let key = mf.key();
+                            if let Err(k) = check_mf(&key, true) {
+                                return Err((Some(i), k));
+                            }
+                            if !mf.is_monotonic() {
+                                return Err((Some(i), ErrorKind::NotMonotonic));
+                            }
+                            if let Mf::Sigmoid { a, .. } = key {
+                                if a == 0.0 {
+                                    return Err((Some(i), ErrorKind::ZeroWidth));
+                                }
+                            }
+                            if mf.tsukamoto_needs_math() && !math {
+                                return Err((Some(i), ErrorKind::NeedsMathBackend));
+                            }
+                            true
+                        }
                         Crisp::Linear { coeffs, offset } => {
                             let mut ok = finite($key(offset));
                             let mut j = 0;
@@ -481,6 +514,20 @@ macro_rules! impl_config {
             pub const fn try_with_firing_floor(mut self, floor: $t) -> Result<Self, ConfigError> {
                 self.base.firing_floor = Some(floor);
                 self.checked()
+            }
+
+            /// As `try_with_firing_floor`.
+            ///
+            /// # Panics
+            /// If `floor` is not in [0, 1]; in a `const` item that is a compile error.
+            pub const fn with_firing_floor(self, floor: $t) -> Self {
+                match self.try_with_firing_floor(floor) {
+                    Ok(e) => e,
+                    Err(e) => {
+                        let message = e.message();
+                        panic!("{}", message.as_str())
+                    }
+                }
             }
 
             /// The same engine with other options (defuzzifier, input and no-fire policies),
@@ -654,6 +701,20 @@ macro_rules! impl_config {
                 self.checked()
             }
 
+            /// As `try_with_firing_floor`.
+            ///
+            /// # Panics
+            /// If `floor` is not in [0, 1]; in a `const` item that is a compile error.
+            pub const fn with_firing_floor(self, floor: $t) -> Self {
+                match self.try_with_firing_floor(floor) {
+                    Ok(e) => e,
+                    Err(e) => {
+                        let message = e.message();
+                        panic!("{}", message.as_str())
+                    }
+                }
+            }
+
             /// The same engine with other options (method, input and no-fire policies),
             /// checked again, or an error that names what the options break.
             pub const fn try_with_options(
@@ -693,7 +754,7 @@ macro_rules! impl_config {
                 let mut o = 0;
                 while o < outputs.len() {
                     let var = &outputs[o];
-                    if let Err((term, k)) = var.check() {
+                    if let Err((term, k)) = var.check(<M as Math<$t>>::AVAILABLE) {
                         let tn = match term {
                             Some(t) => var.terms()[t].name,
                             None => Name::EMPTY,

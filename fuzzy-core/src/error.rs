@@ -78,6 +78,12 @@ pub enum ErrorKind {
     /// A consequent's hedges include `not` (feature `hedges`): a consequent's hedges change
     /// the rule's strength, and `not` would fire the term where the rule does not.
     NegatedHedgedConsequent,
+    /// A hedged literal (feature `hedges`) whose chain is not one `Hedges::new` makes, or is
+    /// empty or `not` alone (`Literal::Is` and `Literal::Not` are those).
+    BadHedges,
+    /// A Tsukamoto output term is not a monotonic shape (a shoulder, sigmoid, S, Z or concave
+    /// shape), so it has no inverse.
+    NotMonotonic,
     /// A firing floor (the strength a rule must exceed to fire) is not in [0, 1], or NaN.
     FloorOutOfRange,
 }
@@ -118,6 +124,12 @@ impl ErrorKind {
             Self::ZeroArea => "a singleton output term has no area; a centroid would ignore it",
             Self::TooFewPoints => "a sampled defuzzifier needs at least 2 points",
             Self::NegatedSugenoConsequent => "a Sugeno rule cannot negate its consequent",
+            Self::BadHedges => {
+                "a hedged literal's chain is invalid, empty or 'not' alone (use Literal::Is or Literal::Not for those)"
+            }
+            Self::NotMonotonic => {
+                "a Tsukamoto output term must be monotonic (a ramp or shoulder, sigmoid with a slope, S, Z or concave shape)"
+            }
             Self::FloorOutOfRange => {
                 "a firing floor (the strength a rule must exceed) is not in [0, 1]"
             }

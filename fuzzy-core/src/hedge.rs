@@ -184,6 +184,24 @@ impl Hedges {
         self.0 == 0
     }
 
+    /// Whether the bits are a chain [`Hedges::new`] makes: every group of three a hedge's
+    /// code up to the outermost, none after it (a deserialized value may be anything).
+    pub const fn is_valid(self) -> bool {
+        let mut bits = self.0;
+        while bits != 0 {
+            if Hedge::from_code(bits & 7).is_none() {
+                return false;
+            }
+            bits >>= 3;
+        }
+        true
+    }
+
+    /// Whether it is `not` alone.
+    pub const fn is_not(self) -> bool {
+        self.0 == Hedge::Not.code()
+    }
+
     /// The hedge at `i`, outermost first.
     pub const fn get(self, i: usize) -> Option<Hedge> {
         let n = self.len();

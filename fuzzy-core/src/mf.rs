@@ -533,6 +533,85 @@ impl MfKind {
 }
 
 impl<T: Real> Mf<T> {
+    /// Whether the shape is monotonic, so that a Tsukamoto output can invert it
+    /// ([`Mf::tsukamoto`]): a shoulder (fuzzylite's `Ramp`), sigmoid, S, Z or concave shape.
+    pub const fn is_monotonic(&self) -> bool {
+        matches!(
+            self,
+            Self::LeftShoulder { .. }
+                | Self::RightShoulder { .. }
+                | Self::Sigmoid { .. }
+                | Self::S { .. }
+                | Self::Z { .. }
+                | Self::Concave { .. }
+        )
+    }
+
+    /// Whether [`Mf::tsukamoto`] of this shape needs the math backend (a logarithm for the
+    /// sigmoid, a square root for S and Z).
+    pub const fn tsukamoto_needs_math(&self) -> bool {
+        matches!(self, Self::Sigmoid { .. } | Self::S { .. } | Self::Z { .. })
+    }
+
+    /// Tsukamoto inference: the point where a monotonic shape has degree `w` (its inverse),
+    /// for a rule of strength `w` in (0, 1]; `lo` and `hi` are the output's range. The
+    /// formulas are fuzzylite 7's `tsukamoto` (`src/term/*.cpp`), exact inverses:
+    ///
+    /// | shape | x |
+    /// |---|---|
+    /// | `RightShoulder {a, b}` (`Ramp a b`) | a + (b − a)·w |
+    /// | `LeftShoulder {b, c}` (`Ramp c b`) | c + (b − c)·w |
+    /// | `Sigmoid {a, c}` | c − ln(1/w − 1)/a; within 10⁻⁶ of 1 or 0 the range end the sigmoid tends to, as fuzzylite 6.0 (no infinity) |
+    /// | `S {a, b}` | a + (b − a)·√(w/2) up to w = ½, then b − (b − a)·√((1 − w)/2) |
+    /// | `Z {a, b}` | b − (b − a)·√(w/2) up to w = ½, then a + (b − a)·√((1 − w)/2) |
+    /// | `Concave {inflection i, end e}` | (i − e)/w + 2e − i |
+    ///
+    /// fuzzylite 6.0's inverses of SShape, ZShape and Concave are not inverses (its
+    /// `Concave::tsukamoto` evaluates the membership at w, its `SShape` upper branch lies
+    /// beyond the end); fuzzylite 7 corrected them, and this follows 7. Any other shape gives
+    /// the midpoint of the range (a checked engine has none). Never NaN: `w` is clamped to
+    /// [10⁻⁶, 1] first (to [0, 1] in `Q16`, where 10⁻⁶ is 0; a sigmoid's ends are then w = 0
+    /// and w = 1 exactly).
+    #[inline]
+    pub fn tsukamoto<M: Math<T>>(&self, w: T, lo: T, hi: T) -> T
+    where
+        T: Real,
+    {
+        let eps = T::from_f64(1e-6);
+        let w = if w > eps { w.min(T::ONE) } else { eps };
+        let half = T::ONE.half();
+        match *self {
+            Self::RightShoulder { a, b } => a + (b - a) * w,
+            Self::LeftShoulder { b, c } => c + (b - c) * w,
+            Self::Sigmoid { a, c } => {
+                let rising = a >= T::ZERO;
+                if T::ONE - w <= eps {
+                    if rising { hi } else { lo }
+                } else if w <= eps {
+                    if rising { lo } else { hi }
+                } else {
+                    c - M::ln(T::ONE / w - T::ONE) / a
+                }
+            }
+            Self::S { a, b } => {
+                if w <= half {
+                    a + (b - a) * M::sqrt(w.half())
+                } else {
+                    b - (b - a) * M::sqrt((T::ONE - w).half())
+                }
+            }
+            Self::Z { a, b } => {
+                if w <= half {
+                    b - (b - a) * M::sqrt(w.half())
+                } else {
+                    a + (b - a) * M::sqrt((T::ONE - w).half())
+                }
+            }
+            Self::Concave { inflection, end } => (inflection - end) / w + end + end - inflection,
+            _ => (lo + hi).half(),
+        }
+    }
+
     /// The membership degree of `x`, in [0, 1].
     ///
     /// Exactly MATLAB's formula for finite `x`; infinite `x` gives the shape's limit; NaN gives 0.

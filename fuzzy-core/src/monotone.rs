@@ -313,10 +313,13 @@ where
 {
     let mut rank = [T::ZERO; NT];
     if let Some(var) = engine.outputs().get(output) {
+        let (lo, hi) = var.range();
         for (r, term) in rank.iter_mut().zip(var.terms()) {
             *r = match term.f {
                 Crisp::Constant(c) => c,
                 Crisp::Linear { offset, .. } => offset,
+                // Where the shape reaches 1 (needs no math backend).
+                Crisp::Tsukamoto(mf) => mf.tsukamoto::<crate::num::NoMath>(T::ONE, lo, hi),
             };
         }
     }

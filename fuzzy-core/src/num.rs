@@ -141,6 +141,27 @@ pub trait Math<T> {
     fn powf(x: T, y: T) -> T;
     /// cos x (radians).
     fn cos(x: T) -> T;
+    /// ln x for x > 0 (the Tsukamoto inverse of a sigmoid); by default from `exp` by Newton's
+    /// method (a backend should give its own).
+    #[inline]
+    fn ln(x: T) -> T
+    where
+        T: Real,
+    {
+        // Halley's iteration on eʸ = x from y = 0: cubic convergence; 40 steps reach any
+        // x in the range of an f64 (|ln x| < 710) to rounding.
+        let two = T::ONE + T::ONE;
+        let mut y = T::ZERO;
+        for _ in 0..40 {
+            let e = Self::exp(y);
+            let step = two * (x - e) / (x + e);
+            y = y + step;
+            if step.abs() <= T::from_f64(1e-15) * (T::ONE + y.abs()) {
+                break;
+            }
+        }
+        y
+    }
     /// √x for x ≥ 0 (the hedges `somewhat` and `seldom`); by default `powf(x, ½)`.
     #[inline]
     fn sqrt(x: T) -> T
@@ -197,6 +218,10 @@ impl Math<f64> for Libm {
     fn sqrt(x: f64) -> f64 {
         libm::sqrt(x)
     }
+    #[inline]
+    fn ln(x: f64) -> f64 {
+        libm::log(x)
+    }
 }
 
 #[cfg(feature = "libm")]
@@ -216,6 +241,10 @@ impl Math<f32> for Libm {
     #[inline]
     fn sqrt(x: f32) -> f32 {
         libm::sqrtf(x)
+    }
+    #[inline]
+    fn ln(x: f32) -> f32 {
+        libm::logf(x)
     }
 }
 
@@ -244,6 +273,10 @@ impl Math<f64> for Micromath {
     #[inline]
     fn sqrt(x: f64) -> f64 {
         f64::from(<Self as Math<f32>>::sqrt(x as f32))
+    }
+    #[inline]
+    fn ln(x: f64) -> f64 {
+        f64::from(<Self as Math<f32>>::ln(x as f32))
     }
 }
 
@@ -288,14 +321,21 @@ impl Math<f32> for Micromath {
     fn cos(x: f32) -> f32 {
         micromath::F32(x).cos().0
     }
-    /// micromath's approximate square root; 0 below 0.
+    /// micromath's approximate square root (a bit trick, within about 6 %) and one Newton
+    /// step (within about 0.2 %); 0 below 0.
     #[inline]
     fn sqrt(x: f32) -> f32 {
         if x > 0.0 {
-            micromath::F32(x).sqrt().0
+            let y = micromath::F32(x).sqrt().0;
+            0.5 * (y + x / y)
         } else {
             0.0
         }
+    }
+    /// micromath's approximate natural logarithm.
+    #[inline]
+    fn ln(x: f32) -> f32 {
+        micromath::F32(x).ln().0
     }
 }
 

@@ -4,9 +4,13 @@
 use crate::num::Real;
 
 /// One side of a rule for one variable.
+///
+/// Not exhaustive: the feature `hedges` adds [`Literal::Hedged`], and a `match` in another
+/// crate must not break when some crate in the build turns it on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum Literal {
     /// Don't care (antecedent) or no contribution (consequent). MATLAB's index 0.
     Any,
@@ -25,10 +29,14 @@ pub enum Literal {
 
 #[cfg(feature = "hedges")]
 impl Literal {
-    /// Term `t` under `hedges`: [`Literal::Is`] if there are none, else [`Literal::Hedged`].
+    /// Term `t` under `hedges`: [`Literal::Is`] if there are none, [`Literal::Not`] for `not`
+    /// alone, else [`Literal::Hedged`] (an engine refuses a hedged literal with no hedge or
+    /// `not` alone, so that each literal has one form).
     pub const fn hedged(t: u8, hedges: crate::hedge::Hedges) -> Self {
         if hedges.is_empty() {
             Self::Is(t)
+        } else if hedges.is_not() {
+            Self::Not(t)
         } else {
             Self::Hedged(t, hedges)
         }

@@ -13,7 +13,8 @@ use crate::ops::{AndOr, RuleOps};
 use crate::rule::{Literal, Rule};
 use crate::variable::Variable;
 
-/// A Sugeno rule output: a constant (zero order) or linear in the inputs (first order).
+/// A Sugeno rule output: a constant (zero order), linear in the inputs (first order), or a
+/// monotonic shape inverted at the rule's strength (Tsukamoto inference).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -28,6 +29,10 @@ pub enum Crisp<T, const NI: usize> {
         /// The constant term.
         offset: T,
     },
+    /// Tsukamoto: `z` is where the monotonic shape has the rule's strength as its degree
+    /// ([`Mf::tsukamoto`](crate::Mf::tsukamoto)); fuzzylite's Tsukamoto engine and `.fis`
+    /// `Type='tsukamoto'`. The shape must be monotonic ([`Mf::is_monotonic`](crate::Mf::is_monotonic)).
+    Tsukamoto(crate::mf::Mf<T>),
 }
 
 /// A named Sugeno output term.
@@ -358,6 +363,7 @@ where
                 // (A hedge may round a strength to 0: it then adds nothing.)
                 let z = match term.f {
                     Crisp::Constant(c) => c,
+                    Crisp::Tsukamoto(mf) => mf.tsukamoto::<M>(w, var.lo, var.hi),
                     Crisp::Linear { coeffs, offset } => {
                         let mut z = offset;
                         for (c, &xi) in coeffs.iter().zip(x).take(n_inputs) {

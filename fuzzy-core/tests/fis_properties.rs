@@ -1027,6 +1027,7 @@ fn build<const NI: usize, const NO: usize, const NR: usize>(
                         .map(|(n, f)| {
                             let f = match *f {
                                 Crisp::Constant(c) => Crisp::Constant(c),
+                                Crisp::Tsukamoto(mf) => Crisp::Tsukamoto(mf),
                                 Crisp::Linear { coeffs, offset } => Crisp::Linear {
                                     coeffs: std::array::from_fn(|i| coeffs[i]),
                                     offset,

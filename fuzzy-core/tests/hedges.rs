@@ -336,3 +336,62 @@ RuleBlock:
         }
     }
 }
+
+/// A hedged literal has one form: a chain that `Hedges::new` makes, with a hedge other than
+/// `not` alone (an engine built by hand, or deserialized, is checked).
+#[test]
+fn an_engine_refuses_hedged_literals_in_another_form() {
+    use fuzzy_core::{Mamdani, Options, Rule, Term, Variable};
+    let engine = |lit: Literal| {
+        let x = Variable::new(
+            "x",
+            0.0,
+            1.0,
+            [Term::new("a", fuzzy_core::Mf::triangle(0.0, 1.0, 2.0))],
+        );
+        let y = Variable::new(
+            "y",
+            0.0,
+            1.0,
+            [Term::new("b", fuzzy_core::Mf::triangle(0.0, 0.5, 1.0))],
+        );
+        Mamdani::<f64, 1, 1, 1, 1>::try_new(
+            [x],
+            [y],
+            [Rule::new([lit], [Literal::Is(0)])],
+            fuzzy_core::Ops {
+                and: fuzzy_core::Min,
+                or: fuzzy_core::Max,
+                imp: fuzzy_core::Min,
+                agg: fuzzy_core::Max,
+            },
+            Options::exact(),
+        )
+        .map(|_| ())
+        .map_err(|e| e.kind)
+    };
+    assert_eq!(
+        engine(Literal::Hedged(0, Hedges::NONE)),
+        Err(ErrorKind::BadHedges)
+    );
+    let not = Hedges::new(&[Hedge::Not]);
+    assert_eq!(engine(Literal::Hedged(0, not)), Err(ErrorKind::BadHedges));
+    assert_eq!(Literal::hedged(0, not), Literal::Not(0));
+    assert_eq!(
+        engine(Literal::hedged(0, Hedges::new(&[Hedge::Very]))),
+        Ok(())
+    );
+    #[cfg(feature = "serde")]
+    {
+        // Bits no chain has (a 0 group below a hedge, a code past 5): refused when built.
+        for bits in [67u16, 6, 0b111_010] {
+            let h: Hedges = serde_json::from_str(&bits.to_string()).unwrap();
+            assert!(!h.is_valid(), "{bits}");
+            assert_eq!(
+                engine(Literal::Hedged(0, h)),
+                Err(ErrorKind::BadHedges),
+                "{bits}"
+            );
+        }
+    }
+}

@@ -38,6 +38,20 @@ def our_eval(path, stdin):
     return r
 
 
+def tsukamoto_fixed(path):
+    """The outputs of a Tsukamoto system that use SShape, ZShape or Concave terms, whose
+    inverses fuzzylite 6.0 gets wrong (fuzzylite 7 corrected them; fuzzydrive inverts exactly)."""
+    text = open(path, encoding="utf-8", errors="replace").read()
+    if path.endswith(".fll"):
+        blocks = re.split(r"^OutputVariable:", text.split("RuleBlock")[0], flags=re.M)[1:]
+        shape = r"term:\s*\S+\s+(SShape|ZShape|Concave)\b"
+        return {i for i, b in enumerate(blocks) if "WeightedAverage" in b and re.search(shape, b)}
+    if not re.search(r"Type\s*=\s*'(sugeno|tsukamoto)'", text):
+        return set()
+    blocks = re.split(r"^\[Output\d+\]", text.split("[Rules]")[0], flags=re.M)[1:]
+    return {i for i, b in enumerate(blocks) if re.search(r"'(smf|zmf|concavemf)'", b)}
+
+
 counts = collections.Counter()
 reasons = collections.Counter()
 worst = []
@@ -73,10 +87,12 @@ for path in files:
         continue
     mine = values(mine_r.stdout)
 
-    def error(theirs):
+    def error(theirs, skip=()):
         err, skipped = 0.0, 0
         for t_row, m_row in zip(theirs, mine):
-            for (lo, hi), t, m in zip(outs, t_row, m_row):
+            for o, ((lo, hi), t, m) in enumerate(zip(outs, t_row, m_row)):
+                if o in skip:
+                    continue
                 if math.isnan(t):
                     skipped += 1
                     continue
@@ -97,6 +113,13 @@ for path in files:
     elif matlab:
         counts[ext, "differs (follows MATLAB)"] += 1
         print(f"differs, follows MATLAB (checked against MATLAB's outputs): {rel}: {err:.2e}")
+    elif (fixed := tsukamoto_fixed(path)) and error(theirs, fixed)[0] <= TOL:
+        # The other outputs agree; these invert exactly (tests/tsukamoto.rs), as fuzzylite 7.
+        counts[ext, "tsukamoto 7"] += 1
+        print(
+            f"differs on outputs {sorted(fixed)} only, Tsukamoto inverses of SShape, ZShape, "
+            f"Concave (fuzzylite 6.0's are not inverses; this follows fuzzylite 7): {rel}: {err:.2e}"
+        )
     else:
         counts[ext, "disagree"] += 1
         print(f"disagree: {rel}: max error {err:.2e} of the range ({skipped} NaN outputs skipped)")
@@ -199,7 +222,8 @@ for ext in ("fis", "fll"):
         f"fuzzydrive reads {c.get('read', 0)}; of those, outputs agree to {TOL:g} of the range "
         f"on {c.get('agree', 0)}, differ only by fuzzylite's 1e-6 firing threshold on "
         f"{c.get('threshold', 0)}, follow MATLAB where fuzzylite differs on "
-        f"{c.get('differs (follows MATLAB)', 0)}, disagree on {c.get('disagree', 0)}; "
+        f"{c.get('differs (follows MATLAB)', 0)}, follow fuzzylite 7's Tsukamoto inverses on "
+        f"{c.get('tsukamoto 7', 0)}, disagree on {c.get('disagree', 0)}; "
         f"round trips exact on {c.get('round trip', 0)}"
     )
     for (e, reason), n in sorted(reasons.items(), key=lambda kv: -kv[1]):

@@ -950,8 +950,8 @@ pub fn sets_from<const NI: usize, const NO: usize, const NT: usize, const NR: us
 }
 
 /// The `const` engine `engine` as a run-time `.fis` system named `name` with the same
-/// semantics (its options: input policy, no-fire values, defuzzifier), the start of a tuning
-/// run.
+/// semantics (its options: input policy, no-fire values, defuzzifier; its firing floor), the
+/// start of a tuning run.
 ///
 /// # Errors
 /// [`TuneError::Model`] if the written text does not read back (it always does for an engine
@@ -972,5 +972,6 @@ where
     Fis::parse(&text)
         .map_err(|e| TuneError::Model(format!("{name} as .fis: {e}")))?
         .with_options(engine.options())
+        .and_then(|f| f.with_firing_floor(engine.firing_floor()))
         .map_err(|e| TuneError::Model(format!("{name}: {e}")))
 }

@@ -610,6 +610,10 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 FisType::Mamdani
             } else if is(ty.as_str(), "sugeno") {
                 FisType::Sugeno
+            } else if is(ty.as_str(), "tsukamoto") {
+                // fuzzylite's: a weighted average of output shapes inverted at each rule's
+                // strength (`Crisp::Tsukamoto`).
+                FisType::Sugeno
             } else {
                 return fail(no, FisErrorKind::UnknownType(ty));
             };
@@ -806,6 +810,9 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             let mf = shape::<T>(ty, inside, no)?;
             let payload = match (mf, sugeno_out) {
                 (Some(mf), false) => Ok(mf),
+                // A shape on a weighted-average output (MATLAB refuses it; fuzzylite reads it,
+                // and writes `Type='tsukamoto'`, as Tsukamoto inference).
+                (Some(mf), true) => Err(Crisp::Tsukamoto(mf)),
                 (None, true) => Err(crisp::<T, NI>(ty, inside, n_in, no)?),
                 _ => return fail(no, FisErrorKind::MfForOtherType),
             };

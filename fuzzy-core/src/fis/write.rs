@@ -125,7 +125,13 @@ where
     ];
     let n_in = e.inputs().len();
     let counts = (e.outputs().len(), e.rules().len());
-    w.system_and_inputs(name, "sugeno", e.inputs(), counts, methods)?;
+    // fuzzylite's `Type='tsukamoto'`: output shapes inverted at the rule's strength.
+    let tsukamoto = e
+        .outputs()
+        .iter()
+        .any(|v| v.terms().iter().any(|t| matches!(t.f, Crisp::Tsukamoto(_))));
+    let ty = if tsukamoto { "tsukamoto" } else { "sugeno" };
+    w.system_and_inputs(name, ty, e.inputs(), counts, methods)?;
     for (o, v) in e.outputs().iter().enumerate() {
         w.section("Output", o, &v.name, v.lo, v.hi, v.terms().len())?;
         for (k, term) in v.terms().iter().enumerate() {
@@ -135,6 +141,7 @@ where
                     w.0.write_str("'constant',[")?;
                     w.num(c)?;
                 }
+                Crisp::Tsukamoto(mf) => w.shape(&mf)?,
                 Crisp::Linear { coeffs, offset } => {
                     w.0.write_str("'linear',[")?;
                     for &c in coeffs.iter().take(n_in) {
@@ -235,15 +242,22 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.section(what, index, &v.name, v.lo, v.hi, v.terms().len())?;
         for (k, term) in v.terms().iter().enumerate() {
             self.mf_head(k, &term.name)?;
-            let kind = term.mf.kind();
-            write!(self.0, "'{}',[", kind.matlab_name())?;
-            for (j, &x) in term.mf.params().iter().take(kind.arity()).enumerate() {
-                if j > 0 {
-                    self.0.write_char(' ')?;
-                }
-                self.num(x)?;
-            }
+            self.shape(&term.mf)?;
             self.0.write_str("]\n")?;
+        }
+        Ok(())
+    }
+
+    /// A shape as `.fis` writes it after `MFk='name':`, up to the closing bracket:
+    /// `'trimf',[1 2 3`.
+    fn shape<T: FisReal>(&mut self, mf: &crate::mf::Mf<T>) -> fmt::Result {
+        let kind = mf.kind();
+        write!(self.0, "'{}',[", kind.matlab_name())?;
+        for (j, &x) in mf.params().iter().take(kind.arity()).enumerate() {
+            if j > 0 {
+                self.0.write_char(' ')?;
+            }
+            self.num(x)?;
         }
         Ok(())
     }

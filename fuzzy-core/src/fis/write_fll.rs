@@ -141,7 +141,17 @@ where
     for (o, v) in e.outputs().iter().enumerate() {
         w.head("OutputVariable", names(), o, (v.lo, v.hi), false)?;
         w.0.write_str("  aggregation: none\n")?;
-        writeln!(w.0, "  defuzzifier: {method} TakagiSugeno")?;
+        // An output's terms are all crisp (Takagi-Sugeno) or all shapes (Tsukamoto): fuzzylite
+        // has one kind per output.
+        let tsukamoto = |t: &crate::sugeno::SugenoTerm<T, NI>| matches!(t.f, Crisp::Tsukamoto(_));
+        let kind = if v.terms().iter().all(tsukamoto) {
+            "Tsukamoto"
+        } else if v.terms().iter().any(tsukamoto) {
+            return Err(fmt::Error);
+        } else {
+            "TakagiSugeno"
+        };
+        writeln!(w.0, "  defuzzifier: {method} {kind}")?;
         w.no_fire(no_fire.get(o).copied().unwrap_or(NoFire::Midpoint))?;
         for (k, term) in v.terms().iter().enumerate() {
             w.0.write_str("  term: ")?;
@@ -151,6 +161,7 @@ where
                     w.0.write_str(" Constant ")?;
                     w.num(c)?;
                 }
+                Crisp::Tsukamoto(mf) => w.shape(&mf)?,
                 Crisp::Linear { coeffs, offset } => {
                     w.0.write_str(" Linear")?;
                     for &c in coeffs.iter().take(n_in) {
@@ -320,40 +331,45 @@ impl<W: Write + ?Sized> Out<'_, W> {
         for (k, term) in v.terms().iter().enumerate() {
             self.0.write_str("  term: ")?;
             self.label(v.terms().iter().map(|t| t.name), k)?;
-            let kind = term.mf.kind();
-            let step = matches!(term.mf, Mf::LeftShoulder { b, c } if b == c)
-                || matches!(term.mf, Mf::RightShoulder { a, b } if a == b);
-            let name = if step { "Trapezoid" } else { kind.fll_name() };
-            write!(self.0, " {name}")?;
-            let p = term.mf.params();
-            let (values, n) = match term.mf {
-                Mf::Singleton { c } => ([c; MfKind::MAX_ARITY], 3),
-                // A step is no `Ramp` (fuzzylite's is 0 everywhere when start = end).
-                Mf::LeftShoulder { b, c } if b == c => {
-                    self.0.write_str(" -inf -inf")?;
-                    ([b; MfKind::MAX_ARITY], 2)
-                }
-                Mf::RightShoulder { a, b } if a == b => {
-                    self.0.write_char(' ')?;
-                    self.num(a)?;
-                    self.0.write_char(' ')?;
-                    self.num(b)?;
-                    self.0.write_str(" inf inf\n")?;
-                    continue;
-                }
-                _ => {
-                    let mut q = p;
-                    for (slot, &j) in q.iter_mut().zip(&kind.fll_order()) {
-                        *slot = p.get(j).copied().unwrap_or(*slot);
-                    }
-                    (q, kind.arity())
-                }
-            };
-            for &x in values.iter().take(n) {
-                self.0.write_char(' ')?;
-                self.num(x)?;
-            }
+            self.shape(&term.mf)?;
             self.0.write_char('\n')?;
+        }
+        Ok(())
+    }
+
+    /// A shape as FLL writes it after the term's name: ` Triangle 1 2 3`.
+    fn shape<T: FisReal>(&mut self, mf: &Mf<T>) -> fmt::Result {
+        let kind = mf.kind();
+        let step = matches!(*mf, Mf::LeftShoulder { b, c } if b == c)
+            || matches!(*mf, Mf::RightShoulder { a, b } if a == b);
+        let name = if step { "Trapezoid" } else { kind.fll_name() };
+        write!(self.0, " {name}")?;
+        let p = mf.params();
+        let (values, n) = match *mf {
+            Mf::Singleton { c } => ([c; MfKind::MAX_ARITY], 3),
+            // A step is no `Ramp` (fuzzylite's is 0 everywhere when start = end).
+            Mf::LeftShoulder { b, c } if b == c => {
+                self.0.write_str(" -inf -inf")?;
+                ([b; MfKind::MAX_ARITY], 2)
+            }
+            Mf::RightShoulder { a, b } if a == b => {
+                self.0.write_char(' ')?;
+                self.num(a)?;
+                self.0.write_char(' ')?;
+                self.num(b)?;
+                return self.0.write_str(" inf inf");
+            }
+            _ => {
+                let mut q = p;
+                for (slot, &j) in q.iter_mut().zip(&kind.fll_order()) {
+                    *slot = p.get(j).copied().unwrap_or(*slot);
+                }
+                (q, kind.arity())
+            }
+        };
+        for &x in values.iter().take(n) {
+            self.0.write_char(' ')?;
+            self.num(x)?;
         }
         Ok(())
     }

@@ -330,6 +330,10 @@ impl Math<Q16> for crate::num::Libm {
     fn sqrt(x: Q16) -> Q16 {
         x.sqrt()
     }
+    /// Q16's own logarithm: no `f64`.
+    fn ln(x: Q16) -> Q16 {
+        x.ln()
+    }
 }
 
 /// Smooth shapes in `Q16` through `micromath`'s `f32` approximations.
@@ -347,6 +351,10 @@ impl Math<Q16> for crate::num::Micromath {
     /// The integer square root (correctly rounded).
     fn sqrt(x: Q16) -> Q16 {
         x.sqrt()
+    }
+    /// Q16's own logarithm.
+    fn ln(x: Q16) -> Q16 {
+        x.ln()
     }
 }
 

@@ -174,6 +174,7 @@ where
 const fn quantize_crisp<const NI: usize>(c: Crisp<f64, NI>) -> Crisp<Q16, NI> {
     match c {
         Crisp::Constant(v) => Crisp::Constant(q(v)),
+        Crisp::Tsukamoto(mf) => Crisp::Tsukamoto(quantize_mf(mf)),
         Crisp::Linear { coeffs, offset } => {
             let mut out = [Q16::ZERO; NI];
             let mut i = 0;

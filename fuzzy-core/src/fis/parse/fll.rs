@@ -35,6 +35,9 @@ struct Defuzzifier {
     name: DefuzzName,
     points: u16,
     line: usize,
+    /// A weighted defuzzifier's type: `Some(true)` Tsukamoto, `Some(false)` TakagiSugeno,
+    /// `None` Automatic (the terms tell).
+    tsukamoto: Option<bool>,
 }
 
 /// What an output block gave, beyond the parser's own state.
@@ -479,6 +482,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 let mut it = value.split_whitespace();
                 let name = it.next().unwrap_or("");
                 let arg = it.next();
+                let mut tsukamoto = None;
                 if it.next().is_some() {
                     return fail(
                         no,
@@ -524,24 +528,24 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                             );
                         }
                     };
-                    match arg {
-                        None | Some("Automatic" | "TakagiSugeno") => {}
-                        Some("Tsukamoto") => {
-                            return fail(no, FisErrorKind::Unsupported("Tsukamoto inference"));
-                        }
+                    tsukamoto = match arg {
+                        None | Some("Automatic") => None,
+                        Some("TakagiSugeno") => Some(false),
+                        Some("Tsukamoto") => Some(true),
                         Some(_) => {
                             return fail(
                                 no,
                                 FisErrorKind::Syntax("Automatic, TakagiSugeno or Tsukamoto"),
                             );
                         }
-                    }
+                    };
                     (d, 0)
                 };
                 out.defuzzifier = Some(Defuzzifier {
                     name,
                     points,
                     line: no,
+                    tsukamoto,
                 });
             }
             "default" => {
@@ -1059,12 +1063,28 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 FisType::Mamdani if out.crisp_line != 0 => {
                     return fail(out.crisp_line, FisErrorKind::MfForOtherType);
                 }
-                FisType::Sugeno if out.shape_line != 0 => {
+                // Shapes in a weighted output: Tsukamoto (fuzzylite: `Automatic` infers it
+                // from the terms). One kind per output.
+                FisType::Sugeno if out.shape_line != 0 && out.crisp_line != 0 => {
                     return fail(
-                        out.shape_line,
+                        out.shape_line.max(out.crisp_line),
                         FisErrorKind::Unsupported(
-                            "a shape term in a weighted-average output (Tsukamoto or hybrid inference)",
+                            "shape and crisp terms in one weighted-average output (Tsukamoto and Takagi-Sugeno)",
                         ),
+                    );
+                }
+                FisType::Sugeno if out.shape_line != 0 && d.tsukamoto == Some(false) => {
+                    return fail(
+                        d.line,
+                        FisErrorKind::Unsupported(
+                            "TakagiSugeno with shape terms (fuzzylite would take their degree at the rule's strength; Tsukamoto inverts them)",
+                        ),
+                    );
+                }
+                FisType::Sugeno if out.shape_line == 0 && d.tsukamoto == Some(true) => {
+                    return fail(
+                        d.line,
+                        FisErrorKind::Unsupported("Tsukamoto with constant or linear terms"),
                     );
                 }
                 FisType::Sugeno if out.locked != 0 => {
@@ -1097,6 +1117,26 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         let (Some(ty), Some((d, agg))) = (ty, first) else {
             return fail(h, FisErrorKind::ZeroCount("outputs"));
         };
+        if ty == FisType::Sugeno {
+            // A weighted output of shapes: Tsukamoto terms.
+            for (o, out) in f.outputs.iter().enumerate().take(f.n_out) {
+                if out.shape_line == 0 {
+                    continue;
+                }
+                if let (Some(m), Some(s)) = (self.m_outs.get(o), self.s_outs.get_mut(o)) {
+                    let n = m.terms.given();
+                    for (st, mt) in s
+                        .terms
+                        .slots_mut()
+                        .iter_mut()
+                        .zip(m.terms.as_slice())
+                        .take(n)
+                    {
+                        st.f = Crisp::Tsukamoto(mt.mf);
+                    }
+                }
+            }
+        }
         let s = &mut self.sys;
         s.fll = true;
         s.points = d.points;

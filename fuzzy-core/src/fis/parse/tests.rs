@@ -702,11 +702,26 @@ fn membership_functions() {
         "MF1='rancid':'linear',[1 2 3]",
         FisErrorKind::MfForOtherType,
     );
-    edit_fails(
+    // A shape on a Sugeno output is fuzzylite's Tsukamoto inference: a monotonic one inverts
+    // (fuzzylite writes such files; MATLAB refuses them), another is an error on its line.
+    let t = replace(
         SUGENO,
         "MF1='k':'constant',[0.5]",
         "MF1='k':'trimf',[0 0.5 1]",
-        FisErrorKind::MfForOtherType,
+    );
+    let e = F::parse(&t).unwrap_err();
+    assert!(
+        matches!(e.kind, FisErrorKind::Config(c) if c.kind == ErrorKind::NotMonotonic),
+        "{e}"
+    );
+    let t = replace(SUGENO, "MF1='k':'constant',[0.5]", "MF1='k':'rampmf',[0 1]");
+    let f = F::parse(&t).unwrap();
+    let crate::fis::FisEngine::Sugeno(s) = f.engine else {
+        panic!("Sugeno")
+    };
+    assert_eq!(
+        s.outputs()[0].terms()[0].f,
+        crate::sugeno::Crisp::Tsukamoto(Mf::right_shoulder(0.0, 1.0))
     );
     edit_fails(
         SUGENO,

@@ -477,10 +477,16 @@ fn each_error_on_its_line() {
         "term: average Constant 15",
     );
     assert_eq!(fails(&hybrid), (26, K::MfForOtherType));
+    // Tsukamoto inverts monotonic shapes only, not the tipper's triangles.
+    let not_monotonic =
+        |k: K| matches!(k, K::Config(c) if c.kind == crate::ErrorKind::NotMonotonic);
     let tsukamoto = TIPPER_FLL.replace("Centroid 101", "WeightedAverage Tsukamoto");
-    assert!(u(fails(&tsukamoto).1));
+    assert!(not_monotonic(fails(&tsukamoto).1));
     let shapes_weighted = TIPPER_FLL.replace("Centroid 101", "WeightedAverage");
-    assert_eq!(fails(&shapes_weighted).0, 25);
+    assert!(not_monotonic(fails(&shapes_weighted).1));
+    let takagi_sugeno = TIPPER_FLL.replace("Centroid 101", "WeightedAverage TakagiSugeno");
+    assert_eq!(fails(&takagi_sugeno).0, 22);
+    assert!(u(fails(&takagi_sugeno).1));
 }
 
 #[test]
