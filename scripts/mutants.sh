@@ -10,6 +10,7 @@
 #   ITERATE=1 bash scripts/mutants.sh               # only what the last run missed
 #   FEATURES=fixed TESTS=--lib bash scripts/mutants.sh fuzzy-core fuzzy-core/src/fixed/arith.rs
 #                                                   # a feature's module, the unit tests only
+#   TESTS="--test faults -- --skip slow" ...          # after `--`: the test harness's arguments
 #
 # Prints caught / missed / unviable / timeout and the missed mutants; the full report is in
 # target/mutants/PACKAGE/mutants.out (OUT_SUFFIX=-NAME keeps runs apart).
@@ -28,6 +29,17 @@ for f in "${files[@]}"; do args+=(--file "$f"); done
 [ -n "${FEATURES:-}" ] && args+=(--features "$FEATURES")
 tests=()
 [ -n "${TESTS:-}" ] && read -r -a tests <<<"$TESTS"
+# The targets in TESTS (up to a `--`, after which come the test harness's arguments) are
+# also what each mutant's build step builds: without them it would build every test,
+# example and bench of the package (for `fuzzydrive`, most of the time of a mutant).
+targets=() harness=()
+for i in "${!tests[@]}"; do
+  if [ "${tests[i]}" = -- ]; then
+    harness=("${tests[@]:i}")
+    break
+  fi
+  targets+=(--cargo-arg="${tests[i]}")
+done
 out="target/mutants/$pkg${OUT_SUFFIX:-}"
 mkdir -p "$out"
 start=$SECONDS
@@ -40,7 +52,7 @@ extra=()
 status=0
 cargo mutants -p "$pkg" ${args[@]+"${args[@]}"} --jobs "${JOBS:-1}" \
   --no-shuffle --exclude-re 'tests::' ${extra[@]+"${extra[@]}"} --output "$out" \
-  ${tests[@]+-- "${tests[@]}"} >"$out/log.txt" 2>&1 || status=$?
+  ${targets[@]+"${targets[@]}"} ${harness[@]+-- "${harness[@]}"} >"$out/log.txt" 2>&1 || status=$?
 case $status in
   0 | 2 | 3) ;;
   *)
