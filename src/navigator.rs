@@ -748,9 +748,11 @@ impl<T: Float, C> Navigator<T, C> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
     use crate::controllers::{Fuzzy, PAPER};
     use crate::scenario::ROBOT;
+    use std::vec::Vec;
 
     /// A target that is never reached: the goal's errors without a distance left.
     struct Endless(Goal<f64>);
@@ -786,5 +788,327 @@ mod tests {
         };
         let e = Navigator::new(ROBOT, config, Fuzzy::new(PAPER)).err();
         assert_eq!(e.map(|e| e.parameter()), Some("gain"));
+    }
+
+    /// Each limit at and just past its bound: the value the documentation allows is accepted,
+    /// the one it excludes names its parameter.
+    #[test]
+    fn each_limit_is_checked_at_its_bound() {
+        let named = |config: NavigatorConfig<f64>| config.validate().err().map(|e| e.parameter());
+        let with = |f: &dyn Fn(&mut NavigatorConfig<f64>)| {
+            let mut c = NavigatorConfig::default();
+            f(&mut c);
+            c
+        };
+        let inf = f64::INFINITY;
+        type Edit<'a> = &'a dyn Fn(&mut NavigatorConfig<f64>);
+        let cases: [(Edit<'_>, Option<&str>); 16] = [
+            (&|c| c.supervision.max_coast_s = 0.0, None),
+            (&|c| c.supervision.max_jump_m = 0.0, Some("max_jump_m")),
+            (&|c| c.supervision.max_jump_m = inf, None),
+            (&|c| c.supervision.max_elapsed_periods = 1.0, None),
+            (
+                &|c| c.supervision.wheel_min_radps = 0.0,
+                Some("wheel_min_radps"),
+            ),
+            (&|c| c.supervision.wheel_min_radps = inf, None),
+            (
+                &|c| c.supervision.wheel_window_s = 0.0,
+                Some("wheel_window_s"),
+            ),
+            (
+                &|c| c.supervision.wheel_window_s = inf,
+                Some("wheel_window_s"),
+            ),
+            (
+                &|c| c.feedback = Feedback::Smoothed { gain: 0.0 },
+                Some("gain"),
+            ),
+            (
+                &|c| c.feedback = Feedback::Smoothed { gain: -0.5 },
+                Some("gain"),
+            ),
+            (&|c| c.feedback = Feedback::Smoothed { gain: 1.0 }, None),
+            (&|c| c.arrival.stop_radius_m = 0.0, None),
+            (
+                &|c| {
+                    c.arrival = Arrival {
+                        stop_radius_m: 0.125,
+                        resume_radius_m: 0.125,
+                    }
+                },
+                None,
+            ),
+            (
+                &|c| {
+                    c.arrival = Arrival {
+                        stop_radius_m: 0.125,
+                        resume_radius_m: 0.1,
+                    }
+                },
+                Some("resume_radius_m"),
+            ),
+            (
+                &|c| c.arrival.resume_radius_m = inf,
+                Some("resume_radius_m"),
+            ),
+            (&|c| c.arrival.stop_radius_m = -0.01, Some("stop_radius_m")),
+        ];
+        for (i, (f, want)) in cases.into_iter().enumerate() {
+            assert_eq!(named(with(f)), want, "case {i}");
+        }
+        assert_eq!(named(NavigatorConfig::default()), None);
+    }
+
+    /// `raw` changes the feedback only.
+    #[test]
+    fn raw_keeps_the_rest_of_the_configuration() {
+        let mut c = NavigatorConfig::<f64>::default();
+        c.arrival.stop_radius_m = 0.01;
+        c.supervision.max_coast_s = 0.5;
+        let raw = c.raw();
+        assert_eq!(raw.feedback, Feedback::Raw);
+        assert_eq!((raw.arrival, raw.supervision), (c.arrival, c.supervision));
+    }
+
+    #[test]
+    fn faults_say_what_happened() {
+        use std::string::ToString;
+        let cases = [
+            (Fault::MeasurementLost, "no pose measurement for too long"),
+            (
+                Fault::MeasurementJump,
+                "the pose measurement jumped and stayed off",
+            ),
+            (Fault::Overrun, "the control period overran"),
+            (Fault::WheelStalled(Wheel::Right), "the right wheel stalled"),
+            (
+                Fault::WheelReversed(Wheel::Left),
+                "the left wheel turned backwards",
+            ),
+        ];
+        for (fault, text) in cases {
+            assert_eq!(fault.to_string(), text);
+        }
+    }
+
+    /// A controller that returns a fixed command and counts its resets.
+    struct Fixed {
+        command: WheelSpeeds<f64>,
+        resets: u32,
+    }
+
+    impl Controller<f64> for Fixed {
+        fn command(&mut self, _: &GoalErrors<f64>, _: &Pose<f64>) -> WheelSpeeds<f64> {
+            self.command
+        }
+        fn reset(&mut self) {
+            self.resets += 1;
+        }
+    }
+
+    /// Through `&mut C`: the command is the controller's (saturated), and the latch resets
+    /// it; the accessors show the latch and the fault.
+    #[test]
+    fn a_borrowed_controller_is_commanded_and_reset() {
+        let mut fixed = Fixed {
+            command: WheelSpeeds::new(2.0, -1.5),
+            resets: 0,
+        };
+        let config = NavigatorConfig::default().raw();
+        let mut nav = Navigator::new(ROBOT, config, &mut fixed).unwrap();
+        let goal = Goal::new(0.3, 0.0);
+        let d = nav.update(Pose::default(), &goal);
+        assert_eq!(d.command, WheelSpeeds::new(2.0, -1.5));
+        assert!(!d.arrived && !nav.arrived() && nav.fault().is_none());
+        let d = nav.update(Pose::new(0.26, 0.0, 0.0), &goal);
+        assert!(d.arrived && nav.arrived(), "{d:?}");
+        assert_eq!(d.command, WheelSpeeds::ZERO);
+        // Too late by far: an overrun, the command zero, the controller reset again.
+        let d = nav.update_with(Measurement::pose(Pose::new(0.26, 0.0, 0.0), 1.0), &goal);
+        assert_eq!(
+            (d.fault, nav.fault()),
+            (Some(Fault::Overrun), Some(Fault::Overrun))
+        );
+        assert_eq!(fixed.resets, 2);
+    }
+
+    /// Arrival hysteresis: latched within the stop radius, held up to the resume radius,
+    /// released beyond it, and latched again only within the stop radius.
+    #[test]
+    fn arrival_has_hysteresis() {
+        let config = NavigatorConfig::default().raw();
+        let mut nav = Navigator::new(ROBOT, config, Fuzzy::new(PAPER)).unwrap();
+        let goal = Goal::new(0.0, 0.0);
+        for (x, arrived) in [
+            (0.04, true),
+            (0.2, true),
+            (0.3, false),
+            (0.1, false),
+            (0.05, true),
+        ] {
+            let d = nav.update(Pose::new(x, 0.0, 0.0), &goal);
+            assert_eq!(d.arrived, arrived, "at {x}: {d:?}");
+            assert_eq!(d.command == WheelSpeeds::ZERO, arrived, "at {x}: {d:?}");
+        }
+    }
+
+    /// The complementary filter moves a prediction `gain` of the way to the measurement, θ
+    /// along the shorter arc. At rest (arrived: the command was zero) the prediction is the
+    /// previous estimate, so the result is exact.
+    #[test]
+    fn smoothing_moves_the_prediction_gain_of_the_way() {
+        let config = NavigatorConfig {
+            feedback: Feedback::Smoothed { gain: 0.25 },
+            ..NavigatorConfig::default()
+        };
+        let mut nav = Navigator::new(ROBOT, config, Fuzzy::new(PAPER)).unwrap();
+        let goal = Goal::new(1.0, 2.0);
+        let d = nav.update(Pose::new(1.0, 2.0, 0.5), &goal);
+        assert!(d.arrived && d.estimate == Pose::new(1.0, 2.0, 0.5), "{d:?}");
+        let d = nav.update(Pose::new(1.125, 1.5, 1.0), &goal);
+        assert_eq!(d.estimate, Pose::new(1.03125, 1.875, 0.625));
+        // Across ±π: from 3 towards −3 is 2π − 6 forwards, not 6 backwards.
+        let mut nav = Navigator::new(ROBOT, config, Fuzzy::new(PAPER)).unwrap();
+        let _ = nav.update(Pose::new(1.0, 2.0, 3.0), &goal);
+        let d = nav.update(Pose::new(1.0, 2.0, -3.0), &goal);
+        let want = wrap_angle(3.0 + 0.25 * (core::f64::consts::TAU - 6.0));
+        assert!((d.estimate.theta_rad - want).abs() < 1e-12, "{d:?}");
+    }
+
+    /// The jump gate compares the distance from the prediction in both axes, and a reading
+    /// exactly at the limit is not a jump.
+    #[test]
+    fn the_jump_gate_is_a_circle() {
+        assert!(!is_jump(0.5, 0.0, 0.5));
+        assert!(!is_jump(0.0, -0.5, 0.5));
+        assert!(is_jump(0.0, 0.75, 0.5));
+        assert!(is_jump(-0.75, 0.0, 0.5));
+        assert!(is_jump(0.375, 0.375, 0.5));
+        assert!(!is_jump(0.25, 0.375, 0.5));
+        assert!(!is_jump(0.0, 0.0, 0.5));
+        assert!(!is_jump(3.0, 4.0, f64::INFINITY));
+        // In the loop: a reading 1 m off sideways is skipped.
+        let mut nav =
+            Navigator::new(ROBOT, NavigatorConfig::default().raw(), Fuzzy::new(PAPER)).unwrap();
+        let goal = Goal::new(0.0, 0.0);
+        let _ = nav.update(Pose::new(0.0, 0.0, 0.0), &goal);
+        let d = nav.update(Pose::new(0.0, 1.0, 0.0), &goal);
+        assert_eq!(d.estimate, Pose::new(0.0, 0.0, 0.0));
+    }
+
+    /// The coast limit: 0.2 s of missing readings at 100 Hz are bridged (20 steps), the 21st
+    /// trips; a zero, negative or NaN elapsed time is an overrun.
+    #[test]
+    fn coast_limit_and_bad_elapsed_times() {
+        let goal = Goal::new(20.0, 15.0);
+        let start = || {
+            let mut nav =
+                Navigator::new(ROBOT, NavigatorConfig::default(), Fuzzy::new(PAPER)).unwrap();
+            let _ = nav.update(Pose::default(), &goal);
+            nav
+        };
+        let mut nav = start();
+        for step in 1..=20 {
+            let d = nav.update_with(Measurement::missing(0.01), &goal);
+            assert!(
+                d.fault.is_none() && d.command != WheelSpeeds::ZERO,
+                "step {step}"
+            );
+        }
+        let d = nav.update_with(Measurement::missing(0.01), &goal);
+        assert_eq!(d.fault, Some(Fault::MeasurementLost));
+        for dt in [0.0, -0.01, f64::NAN, f64::INFINITY, 0.051] {
+            let mut nav = start();
+            let d = nav.update_with(Measurement::pose(Pose::default(), dt), &goal);
+            assert_eq!(d.fault, Some(Fault::Overrun), "{dt}");
+        }
+        let mut nav = start();
+        let d = nav.update_with(Measurement::pose(Pose::default(), 0.05), &goal);
+        assert_eq!(d.fault, None);
+    }
+
+    /// One wheel's window on exact binary steps (dt 1/8 s, window 1/2 s: a verdict every
+    /// fourth step).
+    #[test]
+    fn a_wheel_window_tells_stalled_from_reversed() {
+        let s = Supervision {
+            wheel_min_radps: 3.0,
+            wheel_window_s: 0.5,
+            ..Supervision::default()
+        };
+        let dt = 0.125;
+        let run_in = |s: &Supervision<f64>, steps: &[(f64, f64)]| {
+            let mut w = WheelWindow::EMPTY;
+            let mut out = Vec::new();
+            for &step in steps {
+                out.push(w.step(Wheel::Left, step, dt, s));
+            }
+            out
+        };
+        let run = |steps: &[(f64, f64)]| run_in(&s, steps);
+        let stalled = Some(Fault::WheelStalled(Wheel::Left));
+        let reversed = Some(Fault::WheelReversed(Wheel::Left));
+        // As predicted, or a quarter of it exactly: no fault; less: a stall, at the fourth
+        // step and not before.
+        for (p, m, verdict) in [
+            (8.0, 8.0, None),
+            (8.0, 2.0, None),
+            (8.0, 1.5, stalled),
+            (8.0, 0.0, stalled),
+            (8.0, f64::NAN, stalled),
+            (8.0, -2.0, reversed),
+            (8.0, -8.0, reversed),
+            (-8.0, -8.0, None),
+            (-8.0, -2.0, None),
+            (-8.0, 0.0, stalled),
+            (-8.0, 8.0, reversed),
+            (3.0, 0.0, stalled),
+        ] {
+            let v = run(&[(p, m); 8]);
+            assert_eq!(
+                v,
+                [None, None, None, verdict, None, None, None, verdict],
+                "{p} {m}"
+            );
+        }
+        // Below the checked speed: never a verdict, and the window starts again.
+        assert_eq!(run(&[(2.5, 0.0); 8]), [None; 8]);
+        let v = run(&[
+            (8.0, 0.0),
+            (8.0, 0.0),
+            (2.0, 0.0),
+            (8.0, 0.0),
+            (8.0, 0.0),
+            (8.0, 0.0),
+            (8.0, 0.0),
+        ]);
+        assert_eq!(v, [None, None, None, None, None, None, stalled]);
+        // Turning back starts the window again, both ways.
+        for p in [8.0, -8.0] {
+            let v = run(&[
+                (p, 0.0),
+                (p, 0.0),
+                (p, 0.0),
+                (-p, 0.0),
+                (-p, 0.0),
+                (-p, 0.0),
+                (-p, 0.0),
+            ]);
+            assert_eq!(v, [None, None, None, None, None, None, stalled], "{p}");
+        }
+        // The verdict looks at the last step: stalled over the window, turning backwards now.
+        let v = run(&[(8.0, 0.0), (8.0, 0.0), (8.0, 0.0), (8.0, -2.0)]);
+        assert_eq!(v, [None, None, None, reversed]);
+        let v = run(&[(8.0, 0.0), (8.0, 0.0), (8.0, 0.0), (8.0, -1.5)]);
+        assert_eq!(v, [None, None, None, stalled]);
+        // The slack is half a step, its end included: a window of 4.5 steps gives its verdict
+        // after 4.
+        let s45 = Supervision {
+            wheel_window_s: 0.5625,
+            ..s
+        };
+        let v = run_in(&s45, &[(8.0, 0.0); 5]);
+        assert_eq!(v, [None, None, None, stalled, None]);
     }
 }
