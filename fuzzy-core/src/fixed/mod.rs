@@ -398,6 +398,13 @@ mod tests {
         assert_eq!(Q16::from_int(40000), Q16::MAX);
         assert_eq!(<Q16 as Real>::from_u32(u32::MAX), Q16::MAX);
         assert_eq!(<Q16 as Real>::from_u32(3).to_f64(), 3.0);
+        // The `Real` conversions are the inherent ones.
+        for x in [-2.5, 0.3, 1e9, f64::NAN] {
+            assert_eq!(<Q16 as Real>::from_f64(x), Q16::from_f64(x), "{x}");
+        }
+        assert_eq!(<Q16 as Real>::to_f64(Q16::from_bits(-3)), -3.0 / SCALE);
+        // Never NaN, never infinite.
+        assert!(!Real::is_nan(Q16::MIN) && Real::is_finite(Q16::MAX));
         assert!((Q16::PI.to_f64() - core::f64::consts::PI).abs() <= 0.5 / SCALE);
     }
 
@@ -459,6 +466,25 @@ mod tests {
         }
     }
 
+    /// Sample i of n on [lo, hi] is the exact `lo + (hi − lo)·i/n` rounded once: both ends
+    /// exact, whatever the step passed (`Q16` does not use it).
+    #[test]
+    fn grid_points_are_rounded_from_the_exact_position() {
+        let grid = |lo: Q16, hi: Q16, i, n| <Q16 as Real>::grid_point(lo, hi, Q16::ONE, i, n);
+        let (lo, hi) = (Q16::from_int(-1), Q16::from_int(10));
+        for i in 0..=7 {
+            let want = lo.to_f64() + 11.0 * f64::from(i) / 7.0;
+            assert_eq!(grid(lo, hi, i, 7), Q16::from_f64(want), "{i}");
+        }
+        assert_eq!(grid(lo, hi, 7, 7), hi);
+        assert_eq!(grid(lo, hi, 0, 0), lo);
+        // A span of 11 steps in 4: 2.75, 5.5 (a tie: up) and 8.25 steps from lo.
+        let got: [i32; 5] =
+            core::array::from_fn(|i| grid(bits(-5), bits(6), i as u32, 4).to_bits());
+        assert_eq!(got, [-5, -2, 1, 3, 6]);
+        assert_eq!(grid(Q16::MIN, Q16::MAX, 1, 2), bits(0));
+    }
+
     #[test]
     fn f32_conversions_agree_with_f64() {
         let xs = [
@@ -489,6 +515,55 @@ mod tests {
         for b in [0, 1, -1, 12345, i32::MAX, i32::MIN, 1 << 24, (1 << 24) + 1] {
             let v = Q16::from_bits(b);
             assert_eq!(v.to_f32(), v.to_f64() as f32, "{b}");
+        }
+    }
+
+    /// The math backends in `Q16`: the `f64` (`libm`) or `f32` (`micromath`) function of the
+    /// value, rounded to the nearest `Q16`.
+    #[cfg(feature = "libm")]
+    #[test]
+    fn libm_functions_of_q16() {
+        use crate::num::Libm;
+        for x in [-1.5, 0.0, 0.75, 3.0] {
+            let q = Q16::from_f64(x);
+            assert_eq!(
+                <Libm as Math<Q16>>::exp(q),
+                Q16::from_f64(libm::exp(x)),
+                "{x}"
+            );
+            assert_eq!(
+                <Libm as Math<Q16>>::cos(q),
+                Q16::from_f64(libm::cos(x)),
+                "{x}"
+            );
+            let p = <Libm as Math<Q16>>::powf(q.abs(), Q16::from_f64(1.5));
+            assert_eq!(p, Q16::from_f64(libm::pow(x.abs(), 1.5)), "{x}");
+        }
+    }
+
+    #[cfg(feature = "micromath")]
+    #[test]
+    fn micromath_functions_of_q16() {
+        use crate::num::Micromath;
+        for x in [-1.5f32, 0.0, 0.75, 3.0] {
+            let q = Q16::from_f32(x);
+            let f32s = |f: fn(f32) -> f32| Q16::from_f32(f(x));
+            assert_eq!(
+                <Micromath as Math<Q16>>::exp(q),
+                f32s(<Micromath as Math<f32>>::exp),
+                "{x}"
+            );
+            assert_eq!(
+                <Micromath as Math<Q16>>::cos(q),
+                f32s(<Micromath as Math<f32>>::cos),
+                "{x}"
+            );
+            assert_eq!(
+                <Micromath as Math<Q16>>::powf(q.abs(), Q16::from_f64(1.5)),
+                f32s(|x| <Micromath as Math<f32>>::powf(x.abs(), 1.5)),
+                "{x}"
+            );
+            assert!(<Micromath as Math<Q16>>::exp(Q16::ONE) > Q16::from_f64(2.7));
         }
     }
 
