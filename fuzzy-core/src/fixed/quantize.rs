@@ -255,3 +255,207 @@ where
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::engine::{InputPolicy, NoFire};
+    use crate::mamdani::{Mamdani, Options};
+    use crate::mf::Mf;
+    use crate::num::NoMath;
+    use crate::ops::{AndOr, Ops};
+    use crate::rule::{Connective, Literal, Rule};
+    use crate::sugeno::{Crisp, Sugeno, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm};
+    use crate::variable::{Term, Variable};
+    use crate::{Defuzz, Q16};
+
+    /// Two inputs of three terms each, named and placed unlike the fillers (every slot of
+    /// every array differs from what `quantize` starts from), in `f64` or built directly
+    /// from `Q16::from_f64` of the same numbers.
+    macro_rules! inputs {
+        ($q:expr) => {
+            [
+                Variable::new(
+                    "angle",
+                    $q(-3.25),
+                    $q(3.25),
+                    [
+                        Term::new("N", Mf::left_shoulder($q(-1.3), $q(0.1))),
+                        Term::new("Z", Mf::triangle($q(-1.3), $q(0.1), $q(1.7))),
+                        Term::new("P", Mf::right_shoulder($q(0.1), $q(1.7))),
+                    ],
+                ),
+                Variable::new(
+                    "distance",
+                    $q(-0.3),
+                    $q(33.3),
+                    [
+                        Term::new("S", Mf::left_shoulder($q(0.7), $q(5.1))),
+                        Term::new("M", Mf::trapezoid($q(0.7), $q(5.1), $q(9.9), $q(20.3))),
+                        Term::new("F", Mf::right_shoulder($q(9.9), $q(20.3))),
+                    ],
+                ),
+            ]
+        };
+    }
+
+    /// Rules with every connective, a negation, weights other than 1 and different
+    /// consequents per output.
+    macro_rules! rules {
+        ($q:expr, $no:literal, $c:expr) => {
+            [
+                Rule::new([Literal::Is(0), Literal::Is(2)], [$c(0); $no]).with_weight($q(0.3)),
+                Rule::new([Literal::Not(1), Literal::Any], [$c(1); $no])
+                    .with_connective(Connective::Or)
+                    .with_weight($q(0.7)),
+                Rule::new([Literal::Is(2), Literal::Is(0)], [$c(2); $no]).with_weight($q(0.9)),
+            ]
+        };
+    }
+
+    fn lit(i: u8) -> Literal {
+        Literal::Is(i)
+    }
+
+    type M<T> = Mamdani<T, 2, 3, 3, 3, Ops, NoMath>;
+    type S<T> = Sugeno<T, 2, 3, 3, 3, AndOr, NoMath>;
+
+    macro_rules! mamdani {
+        ($t:ty, $q:expr) => {{
+            let output = |name, lo: f64, hi: f64| {
+                let x = |u: f64| $q(lo + (hi - lo) * u);
+                Variable::new(
+                    name,
+                    x(0.0),
+                    x(1.0),
+                    [
+                        Term::new("lo", Mf::triangle(x(0.0), x(0.1), x(0.45))),
+                        Term::new("mid", Mf::triangle(x(0.2), x(0.55), x(0.8))),
+                        Term::new("hi", Mf::trapezoid(x(0.6), x(0.85), x(1.0), x(1.0))),
+                    ],
+                )
+            };
+            M::<$t>::try_new(
+                inputs!($q),
+                [
+                    output("right", -12.5, 12.5),
+                    output("left", -7.3, 11.1),
+                    output("third", 0.15, 1.35),
+                ],
+                rules!($q, 3, lit),
+                Ops::MIN_MAX,
+                Options::new(Defuzz::Centroid { points: 57 })
+                    .with_inputs(InputPolicy::Clamp)
+                    .with_no_fire(0, NoFire::Value($q(-1.1)))
+                    .with_no_fire(1, NoFire::Hold),
+            )
+            .unwrap()
+        }};
+    }
+
+    macro_rules! sugeno {
+        ($t:ty, $q:expr) => {{
+            let output = |name, lo: f64, hi: f64| {
+                SugenoOutput::new(
+                    name,
+                    $q(lo),
+                    $q(hi),
+                    [
+                        SugenoTerm::new("a", Crisp::Constant($q(lo + 0.3))),
+                        SugenoTerm::new(
+                            "b",
+                            Crisp::Linear {
+                                coeffs: [$q(0.25), $q(-0.15)],
+                                offset: $q(hi - 2.2),
+                            },
+                        ),
+                        SugenoTerm::new(
+                            "c",
+                            Crisp::Linear {
+                                coeffs: [$q(-1.35), $q(0.05)],
+                                offset: $q(0.7),
+                            },
+                        ),
+                    ],
+                )
+            };
+            S::<$t>::try_new(
+                inputs!($q),
+                [
+                    output("right", -12.5, 12.5),
+                    output("left", -7.3, 11.1),
+                    output("third", -3.1, 4.7),
+                ],
+                rules!($q, 3, lit),
+                AndOr::PRODUCT_PROBOR,
+                SugenoOptions::matlab()
+                    .with_method(SugenoMethod::WeightedSum)
+                    .with_inputs(InputPolicy::Clamp)
+                    .with_no_fire(1, NoFire::Value($q(2.9)))
+                    .with_no_fire(2, NoFire::Hold),
+            )
+            .unwrap()
+        }};
+    }
+
+    /// `quantize` of an `f64` engine is the engine built from the rounded numbers, every
+    /// input, output, term, rule, coefficient and no-fire value of it.
+    #[test]
+    fn quantize_rounds_every_parameter() {
+        let id = |x: f64| x;
+        let m = mamdani!(f64, id);
+        let direct = mamdani!(Q16, Q16::from_f64);
+        assert_eq!(M::<Q16>::try_quantize(&m), Ok(direct));
+        assert_eq!(M::<Q16>::quantize(&m), direct);
+        let s = sugeno!(f64, id);
+        let direct = sugeno!(Q16, Q16::from_f64);
+        assert_eq!(S::<Q16>::try_quantize(&s), Ok(direct));
+        assert_eq!(S::<Q16>::quantize(&s), direct);
+        // And it evaluates as the `f64` engine does (every output fired, none replaced by its
+        // no-fire value), to well under 10⁻³.
+        let (mq, sq) = (M::<Q16>::quantize(&m), S::<Q16>::quantize(&s));
+        for x in [[-1.0, 25.0], [0.5, 3.0], [2.0, 12.0]] {
+            let xq = x.map(Q16::from_f64);
+            let pairs = mq.eval(&xq).into_iter().zip(m.eval(&x));
+            for (o, (q, f)) in pairs
+                .chain(sq.eval(&xq).into_iter().zip(s.eval(&x)))
+                .enumerate()
+            {
+                assert!(
+                    (q.to_f64() - f).abs() < 1e-3,
+                    "{x:?} output {o}: {q} vs {f}"
+                );
+            }
+        }
+        // The parts a comparison of the whole could hide behind a shared default.
+        let q = M::<Q16>::quantize(&m);
+        assert_eq!(q.outputs()[2].hi, Q16::from_f64(1.35));
+        assert_eq!(q.rules()[1].weight(), Q16::from_f64(0.7));
+    }
+
+    /// A range that rounding to `Q16` makes empty is an error, not an engine.
+    #[test]
+    fn quantize_reports_what_the_rounding_broke() {
+        type E<T> = Mamdani<T, 1, 1, 1, 1, Ops, NoMath>;
+        let (lo, hi) = (1.0, 1.0 + 1e-7);
+        let f = E::<f64>::try_new(
+            [Variable::new(
+                "x",
+                0.0,
+                1.0,
+                [Term::new("a", Mf::triangle(0.0, 0.5, 1.0))],
+            )],
+            [Variable::new(
+                "y",
+                lo,
+                hi,
+                [Term::new("b", Mf::triangle(lo, lo, hi))],
+            )],
+            [Rule::new([Literal::Is(0)], [Literal::Is(0)])],
+            Ops::MIN_MAX,
+            Options::exact(),
+        )
+        .unwrap();
+        let e = E::<Q16>::try_quantize(&f).unwrap_err();
+        assert_eq!(e.kind, crate::error::ErrorKind::EmptyRange, "{e:?}");
+    }
+}
