@@ -463,6 +463,11 @@ mod tests {
         }
         std::println!("exp_m1: worst of the bound: {w}");
         assert_eq!(Q16::from_int(11).exp_m1(), Q16::MAX);
+        // Everything above saturates too (the sweep stops at 10.39, the property test below
+        // 11): without the early return the scaling by 2^k would overflow.
+        for b in [(11 << 16) + 1, 12 << 16, 20 << 16, 1000 << 16, i32::MAX] {
+            assert_eq!(Q16::from_bits(b).exp_m1(), Q16::MAX, "{b}");
+        }
         assert_eq!(Q16::MIN.exp_m1(), -Q16::ONE);
         assert_eq!(Q16::ZERO.exp_m1(), Q16::ZERO);
         let l = worst(sweep(1, i32::MAX, 3_989).chain(sweep(1, 1 << 17, 1)), |x| {
