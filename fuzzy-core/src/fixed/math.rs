@@ -355,6 +355,20 @@ mod tests {
         w
     }
 
+    /// The series' 1/n are 2³⁰/n rounded to nearest, as documented (their rounding is inside
+    /// the functions' accuracy, so only this sees it).
+    #[test]
+    fn series_reciprocals_are_rounded_to_nearest() {
+        for (n, &r) in RECIPROCAL_Q30.iter().enumerate().skip(1) {
+            let exact = f64::from(1u32 << 30) / n as f64;
+            assert!(
+                (r as f64 - exact).abs() <= 0.5,
+                "1/{n}: {r}, exactly {exact}"
+            );
+        }
+        assert_eq!(RECIPROCAL_Q30[0], 0);
+    }
+
     #[test]
     fn sin_cos_within_a_step() {
         let all: Vec<Q16> = sweep(i32::MIN, i32::MAX, 40_961).collect();
