@@ -16,7 +16,7 @@ cd "$(dirname "$0")/../fuzz"
 secs=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(parse_fis parse_fll eval_fis q16 cli_eval closed_loop)
+[ ${#targets[@]} -gt 0 ] || targets=(parse_fis parse_fll eval_fis q16 cli_eval closed_loop tune_data)
 if ! cargo +nightly --version >/dev/null 2>&1; then
   echo "no nightly toolchain (cargo-fuzz needs one): replaying the corpus and seeds on stable instead"
   exec cargo test --release --locked --no-default-features

@@ -579,3 +579,54 @@ pub fn closed_loop(data: &[u8]) -> usize {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The tuner's data files.
+
+/// Two bytes (the model's input and output counts, 1 to 4 and 1 to 2; a third, odd: a
+/// header must name the variables `x1 …`, `y1 …`), then any text as `fuzzydrive tune --data`
+/// reads it: an error that names a line of the text, or rows of the right widths, every value
+/// finite, each from a line of the text, in order; splitting them for validation never panics
+/// and keeps every row.
+pub fn tune_data(data: &[u8]) {
+    use fuzzydrive_tune::data::Dataset;
+    let [a, b, c, rest @ ..] = data else {
+        return;
+    };
+    let Ok(text) = core::str::from_utf8(rest) else {
+        return;
+    };
+    let (inputs, outputs) = (usize::from(a % 4) + 1, usize::from(b % 2) + 1);
+    let names: Vec<String> = (1..=inputs)
+        .map(|i| format!("x{i}"))
+        .chain((1..=outputs).map(|o| format!("y{o}")))
+        .collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let n_lines = text.lines().count().max(1);
+    match Dataset::parse(text, inputs, outputs, (c % 2 == 1).then_some(&names[..])) {
+        Err(e) => {
+            if let fuzzydrive_tune::TuneError::Data { line, .. } = e {
+                assert!(
+                    (1..=n_lines).contains(&line),
+                    "line {line} of {n_lines}: {e}"
+                );
+            }
+        }
+        Ok(d) => {
+            assert!(!d.is_empty(), "no rows accepted");
+            let mut last = 0;
+            for i in 0..d.len() {
+                let (x, y) = d.row(i);
+                assert_eq!((x.len(), y.len()), (inputs, outputs));
+                assert!(x.iter().chain(y).all(|v| v.is_finite()), "{x:?} {y:?}");
+                let line = d.line(i);
+                assert!(line > last && line <= n_lines, "row {i} on line {line}");
+                last = line;
+            }
+            let validation = f64::from(c / 2) / 127.0;
+            if let Ok((train, valid)) = d.split(validation, u64::from(*a)) {
+                assert_eq!(train.len() + valid.len(), d.len());
+            }
+        }
+    }
+}

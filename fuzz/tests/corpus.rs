@@ -48,6 +48,11 @@ fn q16() {
 }
 
 #[test]
+fn tune_data() {
+    replay("tune_data", fuzzydrive_fuzz::tune_data);
+}
+
+#[test]
 fn cli_eval() {
     replay("cli_eval", fuzzydrive_fuzz::cli_eval);
 }
