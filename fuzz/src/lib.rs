@@ -194,6 +194,7 @@ where
         assert_eq!(y, inf.outputs, "eval and infer differ at {x:?}");
         let stepped = engine.step(&mut state, x);
         // `step` differs from `eval` only where a `Hold` output keeps its last value.
+        #[expect(clippy::needless_range_loop, reason = "o indexes three arrays")]
         for o in 0..engine.output_count() {
             if stepped.status[o] == Status::Fired {
                 assert_eq!(stepped.outputs[o], y[o], "step and eval differ at {x:?}");
