@@ -70,7 +70,15 @@ fn num<T: Debug>(x: T) -> String {
 
 fn mf<T: Debug + Copy>(m: &Mf<T>) -> String {
     let kind = m.kind();
-    let params: Vec<String> = m.params()[..kind.arity()].iter().map(|&x| num(x)).collect();
+    let params: Vec<String> = (0..m.arity()).filter_map(|i| m.param(i)).map(num).collect();
+    if let Mf::Discrete(_) = m {
+        // Needs `fuzzy-core`'s feature `discrete` where the code is compiled.
+        let points: Vec<String> = params
+            .chunks(2)
+            .map(|xy| format!("({}, {})", xy[0], xy[1]))
+            .collect();
+        return format!("Mf::discrete([{}])", points.join(", "));
+    }
     format!("Mf::{}({})", kind.constructor(), params.join(", "))
 }
 
@@ -406,6 +414,15 @@ where
         .iter()
         .map(|v| format!("`{}` [{:?}, {:?}]", v.name(), v.range().0, v.range().1))
         .collect();
+    let discrete = fis
+        .inputs()
+        .iter()
+        .chain(fis.mamdani_outputs())
+        .flat_map(|v| v.terms())
+        .any(|t| matches!(t.mf, Mf::Discrete(_)));
+    if discrete {
+        s.push_str("// Its `Discrete` terms need fuzzy-core's feature `discrete`.\n\n");
+    }
     match &fis.engine {
         FisEngine::Mamdani(m) => {
             let nt = max_terms(

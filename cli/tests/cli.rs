@@ -1067,7 +1067,7 @@ fn codegen_writes_the_policies_and_picks_no_math_for_piecewise_linear_models() {
     assert_fails(
         &run(&["codegen", s, "--math", "none"], b""),
         &[
-            "input 1 'distance', term 1 'near' (gauss2mf) is smooth",
+            "input 1 'distance', term 1 'near' (gauss2mf) needs a math backend",
             "--math libm or micromath",
         ],
     );

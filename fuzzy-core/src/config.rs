@@ -23,13 +23,35 @@ const fn finite(x: f64) -> bool {
 
 /// The checks of one shape, on its parameters as `f64`.
 const fn check_mf(mf: &Mf<f64>, math: bool) -> Result<(), ErrorKind> {
-    let (p, n) = (mf.params(), mf.kind().arity());
+    if let Mf::Discrete(points) = mf {
+        let n = points.claimed();
+        if !crate::mf::points_fit(n) {
+            return Err(ErrorKind::BadPoints);
+        }
+    }
+    let n = mf.arity();
     let mut i = 0;
     while i < n {
-        if !finite(p[i]) {
-            return Err(ErrorKind::NonFinite);
+        if let Some(x) = mf.param(i) {
+            if !finite(x) {
+                return Err(ErrorKind::NonFinite);
+            }
         }
         i += 1;
+    }
+    if let Mf::Discrete(points) = mf {
+        // x ascending (repeated for a jump), y a degree.
+        let mut i = 0;
+        while i < points.len() {
+            let (x, y) = (points.xy[2 * i], points.xy[2 * i + 1]);
+            if !(y >= 0.0 && y <= 1.0) {
+                return Err(ErrorKind::DegreeOutOfRange);
+            }
+            if i >= 1 && x < points.xy[2 * i - 2] {
+                return Err(ErrorKind::Unordered);
+            }
+            i += 1;
+        }
     }
     let ordered = match *mf {
         Mf::Triangle { a, b, c } => a <= b && b <= c,
@@ -70,6 +92,26 @@ const fn support(mf: &Mf<f64>, lo: f64, hi: f64) -> Option<(f64, f64)> {
         Mf::RightShoulder { a, .. } => (a, hi),
         Mf::Rectangle { a, b } => (a, b),
         Mf::Singleton { c } => (c, c),
+        Mf::Binary { start, direction } => {
+            if direction > start {
+                (start, hi)
+            } else if direction < start {
+                (lo, start)
+            } else {
+                (start, start)
+            }
+        }
+        Mf::Discrete(points) => {
+            let n = points.len();
+            let (Some((x0, y0)), Some((x1, y1))) = (points.get(0), points.get(n.saturating_sub(1)))
+            else {
+                return None;
+            };
+            (
+                if y0 > 0.0 { lo } else { x0 },
+                if y1 > 0.0 { hi } else { x1 },
+            )
+        }
         _ => return None,
     };
     Some((if s0 > lo { s0 } else { lo }, if s1 < hi { s1 } else { hi }))
@@ -279,6 +321,16 @@ macro_rules! impl_config {
     ($t:ty, $key:path, $max:expr) => {
         impl Mf<$t> {
             const fn key(&self) -> Mf<f64> {
+                if let Mf::Discrete(points) = self {
+                    // Every point, and the count it claims (the checks refuse a bad one).
+                    let mut xy = [0.0; 2 * crate::mf::POINT_ROOM];
+                    let mut i = 0;
+                    while i < xy.len() {
+                        xy[i] = $key(points.xy[i]);
+                        i += 1;
+                    }
+                    return Mf::Discrete(crate::mf::Points { xy, n: points.n });
+                }
                 let [a, b, c, d] = self.params();
                 Mf::from_params(self.kind(), [$key(a), $key(b), $key(c), $key(d)])
             }

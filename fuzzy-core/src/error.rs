@@ -86,6 +86,11 @@ pub enum ErrorKind {
     NotMonotonic,
     /// A firing floor (the strength a rule must exceed to fire) is not in [0, 1], or NaN.
     FloorOutOfRange,
+    /// A `Discrete` term has no points, or more than [`DISCRETE_POINTS`](crate::DISCRETE_POINTS)
+    /// (8 with feature `discrete`, none without it).
+    BadPoints,
+    /// A `Discrete` term's degree (a point's y) is not in [0, 1].
+    DegreeOutOfRange,
 }
 
 impl ErrorKind {
@@ -132,6 +137,12 @@ impl ErrorKind {
             }
             Self::FloorOutOfRange => {
                 "a firing floor (the strength a rule must exceed) is not in [0, 1]"
+            }
+            Self::BadPoints => {
+                "a Discrete term needs 1 to 8 points (with feature `discrete`; without it none)"
+            }
+            Self::DegreeOutOfRange => {
+                "a Discrete term's degrees (the y of its points) must be in [0, 1]"
             }
             Self::NegatedHedgedConsequent => {
                 "a consequent's hedges cannot include 'not' (a Mamdani consequent's complement is 'not' alone)"

@@ -33,7 +33,7 @@ pub use fixed::Q16;
 #[cfg(feature = "hedges")]
 pub use hedge::{Hedge, Hedges};
 pub use mamdani::{Mamdani, Options};
-pub use mf::{Mf, MfKind};
+pub use mf::{DISCRETE_POINTS, Mf, MfKind, Points};
 pub use name::{NAME_CAPACITY, Name};
 #[cfg(feature = "libm")]
 pub use num::Libm;

@@ -169,6 +169,151 @@ pub enum Mf<T> {
         /// Where the degree reaches 1.
         end: T,
     },
+    /// fuzzylite's `Binary` (`binarymf [start direction]`, `binary.cpp`): 1 from `start` on
+    /// towards `direction` (x ≥ start if direction > start, x ≤ start if direction < start),
+    /// 0 elsewhere, and 0 everywhere if direction = start.
+    Binary {
+        /// Where the step is.
+        start: T,
+        /// Which side of `start` is 1: any point on that side (fuzzylite writes ±∞ there;
+        /// here it must be finite).
+        direction: T,
+    },
+    /// fuzzylite's `Discrete` (`discretemf [x1 y1 x2 y2 …]`, `discrete.cpp`): the points
+    /// (x, y) joined by straight lines, x ascending (a repeated x is a jump), y in [0, 1];
+    /// the first point's y to its left, the last one's to its right. At most
+    /// [`DISCRETE_POINTS`] points: 8 with feature `discrete`, none without it (the variant
+    /// then takes no room, and a `Discrete` term is a configuration error).
+    Discrete(Points<T>),
+}
+
+/// How many points a [`Mf::Discrete`] term holds: 8 with feature `discrete`, 0 without it.
+/// Every [`Mf`] has room for that many, which is why it is a feature: with it an `Mf<f32>`
+/// takes 68 bytes instead of 20.
+pub const DISCRETE_POINTS: usize = if cfg!(feature = "discrete") { 8 } else { 0 };
+
+/// The most vertices of a piecewise-linear shape: a trapezoid's 4, or a `Discrete` term's.
+pub(crate) const SHAPE_VERTICES: usize = larger(DISCRETE_POINTS, 4);
+
+/// The larger of `a` and `b` (for constants that depend on a feature).
+const fn larger(a: usize, b: usize) -> usize {
+    if a > b { a } else { b }
+}
+
+/// Whether a `Discrete` term of `n` points fits: 1 to [`DISCRETE_POINTS`].
+#[cfg_attr(
+    not(feature = "discrete"),
+    expect(
+        clippy::absurd_extreme_comparisons,
+        clippy::impossible_comparisons,
+        reason = "without the feature no count fits"
+    )
+)]
+pub(crate) const fn points_fit(n: usize) -> bool {
+    n >= 1 && n <= DISCRETE_POINTS
+}
+
+/// Room for a [`Points`]' points: [`DISCRETE_POINTS`], and one without feature `discrete` (a
+/// term that no constructor makes and the configuration checks refuse, so that every
+/// `Points` has a value to read).
+pub(crate) const POINT_ROOM: usize = larger(DISCRETE_POINTS, 1);
+
+/// The points of a [`Mf::Discrete`] term: `(x, y)` pairs, at most [`DISCRETE_POINTS`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Points<T> {
+    /// x₁, y₁, x₂, y₂, …; entries past the last point repeat its y.
+    pub(crate) xy: [T; 2 * POINT_ROOM],
+    /// How many points (1 to [`DISCRETE_POINTS`] in a valid term).
+    pub(crate) n: u8,
+}
+
+impl<T: Copy> Points<T> {
+    /// How many points (clamped to the room there is: a deserialized value may claim more;
+    /// the configuration checks refuse more than [`DISCRETE_POINTS`]).
+    pub const fn len(&self) -> usize {
+        let n = self.n as usize;
+        if n < POINT_ROOM { n } else { POINT_ROOM }
+    }
+
+    /// How many points the term claims to have, as the configuration checks see it.
+    pub(crate) const fn claimed(&self) -> usize {
+        self.n as usize
+    }
+
+    /// Whether there are none (never, in a term that passed the configuration checks).
+    pub const fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Point `i` as `(x, y)`, or `None` past the last.
+    pub const fn get(&self, i: usize) -> Option<(T, T)> {
+        // (The second test is the first's consequence; it lets the optimiser see no index
+        // past the array.)
+        if i < self.len() && 2 * i + 1 < self.xy.len() {
+            Some((self.xy[2 * i], self.xy[2 * i + 1]))
+        } else {
+            None
+        }
+    }
+
+    /// The points `xy` (x₁, y₁, x₂, …) with `n` of them; `None` for none or too many.
+    pub(crate) const fn from_flat(xy: &[T], n: usize) -> Option<Self> {
+        if !points_fit(n) || xy.len() < 2 * n {
+            return None;
+        }
+        let mut out = [xy[0]; 2 * POINT_ROOM];
+        let mut i = 0;
+        while i < 2 * POINT_ROOM {
+            out[i] = if i < 2 * n { xy[i] } else { xy[2 * n - 1] };
+            i += 1;
+        }
+        Some(Self {
+            xy: out,
+            n: n as u8,
+        })
+    }
+}
+
+impl<T: Real> Points<T> {
+    /// fuzzylite's `Discrete::membership`: the first y up to the first x, the last y from the
+    /// last x on, a point's own y at its x (the first of a repeated x), and between two
+    /// points the line through them; clamped to [0, 1] against rounding.
+    fn at(&self, x: T) -> T {
+        // `get`, not indexing: no bounds check to panic on, whatever `n` says.
+        let (Some((x0, y0)), Some((xn, yn))) =
+            (self.get(0), self.get(self.len().saturating_sub(1)))
+        else {
+            return T::ZERO;
+        };
+        let y = if x <= x0 {
+            y0
+        } else if x >= xn {
+            yn
+        } else {
+            // The first point at or right of x (x0 < x < xn: one exists, not the first),
+            // and the one before it.
+            let (mut before, mut here) = ((x0, y0), (xn, yn));
+            for i in 1..self.len() {
+                if let Some(p) = self.get(i) {
+                    here = p;
+                    if p.0 >= x {
+                        break;
+                    }
+                    before = p;
+                }
+            }
+            let ((x0, y0), (x1, y1)) = (before, here);
+            if x == x1 {
+                y1
+            } else {
+                // x0 < x < x1 here, so t is in [0, 1].
+                y0 + (y1 - y0) * ((x - x0) / (x1 - x0))
+            }
+        };
+        y.clamp_to(T::ZERO, T::ONE)
+    }
 }
 
 impl<T> Mf<T> {
@@ -249,6 +394,10 @@ impl<T> Mf<T> {
     pub const fn concave(inflection: T, end: T) -> Self {
         Self::Concave { inflection, end }
     }
+    /// fuzzylite's `binarymf [start direction]`.
+    pub const fn binary(start: T, direction: T) -> Self {
+        Self::Binary { start, direction }
+    }
 
     /// The shape, without its parameters.
     pub const fn kind(&self) -> MfKind {
@@ -271,6 +420,8 @@ impl<T> Mf<T> {
             Self::Spike { .. } => MfKind::Spike,
             Self::Cosine { .. } => MfKind::Cosine,
             Self::Concave { .. } => MfKind::Concave,
+            Self::Binary { .. } => MfKind::Binary,
+            Self::Discrete(_) => MfKind::Discrete,
         }
     }
 
@@ -281,11 +432,94 @@ impl<T> Mf<T> {
 }
 
 impl<T: Copy> Mf<T> {
+    /// fuzzylite's `Discrete` term through the points `(x, y)` (feature `discrete`; see
+    /// [`Mf::Discrete`]). More than [`DISCRETE_POINTS`] points, or none, fails to compile.
+    ///
+    /// ```
+    /// # #[cfg(feature = "discrete")] {
+    /// use fuzzy_core::{Mf, NoMath};
+    /// let h = Mf::discrete([(2.0, 0.0), (2.25, 1.0), (2.5, 0.5), (2.75, 1.0), (3.0, 0.0)]);
+    /// assert_eq!(h.eval::<NoMath>(2.375), 0.75);
+    /// # }
+    /// ```
+    pub const fn discrete<const N: usize>(points: [(T, T); N]) -> Self {
+        const {
+            assert!(
+                points_fit(N),
+                "a Discrete term needs 1 to DISCRETE_POINTS points (8 with feature `discrete`, none without it)"
+            );
+        }
+        let mut out = [points[0].0; 2 * POINT_ROOM];
+        let mut i = 0;
+        while i < 2 * POINT_ROOM {
+            let (x, y) = if i / 2 < N {
+                points[i / 2]
+            } else {
+                points[N - 1]
+            };
+            out[i] = if i % 2 == 0 && i / 2 < N { x } else { y };
+            i += 1;
+        }
+        Self::Discrete(Points {
+            xy: out,
+            n: N as u8,
+        })
+    }
+
+    /// fuzzylite's `Discrete` term through the points `xy` (x₁, y₁, x₂, y₂, …, in pairs), as
+    /// a reader builds it; `None` for an odd count, no points, or more than
+    /// [`DISCRETE_POINTS`].
+    pub const fn try_discrete(xy: &[T]) -> Option<Self> {
+        if xy.len() % 2 != 0 {
+            return None;
+        }
+        match Points::from_flat(xy, xy.len() / 2) {
+            Some(p) => Some(Self::Discrete(p)),
+            None => None,
+        }
+    }
+
+    /// How many parameters this shape has: [`MfKind::arity`], or two per point of a
+    /// `Discrete` term (x₁, y₁, x₂, y₂, …, as [`Mf::param`] gives them).
+    pub const fn arity(&self) -> usize {
+        match self {
+            Self::Discrete(p) => 2 * p.len(),
+            _ => self.kind().arity(),
+        }
+    }
+
+    /// Parameter `i` in MATLAB's order ([`Mf::params`]; a `Discrete` term's x₁, y₁, x₂, …),
+    /// or `None` from [`Mf::arity`] on: every parameter of every shape.
+    pub const fn param(&self, i: usize) -> Option<T> {
+        if i >= self.arity() {
+            return None;
+        }
+        match self {
+            Self::Discrete(p) if i < p.xy.len() => Some(p.xy[i]),
+            Self::Discrete(_) => None,
+            _ if i < MfKind::MAX_ARITY => Some(self.params()[i]),
+            _ => None,
+        }
+    }
+
     /// The parameters in MATLAB's order (`Mf::gauss(sigma, c)` gives `[sigma, c, ..]`): the
     /// first [`MfKind::arity`] entries are the shape's, the others repeat the last of them.
+    /// A `Discrete` term has more than four: its first two points here ([`Mf::param`] gives
+    /// them all).
     pub const fn params(&self) -> [T; MfKind::MAX_ARITY] {
         match *self {
+            Self::Discrete(p) => {
+                let (x0, y0) = (p.xy[0], p.xy[1]);
+                match p.get(1) {
+                    Some((x1, y1)) => [x0, y0, x1, y1],
+                    None => [x0, y0, y0, y0],
+                }
+            }
             Self::Singleton { c: a } => [a, a, a, a],
+            Self::Binary {
+                start: a,
+                direction: b,
+            } => [a, b, b, b],
             Self::LeftShoulder { b: a, c: b }
             | Self::RightShoulder { a, b }
             | Self::Rectangle { a, b }
@@ -330,7 +564,8 @@ impl<T: Copy> Mf<T> {
     }
 
     /// The shape `kind` with parameters `p` in MATLAB's order ([`Mf::params`]); entries past
-    /// its [`MfKind::arity`] are ignored.
+    /// its [`MfKind::arity`] are ignored (for `Discrete`, one point: [`Mf::try_discrete`]
+    /// gives more).
     pub const fn from_params(kind: MfKind, p: [T; MfKind::MAX_ARITY]) -> Self {
         let [a, b, c, d] = p;
         match kind {
@@ -352,6 +587,14 @@ impl<T: Copy> Mf<T> {
             MfKind::Spike => Self::spike(a, b),
             MfKind::Cosine => Self::cosine(a, b),
             MfKind::Concave => Self::concave(a, b),
+            MfKind::Binary => Self::binary(a, b),
+            // One point (x, y) = (a, b): room for one is there without feature `discrete`
+            // too, where the configuration checks refuse it.
+            MfKind::Discrete => {
+                let mut xy = [b; 2 * POINT_ROOM];
+                xy[0] = a;
+                Self::Discrete(Points { xy, n: 1 })
+            }
         }
     }
 }
@@ -397,6 +640,10 @@ pub enum MfKind {
     Cosine,
     /// [`Mf::Concave`].
     Concave,
+    /// [`Mf::Binary`].
+    Binary,
+    /// [`Mf::Discrete`].
+    Discrete,
 }
 
 /// One row of the shape table ([`MfKind::row`]).
@@ -416,12 +663,12 @@ struct Row {
     /// fuzzylite's term name in FLL ([`MfKind::fll_name`]).
     fll_name: &'static str,
     /// fuzzylite's parameter order: FLL parameter `i` is MATLAB parameter `fll_order[i]`.
-    fll_order: [usize; MfKind::MAX_ARITY],
+    fll_order: [usize; 4],
 }
 
 impl MfKind {
     /// Every shape, in the order of [`Mf`]'s variants.
-    pub const ALL: [Self; 18] = [
+    pub const ALL: [Self; 20] = [
         Self::Triangle,
         Self::Trapezoid,
         Self::LeftShoulder,
@@ -440,10 +687,17 @@ impl MfKind {
         Self::Spike,
         Self::Cosine,
         Self::Concave,
+        Self::Binary,
+        Self::Discrete,
     ];
 
-    /// The largest [`MfKind::arity`] of any shape.
+    /// The largest [`MfKind::arity`] of any shape (a `Discrete` term has two per point:
+    /// [`Mf::arity`]).
     pub const MAX_ARITY: usize = 4;
+
+    /// The most parameters of any one term ([`Mf::arity`]): [`MfKind::MAX_ARITY`], or a
+    /// full `Discrete` term's, for readers' buffers.
+    pub(crate) const PARAM_ROOM: usize = larger(2 * POINT_ROOM, 4);
 
     #[rustfmt::skip]
     const fn row(self) -> Row {
@@ -475,6 +729,10 @@ impl MfKind {
             Self::Spike         => r("spikemf",                 F, 2, "spike",          false, (0, 0), ("Spike",             ID)),
             Self::Cosine        => r("cosinemf",                F, 2, "cosine",         false, (0, 0), ("Cosine",            ID)),
             Self::Concave       => r("concavemf",               F, 2, "concave",        false, (1, 1), ("Concave",           ID)),
+            Self::Binary        => r("binarymf",                F, 2, "binary",         true,  (0, 0), ("Binary",            ID)),
+            // Arity: one point's (a term has two per point, `Mf::arity`); position: see
+            // `monotone::position`.
+            Self::Discrete      => r("discretemf",              F, 2, "discrete",       true,  (0, 0), ("Discrete",          ID)),
         }
     }
 
@@ -499,8 +757,9 @@ impl MfKind {
 
     /// fuzzylite's parameter order: FLL parameter `i` is [`Mf::params`] entry `fll_order()[i]`
     /// (fuzzylite writes `Gaussian mean sd` where MATLAB writes `gaussmf [sigma c]`: `[1, 0]`).
-    /// A left shoulder `[b c]` is `Ramp c b` (falling from 1 at `b` to 0 at `c`).
-    pub const fn fll_order(self) -> [usize; Self::MAX_ARITY] {
+    /// A left shoulder `[b c]` is `Ramp c b` (falling from 1 at `b` to 0 at `c`). A
+    /// `Discrete` term's points are in the same order in both formats.
+    pub const fn fll_order(self) -> [usize; 4] {
         self.row().fll_order
     }
 
@@ -709,6 +968,17 @@ impl<T: Real> Mf<T> {
                     zero
                 }
             }
+            Self::Binary { start, direction } => {
+                if (direction > start && x >= start) || (direction < start && x <= start) {
+                    one
+                } else {
+                    zero
+                }
+            }
+            // Without feature `discrete` no term has points (the checks refuse one): no
+            // code for it.
+            Self::Discrete(_) if DISCRETE_POINTS == 0 => zero,
+            Self::Discrete(p) => p.at(x),
             // Without a math backend the configuration rejects every other shape, and none
             // of their code need be in the program.
             _ if !M::AVAILABLE => zero,
@@ -789,6 +1059,32 @@ impl<T: Real> Mf<T> {
             Self::RightShoulder { a, b } => Pl::new([a, b, b, b], [z, o, o, o], 2),
             Self::Rectangle { a, b } => Pl::new([a, a, b, b], [z, o, o, z], 4),
             Self::Singleton { c } => Pl::new([c, c, c, c], [z, z, z, z], 1),
+            Self::Binary {
+                start: s,
+                direction,
+            } => {
+                if direction > s {
+                    Pl::new([s, s, s, s], [z, o, o, o], 2)
+                } else if direction < s {
+                    Pl::new([s, s, s, s], [o, z, z, z], 2)
+                } else {
+                    Pl::new([s, s, s, s], [z, z, z, z], 1)
+                }
+            }
+            Self::Discrete(p) => {
+                let n = p.len();
+                let mut pl = Pl {
+                    xs: [z; SHAPE_VERTICES],
+                    ys: [z; SHAPE_VERTICES],
+                    n: n.max(1),
+                };
+                // Past the last point: its own, so that every entry is a vertex in order.
+                let last = p.get(n.saturating_sub(1)).unwrap_or((z, z));
+                for (i, (x, y)) in pl.xs.iter_mut().zip(&mut pl.ys).enumerate() {
+                    (*x, *y) = p.get(i).unwrap_or(last);
+                }
+                return Some(pl);
+            }
             _ => return None,
         };
         Some(pl)
@@ -846,18 +1142,27 @@ fn z_spline<T: Real>(x: T, a: T, b: T) -> T {
 
 /// A piecewise-linear function given by up to `V` vertices (x ascending, repeated x for a
 /// jump); constant at the first vertex's value to the left and the last one's to the right.
-/// A shape has at most 4; the exact centroid's implied sets (a shape with its clip points)
-/// use more.
+/// A shape has at most [`SHAPE_VERTICES`] (4, more for a `Discrete` term); the exact
+/// centroid's implied sets (a shape with its clip points) use more.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Pl<T, const V: usize = 4> {
+pub(crate) struct Pl<T, const V: usize = SHAPE_VERTICES> {
     pub(crate) xs: [T; V],
     pub(crate) ys: [T; V],
     pub(crate) n: usize,
 }
 
 impl<T: Real> Pl<T> {
-    const fn new(xs: [T; 4], ys: [T; 4], n: usize) -> Self {
-        Self { xs, ys, n }
+    /// A shape of up to 4 vertices (entries past `n` repeat the last), padded to
+    /// [`SHAPE_VERTICES`] with its last vertex.
+    fn new(xs: [T; 4], ys: [T; 4], n: usize) -> Self {
+        let mut pl = Self {
+            xs: [xs[3]; SHAPE_VERTICES],
+            ys: [ys[3]; SHAPE_VERTICES],
+            n,
+        };
+        pl.xs[..4].copy_from_slice(&xs);
+        pl.ys[..4].copy_from_slice(&ys);
+        pl
     }
 }
 
@@ -951,7 +1256,31 @@ mod tests {
             Mf::right_shoulder(-3.0, 1e-9),
             Mf::rectangle(0.0, 2.0),
             Mf::singleton(0.5),
+            Mf::binary(1.0, 2.0),
+            Mf::binary(1.0, -1e300),
+            Mf::binary(1.0, 1.0),
         ];
+        #[cfg(feature = "discrete")]
+        let shapes = {
+            extern crate std;
+            let mut all = std::vec::Vec::from(shapes);
+            all.extend([
+                Mf::discrete([(0.5, 0.0)]),
+                Mf::discrete([(0.0, 1.0), (1.0, 1.0), (2.0, 0.8), (5.0, 0.0)]),
+                Mf::discrete([(1.0, 0.0), (2.0, 0.2), (2.0, 0.5), (4.0, 0.8), (6.0, 1.0)]),
+                Mf::discrete([
+                    (-3.0, 0.1),
+                    (-1.0, 1.0),
+                    (0.0, 0.0),
+                    (0.0, 1.0),
+                    (1e-9, 0.3),
+                    (0.3, 0.7),
+                    (0.3, 0.2),
+                    (7.0, 0.9),
+                ]),
+            ]);
+            all
+        };
         let xs = [
             f64::NAN,
             f64::INFINITY,
@@ -992,7 +1321,7 @@ mod tests {
     #[test]
     fn kind_table_agrees_with_mf() {
         let p = [1.0, 2.0, 3.0, 4.0];
-        assert_eq!(MfKind::ALL.len(), MfKind::Concave as usize + 1);
+        assert_eq!(MfKind::ALL.len(), MfKind::Discrete as usize + 1);
         for (i, kind) in MfKind::ALL.into_iter().enumerate() {
             assert_eq!(kind as usize, i, "ALL is in declaration order");
             let n = kind.arity();
@@ -1002,7 +1331,14 @@ mod tests {
             assert_eq!(mf.params()[..n], p[..n], "{kind:?}");
             assert!(mf.params()[n..].iter().all(|&x| x == p[n - 1]), "{kind:?}");
             assert_eq!(MfKind::from_matlab_name(kind.matlab_name()), Some(kind));
-            let fuzzylites = matches!(kind, MfKind::Spike | MfKind::Cosine | MfKind::Concave);
+            let fuzzylites = matches!(
+                kind,
+                MfKind::Spike
+                    | MfKind::Cosine
+                    | MfKind::Concave
+                    | MfKind::Binary
+                    | MfKind::Discrete
+            );
             let ours = kind.matlab_name().starts_with("fuzzydrive_");
             assert_eq!(kind.in_matlab(), !ours && !fuzzylites, "{kind:?}");
         }
@@ -1053,12 +1389,61 @@ mod tests {
             (MfKind::Spike, 1.0),         // centre
             (MfKind::Cosine, 1.0),        // centre
             (MfKind::Concave, 2.0),       // end (where it reaches 1)
+            (MfKind::Binary, 1.0),        // start
+            (MfKind::Discrete, 1.0),      // its one point (1, 2) here
         ];
         assert_eq!(want.len(), MfKind::ALL.len());
         for (kind, x) in want {
             let mf = Mf::from_params(kind, [1.0, 2.0, 3.0, 4.0]);
             assert_eq!(crate::monotone::position(&mf), x, "{kind:?}");
         }
+    }
+
+    /// fuzzylite's `Binary` and `Discrete` (`binary.cpp`, `discrete.cpp`), at points worked
+    /// out by hand: a point's own degree at its x (the first of a repeated x), the line
+    /// between points, the end degrees beyond them.
+    #[test]
+    fn fuzzylites_binary_and_discrete() {
+        let up = Mf::binary(1.0, 5.0);
+        assert_eq!((mu(up, 0.999), mu(up, 1.0), mu(up, 1e300)), (0.0, 1.0, 1.0));
+        let down = Mf::binary(1.0, -5.0);
+        assert_eq!(
+            (mu(down, 1.001), mu(down, 1.0), mu(down, -1e300)),
+            (0.0, 1.0, 1.0)
+        );
+        assert_eq!(
+            (mu(Mf::binary(1.0, 1.0), 1.0), mu(up, f64::NAN)),
+            (0.0, 0.0)
+        );
+        assert!(up.is_piecewise_linear());
+        #[cfg(feature = "discrete")]
+        {
+            // Laundry's `high` with a jump at 2: 0.2 there, 0.5 just past it.
+            let high = Mf::discrete([(1.0, 0.0), (2.0, 0.2), (2.0, 0.5), (4.0, 0.8), (6.0, 1.0)]);
+            assert_eq!(mu(high, 0.0), 0.0);
+            assert_eq!(mu(high, 1.5), 0.1);
+            assert_eq!(mu(high, 2.0), 0.2);
+            assert!((mu(high, 3.0) - 0.65).abs() < 1e-15);
+            assert_eq!(
+                (mu(high, 6.0), mu(high, 9.0), mu(high, f64::INFINITY)),
+                (1.0, 1.0, 1.0)
+            );
+            assert_eq!(mu(high, f64::NEG_INFINITY), 0.0);
+            assert_eq!(high.arity(), 10);
+            assert_eq!(high.param(5), Some(0.5));
+            assert_eq!(high.param(10), None);
+            assert!(high.is_piecewise_linear());
+            let one = Mf::discrete([(3.0, 0.25)]);
+            assert_eq!(
+                (mu(one, -1.0), mu(one, 3.0), mu(one, 9.0)),
+                (0.25, 0.25, 0.25)
+            );
+            assert_eq!(Mf::try_discrete(&[1.0, 0.5, 2.0]), None);
+            assert_eq!(Mf::try_discrete(&[]), None::<Mf<f64>>);
+            assert_eq!(Mf::try_discrete(&[0.0; 18]), None);
+        }
+        #[cfg(not(feature = "discrete"))]
+        assert_eq!(Mf::try_discrete(&[1.0, 0.5]), None);
     }
 
     /// Without a math backend every smooth shape is 0 everywhere: nothing is computed from

@@ -95,6 +95,18 @@ pub const fn grid_direction<const R: usize, const C: usize>(
 /// `pimf`), its centre (`gaussmf`, `gbellmf`, ...), the crossover point (`sigmf`), the end of the
 /// plateau for shoulders and splines. Used to order input terms.
 pub fn position<T: Real>(mf: &Mf<T>) -> T {
+    if let Mf::Discrete(points) = mf {
+        // The middle of where it is highest (its first to its last point at that degree).
+        let (mut top, mut first, mut last) = (T::ZERO, T::ZERO, T::ZERO);
+        for (i, (x, y)) in (0..points.len()).filter_map(|i| points.get(i)).enumerate() {
+            if i == 0 || y > top {
+                (top, first, last) = (y, x, x);
+            } else if y == top {
+                last = x;
+            }
+        }
+        return first + (last - first).half();
+    }
     let p = mf.params();
     match mf.kind().position() {
         (i, j) if i == j => p[i],

@@ -9,6 +9,11 @@ use fuzzy_core::{Crisp, DefaultMath, ErrorKind, Math, Mf, NoMath};
 
 type F = Fis<f64, 1, 2, 4, 4>;
 
+/// How closely a shape's degree at its inverse gives the strength back: to rounding with
+/// `libm`; with `micromath` alone (`exp`, `ln`, `sqrt` approximate to about 1e-3 relative) the
+/// sigmoid's comes back within 2.9e-2 and the S and Z shapes' within 8.7e-4 (measured).
+const ROUND_TRIP: f64 = if cfg!(feature = "libm") { 1e-12 } else { 5e-2 };
+
 /// Every monotonic shape, rising and falling.
 fn shapes() -> [Mf<f64>; 9] {
     [
@@ -35,7 +40,10 @@ fn each_inverse_is_an_inverse() {
             let w = f64::from(k) / 100.0;
             let x = mf.tsukamoto::<DefaultMath>(w, 0.0, 1.0);
             let back = mf.eval::<DefaultMath>(x);
-            assert!((back - w).abs() < 1e-12, "{mf:?}: μ({x}) = {back}, not {w}");
+            assert!(
+                (back - w).abs() < ROUND_TRIP,
+                "{mf:?}: μ({x}) = {back}, not {w}"
+            );
         }
         // At 1 the point where the shape reaches 1 (for a sigmoid, which never does, the
         // range end it tends to); never infinite.
@@ -43,7 +51,7 @@ fn each_inverse_is_an_inverse() {
         assert!(top.is_finite(), "{mf:?}");
         if !matches!(mf, Mf::Sigmoid { .. }) {
             assert!(
-                (mf.eval::<DefaultMath>(top) - 1.0).abs() < 1e-12,
+                (mf.eval::<DefaultMath>(top) - 1.0).abs() < ROUND_TRIP,
                 "{mf:?}: {top}"
             );
         }

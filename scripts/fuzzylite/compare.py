@@ -52,6 +52,19 @@ def tsukamoto_fixed(path):
     return {i for i, b in enumerate(blocks) if re.search(r"'(smf|zmf|concavemf)'", b)}
 
 
+def mom_outputs(path):
+    """The outputs defuzzified by the mean of maximum. Where the maximum is reached on two
+    separate stretches, fuzzylite 6.0 takes the middle of the first; MATLAB (and fuzzylite 7,
+    `MeanOfMaximum.cpp`) the mean of every maximal sample, as fuzzydrive does."""
+    text = open(path, encoding="utf-8", errors="replace").read()
+    if path.endswith(".fll"):
+        blocks = re.split(r"^OutputVariable:", text.split("RuleBlock")[0], flags=re.M)[1:]
+        return {i for i, b in enumerate(blocks) if re.search(r"defuzzifier:\s*MeanOfMaximum", b)}
+    if not re.search(r"DefuzzMethod\s*=\s*'mom'", text):
+        return set()
+    return set(range(len(re.findall(r"^\[Output\d+\]", text, flags=re.M))))
+
+
 counts = collections.Counter()
 reasons = collections.Counter()
 worst = []
@@ -70,7 +83,8 @@ for path in files:
     counts[ext, "fuzzylite loads"] += 1
     check = run([ours, "check", path])
     if check.returncode != 0:
-        reason = re.sub(r"^fuzzydrive: [^:]+:[0-9]+: ", "", check.stderr.strip().splitlines()[0])
+        lines = [l for l in check.stderr.strip().splitlines() if ": warning: " not in l]
+        reason = re.sub(r"^fuzzydrive: [^:]+:[0-9]+: ", "", (lines or ["?"])[0])
         reasons[ext, reason] += 1
         print(f"not read: {rel}: {reason}")
         continue
@@ -119,6 +133,13 @@ for path in files:
         print(
             f"differs on outputs {sorted(fixed)} only, Tsukamoto inverses of SShape, ZShape, "
             f"Concave (fuzzylite 6.0's are not inverses; this follows fuzzylite 7): {rel}: {err:.2e}"
+        )
+    elif (mom := mom_outputs(path)) and error(theirs, mom)[0] <= TOL:
+        counts[ext, "mom"] += 1
+        print(
+            f"differs on outputs {sorted(mom)} only, mean of maximum on separate maximal "
+            f"stretches (fuzzylite 6.0: the middle of the first; MATLAB, fuzzylite 7 and "
+            f"fuzzydrive: the mean of all): {rel}: {err:.2e}"
         )
     else:
         counts[ext, "disagree"] += 1
@@ -223,7 +244,8 @@ for ext in ("fis", "fll"):
         f"on {c.get('agree', 0)}, differ only by fuzzylite's 1e-6 firing threshold on "
         f"{c.get('threshold', 0)}, follow MATLAB where fuzzylite differs on "
         f"{c.get('differs (follows MATLAB)', 0)}, follow fuzzylite 7's Tsukamoto inverses on "
-        f"{c.get('tsukamoto 7', 0)}, disagree on {c.get('disagree', 0)}; "
+        f"{c.get('tsukamoto 7', 0)}, follow MATLAB's and fuzzylite 7's mean of maximum on "
+        f"{c.get('mom', 0)}, disagree on {c.get('disagree', 0)}; "
         f"round trips exact on {c.get('round trip', 0)}"
     )
     for (e, reason), n in sorted(reasons.items(), key=lambda kv: -kv[1]):

@@ -70,7 +70,9 @@ fn roles(kind: MfKind) -> (&'static [Role], &'static [usize]) {
         MfKind::DiffSigmoid | MfKind::ProdSigmoid => (&[S, P, S, P], &[1, 3]),
         MfKind::Spike | MfKind::Cosine => (&[P, W], &[0]),
         // Either order is a shape (rising or falling): neither is kept ordered.
-        MfKind::Concave => (&[P, P], &[]),
+        MfKind::Concave | MfKind::Binary => (&[P, P], &[]),
+        // Refused by `FisSpace::new` (its parameters are not one shape's fixed set).
+        MfKind::Discrete => (&[], &[]),
     }
 }
 
@@ -273,6 +275,15 @@ impl<const NI: usize, const NO: usize, const NT: usize, const NR: usize> FisSpac
     /// ([`TuneError::Bound`]), a symmetry or monotonicity the starting system does not have
     /// ([`TuneError::Model`]), or nothing left to tune ([`TuneError::NothingToTune`]).
     pub fn new(fis: &Fis<f64, NI, NO, NT, NR>, spec: &Spec) -> Result<Self, TuneError> {
+        for v in fis.inputs().iter().chain(fis.mamdani_outputs()) {
+            if let Some(t) = v.terms().iter().find(|t| matches!(t.mf, Mf::Discrete(_))) {
+                return Err(TuneError::Model(format!(
+                    "'{}': term '{}' is a Discrete term, which the tuner does not tune (its points are not one shape's parameters)",
+                    v.name(),
+                    t.name
+                )));
+            }
+        }
         let var_names: Vec<(bool, usize, String)> = fis
             .inputs()
             .iter()

@@ -3,7 +3,7 @@
 //! helpers of [`Pl`] that walk them.
 
 use super::moments::{Frame, Moments, Polyline};
-use crate::mf::Pl;
+use crate::mf::{Pl, SHAPE_VERTICES};
 use crate::num::Real;
 use crate::ops::Implication;
 
@@ -85,9 +85,9 @@ impl<T: Real, const V: usize> Pl<T, V> {
     }
 }
 
-/// The most vertices of one implied set: a shape's 4, and one implication kink (a clip point)
-/// in each of its 3 pieces.
-pub(super) const IMPLIED_VERTICES: usize = 7;
+/// The most vertices of one implied set: a shape's (4, or a `Discrete` term's), and one
+/// implication kink (a clip point) in each of its pieces.
+pub(super) const IMPLIED_VERTICES: usize = 2 * SHAPE_VERTICES - 1;
 
 /// One implied set `imp(w, μ(x))` in the [`Frame`]'s coordinate, as a polyline: a shape's
 /// vertices and its implication kinks, so that it is linear between vertices.
@@ -108,7 +108,7 @@ impl<T: Real> ImpliedSet<T> {
                 out.n += 1;
             }
         };
-        let n = pl.n.clamp(1, 4);
+        let n = pl.n.clamp(1, SHAPE_VERTICES);
         let (mut x0, mut y0) = (frame.to(pl.xs[0]), pl.ys[0]);
         push(x0, imp.imply(w, y0));
         for c in 1..n {

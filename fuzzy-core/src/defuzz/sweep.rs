@@ -6,7 +6,7 @@ use heapless::Vec;
 use super::moments::{Frame, Moments};
 use super::polyline::Segment;
 use super::{Aggregate, Implied};
-use crate::mf::Pl;
+use crate::mf::{Pl, SHAPE_VERTICES};
 use crate::num::Real;
 use crate::ops::{AggShape, Aggregation, Implication};
 
@@ -66,8 +66,8 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
         let (lo, hi) = (frame.to(var.lo), frame.to(var.hi));
         let zero = T::ZERO;
         let empty = Pl {
-            xs: [zero; 4],
-            ys: [zero; 4],
+            xs: [zero; SHAPE_VERTICES],
+            ys: [zero; SHAPE_VERTICES],
             n: 1,
         };
         let mut walks = Vec::<Walk<T>, K>::new();

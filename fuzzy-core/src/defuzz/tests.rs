@@ -73,12 +73,38 @@ fn shape(r: &mut Lcg) -> Mf<f64> {
         *x = (r.unit() * 28.0 - 4.0).round() / 2.0;
     }
     v.sort_by(f64::total_cmp);
-    match (r.unit() * 5.0) as u32 {
+    let kinds = if crate::mf::points_fit(1) { 7.0 } else { 6.0 };
+    match (r.unit() * kinds) as u32 {
         0 => Mf::triangle(v[0], v[1], v[2]),
         1 => Mf::trapezoid(v[0], v[1], v[2], v[3]),
         2 => Mf::left_shoulder(v[0], v[1]),
         3 => Mf::right_shoulder(v[2], v[3]),
-        _ => Mf::rectangle(v[0], v[3].max(v[0] + 0.5)),
+        4 => Mf::rectangle(v[0], v[3].max(v[0] + 0.5)),
+        5 => Mf::binary(
+            v[1],
+            if r.unit() < 0.5 {
+                v[1] - 1.0
+            } else {
+                v[1] + 1.0
+            },
+        ),
+        _ => {
+            // fuzzylite's Discrete: up to 8 points in order (repeated x: jumps), degrees
+            // often 0 or 1, non-zero at the ends sometimes.
+            let n = 1 + (r.unit() * crate::DISCRETE_POINTS as f64) as usize;
+            let mut xy = [0.0; 16];
+            let mut x = (r.unit() * 16.0 - 4.0).round() / 2.0;
+            for i in 0..n {
+                x += (r.unit() * 6.0).round() / 2.0;
+                let y = match (r.unit() * 4.0) as u32 {
+                    0 => 0.0,
+                    1 => 1.0,
+                    _ => (r.unit() * 8.0).round() / 8.0,
+                };
+                (xy[2 * i], xy[2 * i + 1]) = (x, y);
+            }
+            Mf::try_discrete(&xy[..2 * n]).unwrap()
+        }
     }
 }
 

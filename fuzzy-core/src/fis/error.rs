@@ -147,6 +147,12 @@ pub enum FisErrorKind {
     },
     /// Something other readers write that this one does not support yet; the text says what.
     Unsupported(&'static str),
+    /// A `Discrete` term whose numbers are not 1 to [`DISCRETE_POINTS`](crate::DISCRETE_POINTS)
+    /// `x y` pairs (and, in FLL, fuzzylite's height of 1 after them); `found` numbers.
+    DiscretePoints {
+        /// How many numbers the term has.
+        found: usize,
+    },
     /// An FLL rule names a variable that is not declared before it.
     UnknownVariable(Name),
     /// An FLL rule names a term its variable does not have.
@@ -264,6 +270,19 @@ impl fmt::Display for FisErrorKind {
                 write!(f, "{key} is empty, but rule {rule} needs it")
             }
             Self::Unsupported(what) => write!(f, "not supported: {what}"),
+            Self::DiscretePoints { found } => {
+                if crate::DISCRETE_POINTS == 0 {
+                    f.write_str(
+                        "fuzzylite's Discrete term needs feature `discrete` of fuzzy-core (this build has no room for its points)",
+                    )
+                } else {
+                    write!(
+                        f,
+                        "a Discrete term needs 1 to {} pairs 'x y' (x ascending, y in [0, 1]): found {found} number(s)",
+                        crate::DISCRETE_POINTS
+                    )
+                }
+            }
             Self::UnknownVariable(name) => {
                 write!(f, "no variable '{name}' declared before this rule")
             }
@@ -307,6 +326,16 @@ pub enum FisWarningKind {
         /// The 1-based position, which is the term's index.
         position: usize,
     },
+    /// A membership function beyond its section's `NumMFs`, or a rule beyond `NumRules`:
+    /// read, as fuzzylite reads every such line (the first one beyond is reported).
+    BeyondCount {
+        /// `"NumMFs"` or `"NumRules"`.
+        what: &'static str,
+        /// The 1-based position of the first membership function or rule beyond the count.
+        position: usize,
+        /// The count the file declares.
+        count: usize,
+    },
 }
 
 impl fmt::Display for FisWarningKind {
@@ -315,6 +344,19 @@ impl fmt::Display for FisWarningKind {
             Self::MfOutOfOrder { label, position } => write!(
                 f,
                 "MF{label} is membership function {position} of its section; read by position, as MATLAB does, as MF{position}"
+            ),
+            Self::BeyondCount {
+                what,
+                position,
+                count,
+            } => write!(
+                f,
+                "{} {position} where {what}={count}; read, with every one after it, as fuzzylite reads them",
+                if what == "NumRules" {
+                    "rule"
+                } else {
+                    "membership function"
+                }
             ),
         }
     }

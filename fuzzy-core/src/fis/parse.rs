@@ -68,6 +68,8 @@ struct VarLines<const NT: usize> {
     range: usize,
     num_mfs_line: usize,
     num_mfs: usize,
+    /// Whether an `MFk` line beyond `NumMFs` was warned of.
+    mfs_beyond: bool,
     /// The lines of the `MFk` keys, by position in the section (as MATLAB reads them).
     mf: [usize; NT],
     /// How many `MFk` keys the section has had so far.
@@ -87,6 +89,7 @@ impl<const NT: usize> VarLines<NT> {
         range: 0,
         num_mfs_line: 0,
         num_mfs: 0,
+        mfs_beyond: false,
         mf: [0; NT],
         mfs_seen: 0,
         enabled: 0,
@@ -145,6 +148,8 @@ struct Parser<T, const NI: usize, const NO: usize, const NT: usize, const NR: us
     rules: [Rule<T, NI, NO>; NR],
     rule_lines: [usize; NR],
     n_rules: usize,
+    /// Whether a rule beyond `NumRules` was warned of.
+    rules_beyond: bool,
     rules_header: usize,
     /// The first rule index too large to store (beyond the term capacity), reported as
     /// [`FisErrorKind::NoSuchTerm`] once the variables' term counts are known.
@@ -189,8 +194,11 @@ fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> 
             _ => fail(line, FisErrorKind::UnknownMf(name_of(ty))),
         };
     };
-    let needed = kind.arity();
     let (p, n) = params::<T>(inside, line)?;
+    if kind == MfKind::Discrete {
+        return discrete(&p, n, line).map(Some);
+    }
+    let needed = kind.arity();
     // MATLAB's shapes take extra parameters (and ignore them); ours take exactly theirs.
     if n < needed || (n > needed && !kind.in_matlab()) {
         return fail(
@@ -201,7 +209,23 @@ fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> 
             },
         );
     }
-    Ok(Some(Mf::from_params(kind, p)))
+    let [a, b, c, d, ..] = p;
+    Ok(Some(Mf::from_params(kind, [a, b, c, d])))
+}
+
+/// fuzzylite's `Discrete` term from its `n` numbers, the first of them in `xy` (as many as
+/// it holds): `x y` pairs, and fuzzylite's height after them if there is one (which must be
+/// 1, as for every term). The points' order and degrees are the configuration checks'.
+fn discrete<T: FisReal>(xy: &[T], n: usize, line: usize) -> Res<Mf<T>> {
+    let pairs = if n % 2 == 1 && xy.get(n - 1) == Some(&T::ONE) {
+        n - 1
+    } else {
+        n
+    };
+    xy.get(..pairs).and_then(Mf::try_discrete).ok_or(FisError {
+        line,
+        kind: FisErrorKind::DiscretePoints { found: n },
+    })
 }
 
 /// fuzzylite's shapes that are fuzzy-core's under another name (fuzzylite's `Ramp` and
@@ -430,6 +454,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             rules: [rule; NR],
             rule_lines: [0; NR],
             n_rules: 0,
+            rules_beyond: false,
             rules_header: 0,
             over_capacity: None,
         }
@@ -457,7 +482,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         }
         match self.section {
             None => fail(no, FisErrorKind::BeforeSystem),
-            Some(Section::Rules) => self.rule(no, line),
+            Some(Section::Rules) => self.rule(no, line, warn),
             Some(section) => {
                 let Some((key, value)) = line.split_once('=') else {
                     return fail(no, FisErrorKind::Syntax("key=value"));
@@ -778,13 +803,21 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             // MATLAB reads the membership functions by position, whatever their labels say.
             let position = lines.mfs_seen.saturating_add(1);
             if lines.num_mfs_line != 0 && position > lines.num_mfs {
-                return fail(
-                    no,
-                    FisErrorKind::MfIndex {
-                        index: position,
-                        count: lines.num_mfs,
-                    },
-                );
+                // fuzzylite reads every `MFk` line whatever `NumMFs` says (its own examples
+                // have a file with 20 under `NumMFs=16`): so does this reader, with a warning
+                // on the first.
+                if !lines.mfs_beyond {
+                    warn(FisWarning {
+                        line: no,
+                        kind: FisWarningKind::BeyondCount {
+                            what: "NumMFs",
+                            position,
+                            count: lines.num_mfs,
+                        },
+                    });
+                    lines.mfs_beyond = true;
+                }
+                lines.num_mfs = position;
             }
             let Some(slot) = lines.mf.get_mut(position - 1) else {
                 return fail(
@@ -953,19 +986,24 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         Ok(Some(()))
     }
 
-    fn rule(&mut self, no: usize, line: &str) -> Res<()> {
+    fn rule(&mut self, no: usize, line: &str, warn: &mut dyn FnMut(FisWarning)) -> Res<()> {
         let (n_in, n_out) = (self.n_in(), self.n_out());
-        if let Some((declared, _)) = self.sys.n_rules {
+        if let Some((declared, at)) = self.sys.n_rules {
             if self.n_rules >= declared {
-                let what = "NumRules";
-                return fail(
-                    no,
-                    FisErrorKind::CountMismatch {
-                        what,
-                        declared,
-                        found: self.n_rules.saturating_add(1),
-                    },
-                );
+                // fuzzylite reads every rule line whatever `NumRules` says (one of its examples
+                // has 17 under `NumRules=16`): so does this reader, with a warning on the first.
+                if !self.rules_beyond {
+                    warn(FisWarning {
+                        line: no,
+                        kind: FisWarningKind::BeyondCount {
+                            what: "NumRules",
+                            position: self.n_rules.saturating_add(1),
+                            count: declared,
+                        },
+                    });
+                    self.rules_beyond = true;
+                }
+                self.sys.n_rules = Some((self.n_rules.saturating_add(1), at));
             }
         }
         let text = strip_comment(line).trim();

@@ -253,7 +253,7 @@ impl<W: Write + ?Sized> Out<'_, W> {
     fn shape<T: FisReal>(&mut self, mf: &crate::mf::Mf<T>) -> fmt::Result {
         let kind = mf.kind();
         write!(self.0, "'{}',[", kind.matlab_name())?;
-        for (j, &x) in mf.params().iter().take(kind.arity()).enumerate() {
+        for (j, x) in (0..mf.arity()).filter_map(|i| mf.param(i)).enumerate() {
             if j > 0 {
                 self.0.write_char(' ')?;
             }
@@ -419,8 +419,12 @@ mod tests {
             (r[1].weight(), r[2].connective(), r[4].weight()),
             (0.5, Connective::Or, 0.0)
         );
-        // Every shape name appears.
-        for ty in MfKind::ALL.map(MfKind::matlab_name) {
+        // Every shape name appears (`Discrete` with its feature: the next test).
+        for ty in MfKind::ALL
+            .into_iter()
+            .filter(|&k| k != MfKind::Discrete)
+            .map(MfKind::matlab_name)
+        {
             assert!(
                 text.contains(&["'", ty, "',["].concat()),
                 "{ty} missing:\n{text}"
@@ -428,6 +432,52 @@ mod tests {
         }
         assert!(text.contains("\n-2 0, -2 1 (0.5) : 1\n"), "{text}");
         assert!(text.contains("OrMethod='sum'\n"), "{text}");
+    }
+
+    /// fuzzylite's `Discrete` terms (a jump, a plateau, one point, the most points) through
+    /// both writers and back, in `f64` and `f32`, and as a reader of each format sees them.
+    #[test]
+    #[cfg(feature = "discrete")]
+    fn discrete_terms_round_trip() {
+        use crate::fis::Format;
+        let text = "[System]\nName='d'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\nNumRules=2\n\
+            AndMethod='min'\nOrMethod='max'\nImpMethod='min'\nAggMethod='max'\nDefuzzMethod='centroid'\n\n\
+            [Input1]\nName='x'\nRange=[0 6]\nNumMFs=2\n\
+            MF1='small':'discretemf',[0 1 1 1 2 0.8 5 0]\n\
+            MF2='high':'discretemf',[1 0 2 0.2 2 0.5 4 0.8 6 1]\n\n\
+            [Output1]\nName='y'\nRange=[0 80]\nNumMFs=2\n\
+            MF1='one':'discretemf',[40 0.5]\n\
+            MF2='most':'discretemf',[10 0 20 0.5 30 1 40 1 50 0.2 60 0.2 70 0.1 80 0]\n\n\
+            [Rules]\n1, 1 (1) : 1\n2, 2 (1) : 1\n";
+        let a = M5::parse(text).unwrap();
+        let Mf::Discrete(p) = a.inputs()[0].terms()[1].mf else {
+            panic!("Discrete")
+        };
+        assert_eq!((p.len(), p.get(2)), (5, Some((2.0, 0.5))));
+        let fis = text_of(&a);
+        assert!(
+            fis.contains("MF2='high':'discretemf',[1 0 2 0.2 2 0.5 4 0.8 6 1]"),
+            "{fis}"
+        );
+        assert_eq!(M5::parse(&fis).unwrap(), a);
+        let mut fll = std::string::String::new();
+        a.write_as(Format::Fll, &mut fll).unwrap();
+        assert!(
+            fll.contains("term: high Discrete 1 0 2 0.2 2 0.5 4 0.8 6 1\n"),
+            "{fll}"
+        );
+        let b = M5::parse_fll(&fll).unwrap();
+        assert_eq!(b.inputs(), a.inputs());
+        assert_eq!(b.mamdani_outputs(), a.mamdani_outputs());
+        let c = Fis::<f32, 2, 2, 5, 5>::parse(text).unwrap();
+        assert_eq!(Fis::<f32, 2, 2, 5, 5>::parse(&text_of(&c)).unwrap(), c);
+        // The same numbers from either engine.
+        for x in [0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 5.5, 6.0] {
+            assert_eq!(
+                a.eval(&[x, 0.0])[0].to_bits(),
+                M5::parse(&fis).unwrap().eval(&[x, 0.0])[0].to_bits()
+            );
+        }
     }
 
     #[test]

@@ -347,6 +347,14 @@ impl<W: Write + ?Sized> Out<'_, W> {
         let p = mf.params();
         let (values, n) = match *mf {
             Mf::Singleton { c } => ([c; MfKind::MAX_ARITY], 3),
+            // Its points, in the same order as in `.fis`.
+            Mf::Discrete(_) => {
+                for x in (0..mf.arity()).filter_map(|i| mf.param(i)) {
+                    self.0.write_char(' ')?;
+                    self.num(x)?;
+                }
+                return Ok(());
+            }
             // A step is no `Ramp` (fuzzylite's is 0 everywhere when start = end).
             Mf::LeftShoulder { b, c } if b == c => {
                 self.0.write_str(" -inf -inf")?;

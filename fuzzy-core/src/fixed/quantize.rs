@@ -17,6 +17,15 @@ const fn q(x: f64) -> Q16 {
 }
 
 const fn quantize_mf(mf: Mf<f64>) -> Mf<Q16> {
+    if let Mf::Discrete(points) = mf {
+        let mut xy = [Q16::ZERO; 2 * crate::mf::POINT_ROOM];
+        let mut i = 0;
+        while i < xy.len() {
+            xy[i] = q(points.xy[i]);
+            i += 1;
+        }
+        return Mf::Discrete(crate::mf::Points { xy, n: points.n });
+    }
     let [a, b, c, d] = mf.params();
     Mf::from_params(mf.kind(), [q(a), q(b), q(c), q(d)])
 }

@@ -172,8 +172,6 @@ fn shape<T: FisReal>(ty: &str, params: &str, line: usize) -> Res<Option<Mf<T>>> 
     let kind = match ty {
         "Constant" | "Linear" => return Ok(None),
         "Ramp" => MfKind::RightShoulder,
-        "Discrete" => return unsupported("fuzzylite's Discrete term"),
-        "Binary" => return unsupported("fuzzylite's Binary term"),
         "Function" => return unsupported("fuzzylite's Function term"),
         _ => match MfKind::ALL.into_iter().find(|k| k.fll_name() == ty) {
             Some(k) => k,
@@ -181,7 +179,7 @@ fn shape<T: FisReal>(ty: &str, params: &str, line: usize) -> Res<Option<Mf<T>>> 
         },
     };
     let arity = kind.arity();
-    let mut fll = [T::ZERO; MfKind::MAX_ARITY + 1];
+    let mut fll = [T::ZERO; MfKind::PARAM_ROOM + 1];
     let mut n = 0usize;
     for tok in params.split_whitespace() {
         let x = number::<T>(tok, line)?;
@@ -190,7 +188,7 @@ fn shape<T: FisReal>(ty: &str, params: &str, line: usize) -> Res<Option<Mf<T>>> 
         }
         n = n.saturating_add(1);
     }
-    if n != arity && n != arity + 1 {
+    if n != arity && n != arity + 1 && kind != MfKind::Discrete {
         return fail(
             line,
             FisErrorKind::ParamCount {
@@ -199,10 +197,21 @@ fn shape<T: FisReal>(ty: &str, params: &str, line: usize) -> Res<Option<Mf<T>>> 
             },
         );
     }
+    if kind == MfKind::Discrete {
+        return super::discrete(&fll, n, line).map(Some);
+    }
     if n == arity + 1 && fll.get(arity) != Some(&T::ONE) {
         return unsupported("a term height other than 1 (fuzzylite's last parameter)");
     }
     let (a, b) = (fll[0], fll[1]);
+    if kind == MfKind::Binary
+        && (b == T::from_f64(f64::INFINITY) || b == T::from_f64(f64::NEG_INFINITY))
+    {
+        // fuzzylite's `Binary start inf` (or `-inf`): any point on that side says the same.
+        let step = a.abs().max(T::ONE);
+        let side = if b > a { a + step } else { a - step };
+        return Ok(Some(Mf::binary(a, side)));
+    }
     if ty == "Ramp" {
         // Rising from 0 at `start` to 1 at `end`, or falling if end < start.
         return Ok(Some(if a < b {

@@ -172,13 +172,13 @@ pub(super) fn whole(s: &str) -> Option<i64> {
     exact.then_some(k)
 }
 
-/// The first four numbers of a parameter list (the rest are checked to be numbers) and how
-/// many there are.
+/// The first numbers of a parameter list (as many as a term can have; the rest are checked to
+/// be numbers) and how many there are.
 pub(super) fn params<T: FisReal>(
     inside: &str,
     line: usize,
-) -> Res<([T; MfKind::MAX_ARITY], usize)> {
-    let mut p = [T::ZERO; MfKind::MAX_ARITY];
+) -> Res<([T; MfKind::PARAM_ROOM], usize)> {
+    let mut p = [T::ZERO; MfKind::PARAM_ROOM];
     let mut n = 0usize;
     for tok in tokens(inside) {
         let x = number::<T>(tok, line)?;

@@ -235,16 +235,28 @@ fn keys() {
     let t = insert_after(BASE, "NumMFs=2", "NumMFs=2 % again");
     fails_at(&t, FisErrorKind::DuplicateKey, "NumMFs=2 % again");
     // The membership functions are read by position (as MATLAB does): a third one where
-    // NumMFs=2 is one too many, whatever its label.
+    // NumMFs=2 is read, as fuzzylite reads it, with a warning (and its out-of-order label).
     let t = insert_after(
         BASE,
         "MF2='delicious':'trapmf',[7 9 10 10]",
         "MF1='also':'trapmf',[0 0 1 3]",
     );
-    fails_at(
-        &t,
-        FisErrorKind::MfIndex { index: 3, count: 2 },
-        "MF1='also':'trapmf',[0 0 1 3]",
+    let mut warnings = Vec::new();
+    let fis = F::parse_with_warnings(&t, |w| warnings.push(w.kind)).unwrap();
+    assert_eq!(fis.inputs()[1].terms().len(), 3);
+    assert_eq!(
+        warnings,
+        [
+            FisWarningKind::BeyondCount {
+                what: "NumMFs",
+                position: 3,
+                count: 2
+            },
+            FisWarningKind::MfOutOfOrder {
+                label: 1,
+                position: 3
+            }
+        ]
     );
     // Required keys: reported on the header of the section that lacks them.
     for key in [
@@ -535,10 +547,14 @@ fn capacities_and_counts() {
         "MF3='generous':'trimf',[20 25 30]",
         "MF4='lavish':'trimf',[25 30 30]",
     );
-    // One more than NumMFs=3 is that, not a capacity problem (the capacity is 3 too).
+    // One more than NumMFs=3 is read (with a warning), but not past the capacity of 3.
     fails_at(
         &t,
-        FisErrorKind::MfIndex { index: 4, count: 3 },
+        FisErrorKind::TooMany {
+            what: "membership functions",
+            found: 4,
+            capacity: 3,
+        },
         "MF4='lavish':'trimf',[25 30 30]",
     );
     // Without NumMFs first, the 4th is past the capacity.
@@ -563,17 +579,23 @@ fn capacities_and_counts() {
         let t = replace(BASE, old, line);
         fails_at(&t, FisErrorKind::ZeroCount(what), line);
     }
-    // Rules against NumRules: one too many is reported on the extra rule, too few on
-    // NumRules.
+    // Rules against NumRules: more are read, as fuzzylite reads them, with a warning on the
+    // first extra rule; too few are an error on NumRules.
     let t = insert_after(BASE, "3 2, 3 (1) : 2", "1 2, 1 (1) : 1");
-    fails_at(
-        &t,
-        FisErrorKind::CountMismatch {
-            what: "NumRules",
-            declared: 3,
-            found: 4,
-        },
-        "1 2, 1 (1) : 1",
+    let mut warnings = Vec::new();
+    let fis = F::parse_with_warnings(&t, |w| warnings.push(w)).unwrap();
+    assert_eq!(fis.n_rules(), 4);
+    let line = t.lines().position(|l| l == "1 2, 1 (1) : 1").unwrap() + 1;
+    assert_eq!(
+        warnings,
+        [FisWarning {
+            line,
+            kind: FisWarningKind::BeyondCount {
+                what: "NumRules",
+                position: 4,
+                count: 3
+            }
+        }]
     );
     let t = delete(BASE, "2 0, 2 (1) : 1");
     fails_at(
@@ -589,11 +611,17 @@ fn capacities_and_counts() {
     // (By position: the section has 2 of its 3.)
     let t = delete(BASE, "MF2='good':'gaussmf',[1.5 5]");
     fails_at(&t, FisErrorKind::MissingMf(3), "[Input1]");
+    // More than NumMFs after it: read, with a warning (before it: `MfIndex`, below).
     let t = replace(BASE, "NumMFs=2", "NumMFs=1");
-    fails_at(
-        &t,
-        FisErrorKind::MfIndex { index: 2, count: 1 },
-        "MF2='delicious':'trapmf',[7 9 10 10]",
+    let mut warnings = Vec::new();
+    F::parse_with_warnings(&t, |w| warnings.push(w.kind)).unwrap();
+    assert_eq!(
+        warnings,
+        [FisWarningKind::BeyondCount {
+            what: "NumMFs",
+            position: 2,
+            count: 1
+        }]
     );
     // A label out of order reads by position, with a warning.
     let t = replace(

@@ -347,10 +347,22 @@ fn each_error_on_its_line() {
         ),
         K::UnknownMf(_)
     ));
-    assert!(u(fails_at(
-        "term: cheap Triangle 0.000 5.000 10.000",
-        "term: cheap Discrete 0 1 1 0"
-    )));
+    // A Discrete term of an odd count (but for a height of 1), none, or more points than
+    // there is room for.
+    for bad in [
+        "term: cheap Discrete 0 1 2",
+        "term: cheap Discrete 0 1 1 0 0.5",
+        "term: cheap Discrete",
+        "term: cheap Discrete 0 0 1 0 2 0 3 0 4 0 5 0 6 0 7 0 8 0",
+    ] {
+        assert!(
+            matches!(
+                fails_at("term: cheap Triangle 0.000 5.000 10.000", bad),
+                K::DiscretePoints { .. }
+            ),
+            "{bad}"
+        );
+    }
     assert!(u(fails_at(
         "term: cheap Triangle 0.000 5.000 10.000",
         "term: cheap Triangle 0 5 10 0.5"
