@@ -23,6 +23,9 @@ const fn finite(x: f64) -> bool {
 
 /// The checks of one shape, on its parameters as `f64`.
 const fn check_mf(mf: &Mf<f64>, math: bool) -> Result<(), ErrorKind> {
+    if matches!(mf, Mf::Binary { .. } | Mf::Discrete(_)) && !cfg!(feature = "discrete") {
+        return Err(ErrorKind::NeedsFeatureDiscrete);
+    }
     if let Mf::Discrete(points) = mf {
         let n = points.claimed();
         if !crate::mf::points_fit(n) {

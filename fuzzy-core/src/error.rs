@@ -86,11 +86,13 @@ pub enum ErrorKind {
     NotMonotonic,
     /// A firing floor (the strength a rule must exceed to fire) is not in [0, 1], or NaN.
     FloorOutOfRange,
-    /// A `Discrete` term has no points, or more than [`DISCRETE_POINTS`](crate::DISCRETE_POINTS)
-    /// (8 with feature `discrete`, none without it).
+    /// A `Discrete` term has no points, or more than [`DISCRETE_POINTS`](crate::DISCRETE_POINTS).
     BadPoints,
     /// A `Discrete` term's degree (a point's y) is not in [0, 1].
     DegreeOutOfRange,
+    /// A `Binary` or `Discrete` term in a build without fuzzy-core's feature `discrete` (which
+    /// gives them room and code; without it a firmware that uses neither pays nothing for them).
+    NeedsFeatureDiscrete,
 }
 
 impl ErrorKind {
@@ -138,8 +140,9 @@ impl ErrorKind {
             Self::FloorOutOfRange => {
                 "a firing floor (the strength a rule must exceed) is not in [0, 1]"
             }
-            Self::BadPoints => {
-                "a Discrete term needs 1 to 8 points (with feature `discrete`; without it none)"
+            Self::BadPoints => "a Discrete term needs 1 to 8 points",
+            Self::NeedsFeatureDiscrete => {
+                "Binary and Discrete terms need fuzzy-core's feature `discrete`"
             }
             Self::DegreeOutOfRange => {
                 "a Discrete term's degrees (the y of its points) must be in [0, 1]"

@@ -62,6 +62,23 @@ pub enum Mf<T> {
         /// The point.
         c: T,
     },
+    /// fuzzylite's `Binary` (`binarymf [start direction]`, `binary.cpp`): 1 from `start` on
+    /// towards `direction` (x ≥ start if direction > start, x ≤ start if direction < start),
+    /// 0 elsewhere, and 0 everywhere if direction = start. Feature `discrete` (without it a
+    /// `Binary` term is a configuration error, and no engine has code for it).
+    Binary {
+        /// Where the step is.
+        start: T,
+        /// Which side of `start` is 1: any point on that side (fuzzylite writes ±∞ there;
+        /// here it must be finite).
+        direction: T,
+    },
+    /// fuzzylite's `Discrete` (`discretemf [x1 y1 x2 y2 …]`, `discrete.cpp`): the points
+    /// (x, y) joined by straight lines, x ascending (a repeated x is a jump), y in [0, 1];
+    /// the first point's y to its left, the last one's to its right. At most
+    /// [`DISCRETE_POINTS`] points: 8 with feature `discrete`, none without it (the variant
+    /// then takes no room, and a `Discrete` term is a configuration error).
+    Discrete(Points<T>),
     /// `gaussmf [sigma c]`: exp(−(x−c)²/(2σ²)).
     Gauss {
         /// Standard deviation (non-zero).
@@ -169,27 +186,11 @@ pub enum Mf<T> {
         /// Where the degree reaches 1.
         end: T,
     },
-    /// fuzzylite's `Binary` (`binarymf [start direction]`, `binary.cpp`): 1 from `start` on
-    /// towards `direction` (x ≥ start if direction > start, x ≤ start if direction < start),
-    /// 0 elsewhere, and 0 everywhere if direction = start.
-    Binary {
-        /// Where the step is.
-        start: T,
-        /// Which side of `start` is 1: any point on that side (fuzzylite writes ±∞ there;
-        /// here it must be finite).
-        direction: T,
-    },
-    /// fuzzylite's `Discrete` (`discretemf [x1 y1 x2 y2 …]`, `discrete.cpp`): the points
-    /// (x, y) joined by straight lines, x ascending (a repeated x is a jump), y in [0, 1];
-    /// the first point's y to its left, the last one's to its right. At most
-    /// [`DISCRETE_POINTS`] points: 8 with feature `discrete`, none without it (the variant
-    /// then takes no room, and a `Discrete` term is a configuration error).
-    Discrete(Points<T>),
 }
 
 /// How many points a [`Mf::Discrete`] term holds: 8 with feature `discrete`, 0 without it.
 /// Every [`Mf`] has room for that many, which is why it is a feature: with it an `Mf<f32>`
-/// takes 68 bytes instead of 20.
+/// takes 72 bytes instead of 20.
 pub const DISCRETE_POINTS: usize = if cfg!(feature = "discrete") { 8 } else { 0 };
 
 /// The most vertices of a piecewise-linear shape: a trapezoid's 4, or a `Discrete` term's.
@@ -394,7 +395,7 @@ impl<T> Mf<T> {
     pub const fn concave(inflection: T, end: T) -> Self {
         Self::Concave { inflection, end }
     }
-    /// fuzzylite's `binarymf [start direction]`.
+    /// fuzzylite's `binarymf [start direction]` (feature `discrete`).
     pub const fn binary(start: T, direction: T) -> Self {
         Self::Binary { start, direction }
     }
@@ -616,6 +617,10 @@ pub enum MfKind {
     Rectangle,
     /// [`Mf::Singleton`].
     Singleton,
+    /// [`Mf::Binary`].
+    Binary,
+    /// [`Mf::Discrete`].
+    Discrete,
     /// [`Mf::Gauss`].
     Gauss,
     /// [`Mf::Gauss2`].
@@ -640,10 +645,6 @@ pub enum MfKind {
     Cosine,
     /// [`Mf::Concave`].
     Concave,
-    /// [`Mf::Binary`].
-    Binary,
-    /// [`Mf::Discrete`].
-    Discrete,
 }
 
 /// One row of the shape table ([`MfKind::row`]).
@@ -675,6 +676,8 @@ impl MfKind {
         Self::RightShoulder,
         Self::Rectangle,
         Self::Singleton,
+        Self::Binary,
+        Self::Discrete,
         Self::Gauss,
         Self::Gauss2,
         Self::Bell,
@@ -687,8 +690,6 @@ impl MfKind {
         Self::Spike,
         Self::Cosine,
         Self::Concave,
-        Self::Binary,
-        Self::Discrete,
     ];
 
     /// The largest [`MfKind::arity`] of any shape (a `Discrete` term has two per point:
@@ -716,6 +717,11 @@ impl MfKind {
             Self::RightShoulder => r("fuzzydrive_rightshoulder",F, 2, "right_shoulder", true,  (1, 1), ("Ramp",              ID)),
             Self::Rectangle     => r("fuzzydrive_rectangle",    F, 2, "rectangle",      true,  (0, 1), ("Rectangle",         ID)),
             Self::Singleton     => r("fuzzydrive_singleton",    F, 1, "singleton",      true,  (0, 0), ("Triangle",          ID)),
+            // fuzzylite's piecewise-linear terms (next to the others: one range of variants)
+            Self::Binary        => r("binarymf",                F, 2, "binary",         true,  (0, 0), ("Binary",            ID)),
+            // Arity: one point's (a term has two per point, `Mf::arity`); position: see
+            // `monotone::position`.
+            Self::Discrete      => r("discretemf",              F, 2, "discrete",       true,  (0, 0), ("Discrete",          ID)),
             Self::Gauss         => r("gaussmf",                 M, 2, "gauss",          false, (1, 1), ("Gaussian",          SWAP)),
             Self::Gauss2        => r("gauss2mf",                M, 4, "gauss2",         false, (1, 3), ("GaussianProduct",   [1, 0, 3, 2])),
             Self::Bell          => r("gbellmf",                 M, 3, "bell",           false, (2, 2), ("Bell",              [2, 0, 1, 3])),
@@ -729,10 +735,6 @@ impl MfKind {
             Self::Spike         => r("spikemf",                 F, 2, "spike",          false, (0, 0), ("Spike",             ID)),
             Self::Cosine        => r("cosinemf",                F, 2, "cosine",         false, (0, 0), ("Cosine",            ID)),
             Self::Concave       => r("concavemf",               F, 2, "concave",        false, (1, 1), ("Concave",           ID)),
-            Self::Binary        => r("binarymf",                F, 2, "binary",         true,  (0, 0), ("Binary",            ID)),
-            // Arity: one point's (a term has two per point, `Mf::arity`); position: see
-            // `monotone::position`.
-            Self::Discrete      => r("discretemf",              F, 2, "discrete",       true,  (0, 0), ("Discrete",          ID)),
         }
     }
 
@@ -968,6 +970,9 @@ impl<T: Real> Mf<T> {
                     zero
                 }
             }
+            // Without feature `discrete` the checks refuse Binary and Discrete terms: no code
+            // for them (a firmware that uses neither pays nothing).
+            Self::Binary { .. } | Self::Discrete(_) if DISCRETE_POINTS == 0 => zero,
             Self::Binary { start, direction } => {
                 if (direction > start && x >= start) || (direction < start && x <= start) {
                     one
@@ -975,9 +980,6 @@ impl<T: Real> Mf<T> {
                     zero
                 }
             }
-            // Without feature `discrete` no term has points (the checks refuse one): no
-            // code for it.
-            Self::Discrete(_) if DISCRETE_POINTS == 0 => zero,
             Self::Discrete(p) => p.at(x),
             // Without a math backend the configuration rejects every other shape, and none
             // of their code need be in the program.
@@ -1059,6 +1061,8 @@ impl<T: Real> Mf<T> {
             Self::RightShoulder { a, b } => Pl::new([a, b, b, b], [z, o, o, o], 2),
             Self::Rectangle { a, b } => Pl::new([a, a, b, b], [z, o, o, z], 4),
             Self::Singleton { c } => Pl::new([c, c, c, c], [z, z, z, z], 1),
+            // (Refused without feature `discrete`: as in `raw`.)
+            Self::Binary { .. } | Self::Discrete(_) if DISCRETE_POINTS == 0 => return None,
             Self::Binary {
                 start: s,
                 direction,
@@ -1321,13 +1325,19 @@ mod tests {
     #[test]
     fn kind_table_agrees_with_mf() {
         let p = [1.0, 2.0, 3.0, 4.0];
-        assert_eq!(MfKind::ALL.len(), MfKind::Discrete as usize + 1);
+        assert_eq!(MfKind::ALL.len(), MfKind::Concave as usize + 1);
         for (i, kind) in MfKind::ALL.into_iter().enumerate() {
             assert_eq!(kind as usize, i, "ALL is in declaration order");
             let n = kind.arity();
             let mf = Mf::from_params(kind, p);
             assert_eq!(mf.kind(), kind);
-            assert_eq!(mf.is_piecewise_linear(), mf.piecewise_linear().is_some());
+            // (Without feature `discrete`, no code for Binary and Discrete.)
+            let has_code =
+                cfg!(feature = "discrete") || !matches!(kind, MfKind::Binary | MfKind::Discrete);
+            assert_eq!(
+                mf.is_piecewise_linear() && has_code,
+                mf.piecewise_linear().is_some()
+            );
             assert_eq!(mf.params()[..n], p[..n], "{kind:?}");
             assert!(mf.params()[n..].iter().all(|&x| x == p[n - 1]), "{kind:?}");
             assert_eq!(MfKind::from_matlab_name(kind.matlab_name()), Some(kind));
@@ -1403,6 +1413,7 @@ mod tests {
     /// out by hand: a point's own degree at its x (the first of a repeated x), the line
     /// between points, the end degrees beyond them.
     #[test]
+    #[cfg(feature = "discrete")]
     fn fuzzylites_binary_and_discrete() {
         let up = Mf::binary(1.0, 5.0);
         assert_eq!((mu(up, 0.999), mu(up, 1.0), mu(up, 1e300)), (0.0, 1.0, 1.0));

@@ -73,7 +73,8 @@ fn shape(r: &mut Lcg) -> Mf<f64> {
         *x = (r.unit() * 28.0 - 4.0).round() / 2.0;
     }
     v.sort_by(f64::total_cmp);
-    let kinds = if crate::mf::points_fit(1) { 7.0 } else { 6.0 };
+    // Binary and Discrete only with feature `discrete`.
+    let kinds = if crate::mf::points_fit(1) { 7.0 } else { 5.0 };
     match (r.unit() * kinds) as u32 {
         0 => Mf::triangle(v[0], v[1], v[2]),
         1 => Mf::trapezoid(v[0], v[1], v[2], v[3]),

@@ -115,10 +115,10 @@
 //!   `GaussianProduct meanA sdA meanB sdB`): Triangle, Trapezoid (with `-inf -inf c d` or
 //!   `a b inf inf`, fuzzylite's open shoulders), Rectangle, Ramp (a shoulder, rising or
 //!   falling), Gaussian, GaussianProduct, Bell, Sigmoid, SigmoidDifference, SigmoidProduct,
-//!   PiShape, SShape, ZShape, Spike, Cosine, Concave; `Constant` and `Linear` (one
-//!   coefficient per input declared before it, then the constant) on Takagi-Sugeno outputs.
-//!   An optional last parameter is fuzzylite's height, which must be 1. Discrete, Binary and
-//!   Function are unsupported, named.
+//!   PiShape, SShape, ZShape, Spike, Cosine, Concave, and with feature `discrete` Binary and
+//!   Discrete; `Constant` and `Linear` (one coefficient per input declared before it, then
+//!   the constant) on Takagi-Sugeno outputs. An optional last parameter is fuzzylite's
+//!   height, which must be 1. Function is unsupported, named.
 //! * The engine type from the outputs' defuzzifiers: integral (`Centroid`, `Bisector`,
 //!   `MeanOfMaximum`, `SmallestOfMaximum`, `LargestOfMaximum`, each with its resolution,
 //!   fuzzylite's default 100, read as the number of points) for Mamdani, `WeightedAverage` or

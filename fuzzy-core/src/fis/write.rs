@@ -419,10 +419,11 @@ mod tests {
             (r[1].weight(), r[2].connective(), r[4].weight()),
             (0.5, Connective::Or, 0.0)
         );
-        // Every shape name appears (`Discrete` with its feature: the next test).
+        // Every shape name appears (`Binary` and `Discrete` with their feature: the next
+        // test).
         for ty in MfKind::ALL
             .into_iter()
-            .filter(|&k| k != MfKind::Discrete)
+            .filter(|&k| !matches!(k, MfKind::Binary | MfKind::Discrete))
             .map(MfKind::matlab_name)
         {
             assert!(
@@ -442,13 +443,15 @@ mod tests {
         use crate::fis::Format;
         let text = "[System]\nName='d'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\nNumRules=2\n\
             AndMethod='min'\nOrMethod='max'\nImpMethod='min'\nAggMethod='max'\nDefuzzMethod='centroid'\n\n\
-            [Input1]\nName='x'\nRange=[0 6]\nNumMFs=2\n\
+            [Input1]\nName='x'\nRange=[0 6]\nNumMFs=3\n\
             MF1='small':'discretemf',[0 1 1 1 2 0.8 5 0]\n\
-            MF2='high':'discretemf',[1 0 2 0.2 2 0.5 4 0.8 6 1]\n\n\
-            [Output1]\nName='y'\nRange=[0 80]\nNumMFs=2\n\
+            MF2='high':'discretemf',[1 0 2 0.2 2 0.5 4 0.8 6 1]\n\
+            MF3='below':'binarymf',[1.5 -2]\n\n\
+            [Output1]\nName='y'\nRange=[0 80]\nNumMFs=3\n\
             MF1='one':'discretemf',[40 0.5]\n\
-            MF2='most':'discretemf',[10 0 20 0.5 30 1 40 1 50 0.2 60 0.2 70 0.1 80 0]\n\n\
-            [Rules]\n1, 1 (1) : 1\n2, 2 (1) : 1\n";
+            MF2='most':'discretemf',[10 0 20 0.5 30 1 40 1 50 0.2 60 0.2 70 0.1 80 0]\n\
+            MF3='upper':'binarymf',[60 80]\n\n\
+            [Rules]\n1, 1 (1) : 1\n2, 2 (1) : 1\n3, 3 (0.5) : 1\n";
         let a = M5::parse(text).unwrap();
         let Mf::Discrete(p) = a.inputs()[0].terms()[1].mf else {
             panic!("Discrete")
@@ -466,6 +469,7 @@ mod tests {
             fll.contains("term: high Discrete 1 0 2 0.2 2 0.5 4 0.8 6 1\n"),
             "{fll}"
         );
+        assert!(fll.contains("term: below Binary 1.5 -2\n"), "{fll}");
         let b = M5::parse_fll(&fll).unwrap();
         assert_eq!(b.inputs(), a.inputs());
         assert_eq!(b.mamdani_outputs(), a.mamdani_outputs());

@@ -363,6 +363,18 @@ fn each_error_on_its_line() {
             "{bad}"
         );
     }
+    // Without feature `discrete` a Binary term is refused on its line, naming the feature.
+    if !cfg!(feature = "discrete") {
+        let kind = fails_at(
+            "term: cheap Triangle 0.000 5.000 10.000",
+            "term: cheap Binary 4 inf",
+        );
+        assert!(
+            matches!(kind, K::Config(e) if e.kind == crate::ErrorKind::NeedsFeatureDiscrete),
+            "{kind}"
+        );
+        assert!(kind.to_string().contains("feature `discrete`"), "{kind}");
+    }
     assert!(u(fails_at(
         "term: cheap Triangle 0.000 5.000 10.000",
         "term: cheap Triangle 0 5 10 0.5"
