@@ -16,7 +16,7 @@ cd "$(dirname "$0")/../fuzz"
 secs=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(parse_fis parse_fll eval_fis q16 cli_eval closed_loop tune_data)
+[ ${#targets[@]} -gt 0 ] || targets=(parse_fis parse_fll parse_fcl eval_fis q16 cli_eval closed_loop tune_data)
 if ! cargo +nightly --version >/dev/null 2>&1; then
   echo "no nightly toolchain (cargo-fuzz needs one): replaying the corpus and seeds on stable instead"
   exec cargo test --release --locked --no-default-features
@@ -33,7 +33,7 @@ for t in "${targets[@]}"; do
   # what libFuzzer derives from them would land in the committed corpus.
   extra=("seeds/$t")
   case $t in
-    eval_fis | cli_eval) extra+=(seeds/parse_fis seeds/parse_fll corpus/parse_fis corpus/parse_fll) ;;
+    eval_fis | cli_eval) extra+=(seeds/parse_fis seeds/parse_fll seeds/parse_fcl corpus/parse_fis corpus/parse_fll) ;;
   esac
   dirs=()
   for d in "${extra[@]}"; do if [ -d "$d" ]; then dirs+=("$d"); fi; done

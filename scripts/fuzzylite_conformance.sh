@@ -5,18 +5,18 @@
 #   bash scripts/fuzzylite_conformance.sh [DIR]
 #
 # DIR defaults to /usr/share/doc/fuzzylite/examples, which Debian's `fuzzylite` package
-# installs (29 .fis, 31 .fll); the full set (72 .fis, 73 .fll) is the `examples/` folder of
+# installs (29 .fis, 31 .fll, 18 .fcl); the full set (72 .fis, 73 .fll, 39 .fcl) is the `examples/` folder of
 # https://github.com/fuzzylite/fuzzylite. The files are GPL-licensed and stay outside this
 # repository. The script installs `libfuzzylite-dev` and `fuzzylite` with apt-get if they are
 # missing (needs root), and skips with a message if it cannot.
 #
-# For each .fis and .fll file fuzzylite loads:
+# For each .fis, .fll and .fcl file fuzzylite loads:
 # * `fuzzydrive check` must read it, or the reason is listed (by count);
 # * outputs on 101 inputs spread over the input ranges (an R2 sequence), fuzzylite's integral
 #   defuzzifiers at 100,000 samples and ours at 65,535 (the most a `u16` holds), must agree to
 #   1e-4 of each output's range. Rows where fuzzylite gives NaN (no rule fired and
 #   `default: nan`) are skipped: this library gives the documented no-fire value there;
-# * FLL -> FLL and .fis -> FLL -> .fis must evaluate bit for bit as the file does, and the
+# * FLL -> FLL, .fis -> FLL -> .fis and FCL -> FLL must evaluate bit for bit as the file does, and the
 #   FLL text written twice must be the same.
 # Where MATLAB and fuzzylite differ on a .fis file, .fis follows MATLAB: those files are listed
 # as "differs", not failures (see the README's table).

@@ -652,6 +652,11 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
                     ))
                 })?,
             };
+            if format == Format::Fcl {
+                return Err(Error::new(format!(
+                    "{name}: FCL is read, not written: give an OUT ending in .fis or .fll (or --to)"
+                )));
+            }
             let m = parse::<f64, NI, NO, NT, NR>(source, model)?;
             let mut text = String::new();
             m.write_as(format, &mut text).map_err(|_| {

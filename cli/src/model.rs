@@ -152,7 +152,7 @@ pub fn read_text(path: &Path) -> Result<String, Error> {
     })
 }
 
-/// Parses `.fis` or FLL text, whichever it is by content ([`fuzzy_core::fis::Format::of`]),
+/// Parses `.fis`, FLL or FCL text, whichever it is by content ([`fuzzy_core::fis::Format::of`]),
 /// in the standard tier; `origin` names it in messages. What reads but may not be what the
 /// author meant (a repeated `MF2` label, read by position as MATLAB does) is printed to
 /// stderr as `fuzzydrive: origin:line: warning: …`.

@@ -174,6 +174,13 @@ pub fn run(
     options: &Options,
     progress: &mut (dyn FnMut(&Progress) + Send),
 ) -> Result<Report, Error> {
+    // What cannot be written is said before the search, not after it.
+    if Format::from_extension(&options.out.to_string_lossy()) == Some(Format::Fcl) {
+        return Err(Error::new(format!(
+            "{}: FCL is read, not written: give a path ending in .fis or .fll",
+            options.out.display()
+        )));
+    }
     // The tuner works in the standard tier (its search spaces copy the model).
     let m = model::load::<f64>(&options.model).map_err(|e| {
         if e.is_capacity() {
@@ -325,7 +332,8 @@ fn spec(options: &Options, m: &model::Model) -> Result<(Spec, Vec<String>), Erro
     Ok((spec, notes))
 }
 
-/// `system` as text in the format `path`'s extension names (`.fll`: FLL, else `.fis`).
+/// `system` as text in the format `path`'s extension names (`.fll`: FLL, else `.fis`; `run`
+/// refuses `.fcl` first).
 fn text_as<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
     system: &Fis<T, NI, NO, NT, NR>,
     path: &Path,

@@ -1159,6 +1159,48 @@ fn convert_between_fis_and_fll() {
         &["bad.fll:4:", "unknown membership function type 'Blob'"],
     );
     assert!(!out.exists());
+    // FCL is read (by content, under any name) and converted; it is not written.
+    let fcl = dir.file(
+        "tipper.model",
+        "FUNCTION_BLOCK tipper\nVAR_INPUT\n  service : REAL;\nEND_VAR\n\
+         VAR_OUTPUT\n  tip : REAL;\nEND_VAR\n\
+         FUZZIFY service\n  RANGE := (0 .. 10);\n  TERM poor := Ramp 5 0;\n  \
+         TERM good := Ramp 5 10;\nEND_FUZZIFY\n\
+         DEFUZZIFY tip\n  RANGE := (0 .. 30);\n  TERM cheap := Triangle 0 5 10;\n  \
+         TERM generous := Triangle 20 25 30;\n  METHOD : COG;\n  ACCU : MAX;\n  \
+         DEFAULT := 15;\nEND_DEFUZZIFY\n\
+         RULEBLOCK\n  AND : MIN;\n  ACT : MIN;\n  RULE 1 : IF service IS poor THEN tip IS cheap;\n  \
+         RULE 2 : if service is good then tip is generous;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n",
+    );
+    let rows = "0\n2.5\n5\n7.5\n10\n";
+    let r = run(&[OsStr::new("eval"), fcl.as_os_str()], rows.as_bytes());
+    assert_ok(&r);
+    let want = r.stdout;
+    let fll = dir.0.join("tipper.fll");
+    let r = run(
+        &[OsStr::new("convert"), fcl.as_os_str(), fll.as_os_str()],
+        b"",
+    );
+    assert_ok(&r);
+    let r = run(&[OsStr::new("eval"), fll.as_os_str()], rows.as_bytes());
+    assert_ok(&r);
+    assert_eq!(r.stdout, want, "FCL as FLL");
+    let out = dir.0.join("out.fcl");
+    let r = run(
+        &[OsStr::new("convert"), fll.as_os_str(), out.as_os_str()],
+        b"",
+    );
+    assert_fails(&r, &["FCL is read, not written"]);
+    assert!(!out.exists());
+    let bad = dir.file(
+        "bad.fcl",
+        "FUNCTION_BLOCK b\nVAR_INPUT\n  x : REAL;\nEND_VAR\nFUZZIFY y\nEND_FUZZIFY\n",
+    );
+    let r = run(&[OsStr::new("check"), bad.as_os_str()], b"");
+    assert_fails(
+        &r,
+        &["bad.fcl:5:", "FUZZIFY of an input declared in VAR_INPUT"],
+    );
 }
 
 /// A Mamdani system with `ni` inputs of `nt` triangles each on [0, 1], one output of `nt`

@@ -134,6 +134,32 @@ pub fn parse_fll(data: &[u8]) {
     }
 }
 
+fn fcl_round_trip<T: FisReal>(text: &str)
+where
+    DefaultMath: Math<T>,
+{
+    let Ok(fis) = Model::<T>::parse_fcl(text) else {
+        return;
+    };
+    // FCL reads with FLL's semantics: its FLL text is the same engine, and that text passes
+    // the FLL target's checks.
+    let written = fis.fll().to_string();
+    let again = Model::<T>::parse_fll(&written)
+        .unwrap_or_else(|e| panic!("the FLL of an FCL system does not read: {e}\n{written}"));
+    assert!(again == fis, "FCL -> FLL changed the system\n{written}");
+    fll_round_trip::<T>(&written);
+    assert!(!fis.writable_as(Format::Fcl), "FCL is read, not written");
+}
+
+/// Any text: the FCL reader returns an engine or an error, never panics; an engine it returns
+/// is the engine its FLL text reads to, and passes [`parse_fll`]'s checks.
+pub fn parse_fcl(data: &[u8]) {
+    if let Ok(text) = core::str::from_utf8(data) {
+        fcl_round_trip::<f64>(text);
+        fcl_round_trip::<f32>(text);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Evaluation.
 

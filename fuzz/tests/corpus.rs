@@ -38,6 +38,11 @@ fn parse_fll() {
 }
 
 #[test]
+fn parse_fcl() {
+    replay("parse_fcl", fuzzydrive_fuzz::parse_fcl);
+}
+
+#[test]
 fn eval_fis() {
     replay("eval_fis", fuzzydrive_fuzz::eval_fis);
 }

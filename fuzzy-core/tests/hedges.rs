@@ -188,11 +188,8 @@ MF2='one':'constant',[1]
         for format in [Format::Fis, Format::Fll] {
             let mut out = String::new();
             f.write_as(format, &mut out).unwrap();
-            let g = match format {
-                Format::Fis => F::parse(&out),
-                Format::Fll => F::parse_fll(&out),
-            }
-            .unwrap_or_else(|e| panic!("{rule} as {format:?}: {e}\n{out}"));
+            let g = F::parse_any(&out, |_| {})
+                .unwrap_or_else(|e| panic!("{rule} as {format:?}: {e}\n{out}"));
             for x in XS {
                 assert_eq!(f.eval(&[x]), g.eval(&[x]), "{rule} as {format:?}:\n{out}");
             }

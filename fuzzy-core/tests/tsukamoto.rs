@@ -160,6 +160,7 @@ fn both_formats_read_and_write_it() {
                 assert!(text.contains("WeightedAverage Tsukamoto"), "{text}");
                 F::parse_fll(&text)
             }
+            Format::Fcl => unreachable!("FCL is not written"),
         }
         .unwrap_or_else(|e| panic!("{format:?}: {e}\n{text}"));
         for k in 0..=10 {

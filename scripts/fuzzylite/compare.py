@@ -42,6 +42,10 @@ def tsukamoto_fixed(path):
     """The outputs of a Tsukamoto system that use SShape, ZShape or Concave terms, whose
     inverses fuzzylite 6.0 gets wrong (fuzzylite 7 corrected them; fuzzydrive inverts exactly)."""
     text = open(path, encoding="utf-8", errors="replace").read()
+    if path.endswith(".fcl"):
+        blocks = re.split(r"^\s*DEFUZZIFY\b", text, flags=re.M)[1:]
+        shape = r"TERM\s*\S+\s*:=\s*(SShape|ZShape|Concave)\b"
+        return {i for i, b in enumerate(blocks) if re.search(r"METHOD\s*:\s*COGS\b", b) and re.search(shape, b)}
     if path.endswith(".fll"):
         blocks = re.split(r"^OutputVariable:", text.split("RuleBlock")[0], flags=re.M)[1:]
         shape = r"term:\s*\S+\s+(SShape|ZShape|Concave)\b"
@@ -57,6 +61,9 @@ def mom_outputs(path):
     separate stretches, fuzzylite 6.0 takes the middle of the first; MATLAB (and fuzzylite 7,
     `MeanOfMaximum.cpp`) the mean of every maximal sample, as fuzzydrive does."""
     text = open(path, encoding="utf-8", errors="replace").read()
+    if path.endswith(".fcl"):
+        blocks = re.split(r"^\s*DEFUZZIFY\b", text, flags=re.M)[1:]
+        return {i for i, b in enumerate(blocks) if re.search(r"METHOD\s*:\s*MM\b", b)}
     if path.endswith(".fll"):
         blocks = re.split(r"^OutputVariable:", text.split("RuleBlock")[0], flags=re.M)[1:]
         return {i for i, b in enumerate(blocks) if re.search(r"defuzzifier:\s*MeanOfMaximum", b)}
@@ -69,7 +76,7 @@ counts = collections.Counter()
 reasons = collections.Counter()
 worst = []
 files = sorted(
-    os.path.join(d, f) for d, _, fs in os.walk(root) for f in fs if f.endswith((".fis", ".fll"))
+    os.path.join(d, f) for d, _, fs in os.walk(root) for f in fs if f.endswith((".fis", ".fll", ".fcl"))
 )
 for path in files:
     ext = path[-3:]
@@ -144,9 +151,10 @@ for path in files:
     else:
         counts[ext, "disagree"] += 1
         print(f"disagree: {rel}: max error {err:.2e} of the range ({skipped} NaN outputs skipped)")
-    # Round trips: FLL -> FLL (twice the same text), .fis -> FLL -> .fis; each result in the
-    # file's own format evaluates as the file. (A .fis file's FLL need not: FLL fires rules as
-    # fuzzylite does, only from strength 1e-6 up, .fis as MATLAB does.)
+    # Round trips: FLL -> FLL (twice the same text), .fis -> FLL -> .fis, FCL -> FLL -> FLL;
+    # each result in the file's own format (FCL: in FLL, whose semantics FCL has) evaluates as
+    # the file. (A .fis file's FLL need not: FLL fires rules as fuzzylite does, only from
+    # strength 1e-6 up, .fis as MATLAB does.)
     base = os.path.join(work, re.sub(r"[^A-Za-z0-9.]", "_", rel))
     steps = [(path, base + ".1.fll"), (base + ".1.fll", base + ".2.fll")]
     if ext == "fis":
@@ -158,7 +166,8 @@ for path in files:
             print(f"convert fails: {rel}: {c.stderr.strip()}")
             ok = False
             break
-        if dst.endswith("." + ext) and our_eval(dst, stdin).stdout != mine_r.stdout:
+        same = dst.endswith("." + ext) or (ext == "fcl" and dst.endswith(".fll"))
+        if same and our_eval(dst, stdin).stdout != mine_r.stdout:
             print(f"round trip changes the outputs: {rel} -> {os.path.basename(dst)}")
             ok = False
     if ok and open(base + ".1.fll").read() != open(base + ".2.fll").read():
@@ -236,7 +245,7 @@ print(
     f"{norm_n - len(norm_bad)} agree with fuzzylite (largest difference "
     f"{norm_worst:.1e} of the range)"
 )
-for ext in ("fis", "fll"):
+for ext in ("fis", "fll", "fcl"):
     c = {k[1]: v for k, v in counts.items() if k[0] == ext}
     print(
         f".{ext}: {c.get('files', 0)} files, fuzzylite loads {c.get('fuzzylite loads', 0)}, "

@@ -1,4 +1,4 @@
-// Evaluates a .fis or .fll file with fuzzylite 6.0, for scripts/fuzzylite_conformance.sh.
+// Evaluates a .fis, .fll or .fcl file with fuzzylite 6.0, for scripts/fuzzylite_conformance.sh.
 //   fl_eval FILE ranges      prints "in LO HI" per input and "out LO HI" per output
 //   fl_eval FILE RESOLUTION  reads rows of inputs on stdin, prints each row's outputs
 // Every integral defuzzifier is set to RESOLUTION samples. A file fuzzylite cannot load exits 3.
@@ -21,8 +21,10 @@ int main(int argc, char** argv) {
     const std::string path = argv[1];
     std::unique_ptr<fl::Engine> engine;
     try {
-        const bool fll = path.size() > 4 && path.substr(path.size() - 4) == ".fll";
-        engine.reset(fll ? fl::FllImporter().fromFile(path) : fl::FisImporter().fromFile(path));
+        const std::string ext = path.size() > 4 ? path.substr(path.size() - 4) : "";
+        if (ext == ".fll") engine.reset(fl::FllImporter().fromFile(path));
+        else if (ext == ".fcl") engine.reset(fl::FclImporter().fromFile(path));
+        else engine.reset(fl::FisImporter().fromFile(path));
         std::string status;
         if (not engine->isReady(&status)) throw fl::Exception(status, FL_AT);
     } catch (std::exception& e) {

@@ -1,5 +1,5 @@
 //! MATLAB Fuzzy Logic Toolbox `.fis` files and fuzzylite's FLL: heap-free readers and
-//! writers.
+//! writers; and a reader of FCL (IEC 61131-7, as fuzzylite writes it: [`Fis::parse_fcl`]).
 //!
 //! [`parse`] reads the text of a `.fis` file into a [`Fis`]: the system's name and a
 //! [`FisEngine`], a [`Mamdani`] or [`Sugeno`] engine with run-time operators ([`AndMethod`],
@@ -250,24 +250,30 @@ pub type StandardFis<T = f64, M = DefaultMath> = Fis<T, 8, 4, 64, 256, M>;
 /// megabytes (the `fuzzydrive` tool's large tier gives 64 MB).
 pub type LargeFis<T = f64, M = DefaultMath> = Fis<T, 16, 8, 256, 4096, M>;
 
-/// The two text formats of a fuzzy system: MATLAB's `.fis` and fuzzylite's FLL.
+/// The text formats of a fuzzy system: MATLAB's `.fis`, fuzzylite's FLL, and FCL (read only).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Format {
     /// MATLAB's `.fis` (`[System]`, `key=value`).
     Fis,
     /// fuzzylite's FLL (`Engine:`, `key: value`).
     Fll,
+    /// IEC 61131-7's FCL as fuzzylite writes it (`FUNCTION_BLOCK`; [`Fis::parse_fcl`]): read,
+    /// not written ([`Fis::write_as`] fails).
+    Fcl,
 }
 
 impl Format {
-    /// The format of `text`, by its content: FLL if the first line that is not blank or a
-    /// comment (`%` or `#`) is `Word: …` (`Engine: tipper`), else `.fis` (whose first such
-    /// line is `[System]`; an empty or malformed text reads as `.fis` and gets its errors).
+    /// The format of `text`, by its content, from its first line that is not blank or a
+    /// comment (`%`, `#` or `//`): FCL if it starts with `FUNCTION_BLOCK` (or another FCL
+    /// block: `VAR_INPUT`, `FUZZIFY`, …), FLL if it is `Word: …` (`Engine: tipper`), else
+    /// `.fis` (whose first such line is `[System]`; an empty or malformed text reads as
+    /// `.fis` and gets its errors).
     ///
     /// ```
     /// use fuzzy_core::fis::Format;
     /// assert_eq!(Format::of("% made by MATLAB\n[System]\nName='t'"), Format::Fis);
     /// assert_eq!(Format::of("# fuzzylite\nEngine: t\n"), Format::Fll);
+    /// assert_eq!(Format::of("//fuzzylite 6.0\n\nFUNCTION_BLOCK t\n"), Format::Fcl);
     /// assert_eq!(Format::of(""), Format::Fis);
     /// ```
     pub fn of(text: &str) -> Self {
@@ -276,22 +282,34 @@ impl Format {
             .unwrap_or(text)
             .lines()
             .map(str::trim)
-            .find(|l| !l.is_empty() && !l.starts_with('%') && !l.starts_with('#'));
-        let fll = first
-            .and_then(|l| l.split_once(':'))
-            .is_some_and(|(key, _)| {
-                !key.is_empty() && key.chars().all(|c| c.is_alphanumeric() || c == '-')
+            .find(|l| {
+                !l.is_empty() && !l.starts_with('%') && !l.starts_with('#') && !l.starts_with("//")
             });
+        let Some(first) = first else {
+            return Self::Fis;
+        };
+        let word = first.split_whitespace().next().unwrap_or("");
+        if matches!(
+            word,
+            "FUNCTION_BLOCK" | "VAR_INPUT" | "VAR_OUTPUT" | "FUZZIFY" | "DEFUZZIFY" | "RULEBLOCK"
+        ) {
+            return Self::Fcl;
+        }
+        let fll = first.split_once(':').is_some_and(|(key, _)| {
+            !key.is_empty() && key.chars().all(|c| c.is_alphanumeric() || c == '-')
+        });
         if fll { Self::Fll } else { Self::Fis }
     }
 
-    /// The format a file name's extension names: `.fis` or `.fll` (any case).
+    /// The format a file name's extension names: `.fis`, `.fll` or `.fcl` (any case).
     pub fn from_extension(path: &str) -> Option<Self> {
         let ext = path.rsplit_once('.')?.1;
         if ext.eq_ignore_ascii_case("fis") {
             Some(Self::Fis)
         } else if ext.eq_ignore_ascii_case("fll") {
             Some(Self::Fll)
+        } else if ext.eq_ignore_ascii_case("fcl") {
+            Some(Self::Fcl)
         } else {
             None
         }
@@ -371,14 +389,54 @@ where
         parse::parse_fll(text, &mut |_| {})
     }
 
-    /// Reads `.fis` or FLL text, whichever it is ([`Format::of`]).
+    /// Reads FCL text (IEC 61131-7's Fuzzy Control Language, as fuzzylite writes and reads
+    /// it: `FUNCTION_BLOCK`, `FUZZIFY`, `DEFUZZIFY`, `RULEBLOCK`) into an engine with math
+    /// backend `M`. fuzzylite's FCL is its FLL in other words (the same terms, parameters and
+    /// rules; `METHOD : COG` for `Centroid`, `ACT : MIN` for the implication, …), so it reads
+    /// with FLL's semantics, fuzzylite's firing threshold included; an integral defuzzifier
+    /// has fuzzylite's default resolution of 100 points (FCL has no word for it). Beyond
+    /// fuzzylite, rule keywords may be capitals, as IEC 61131-7 writes them. Read only: FCL
+    /// is written as FLL or `.fis` ([`Fis::write_as`]).
+    ///
+    /// ```
+    /// # #[cfg(feature = "libm")] {
+    /// use fuzzy_core::fis::Fis;
+    /// let fcl = "FUNCTION_BLOCK tipper\n\
+    ///     VAR_INPUT\n  service : REAL;\nEND_VAR\n\
+    ///     VAR_OUTPUT\n  tip : REAL;\nEND_VAR\n\
+    ///     FUZZIFY service\n  RANGE := (0 .. 10);\n\
+    ///       TERM poor := Triangle 0 0 5;\n  TERM good := (5, 0) (10, 1);\nEND_FUZZIFY\n\
+    ///     DEFUZZIFY tip\n  RANGE := (0 .. 30);\n  TERM cheap := Triangle 0 5 10;\n\
+    ///       TERM generous := Triangle 20 25 30;\n  METHOD : COG;\n  ACCU : MAX;\n\
+    ///       DEFAULT := nan;\nEND_DEFUZZIFY\n\
+    ///     RULEBLOCK\n  AND : MIN;\n  ACT : MIN;\n\
+    ///       RULE 1 : IF service IS poor THEN tip IS cheap;\n\
+    ///       RULE 2 : if service is good then tip is generous;\nEND_RULEBLOCK\n\
+    ///     END_FUNCTION_BLOCK\n";
+    /// # #[cfg(feature = "discrete")] {
+    /// let fis = Fis::<f64, 1, 1, 2, 2>::parse_fcl(fcl).unwrap();
+    /// assert_eq!(fis.inputs()[0].terms()[1].name.as_str(), "good");
+    /// assert!((fis.eval(&[0.0])[0] - 5.0).abs() < 0.1);
+    /// # }
+    /// # }
+    /// ```
     ///
     /// # Errors
-    /// As [`Fis::parse`] or [`Fis::parse_fll`].
+    /// A [`FisError`] with the 1-based line and what is wrong, as for [`Fis::parse_fll`]; also
+    /// blocks not closed or of undeclared variables, and statements FCL does not have.
+    pub fn parse_fcl(text: &str) -> Result<Self, FisError> {
+        parse::parse_fcl(text)
+    }
+
+    /// Reads `.fis`, FLL or FCL text, whichever it is ([`Format::of`]).
+    ///
+    /// # Errors
+    /// As [`Fis::parse`], [`Fis::parse_fll`] or [`Fis::parse_fcl`].
     pub fn parse_any(text: &str, warn: impl FnMut(FisWarning)) -> Result<Self, FisError> {
         match Format::of(text) {
             Format::Fis => Self::parse_with_warnings(text, warn),
             Format::Fll => Self::parse_fll(text),
+            Format::Fcl => Self::parse_fcl(text),
         }
     }
 
@@ -687,11 +745,14 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
     /// The system as text in `format`.
     ///
     /// # Errors
-    /// If `out` fails (or, for `.fis`, a name holds a control character).
+    /// If `out` fails (or, for `.fis`, a name holds a control character); always for
+    /// [`Format::Fcl`], which is read, not written.
     pub fn write_as(&self, format: Format, out: &mut impl fmt::Write) -> fmt::Result {
         match format {
             Format::Fis => write(self, out),
             Format::Fll => write_fll(self, out),
+            // Read only (see `Format::Fcl`).
+            Format::Fcl => Err(fmt::Error),
         }
     }
 }

@@ -182,7 +182,7 @@ where
     p.finish()
 }
 
-pub(super) use fll::parse as parse_fll;
+pub(super) use fll::{parse as parse_fll, parse_fcl};
 
 /// A shape from its MATLAB (or fuzzydrive) type name and parameters; `Ok(None)` if the type
 /// is `constant` or `linear`.

@@ -6,6 +6,8 @@
 //! taking the lines after it; rules in words (`if x is a and y is not b then z is c with
 //! 0.5`), parsed against the variables declared before them.
 
+mod fcl;
+
 use super::lex::{integer, number};
 use super::{DefuzzName, EmptyMethods, FisType, Parser, Res, fail, name_of};
 use crate::engine::NoFire;
@@ -258,18 +260,7 @@ where
 {
     // FLL has nothing that reads but may be wrong yet (`warn` is for the readers' symmetry).
     let _ = warn;
-    let mut p = Parser::<T, NI, NO, NT, NR>::new();
-    let mut f = Fll {
-        block: None,
-        n_in: 0,
-        n_out: 0,
-        outputs: [OutputBlock::default(); NO],
-        conjunction: None,
-        disjunction: None,
-        implication: None,
-        lock_range: None,
-        linear: None,
-    };
+    let (mut p, mut f) = start::<T, NI, NO, NT, NR>();
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut last = 1;
     for (i, raw) in text.lines().enumerate() {
@@ -286,6 +277,47 @@ where
     }
     p.fll_finish(&f, last)?;
     p.finish()
+}
+
+/// Reads FCL (IEC 61131-7, as fuzzylite writes it; see `fcl.rs`): translated into FLL's
+/// statements, so with FLL's semantics (fuzzylite's firing threshold included).
+pub(in crate::fis) fn parse_fcl<
+    T,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    M,
+>(
+    text: &str,
+) -> Res<Fis<T, NI, NO, NT, NR, M>>
+where
+    T: FisReal,
+    M: Math<T>,
+{
+    let (mut p, mut f) = start::<T, NI, NO, NT, NR>();
+    let last = p.fcl(&mut f, text)?;
+    p.fll_finish(&f, last)?;
+    p.finish()
+}
+
+/// A fresh parser and FLL state.
+fn start<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>()
+-> (Parser<T, NI, NO, NT, NR>, Fll<NO>) {
+    (
+        Parser::<T, NI, NO, NT, NR>::new(),
+        Fll {
+            block: None,
+            n_in: 0,
+            n_out: 0,
+            outputs: [OutputBlock::default(); NO],
+            conjunction: None,
+            disjunction: None,
+            implication: None,
+            lock_range: None,
+            linear: None,
+        },
+    )
 }
 
 impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
