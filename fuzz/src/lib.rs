@@ -141,12 +141,19 @@ where
     let Ok(fis) = Model::<T>::parse_fcl(text) else {
         return;
     };
-    // FCL reads with FLL's semantics: its FLL text is the same engine, and that text passes
-    // the FLL target's checks.
+    // FCL reads with FLL's semantics: its FLL text evaluates as it does (the same engine but
+    // for names, which the FLL writer makes words: `a@b` is written `a_b`), and that text
+    // passes the FLL target's checks.
     let written = fis.fll().to_string();
     let again = Model::<T>::parse_fll(&written)
         .unwrap_or_else(|e| panic!("the FLL of an FCL system does not read: {e}\n{written}"));
-    assert!(again == fis, "FCL -> FLL changed the system\n{written}");
+    for x in spread(&fis) {
+        assert_eq!(
+            fis.eval(&x),
+            again.eval(&x),
+            "FCL -> FLL changed the outputs at {x:?}\n{written}"
+        );
+    }
     fll_round_trip::<T>(&written);
     assert!(!fis.writable_as(Format::Fcl), "FCL is read, not written");
 }

@@ -13,7 +13,9 @@
 //! parameters, a number (`Constant`), or IEC's points `(x, y) (x, y) …` (`Discrete`).
 //! Inputs and outputs take the order of their declarations, whatever the order of their
 //! blocks. Beyond fuzzylite: rule keywords in capitals too (`IF … IS … THEN … WITH 0.5`, as
-//! IEC 61131-7 writes them).
+//! IEC 61131-7 writes them). Stricter than fuzzylite, which drops every `;` and so joins two
+//! statements on one line: one statement per line. A statement the reader rewrites (a term,
+//! a range, a rule in capitals) has at most 512 characters; a rule in FLL's words any length.
 
 use core::fmt::Write as _;
 
@@ -34,13 +36,16 @@ fn syntax<V>(line: usize, expected: &'static str) -> Res<V> {
     fail(line, FisErrorKind::Syntax(expected))
 }
 
-/// A line without its comment (`//`, `#`), surrounding space and `;` (fuzzylite drops every
-/// `;`; a statement here ends at its first one); `None` for a blank or `%` line.
-fn statement(raw: &str) -> Option<&str> {
+/// A line without its comment (`//`, `#`), surrounding space and its closing `;`; `None` for a
+/// blank or `%` line. The flag: something follows the `;` (a second statement on the line,
+/// which fuzzylite would join to the first: an error here).
+fn statement(raw: &str) -> Option<(&str, bool)> {
     let line = raw.split("//").next().unwrap_or("");
     let line = line.split('#').next().unwrap_or("");
-    let line = line.split(';').next().unwrap_or("").trim();
-    (!line.is_empty() && !line.starts_with('%')).then_some(line)
+    let (line, after) = line.split_once(';').unwrap_or((line, ""));
+    let line = line.trim();
+    let more = !after.trim_matches([';', ' ', '\t', '\r']).is_empty();
+    (!line.is_empty() && !line.starts_with('%')).then_some((line, more))
 }
 
 /// The first word of a statement and the rest, trimmed.
@@ -109,14 +114,21 @@ struct Block<'a> {
     name: &'a str,
 }
 
-/// The numbered statements of `text` up to `END_FUNCTION_BLOCK`.
-fn statements(text: &str) -> impl Iterator<Item = (usize, &str)> + Clone {
+/// The numbered statements of `text` up to `END_FUNCTION_BLOCK`, each with whether more
+/// follows its `;`.
+fn all_statements(text: &str) -> impl Iterator<Item = (usize, &str, bool)> + Clone {
     text.strip_prefix('\u{feff}')
         .unwrap_or(text)
         .lines()
         .enumerate()
-        .filter_map(|(i, raw)| statement(raw).map(|s| (i.saturating_add(1), s)))
-        .take_while(|&(_, s)| first_word(s).0 != "END_FUNCTION_BLOCK")
+        .filter_map(|(i, raw)| statement(raw).map(|(s, more)| (i.saturating_add(1), s, more)))
+        .take_while(|&(_, s, _)| first_word(s).0 != "END_FUNCTION_BLOCK")
+}
+
+/// The numbered statements of `text` up to `END_FUNCTION_BLOCK` (checked by
+/// [`for_each_block`], which every read runs first).
+fn statements(text: &str) -> impl Iterator<Item = (usize, &str)> + Clone {
+    all_statements(text).map(|(no, s, _)| (no, s))
 }
 
 /// Every block of the text in order, with the statements inside it; checks the structure
@@ -125,6 +137,9 @@ fn for_each_block<'a>(
     text: &'a str,
     mut each: impl FnMut(Block<'a>, &mut dyn Iterator<Item = (usize, &'a str)>) -> Res<()>,
 ) -> Res<()> {
+    if let Some((no, _, _)) = all_statements(text).find(|&(_, _, more)| more) {
+        return syntax(no, "one statement per line (nothing after its ;)");
+    }
     let mut it = statements(text);
     while let Some((no, s)) = it.next() {
         let (word, rest) = first_word(s);
@@ -241,37 +256,48 @@ fn range(value: &str, no: usize, buf: &mut Buf) -> Res<()> {
 }
 
 /// `name := value` as FLL's `name Type parameters`: fuzzylite's `Shape p…`, a number (a
-/// `Constant`), or IEC's points `(x, y) …` (a `Discrete` term).
+/// `Constant`), or IEC's points `(x, y) …` (a `Discrete` term). As fuzzylite, parentheses and
+/// commas separate parameters like spaces (`Triangle 0, 1, 2`).
 fn term<T: FisReal>(rest: &str, no: usize, buf: &mut Buf) -> Res<()> {
     let Some((name, value)) = rest.split_once(":=") else {
         return syntax(no, "TERM name := value");
     };
     let (name, value) = (name.trim(), value.trim());
-    if value.starts_with('(') {
-        put(buf, no, format_args!("{name} Discrete"))?;
-        let full = fail(
-            no,
-            FisErrorKind::Unsupported("an FCL statement longer than 512 characters"),
-        );
-        for tok in value
-            .split(['(', ')', ',', ' ', '\t'])
-            .filter(|t| !t.is_empty())
-        {
-            if buf.push(' ').is_err() || buf.push_str(tok).is_err() {
-                return full;
-            }
+    let mut tokens = value
+        .split(['(', ')', ',', ' ', '\t'])
+        .filter(|t| !t.is_empty())
+        .peekable();
+    let class = if value.starts_with('(') {
+        "Discrete"
+    } else if tokens
+        .peek()
+        .is_some_and(|t| super::super::lex::number::<T>(t, no).is_ok())
+    {
+        "Constant"
+    } else {
+        tokens.next().unwrap_or("")
+    };
+    put(buf, no, format_args!("{name} {class}"))?;
+    for tok in tokens {
+        if buf.push(' ').is_err() || buf.push_str(tok).is_err() {
+            return fail(
+                no,
+                FisErrorKind::Unsupported("an FCL statement longer than 512 characters"),
+            );
         }
-        return Ok(());
     }
-    let (first, _) = first_word(value);
-    if super::super::lex::number::<T>(first, no).is_ok() {
-        return put(buf, no, format_args!("{name} Constant {value}"));
-    }
-    put(buf, no, format_args!("{name} {value}"))
+    Ok(())
 }
 
-/// A rule's text with IEC's capital keywords in FLL's words.
-fn rule(text: &str, no: usize, buf: &mut Buf) -> Res<()> {
+/// The keywords of a rule, in IEC 61131-7's capitals.
+const CAPITALS: [&str; 7] = ["IF", "IS", "AND", "OR", "NOT", "THEN", "WITH"];
+
+/// A rule's text with IEC's capital keywords in FLL's words: the text itself if it has none
+/// (any length), else rewritten into `buf` (at most 512 characters).
+fn rule<'a>(text: &'a str, no: usize, buf: &'a mut Buf) -> Res<&'a str> {
+    if !text.split_whitespace().any(|w| CAPITALS.contains(&w)) {
+        return Ok(text);
+    }
     buf.clear();
     for (i, word) in text.split_whitespace().enumerate() {
         let word = match word {
@@ -287,11 +313,13 @@ fn rule(text: &str, no: usize, buf: &mut Buf) -> Res<()> {
         if (i > 0 && buf.push(' ').is_err()) || buf.push_str(word).is_err() {
             return fail(
                 no,
-                FisErrorKind::Unsupported("an FCL statement longer than 512 characters"),
+                FisErrorKind::Unsupported(
+                    "an FCL rule in capitals longer than 512 characters (write its keywords in lower case)",
+                ),
             );
         }
     }
-    Ok(())
+    Ok(buf.as_str())
 }
 
 /// The variables a `VAR_INPUT` (or `VAR_OUTPUT`) block declares, in order: `each(line, name)`.
@@ -309,7 +337,11 @@ fn declarations<'a>(
                 return syntax(line, "a variable: name : REAL");
             };
             let (name, ty) = (name.trim(), ty.trim());
-            if name.is_empty() || name.contains(char::is_whitespace) || ty.is_empty() {
+            if name.is_empty()
+                || name.contains(char::is_whitespace)
+                || ty.is_empty()
+                || ty.contains(':')
+            {
                 return syntax(line, "a variable: name : REAL");
             }
             each(line, name)?;
@@ -318,14 +350,32 @@ fn declarations<'a>(
     })
 }
 
-/// Whether `name` is declared by a `tag` block before line `before`.
-fn declared(text: &str, tag: Tag, name: &str, before: usize) -> Res<bool> {
-    let mut found = false;
-    declarations(text, tag, |line, n| {
-        found |= n == name && line < before;
-        Ok(())
+/// Declared variables: name and line.
+type Declared<'a, const N: usize> = heapless::Vec<(&'a str, usize), N>;
+
+/// The variables the `tag` blocks declare, in order, each once, at most `N` (`what`: inputs
+/// or outputs, for the error).
+fn declared<'a, const N: usize>(
+    text: &'a str,
+    tag: Tag,
+    what: &'static str,
+) -> Res<Declared<'a, N>> {
+    let mut list = Declared::<N>::new();
+    declarations(text, tag, |line, name| {
+        if list.iter().any(|&(n, _)| n == name) {
+            return fail(line, FisErrorKind::DuplicateSection);
+        }
+        let found = list.len() + 1;
+        list.push((name, line)).or(fail(
+            line,
+            FisErrorKind::TooMany {
+                what,
+                found,
+                capacity: N,
+            },
+        ))
     })?;
-    Ok(found)
+    Ok(list)
 }
 
 impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
@@ -339,38 +389,26 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         let header = statements(text).find(|&(_, s)| first_word(s).0 == "FUNCTION_BLOCK");
         let (no, name) = header.map_or((1, ""), |(no, s)| (no, first_word(s).1));
         self.fll_line(f, no, "Engine", name)?;
-        for (decl, tag, missing) in [
-            (
-                Tag::VarInput,
-                Tag::Fuzzify,
-                "FUZZIFY of an input declared in VAR_INPUT",
-            ),
-            (
-                Tag::VarOutput,
-                Tag::Defuzzify,
-                "DEFUZZIFY of an output declared in VAR_OUTPUT",
-            ),
-        ] {
-            // Each declared once; each block of a declared variable.
-            declarations(text, decl, |line, name| {
-                if declared(text, decl, name, line)? {
-                    return fail(line, FisErrorKind::DuplicateSection);
-                }
-                Ok(())
-            })?;
-            for_each_block(text, |b, _| {
-                if b.tag == tag && !declared(text, decl, b.name, usize::MAX)? {
-                    return syntax(b.line, missing);
-                }
-                Ok(())
-            })?;
-        }
+        // The declarations (one pass each: the checks below are linear in the text for each
+        // of at most NI + NO variables).
+        let inputs = declared::<NI>(text, Tag::VarInput, "inputs")?;
+        let outputs = declared::<NO>(text, Tag::VarOutput, "outputs")?;
+        let of = |list: &[(&str, usize)], name: &str| list.iter().any(|&(n, _)| n == name);
+        for_each_block(text, |b, _| match b.tag {
+            Tag::Fuzzify if !of(&inputs, b.name) => {
+                syntax(b.line, "FUZZIFY of an input declared in VAR_INPUT")
+            }
+            Tag::Defuzzify if !of(&outputs, b.name) => {
+                syntax(b.line, "DEFUZZIFY of an output declared in VAR_OUTPUT")
+            }
+            _ => Ok(()),
+        })?;
         // The variables in the order declared, each with its block's statements.
-        for (decl, tag, key) in [
-            (Tag::VarInput, Tag::Fuzzify, "InputVariable"),
-            (Tag::VarOutput, Tag::Defuzzify, "OutputVariable"),
+        for (list, tag, key) in [
+            (inputs.as_slice(), Tag::Fuzzify, "InputVariable"),
+            (outputs.as_slice(), Tag::Defuzzify, "OutputVariable"),
         ] {
-            declarations(text, decl, |declared_at, name| {
+            for &(name, declared_at) in list {
                 let mut found = false;
                 for_each_block(text, |b, body| {
                     if b.tag != tag || b.name != name {
@@ -380,16 +418,15 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                         return fail(b.line, FisErrorKind::DuplicateSection);
                     }
                     self.fll_line(f, b.line, key, name)?;
-                    let mut lock_previous = false;
+                    // fuzzylite's lock-previous: set by `DEFAULT := x | NC`, set or cleared by
+                    // `LOCK`, the last of them deciding; one `lock-previous` for the block.
+                    let mut lock = None;
                     for (no, s) in body {
-                        self.fcl_variable(
-                            f,
-                            no,
-                            s,
-                            tag == Tag::Defuzzify,
-                            &mut lock_previous,
-                            &mut buf,
-                        )?;
+                        let output = tag == Tag::Defuzzify;
+                        self.fcl_variable(f, no, s, output, &mut lock, &mut buf)?;
+                    }
+                    if let Some((true, line)) = lock {
+                        self.fll_line(f, line, "lock-previous", "true")?;
                     }
                     Ok(())
                 })?;
@@ -397,8 +434,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     // (Then its range is missing, which the checks say on this line.)
                     self.fll_line(f, declared_at, key, name)?;
                 }
-                Ok(())
-            })?;
+            }
         }
         // The rule blocks, in order.
         for_each_block(text, |b, body| {
@@ -425,8 +461,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                         let Some((_, text)) = rest.split_once(':') else {
                             return syntax(no, "RULE n : if … then …");
                         };
-                        rule(text.trim(), no, &mut buf)?;
-                        ("rule", buf.as_str())
+                        ("rule", rule(text.trim(), no, &mut buf)?)
                     }
                     _ => return fail(no, FisErrorKind::UnknownKey),
                 };
@@ -437,14 +472,15 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         Ok(statements(text).last().map_or(1, |(no, _)| no))
     }
 
-    /// One statement of a FUZZIFY (`output` false) or DEFUZZIFY block.
+    /// One statement of a FUZZIFY (`output` false) or DEFUZZIFY block; `lock`: the block's
+    /// lock-previous so far and the line that set it.
     fn fcl_variable(
         &mut self,
         f: &mut Fll<NO>,
         no: usize,
         s: &str,
         output: bool,
-        lock_previous: &mut bool,
+        lock: &mut Option<(bool, usize)>,
         buf: &mut Buf,
     ) -> Res<()> {
         let (word, rest) = first_word(s);
@@ -470,23 +506,26 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     Some(_) => return syntax(no, "DEFAULT := value or value | NC"),
                     None => (value, false),
                 };
-                self.fll_line(f, no, "default", x)?;
-                if nc && !core::mem::replace(lock_previous, true) {
-                    self.fll_line(f, no, "lock-previous", "true")?;
+                if nc {
+                    *lock = Some((true, no));
                 }
-                Ok(())
+                self.fll_line(f, no, "default", x)
             }
             "LOCK" if output => {
-                for flag in value.split('|').map(str::trim) {
-                    match flag {
-                        "PREVIOUS" => {
-                            if !core::mem::replace(lock_previous, true) {
-                                self.fll_line(f, no, "lock-previous", "true")?;
-                            }
-                        }
-                        "RANGE" => self.fll_line(f, no, "lock-range", "true")?,
-                        _ => return syntax(no, "LOCK : PREVIOUS, RANGE or PREVIOUS | RANGE"),
+                // One flag, or both (fuzzylite's `parseLocks`).
+                let mut flags = value.split('|').map(str::trim);
+                let (a, b) = (flags.next().unwrap_or(""), flags.next());
+                let (previous, range) = match (a, b, flags.next()) {
+                    ("PREVIOUS", None, None) => (true, false),
+                    ("RANGE", None, None) => (false, true),
+                    ("PREVIOUS", Some("RANGE"), None) | ("RANGE", Some("PREVIOUS"), None) => {
+                        (true, true)
                     }
+                    _ => return syntax(no, "LOCK : PREVIOUS, RANGE or PREVIOUS | RANGE"),
+                };
+                *lock = Some((previous, no));
+                if range {
+                    self.fll_line(f, no, "lock-range", "true")?;
                 }
                 Ok(())
             }

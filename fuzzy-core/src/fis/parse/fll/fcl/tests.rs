@@ -122,11 +122,88 @@ fn statements_map_to_fuzzylites() {
     assert_eq!(s, F::parse_fll(&fll).unwrap());
     // Comments in both styles, `%` lines, a byte-order mark.
     let text = ["\u{feff}% a note\n# another\n", TIPPER_FCL].concat();
-    let text = text.replace("ACT : MIN;", "ACT : MIN; // the implication");
+    let text = text.replace(
+        "then tip is generous",
+        "then tip is generous // and a comment",
+    );
     assert_eq!(
         F::parse_fcl(&text).unwrap(),
         F::parse_fcl(TIPPER_FCL).unwrap()
     );
+}
+
+/// fuzzylite's FCL names of norms and defuzzifiers (`FclImporter.cpp`) are its FLL names.
+#[test]
+fn every_abbreviation_is_fuzzylites() {
+    let t_norms = [
+        ("MIN", "Minimum"),
+        ("PROD", "AlgebraicProduct"),
+        ("BDIF", "BoundedDifference"),
+        ("DPROD", "DrasticProduct"),
+        ("EPROD", "EinsteinProduct"),
+        ("HPROD", "HamacherProduct"),
+        ("NMIN", "NilpotentMinimum"),
+    ];
+    let s_norms = [
+        ("MAX", "Maximum"),
+        ("ASUM", "AlgebraicSum"),
+        ("BSUM", "BoundedSum"),
+        ("NSUM", "NormalizedSum"),
+        ("DSUM", "DrasticSum"),
+        ("ESUM", "EinsteinSum"),
+        ("HSUM", "HamacherSum"),
+        ("NMAX", "NilpotentMaximum"),
+    ];
+    let defuzzifiers = [
+        ("COG", "Centroid 100"),
+        ("COA", "Bisector 100"),
+        ("LM", "SmallestOfMaximum 100"),
+        ("RM", "LargestOfMaximum 100"),
+        ("MM", "MeanOfMaximum 100"),
+    ];
+    let fll = TIPPER_FLL.replace("Centroid 101", "Centroid 100");
+    for (i, &(t, t_fll)) in t_norms.iter().enumerate() {
+        let (s, s_fll) = s_norms[i % s_norms.len()];
+        let (d, d_fll) = defuzzifiers[i % defuzzifiers.len()];
+        let text = TIPPER_FCL
+            .replace("AND : MIN;", &["AND : ", t, ";"].concat())
+            .replace("ACT : MIN;", &["ACT : ", t, ";"].concat())
+            .replace("OR : MAX;", &["OR : ", s, ";"].concat())
+            .replace("ACCU : MAX;", &["ACCU : ", s, ";"].concat())
+            .replace("METHOD : COG;", &["METHOD : ", d, ";"].concat());
+        let want = fll
+            .replace("conjunction: Minimum", &["conjunction: ", t_fll].concat())
+            .replace("implication: Minimum", &["implication: ", t_fll].concat())
+            .replace("disjunction: Maximum", &["disjunction: ", s_fll].concat())
+            .replace("aggregation: Maximum", &["aggregation: ", s_fll].concat())
+            .replace("Centroid 100", d_fll);
+        assert_eq!(F::parse_fcl(&text), F::parse_fll(&want), "{t} {s} {d}");
+    }
+    // The last s-norm as aggregation too; a weighted sum.
+    let text = TIPPER_FCL.replace("ACCU : MAX;", "ACCU : NMAX;");
+    let want = fll.replace("aggregation: Maximum", "aggregation: NilpotentMaximum");
+    assert_eq!(F::parse_fcl(&text), F::parse_fll(&want));
+    let text = TIPPER_FCL
+        .replace("ACCU : MAX;", "ACCU : NONE;")
+        .replace("METHOD : COG;", "METHOD : COGSS;")
+        .replace("Triangle 0.000 5.000 10.000", "5")
+        .replace("Triangle 10.000 15.000 20.000", "15")
+        .replace("Triangle 20.000 25.000 30.000", "25");
+    let want = fll
+        .replace("aggregation: Maximum", "aggregation: none")
+        .replace("Centroid 100", "WeightedSum")
+        .replace("cheap Triangle 0.000 5.000 10.000", "cheap Constant 5")
+        .replace(
+            "average Triangle 10.000 15.000 20.000",
+            "average Constant 15",
+        )
+        .replace(
+            "generous Triangle 20.000 25.000 30.000",
+            "generous Constant 25",
+        );
+    let s = F::parse_fcl(&text).unwrap();
+    assert!(!s.is_mamdani());
+    assert_eq!(s, F::parse_fll(&want).unwrap());
 }
 
 #[cfg(feature = "discrete")]
@@ -212,6 +289,56 @@ fn each_error_is_on_its_line() {
             "RULE 2 : if service is fine then tip is average"
         ),
         FisErrorKind::UnknownTerm { .. }
+    ));
+    // Two statements on a line (fuzzylite would join them): refused.
+    assert!(syntax(fails_at(
+        "ACCU : MAX;",
+        "ACCU : MAX; DEFAULT := nan;"
+    )));
+    // LOCK: one flag or both, once each.
+    assert!(syntax(fails_at(
+        "DEFAULT := nan;",
+        "LOCK : PREVIOUS | PREVIOUS;"
+    )));
+    assert!(syntax(fails_at(
+        "DEFAULT := nan;",
+        "LOCK : PREVIOUS | RANGE | RANGE;"
+    )));
+    // A declaration beyond the capacity: on its line.
+    let (text, line) = edit("food: REAL;", "food: REAL;\n  drink: REAL;");
+    let e = F::parse_fcl(&text).unwrap_err();
+    assert_eq!(
+        (e.line, e.kind),
+        (
+            line + 1,
+            FisErrorKind::TooMany {
+                what: "inputs",
+                found: 3,
+                capacity: 2
+            }
+        )
+    );
+    // A rule of any length in FLL's words; one in capitals only up to 512 characters.
+    let weight = ["0.5", &"0".repeat(600)].concat();
+    let (text, _) = edit(
+        "RULE 1 : if service is poor or food is rancid then tip is cheap",
+        &[
+            "RULE 1 : if service is poor or food is rancid then tip is cheap with ",
+            &weight,
+        ]
+        .concat(),
+    );
+    assert!(F::parse_fcl(&text).is_ok());
+    assert!(matches!(
+        fails_at(
+            "RULE 1 : if service is poor or food is rancid then tip is cheap",
+            &[
+                "RULE 1 : IF service IS poor THEN tip IS cheap WITH ",
+                &weight
+            ]
+            .concat()
+        ),
+        FisErrorKind::Unsupported(_)
     ));
     // A statement too long to rewrite is refused by name.
     let long = ["TERM good := Gaussian 5.000 1.500", &" 0".repeat(300), ";"].concat();
