@@ -11,6 +11,7 @@
 #   FEATURES=fixed TESTS=--lib bash scripts/mutants.sh fuzzy-core fuzzy-core/src/fixed/arith.rs
 #                                                   # a feature's module, the unit tests only
 #   TESTS="--test faults -- --skip slow" ...          # after `--`: the test harness's arguments
+#   RE='mf.rs:(2[0-9][0-9]):' bash scripts/mutants.sh ... # only mutants whose name matches
 #
 # Prints caught / missed / unviable / timeout and the missed mutants; the full report is in
 # target/mutants/PACKAGE/mutants.out (OUT_SUFFIX=-NAME keeps runs apart).
@@ -27,6 +28,7 @@ command -v cargo-mutants >/dev/null 2>&1 || cargo install cargo-mutants --locked
 args=()
 for f in "${files[@]}"; do args+=(--file "$f"); done
 [ -n "${FEATURES:-}" ] && args+=(--features "$FEATURES")
+[ -n "${RE:-}" ] && args+=(--re "$RE")
 tests=()
 [ -n "${TESTS:-}" ] && read -r -a tests <<<"$TESTS"
 # The targets in TESTS (up to a `--`, after which come the test harness's arguments) are

@@ -26,7 +26,7 @@ enum Command {
     /// Evaluate MODEL on rows of input values read from stdin (blank- or comma-separated, one
     /// row per line); print each row's outputs separated by spaces.
     Eval {
-        /// The `.fis` or `.fll` file (read by content).
+        /// The `.fis`, `.fll` or `.fcl` file (read by content).
         model: PathBuf,
         #[command(flatten)]
         defuzz: DefuzzArgs,
@@ -35,7 +35,7 @@ enum Command {
     },
     /// Sample one output over a grid of two inputs; write CSV (`x,y,z` rows) and/or an SVG plot.
     Surface {
-        /// The `.fis` or `.fll` file (read by content).
+        /// The `.fis`, `.fll` or `.fcl` file (read by content).
         model: PathBuf,
         /// The input along x (name or 1-based number).
         #[arg(long, default_value = "1")]
@@ -66,7 +66,7 @@ enum Command {
     /// Print Rust source of a `const` controller equal to MODEL, for no_std firmware (needs
     /// only the `fuzzy-core` crate; the compiler validates it).
     Codegen {
-        /// The `.fis` or `.fll` file (read by content).
+        /// The `.fis`, `.fll` or `.fcl` file (read by content).
         model: PathBuf,
         /// Name of the const item (default: the FIS name in upper case).
         #[arg(long, value_name = "IDENT")]
@@ -91,7 +91,7 @@ enum Command {
     /// Validate MODEL and report input regions where no rule fires and whether the rule table
     /// is monotone.
     Check {
-        /// The `.fis` or `.fll` file (read by content).
+        /// The `.fis`, `.fll` or `.fcl` file (read by content).
         model: PathBuf,
         /// Grid points per input for the coverage scan (default: up to 1001, at most 20 000
         /// points in all).
@@ -104,7 +104,7 @@ enum Command {
     /// Time inference of MODEL over a fixed pseudo-random set of inputs in its ranges (the
     /// same on every run and machine) and print nanoseconds per inference.
     Bench {
-        /// The `.fis` or `.fll` file (read by content).
+        /// The `.fis`, `.fll` or `.fcl` file (read by content).
         model: PathBuf,
         /// Inferences per timed round.
         #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
@@ -126,10 +126,10 @@ enum Command {
         #[command(flatten)]
         policy: PolicyArgs,
     },
-    /// Convert MODEL between MATLAB's `.fis` and fuzzylite's FLL: read either (by content),
-    /// write OUT in the format its extension names (`.fis` or `.fll`) or --to gives.
+    /// Convert MODEL between MATLAB's `.fis` and fuzzylite's FLL: read either, or FCL (by
+    /// content), write OUT in the format its extension names (`.fis` or `.fll`) or --to gives.
     Convert {
-        /// The `.fis` or `.fll` file (read by content).
+        /// The `.fis`, `.fll` or `.fcl` file (read by content).
         model: PathBuf,
         /// The file to write (`-` for stdout); nothing is written if MODEL cannot be read.
         out: PathBuf,

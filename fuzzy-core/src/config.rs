@@ -854,3 +854,87 @@ mod for_q16 {
     use crate::fixed::{Q16, q16_key};
     impl_config!(Q16, q16_key, Q16::MAX.to_f64());
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{chained, check_mf, support};
+    use crate::error::ErrorKind;
+    use crate::mf::Mf;
+
+    /// Where each piecewise-linear shape is non-zero within [0, 10], which the exact
+    /// centroid's sparse path relies on (`chained`).
+    #[test]
+    fn supports() {
+        let s = |mf: Mf<f64>| support(&mf, 0.0, 10.0);
+        assert_eq!(s(Mf::rectangle(2.0, 3.0)), Some((2.0, 3.0)));
+        assert_eq!(s(Mf::singleton(4.0)), Some((4.0, 4.0)));
+        assert_eq!(s(Mf::triangle(-5.0, 1.0, 20.0)), Some((0.0, 10.0)));
+        assert_eq!(s(Mf::gauss(1.0, 5.0)), None);
+        #[cfg(feature = "discrete")]
+        {
+            assert_eq!(s(Mf::binary(2.0, 3.0)), Some((2.0, 10.0)));
+            assert_eq!(s(Mf::binary(2.0, 1.0)), Some((0.0, 2.0)));
+            assert_eq!(s(Mf::binary(2.0, 2.0)), Some((2.0, 2.0)));
+            // From the first point to the last, or to the range end where it is not 0.
+            let d = |xy: &[f64]| s(Mf::try_discrete(xy).unwrap());
+            assert_eq!(d(&[1.0, 0.0, 2.0, 1.0, 3.0, 0.0]), Some((1.0, 3.0)));
+            assert_eq!(d(&[1.0, 0.5, 2.0, 1.0, 3.0, 0.0]), Some((0.0, 3.0)));
+            assert_eq!(d(&[1.0, 0.0, 2.0, 1.0, 3.0, 0.2]), Some((1.0, 10.0)));
+            // Chains of them: the sparse path.
+            assert!(chained(
+                &[Mf::binary(5.0, 0.0), Mf::binary(5.0, 9.0)],
+                0.0,
+                10.0
+            ));
+        }
+        assert!(chained(
+            &[Mf::rectangle(0.0, 5.0), Mf::rectangle(5.0, 10.0)],
+            0.0,
+            10.0
+        ));
+        assert!(chained(
+            &[Mf::singleton(2.0), Mf::singleton(7.0)],
+            0.0,
+            10.0
+        ));
+    }
+
+    /// A `Discrete` term's checks: points in order (a repeated x is a jump), degrees in
+    /// [0, 1], finite, 1 to 8 of them; without the feature, refused by name.
+    #[test]
+    fn discrete_checks() {
+        if !cfg!(feature = "discrete") {
+            assert_eq!(
+                check_mf(&Mf::binary(1.0, 2.0), true),
+                Err(ErrorKind::NeedsFeatureDiscrete)
+            );
+            return;
+        }
+        let check = |xy: &[f64]| check_mf(&Mf::try_discrete(xy).unwrap(), false);
+        assert_eq!(check(&[0.0, 1.0, 1.0, 0.5, 1.0, 0.2, 2.0, 0.0]), Ok(()));
+        assert_eq!(
+            check(&[0.0, 1.0, 2.0, 0.5, 1.0, 0.0]),
+            Err(ErrorKind::Unordered)
+        );
+        assert_eq!(check(&[2.0, 1.0, 1.0, 0.5]), Err(ErrorKind::Unordered));
+        assert_eq!(check(&[0.0, 1.5]), Err(ErrorKind::DegreeOutOfRange));
+        assert_eq!(
+            check(&[0.0, 0.5, 1.0, -0.1]),
+            Err(ErrorKind::DegreeOutOfRange)
+        );
+        assert_eq!(check(&[0.0, 0.5, f64::NAN, 0.1]), Err(ErrorKind::NonFinite));
+        assert_eq!(check(&[0.0, 0.5, 1.0, f64::NAN]), Err(ErrorKind::NonFinite));
+        assert_eq!(check_mf(&Mf::binary(1.0, 2.0), false), Ok(()));
+        assert_eq!(
+            check_mf(&Mf::binary(1.0, f64::INFINITY), false),
+            Err(ErrorKind::NonFinite)
+        );
+        let Mf::Discrete(p) = Mf::try_discrete(&[0.0; 16]).unwrap() else {
+            panic!("Discrete")
+        };
+        assert_eq!(
+            check_mf(&Mf::Discrete(crate::mf::Points { n: 9, ..p }), false),
+            Err(ErrorKind::BadPoints)
+        );
+    }
+}

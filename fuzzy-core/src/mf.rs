@@ -1600,4 +1600,108 @@ mod tests {
         assert_eq!(mu(Mf::right_shoulder(0.0, 1.0), f64::INFINITY), 1.0);
         assert_eq!(mu(Mf::sigmoid(1.0, 0.0), f64::INFINITY), 1.0);
     }
+
+    /// A `Discrete` term's points: counts, the point past the last, what a deserialized value
+    /// may claim, and the flat constructor's refusals.
+    #[test]
+    #[cfg(feature = "discrete")]
+    fn points_of_a_discrete_term() {
+        let Some(Mf::Discrete(p)) = Mf::try_discrete(&[0.0, 1.0, 2.0, 0.5, 3.0, 0.0]) else {
+            panic!("Discrete")
+        };
+        assert_eq!((p.len(), p.claimed(), p.is_empty()), (3, 3, false));
+        assert_eq!(
+            (p.get(2), p.get(3), p.get(99)),
+            (Some((3.0, 0.0)), None, None)
+        );
+        // Past the last point, its y fills the room; the `const` constructor makes the same.
+        assert!(p.xy[6..].iter().all(|&v| v == 0.0));
+        assert_eq!(
+            Mf::discrete([(0.0, 1.0), (2.0, 0.5), (3.0, 0.0)]),
+            Mf::Discrete(p)
+        );
+        let eight: [(f64, f64); 8] = core::array::from_fn(|i| (i as f64, 0.1 * i as f64));
+        let flat: [f64; 16] = core::array::from_fn(|i| {
+            eight[i / 2].0 * ((i + 1) % 2) as f64 + eight[i / 2].1 * (i % 2) as f64
+        });
+        assert_eq!(Mf::discrete(eight), Mf::try_discrete(&flat).unwrap());
+        assert_eq!(
+            Mf::discrete([(1.0, 0.25)]),
+            Mf::try_discrete(&[1.0, 0.25]).unwrap()
+        );
+        let full = Points::from_flat(&[0.0; 16], DISCRETE_POINTS).unwrap();
+        assert_eq!(
+            (full.len(), full.get(7), full.get(8)),
+            (8, Some((0.0, 0.0)), None)
+        );
+        // Claimed counts beyond the room (a deserialized value): clamped for reading,
+        // refused by the checks; none: empty.
+        let claims = Points { n: 9, ..full };
+        assert_eq!((claims.len(), claims.claimed()), (8, 9));
+        let none = Points { n: 0, ..full };
+        assert!(none.is_empty());
+        assert_eq!(none.get(0), None);
+        // Too few numbers for the count, no points, too many.
+        assert_eq!(Points::from_flat(&[1.0, 2.0, 3.0], 2), None);
+        assert!(Points::from_flat(&[1.0, 2.0, 3.0, 4.0], 2).is_some());
+        assert_eq!(Points::from_flat(&[1.0, 2.0], 0), None);
+        assert_eq!(Points::from_flat(&[0.0; 18], 9), None);
+        assert_eq!((larger(3, 5), larger(5, 3), larger(4, 4)), (5, 5, 4));
+    }
+
+    /// Where a `Discrete` term sits (`monotone::position`): the middle of its first to its
+    /// last point at its highest degree.
+    #[test]
+    #[cfg(feature = "discrete")]
+    fn position_of_a_discrete_term() {
+        let at = |xy: &[f64]| crate::monotone::position(&Mf::try_discrete(xy).unwrap());
+        assert_eq!(at(&[0.0, 0.2, 1.0, 0.5, 2.0, 0.5, 4.0, 0.1]), 1.5);
+        assert_eq!(at(&[0.0, 0.9, 1.0, 0.5, 5.0, 0.9]), 2.5);
+        assert_eq!(at(&[0.0, 0.1, 1.0, 0.3, 6.0, 0.7]), 6.0);
+        assert_eq!(at(&[3.0, 0.0]), 3.0);
+        assert_eq!(at(&[0.0, 0.0, 2.0, 0.0]), 1.0);
+        assert_eq!(at(&[2.0, 1.0, 4.0, 0.0, 8.0, 0.0]), 2.0);
+    }
+
+    /// The vertices the exact centroid integrates are the shape: interpolated, they give
+    /// the degree everywhere but at a jump.
+    #[test]
+    fn piecewise_linear_is_the_shape() {
+        let all = [
+            Mf::triangle(1.0, 2.0, 4.0),
+            Mf::trapezoid(0.0, 1.0, 3.0, 5.0),
+            Mf::left_shoulder(1.0, 3.0),
+            Mf::right_shoulder(2.0, 4.0),
+            Mf::rectangle(1.0, 2.5),
+            // (With feature `discrete`.)
+            Mf::binary(2.0, 3.0),
+            Mf::binary(2.0, -1.0),
+            Mf::binary(2.0, 2.0),
+            Mf::from_params(MfKind::Discrete, [1.5, 0.5, 0.0, 0.0]),
+        ];
+        let shapes = &all[..if cfg!(feature = "discrete") { 9 } else { 5 }];
+        #[cfg(feature = "discrete")]
+        let more = [Mf::try_discrete(&[0.5, 0.2, 1.0, 1.0, 1.0, 0.4, 3.0, 0.8, 4.5, 0.0]).unwrap()];
+        #[cfg(not(feature = "discrete"))]
+        let more: [Mf<f64>; 0] = [];
+        for &mf in shapes.iter().chain(&more) {
+            let pl = mf.piecewise_linear().expect("piecewise linear");
+            let (xs, ys) = (&pl.xs[..pl.n], &pl.ys[..pl.n]);
+            for k in 0..=60 {
+                let x = -0.95 + f64::from(k) * 0.1;
+                if xs.iter().any(|&v| (v - x).abs() < 1e-9) {
+                    continue;
+                }
+                let y = match xs.iter().position(|&v| v > x) {
+                    None => ys[pl.n - 1],
+                    Some(0) => ys[0],
+                    Some(j) => {
+                        let t = (x - xs[j - 1]) / (xs[j] - xs[j - 1]);
+                        ys[j - 1] + t * (ys[j] - ys[j - 1])
+                    }
+                };
+                assert!((y - mu(mf, x)).abs() < 1e-12, "{mf:?} at {x}: {y}");
+            }
+        }
+    }
 }
