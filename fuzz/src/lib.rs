@@ -89,9 +89,18 @@ fn fll_round_trip<T: FisReal>(text: &str)
 where
     DefaultMath: Math<T>,
 {
-    let Ok(fis) = Model::<T>::parse_fll(text) else {
-        return;
-    };
+    if let Ok(fis) = Model::<T>::parse_fll(text) {
+        fll_checks(&fis);
+    }
+}
+
+/// A system read from FLL or FCL: its FLL text reads back to a system that writes the same
+/// text and evaluates the same (names aside, which the FLL writer makes words: `a@b` is
+/// written `a_b`), its `.fis` text reads too, and its outputs are finite.
+fn fll_checks<T: FisReal>(fis: &Model<T>)
+where
+    DefaultMath: Math<T>,
+{
     let written = fis.fll().to_string();
     let again = Model::<T>::parse_fll(&written)
         .unwrap_or_else(|e| panic!("written FLL does not read: {e}\n{written}"));
@@ -108,11 +117,11 @@ where
     } else {
         let hedged = |l: &Literal| matches!(l, Literal::Hedged(..));
         assert!(
-            fis_rules(&fis).any(|(a, c)| a.iter().chain(&c).any(hedged)),
+            fis_rules(fis).any(|(a, c)| a.iter().chain(&c).any(hedged)),
             "FLL without hedges that .fis cannot write:\n{written}"
         );
     }
-    for x in spread(&fis) {
+    for x in spread(fis) {
         let (y, z) = (fis.eval(&x), again.eval(&x));
         assert_eq!(
             y, z,
@@ -141,20 +150,8 @@ where
     let Ok(fis) = Model::<T>::parse_fcl(text) else {
         return;
     };
-    // FCL reads with FLL's semantics: its FLL text evaluates as it does (the same engine but
-    // for names, which the FLL writer makes words: `a@b` is written `a_b`), and that text
-    // passes the FLL target's checks.
-    let written = fis.fll().to_string();
-    let again = Model::<T>::parse_fll(&written)
-        .unwrap_or_else(|e| panic!("the FLL of an FCL system does not read: {e}\n{written}"));
-    for x in spread(&fis) {
-        assert_eq!(
-            fis.eval(&x),
-            again.eval(&x),
-            "FCL -> FLL changed the outputs at {x:?}\n{written}"
-        );
-    }
-    fll_round_trip::<T>(&written);
+    // FCL reads with FLL's semantics: the FLL target's checks hold for it.
+    fll_checks(&fis);
     assert!(!fis.writable_as(Format::Fcl), "FCL is read, not written");
 }
 

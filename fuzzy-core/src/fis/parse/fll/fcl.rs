@@ -19,8 +19,8 @@
 
 use core::fmt::Write as _;
 
-use super::{Fll, Parser, Res};
-use crate::fis::{FisError, FisErrorKind, FisReal};
+use super::{Fll, Parser, Res, fail, number};
+use crate::fis::{FisErrorKind, FisReal};
 
 /// The longest statement value the reader rewrites into FLL (a term with its parameters, a
 /// rule): longer ones are an error naming the limit.
@@ -28,8 +28,12 @@ const LINE_ROOM: usize = 512;
 
 type Buf = heapless::String<LINE_ROOM>;
 
-fn fail<V>(line: usize, kind: FisErrorKind) -> Res<V> {
-    Err(FisError { line, kind })
+/// A statement too long for [`Buf`], refused by name.
+fn too_long<V>(line: usize) -> Res<V> {
+    fail(
+        line,
+        FisErrorKind::Unsupported("an FCL statement longer than 512 characters"),
+    )
 }
 
 fn syntax<V>(line: usize, expected: &'static str) -> Res<V> {
@@ -86,21 +90,13 @@ impl Tag {
         })
     }
 
-    const fn end(self) -> &'static str {
+    /// The keyword that closes the block, and the error where it is missing.
+    const fn end(self) -> (&'static str, &'static str) {
         match self {
-            Self::VarInput | Self::VarOutput => "END_VAR",
-            Self::Fuzzify => "END_FUZZIFY",
-            Self::Defuzzify => "END_DEFUZZIFY",
-            Self::RuleBlock => "END_RULEBLOCK",
-        }
-    }
-
-    const fn expected_end(self) -> &'static str {
-        match self {
-            Self::VarInput | Self::VarOutput => "END_VAR to close the block",
-            Self::Fuzzify => "END_FUZZIFY to close the block",
-            Self::Defuzzify => "END_DEFUZZIFY to close the block",
-            Self::RuleBlock => "END_RULEBLOCK to close the block",
+            Self::VarInput | Self::VarOutput => ("END_VAR", "END_VAR to close the block"),
+            Self::Fuzzify => ("END_FUZZIFY", "END_FUZZIFY to close the block"),
+            Self::Defuzzify => ("END_DEFUZZIFY", "END_DEFUZZIFY to close the block"),
+            Self::RuleBlock => ("END_RULEBLOCK", "END_RULEBLOCK to close the block"),
         }
     }
 }
@@ -125,8 +121,8 @@ fn all_statements(text: &str) -> impl Iterator<Item = (usize, &str, bool)> + Clo
         .take_while(|&(_, s, _)| first_word(s).0 != "END_FUNCTION_BLOCK")
 }
 
-/// The numbered statements of `text` up to `END_FUNCTION_BLOCK` (checked by
-/// [`for_each_block`], which every read runs first).
+/// The numbered statements of `text` up to `END_FUNCTION_BLOCK` (one per line: checked first
+/// by [`Parser::fcl`]).
 fn statements(text: &str) -> impl Iterator<Item = (usize, &str)> + Clone {
     all_statements(text).map(|(no, s, _)| (no, s))
 }
@@ -137,9 +133,6 @@ fn for_each_block<'a>(
     text: &'a str,
     mut each: impl FnMut(Block<'a>, &mut dyn Iterator<Item = (usize, &'a str)>) -> Res<()>,
 ) -> Res<()> {
-    if let Some((no, _, _)) = all_statements(text).find(|&(_, _, more)| more) {
-        return syntax(no, "one statement per line (nothing after its ;)");
-    }
     let mut it = statements(text);
     while let Some((no, s)) = it.next() {
         let (word, rest) = first_word(s);
@@ -155,17 +148,17 @@ fn for_each_block<'a>(
         // The block's statements: up to its end, which must come before another block.
         let body = it
             .clone()
-            .take_while(|&(_, s)| first_word(s).0 != tag.end());
+            .take_while(|&(_, s)| first_word(s).0 != tag.end().0);
         let mut n = 0usize;
         for (line, s) in body.clone() {
             if Tag::of(first_word(s).0).is_some() || first_word(s).0 == "FUNCTION_BLOCK" {
-                return syntax(line, tag.expected_end());
+                return syntax(line, tag.end().1);
             }
             n += 1;
         }
         // Its end must be there.
         if it.clone().nth(n).is_none() {
-            return syntax(no, tag.expected_end());
+            return syntax(no, tag.end().1);
         }
         each(
             Block {
@@ -236,10 +229,7 @@ fn boolean(value: &str, no: usize) -> Res<&'static str> {
 /// `format_args!` into `buf`, or an error naming the room.
 fn put(buf: &mut Buf, no: usize, args: core::fmt::Arguments<'_>) -> Res<()> {
     buf.clear();
-    buf.write_fmt(args).or(fail(
-        no,
-        FisErrorKind::Unsupported("an FCL statement longer than 512 characters"),
-    ))
+    buf.write_fmt(args).or_else(|_| too_long(no))
 }
 
 /// `(a .. b)` as FLL's `a b`.
@@ -269,10 +259,7 @@ fn term<T: FisReal>(rest: &str, no: usize, buf: &mut Buf) -> Res<()> {
         .peekable();
     let class = if value.starts_with('(') {
         "Discrete"
-    } else if tokens
-        .peek()
-        .is_some_and(|t| super::super::lex::number::<T>(t, no).is_ok())
-    {
+    } else if tokens.peek().is_some_and(|t| number::<T>(t, no).is_ok()) {
         "Constant"
     } else {
         tokens.next().unwrap_or("")
@@ -280,10 +267,7 @@ fn term<T: FisReal>(rest: &str, no: usize, buf: &mut Buf) -> Res<()> {
     put(buf, no, format_args!("{name} {class}"))?;
     for tok in tokens {
         if buf.push(' ').is_err() || buf.push_str(tok).is_err() {
-            return fail(
-                no,
-                FisErrorKind::Unsupported("an FCL statement longer than 512 characters"),
-            );
+            return too_long(no);
         }
     }
     Ok(())
@@ -300,17 +284,14 @@ fn rule<'a>(text: &'a str, no: usize, buf: &'a mut Buf) -> Res<&'a str> {
     }
     buf.clear();
     for (i, word) in text.split_whitespace().enumerate() {
-        let word = match word {
-            "IF" => "if",
-            "IS" => "is",
-            "AND" => "and",
-            "OR" => "or",
-            "NOT" => "not",
-            "THEN" => "then",
-            "WITH" => "with",
-            other => other,
+        let space = if i > 0 { buf.push(' ') } else { Ok(()) };
+        let pushed = if CAPITALS.contains(&word) {
+            word.chars()
+                .try_for_each(|c| buf.push(c.to_ascii_lowercase()))
+        } else {
+            buf.push_str(word)
         };
-        if (i > 0 && buf.push(' ').is_err()) || buf.push_str(word).is_err() {
+        if space.is_err() || pushed.is_err() {
             return fail(
                 no,
                 FisErrorKind::Unsupported(
@@ -384,6 +365,9 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
     /// Reads FCL `text` into the parser's state through [`Parser::fll_line`]; the number of
     /// the last line read.
     pub(super) fn fcl(&mut self, f: &mut Fll<NO>, text: &str) -> Res<usize> {
+        if let Some((no, _, _)) = all_statements(text).find(|&(_, _, more)| more) {
+            return syntax(no, "one statement per line (nothing after its ;)");
+        }
         let mut buf = Buf::new();
         // The engine: FUNCTION_BLOCK's name (none without one).
         let header = statements(text).find(|&(_, s)| first_word(s).0 == "FUNCTION_BLOCK");

@@ -16,7 +16,7 @@ use crate::sugeno::{Crisp, SugenoMethod};
 
 type F = Fis<f64, 2, 2, 5, 5>;
 
-const TIPPER_FLL: &str = include_str!("../../testdata/tipper.fll");
+pub(super) const TIPPER_FLL: &str = include_str!("../../testdata/tipper.fll");
 const TIPPER_FIS: &str = include_str!("../../testdata/tipper.fis");
 
 fn fails(text: &str) -> (usize, FisErrorKind) {
@@ -26,9 +26,14 @@ fn fails(text: &str) -> (usize, FisErrorKind) {
 
 /// `TIPPER_FLL` with the first line equal to `old` (trimmed) replaced by `new`; its number.
 fn edit(old: &str, new: &str) -> (String, usize) {
+    edit_in(TIPPER_FLL, old, new)
+}
+
+/// `text` with the first line equal to `old` (trimmed) replaced by `new`; its number.
+pub(super) fn edit_in(text: &str, old: &str, new: &str) -> (String, usize) {
     let mut at = 0;
     let mut out = String::new();
-    for (i, l) in TIPPER_FLL.lines().enumerate() {
+    for (i, l) in text.lines().enumerate() {
         if l.trim() == old && at == 0 {
             at = i + 1;
             out.push_str(new);

@@ -5,30 +5,42 @@ extern crate std;
 
 use std::string::String;
 
+use super::super::tests::{TIPPER_FLL, edit_in};
 use crate::engine::NoFire;
 use crate::fis::{Fis, FisEngine, FisErrorKind, Format};
 
 type F = Fis<f64, 2, 2, 5, 5>;
 
 const TIPPER_FCL: &str = include_str!("../../../testdata/tipper.fcl");
-const TIPPER_FLL: &str = include_str!("../../../testdata/tipper.fll");
 
 /// `TIPPER_FCL` with the first line equal to `old` (trimmed) replaced by `new`, and its
 /// number.
 fn edit(old: &str, new: &str) -> (String, usize) {
-    let mut at = 0;
-    let mut out = String::new();
-    for (i, l) in TIPPER_FCL.lines().enumerate() {
-        if l.trim() == old && at == 0 {
-            at = i + 1;
-            out.push_str(new);
-        } else {
-            out.push_str(l);
-        }
-        out.push('\n');
-    }
-    assert_ne!(at, 0, "{old:?} not in the text");
-    (out, at)
+    edit_in(TIPPER_FCL, old, new)
+}
+
+/// The tipper with constant outputs, in FCL with `method` and `accu` (what replaces
+/// `ACCU : MAX;`), and the FLL it reads as, with `defuzzifier`.
+fn with_constants(method: &str, accu: &str, defuzzifier: &str) -> (String, String) {
+    let fcl = TIPPER_FCL
+        .replace("ACCU : MAX;", accu)
+        .replace("METHOD : COG;", method)
+        .replace("Triangle 0.000 5.000 10.000", "5")
+        .replace("Triangle 10.000 15.000 20.000", "15")
+        .replace("Triangle 20.000 25.000 30.000", "25");
+    let fll = TIPPER_FLL
+        .replace("aggregation: Maximum", "aggregation: none")
+        .replace("Centroid 101", defuzzifier)
+        .replace("cheap Triangle 0.000 5.000 10.000", "cheap Constant 5")
+        .replace(
+            "average Triangle 10.000 15.000 20.000",
+            "average Constant 15",
+        )
+        .replace(
+            "generous Triangle 20.000 25.000 30.000",
+            "generous Constant 25",
+        );
+    (fcl, fll)
 }
 
 /// What a Mamdani system does when no rule fires, for output 0.
@@ -90,33 +102,7 @@ fn statements_map_to_fuzzylites() {
     );
     assert_eq!(no_fire(&F::parse_fcl(&text).unwrap()), NoFire::Hold);
     // A number is a Constant, weighted by COGS (fuzzylite's WeightedAverage).
-    let (text, _) = edit(
-        "TERM cheap := Triangle 0.000 5.000 10.000;",
-        "TERM cheap := 5;",
-    );
-    let text = text
-        .replace(
-            "TERM average := Triangle 10.000 15.000 20.000;",
-            "TERM average := 15;",
-        )
-        .replace(
-            "TERM generous := Triangle 20.000 25.000 30.000;",
-            "TERM generous := 25.000;",
-        )
-        .replace("METHOD : COG;", "METHOD : COGS;")
-        .replace("ACCU : MAX;", "");
-    let fll = TIPPER_FLL
-        .replace("aggregation: Maximum", "aggregation: none")
-        .replace("Centroid 101", "WeightedAverage")
-        .replace("cheap Triangle 0.000 5.000 10.000", "cheap Constant 5")
-        .replace(
-            "average Triangle 10.000 15.000 20.000",
-            "average Constant 15",
-        )
-        .replace(
-            "generous Triangle 20.000 25.000 30.000",
-            "generous Constant 25",
-        );
+    let (text, fll) = with_constants("METHOD : COGS;", "", "WeightedAverage");
     let s = F::parse_fcl(&text).unwrap();
     assert!(!s.is_mamdani());
     assert_eq!(s, F::parse_fll(&fll).unwrap());
@@ -183,24 +169,7 @@ fn every_abbreviation_is_fuzzylites() {
     let text = TIPPER_FCL.replace("ACCU : MAX;", "ACCU : NMAX;");
     let want = fll.replace("aggregation: Maximum", "aggregation: NilpotentMaximum");
     assert_eq!(F::parse_fcl(&text), F::parse_fll(&want));
-    let text = TIPPER_FCL
-        .replace("ACCU : MAX;", "ACCU : NONE;")
-        .replace("METHOD : COG;", "METHOD : COGSS;")
-        .replace("Triangle 0.000 5.000 10.000", "5")
-        .replace("Triangle 10.000 15.000 20.000", "15")
-        .replace("Triangle 20.000 25.000 30.000", "25");
-    let want = fll
-        .replace("aggregation: Maximum", "aggregation: none")
-        .replace("Centroid 100", "WeightedSum")
-        .replace("cheap Triangle 0.000 5.000 10.000", "cheap Constant 5")
-        .replace(
-            "average Triangle 10.000 15.000 20.000",
-            "average Constant 15",
-        )
-        .replace(
-            "generous Triangle 20.000 25.000 30.000",
-            "generous Constant 25",
-        );
+    let (text, want) = with_constants("METHOD : COGSS;", "ACCU : NONE;", "WeightedSum");
     let s = F::parse_fcl(&text).unwrap();
     assert!(!s.is_mamdani());
     assert_eq!(s, F::parse_fll(&want).unwrap());
