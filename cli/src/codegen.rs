@@ -144,6 +144,10 @@ fn rules<T: FisReal, const NI: usize, const NO: usize>(
         if r.connective() == Connective::Or {
             out.push_str(".with_connective(Connective::Or)");
         }
+        // Needs `fuzzy-core`'s feature `chained` where the code is compiled.
+        if r.links()[..n_out].iter().any(|l| *l != Literal::Any) {
+            let _ = write!(out, ".with_links({})", literals(&r.links()[..n_out]));
+        }
         if r.weight() != T::ONE {
             let _ = write!(out, ".with_weight({})", num(r.weight()));
         }
@@ -283,12 +287,22 @@ fn first_smooth<T: FisReal, const NI: usize, const NO: usize, const NT: usize, c
             FisEngine::Mamdani(m) => m
                 .rules()
                 .iter()
-                .map(|r| (r.antecedent().to_vec(), r.consequent().to_vec()))
+                .map(|r| {
+                    (
+                        r.antecedent().to_vec(),
+                        [&r.consequent()[..], r.links()].concat(),
+                    )
+                })
                 .collect(),
             FisEngine::Sugeno(s) => s
                 .rules()
                 .iter()
-                .map(|r| (r.antecedent().to_vec(), r.consequent().to_vec()))
+                .map(|r| {
+                    (
+                        r.antecedent().to_vec(),
+                        [&r.consequent()[..], r.links()].concat(),
+                    )
+                })
                 .collect(),
         };
         rules.iter().enumerate().find_map(|(r, (a, c))| {

@@ -661,7 +661,7 @@ fn run_in<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
             let mut text = String::new();
             m.write_as(format, &mut text).map_err(|_| {
                 Error::new(format!(
-                    "{}: .fis cannot hold this system: a name holds a control character, or a rule's hedges are not written with fuzzylite's codes (one hedge, or very very, with not outside; in a consequent, each output's hedges must extend the previous output's); write .fll instead",
+                    "{}: .fis cannot hold this system: a name holds a control character, or a rule's hedges are not written with fuzzylite's codes (one hedge, or very very, with not outside; in a consequent, each output's hedges must extend the previous output's), or an output is in a rule's antecedent (a chained system); write .fll instead",
                     model.display()
                 ))
             })?;

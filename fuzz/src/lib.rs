@@ -71,20 +71,6 @@ pub fn parse_fis(data: &[u8]) {
     }
 }
 
-/// Each rule's antecedent and consequent literals.
-fn fis_rules<T: FisReal>(
-    fis: &Model<T>,
-) -> Box<dyn Iterator<Item = ([Literal; NI], [Literal; NO])> + '_> {
-    match &fis.engine {
-        FisEngine::Mamdani(m) => {
-            Box::new(m.rules().iter().map(|r| (*r.antecedent(), *r.consequent())))
-        }
-        FisEngine::Sugeno(s) => {
-            Box::new(s.rules().iter().map(|r| (*r.antecedent(), *r.consequent())))
-        }
-    }
-}
-
 fn fll_round_trip<T: FisReal>(text: &str)
 where
     DefaultMath: Math<T>,
@@ -109,16 +95,19 @@ where
         written,
         "FLL text not a fixed point"
     );
-    // `.fis` holds every system FLL does but hedge chains without one of fuzzylite's codes.
+    // `.fis` holds every system FLL does but hedge chains without one of fuzzylite's codes
+    // and outputs in antecedents (links).
     if fis.writable_as(Format::Fis) {
         let fis_text = fis.to_string();
         Model::<T>::parse(&fis_text)
             .unwrap_or_else(|e| panic!("its .fis text does not read: {e}\n{fis_text}"));
     } else {
         let hedged = |l: &Literal| matches!(l, Literal::Hedged(..));
+        let linked = |l: &Literal| *l != Literal::Any;
         assert!(
-            fis_rules(fis).any(|(a, c)| a.iter().chain(&c).any(hedged)),
-            "FLL without hedges that .fis cannot write:\n{written}"
+            fis.rules().iter().any(|r| r.links().iter().any(linked)
+                || r.antecedent().iter().chain(r.consequent()).any(hedged)),
+            "FLL without hedges or links that .fis cannot write:\n{written}"
         );
     }
     for x in spread(fis) {

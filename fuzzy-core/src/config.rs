@@ -279,6 +279,21 @@ const fn check_rule_literals<T, const NI: usize, const NO: usize, const NT: usiz
             return Err((ErrorKind::NeedsMathBackend, out_names[o]));
         }
         any = any || !matches!(lit, Literal::Any);
+        #[cfg(feature = "chained")]
+        {
+            let link = rule.links[o];
+            if !check_literal(link, o, n_outputs, out_terms[o]) {
+                return Err((ErrorKind::NoSuchTerm, out_names[o]));
+            }
+            #[cfg(feature = "hedges")]
+            if bad_hedges(link) {
+                return Err((ErrorKind::BadHedges, out_names[o]));
+            }
+            #[cfg(feature = "hedges")]
+            if lacks_math(link, math) {
+                return Err((ErrorKind::NeedsMathBackend, out_names[o]));
+            }
+        }
         o += 1;
     }
     if any {

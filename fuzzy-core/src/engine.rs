@@ -7,7 +7,7 @@ use heapless::Vec;
 
 use crate::bounded::Bounded;
 use crate::num::{Math, NoMath, Real};
-use crate::ops::{SNorm, TNorm};
+use crate::ops::{Aggregation, SNorm, TNorm};
 use crate::rule::{Connective, Literal, Rule};
 use crate::variable::Variable;
 
@@ -281,19 +281,23 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     }
 
     /// Fuzzifies the prepared inputs `x` and writes every rule's firing strength to `w`
-    /// (emptied first).
+    /// (emptied first). `agg` combines the strengths of earlier rules into an output term's
+    /// degree for a rule's links (feature `chained`, `Rule::with_links`).
     ///
     /// The work and the memory written follow the model's own counts (inputs, terms, rules),
     /// not the capacities: an engine with room for 256 rules that holds 9 fills 9 strengths.
     /// Written through `&mut`, not returned: a returned vector is copied whole.
     #[inline]
-    pub(crate) fn strengths<A: TNorm<T>, O: SNorm<T>, M: Math<T>>(
+    pub(crate) fn strengths<A: TNorm<T>, O: SNorm<T>, G: Aggregation<T>, M: Math<T>>(
         &self,
         and: &A,
         or: &O,
+        agg: &G,
         x: &[T; NI],
         w: &mut Strengths<T, NR>,
     ) {
+        #[cfg(not(feature = "chained"))]
+        let _ = agg;
         // Built at run time, not from a constant: a constant array of empty vectors is written
         // out whole (every capacity), a vector built here sets its length alone.
         let mut mu: [Vec<T, NT>; NI] = core::array::from_fn(|_| Vec::new());
@@ -325,6 +329,12 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                     .filter_map(|(&lit, m)| degree(lit, m))
                     .fold(T::ZERO, |acc, d| or.or(acc, d)),
             };
+            #[cfg(feature = "chained")]
+            let acc = if rule.has_links() {
+                self.linked::<A, O, G, M>(rule, acc, (and, or, agg), w)
+            } else {
+                acc
+            };
             // Weights are usually 1: no multiplication then.
             let wr = if rule.weight == T::ONE {
                 acc
@@ -341,6 +351,63 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 }
             }
         }
+    }
+}
+
+#[cfg(feature = "chained")]
+impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
+    RuleBase<T, NI, NO, NT, NR>
+{
+    /// `acc`, a rule's degree from its inputs, joined with the degrees of its links: each
+    /// output term's activation by the rules before this one (`w`, their strengths so far,
+    /// weights included), combined by `agg` (fuzzylite's `Aggregated::activationDegree`).
+    #[cfg_attr(
+        not(feature = "hedges"),
+        expect(
+            clippy::extra_unused_type_parameters,
+            reason = "hedges take roots from `M`"
+        )
+    )]
+    fn linked<A: TNorm<T>, O: SNorm<T>, G: Aggregation<T>, M: Math<T>>(
+        &self,
+        rule: &Rule<T, NI, NO>,
+        mut acc: T,
+        (and, or, agg): (&A, &O, &G),
+        w: &[T],
+    ) -> T {
+        for (o, &lit) in rule.links.iter().enumerate() {
+            let t = match lit {
+                Literal::Any => continue,
+                Literal::Is(t) | Literal::Not(t) => t,
+                #[cfg(feature = "hedges")]
+                Literal::Hedged(t, _) => t,
+            };
+            let mut activation = T::ZERO;
+            for (earlier, &we) in self.rules.iter().zip(w) {
+                // The floor is applied to the strengths after the loop: here, by hand.
+                if we <= T::ZERO || self.firing_floor.is_some_and(|f| we <= f) {
+                    continue;
+                }
+                let d = match earlier.consequent.get(o) {
+                    Some(&Literal::Is(u)) if u == t => we,
+                    #[cfg(feature = "hedges")]
+                    Some(&Literal::Hedged(u, h)) if u == t => h.apply::<T, M>(we),
+                    _ => continue,
+                };
+                activation = agg.aggregate(activation, d);
+            }
+            let d = match lit {
+                Literal::Not(_) => T::ONE - activation,
+                #[cfg(feature = "hedges")]
+                Literal::Hedged(_, h) => h.apply::<T, M>(activation),
+                _ => activation,
+            };
+            acc = match rule.connective {
+                Connective::And => and.and(acc, d),
+                Connective::Or => or.or(acc, d),
+            };
+        }
+        acc
     }
 }
 
@@ -396,5 +463,205 @@ pub(crate) fn settle<T: Real>(
         Some(_) => (fallback(), Status::NonFinite),
         None if fired() => (fallback(), Status::NonFinite),
         None => (fallback(), Status::NoRuleFired),
+    }
+}
+
+/// Links (feature `chained`): an output's term in an antecedent is the activation of that term
+/// by the rules before, combined by the output's aggregation.
+#[cfg(all(test, feature = "chained"))]
+#[expect(clippy::float_cmp, reason = "these tests check exact values")]
+mod chained_tests {
+    use crate::ops::{AndOr, BoundedSum, Max, Min, Ops, Product, Sum};
+    use crate::{
+        Connective, Crisp, ErrorKind, Literal, Mamdani, Mf, Options, Rule, Sugeno, SugenoOptions,
+        SugenoOutput, SugenoTerm, Term, Variable,
+    };
+
+    /// `x` on [0, 1] with `lo` = 1 − x and `hi` = x there.
+    fn input() -> Variable<f64, 2> {
+        Variable::new(
+            "x",
+            0.0,
+            1.0,
+            [
+                Term::new("lo", Mf::triangle(-1.0, 0.0, 1.0)),
+                Term::new("hi", Mf::triangle(0.0, 1.0, 2.0)),
+            ],
+        )
+    }
+
+    fn output(name: &str) -> Variable<f64, 2> {
+        Variable::new(
+            name,
+            0.0,
+            1.0,
+            [
+                Term::new("a", Mf::triangle(0.0, 0.25, 0.5)),
+                Term::new("b", Mf::triangle(0.5, 0.75, 1.0)),
+            ],
+        )
+    }
+
+    const ANY: [Literal; 1] = [Literal::Any];
+    const Y_A: [Literal; 2] = [Literal::Is(0), Literal::Any];
+    const Y_B: [Literal; 2] = [Literal::Is(1), Literal::Any];
+    const Z_A: [Literal; 2] = [Literal::Any, Literal::Is(0)];
+    const Z_B: [Literal; 2] = [Literal::Any, Literal::Is(1)];
+
+    fn mamdani<G: crate::ops::Aggregation<f64>, const NR: usize>(
+        rules: [Rule<f64, 1, 2>; NR],
+        agg: G,
+    ) -> Mamdani<f64, 1, 2, 2, NR, Ops<Min, Max, Min, G>> {
+        Mamdani::<f64, 1, 2, 2, NR, Ops<Min, Max, Min, G>>::try_new(
+            [input()],
+            [output("y"), output("z")],
+            rules,
+            Ops {
+                and: Min,
+                or: Max,
+                imp: Min,
+                agg,
+            },
+            Options::exact(),
+        )
+        .unwrap()
+    }
+
+    /// The dimmer chain: `y` from `x`, `z` from `y`'s terms; each linked rule fires as
+    /// strongly as the rule it follows, and `z` is what it would be from `x` directly.
+    #[test]
+    fn a_link_is_the_activation_of_the_term_so_far() {
+        let rules = [
+            Rule::new([Literal::Is(0)], Y_A),
+            Rule::new([Literal::Is(1)], Y_B),
+            Rule::new(ANY, Z_B).with_links(Y_A),
+            Rule::new(ANY, Z_A).with_links(Y_B),
+        ];
+        let direct = [
+            Rule::new([Literal::Is(0)], Y_A),
+            Rule::new([Literal::Is(1)], Y_B),
+            Rule::new([Literal::Is(0)], Z_B),
+            Rule::new([Literal::Is(1)], Z_A),
+        ];
+        let (e, d) = (mamdani(rules, Max), mamdani(direct, Max));
+        for x in [0.0, 0.1, 0.25, 0.5, 0.9, 1.0] {
+            let (i, j) = (e.infer(&[x]), d.infer(&[x]));
+            assert_eq!(i.strengths, j.strengths, "at {x}");
+            assert_eq!(i.outputs, j.outputs, "at {x}");
+            assert_eq!(i.status, j.status, "at {x}");
+        }
+    }
+
+    /// Only earlier rules count, combined by the aggregation (max, or a bounded sum); `not`
+    /// is one minus the activation; a link joins the inputs' literals by the connective.
+    #[test]
+    fn order_aggregation_negation_and_connective() {
+        let rules = |last: Rule<f64, 1, 2>| {
+            [
+                Rule::new(ANY, Z_A).with_links(Y_A), // before any rule concludes y is a: 0
+                Rule::new([Literal::Is(0)], Y_A),    // 1 − x
+                Rule::new([Literal::Is(1)], Y_A).with_weight(0.5), // x / 2
+                last,
+            ]
+        };
+        let x = 0.25;
+        let max = mamdani(rules(Rule::new(ANY, Z_B).with_links(Y_A)), Max);
+        let w = max.infer(&[x]).strengths;
+        assert_eq!(w, [0.0, 0.75, 0.125, 0.75]);
+        let sum = mamdani(rules(Rule::new(ANY, Z_B).with_links(Y_A)), BoundedSum);
+        assert_eq!(sum.infer(&[x]).strengths[3], 0.875);
+        let not = mamdani(
+            rules(Rule::new(ANY, Z_B).with_links([Literal::Not(0), Literal::Any])),
+            Max,
+        );
+        assert_eq!(not.infer(&[x]).strengths[3], 0.25);
+        // AND with `x is hi` (0.25): min; OR: max.
+        let and = mamdani(rules(Rule::new([Literal::Is(1)], Z_B).with_links(Y_A)), Max);
+        assert_eq!(and.infer(&[x]).strengths[3], 0.25);
+        let or = Rule::new([Literal::Is(1)], Z_B)
+            .with_links(Y_A)
+            .with_connective(Connective::Or);
+        assert_eq!(mamdani(rules(or), Max).infer(&[x]).strengths[3], 0.75);
+        // A term of `y` no rule concludes: 0; a rule complementing the term does not count.
+        let none = mamdani(rules(Rule::new(ANY, Z_B).with_links(Y_B)), Max);
+        assert_eq!(none.infer(&[x]).strengths[3], 0.0);
+        let complement = [
+            Rule::new([Literal::Is(0)], [Literal::Not(1), Literal::Any]),
+            Rule::new(ANY, Z_B).with_links(Y_B),
+        ];
+        assert_eq!(mamdani(complement, Max).infer(&[x]).strengths[1], 0.0);
+    }
+
+    /// The firing floor: an earlier rule at or below it activates nothing, as fuzzylite's
+    /// `Rule::trigger` does not fire it.
+    #[test]
+    fn an_earlier_rule_below_the_floor_adds_nothing() {
+        let rules = [
+            Rule::new([Literal::Is(1)], Y_A),
+            Rule::new(ANY, Z_B).with_links(Y_A),
+        ];
+        let e = mamdani(rules, Max).with_firing_floor(1e-3);
+        assert_eq!(e.infer(&[1e-3]).strengths, [0.0, 0.0]);
+        assert_eq!(e.infer(&[0.5]).strengths, [0.5, 0.5]);
+    }
+
+    /// A Sugeno engine combines the earlier strengths by their sum (fuzzylite's aggregation
+    /// `none`), which may exceed 1 before the link's t-norm.
+    #[test]
+    fn sugeno_links_sum() {
+        let out = |name| {
+            SugenoOutput::new(
+                name,
+                0.0,
+                1.0,
+                [
+                    SugenoTerm::new("a", Crisp::Constant(0.0)),
+                    SugenoTerm::new("b", Crisp::Constant(1.0)),
+                ],
+            )
+        };
+        let rules = [
+            Rule::new([Literal::Is(0)], Y_A),
+            Rule::new([Literal::Is(1)], Y_A),
+            Rule::new(ANY, Z_B).with_links(Y_A),
+        ];
+        let e = Sugeno::<f64, 1, 2, 2, 3, AndOr<Product, Max>>::try_new(
+            [input()],
+            [out("y"), out("z")],
+            rules,
+            AndOr {
+                and: Product,
+                or: Max,
+            },
+            SugenoOptions::matlab(),
+        )
+        .unwrap();
+        let w = e.infer(&[0.25]).strengths;
+        assert_eq!(w, [0.75, 0.25, 1.0]);
+        assert_eq!(e.eval(&[0.25])[1], 1.0);
+    }
+
+    /// A link to a term the output does not have is a configuration error naming the output.
+    #[test]
+    fn a_link_to_a_missing_term_is_refused() {
+        let rules = [
+            Rule::new([Literal::Is(0)], Y_A),
+            Rule::new(ANY, Z_B).with_links([Literal::Is(2), Literal::Any]),
+        ];
+        let e = Mamdani::<f64, 1, 2, 2, 2, Ops<Min, Max, Min, Sum>>::try_new(
+            [input()],
+            [output("y"), output("z")],
+            rules,
+            Ops {
+                and: Min,
+                or: Max,
+                imp: Min,
+                agg: Sum,
+            },
+            Options::exact(),
+        );
+        let err = e.unwrap_err();
+        assert_eq!(err.kind, ErrorKind::NoSuchTerm);
+        assert_eq!(err.variable.as_str(), "y");
     }
 }

@@ -231,8 +231,13 @@ where
         strengths: &mut Strengths<T, NR>,
     ) -> ([T; NO], [Status; NO]) {
         let x = self.base.prepare(x);
-        self.base
-            .strengths::<_, _, M>(self.ops.and(), self.ops.or(), &x, strengths);
+        self.base.strengths::<_, _, _, M>(
+            self.ops.and(),
+            self.ops.or(),
+            self.ops.agg(),
+            &x,
+            strengths,
+        );
         let strengths = &*strengths;
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];

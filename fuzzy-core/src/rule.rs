@@ -65,6 +65,11 @@ pub struct Rule<T, const NI: usize, const NO: usize> {
     pub(crate) consequent: [Literal; NO],
     pub(crate) connective: Connective,
     pub(crate) weight: T,
+    /// Conditions on the outputs' terms as earlier rules have activated them (feature
+    /// `chained`).
+    #[cfg(feature = "chained")]
+    #[cfg_attr(feature = "serde", serde(with = "serde_big_array::BigArray"))]
+    pub(crate) links: [Literal; NO],
 }
 
 impl<T: Real, const NI: usize, const NO: usize> Rule<T, NI, NO> {
@@ -75,6 +80,8 @@ impl<T: Real, const NI: usize, const NO: usize> Rule<T, NI, NO> {
             consequent,
             connective: Connective::And,
             weight: T::ONE,
+            #[cfg(feature = "chained")]
+            links: [Literal::Any; NO],
         }
     }
 
@@ -105,6 +112,48 @@ impl<T: Real, const NI: usize, const NO: usize> Rule<T, NI, NO> {
     /// The weight.
     pub const fn weight(&self) -> T {
         self.weight
+    }
+
+    /// The same rule with conditions on the outputs' terms (feature `chained`, fuzzylite's
+    /// chained systems: an output variable in an antecedent). `links[o]` is a literal on output
+    /// `o`'s terms, joined with the input literals by the rule's connective: `Is(t)` is the
+    /// degree to which the rules *before this one* have activated term `t` of output `o` (their
+    /// strengths for `o`, consequent hedges applied, combined by the output's aggregation: a
+    /// Mamdani engine's s-norm, a Sugeno engine's sum; a rule at or below the engine's firing
+    /// floor adds nothing), `Not(t)` one minus it, a hedged literal the hedges applied to it.
+    /// This is fuzzylite 6.0's `Aggregated::activationDegree`, with rules evaluated in order
+    /// as its `General` activation does; a rule's own and later rules' conclusions do not
+    /// count. A rule whose consequent complements a term (`Not`) does not activate the term.
+    ///
+    /// ```
+    /// # #[cfg(feature = "chained")] {
+    /// use fuzzy_core::{Literal, Rule};
+    /// // if x is A then y is B; if y is B then z is C (fires as strongly as the first rule).
+    /// let first: Rule<f64, 1, 2> = Rule::new([Literal::Is(0)], [Literal::Is(1), Literal::Any]);
+    /// let second: Rule<f64, 1, 2> = Rule::new([Literal::Any], [Literal::Any, Literal::Is(2)])
+    ///     .with_links([Literal::Is(1), Literal::Any]);
+    /// assert_eq!(second.links()[0], Literal::Is(1));
+    /// # let _ = first;
+    /// # }
+    /// ```
+    #[cfg(feature = "chained")]
+    pub const fn with_links(mut self, links: [Literal; NO]) -> Self {
+        self.links = links;
+        self
+    }
+
+    /// The conditions on the outputs' terms, one per output (feature `chained`; all
+    /// [`Literal::Any`] unless set by [`Rule::with_links`]).
+    #[cfg(feature = "chained")]
+    pub const fn links(&self) -> &[Literal; NO] {
+        &self.links
+    }
+
+    /// Whether any output condition is set.
+    #[cfg(feature = "chained")]
+    #[inline]
+    pub(crate) fn has_links(&self) -> bool {
+        self.links.iter().any(|l| !matches!(l, Literal::Any))
     }
 }
 

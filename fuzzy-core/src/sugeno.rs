@@ -9,7 +9,7 @@ use crate::engine::{
 };
 use crate::name::Name;
 use crate::num::{DefaultMath, Math, Real};
-use crate::ops::{AndOr, RuleOps};
+use crate::ops::{AndOr, RuleOps, Sum};
 use crate::rule::{Literal, Rule};
 use crate::variable::Variable;
 
@@ -339,7 +339,7 @@ where
     ) -> ([T; NO], [Status; NO]) {
         let x = &self.base.prepare(x);
         self.base
-            .strengths::<_, _, M>(self.ops.and(), self.ops.or(), x, strengths);
+            .strengths::<_, _, _, M>(self.ops.and(), self.ops.or(), &Sum, x, strengths);
         let mut outputs = [T::ZERO; NO];
         let mut status = [Status::NoRuleFired; NO];
         let n_inputs = self.base.inputs.len();

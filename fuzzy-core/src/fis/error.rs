@@ -336,6 +336,15 @@ pub enum FisWarningKind {
         /// The count the file declares.
         count: usize,
     },
+    /// FLL outputs whose integral defuzzifiers differ only in resolution (`Centroid 200`
+    /// and `Centroid 500`): this engine has one defuzzifier, so every output is read with
+    /// the largest resolution (warned of at the output whose resolution made it differ).
+    Resolution {
+        /// The smaller of the two resolutions that differ.
+        given: u16,
+        /// The resolution read for every output.
+        read: u16,
+    },
 }
 
 impl fmt::Display for FisWarningKind {
@@ -357,6 +366,10 @@ impl fmt::Display for FisWarningKind {
                 } else {
                     "membership function"
                 }
+            ),
+            Self::Resolution { given, read } => write!(
+                f,
+                "an integral defuzzifier of {given} points where another output's has {read}: this engine has one defuzzifier, so every output is read with {read} points"
             ),
         }
     }

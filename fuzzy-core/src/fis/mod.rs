@@ -124,7 +124,10 @@
 //!   fuzzylite's default 100, read as the number of points) for Mamdani, `WeightedAverage` or
 //!   `WeightedSum` (`Automatic` or `TakagiSugeno`) for Sugeno. Every output must have the same
 //!   defuzzifier and aggregation, and every rule block the same operators (this engine has
-//!   one of each); Tsukamoto and hybrid engines are unsupported.
+//!   one of each); integral defuzzifiers that differ only in resolution (`Centroid 200` and
+//!   `Centroid 500`) read with the largest for every output, with a
+//!   [`FisWarningKind::Resolution`] ([`Fis::parse_any`] reports it). Hybrid engines are
+//!   unsupported.
 //! * Norms by fuzzylite's names: conjunction and implication `Minimum`, `AlgebraicProduct`,
 //!   `EinsteinProduct`, `HamacherProduct`, `BoundedDifference`, `DrasticProduct`,
 //!   `NilpotentMinimum`; disjunction and aggregation `Maximum`, `AlgebraicSum`,
@@ -136,9 +139,12 @@
 //! * Rules: `if` propositions `variable is [not] term` joined by `and` or by `or` (one of the
 //!   two per rule), `then` conclusions `output is [not] term` joined by `and`, optionally
 //!   `with weight`. `x is any` (degree 1) stands for no condition on `x`; a rule `if x is not
-//!   any` never fires. Parentheses, mixed `and`/`or`, a variable twice, an output in the
-//!   antecedent and the hedges `very`, `somewhat`, `extremely` and `seldom` are unsupported,
-//!   named.
+//!   any` never fires. With the feature `chained`, an output in the antecedent (`if power is
+//!   low then …`, fuzzylite's chained systems) is a link on that output's term
+//!   (`Rule::with_links`: the degree to which the rules before have activated it, as
+//!   fuzzylite computes it). Parentheses, mixed `and`/`or`, a variable twice, an output in the
+//!   antecedent without `chained`, and the hedges `very`, `somewhat`, `extremely` and
+//!   `seldom` without `hedges` are unsupported, named.
 //!
 //! The writer writes what FLL holds and `.fis` does not: the defuzzifier's number of points
 //! (the exact centroid as `Centroid 100`, fuzzylite's default), clamped inputs and the no-fire
@@ -170,6 +176,7 @@ use crate::ops::{
     EinsteinProduct, EinsteinSum, HamacherProduct, HamacherSum, ImpMethod, Max, Min,
     NilpotentMaximum, NilpotentMinimum, NormalizedSum, Ops, OrMethod, ProbOr, Product, Sum,
 };
+use crate::rule::Rule;
 use crate::sugeno::Sugeno;
 use crate::variable::Variable;
 
@@ -432,10 +439,10 @@ where
     ///
     /// # Errors
     /// As [`Fis::parse`], [`Fis::parse_fll`] or [`Fis::parse_fcl`].
-    pub fn parse_any(text: &str, warn: impl FnMut(FisWarning)) -> Result<Self, FisError> {
+    pub fn parse_any(text: &str, mut warn: impl FnMut(FisWarning)) -> Result<Self, FisError> {
         match Format::of(text) {
             Format::Fis => Self::parse_with_warnings(text, warn),
-            Format::Fll => Self::parse_fll(text),
+            Format::Fll => parse::parse_fll(text, &mut warn),
             Format::Fcl => Self::parse_fcl(text),
         }
     }
@@ -697,9 +704,14 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
 
     /// The number of rules.
     pub fn n_rules(&self) -> usize {
+        self.rules().len()
+    }
+
+    /// The rules, in order.
+    pub fn rules(&self) -> &[Rule<T, NI, NO>] {
         match &self.engine {
-            FisEngine::Mamdani(e) => e.rules().len(),
-            FisEngine::Sugeno(e) => e.rules().len(),
+            FisEngine::Mamdani(e) => e.rules(),
+            FisEngine::Sugeno(e) => e.rules(),
         }
     }
 }
@@ -730,8 +742,9 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
     /// Whether [`Fis::write_as`] in `format` succeeds (on a writer that does not fail
     /// itself): `.fis` cannot hold a name with a control character (a line break, say) or, with
     /// the feature `hedges`, a hedge chain that fuzzylite's `.fis` codes do not name
-    /// (`somewhat very`, say); FLL cannot hold consequent hedges that do not nest (which no
-    /// reader makes; see `Literal::Hedged`).
+    /// (`somewhat very`, say) or, with the feature `chained`, an output in an antecedent
+    /// (`Rule::with_links`); FLL cannot hold consequent hedges that do not nest
+    /// (which no reader makes; see `Literal::Hedged`).
     pub fn writable_as(&self, format: Format) -> bool {
         struct Sink;
         impl fmt::Write for Sink {

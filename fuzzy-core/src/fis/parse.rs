@@ -436,12 +436,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             hi: T::ZERO,
             terms: Bounded::first([s_filler; NT], 0),
         };
-        let rule = Rule {
-            antecedent: [Literal::Any; NI],
-            consequent: [Literal::Any; NO],
-            connective: Connective::And,
-            weight: T::ONE,
-        };
+        let rule = Rule::new([Literal::Any; NI], [Literal::Any; NO]);
         Self {
             sys: System::default(),
             section: None,
@@ -1029,12 +1024,9 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             return fail(no, FisErrorKind::Syntax("':' after '(weight)'"));
         }
         let weight = number::<T>(weight.trim(), no)?;
-        let mut rule = Rule {
-            antecedent: [Literal::Any; NI],
-            consequent: [Literal::Any; NO],
-            connective,
-            weight,
-        };
+        let mut rule = Rule::new([Literal::Any; NI], [Literal::Any; NO])
+            .with_connective(connective)
+            .with_weight(weight);
         let cap = NT.min(256);
         let (ante, cons, split) = match indices.split_once(',') {
             Some((a, c)) => (a, c, true),

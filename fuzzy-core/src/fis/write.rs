@@ -289,6 +289,11 @@ impl<W: Write + ?Sized> Out<'_, W> {
     ) -> fmt::Result {
         self.0.write_str("\n[Rules]\n")?;
         for rule in rules {
+            // `.fis` has no output in an antecedent (a chained system: write FLL).
+            #[cfg(feature = "chained")]
+            if rule.has_links() {
+                return Err(fmt::Error);
+            }
             for (j, lit) in rule.antecedent.iter().take(n_in).enumerate() {
                 if j > 0 {
                     self.0.write_char(' ')?;

@@ -418,6 +418,21 @@ impl<W: Write + ?Sized> Out<'_, W> {
                 let term_names = v.terms().iter().map(|t| t.name);
                 self.proposition((input_names(), i), hedges, (term_names, usize::from(t)))?;
             }
+            // Conditions on outputs' terms (feature `chained`), after the inputs'.
+            #[cfg(feature = "chained")]
+            for (o, lit) in rule.links.iter().enumerate().take(outputs().count()) {
+                let Some((t, hedges)) = hedge_words(*lit) else {
+                    continue;
+                };
+                if !first {
+                    self.0.write_str(match rule.connective {
+                        Connective::And => " and",
+                        Connective::Or => " or",
+                    })?;
+                }
+                first = false;
+                self.proposition((outputs(), o), hedges, (terms(o), usize::from(t)))?;
+            }
             if first {
                 // No input named: an AND of nothing is 1, fuzzylite's `any`; an OR of nothing
                 // is 0, `not any`.

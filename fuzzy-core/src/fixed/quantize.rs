@@ -107,21 +107,22 @@ const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const 
         inputs[i] = quantize_variable(&b.inputs.slots()[i]);
         i += 1;
     }
-    let mut rules = [Rule {
-        antecedent: [crate::rule::Literal::Any; NI],
-        consequent: [crate::rule::Literal::Any; NO],
-        connective: crate::rule::Connective::And,
-        weight: Q16::ONE,
-    }; NR];
+    let mut rules = [Rule::new(
+        [crate::rule::Literal::Any; NI],
+        [crate::rule::Literal::Any; NO],
+    ); NR];
     let mut r = 0;
     while r < NR {
         let src = &b.rules.slots()[r];
-        rules[r] = Rule {
-            antecedent: src.antecedent,
-            consequent: src.consequent,
-            connective: src.connective,
-            weight: q(src.weight),
-        };
+        #[cfg_attr(not(feature = "chained"), expect(unused_mut, reason = "links to copy"))]
+        let mut rule = Rule::new(src.antecedent, src.consequent)
+            .with_connective(src.connective)
+            .with_weight(q(src.weight));
+        #[cfg(feature = "chained")]
+        {
+            rule.links = src.links;
+        }
+        rules[r] = rule;
         r += 1;
     }
     RuleBase {

@@ -11,7 +11,7 @@ mod fcl;
 use super::lex::{integer, number};
 use super::{DefuzzName, EmptyMethods, FisType, Parser, Res, fail, name_of};
 use crate::engine::NoFire;
-use crate::fis::{Fis, FisErrorKind, FisReal, FisWarning};
+use crate::fis::{Fis, FisErrorKind, FisReal, FisWarning, FisWarningKind};
 use crate::mf::{Mf, MfKind};
 use crate::name::Name;
 use crate::num::Math;
@@ -258,8 +258,6 @@ where
     T: FisReal,
     M: Math<T>,
 {
-    // FLL has nothing that reads but may be wrong yet (`warn` is for the readers' symmetry).
-    let _ = warn;
     let (mut p, mut f) = start::<T, NI, NO, NT, NR>();
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut last = 1;
@@ -275,7 +273,7 @@ where
         };
         p.fll_line(&mut f, no, key.trim(), value.trim())?;
     }
-    p.fll_finish(&f, last)?;
+    p.fll_finish(&f, last, warn)?;
     p.finish()
 }
 
@@ -297,7 +295,8 @@ where
 {
     let (mut p, mut f) = start::<T, NI, NO, NT, NR>();
     let last = p.fcl(&mut f, text)?;
-    p.fll_finish(&f, last)?;
+    // (FCL has no resolutions, the one thing FLL's reader warns of.)
+    p.fll_finish(&f, last, &mut |_| {})?;
     p.finish()
 }
 
@@ -809,12 +808,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             );
         }
         let (n_in, n_out) = (f.n_in, f.n_out);
-        let mut rule = Rule {
-            antecedent: [Literal::Any; NI],
-            consequent: [Literal::Any; NO],
-            connective: Connective::And,
-            weight: T::ONE,
-        };
+        let mut rule = Rule::new([Literal::Any; NI], [Literal::Any; NO]);
         let mut words = text.split_whitespace().peekable();
         if words.next() != Some("if") {
             return fail(no, FisErrorKind::Syntax("'if' at the start of the rule"));
@@ -825,6 +819,21 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         let mut any = false;
         let mut never = false;
         let mut seen = [false; NI];
+        #[cfg(feature = "chained")]
+        let mut seen_links = [false; NO];
+        // One connective per rule: the first `and` or `or` sets it.
+        let next_connective = |slot: &mut Option<Connective>, c: Connective| match *slot {
+            Some(old) if old != c => fail(
+                no,
+                FisErrorKind::Unsupported(
+                    "'and' and 'or' in one rule (a rule here is one AND or one OR)",
+                ),
+            ),
+            _ => {
+                *slot = Some(c);
+                Ok(())
+            }
+        };
         loop {
             let Some(var) = words.next() else {
                 return syntax("a variable after 'if', 'and' or 'or'");
@@ -839,37 +848,63 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     .m_outs
                     .iter()
                     .take(n_out)
-                    .any(|v| v.name.as_str() == var);
-                return fail(
-                    no,
-                    if output {
-                        FisErrorKind::Unsupported("an output variable in a rule's antecedent")
-                    } else {
+                    .position(|v| v.name.as_str() == var);
+                let Some(o) = output else {
+                    return fail(
+                        no,
                         FisErrorKind::UnknownVariable(name_of(
                             var.get(..crate::NAME_CAPACITY).unwrap_or(var),
-                        ))
-                    },
-                );
+                        )),
+                    );
+                };
+                #[cfg(not(feature = "chained"))]
+                {
+                    let _ = o;
+                    return fail(
+                        no,
+                        FisErrorKind::Unsupported(
+                            "an output variable in a rule's antecedent (a chained system: \
+                             fuzzy-core's feature `chained`)",
+                        ),
+                    );
+                }
+                #[cfg(feature = "chained")]
+                {
+                    if words.next() != Some("is") {
+                        return syntax("'is' after the variable");
+                    }
+                    let (chain, term) = self.fll_hedged_term(&mut words, no, Side::Link, o)?;
+                    let lit = antecedent_literal(chain, term, no, &mut any, &mut never)?;
+                    match seen_links.get_mut(o) {
+                        Some(s) if *s => {
+                            return fail(
+                                no,
+                                FisErrorKind::Unsupported(
+                                    "a variable twice in a rule's antecedent",
+                                ),
+                            );
+                        }
+                        Some(s) => *s = true,
+                        None => {}
+                    }
+                    if let Some(slot) = rule.links.get_mut(o) {
+                        *slot = lit;
+                    }
+                    propositions += 1;
+                    match words.next() {
+                        Some("then") => break,
+                        Some("and") => next_connective(&mut connective, Connective::And)?,
+                        Some("or") => next_connective(&mut connective, Connective::Or)?,
+                        _ => return syntax("'and', 'or' or 'then' after a proposition"),
+                    }
+                    continue;
+                }
             };
             if words.next() != Some("is") {
                 return syntax("'is' after the variable");
             }
-            let (chain, term) = self.fll_hedged_term(&mut words, no, true, i)?;
-            let negated = chain.is_not();
-            if term.is_none() && !(chain.is_empty() || negated) {
-                return fail(
-                    no,
-                    FisErrorKind::Unsupported("hedges other than 'not' on 'any'"),
-                );
-            }
-            let lit = match term {
-                None => {
-                    any = true;
-                    never |= negated;
-                    Literal::Any
-                }
-                Some(t) => chain.literal(t),
-            };
+            let (chain, term) = self.fll_hedged_term(&mut words, no, Side::Input, i)?;
+            let lit = antecedent_literal(chain, term, no, &mut any, &mut never)?;
             match seen.get_mut(i) {
                 Some(s) if *s => {
                     return fail(
@@ -884,22 +919,11 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 *slot = lit;
             }
             propositions += 1;
-            let c = match words.next() {
+            match words.next() {
                 Some("then") => break,
-                Some("and") => Connective::And,
-                Some("or") => Connective::Or,
+                Some("and") => next_connective(&mut connective, Connective::And)?,
+                Some("or") => next_connective(&mut connective, Connective::Or)?,
                 _ => return syntax("'and', 'or' or 'then' after a proposition"),
-            };
-            match connective {
-                Some(old) if old != c => {
-                    return fail(
-                        no,
-                        FisErrorKind::Unsupported(
-                            "'and' and 'or' in one rule (a rule here is one AND or one OR)",
-                        ),
-                    );
-                }
-                _ => connective = Some(c),
             }
         }
         if let Some(c) = connective {
@@ -941,7 +965,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             if words.next() != Some("is") {
                 return syntax("'is' after the variable");
             }
-            let (chain, term) = self.fll_hedged_term(&mut words, no, false, o)?;
+            let (chain, term) = self.fll_hedged_term(&mut words, no, Side::Consequent, o)?;
             let Some(t) = term else {
                 return fail(no, FisErrorKind::Unsupported("'any' in a consequent"));
             };
@@ -994,22 +1018,24 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         Ok(())
     }
 
-    /// The hedges and the term after `is`: the hedges as written, and the term's index
+    /// The hedges and the term after `is` (`side`: an input's, a conclusion's or a link's,
+    /// whose terms are an output's): the hedges as written, and the term's index
     /// (`None` for `any`, which has no term).
     fn fll_hedged_term<'a>(
         &self,
         words: &mut impl Iterator<Item = &'a str>,
         no: usize,
-        input: bool,
+        side: Side,
         v: usize,
     ) -> Res<(Chain, Option<u8>)> {
+        let input = side == Side::Input;
         let mut chain = Chain::default();
         loop {
             let Some(w) = words.next() else {
                 return fail(no, FisErrorKind::Syntax("a term after 'is'"));
             };
             match w {
-                "any" if input => return Ok((chain, None)),
+                "any" if side != Side::Consequent => return Ok((chain, None)),
                 "any" => return fail(no, FisErrorKind::Unsupported("'any' in a consequent")),
                 "not" | "very" | "somewhat" | "extremely" | "seldom" => {
                     if let Err(why) = chain.push(w) {
@@ -1043,7 +1069,12 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
 
     /// The engine type from the defuzzifiers, the operators from the blocks, and what the
     /// `.fis` part of the parser needs to build the engine.
-    fn fll_finish(&mut self, f: &Fll<NO>, last: usize) -> Res<()> {
+    fn fll_finish(
+        &mut self,
+        f: &Fll<NO>,
+        last: usize,
+        warn: &mut dyn FnMut(FisWarning),
+    ) -> Res<()> {
         let h = if self.sys.header == 0 {
             1
         } else {
@@ -1138,13 +1169,24 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 }
                 _ => {}
             }
-            // One defuzzifier and one aggregation for all outputs.
+            // One defuzzifier and one aggregation for all outputs; of resolutions that
+            // differ, the largest (with a warning: the others' outputs are sampled finer).
             match first {
                 None => first = Some((d, out.aggregation)),
                 Some((d0, a0)) => {
                     let same_agg =
                         a0.map(|a| a.0) == out.aggregation.map(|a| a.0) || t == FisType::Sugeno;
-                    if d0.name != d.name || d0.points != d.points || !same_agg {
+                    if d0.name == d.name && d0.points != d.points && same_agg {
+                        let points = d0.points.max(d.points);
+                        warn(FisWarning {
+                            line: d.line,
+                            kind: FisWarningKind::Resolution {
+                                given: d0.points.min(d.points),
+                                read: points,
+                            },
+                        });
+                        first = Some((Defuzzifier { points, ..d0 }, a0));
+                    } else if d0.name != d.name || !same_agg {
                         return fail(
                             d.line,
                             FisErrorKind::Unsupported(
@@ -1230,6 +1272,47 @@ struct Chain {
     hedges: crate::hedge::Hedges,
     #[cfg(not(feature = "hedges"))]
     not: bool,
+}
+
+/// Where a proposition stands: its variable's kind and whether `any` may follow `is`.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Side {
+    /// An input in an antecedent.
+    Input,
+    /// An output in a consequent.
+    Consequent,
+    /// An output in an antecedent (feature `chained`).
+    #[cfg_attr(
+        not(feature = "chained"),
+        expect(dead_code, reason = "read with `chained`")
+    )]
+    Link,
+}
+
+/// The literal of an antecedent's proposition with hedges `chain` on `term` (`None`: `any`);
+/// records in `any` and `never` whether it was `any` or `not any`.
+fn antecedent_literal(
+    chain: Chain,
+    term: Option<u8>,
+    no: usize,
+    any: &mut bool,
+    never: &mut bool,
+) -> Res<Literal> {
+    let negated = chain.is_not();
+    if term.is_none() && !(chain.is_empty() || negated) {
+        return fail(
+            no,
+            FisErrorKind::Unsupported("hedges other than 'not' on 'any'"),
+        );
+    }
+    Ok(match term {
+        None => {
+            *any = true;
+            *never |= negated;
+            Literal::Any
+        }
+        Some(t) => chain.literal(t),
+    })
 }
 
 impl Chain {

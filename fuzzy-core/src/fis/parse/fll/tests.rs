@@ -427,10 +427,19 @@ fn each_error_on_its_line() {
         r,
         "rule: if service is good or food is any then tip is average"
     )));
-    assert!(u(fails_at(
-        r,
-        "rule: if tip is average then tip is average"
-    )));
+    // An output in an antecedent: a link with the feature `chained` (on the activation by the
+    // rules before, so an output may name itself), else unsupported.
+    let own = "rule: if tip is average then tip is average";
+    #[cfg(not(feature = "chained"))]
+    assert!(u(fails_at(r, own)));
+    #[cfg(feature = "chained")]
+    {
+        let f = F::parse_fll(&edit(r, own).0).unwrap();
+        let FisEngine::Mamdani(m) = &f.engine else {
+            panic!()
+        };
+        assert_eq!(m.rules()[1].links()[0], Literal::Is(1));
+    }
     assert_eq!(
         fails_at(r, "rule: service is good then tip is average"),
         K::Syntax("'if' at the start of the rule")
@@ -658,4 +667,101 @@ fn every_norm_by_both_names() {
             }
         }
     }
+}
+
+/// A chained system in fuzzylite's words: the lamp's power from the ambient light, the
+/// inverse power from the power's terms (its own model, shaped like fuzzylite's
+/// `SimpleDimmerChained`), with the resolutions differing.
+const CHAINED_FLL: &str = "Engine: lamp
+InputVariable: ambient
+  range: 0 1
+  term: dark Triangle 0 0.25 0.5
+  term: bright Triangle 0.5 0.75 1
+OutputVariable: power
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 200
+  default: nan
+  term: low Triangle 0 0.25 0.5
+  term: high Triangle 0.5 0.75 1
+OutputVariable: inverse
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 500
+  default: nan
+  term: low Triangle 0 0.25 0.5
+  term: high Triangle 0.5 0.75 1
+RuleBlock:
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  rule: if ambient is dark then power is high
+  rule: if ambient is bright then power is low
+  rule: if power is low then inverse is high
+  rule: if ambient is dark and power is not low then inverse is low with 0.5
+";
+
+#[cfg(feature = "chained")]
+#[test]
+fn an_output_in_an_antecedent_is_a_link() {
+    let mut warnings = std::vec::Vec::new();
+    let f = F::parse_any(CHAINED_FLL, |w| warnings.push(w)).unwrap();
+    // The resolutions differ: both outputs are sampled at the larger, with a warning there.
+    assert_eq!(warnings.len(), 1);
+    assert_eq!(warnings[0].line, 16);
+    assert_eq!(
+        warnings[0].kind,
+        crate::fis::FisWarningKind::Resolution {
+            given: 200,
+            read: 500
+        }
+    );
+    let FisEngine::Mamdani(m) = &f.engine else {
+        panic!()
+    };
+    assert_eq!(m.defuzz(), Defuzz::Centroid { points: 500 });
+    let rules = m.rules();
+    assert_eq!(rules[2].antecedent(), &[Literal::Any, Literal::Any]);
+    assert_eq!(rules[2].links(), &[Literal::Is(0), Literal::Any]);
+    assert_eq!(rules[3].antecedent(), &[Literal::Is(0), Literal::Any]);
+    assert_eq!(rules[3].links(), &[Literal::Not(0), Literal::Any]);
+    assert_eq!(rules[3].weight(), 0.5);
+    // At 0.8 only "bright" holds (0.8): power is low at 0.8, so "inverse is high" at 0.8 and
+    // the last rule, AND with "dark" (0), not at all.
+    let inf = f.infer(&[0.8, 0.0]);
+    let bright = (1.0 - 0.8) / 0.25;
+    assert_eq!(&inf.strengths[..4], &[0.0, bright, bright, 0.0]);
+    // (The sampled centroid of 500 points: within 1e-5 of the set's own.)
+    assert!((inf.outputs[1] - 0.75).abs() < 1e-5, "{:?}", inf.outputs);
+    // Written back as FLL: the same engine; `.fis` cannot hold a link.
+    let text = f.fll().to_string();
+    assert!(text.contains("rule: if ambient is dark and power is not low then inverse is low"));
+    assert_eq!(F::parse_fll(&text).unwrap(), f);
+    assert!(!f.writable_as(Format::Fis));
+    // A link twice on one output, or to a term the output lacks, is refused on its line.
+    let twice = CHAINED_FLL.replace(
+        "if power is low then",
+        "if power is low or power is high then",
+    );
+    assert_eq!(
+        fails(&twice),
+        (
+            26,
+            FisErrorKind::Unsupported("a variable twice in a rule's antecedent")
+        )
+    );
+    let (line, kind) = fails(&CHAINED_FLL.replace("if power is low then", "if power is dim then"));
+    assert_eq!(line, 26);
+    assert!(matches!(kind, FisErrorKind::UnknownTerm { .. }), "{kind}");
+}
+
+#[cfg(not(feature = "chained"))]
+#[test]
+fn an_output_in_an_antecedent_needs_the_feature() {
+    let (line, kind) = fails(CHAINED_FLL);
+    assert_eq!(line, 26);
+    assert!(
+        matches!(kind, FisErrorKind::Unsupported(why) if why.contains("`chained`")),
+        "{kind}"
+    );
 }
