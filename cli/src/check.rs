@@ -137,6 +137,24 @@ pub fn run<const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
             fuzzy_core::SugenoMethod::WeightedAverage => "Sugeno, wtaver".to_string(),
             fuzzy_core::SugenoMethod::WeightedSum => "Sugeno, wtsum".to_string(),
         },
+        FisEngine::Hybrid(h) => {
+            let m = h.mamdani();
+            let points = m
+                .defuzz()
+                .points()
+                .map_or(String::new(), |p| format!(", {p} points"));
+            let weighted = h.weighted().iter().take(n_out).filter(|w| **w).count();
+            let method = match h.sugeno().method() {
+                fuzzy_core::SugenoMethod::WeightedAverage => "wtaver",
+                fuzzy_core::SugenoMethod::WeightedSum => "wtsum",
+            };
+            format!(
+                "hybrid: {} Mamdani output(s), {}{points}; {weighted} Takagi-Sugeno, {method}",
+                n_out - weighted,
+                defuzz_name(m.defuzz())
+            )
+        }
+        _ => "a kind of system this tool does not name".to_string(),
     };
     writeln!(
         out,

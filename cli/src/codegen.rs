@@ -280,31 +280,21 @@ fn first_smooth<T: FisReal, const NI: usize, const NO: usize, const NT: usize, c
                 })
             })
         }),
+        // (`generate` refuses a hybrid system, and any other.)
+        _ => inputs,
     };
     shapes.or_else(|| {
         // A hedge that takes a square root (`somewhat`, `seldom`).
-        let rules: Vec<(Vec<Literal>, Vec<Literal>)> = match &fis.engine {
-            FisEngine::Mamdani(m) => m
-                .rules()
-                .iter()
-                .map(|r| {
-                    (
-                        r.antecedent().to_vec(),
-                        [&r.consequent()[..], r.links()].concat(),
-                    )
-                })
-                .collect(),
-            FisEngine::Sugeno(s) => s
-                .rules()
-                .iter()
-                .map(|r| {
-                    (
-                        r.antecedent().to_vec(),
-                        [&r.consequent()[..], r.links()].concat(),
-                    )
-                })
-                .collect(),
-        };
+        let rules: Vec<(Vec<Literal>, Vec<Literal>)> = fis
+            .rules()
+            .iter()
+            .map(|r| {
+                (
+                    r.antecedent().to_vec(),
+                    [&r.consequent()[..], r.links()].concat(),
+                )
+            })
+            .collect();
         rules.iter().enumerate().find_map(|(r, (a, c))| {
             a.iter()
                 .chain(c)
@@ -438,6 +428,12 @@ where
         s.push_str("// Its `Discrete` terms need fuzzy-core's feature `discrete`.\n\n");
     }
     match &fis.engine {
+        FisEngine::Hybrid(_) => {
+            return Err(Error::new(format!(
+                "'{}' is a hybrid system (Mamdani and Takagi-Sugeno outputs): codegen writes one `const` engine, a Mamdani or a Sugeno one; split the system into two files, one per kind",
+                fis.name
+            )));
+        }
         FisEngine::Mamdani(m) => {
             let nt = max_terms(
                 &mut m
@@ -578,6 +574,12 @@ where
             s.push_str("    )\n");
             floor(e.firing_floor(), &mut s);
             s.push_str("};\n");
+        }
+        _ => {
+            return Err(Error::new(format!(
+                "'{}': codegen writes Mamdani and Sugeno systems only",
+                fis.name
+            )));
         }
     }
     Ok(s)

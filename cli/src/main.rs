@@ -468,9 +468,15 @@ fn run_tune(a: TuneArgs) -> Result<(), Error> {
 
 fn run(command: Command) -> Result<ExitCode, Error> {
     match command {
-        // The tuner works in the standard tier.
+        // The tuner works in the standard tier, on a thread with the tiers' stack (a model is
+        // copied by value: 346 KB with this tool's features).
         Command::Tune(a) => {
-            run_tune(a)?;
+            std::thread::Builder::new()
+                .stack_size(model::STACK_BYTES)
+                .spawn(move || run_tune(a))
+                .map_err(|e| Error::new(format!("cannot start a thread: {e}")))?
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))?;
             Ok(ExitCode::SUCCESS)
         }
         command => {
@@ -761,8 +767,21 @@ fn bench_summary<
             }
         }
         fuzzy_core::fis::FisEngine::Sugeno(_) => "Sugeno weighted output".to_owned(),
+        fuzzy_core::fis::FisEngine::Hybrid(h) => {
+            let d = h.mamdani().options().defuzz;
+            match d.points() {
+                Some(n) => format!("{} with {n} points and weighted", model::defuzz_name(d)),
+                None => format!("{} and weighted", model::defuzz_name(d)),
+            }
+        }
+        _ => "unnamed".to_owned(),
     };
-    let kind = if m.is_mamdani() { "mamdani" } else { "sugeno" };
+    let kind = match &m.engine {
+        fuzzy_core::fis::FisEngine::Mamdani(_) => "mamdani",
+        fuzzy_core::fis::FisEngine::Sugeno(_) => "sugeno",
+        fuzzy_core::fis::FisEngine::Hybrid(_) => "hybrid",
+        _ => "other",
+    };
     let (ni, no, nr) = (m.inputs().len(), m.n_outputs(), m.n_rules());
     (
         format!("{kind}, {ni} input(s), {no} output(s), {nr} rule(s), {number}, {defuzz}"),

@@ -27,9 +27,9 @@ pub const LARGE_TERMS: usize = 256;
 pub const LARGE_RULES: usize = 4096;
 
 /// A model read from a `.fis` or FLL file, in the standard tier of this tool's capacities
-/// (83 KB, what nearly every model needs).
+/// (346 KB with this tool's features, what nearly every model needs).
 ///
-/// A model beyond it is read in the large tier ([`LargeModel`], about 1 MB): every command
+/// A model beyond it is read in the large tier ([`LargeModel`], 4 MB): every command
 /// is generic over the capacities, and the tool tries the standard tier first. Inference
 /// costs what the model holds, not what the tier has room for (`benches/runtime.rs`).
 pub type Model<T = f64> = StandardFis<T>;
@@ -42,8 +42,8 @@ pub type LargeModel<T = f64> = LargeFis<T>;
 const _: fn(Model) -> Fis<f64, MAX_INPUTS, MAX_OUTPUTS, MAX_TERMS, MAX_RULES> = |m| m;
 const _: fn(LargeModel) -> Fis<f64, LARGE_INPUTS, LARGE_OUTPUTS, LARGE_TERMS, LARGE_RULES> = |m| m;
 
-/// The stack of the thread that reads and runs a model: a large-tier model is about 1 MB
-/// and the parser holds a few copies of it.
+/// The stack of the thread that reads and runs a model: a large-tier model is 4 MB (with
+/// this tool's features) and the parser holds a few copies of it.
 pub const STACK_BYTES: usize = 64 << 20;
 
 /// A failure with a message for the user (printed as `fuzzydrive: <message>`).
@@ -269,16 +269,20 @@ pub fn with_defuzz<T: FisReal, const NI: usize, const NO: usize, const NT: usize
 where
     DefaultMath: Math<T>,
 {
-    let FisEngine::Mamdani(m) = &model.engine else {
-        return match choice {
-            DefuzzChoice::Matlab => Ok(model),
-            _ => Err(Error::new(format!(
-                "'{}' is a Sugeno system, which has no defuzzifier: --points and --exact apply to Mamdani systems",
-                model.name
-            ))),
-        };
+    // (A hybrid system's Mamdani outputs take the choice; its weighted ones have none.)
+    let current = match &model.engine {
+        FisEngine::Mamdani(m) => m.defuzz(),
+        FisEngine::Hybrid(h) => h.mamdani().defuzz(),
+        _ => {
+            return match choice {
+                DefuzzChoice::Matlab => Ok(model),
+                _ => Err(Error::new(format!(
+                    "'{}' is a Sugeno system, which has no defuzzifier: --points and --exact apply to Mamdani systems",
+                    model.name
+                ))),
+            };
+        }
     };
-    let current = m.defuzz();
     let defuzz = match choice {
         DefuzzChoice::Matlab => return Ok(model),
         DefuzzChoice::Exact if matches!(current, Defuzz::Centroid { .. }) => Defuzz::ExactCentroid,
@@ -368,6 +372,17 @@ where
     let (defuzz, file) = match &model.engine {
         FisEngine::Mamdani(m) => (m.defuzz(), *m.no_fire()),
         FisEngine::Sugeno(s) => (Defuzz::MATLAB, *s.no_fire()),
+        FisEngine::Hybrid(h) => {
+            let (m, s) = (h.mamdani().no_fire(), h.sugeno().no_fire());
+            let each = std::array::from_fn(|o| if h.weighted()[o] { s[o] } else { m[o] });
+            (h.mamdani().defuzz(), each)
+        }
+        _ => {
+            return Err(Error::new(format!(
+                "'{}': --clamp and --no-fire apply to Mamdani, Sugeno and hybrid systems",
+                model.name
+            )));
+        }
     };
     let mut options = fuzzy_core::Options::new(defuzz).with_inputs(if policy.clamp {
         InputPolicy::Clamp

@@ -83,40 +83,42 @@ pub fn rule_table<const NI: usize, const NO: usize, const NT: usize, const NR: u
         .iter()
         .map(|v| (v.range().0 + v.range().1) / 2.0)
         .collect();
+    let mamdani_out = |v: &fuzzy_core::Variable<f64, NT>| -> Vec<f64> {
+        let (lo, hi) = v.range();
+        v.terms().iter().map(|t| position(&t.mf, lo, hi)).collect()
+    };
+    let sugeno_out = |v: &fuzzy_core::SugenoOutput<f64, NI, NT>| -> Vec<f64> {
+        v.terms()
+            .iter()
+            .map(|t| match t.f {
+                Crisp::Constant(c) => c,
+                Crisp::Linear { coeffs, offset } => {
+                    offset + coeffs.iter().zip(&mid).map(|(c, x)| c * x).sum::<f64>()
+                }
+                // Where the shape reaches 1: the term's place among the others.
+                Crisp::Tsukamoto(m) => {
+                    let (lo, hi) = v.range();
+                    m.tsukamoto::<fuzzy_core::NoMath>(1.0, lo, hi)
+                }
+            })
+            .collect()
+    };
     let out_val: Vec<Vec<f64>> = match &model.engine {
-        FisEngine::Mamdani(m) => m
-            .outputs()
-            .iter()
-            .map(|v| {
-                let (lo, hi) = v.range();
-                v.terms().iter().map(|t| position(&t.mf, lo, hi)).collect()
+        FisEngine::Mamdani(m) => m.outputs().iter().map(mamdani_out).collect(),
+        FisEngine::Sugeno(s) => s.outputs().iter().map(sugeno_out).collect(),
+        FisEngine::Hybrid(h) => (0..h.mamdani().outputs().len())
+            .map(|o| {
+                if h.weighted()[o] {
+                    sugeno_out(&h.sugeno().outputs()[o])
+                } else {
+                    mamdani_out(&h.mamdani().outputs()[o])
+                }
             })
             .collect(),
-        FisEngine::Sugeno(s) => s
-            .outputs()
-            .iter()
-            .map(|v| {
-                v.terms()
-                    .iter()
-                    .map(|t| match t.f {
-                        Crisp::Constant(c) => c,
-                        Crisp::Linear { coeffs, offset } => {
-                            offset + coeffs.iter().zip(&mid).map(|(c, x)| c * x).sum::<f64>()
-                        }
-                        // Where the shape reaches 1: the term's place among the others.
-                        Crisp::Tsukamoto(m) => {
-                            let (lo, hi) = v.range();
-                            m.tsukamoto::<fuzzy_core::NoMath>(1.0, lo, hi)
-                        }
-                    })
-                    .collect()
-            })
-            .collect(),
+        // (A kind of system this tool does not know: the table says nothing of it.)
+        _ => return vec![vec![Trend::Undetermined; inputs.len()]; model.n_outputs()],
     };
-    let rules: Vec<_> = match &model.engine {
-        FisEngine::Mamdani(m) => m.rules().to_vec(),
-        FisEngine::Sugeno(s) => s.rules().to_vec(),
-    };
+    let rules: Vec<_> = model.rules().to_vec();
     let term = |lit: Literal| match lit {
         Literal::Is(t) => Some(usize::from(t)),
         _ => None,

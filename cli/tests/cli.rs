@@ -1339,3 +1339,72 @@ fn models_beyond_the_standard_tier_read_in_the_large_tier() {
         ],
     );
 }
+
+/// A hybrid system (Mamdani and Takagi-Sugeno outputs) and a chained one (outputs in
+/// antecedents): `check` names the kind, `eval` gives the library's outputs, `convert`
+/// round-trips the hybrid one through `.fis` and FLL and refuses `.fis` for the chained one
+/// (writing nothing), `codegen` refuses the hybrid one by name.
+#[test]
+fn hybrid_and_chained_systems() {
+    let dir = TempDir::new("hybrid");
+    let hybrid = fixture("hybrid.fll");
+    let r = run(&[OsStr::new("check"), hybrid.as_os_str()], b"");
+    assert_ok(&r);
+    assert!(
+        r.stdout
+            .contains("hybrid: 2 Mamdani output(s), centroid, 300 points; 1 Takagi-Sugeno"),
+        "{}",
+        r.stdout
+    );
+    let m = library(&hybrid, DefuzzChoice::Matlab);
+    let rows = grid(&m, 4);
+    let eval = |p: &Path| {
+        let r = run(
+            &[OsStr::new("eval"), p.as_os_str()],
+            rows_text(&rows).as_bytes(),
+        );
+        assert_ok(&r);
+        r.stdout
+    };
+    let want = eval(&hybrid);
+    assert_outputs(&want, &m, &rows);
+    let fis = dir.0.join("hybrid.fis");
+    let r = run(
+        &[OsStr::new("convert"), hybrid.as_os_str(), fis.as_os_str()],
+        b"",
+    );
+    assert_ok(&r);
+    assert!(
+        std::fs::read_to_string(&fis)
+            .unwrap()
+            .contains("Type='hybrid'")
+    );
+    let fll = dir.0.join("again.fll");
+    let r = run(
+        &[OsStr::new("convert"), fis.as_os_str(), fll.as_os_str()],
+        b"",
+    );
+    assert_ok(&r);
+    assert!(eval(&fll).lines().count() == rows.len());
+    let r = run(&[OsStr::new("codegen"), hybrid.as_os_str()], b"");
+    assert_fails(&r, &["hybrid system", "split the system"]);
+
+    let chained = fixture("chained.fll");
+    let r = run(&[OsStr::new("check"), chained.as_os_str()], b"");
+    assert_ok(&r);
+    let m = library(&chained, DefuzzChoice::Matlab);
+    let rows = grid(&m, 9);
+    let r = run(
+        &[OsStr::new("eval"), chained.as_os_str()],
+        rows_text(&rows).as_bytes(),
+    );
+    assert_ok(&r);
+    assert_outputs(&r.stdout, &m, &rows);
+    let out = dir.0.join("chained.fis");
+    let r = run(
+        &[OsStr::new("convert"), chained.as_os_str(), out.as_os_str()],
+        b"",
+    );
+    assert_fails(&r, &["chained system", "write .fll instead"]);
+    assert!(!out.exists());
+}

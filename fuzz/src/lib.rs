@@ -283,6 +283,17 @@ pub fn eval_fis(data: &[u8]) {
                 check_engine(&e, &q, false);
             }
         }
+        // Each kind's engine on its own (their placeholders included).
+        FisEngine::Hybrid(h) => {
+            if let Ok(e) = fuzzy_core::Mamdani::<Q16, NI, NO, NT, NR, _>::try_quantize(h.mamdani())
+            {
+                check_engine(&e, &q, true);
+            }
+            if let Ok(e) = fuzzy_core::Sugeno::<Q16, NI, NO, NT, NR, _>::try_quantize(h.sugeno()) {
+                check_engine(&e, &q, false);
+            }
+        }
+        _ => {}
     }
 }
 

@@ -72,6 +72,20 @@ def mom_outputs(path):
     return set(range(len(re.findall(r"^\[Output\d+\]", text, flags=re.M))))
 
 
+def hybrid_weighted(path):
+    """A `Type='hybrid'` .fis file's outputs with crisp terms (constant, linear): fuzzydrive
+    takes their weighted average, as fuzzylite does for the same system in FLL; fuzzylite's .fis
+    importer gives every output the system's DefuzzMethod, so it takes the centroid of their
+    constants, a set of height w over the whole range: the range's midpoint."""
+    if not path.endswith(".fis"):
+        return set()
+    text = open(path, encoding="utf-8", errors="replace").read()
+    if not re.search(r"Type\s*=\s*'hybrid'", text):
+        return set()
+    blocks = re.split(r"^\[Output\d+\]", text.split("[Rules]")[0], flags=re.M)[1:]
+    return {i for i, b in enumerate(blocks) if re.search(r"'(constant|linear)'", b)}
+
+
 counts = collections.Counter()
 reasons = collections.Counter()
 worst = []
@@ -147,6 +161,21 @@ for path in files:
             f"differs on outputs {sorted(mom)} only, mean of maximum on separate maximal "
             f"stretches (fuzzylite 6.0: the middle of the first; MATLAB, fuzzylite 7 and "
             f"fuzzydrive: the mean of all): {rel}: {err:.2e}"
+        )
+    elif (
+        (weighted := hybrid_weighted(path))
+        and error(theirs, weighted)[0] <= TOL
+        and all(
+            math.isnan(row[o]) or abs(row[o] - (outs[o][0] + outs[o][1]) / 2) <= 1e-9 * (outs[o][1] - outs[o][0] or 1)
+            for row in theirs
+            for o in weighted
+        )
+    ):
+        counts[ext, "hybrid fis"] += 1
+        print(
+            f"differs on outputs {sorted(weighted)} only, a hybrid .fis file's Takagi-Sugeno outputs "
+            f"(fuzzylite's .fis importer defuzzifies them by the centroid, always the range's midpoint; "
+            f"fuzzydrive by the weighted average, as fuzzylite does in FLL): {rel}: {err:.2e}"
         )
     else:
         counts[ext, "disagree"] += 1
@@ -254,7 +283,8 @@ for ext in ("fis", "fll", "fcl"):
         f"{c.get('threshold', 0)}, follow MATLAB where fuzzylite differs on "
         f"{c.get('differs (follows MATLAB)', 0)}, follow fuzzylite 7's Tsukamoto inverses on "
         f"{c.get('tsukamoto 7', 0)}, follow MATLAB's and fuzzylite 7's mean of maximum on "
-        f"{c.get('mom', 0)}, disagree on {c.get('disagree', 0)}; "
+        f"{c.get('mom', 0)}, weigh a hybrid .fis file's Takagi-Sugeno outputs on "
+        f"{c.get('hybrid fis', 0)}, disagree on {c.get('disagree', 0)}; "
         f"round trips exact on {c.get('round trip', 0)}"
     )
     for (e, reason), n in sorted(reasons.items(), key=lambda kv: -kv[1]):

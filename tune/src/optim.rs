@@ -16,6 +16,9 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::TuneError;
 
+/// The stack of each worker thread of the optimiser's pool.
+const WORKER_STACK_BYTES: usize = 32 << 20;
+
 /// Per-coordinate bounds `[lo, hi]`, finite, `lo <= hi` (`lo == hi` fixes a coordinate).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bounds {
@@ -271,6 +274,10 @@ where
         }
         threads => rayon::ThreadPoolBuilder::new()
             .num_threads(threads.unwrap_or(0))
+            // A candidate is a whole system, copied by value: a hybrid one in the tool's
+            // standard tier is some 300 KB (two engines), more than rayon's 2 MB stacks hold
+            // in the copies a cost function makes.
+            .stack_size(WORKER_STACK_BYTES)
             .build()
             .map_err(|e| TuneError::Setting {
                 name: "threads",

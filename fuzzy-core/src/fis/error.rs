@@ -196,7 +196,7 @@ impl fmt::Display for FisErrorKind {
                 write!(f, "name longer than {} bytes", crate::name::NAME_CAPACITY)
             }
             Self::UnknownType(name) => {
-                write!(f, "Type '{name}': this reader knows 'mamdani' and 'sugeno'")
+                write!(f, "Type '{name}': this reader knows 'mamdani', 'sugeno', 'tsukamoto' and 'hybrid'")
             }
             Self::UnknownMethod { key, name } => {
                 let known = match key {

@@ -2,7 +2,8 @@
 //! writers; and a reader of FCL (IEC 61131-7, as fuzzylite writes it: [`Fis::parse_fcl`]).
 //!
 //! [`parse`] reads the text of a `.fis` file into a [`Fis`]: the system's name and a
-//! [`FisEngine`], a [`Mamdani`] or [`Sugeno`] engine with run-time operators ([`AndMethod`],
+//! [`FisEngine`], a [`Mamdani`] or [`Sugeno`] engine (or, with the feature `hybrid`, one of
+//! each, `FisHybrid`) with run-time operators ([`AndMethod`],
 //! [`OrMethod`], [`ImpMethod`], [`AggMethod`]) and capacities `NI` inputs, `NO` outputs, `NT`
 //! terms per variable and `NR` rules. Nothing is allocated: the engine is built in place, and
 //! a file that exceeds a capacity, or is malformed in any way, gives a [`FisError`] with the
@@ -39,7 +40,13 @@
 //! * A method may be empty (`AndMethod=''`, which fuzzylite writes when no rule uses it) as
 //!   long as no rule needs it: AND or OR joining two or more antecedents, implication and
 //!   aggregation in a Mamdani system with rules ([`FisErrorKind::EmptyMethod`] otherwise).
-//! * `Type`: `mamdani` or `sugeno`.
+//! * `Type`: `mamdani` or `sugeno`; fuzzylite's `tsukamoto` (below) and, with the feature
+//!   `hybrid`, its `hybrid`: an output whose terms are `constant` or `linear` is
+//!   Takagi-Sugeno (weighted average), the others Mamdani with the system's methods, and each
+//!   rule concludes outputs of one kind (`FisHybrid`). fuzzylite's own `.fis` importer gives
+//!   every output of such a file the system's `DefuzzMethod`, so its Takagi-Sugeno outputs
+//!   come out as the centroid of their constants (the range's midpoint, whatever the inputs);
+//!   this reader computes them as fuzzylite does for the same system in FLL.
 //! * Methods: `AndMethod` and `ImpMethod` `min`/`prod` and the t-norms of Octave's
 //!   fuzzy-logic-toolkit and fuzzylite, as they write them: `einstein_product`,
 //!   `hamacher_product`, `bounded_difference`, `drastic_product`, `nilpotent_minimum`;
@@ -123,11 +130,15 @@
 //!   `MeanOfMaximum`, `SmallestOfMaximum`, `LargestOfMaximum`, each with its resolution,
 //!   fuzzylite's default 100, read as the number of points) for Mamdani, `WeightedAverage` or
 //!   `WeightedSum` (`Automatic` or `TakagiSugeno`) for Sugeno. Every output must have the same
-//!   defuzzifier and aggregation, and every rule block the same operators (this engine has
-//!   one of each); integral defuzzifiers that differ only in resolution (`Centroid 200` and
+//!   defuzzifier and aggregation, and every rule block the same conjunction and disjunction,
+//!   and the same implication where it has rules concluding Mamdani outputs (this engine has
+//!   one of each; Takagi-Sugeno outputs use no implication, so a block of theirs may say
+//!   `none`); integral defuzzifiers that differ only in resolution (`Centroid 200` and
 //!   `Centroid 500`) read with the largest for every output, with a
-//!   [`FisWarningKind::Resolution`] ([`Fis::parse_any`] reports it). Hybrid engines are
-//!   unsupported.
+//!   [`FisWarningKind::Resolution`] ([`Fis::parse_any`] reports it). With the feature
+//!   `hybrid`, outputs of both kinds make fuzzylite's hybrid system (`FisHybrid`, in
+//!   `FisEngine::Hybrid`): the Mamdani outputs agree among themselves, the weighted ones among
+//!   themselves, and each rule concludes outputs of one kind.
 //! * Norms by fuzzylite's names: conjunction and implication `Minimum`, `AlgebraicProduct`,
 //!   `EinsteinProduct`, `HamacherProduct`, `BoundedDifference`, `DrasticProduct`,
 //!   `NilpotentMinimum`; disjunction and aggregation `Maximum`, `AlgebraicSum`,
@@ -158,12 +169,15 @@
 //! README lists the differences found on fuzzylite's own examples.
 
 mod error;
+#[cfg(feature = "hybrid")]
+mod hybrid;
 mod parse;
 mod write;
 mod write_fll;
 
 use core::fmt;
 
+use crate::bounded::Bounded;
 use crate::defuzz::Defuzz;
 use crate::engine::{Engine, Inference, State};
 use crate::error::ConfigError;
@@ -181,6 +195,8 @@ use crate::sugeno::Sugeno;
 use crate::variable::Variable;
 
 pub use error::{FisError, FisErrorKind, FisWarning, FisWarningKind};
+#[cfg(feature = "hybrid")]
+pub use hybrid::{FisHybrid, HybridError};
 pub use write::{write, write_mamdani, write_sugeno};
 pub use write_fll::{write_fll, write_fll_mamdani, write_fll_sugeno};
 
@@ -209,8 +225,12 @@ pub type FisSugeno<
     M = DefaultMath,
 > = Sugeno<T, NI, NO, NT, NR, AndOr<AndMethod, OrMethod>, M>;
 
-/// The engine of a `.fis` file: Mamdani or Sugeno.
+/// The engine of a `.fis` file: Mamdani or Sugeno (or hybrid).
+///
+/// Not exhaustive: the feature `hybrid` adds [`FisEngine::Hybrid`], and a `match` in another
+/// crate must not break when some crate in the build turns it on.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum FisEngine<
     T,
     const NI: usize,
@@ -223,6 +243,10 @@ pub enum FisEngine<
     Mamdani(FisMamdani<T, NI, NO, NT, NR, M>),
     /// `Type='sugeno'`.
     Sugeno(FisSugeno<T, NI, NO, NT, NR, M>),
+    /// fuzzylite's hybrid: Mamdani and Takagi-Sugeno outputs (feature `hybrid`;
+    /// `Type='hybrid'`).
+    #[cfg(feature = "hybrid")]
+    Hybrid(FisHybrid<T, NI, NO, NT, NR, M>),
 }
 
 /// A fuzzy inference system read from (or to be written as) a `.fis` file: its name and its
@@ -243,8 +267,9 @@ pub struct Fis<
 }
 
 /// A system read at run time on a host, with room for what nearly every model needs: 8
-/// inputs, 4 outputs, 64 terms per variable, 256 rules (83 KB in `f64`). The `fuzzydrive`
-/// tool's standard tier.
+/// inputs, 4 outputs, 64 terms per variable, 256 rules (in `f64`: 83 KB; 163 KB with the
+/// features `discrete`, `hedges` and `chained`; 346 KB with `hybrid` as well, which makes
+/// room for two engines). The `fuzzydrive` tool's standard tier (with all four).
 ///
 /// Inference costs what the model holds, not what the capacities have room for: the
 /// paper-shaped controller of 9 rules takes about as long in this type as in one sized for
@@ -253,8 +278,9 @@ pub type StandardFis<T = f64, M = DefaultMath> = Fis<T, 8, 4, 64, 256, M>;
 
 /// A system too large for [`StandardFis`]: 16 inputs, 8 outputs, 256 terms per variable (a
 /// rule names a term by one byte), 4096 rules (a full grid of 4 inputs with 8 terms each).
-/// About 1 MB in `f64`: keep it in a `Box`, and parse it on a thread with a stack of a few
-/// megabytes (the `fuzzydrive` tool's large tier gives 64 MB).
+/// About 1 MB in `f64` (1.7 MB with the features `discrete`, `hedges` and `chained`, 4 MB
+/// with `hybrid` as well): keep it in a `Box`, and parse it on a thread with a stack of tens
+/// of megabytes (the `fuzzydrive` tool's large tier gives 64 MB).
 pub type LargeFis<T = f64, M = DefaultMath> = Fis<T, 16, 8, 256, 4096, M>;
 
 /// The text formats of a fuzzy system: MATLAB's `.fis`, fuzzylite's FLL, and FCL (read only).
@@ -488,6 +514,11 @@ where
         if let FisEngine::Mamdani(m) = self.engine {
             self.engine = FisEngine::Mamdani(T::check_mamdani(Mamdani { defuzz, ..m })?);
         }
+        #[cfg(feature = "hybrid")]
+        if let FisEngine::Hybrid(h) = self.engine {
+            let h = h.map_engines(|m, s| Ok((T::check_mamdani(Mamdani { defuzz, ..m })?, s)))?;
+            self.engine = FisEngine::Hybrid(h);
+        }
         Ok(self)
     }
 
@@ -499,18 +530,23 @@ where
     /// # Errors
     /// If the engine's checks reject the options (as [`Fis::with_defuzz`]).
     pub fn with_options(mut self, options: Options<T, NO>) -> Result<Self, ConfigError> {
+        let mamdani = |mut m: FisMamdani<T, NI, NO, NT, NR, M>| {
+            m.base.input_policy = options.inputs;
+            m.no_fire = options.no_fire;
+            m.defuzz = options.defuzz;
+            T::check_mamdani(m)
+        };
+        let sugeno = |mut s: FisSugeno<T, NI, NO, NT, NR, M>| {
+            s.base.input_policy = options.inputs;
+            s.no_fire = options.no_fire;
+            T::check_sugeno(&mut s).map(|()| s)
+        };
         self.engine = match self.engine {
-            FisEngine::Mamdani(mut m) => {
-                m.base.input_policy = options.inputs;
-                m.no_fire = options.no_fire;
-                m.defuzz = options.defuzz;
-                FisEngine::Mamdani(T::check_mamdani(m)?)
-            }
-            FisEngine::Sugeno(mut s) => {
-                s.base.input_policy = options.inputs;
-                s.no_fire = options.no_fire;
-                T::check_sugeno(&mut s)?;
-                FisEngine::Sugeno(s)
+            FisEngine::Mamdani(m) => FisEngine::Mamdani(mamdani(m)?),
+            FisEngine::Sugeno(s) => FisEngine::Sugeno(sugeno(s)?),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(h) => {
+                FisEngine::Hybrid(h.map_engines(|m, s| Ok((mamdani(m)?, sugeno(s)?)))?)
             }
         };
         Ok(self)
@@ -524,6 +560,8 @@ where
         match &self.engine {
             FisEngine::Mamdani(m) => m.base.firing_floor,
             FisEngine::Sugeno(s) => s.base.firing_floor,
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(h) => h.mamdani().base.firing_floor,
         }
     }
 
@@ -533,22 +571,28 @@ where
     /// # Errors
     /// `ErrorKind::FloorOutOfRange` if it is not in [0, 1].
     pub fn with_firing_floor(mut self, floor: Option<T>) -> Result<Self, ConfigError> {
+        let mamdani = |mut m: FisMamdani<T, NI, NO, NT, NR, M>| {
+            m.base.firing_floor = floor;
+            T::check_mamdani(m)
+        };
+        let sugeno = |mut s: FisSugeno<T, NI, NO, NT, NR, M>| {
+            s.base.firing_floor = floor;
+            T::check_sugeno(&mut s).map(|()| s)
+        };
         self.engine = match self.engine {
-            FisEngine::Mamdani(mut m) => {
-                m.base.firing_floor = floor;
-                FisEngine::Mamdani(T::check_mamdani(m)?)
-            }
-            FisEngine::Sugeno(mut s) => {
-                s.base.firing_floor = floor;
-                T::check_sugeno(&mut s)?;
-                FisEngine::Sugeno(s)
+            FisEngine::Mamdani(m) => FisEngine::Mamdani(mamdani(m)?),
+            FisEngine::Sugeno(s) => FisEngine::Sugeno(sugeno(s)?),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(h) => {
+                FisEngine::Hybrid(h.map_engines(|m, s| Ok((mamdani(m)?, sugeno(s)?)))?)
             }
         };
         Ok(self)
     }
 
     /// The same system with every membership function of the inputs (and of a Mamdani
-    /// system's outputs) replaced by `f(slot, shape)`, checked again as the parser checks a
+    /// system's outputs, [`Fis::mamdani_outputs`]; a hybrid system's inputs alone) replaced by
+    /// `f(slot, shape)`, checked again as the parser checks a
     /// file. Names, ranges, rules, operators and Sugeno consequents stay as they are. This is
     /// how a tuner rebuilds a system from new parameters ([`Mf::params`], [`Mf::from_params`]).
     ///
@@ -560,7 +604,9 @@ where
         mut self,
         mut f: impl FnMut(MfSlot, Mf<T>) -> Mf<T>,
     ) -> Result<Self, ConfigError> {
-        let mut inputs = |base: &mut crate::engine::RuleBase<T, NI, NO, NT, NR>| {
+        // Every term of the inputs, then of the outputs if given, through `f`.
+        let mut map = |base: &mut crate::engine::RuleBase<T, NI, NO, NT, NR>,
+                       outputs: Option<&mut Bounded<Variable<T, NT>, NO>>| {
             let n = base.inputs.as_slice().len();
             for (v, var) in base.inputs.slots_mut().iter_mut().take(n).enumerate() {
                 var.map_mfs(|term, mf| {
@@ -572,28 +618,40 @@ where
                     f(slot, mf)
                 });
             }
+            let Some(outputs) = outputs else {
+                return;
+            };
+            let n = outputs.as_slice().len();
+            for (v, var) in outputs.slots_mut().iter_mut().take(n).enumerate() {
+                var.map_mfs(|term, mf| {
+                    let slot = MfSlot {
+                        output: true,
+                        variable: v,
+                        term,
+                    };
+                    f(slot, mf)
+                });
+            }
         };
         self.engine = match self.engine {
             FisEngine::Mamdani(mut m) => {
-                inputs(&mut m.base);
-                let n = m.outputs.as_slice().len();
-                for (v, var) in m.outputs.slots_mut().iter_mut().take(n).enumerate() {
-                    var.map_mfs(|term, mf| {
-                        let slot = MfSlot {
-                            output: true,
-                            variable: v,
-                            term,
-                        };
-                        f(slot, mf)
-                    });
-                }
+                map(&mut m.base, Some(&mut m.outputs));
                 FisEngine::Mamdani(T::check_mamdani(m)?)
             }
             FisEngine::Sugeno(mut s) => {
-                inputs(&mut s.base);
+                map(&mut s.base, None);
                 T::check_sugeno(&mut s)?;
                 FisEngine::Sugeno(s)
             }
+            // The inputs alone, as for Sugeno (`mamdani_outputs` is empty for a hybrid
+            // system too), once, in the Mamdani engine; the Sugeno engine gets the same.
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(h) => FisEngine::Hybrid(h.map_engines(|mut m, mut s| {
+                map(&mut m.base, None);
+                s.base.inputs = m.base.inputs;
+                T::check_sugeno(&mut s)?;
+                Ok((T::check_mamdani(m)?, s))
+            })?),
         };
         Ok(self)
     }
@@ -605,6 +663,8 @@ where
         match &self.engine {
             FisEngine::Mamdani(e) => e.eval(x),
             FisEngine::Sugeno(e) => e.eval(x),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(e) => e.eval(x),
         }
     }
 
@@ -614,6 +674,8 @@ where
         match &self.engine {
             FisEngine::Mamdani(e) => e.infer(x),
             FisEngine::Sugeno(e) => e.infer(x),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(e) => e.infer(x),
         }
     }
 }
@@ -636,12 +698,16 @@ where
         match &self.engine {
             FisEngine::Mamdani(e) => e.step(state, x),
             FisEngine::Sugeno(e) => e.step(state, x),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(e) => e.step(state, x),
         }
     }
     fn state(&self) -> State<T, NO> {
         match &self.engine {
             FisEngine::Mamdani(e) => e.state(),
             FisEngine::Sugeno(e) => e.state(),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(e) => e.state(),
         }
     }
     fn input_count(&self) -> usize {
@@ -674,15 +740,21 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         match &self.engine {
             FisEngine::Mamdani(e) => e.inputs(),
             FisEngine::Sugeno(e) => e.inputs(),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(e) => e.mamdani().inputs(),
         }
     }
 
     /// The output variables of a Mamdani system (their terms are membership functions);
-    /// empty for a Sugeno system, whose outputs are consequent functions.
+    /// empty for a Sugeno system, whose outputs are consequent functions, and for a hybrid
+    /// one (feature `hybrid`: its engines are [`FisHybrid::mamdani`] and
+    /// [`FisHybrid::sugeno`]).
     pub fn mamdani_outputs(&self) -> &[Variable<T, NT>] {
         match &self.engine {
             FisEngine::Mamdani(e) => e.outputs(),
             FisEngine::Sugeno(_) => &[],
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(_) => &[],
         }
     }
 
@@ -691,6 +763,8 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         match &self.engine {
             FisEngine::Mamdani(e) => e.outputs().len(),
             FisEngine::Sugeno(e) => e.outputs().len(),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(e) => e.mamdani().outputs().len(),
         }
     }
 
@@ -699,6 +773,14 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         match &self.engine {
             FisEngine::Mamdani(e) => e.outputs().get(o).map(|v| (v.name(), v.range())),
             FisEngine::Sugeno(e) => e.outputs().get(o).map(|v| (v.name(), v.range())),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(e) => {
+                if e.weighted().get(o) == Some(&true) {
+                    e.sugeno().outputs().get(o).map(|v| (v.name(), v.range()))
+                } else {
+                    e.mamdani().outputs().get(o).map(|v| (v.name(), v.range()))
+                }
+            }
         }
     }
 
@@ -712,6 +794,8 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         match &self.engine {
             FisEngine::Mamdani(e) => e.rules(),
             FisEngine::Sugeno(e) => e.rules(),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(e) => e.rules(),
         }
     }
 }
@@ -1074,8 +1158,8 @@ mod tests {
             (K::BadInteger, "not a whole number in range"),
             (K::NameTooLong, "name longer than 32 bytes"),
             (
-                K::UnknownType(Name::new("tsukamoto")),
-                "Type 'tsukamoto': this reader knows 'mamdani' and 'sugeno'",
+                K::UnknownType(Name::new("type-2")),
+                "Type 'type-2': this reader knows 'mamdani', 'sugeno', 'tsukamoto' and 'hybrid'",
             ),
             (
                 K::UnknownMethod {

@@ -36,6 +36,10 @@ const fn fail<V>(line: usize, kind: FisErrorKind) -> Res<V> {
 enum FisType {
     Mamdani,
     Sugeno,
+    /// fuzzylite's hybrid (feature `hybrid`): each output Mamdani or weighted by its terms
+    /// (`.fis`) or its defuzzifier (FLL).
+    #[cfg(feature = "hybrid")]
+    Hybrid,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,6 +84,11 @@ struct VarLines<const NT: usize> {
     default: usize,
     lock_previous: usize,
     lock_range: usize,
+    /// `LockRange=1` (0: not locked).
+    locked: usize,
+    /// A hybrid system's output: the lines of its first shape and first crisp term (0: none).
+    shape: usize,
+    crisp: usize,
 }
 
 impl<const NT: usize> VarLines<NT> {
@@ -96,6 +105,9 @@ impl<const NT: usize> VarLines<NT> {
         default: 0,
         lock_previous: 0,
         lock_range: 0,
+        locked: 0,
+        shape: 0,
+        crisp: 0,
     };
 }
 
@@ -124,6 +136,9 @@ struct System {
     points: u16,
     /// FLL: every input has `lock-range: true` (fuzzylite clamps it to its range).
     clamp_inputs: bool,
+    /// A hybrid system's weighted outputs' method (FLL's `WeightedSum`; else, and in `.fis`,
+    /// the weighted average).
+    weighted_sum: bool,
 }
 
 /// The lines of the methods given as `''` (0: not empty).
@@ -459,6 +474,14 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         self.sys.ty.map_or(FisType::Mamdani, |t| t.0)
     }
 
+    /// Whether the system is hybrid (feature `hybrid`).
+    fn hybrid(&self) -> bool {
+        #[cfg(feature = "hybrid")]
+        return self.ty() == FisType::Hybrid;
+        #[cfg(not(feature = "hybrid"))]
+        false
+    }
+
     fn n_in(&self) -> usize {
         self.sys.n_in.map_or(0, |n| n.0)
     }
@@ -634,6 +657,18 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 // fuzzylite's: a weighted average of output shapes inverted at each rule's
                 // strength (`Crisp::Tsukamoto`).
                 FisType::Sugeno
+            } else if is(ty.as_str(), "hybrid") {
+                #[cfg(feature = "hybrid")]
+                {
+                    FisType::Hybrid
+                }
+                #[cfg(not(feature = "hybrid"))]
+                return fail(
+                    no,
+                    FisErrorKind::Unsupported(
+                        "Type='hybrid' (fuzzylite's Mamdani and Takagi-Sugeno outputs in one system: fuzzy-core's feature `hybrid`)",
+                    ),
+                );
             } else {
                 return fail(no, FisErrorKind::UnknownType(ty));
             };
@@ -735,7 +770,8 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         (input, index): (bool, usize),
         warn: &mut dyn FnMut(FisWarning),
     ) -> Res<()> {
-        let sugeno_out = !input && self.ty() == FisType::Sugeno;
+        let hybrid = !input && self.hybrid();
+        let mut sugeno_out = !input && self.ty() == FisType::Sugeno;
         let n_in = self.n_in();
         let lines = if input {
             self.in_lines.get_mut(index)
@@ -836,6 +872,27 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             let (name, ty, inside) = mf_parts(value, no)?;
             let ty = ty.as_str();
             let mf = shape::<T>(ty, inside, no)?;
+            // A hybrid system's output is weighted if its terms are crisp (`constant`,
+            // `linear`), Mamdani if they are shapes; not both.
+            if hybrid {
+                let (mine, other) = if mf.is_some() {
+                    (&mut lines.shape, lines.crisp)
+                } else {
+                    (&mut lines.crisp, lines.shape)
+                };
+                if other != 0 {
+                    return fail(
+                        no,
+                        FisErrorKind::Unsupported(
+                            "shape and crisp terms on one output of a hybrid system",
+                        ),
+                    );
+                }
+                if *mine == 0 {
+                    *mine = no;
+                }
+                sugeno_out = mf.is_none();
+            }
             let payload = match (mf, sugeno_out) {
                 (Some(mf), false) => Ok(mf),
                 // A shape on a weighted-average output (MATLAB refuses it; fuzzylite reads it,
@@ -891,6 +948,18 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         }
         if let Some((a, b)) = range_slot {
             (*lo, *hi) = (a, b);
+        }
+        // A hybrid output's name and range in both kinds (the other kind's becomes its
+        // placeholder).
+        if hybrid {
+            if let (Some(m), Some(s)) = (self.m_outs.get_mut(index), self.s_outs.get_mut(index)) {
+                if lines.name == no {
+                    (m.name, s.name) = (name_slot, name_slot);
+                }
+                if let Some((a, b)) = range_slot {
+                    (m.lo, m.hi, s.lo, s.hi) = (a, b, a, b);
+                }
+            }
         }
         Ok(())
     }
@@ -967,7 +1036,11 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             }
         } else if is(key, "LockRange") {
             once(&mut lines.lock_range)?;
-            if flag(value)? && sugeno {
+            let locked = flag(value)?;
+            if locked {
+                lines.locked = no;
+            }
+            if locked && sugeno {
                 return fail(
                     no,
                     FisErrorKind::Unsupported(

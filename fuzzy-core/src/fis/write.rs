@@ -23,6 +23,64 @@ pub fn write<T: FisReal, const NI: usize, const NO: usize, const NT: usize, cons
     match &fis.engine {
         FisEngine::Mamdani(e) => write_mamdani(&fis.name, e, out),
         FisEngine::Sugeno(e) => write_sugeno(&fis.name, e, out),
+        #[cfg(feature = "hybrid")]
+        FisEngine::Hybrid(h) => write_hybrid(&fis.name, h, out),
+    }
+}
+
+/// Writes a hybrid system (feature `hybrid`) as fuzzylite's `Type='hybrid'` `.fis` text named
+/// `name`: the Mamdani engine's methods in `[System]`, each output as its engine's writer
+/// writes it, the rules in order.
+///
+/// # Errors
+/// If `out` fails, a name contains a control character (see [`write()`]), or the
+/// Takagi-Sugeno outputs take the weighted sum (one `DefuzzMethod` names the Mamdani
+/// outputs' defuzzifier; the reader gives the others the weighted average).
+#[cfg(feature = "hybrid")]
+pub fn write_hybrid<
+    T: FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    M,
+>(
+    name: &Name,
+    h: &super::FisHybrid<T, NI, NO, NT, NR, M>,
+    out: &mut impl Write,
+) -> fmt::Result {
+    let (m, s) = (h.mamdani(), h.sugeno());
+    if s.method() != SugenoMethod::WeightedAverage {
+        return Err(fmt::Error);
+    }
+    let w = &mut Out(out);
+    let ops = m.ops();
+    let methods = [
+        ops.and.matlab_name(),
+        ops.or.matlab_name(),
+        ops.imp.matlab_name(),
+        ops.agg.matlab_name(),
+        defuzz_name(m.defuzz()),
+    ];
+    let counts = (m.outputs().len(), h.rules().len());
+    w.system_and_inputs(name, "hybrid", m.inputs(), counts, methods)?;
+    for (o, (v, weighted)) in m.outputs().iter().zip(h.weighted()).enumerate() {
+        match s.outputs().get(o) {
+            Some(sv) if *weighted => w.sugeno_output(o, sv, m.inputs().len())?,
+            _ => w.variable("Output", o, v)?,
+        }
+    }
+    w.rules(h.rules(), m.inputs().len(), m.outputs().len())
+}
+
+/// `DefuzzMethod` of a Mamdani defuzzifier.
+fn defuzz_name(d: Defuzz) -> &'static str {
+    match d {
+        Defuzz::ExactCentroid | Defuzz::Centroid { .. } => "centroid",
+        Defuzz::Bisector { .. } => "bisector",
+        Defuzz::MeanOfMaximum { .. } => "mom",
+        Defuzz::SmallestOfMaximum { .. } => "som",
+        Defuzz::LargestOfMaximum { .. } => "lom",
     }
 }
 
@@ -64,13 +122,7 @@ where
 {
     let w = &mut Out(out);
     let ops = e.ops();
-    let defuzz = match e.defuzz() {
-        Defuzz::ExactCentroid | Defuzz::Centroid { .. } => "centroid",
-        Defuzz::Bisector { .. } => "bisector",
-        Defuzz::MeanOfMaximum { .. } => "mom",
-        Defuzz::SmallestOfMaximum { .. } => "som",
-        Defuzz::LargestOfMaximum { .. } => "lom",
-    };
+    let defuzz = defuzz_name(e.defuzz());
     let methods = [
         ops.and.matlab_name(),
         ops.or.matlab_name(),
@@ -133,26 +185,7 @@ where
     let ty = if tsukamoto { "tsukamoto" } else { "sugeno" };
     w.system_and_inputs(name, ty, e.inputs(), counts, methods)?;
     for (o, v) in e.outputs().iter().enumerate() {
-        w.section("Output", o, &v.name, v.lo, v.hi, v.terms().len())?;
-        for (k, term) in v.terms().iter().enumerate() {
-            w.mf_head(k, &term.name)?;
-            match term.f {
-                Crisp::Constant(c) => {
-                    w.0.write_str("'constant',[")?;
-                    w.num(c)?;
-                }
-                Crisp::Tsukamoto(mf) => w.shape(&mf)?,
-                Crisp::Linear { coeffs, offset } => {
-                    w.0.write_str("'linear',[")?;
-                    for &c in coeffs.iter().take(n_in) {
-                        w.num(c)?;
-                        w.0.write_char(' ')?;
-                    }
-                    w.num(offset)?;
-                }
-            }
-            w.0.write_str("]\n")?;
-        }
+        w.sugeno_output(o, v, n_in)?;
     }
     w.rules(e.rules(), n_in, e.outputs().len())
 }
@@ -225,6 +258,37 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.0.write_char(' ')?;
         self.num(hi)?;
         writeln!(self.0, "]\nNumMFs={n}")
+    }
+
+    /// The `[OutputN]` section of a Sugeno output (`n_in` inputs).
+    fn sugeno_output<T: FisReal, const NI: usize, const NT: usize>(
+        &mut self,
+        o: usize,
+        v: &crate::sugeno::SugenoOutput<T, NI, NT>,
+        n_in: usize,
+    ) -> fmt::Result {
+        let w = self;
+        w.section("Output", o, &v.name, v.lo, v.hi, v.terms().len())?;
+        for (k, term) in v.terms().iter().enumerate() {
+            w.mf_head(k, &term.name)?;
+            match term.f {
+                Crisp::Constant(c) => {
+                    w.0.write_str("'constant',[")?;
+                    w.num(c)?;
+                }
+                Crisp::Tsukamoto(mf) => w.shape(&mf)?,
+                Crisp::Linear { coeffs, offset } => {
+                    w.0.write_str("'linear',[")?;
+                    for &c in coeffs.iter().take(n_in) {
+                        w.num(c)?;
+                        w.0.write_char(' ')?;
+                    }
+                    w.num(offset)?;
+                }
+            }
+            w.0.write_str("]\n")?;
+        }
+        Ok(())
     }
 
     fn mf_head(&mut self, k: usize, name: &Name) -> fmt::Result {

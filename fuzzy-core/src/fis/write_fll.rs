@@ -32,7 +32,76 @@ pub fn write_fll<
     match &fis.engine {
         FisEngine::Mamdani(e) => write_fll_mamdani(&fis.name, e, out),
         FisEngine::Sugeno(e) => write_fll_sugeno(&fis.name, e, out),
+        #[cfg(feature = "hybrid")]
+        FisEngine::Hybrid(h) => write_fll_hybrid(&fis.name, h, out),
     }
+}
+
+/// Writes a hybrid system (feature `hybrid`) as FLL text named `name`: each output as its
+/// engine's writer writes it, the rules in order, in one rule block per run of rules of one
+/// kind (a Takagi-Sugeno block's implication `none`).
+///
+/// # Errors
+/// If `out` fails.
+#[cfg(feature = "hybrid")]
+pub fn write_fll_hybrid<
+    T: FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    M,
+>(
+    name: &Name,
+    h: &super::FisHybrid<T, NI, NO, NT, NR, M>,
+    out: &mut impl Write,
+) -> fmt::Result {
+    let (m, s) = (h.mamdani(), h.sugeno());
+    let w = &mut Out(out);
+    w.engine_and_inputs(name, m.inputs(), m.input_policy())?;
+    let names = || m.outputs().iter().map(|v| v.name);
+    let weighted = *h.weighted();
+    for (o, &sugeno) in weighted.iter().enumerate().take(m.outputs().len()) {
+        if sugeno {
+            w.sugeno_output(s, o)?;
+        } else {
+            w.mamdani_output(m, o)?;
+        }
+    }
+    let terms = |o: usize| {
+        let (mt, st) = (
+            m.outputs().get(o).map_or(&[][..], |v| v.terms()),
+            s.outputs().get(o).map_or(&[][..], |v| v.terms()),
+        );
+        let sugeno = weighted.get(o) == Some(&true);
+        let from_m = mt
+            .iter()
+            .map(|t| t.name)
+            .take(if sugeno { 0 } else { mt.len() });
+        let from_s = st
+            .iter()
+            .map(|t| t.name)
+            .take(if sugeno { st.len() } else { 0 });
+        from_m.chain(from_s)
+    };
+    let ops = m.ops();
+    let (and, or, imp) = (ops.and.fll_name(), ops.or.fll_name(), ops.imp.fll_name());
+    let rules = h.rules();
+    let kind = |r: &Rule<T, NI, NO>| super::hybrid::rule_kind(r, &weighted, m.outputs().len());
+    let mut start = 0;
+    while start < rules.len() {
+        let k = kind(&rules[start]);
+        let run = rules[start..].iter().take_while(|r| kind(r) == k).count();
+        let imp = if k == Some(true) { "none" } else { imp };
+        w.rules(
+            m.inputs(),
+            (names, terms),
+            &rules[start..start + run],
+            [and, or, imp],
+        )?;
+        start += run;
+    }
+    Ok(())
 }
 
 /// Writes a Mamdani engine (with any operator types that have an FLL name) as FLL text
@@ -75,23 +144,10 @@ where
 {
     let w = &mut Out(out);
     w.engine_and_inputs(name, e.inputs(), e.input_policy())?;
-    let (method, points) = match e.defuzz() {
-        Defuzz::ExactCentroid => ("Centroid", 100),
-        Defuzz::Centroid { points } => ("Centroid", points),
-        Defuzz::Bisector { points } => ("Bisector", points),
-        Defuzz::MeanOfMaximum { points } => ("MeanOfMaximum", points),
-        Defuzz::SmallestOfMaximum { points } => ("SmallestOfMaximum", points),
-        Defuzz::LargestOfMaximum { points } => ("LargestOfMaximum", points),
-    };
     let ops = e.ops();
-    let no_fire = e.options().no_fire;
     let names = || e.outputs().iter().map(|v| v.name);
-    for (o, v) in e.outputs().iter().enumerate() {
-        w.head("OutputVariable", names(), o, (v.lo, v.hi), false)?;
-        writeln!(w.0, "  aggregation: {}", ops.agg.fll_name())?;
-        writeln!(w.0, "  defuzzifier: {method} {points}")?;
-        w.no_fire(no_fire.get(o).copied().unwrap_or(NoFire::Midpoint))?;
-        w.terms(v)?;
+    for o in 0..e.outputs().len() {
+        w.mamdani_output(e, o)?;
     }
     let terms = |o: usize| {
         e.outputs()
@@ -131,14 +187,87 @@ where
 {
     let w = &mut Out(out);
     w.engine_and_inputs(name, e.inputs(), e.input_policy())?;
-    let method = match e.method() {
-        SugenoMethod::WeightedAverage => "WeightedAverage",
-        SugenoMethod::WeightedSum => "WeightedSum",
-    };
-    let n_in = e.inputs().len();
-    let no_fire = e.options().no_fire;
     let names = || e.outputs().iter().map(|v| v.name);
-    for (o, v) in e.outputs().iter().enumerate() {
+    for o in 0..e.outputs().len() {
+        w.sugeno_output(e, o)?;
+    }
+    let terms = |o: usize| {
+        e.outputs()
+            .get(o)
+            .map_or(&[][..], |v| v.terms())
+            .iter()
+            .map(|t| t.name)
+    };
+    let ops = e.ops();
+    let operators = [ops.and.fll_name(), ops.or.fll_name(), "none"];
+    w.rules(e.inputs(), (names, terms), e.rules(), operators)
+}
+
+impl<W: Write + ?Sized> Out<'_, W> {
+    /// Output `o` of a Mamdani engine: its head, aggregation, defuzzifier, no-fire value and
+    /// terms.
+    fn mamdani_output<
+        T,
+        const NI: usize,
+        const NO: usize,
+        const NT: usize,
+        const NR: usize,
+        A,
+        O,
+        I,
+        G,
+        M,
+    >(
+        &mut self,
+        e: &Mamdani<T, NI, NO, NT, NR, Ops<A, O, I, G>, M>,
+        o: usize,
+    ) -> fmt::Result
+    where
+        T: FisReal,
+        G: OperatorName,
+    {
+        let (method, points) = match e.defuzz() {
+            Defuzz::ExactCentroid => ("Centroid", 100),
+            Defuzz::Centroid { points } => ("Centroid", points),
+            Defuzz::Bisector { points } => ("Bisector", points),
+            Defuzz::MeanOfMaximum { points } => ("MeanOfMaximum", points),
+            Defuzz::SmallestOfMaximum { points } => ("SmallestOfMaximum", points),
+            Defuzz::LargestOfMaximum { points } => ("LargestOfMaximum", points),
+        };
+        let Some(v) = e.outputs().get(o) else {
+            return Ok(());
+        };
+        let w = self;
+        let names = || e.outputs().iter().map(|v| v.name);
+        w.head("OutputVariable", names(), o, (v.lo, v.hi), false)?;
+        writeln!(w.0, "  aggregation: {}", e.ops().agg.fll_name())?;
+        writeln!(w.0, "  defuzzifier: {method} {points}")?;
+        let no_fire = e.options().no_fire;
+        w.no_fire(no_fire.get(o).copied().unwrap_or(NoFire::Midpoint))?;
+        w.terms(v)
+    }
+
+    /// Output `o` of a Sugeno engine: its head, weighted defuzzifier, no-fire value and
+    /// terms.
+    fn sugeno_output<T, const NI: usize, const NO: usize, const NT: usize, const NR: usize, P, M>(
+        &mut self,
+        e: &Sugeno<T, NI, NO, NT, NR, P, M>,
+        o: usize,
+    ) -> fmt::Result
+    where
+        T: FisReal,
+    {
+        let method = match e.method() {
+            SugenoMethod::WeightedAverage => "WeightedAverage",
+            SugenoMethod::WeightedSum => "WeightedSum",
+        };
+        let n_in = e.inputs().len();
+        let no_fire = e.options().no_fire;
+        let names = || e.outputs().iter().map(|v| v.name);
+        let Some(v) = e.outputs().get(o) else {
+            return Ok(());
+        };
+        let w = self;
         w.head("OutputVariable", names(), o, (v.lo, v.hi), false)?;
         w.0.write_str("  aggregation: none\n")?;
         // An output's terms are all crisp (Takagi-Sugeno) or all shapes (Tsukamoto): fuzzylite
@@ -174,17 +303,8 @@ where
             }
             w.0.write_char('\n')?;
         }
+        Ok(())
     }
-    let terms = |o: usize| {
-        e.outputs()
-            .get(o)
-            .map_or(&[][..], |v| v.terms())
-            .iter()
-            .map(|t| t.name)
-    };
-    let ops = e.ops();
-    let operators = [ops.and.fll_name(), ops.or.fll_name(), "none"];
-    w.rules(e.inputs(), (names, terms), e.rules(), operators)
 }
 
 /// An FLL word's byte: a letter, digit, `_` or `.` as it is, anything else `_`.

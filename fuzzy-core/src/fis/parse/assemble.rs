@@ -186,8 +186,18 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             }
         }
 
+        // A hybrid system's weighted outputs: those with crisp terms (`.fis`) or a weighted
+        // defuzzifier (FLL; `fll_finish` records it the same way).
+        let weighted: [bool; NO] = core::array::from_fn(|o| {
+            self.out_lines.get(o).is_some_and(|l| l.crisp != 0) && o < n_out
+        });
+        #[cfg(feature = "hybrid")]
+        let kind = |rule: &crate::rule::Rule<T, NI, NO>| {
+            crate::fis::hybrid::rule_kind(rule, &weighted, n_out)
+        };
+
         // Empty methods no rule needs: AND and OR join two or more antecedents, a Mamdani
-        // system implies and aggregates with every rule.
+        // system implies and aggregates with every rule (a hybrid one with its Mamdani rules).
         let rules = self.rules.iter().take(self.n_rules).enumerate();
         for (r, rule) in rules {
             let joined = rule
@@ -197,7 +207,12 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 .filter(|l| !matches!(l, Literal::Any))
                 .count()
                 >= 2;
-            let mamdani = ty == FisType::Mamdani;
+            let mamdani = match ty {
+                FisType::Mamdani => true,
+                FisType::Sugeno => false,
+                #[cfg(feature = "hybrid")]
+                FisType::Hybrid => kind(rule) == Some(false),
+            };
             for (line, key, needed) in [
                 (e.and, and_key, joined && rule.connective == Connective::And),
                 (e.or, or_key, joined && rule.connective == Connective::Or),
@@ -244,9 +259,32 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         let floor = s
             .fll
             .then(|| T::from_f64(crate::fis::FUZZYLITE_FIRING_FLOOR));
+        let points = if s.fll { s.points } else { 101 };
+        let mamdani_defuzz = || match defuzz {
+            DefuzzName::Centroid => Ok(Defuzz::Centroid { points }),
+            DefuzzName::Bisector => Ok(Defuzz::Bisector { points }),
+            DefuzzName::Mom => Ok(Defuzz::MeanOfMaximum { points }),
+            DefuzzName::Som => Ok(Defuzz::SmallestOfMaximum { points }),
+            DefuzzName::Lom => Ok(Defuzz::LargestOfMaximum { points }),
+            DefuzzName::WtAver | DefuzzName::WtSum => fail(
+                defuzz_line,
+                FisErrorKind::MethodForOtherType("DefuzzMethod"),
+            ),
+        };
+        let _ = (&weighted, &mamdani_defuzz);
         let engine = match ty {
+            // Out of line: its working arrays (two engines' outputs and rules) stay out of
+            // every other system's frame.
+            #[cfg(feature = "hybrid")]
+            FisType::Hybrid => self.hybrid_engine(
+                (n_in, n_out, n_rules),
+                &weighted,
+                (mamdani_defuzz()?, s.weighted_sum),
+                (Ops { and, or, imp, agg }, inputs, floor),
+                h,
+                &config,
+            )?,
             FisType::Mamdani => {
-                let points = if s.fll { s.points } else { 101 };
                 let d = match defuzz {
                     DefuzzName::Centroid => Defuzz::Centroid { points },
                     DefuzzName::Bisector => Defuzz::Bisector { points },
@@ -302,6 +340,126 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             }
         };
         Ok(Fis { name, engine })
+    }
+}
+
+#[cfg(feature = "hybrid")]
+impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
+    Parser<T, NI, NO, NT, NR>
+{
+    /// A hybrid system's engine: the Mamdani outputs' engine and the weighted ones', each
+    /// with its rules (`weighted`: which outputs are weighted), as `finish` checks them.
+    #[inline(never)]
+    fn hybrid_engine<M: Math<T>>(
+        &self,
+        (n_in, n_out, n_rules): (usize, usize, usize),
+        weighted: &[bool; NO],
+        (d, weighted_sum): (Defuzz, bool),
+        (ops, inputs, floor): (
+            Ops<AndMethod, OrMethod, ImpMethod, AggMethod>,
+            InputPolicy,
+            Option<T>,
+        ),
+        header: usize,
+        config: &dyn Fn(ConfigError) -> FisError,
+    ) -> Res<FisEngine<T, NI, NO, NT, NR, M>> {
+        use crate::fis::hybrid::{FisHybrid, mamdani_placeholder, sugeno_placeholder};
+        use crate::rule::Rule;
+        for (lines, _) in self
+            .out_lines
+            .iter()
+            .zip(weighted.iter().copied())
+            .filter(|(_, w)| *w)
+        {
+            if lines.locked != 0 {
+                return fail(
+                    lines.locked,
+                    FisErrorKind::Unsupported(
+                        "lock-range on a Takagi-Sugeno output (clamping the output to its range)",
+                    ),
+                );
+            }
+        }
+        let (mut m_outs, mut s_outs) = (self.m_outs, self.s_outs);
+        for o in 0..n_out {
+            if weighted[o] {
+                m_outs[o] = mamdani_placeholder(&self.s_outs[o]);
+            } else {
+                s_outs[o] = sugeno_placeholder(&self.m_outs[o]);
+            }
+        }
+        // Each kind's rules, in order, and where each came from.
+        let none = Rule::new([Literal::Any; NI], [Literal::Any; NO]);
+        let (mut m_rules, mut s_rules) = ([none; NR], [none; NR]);
+        let (mut m_at, mut s_at) = ([0usize; NR], [0usize; NR]);
+        let (mut nm, mut ns) = (0, 0);
+        for (r, rule) in self.rules.iter().enumerate().take(n_rules) {
+            let (rules, at, n) = match crate::fis::hybrid::rule_kind(rule, weighted, n_out) {
+                Some(true) => (&mut s_rules, &mut s_at, &mut ns),
+                Some(false) => (&mut m_rules, &mut m_at, &mut nm),
+                None => {
+                    return fail(
+                        self.rule_lines.get(r).copied().unwrap_or(header),
+                        FisErrorKind::Unsupported(
+                            "a rule of a hybrid system concluding Mamdani and Takagi-Sugeno outputs, or naming the other kind in a link",
+                        ),
+                    );
+                }
+            };
+            if let (Some(slot), Some(a)) = (rules.get_mut(*n), at.get_mut(*n)) {
+                (*slot, *a) = (*rule, r);
+            }
+            *n += 1;
+        }
+        // A rule's errors on its own line: the engines number their rules apart.
+        fn renumber(mut e: ConfigError, at: &[usize]) -> ConfigError {
+            if let Place::Rule { index } = e.place {
+                e.place = Place::Rule {
+                    index: at.get(index).copied().unwrap_or(index),
+                };
+            }
+            e
+        }
+        let method = if weighted_sum {
+            SugenoMethod::WeightedSum
+        } else {
+            SugenoMethod::WeightedAverage
+        };
+        let mut m = Mamdani::assemble(
+            Bounded::first(self.inputs, n_in),
+            Bounded::first(m_outs, n_out),
+            Bounded::first(m_rules, nm),
+            ops,
+            Options {
+                no_fire: self.no_fire,
+                inputs,
+                ..Options::new(d)
+            },
+        );
+        m.base.firing_floor = floor;
+        let m = T::check_mamdani(m).map_err(|e| config(renumber(e, &m_at)))?;
+        let mut e = Sugeno::assemble(
+            Bounded::first(self.inputs, n_in),
+            Bounded::first(s_outs, n_out),
+            Bounded::first(s_rules, ns),
+            AndOr {
+                and: ops.and,
+                or: ops.or,
+            },
+            SugenoOptions {
+                no_fire: self.no_fire,
+                inputs,
+                ..SugenoOptions::matlab().with_method(method)
+            },
+        );
+        e.base.firing_floor = floor;
+        T::check_sugeno(&mut e).map_err(|e| config(renumber(e, &s_at)))?;
+        let all = self.rules.get(..n_rules).unwrap_or(&[]);
+        let h = FisHybrid::try_new(m, e, *weighted, all).map_err(|_| FisError {
+            line: header,
+            kind: FisErrorKind::Unsupported("this hybrid system"),
+        })?;
+        Ok(FisEngine::Hybrid(h))
     }
 }
 

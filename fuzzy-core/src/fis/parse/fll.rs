@@ -66,6 +66,10 @@ struct Fll<const NO: usize> {
     conjunction: Setting<AndMethod>,
     disjunction: Setting<OrMethod>,
     implication: Setting<ImpMethod>,
+    /// The current block's implication: it must agree with `implication` once the block has
+    /// a rule that concludes a Mamdani output (Takagi-Sugeno ones ignore it, as fuzzylite
+    /// does, so a hybrid system's Takagi-Sugeno block may say `none`).
+    block_implication: Setting<ImpMethod>,
     /// The first input's `lock-range` and its line; every input must agree.
     lock_range: Option<(bool, usize)>,
     /// The first `Linear` term: its line and the number of inputs it was read against.
@@ -313,6 +317,7 @@ fn start<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR
             conjunction: None,
             disjunction: None,
             implication: None,
+            block_implication: None,
             lock_range: None,
             linear: None,
         },
@@ -392,6 +397,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     self.rules_header = no;
                 }
                 f.block = Some(Block::Rules);
+                f.block_implication = None;
                 return Ok(());
             }
             _ => {}
@@ -734,22 +740,6 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
     }
 
     fn fll_rule_block(&mut self, f: &mut Fll<NO>, no: usize, key: &str, value: &str) -> Res<()> {
-        // Every block must agree with the first on each operator (this engine has one).
-        fn agree<V: PartialEq + Copy>(slot: &mut Setting<V>, v: Option<V>, no: usize) -> Res<()> {
-            match *slot {
-                Some((old, _)) if old != v => fail(
-                    no,
-                    FisErrorKind::Unsupported(
-                        "rule blocks with different operators (this engine has one set)",
-                    ),
-                ),
-                Some(_) => Ok(()),
-                None => {
-                    *slot = Some((v, no));
-                    Ok(())
-                }
-            }
-        }
         match key {
             "description" => Ok(()),
             "enabled" => {
@@ -772,7 +762,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             }
             "implication" => {
                 let m = method(value, "implication", &IMPLICATIONS, no)?;
-                agree(&mut f.implication, m, no)
+                agree(&mut f.block_implication, m, no)
             }
             // (`Highest 2`, `Threshold > 0.5`: a method and its parameters.)
             "activation" => match value.split_whitespace().next().unwrap_or("") {
@@ -798,7 +788,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
 
     /// A rule in words: `if` propositions joined by one of `and`/`or`, `then` conclusions
     /// joined by `and`, an optional `with` weight.
-    fn fll_rule(&mut self, f: &Fll<NO>, no: usize, text: &str) -> Res<()> {
+    fn fll_rule(&mut self, f: &mut Fll<NO>, no: usize, text: &str) -> Res<()> {
         if text.contains(['(', ')']) {
             return fail(
                 no,
@@ -999,6 +989,30 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 _ => return syntax("'and' or 'with' after a conclusion"),
             }
         }
+        // The block's implication counts where the rule concludes a Mamdani output.
+        let weighted = |out: &OutputBlock| {
+            out.defuzzifier
+                .is_some_and(|d| matches!(d.name, DefuzzName::WtAver | DefuzzName::WtSum))
+        };
+        let concluded = || {
+            rule.consequent
+                .iter()
+                .zip(&f.outputs)
+                .take(n_out)
+                .filter(|(l, _)| !matches!(l, Literal::Any))
+        };
+        let integral = concluded().any(|(_, out)| !weighted(out));
+        if integral && concluded().any(|(_, out)| weighted(out)) {
+            return fail(
+                no,
+                FisErrorKind::Unsupported(
+                    "a rule concluding Mamdani and Takagi-Sugeno outputs (of a hybrid system: a rule of each)",
+                ),
+            );
+        }
+        if let (true, Some((m, line))) = (integral, f.block_implication) {
+            agree(&mut f.implication, m, line)?;
+        }
         let (Some(slot), Some(line_slot)) = (
             self.rules.get_mut(self.n_rules),
             self.rule_lines.get_mut(self.n_rules),
@@ -1105,10 +1119,25 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 return fail(lines.header, FisErrorKind::MissingKey("range"));
             }
         }
-        // The type: every output's defuzzifier integral (Mamdani) or weighted (Sugeno).
+        // The type: every output's defuzzifier integral (Mamdani) or weighted (Sugeno); both
+        // kinds, fuzzylite's hybrid (feature `hybrid`), each kind's outputs agreeing.
         let mut ty = None;
+        let mut kinds = [false; NO];
         let mut first: Option<(Defuzzifier, Setting<AggMethod>)> = None;
-        for (out, lines) in f.outputs.iter().zip(&self.out_lines).take(f.n_out) {
+        #[cfg(feature = "hybrid")]
+        let mut first_other: Option<(Defuzzifier, Setting<AggMethod>)> = None;
+        #[cfg_attr(
+            not(feature = "hybrid"),
+            expect(unused_mut, reason = "set with `hybrid`")
+        )]
+        let mut both = false;
+        for (o, (out, lines)) in f
+            .outputs
+            .iter()
+            .zip(&self.out_lines)
+            .take(f.n_out)
+            .enumerate()
+        {
             if lines.range == 0 {
                 return fail(lines.header, FisErrorKind::MissingKey("range"));
             }
@@ -1120,14 +1149,22 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             } else {
                 FisType::Mamdani
             };
+            if let Some(k) = kinds.get_mut(o) {
+                *k = t == FisType::Sugeno;
+            }
             match ty {
                 Some(old) if old != t => {
+                    #[cfg(not(feature = "hybrid"))]
                     return fail(
                         d.line,
                         FisErrorKind::Unsupported(
-                            "Mamdani and Takagi-Sugeno outputs in one engine (fuzzylite's hybrid)",
+                            "Mamdani and Takagi-Sugeno outputs in one engine (fuzzylite's hybrid: fuzzy-core's feature `hybrid`)",
                         ),
                     );
+                    #[cfg(feature = "hybrid")]
+                    {
+                        both = true;
+                    }
                 }
                 _ => ty = Some(t),
             }
@@ -1169,10 +1206,20 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 }
                 _ => {}
             }
-            // One defuzzifier and one aggregation for all outputs; of resolutions that
-            // differ, the largest (with a warning: the others' outputs are sampled finer).
-            match first {
-                None => first = Some((d, out.aggregation)),
+            // One defuzzifier and one aggregation for all outputs (of each kind, in a hybrid
+            // system); of resolutions that differ, the largest (with a warning: the others'
+            // outputs are sampled finer).
+            // (`first` for the first output's kind, `first_other` for the other.)
+            #[cfg(feature = "hybrid")]
+            let first = if ty == Some(t) {
+                &mut first
+            } else {
+                &mut first_other
+            };
+            #[cfg(not(feature = "hybrid"))]
+            let first = &mut first;
+            match *first {
+                None => *first = Some((d, out.aggregation)),
                 Some((d0, a0)) => {
                     let same_agg =
                         a0.map(|a| a.0) == out.aggregation.map(|a| a.0) || t == FisType::Sugeno;
@@ -1185,7 +1232,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                                 read: points,
                             },
                         });
-                        first = Some((Defuzzifier { points, ..d0 }, a0));
+                        *first = Some((Defuzzifier { points, ..d0 }, a0));
                     } else if d0.name != d.name || !same_agg {
                         return fail(
                             d.line,
@@ -1197,13 +1244,37 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 }
             }
         }
-        let (Some(ty), Some((d, agg))) = (ty, first) else {
+        let (Some(mut ty), Some((mut d, mut agg))) = (ty, first) else {
             return fail(h, FisErrorKind::ZeroCount("outputs"));
         };
-        if ty == FisType::Sugeno {
+        #[cfg_attr(
+            not(feature = "hybrid"),
+            expect(unused_mut, reason = "set with `hybrid`")
+        )]
+        let mut weighted_sum = false;
+        #[cfg(feature = "hybrid")]
+        if let (true, Some((other, other_agg))) = (both, first_other) {
+            // The Mamdani outputs' defuzzifier and aggregation for the system; the weighted
+            // ones' method apart.
+            let weighted = if ty == FisType::Sugeno {
+                let w = d;
+                (d, agg) = (other, other_agg);
+                w
+            } else {
+                other
+            };
+            weighted_sum = weighted.name == DefuzzName::WtSum;
+            ty = FisType::Hybrid;
+            for ((lines, &w), out) in self.out_lines.iter_mut().zip(&kinds).zip(&f.outputs) {
+                let line = out.defuzzifier.map_or(lines.header, |d| d.line);
+                (lines.crisp, lines.shape) = if w { (line, 0) } else { (0, line) };
+            }
+        }
+        let _ = (both, &mut ty, &mut d, &mut agg);
+        if ty != FisType::Mamdani {
             // A weighted output of shapes: Tsukamoto terms.
             for (o, out) in f.outputs.iter().enumerate().take(f.n_out) {
-                if out.shape_line == 0 {
+                if out.shape_line == 0 || !kinds.get(o).copied().unwrap_or(false) {
                     continue;
                 }
                 if let (Some(m), Some(s)) = (self.m_outs.get(o), self.s_outs.get_mut(o)) {
@@ -1229,6 +1300,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         s.n_out = Some((f.n_out, h));
         s.n_rules = Some((self.n_rules, self.rules_header));
         s.defuzz = Some((d.name, d.line));
+        s.weighted_sum = weighted_sum;
         let rules = self.rules_header;
         let mut empty = EmptyMethods::default();
         // A method not given, or `none`, stands as MATLAB's default until a rule needs it.
@@ -1272,6 +1344,23 @@ struct Chain {
     hedges: crate::hedge::Hedges,
     #[cfg(not(feature = "hedges"))]
     not: bool,
+}
+
+/// Every block must agree with the first on each operator (this engine has one).
+fn agree<V: PartialEq + Copy>(slot: &mut Setting<V>, v: Option<V>, no: usize) -> Res<()> {
+    match *slot {
+        Some((old, _)) if old != v => fail(
+            no,
+            FisErrorKind::Unsupported(
+                "rule blocks with different operators (this engine has one set)",
+            ),
+        ),
+        Some(_) => Ok(()),
+        None => {
+            *slot = Some((v, no));
+            Ok(())
+        }
+    }
 }
 
 /// Where a proposition stands: its variable's kind and whether `any` may follow `is`.

@@ -1122,10 +1122,7 @@ fn files_as_written_in_the_wild() {
     }
     let f = parse(&t);
     assert_eq!(f.eval(&[3.0, 8.0]), base.eval(&[3.0, 8.0]));
-    let rules = |f: &F| match &f.engine {
-        crate::fis::FisEngine::Mamdani(m) => m.rules().to_vec(),
-        crate::fis::FisEngine::Sugeno(s) => s.rules().to_vec(),
-    };
+    let rules = |f: &F| f.rules().to_vec();
     assert_eq!(rules(&f), rules(&base));
     // Negated indices as decimals.
     let t = replace(BASE, "2 0, 2 (1) : 1", "-2.0 0, 2 (1) : 1");
@@ -1162,6 +1159,8 @@ fn files_as_written_in_the_wild() {
     let no_fire = |t: &str| match parse(t).engine {
         crate::fis::FisEngine::Mamdani(m) => m.no_fire[0],
         crate::fis::FisEngine::Sugeno(s) => s.no_fire[0],
+        #[cfg(feature = "hybrid")]
+        crate::fis::FisEngine::Hybrid(h) => h.mamdani().no_fire[0],
     };
     assert_eq!(no_fire(&t), NoFire::Midpoint);
     let t = insert_after(BASE, "Name='tip'", "Default=7.5");
@@ -1295,10 +1294,7 @@ fn files_as_written_in_the_wild() {
     // fuzzylite's rampmf and rectmf are fuzzy-core's shoulders and rectangle.
     let mf = |new: &str| {
         let t = replace(BASE, "MF1='cheap':'trimf',[0 5 10]", new);
-        match parse(&t).engine {
-            crate::fis::FisEngine::Mamdani(_) => parse(&t).mamdani_outputs()[0].terms()[0].mf,
-            crate::fis::FisEngine::Sugeno(_) => unreachable!(),
-        }
+        parse(&t).mamdani_outputs()[0].terms()[0].mf
     };
     assert_eq!(
         mf("MF1='cheap':'rampmf',[0 10]"),
