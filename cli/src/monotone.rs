@@ -135,8 +135,10 @@ pub fn rule_table<const NI: usize, const NO: usize, const NT: usize, const NR: u
                             {
                                 continue;
                             }
+                            // (Links are conditions too: they must agree as well.)
                             let same_elsewhere = (0..inputs.len())
-                                .all(|j| j == i || ra.antecedent()[j] == rb.antecedent()[j]);
+                                .all(|j| j == i || ra.antecedent()[j] == rb.antecedent()[j])
+                                && ra.links() == rb.links();
                             let (Some(ta), Some(tb), Some(ca), Some(cb)) = (
                                 term(ra.antecedent()[i]),
                                 term(rb.antecedent()[i]),

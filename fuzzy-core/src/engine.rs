@@ -396,6 +396,9 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 };
                 activation = agg.aggregate(activation, d);
             }
+            // A degree: a Sugeno engine's sum of strengths above 1 counts as 1 (so that
+            // strengths stay degrees, finite, whatever the chain of links).
+            let activation = activation.min(T::ONE);
             let d = match lit {
                 Literal::Not(_) => T::ONE - activation,
                 #[cfg(feature = "hedges")]
@@ -593,16 +596,66 @@ mod chained_tests {
     }
 
     /// The firing floor: an earlier rule at or below it activates nothing, as fuzzylite's
-    /// `Rule::trigger` does not fire it.
+    /// `Rule::trigger` does not fire it (a `not` link shows it: 1, not 1 − strength).
     #[test]
     fn an_earlier_rule_below_the_floor_adds_nothing() {
         let rules = [
             Rule::new([Literal::Is(1)], Y_A),
-            Rule::new(ANY, Z_B).with_links(Y_A),
+            Rule::new(ANY, Z_B).with_links([Literal::Not(0), Literal::Any]),
         ];
         let e = mamdani(rules, Max).with_firing_floor(1e-3);
-        assert_eq!(e.infer(&[1e-3]).strengths, [0.0, 0.0]);
+        assert_eq!(e.infer(&[1e-3]).strengths, [0.0, 1.0]);
         assert_eq!(e.infer(&[0.5]).strengths, [0.5, 0.5]);
+    }
+
+    /// Hedges (feature `hedges`): an earlier rule's consequent hedges act on its strength for
+    /// that output before it counts (only for the linked term), and a link's own hedges on
+    /// the activation; a Sugeno sum above 1 counts as 1.
+    #[cfg(feature = "hedges")]
+    #[test]
+    fn hedged_consequents_and_links() {
+        use crate::{Hedge, Hedges};
+        let very = Hedges::new(&[Hedge::Very]);
+        let rules = [
+            Rule::new([Literal::Is(0)], [Literal::Hedged(0, very), Literal::Any]), // (1 − x)² for a
+            Rule::new([Literal::Is(1)], [Literal::Hedged(1, very), Literal::Any]), // for b
+            Rule::new(ANY, Z_B).with_links(Y_A),
+            Rule::new(ANY, Z_A).with_links([Literal::Hedged(0, very), Literal::Any]),
+        ];
+        // (A bounded sum, so that counting the other term's rule would show.)
+        let w = mamdani(rules, BoundedSum).infer(&[0.25]).strengths;
+        assert_eq!(w, [0.75, 0.25, 0.5625, 0.316_406_25]);
+    }
+
+    /// A Sugeno sum of earlier strengths above 1 counts as 1: strengths stay degrees however
+    /// links chain (here each rule's activation would double).
+    #[test]
+    fn a_sum_above_one_counts_as_one() {
+        let out = |name| {
+            SugenoOutput::new(
+                name,
+                0.0,
+                1.0,
+                [
+                    SugenoTerm::new("a", Crisp::Constant(0.0)),
+                    SugenoTerm::new("b", Crisp::Constant(1.0)),
+                ],
+            )
+        };
+        let again = Rule::new(ANY, Y_A).with_links(Y_A);
+        let rules = [Rule::new([Literal::Is(0)], Y_A), again, again, again];
+        let e = Sugeno::<f64, 1, 2, 2, 4, AndOr<Product, Max>>::try_new(
+            [input()],
+            [out("y"), out("z")],
+            rules,
+            AndOr {
+                and: Product,
+                or: Max,
+            },
+            SugenoOptions::matlab(),
+        )
+        .unwrap();
+        assert_eq!(e.infer(&[0.25]).strengths, [0.75, 0.75, 1.0, 1.0]);
     }
 
     /// A Sugeno engine combines the earlier strengths by their sum (fuzzylite's aggregation

@@ -180,6 +180,9 @@ where
             .zip(&s.antecedent)
             .enumerate()
             .all(|(i, (a, b))| i == input || a == b);
+        // (Links, feature `chained`, are conditions too: they must agree as well.)
+        #[cfg(feature = "chained")]
+        let same_elsewhere = same_elsewhere && r.links == s.links;
         if !same_elsewhere {
             return None;
         }

@@ -123,7 +123,10 @@ impl<T: Real, const NI: usize, const NO: usize> Rule<T, NI, NO> {
     /// floor adds nothing), `Not(t)` one minus it, a hedged literal the hedges applied to it.
     /// This is fuzzylite 6.0's `Aggregated::activationDegree`, with rules evaluated in order
     /// as its `General` activation does; a rule's own and later rules' conclusions do not
-    /// count. A rule whose consequent complements a term (`Not`) does not activate the term.
+    /// count. Two differences: an activation above 1 (a Sugeno sum) counts as 1, so that
+    /// strengths stay degrees; and a rule whose consequent complements a term (`Not`, MATLAB's
+    /// complement of the set) does not activate the term, where fuzzylite reads `then y is not
+    /// a` as the hedge `not` on the strength (term `a` at 1 − w).
     ///
     /// ```
     /// # #[cfg(feature = "chained")] {

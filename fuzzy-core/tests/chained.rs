@@ -115,8 +115,9 @@ fn engine(spec: &[RuleSpec], sugeno: bool) -> F {
 }
 
 /// fuzzylite's strengths, rule by rule: inputs and links joined by min (AND) or max (OR), the
-/// weight, and each link the max (Mamdani's aggregation here) or sum (Sugeno's) of the
-/// earlier rules' strengths above 0 that conclude the term.
+/// weight, and each link the max (Mamdani's aggregation here) or sum (Sugeno's, at most 1) of
+/// the earlier rules' strengths above 0 that conclude the term (a rule concluding its
+/// complement, MATLAB's `not`, does not: this library's reading, not fuzzylite's).
 fn reference(f: &F, x: f64, sugeno: bool) -> Vec<f64> {
     let rules = f.rules();
     let mu = |t: u8| {
@@ -143,6 +144,8 @@ fn reference(f: &F, x: f64, sugeno: bool) -> Vec<f64> {
                     act = if sugeno { act + we } else { f64::max(act, we) };
                 }
             }
+            // (An activation above 1, a Sugeno sum, counts as 1: `Rule::with_links`.)
+            let act = f64::min(act, 1.0);
             degrees.push(if matches!(link, Literal::Not(_)) {
                 1.0 - act
             } else {

@@ -238,3 +238,225 @@ fn what_a_hybrid_system_cannot_be() {
         "{e}"
     );
 }
+
+/// A Takagi-Sugeno output of an empty range (`[c c]`, whose one use is its no-fire value c)
+/// in a hybrid system: its placeholder in the Mamdani engine still checks, the exact centroid
+/// included.
+#[test]
+fn an_empty_weighted_range() {
+    let text = HYBRID.replacen(
+        "  range: 0 30\n  aggregation: none",
+        "  range: 7 7\n  aggregation: none",
+        1,
+    );
+    let h = F::parse_fll(&text).unwrap();
+    assert_eq!(h.output(1).unwrap().1, (7.0, 7.0));
+    let exact = h.with_defuzz(fuzzy_core::Defuzz::ExactCentroid).unwrap();
+    assert_eq!(exact.eval(&[4.0, 6.0])[1], h.eval(&[4.0, 6.0])[1]);
+    // A range that does not start at 0: the placeholder's triangle is inside it.
+    let text = HYBRID.replacen(
+        "  range: 0 30\n  aggregation: none",
+        "  range: 2 30\n  aggregation: none",
+        1,
+    );
+    F::parse_fll(&text).unwrap();
+}
+
+/// Rules a hybrid system cannot hold, from `.fis` (the FLL reader refuses them first) and
+/// through links: each on its line.
+#[test]
+fn rules_of_both_kinds_are_refused() {
+    let mut fis = String::new();
+    F::parse_fll(HYBRID)
+        .unwrap()
+        .write_as(Format::Fis, &mut fis)
+        .unwrap();
+    // Rule 4 (tsTip is cheap) concluding mTip too.
+    let (head, rules) = fis.split_once("[Rules]\n").unwrap();
+    let mut lines: Vec<String> = rules.lines().map(str::to_owned).collect();
+    lines[3] = lines[3].replacen(", 0 1 0", ", 1 1 0", 1);
+    let both = format!("{head}[Rules]\n{}\n", lines.join("\n"));
+    let e = F::parse(&both).unwrap_err();
+    let rule_line = both.lines().position(|l| l == lines[3]).unwrap() + 1;
+    assert_eq!(e.line, rule_line, "{e}\n{both}");
+    assert!(
+        matches!(e.kind, FisErrorKind::Unsupported(w) if w.contains("both") || w.contains("Mamdani and Takagi-Sugeno")),
+        "{e}"
+    );
+    // A Takagi-Sugeno rule conditioned on a Mamdani output's term (feature `chained`).
+    #[cfg(feature = "chained")]
+    {
+        let linked = HYBRID.replacen(
+            "rule: if service is good then tsTip is average",
+            "rule: if mTip is average then tsTip is average",
+            1,
+        );
+        let e = F::parse_fll(&linked).unwrap_err();
+        assert!(
+            matches!(e.kind, FisErrorKind::Unsupported(w) if w.contains("link")),
+            "{e}"
+        );
+    }
+}
+
+/// `FisHybrid::try_new` takes two engines that fit and refuses each way they do not.
+#[test]
+fn try_new_checks_the_two_engines_fit() {
+    use fuzzy_core::fis::{FisHybrid, HybridError};
+    let parts = |text: &str| {
+        let FisEngine::Hybrid(h) = F::parse_fll(text).unwrap().engine else {
+            panic!()
+        };
+        h
+    };
+    let h = parts(HYBRID);
+    let (m, s, w, rules) = (*h.mamdani(), *h.sugeno(), *h.weighted(), h.rules());
+    assert_eq!(FisHybrid::try_new(m, s, w, rules), Ok(h));
+    // The other engine from a system that differs in one way.
+    let other = |text: String| *parts(&text).sugeno();
+    for (what, text) in [
+        (
+            "an input range",
+            HYBRID.replacen("range: 0 10", "range: 0 11", 1),
+        ),
+        (
+            "the AND",
+            HYBRID.replace("conjunction: AlgebraicProduct", "conjunction: Minimum"),
+        ),
+        (
+            "the OR",
+            HYBRID.replace("disjunction: AlgebraicSum", "disjunction: Maximum"),
+        ),
+        ("an output's name", HYBRID.replace("mood", "humour")),
+        (
+            "clamped inputs",
+            HYBRID.replace("  range: 0 10\n", "  range: 0 10\n  lock-range: true\n"),
+        ),
+    ] {
+        assert_eq!(
+            FisHybrid::try_new(m, other(text), w, rules),
+            Err(HybridError::Mismatch),
+            "{what}"
+        );
+    }
+    let unfloored = F::parse_fll(HYBRID)
+        .unwrap()
+        .with_firing_floor(None)
+        .unwrap();
+    let FisEngine::Hybrid(u) = unfloored.engine else {
+        panic!()
+    };
+    assert_eq!(
+        FisHybrid::try_new(m, *u.sugeno(), w, rules),
+        Err(HybridError::Mismatch),
+        "the firing floor"
+    );
+    // Rules: one left out, one changed, a rule of the other kind, one the engines lack.
+    assert_eq!(
+        FisHybrid::try_new(m, s, w, &rules[..7]),
+        Err(HybridError::Mismatch)
+    );
+    let mut changed = rules.to_vec();
+    changed[4] = changed[4].with_weight(0.25);
+    assert_eq!(
+        FisHybrid::try_new(m, s, w, &changed),
+        Err(HybridError::Rule { index: 4 })
+    );
+    let flipped = [w[0], !w[1], w[2]];
+    assert_eq!(
+        FisHybrid::try_new(m, s, flipped, rules),
+        Err(HybridError::Rule { index: 3 })
+    );
+    // (Seven rules, then one the Mamdani engine holds differently: index 7.)
+    let extra: Vec<_> = rules[..7].iter().chain(&rules[..1]).copied().collect();
+    assert_eq!(
+        FisHybrid::try_new(m, s, w, &extra),
+        Err(HybridError::Rule { index: 7 })
+    );
+    // More rules than the capacity.
+    let many: Vec<_> = rules.iter().chain(&rules[..1]).copied().collect();
+    assert_eq!(
+        FisHybrid::try_new(m, s, w, &many),
+        Err(HybridError::Mismatch)
+    );
+}
+
+/// fuzzylite's own exports: a `Type='hybrid'` file whose first output is weighted says
+/// `DefuzzMethod='wtaver'` (its Mamdani outputs take MATLAB's centroid); one of a single kind of
+/// output is a system of that kind; a kind no rule concludes is refused on its output's line.
+#[test]
+fn hybrid_fis_as_fuzzylite_exports_it() {
+    let mut fis = String::new();
+    F::parse_fll(HYBRID)
+        .unwrap()
+        .write_as(Format::Fis, &mut fis)
+        .unwrap();
+    let wtaver = fis.replace("DefuzzMethod='centroid'", "DefuzzMethod='wtaver'");
+    let (a, b) = (F::parse(&fis).unwrap(), F::parse(&wtaver).unwrap());
+    assert_eq!(a, b);
+    // Only the Takagi-Sugeno output and its rules: a Sugeno system.
+    let sugeno = Fis::<f64, 2, 1, 3, 3>::parse_fll(&part(&["tsTip"])).unwrap();
+    let mut text = String::new();
+    sugeno.write_as(Format::Fis, &mut text).unwrap();
+    let one_kind = text
+        .replace("Type='sugeno'", "Type='hybrid'")
+        .replace("'wtaver'", "'centroid'");
+    let back =
+        Fis::<f64, 2, 1, 3, 3>::parse(&one_kind).unwrap_or_else(|e| panic!("{e}\n{one_kind}"));
+    assert!(matches!(back.engine, FisEngine::Sugeno(_)), "{back:?}");
+    // `mood`'s rules gone: the Mamdani kind keeps `mTip`'s; `tsTip`'s gone: refused.
+    let no_ts: String = HYBRID
+        .lines()
+        .filter(|l| !l.contains("then tsTip"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let e = F::parse_fll(&no_ts).unwrap_err();
+    let ts_line = HYBRID
+        .lines()
+        .position(|l| l == "OutputVariable: tsTip")
+        .unwrap()
+        + 1;
+    assert_eq!(e.line, ts_line, "{e}");
+}
+
+/// `implication:` anywhere in a block counts (after its rules too), and a Mamdani block's
+/// must agree with the others'.
+#[test]
+fn a_blocks_implication_after_its_rules() {
+    let moved = HYBRID.replacen(
+        "  implication: Minimum\n  rule: if food is rancid then mood is sad\n  rule: if food is delicious then mood is happy\n",
+        "  rule: if food is rancid then mood is sad\n  rule: if food is delicious then mood is happy\n  implication: AlgebraicProduct\n",
+        1,
+    );
+    assert_ne!(moved, HYBRID);
+    let e = F::parse_fll(&moved).unwrap_err();
+    assert!(
+        matches!(e.kind, FisErrorKind::Unsupported(w) if w.contains("operators")),
+        "{e}"
+    );
+    let same = moved.replace("implication: AlgebraicProduct", "implication: Minimum");
+    assert_eq!(F::parse_fll(&same).unwrap(), F::parse_fll(HYBRID).unwrap());
+}
+
+/// A link to a Takagi-Sugeno output with an aggregation: fuzzylite combines its activations by
+/// it, a Sugeno engine here by their sum: refused, on the rule's line (feature `chained`).
+#[cfg(feature = "chained")]
+#[test]
+fn a_link_to_an_aggregated_weighted_output() {
+    let rule = "  rule: if service is good then tsTip is average\n";
+    let linked = format!("{rule}  rule: if tsTip is cheap then tsTip is average\n");
+    let none = HYBRID.replacen(rule, &linked, 1);
+    let line = none
+        .lines()
+        .position(|l| l.contains("if tsTip is cheap"))
+        .unwrap()
+        + 1;
+    Fis::<f64, 2, 3, 3, 9>::parse_fll(&none).unwrap_or_else(|e| panic!("{e}"));
+    let max = none.replacen("aggregation: none", "aggregation: Maximum", 1);
+    let e = Fis::<f64, 2, 3, 3, 9>::parse_fll(&max).unwrap_err();
+    assert_eq!(e.line, line, "{e}");
+    assert!(
+        matches!(e.kind, FisErrorKind::Unsupported(w) if w.contains("aggregation")),
+        "{e}"
+    );
+}

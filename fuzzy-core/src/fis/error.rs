@@ -196,7 +196,15 @@ impl fmt::Display for FisErrorKind {
                 write!(f, "name longer than {} bytes", crate::name::NAME_CAPACITY)
             }
             Self::UnknownType(name) => {
-                write!(f, "Type '{name}': this reader knows 'mamdani', 'sugeno', 'tsukamoto' and 'hybrid'")
+                let hybrid = if cfg!(feature = "hybrid") {
+                    " and 'hybrid'"
+                } else {
+                    " ('hybrid' with the feature `hybrid`)"
+                };
+                write!(
+                    f,
+                    "Type '{name}': this reader knows 'mamdani', 'sugeno', 'tsukamoto'{hybrid}"
+                )
             }
             Self::UnknownMethod { key, name } => {
                 let known = match key {
@@ -338,9 +346,9 @@ pub enum FisWarningKind {
     },
     /// FLL outputs whose integral defuzzifiers differ only in resolution (`Centroid 200`
     /// and `Centroid 500`): this engine has one defuzzifier, so every output is read with
-    /// the largest resolution (warned of at the output whose resolution made it differ).
+    /// the largest resolution (warned of at each output whose resolution is smaller).
     Resolution {
-        /// The smaller of the two resolutions that differ.
+        /// This output's resolution.
         given: u16,
         /// The resolution read for every output.
         read: u16,

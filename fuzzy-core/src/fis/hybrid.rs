@@ -47,6 +47,8 @@ pub struct FisHybrid<
     weighted: [bool; NO],
     /// Every rule, in order (each engine holds those of its kind, in the same order).
     rules: Bounded<Rule<T, NI, NO>, NR>,
+    /// Per rule, whether the Sugeno engine holds it.
+    in_sugeno: [bool; NR],
 }
 
 /// Why two engines do not make a hybrid system ([`FisHybrid::try_new`]).
@@ -81,17 +83,12 @@ pub(crate) fn mamdani_placeholder<T: FisReal, const NI: usize, const NT: usize>(
 }
 
 /// A placeholder for a Mamdani output in the Sugeno engine: its name and range, one constant
-/// term at the midpoint, concluded by no rule.
+/// term (its low end: no rule concludes it).
 pub(crate) fn sugeno_placeholder<T: FisReal, const NI: usize, const NT: usize>(
     out: &Variable<T, NT>,
 ) -> SugenoOutput<T, NI, NT> {
-    let mid = out.lo + (out.hi - out.lo).half();
-    let mut s = SugenoOutput::with_terms(
-        "",
-        out.lo,
-        out.hi,
-        &[SugenoTerm::new("", Crisp::Constant(mid))],
-    );
+    let constant = SugenoTerm::new("", Crisp::Constant(out.lo));
+    let mut s = SugenoOutput::with_terms("", out.lo, out.hi, &[constant]);
     s.name = out.name;
     s
 }
@@ -177,14 +174,17 @@ where
             return Err(HybridError::Mismatch);
         }
         let mut all = [Rule::new([Literal::Any; NI], [Literal::Any; NO]); NR];
-        for (slot, rule) in all.iter_mut().zip(rules) {
+        let mut in_sugeno = [false; NR];
+        for ((slot, s), rule) in all.iter_mut().zip(&mut in_sugeno).zip(rules) {
             *slot = *rule;
+            *s = rule_kind(rule, &weighted, n_out) == Some(true);
         }
         Ok(Self {
             mamdani,
             sugeno,
             weighted,
             rules: Bounded::first(all, rules.len()),
+            in_sugeno,
         })
     }
 
@@ -204,20 +204,14 @@ where
     /// As [`FisHybrid::infer`], holding outputs in `state` for
     /// [`NoFire::Hold`](crate::NoFire::Hold).
     pub fn step(&self, state: &mut State<T, NO>, x: &[T; NI]) -> Inference<T, NO, NR> {
-        // Each engine writes every output's slot (placeholders too): each from its own copy.
+        // Each engine writes every output's slot (placeholders too): each on its own copy; what
+        // each holds is the outputs taken from it.
         let (mut sm, mut ss) = (*state, *state);
         let inference = self.merge(
             &self.mamdani.step(&mut sm, x),
             &self.sugeno.step(&mut ss, x),
         );
-        for ((last, w), (m, s)) in state
-            .last
-            .iter_mut()
-            .zip(self.weighted)
-            .zip(sm.last.iter().zip(ss.last))
-        {
-            *last = if w { s } else { *m };
-        }
+        state.last = inference.outputs;
         inference
     }
 
@@ -244,10 +238,10 @@ where
             status: core::array::from_fn(|o| pick(o).status[o]),
             strengths: [T::ZERO; NR],
         };
-        let n_out = self.mamdani.outputs().len();
         let (mut im, mut is) = (0, 0);
-        for (w, rule) in out.strengths.iter_mut().zip(&self.rules) {
-            let from = if rule_kind(rule, &self.weighted, n_out) == Some(true) {
+        let n = self.rules.as_slice().len();
+        for (w, &sugeno) in out.strengths.iter_mut().zip(&self.in_sugeno).take(n) {
+            let from = if sugeno {
                 is += 1;
                 s.strengths.get(is - 1)
             } else {

@@ -46,7 +46,10 @@
 //!   rule concludes outputs of one kind (`FisHybrid`). fuzzylite's own `.fis` importer gives
 //!   every output of such a file the system's `DefuzzMethod`, so its Takagi-Sugeno outputs
 //!   come out as the centroid of their constants (the range's midpoint, whatever the inputs);
-//!   this reader computes them as fuzzylite does for the same system in FLL.
+//!   this reader computes them as fuzzylite does for the same system in FLL. Its exporter
+//!   takes `DefuzzMethod` from the first output: `wtaver` or `wtsum` there leaves the Mamdani
+//!   outputs MATLAB's centroid. A `Type='hybrid'` file of one kind of output is a system of
+//!   that kind.
 //! * Methods: `AndMethod` and `ImpMethod` `min`/`prod` and the t-norms of Octave's
 //!   fuzzy-logic-toolkit and fuzzylite, as they write them: `einstein_product`,
 //!   `hamacher_product`, `bounded_difference`, `drastic_product`, `nilpotent_minimum`;
@@ -1159,7 +1162,11 @@ mod tests {
             (K::NameTooLong, "name longer than 32 bytes"),
             (
                 K::UnknownType(Name::new("type-2")),
-                "Type 'type-2': this reader knows 'mamdani', 'sugeno', 'tsukamoto' and 'hybrid'",
+                if cfg!(feature = "hybrid") {
+                    "Type 'type-2': this reader knows 'mamdani', 'sugeno', 'tsukamoto' and 'hybrid'"
+                } else {
+                    "Type 'type-2': this reader knows 'mamdani', 'sugeno', 'tsukamoto' ('hybrid' with the feature `hybrid`)"
+                },
             ),
             (
                 K::UnknownMethod {

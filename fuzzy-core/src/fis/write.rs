@@ -33,9 +33,10 @@ pub fn write<T: FisReal, const NI: usize, const NO: usize, const NT: usize, cons
 /// writes it, the rules in order.
 ///
 /// # Errors
-/// If `out` fails, a name contains a control character (see [`write()`]), or the
+/// If `out` fails, a name contains a control character (see [`write()`]), the
 /// Takagi-Sugeno outputs take the weighted sum (one `DefuzzMethod` names the Mamdani
-/// outputs' defuzzifier; the reader gives the others the weighted average).
+/// outputs' defuzzifier; the reader gives the others the weighted average), or one of them
+/// has Tsukamoto terms (shapes, which would read back as a Mamdani output).
 #[cfg(feature = "hybrid")]
 pub fn write_hybrid<
     T: FisReal,
@@ -50,7 +51,14 @@ pub fn write_hybrid<
     out: &mut impl Write,
 ) -> fmt::Result {
     let (m, s) = (h.mamdani(), h.sugeno());
-    if s.method() != SugenoMethod::WeightedAverage {
+    // (`.fis` tells a weighted output by its crisp terms: Tsukamoto shapes would read back as
+    // a Mamdani output.)
+    let tsukamoto = s
+        .outputs()
+        .iter()
+        .zip(h.weighted())
+        .any(|(v, &w)| w && v.terms().iter().any(|t| matches!(t.f, Crisp::Tsukamoto(_))));
+    if s.method() != SugenoMethod::WeightedAverage || tsukamoto {
         return Err(fmt::Error);
     }
     let w = &mut Out(out);

@@ -260,18 +260,33 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             .fll
             .then(|| T::from_f64(crate::fis::FUZZYLITE_FIRING_FLOOR));
         let points = if s.fll { s.points } else { 101 };
+        // A hybrid `.fis` file has one `DefuzzMethod`, which fuzzylite's exporter takes from
+        // its first output: a weighted one leaves its Mamdani outputs MATLAB's centroid, an
+        // integral one its weighted outputs the weighted average.
+        let hybrid_file = ty != FisType::Mamdani && ty != FisType::Sugeno;
         let mamdani_defuzz = || match defuzz {
             DefuzzName::Centroid => Ok(Defuzz::Centroid { points }),
             DefuzzName::Bisector => Ok(Defuzz::Bisector { points }),
             DefuzzName::Mom => Ok(Defuzz::MeanOfMaximum { points }),
             DefuzzName::Som => Ok(Defuzz::SmallestOfMaximum { points }),
             DefuzzName::Lom => Ok(Defuzz::LargestOfMaximum { points }),
+            DefuzzName::WtAver | DefuzzName::WtSum if hybrid_file => {
+                Ok(Defuzz::Centroid { points })
+            }
             DefuzzName::WtAver | DefuzzName::WtSum => fail(
                 defuzz_line,
                 FisErrorKind::MethodForOtherType("DefuzzMethod"),
             ),
         };
-        let _ = (&weighted, &mamdani_defuzz);
+        let weighted_sum = s.weighted_sum || (hybrid_file && defuzz == DefuzzName::WtSum);
+        // A hybrid `.fis` file of one kind of output is a system of that kind.
+        #[cfg(feature = "hybrid")]
+        let ty = match ty {
+            FisType::Hybrid if weighted.iter().take(n_out).all(|w| *w) => FisType::Sugeno,
+            FisType::Hybrid if !weighted.iter().any(|w| *w) => FisType::Mamdani,
+            t => t,
+        };
+        let _ = (&weighted, weighted_sum);
         let engine = match ty {
             // Out of line: its working arrays (two engines' outputs and rules) stay out of
             // every other system's frame.
@@ -279,25 +294,13 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             FisType::Hybrid => self.hybrid_engine(
                 (n_in, n_out, n_rules),
                 &weighted,
-                (mamdani_defuzz()?, s.weighted_sum),
+                (mamdani_defuzz()?, weighted_sum),
                 (Ops { and, or, imp, agg }, inputs, floor),
                 h,
                 &config,
             )?,
             FisType::Mamdani => {
-                let d = match defuzz {
-                    DefuzzName::Centroid => Defuzz::Centroid { points },
-                    DefuzzName::Bisector => Defuzz::Bisector { points },
-                    DefuzzName::Mom => Defuzz::MeanOfMaximum { points },
-                    DefuzzName::Som => Defuzz::SmallestOfMaximum { points },
-                    DefuzzName::Lom => Defuzz::LargestOfMaximum { points },
-                    DefuzzName::WtAver | DefuzzName::WtSum => {
-                        return fail(
-                            defuzz_line,
-                            FisErrorKind::MethodForOtherType("DefuzzMethod"),
-                        );
-                    }
-                };
+                let d = mamdani_defuzz()?;
                 let mut e = Mamdani::assemble(
                     Bounded::first(self.inputs, n_in),
                     Bounded::first(self.m_outs, n_out),
@@ -316,6 +319,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 let method = match defuzz {
                     DefuzzName::WtAver => SugenoMethod::WeightedAverage,
                     DefuzzName::WtSum => SugenoMethod::WeightedSum,
+                    _ if hybrid_file => SugenoMethod::WeightedAverage,
                     _ => {
                         return fail(
                             defuzz_line,
@@ -410,6 +414,24 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 (*slot, *a) = (*rule, r);
             }
             *n += 1;
+        }
+        // Each engine needs a rule: a kind whose outputs no rule concludes is refused on its
+        // first output's line.
+        for (count, kind) in [(nm, false), (ns, true)] {
+            let first = self
+                .out_lines
+                .iter()
+                .zip(weighted)
+                .take(n_out)
+                .find(|(_, w)| **w == kind);
+            if let (0, Some((lines, _))) = (count, first) {
+                return fail(
+                    lines.header,
+                    FisErrorKind::Unsupported(
+                        "a hybrid system whose Mamdani or Takagi-Sugeno outputs no rule concludes (each kind needs a rule here)",
+                    ),
+                );
+            }
         }
         // A rule's errors on its own line: the engines number their rules apart.
         fn renumber(mut e: ConfigError, at: &[usize]) -> ConfigError {

@@ -66,10 +66,13 @@ struct Fll<const NO: usize> {
     conjunction: Setting<AndMethod>,
     disjunction: Setting<OrMethod>,
     implication: Setting<ImpMethod>,
-    /// The current block's implication: it must agree with `implication` once the block has
+    /// The current block's implication: it must agree with `implication` if the block has
     /// a rule that concludes a Mamdani output (Takagi-Sugeno ones ignore it, as fuzzylite
-    /// does, so a hybrid system's Takagi-Sugeno block may say `none`).
+    /// does, so a hybrid system's Takagi-Sugeno block may say `none`); checked when the block
+    /// ends, wherever in it the key stands.
     block_implication: Setting<ImpMethod>,
+    /// Whether the current block has a rule that concludes a Mamdani output.
+    block_mamdani: bool,
     /// The first input's `lock-range` and its line; every input must agree.
     lock_range: Option<(bool, usize)>,
     /// The first `Linear` term: its line and the number of inputs it was read against.
@@ -277,7 +280,7 @@ where
         };
         p.fll_line(&mut f, no, key.trim(), value.trim())?;
     }
-    p.fll_finish(&f, last, warn)?;
+    p.fll_finish(&mut f, last, warn)?;
     p.finish()
 }
 
@@ -300,7 +303,7 @@ where
     let (mut p, mut f) = start::<T, NI, NO, NT, NR>();
     let last = p.fcl(&mut f, text)?;
     // (FCL has no resolutions, the one thing FLL's reader warns of.)
-    p.fll_finish(&f, last, &mut |_| {})?;
+    p.fll_finish(&mut f, last, &mut |_| {})?;
     p.finish()
 }
 
@@ -318,6 +321,7 @@ fn start<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR
             disjunction: None,
             implication: None,
             block_implication: None,
+            block_mamdani: false,
             lock_range: None,
             linear: None,
         },
@@ -328,6 +332,12 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
     Parser<T, NI, NO, NT, NR>
 {
     fn fll_line(&mut self, f: &mut Fll<NO>, no: usize, key: &str, value: &str) -> Res<()> {
+        if matches!(
+            key,
+            "Engine" | "InputVariable" | "OutputVariable" | "RuleBlock"
+        ) {
+            close_rules(f)?;
+        }
         match key {
             "Engine" => {
                 if self.sys.header != 0 {
@@ -397,7 +407,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     self.rules_header = no;
                 }
                 f.block = Some(Block::Rules);
-                f.block_implication = None;
+                (f.block_implication, f.block_mamdani) = (None, false);
                 return Ok(());
             }
             _ => {}
@@ -860,6 +870,21 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 }
                 #[cfg(feature = "chained")]
                 {
+                    // fuzzylite combines a Takagi-Sugeno output's activations by its
+                    // aggregation if it has one; a Sugeno engine here has none (the sum).
+                    let weighted_by = f.outputs.get(o).and_then(|out| {
+                        let d = out.defuzzifier?;
+                        let weighted = matches!(d.name, DefuzzName::WtAver | DefuzzName::WtSum);
+                        weighted.then_some(out.aggregation).flatten()
+                    });
+                    if let Some((Some(_), _)) = weighted_by {
+                        return fail(
+                            no,
+                            FisErrorKind::Unsupported(
+                                "a link to a Takagi-Sugeno output with an aggregation (fuzzylite combines its activations by it; a Sugeno engine here sums them: give it aggregation: none)",
+                            ),
+                        );
+                    }
                     if words.next() != Some("is") {
                         return syntax("'is' after the variable");
                     }
@@ -1010,9 +1035,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 ),
             );
         }
-        if let (true, Some((m, line))) = (integral, f.block_implication) {
-            agree(&mut f.implication, m, line)?;
-        }
+        f.block_mamdani |= integral;
         let (Some(slot), Some(line_slot)) = (
             self.rules.get_mut(self.n_rules),
             self.rule_lines.get_mut(self.n_rules),
@@ -1085,10 +1108,11 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
     /// `.fis` part of the parser needs to build the engine.
     fn fll_finish(
         &mut self,
-        f: &Fll<NO>,
+        f: &mut Fll<NO>,
         last: usize,
         warn: &mut dyn FnMut(FisWarning),
     ) -> Res<()> {
+        close_rules(f)?;
         let h = if self.sys.header == 0 {
             1
         } else {
@@ -1224,14 +1248,8 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     let same_agg =
                         a0.map(|a| a.0) == out.aggregation.map(|a| a.0) || t == FisType::Sugeno;
                     if d0.name == d.name && d0.points != d.points && same_agg {
+                        // (Warned of below, once the largest is known.)
                         let points = d0.points.max(d.points);
-                        warn(FisWarning {
-                            line: d.line,
-                            kind: FisWarningKind::Resolution {
-                                given: d0.points.min(d.points),
-                                read: points,
-                            },
-                        });
                         *first = Some((Defuzzifier { points, ..d0 }, a0));
                     } else if d0.name != d.name || !same_agg {
                         return fail(
@@ -1247,6 +1265,28 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         let (Some(mut ty), Some((mut d, mut agg))) = (ty, first) else {
             return fail(h, FisErrorKind::ZeroCount("outputs"));
         };
+        // Each integral output of a smaller resolution than the one read, on its line.
+        let integral = |d: &Defuzzifier| !matches!(d.name, DefuzzName::WtAver | DefuzzName::WtSum);
+        let read = f
+            .outputs
+            .iter()
+            .take(f.n_out)
+            .filter_map(|out| out.defuzzifier.filter(integral))
+            .map(|d| d.points)
+            .max();
+        for out in f.outputs.iter().take(f.n_out) {
+            if let (Some(o), Some(read)) = (out.defuzzifier.filter(integral), read) {
+                if o.points < read {
+                    warn(FisWarning {
+                        line: o.line,
+                        kind: FisWarningKind::Resolution {
+                            given: o.points,
+                            read,
+                        },
+                    });
+                }
+            }
+        }
         #[cfg_attr(
             not(feature = "hybrid"),
             expect(unused_mut, reason = "set with `hybrid`")
@@ -1344,6 +1384,17 @@ struct Chain {
     hedges: crate::hedge::Hedges,
     #[cfg(not(feature = "hedges"))]
     not: bool,
+}
+
+/// Ends a rule block (if one is open): its implication counts if it has a Mamdani rule.
+fn close_rules<const NO: usize>(f: &mut Fll<NO>) -> Res<()> {
+    if let (Some(Block::Rules), true, Some((m, line))) =
+        (f.block, f.block_mamdani, f.block_implication)
+    {
+        agree(&mut f.implication, m, line)?;
+    }
+    f.block_mamdani = false;
+    Ok(())
 }
 
 /// Every block must agree with the first on each operator (this engine has one).

@@ -708,7 +708,7 @@ fn an_output_in_an_antecedent_is_a_link() {
     let f = F::parse_any(CHAINED_FLL, |w| warnings.push(w)).unwrap();
     // The resolutions differ: both outputs are sampled at the larger, with a warning there.
     assert_eq!(warnings.len(), 1);
-    assert_eq!(warnings[0].line, 16);
+    assert_eq!(warnings[0].line, 9);
     assert_eq!(
         warnings[0].kind,
         crate::fis::FisWarningKind::Resolution {
