@@ -11,7 +11,8 @@ type F = Fis<f64, 2, 3, 3, 8>;
 
 /// A tip from service and food: `mTip` by Mamdani inference, `tsTip` by Takagi-Sugeno, each in
 /// a rule block of its own (their implications differ: the Takagi-Sugeno block has none), and
-/// a second Mamdani output `mood` whose rules come after the Takagi-Sugeno block.
+/// a second Mamdani output `mood` whose rules come after the Takagi-Sugeno block (one of them
+/// concludes both Mamdani outputs).
 const HYBRID: &str = "Engine: tips
 InputVariable: service
   range: 0 10
@@ -65,7 +66,7 @@ RuleBlock: mood
   disjunction: AlgebraicSum
   implication: Minimum
   rule: if food is rancid then mood is sad
-  rule: if food is delicious then mood is happy
+  rule: if food is delicious then mood is happy and mTip is generous with 0.25
 ";
 
 /// The system with only the outputs of one kind (`keep`) and their rules: fuzzylite's
@@ -424,8 +425,8 @@ fn hybrid_fis_as_fuzzylite_exports_it() {
 #[test]
 fn a_blocks_implication_after_its_rules() {
     let moved = HYBRID.replacen(
-        "  implication: Minimum\n  rule: if food is rancid then mood is sad\n  rule: if food is delicious then mood is happy\n",
-        "  rule: if food is rancid then mood is sad\n  rule: if food is delicious then mood is happy\n  implication: AlgebraicProduct\n",
+        "  implication: Minimum\n  rule: if food is rancid then mood is sad\n",
+        "  rule: if food is rancid then mood is sad\n  implication: AlgebraicProduct\n",
         1,
     );
     assert_ne!(moved, HYBRID);

@@ -66,8 +66,9 @@ pub enum HybridError {
     },
 }
 
-/// A placeholder for a Takagi-Sugeno output in the Mamdani engine: its name and range, one
-/// triangle over the range (or over [0, 1] if the range is empty), concluded by no rule.
+/// A placeholder for a Takagi-Sugeno output in the Mamdani engine: its name and range (or
+/// [0, 1] if the range is empty, which a Mamdani output cannot have), one triangle falling over
+/// the range, concluded by no rule.
 pub(crate) fn mamdani_placeholder<T: FisReal, const NI: usize, const NT: usize>(
     out: &SugenoOutput<T, NI, NT>,
 ) -> Variable<T, NT> {
@@ -76,8 +77,7 @@ pub(crate) fn mamdani_placeholder<T: FisReal, const NI: usize, const NT: usize>(
     } else {
         (T::ZERO, T::ONE)
     };
-    let mid = lo + (hi - lo).half();
-    let mut v = Variable::with_terms("", lo, hi, &[Term::new("", Mf::triangle(lo, mid, hi))]);
+    let mut v = Variable::with_terms("", lo, hi, &[Term::new("", Mf::triangle(lo, lo, hi))]);
     v.name = out.name;
     v
 }
