@@ -530,6 +530,35 @@ mod chained_tests {
         .unwrap()
     }
 
+    /// A Sugeno engine of `rules` over `x`, with outputs `y` and `z` whose terms `a` and `b`
+    /// are the constants 0 and 1; product AND, max OR.
+    fn sugeno<const NR: usize>(
+        rules: [Rule<f64, 1, 2>; NR],
+    ) -> Sugeno<f64, 1, 2, 2, NR, AndOr<Product, Max>> {
+        let out = |name| {
+            SugenoOutput::new(
+                name,
+                0.0,
+                1.0,
+                [
+                    SugenoTerm::new("a", Crisp::Constant(0.0)),
+                    SugenoTerm::new("b", Crisp::Constant(1.0)),
+                ],
+            )
+        };
+        Sugeno::<f64, 1, 2, 2, NR, AndOr<Product, Max>>::try_new(
+            [input()],
+            [out("y"), out("z")],
+            rules,
+            AndOr {
+                and: Product,
+                or: Max,
+            },
+            SugenoOptions::matlab(),
+        )
+        .unwrap()
+    }
+
     /// The dimmer chain: `y` from `x`, `z` from `y`'s terms; each linked rule fires as
     /// strongly as the rule it follows, and `z` is what it would be from `x` directly.
     #[test]
@@ -631,30 +660,9 @@ mod chained_tests {
     /// links chain (here each rule's activation would double).
     #[test]
     fn a_sum_above_one_counts_as_one() {
-        let out = |name| {
-            SugenoOutput::new(
-                name,
-                0.0,
-                1.0,
-                [
-                    SugenoTerm::new("a", Crisp::Constant(0.0)),
-                    SugenoTerm::new("b", Crisp::Constant(1.0)),
-                ],
-            )
-        };
         let again = Rule::new(ANY, Y_A).with_links(Y_A);
         let rules = [Rule::new([Literal::Is(0)], Y_A), again, again, again];
-        let e = Sugeno::<f64, 1, 2, 2, 4, AndOr<Product, Max>>::try_new(
-            [input()],
-            [out("y"), out("z")],
-            rules,
-            AndOr {
-                and: Product,
-                or: Max,
-            },
-            SugenoOptions::matlab(),
-        )
-        .unwrap();
+        let e = sugeno(rules);
         assert_eq!(e.infer(&[0.25]).strengths, [0.75, 0.75, 1.0, 1.0]);
     }
 
@@ -662,33 +670,12 @@ mod chained_tests {
     /// `none`), which may exceed 1 before the link's t-norm.
     #[test]
     fn sugeno_links_sum() {
-        let out = |name| {
-            SugenoOutput::new(
-                name,
-                0.0,
-                1.0,
-                [
-                    SugenoTerm::new("a", Crisp::Constant(0.0)),
-                    SugenoTerm::new("b", Crisp::Constant(1.0)),
-                ],
-            )
-        };
         let rules = [
             Rule::new([Literal::Is(0)], Y_A),
             Rule::new([Literal::Is(1)], Y_A),
             Rule::new(ANY, Z_B).with_links(Y_A),
         ];
-        let e = Sugeno::<f64, 1, 2, 2, 3, AndOr<Product, Max>>::try_new(
-            [input()],
-            [out("y"), out("z")],
-            rules,
-            AndOr {
-                and: Product,
-                or: Max,
-            },
-            SugenoOptions::matlab(),
-        )
-        .unwrap();
+        let e = sugeno(rules);
         let w = e.infer(&[0.25]).strengths;
         assert_eq!(w, [0.75, 0.25, 1.0]);
         assert_eq!(e.eval(&[0.25])[1], 1.0);

@@ -91,6 +91,13 @@ fn part(keep: &[&str]) -> String {
     out
 }
 
+/// `f`'s text in `format`.
+fn text_as<const NO: usize, const NR: usize>(f: &Fis<f64, 2, NO, 3, NR>, format: Format) -> String {
+    let mut text = String::new();
+    f.write_as(format, &mut text).unwrap();
+    text
+}
+
 fn grid() -> Vec<[f64; 2]> {
     let mut v = Vec::new();
     for i in 0..=10 {
@@ -177,13 +184,10 @@ fn fll_and_fis_round_trips() {
     assert_eq!(back.fll().to_string(), text);
     // `.fis`: fuzzylite's `Type='hybrid'`, read back as the same system with MATLAB's
     // semantics (no firing floor, 101 points: compare with the FLL system made so).
-    let mut fis = String::new();
-    h.write_as(Format::Fis, &mut fis).unwrap();
+    let fis = text_as(&h, Format::Fis);
     assert!(fis.contains("Type='hybrid'"), "{fis}");
     let from_fis = F::parse(&fis).unwrap_or_else(|e| panic!("{e}\n{fis}"));
-    let mut again = String::new();
-    from_fis.write_as(Format::Fis, &mut again).unwrap();
-    assert_eq!(again, fis);
+    assert_eq!(text_as(&from_fis, Format::Fis), fis);
     let same = h
         .with_firing_floor(None)
         .unwrap()
@@ -227,11 +231,7 @@ fn what_a_hybrid_system_cannot_be() {
         "{e}"
     );
     // `.fis`: an output with shape and crisp terms.
-    let mut fis = String::new();
-    F::parse_fll(HYBRID)
-        .unwrap()
-        .write_as(Format::Fis, &mut fis)
-        .unwrap();
+    let fis = text_as(&F::parse_fll(HYBRID).unwrap(), Format::Fis);
     let mixed = fis.replacen("'constant',[25]", "'trimf',[20 25 30]", 1);
     let e = F::parse(&mixed).unwrap_err();
     assert!(
@@ -267,11 +267,7 @@ fn an_empty_weighted_range() {
 /// through links: each on its line.
 #[test]
 fn rules_of_both_kinds_are_refused() {
-    let mut fis = String::new();
-    F::parse_fll(HYBRID)
-        .unwrap()
-        .write_as(Format::Fis, &mut fis)
-        .unwrap();
+    let fis = text_as(&F::parse_fll(HYBRID).unwrap(), Format::Fis);
     // Rule 4 (tsTip is cheap) concluding mTip too.
     let (head, rules) = fis.split_once("[Rules]\n").unwrap();
     let mut lines: Vec<String> = rules.lines().map(str::to_owned).collect();
@@ -387,19 +383,13 @@ fn try_new_checks_the_two_engines_fit() {
 /// output is a system of that kind; a kind no rule concludes is refused on its output's line.
 #[test]
 fn hybrid_fis_as_fuzzylite_exports_it() {
-    let mut fis = String::new();
-    F::parse_fll(HYBRID)
-        .unwrap()
-        .write_as(Format::Fis, &mut fis)
-        .unwrap();
+    let fis = text_as(&F::parse_fll(HYBRID).unwrap(), Format::Fis);
     let wtaver = fis.replace("DefuzzMethod='centroid'", "DefuzzMethod='wtaver'");
     let (a, b) = (F::parse(&fis).unwrap(), F::parse(&wtaver).unwrap());
     assert_eq!(a, b);
     // Only the Takagi-Sugeno output and its rules: a Sugeno system.
     let sugeno = Fis::<f64, 2, 1, 3, 3>::parse_fll(&part(&["tsTip"])).unwrap();
-    let mut text = String::new();
-    sugeno.write_as(Format::Fis, &mut text).unwrap();
-    let one_kind = text
+    let one_kind = text_as(&sugeno, Format::Fis)
         .replace("Type='sugeno'", "Type='hybrid'")
         .replace("'wtaver'", "'centroid'");
     let back =

@@ -524,17 +524,21 @@ impl<W: Write + ?Sized> Out<'_, W> {
         for rule in rules {
             self.0.write_str("  rule: if")?;
             let mut first = true;
+            // The connective before every proposition but the first.
+            let mut join = |out: &mut Self| {
+                let word = match (first, rule.connective) {
+                    (true, _) => "",
+                    (false, Connective::And) => " and",
+                    (false, Connective::Or) => " or",
+                };
+                first = false;
+                out.0.write_str(word)
+            };
             for (i, (v, lit)) in inputs.iter().zip(&rule.antecedent).enumerate() {
                 let Some((t, hedges)) = hedge_words(*lit) else {
                     continue;
                 };
-                if !first {
-                    self.0.write_str(match rule.connective {
-                        Connective::And => " and",
-                        Connective::Or => " or",
-                    })?;
-                }
-                first = false;
+                join(self)?;
                 let term_names = v.terms().iter().map(|t| t.name);
                 self.proposition((input_names(), i), hedges, (term_names, usize::from(t)))?;
             }
@@ -544,13 +548,7 @@ impl<W: Write + ?Sized> Out<'_, W> {
                 let Some((t, hedges)) = hedge_words(*lit) else {
                     continue;
                 };
-                if !first {
-                    self.0.write_str(match rule.connective {
-                        Connective::And => " and",
-                        Connective::Or => " or",
-                    })?;
-                }
-                first = false;
+                join(self)?;
                 self.proposition((outputs(), o), hedges, (terms(o), usize::from(t)))?;
             }
             if first {

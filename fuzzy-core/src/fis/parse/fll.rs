@@ -838,89 +838,70 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             let Some(var) = words.next() else {
                 return syntax("a variable after 'if', 'and' or 'or'");
             };
-            let i = self
+            // An input, or (feature `chained`) an output: a link.
+            let input = self
                 .inputs
                 .iter()
                 .take(n_in)
                 .position(|v| v.name.as_str() == var);
-            let Some(i) = i else {
-                let output = self
-                    .m_outs
+            let output = || {
+                self.m_outs
                     .iter()
                     .take(n_out)
-                    .position(|v| v.name.as_str() == var);
-                let Some(o) = output else {
+                    .position(|v| v.name.as_str() == var)
+            };
+            let (side, v) = match (input, output()) {
+                (Some(i), _) => (Side::Input, i),
+                (None, Some(o)) => (Side::Link, o),
+                (None, None) => {
                     return fail(
                         no,
                         FisErrorKind::UnknownVariable(name_of(
                             var.get(..crate::NAME_CAPACITY).unwrap_or(var),
                         )),
                     );
-                };
+                }
+            };
+            if side == Side::Link {
                 #[cfg(not(feature = "chained"))]
-                {
-                    let _ = o;
+                return fail(
+                    no,
+                    FisErrorKind::Unsupported(
+                        "an output variable in a rule's antecedent (a chained system: \
+                         fuzzy-core's feature `chained`)",
+                    ),
+                );
+                // fuzzylite combines a Takagi-Sugeno output's activations by its aggregation
+                // if it has one; a Sugeno engine here has none (the sum).
+                #[cfg(feature = "chained")]
+                if f.outputs.get(v).is_some_and(|out| {
+                    let weighted = out
+                        .defuzzifier
+                        .is_some_and(|d| matches!(d.name, DefuzzName::WtAver | DefuzzName::WtSum));
+                    weighted && matches!(out.aggregation, Some((Some(_), _)))
+                }) {
                     return fail(
                         no,
                         FisErrorKind::Unsupported(
-                            "an output variable in a rule's antecedent (a chained system: \
-                             fuzzy-core's feature `chained`)",
+                            "a link to a Takagi-Sugeno output with an aggregation (fuzzylite combines its activations by it; a Sugeno engine here sums them: give it aggregation: none)",
                         ),
                     );
                 }
-                #[cfg(feature = "chained")]
-                {
-                    // fuzzylite combines a Takagi-Sugeno output's activations by its
-                    // aggregation if it has one; a Sugeno engine here has none (the sum).
-                    let weighted_by = f.outputs.get(o).and_then(|out| {
-                        let d = out.defuzzifier?;
-                        let weighted = matches!(d.name, DefuzzName::WtAver | DefuzzName::WtSum);
-                        weighted.then_some(out.aggregation).flatten()
-                    });
-                    if let Some((Some(_), _)) = weighted_by {
-                        return fail(
-                            no,
-                            FisErrorKind::Unsupported(
-                                "a link to a Takagi-Sugeno output with an aggregation (fuzzylite combines its activations by it; a Sugeno engine here sums them: give it aggregation: none)",
-                            ),
-                        );
-                    }
-                    if words.next() != Some("is") {
-                        return syntax("'is' after the variable");
-                    }
-                    let (chain, term) = self.fll_hedged_term(&mut words, no, Side::Link, o)?;
-                    let lit = antecedent_literal(chain, term, no, &mut any, &mut never)?;
-                    match seen_links.get_mut(o) {
-                        Some(s) if *s => {
-                            return fail(
-                                no,
-                                FisErrorKind::Unsupported(
-                                    "a variable twice in a rule's antecedent",
-                                ),
-                            );
-                        }
-                        Some(s) => *s = true,
-                        None => {}
-                    }
-                    if let Some(slot) = rule.links.get_mut(o) {
-                        *slot = lit;
-                    }
-                    propositions += 1;
-                    match words.next() {
-                        Some("then") => break,
-                        Some("and") => next_connective(&mut connective, Connective::And)?,
-                        Some("or") => next_connective(&mut connective, Connective::Or)?,
-                        _ => return syntax("'and', 'or' or 'then' after a proposition"),
-                    }
-                    continue;
-                }
-            };
+            }
             if words.next() != Some("is") {
                 return syntax("'is' after the variable");
             }
-            let (chain, term) = self.fll_hedged_term(&mut words, no, Side::Input, i)?;
+            let (chain, term) = self.fll_hedged_term(&mut words, no, side, v)?;
             let lit = antecedent_literal(chain, term, no, &mut any, &mut never)?;
-            match seen.get_mut(i) {
+            #[cfg(feature = "chained")]
+            let (seen, slots) = if side == Side::Link {
+                (&mut seen_links[..], &mut rule.links[..])
+            } else {
+                (&mut seen[..], &mut rule.antecedent[..])
+            };
+            #[cfg(not(feature = "chained"))]
+            let (seen, slots) = (&mut seen[..], &mut rule.antecedent[..]);
+            match seen.get_mut(v) {
                 Some(s) if *s => {
                     return fail(
                         no,
@@ -930,7 +911,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 Some(s) => *s = true,
                 None => {}
             }
-            if let Some(slot) = rule.antecedent.get_mut(i) {
+            if let Some(slot) = slots.get_mut(v) {
                 *slot = lit;
             }
             propositions += 1;
@@ -1421,11 +1402,7 @@ enum Side {
     Input,
     /// An output in a consequent.
     Consequent,
-    /// An output in an antecedent (feature `chained`).
-    #[cfg_attr(
-        not(feature = "chained"),
-        expect(dead_code, reason = "read with `chained`")
-    )]
+    /// An output in an antecedent (feature `chained`; refused without it).
     Link,
 }
 
