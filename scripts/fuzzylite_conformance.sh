@@ -19,7 +19,9 @@
 # * FLL -> FLL, .fis -> FLL -> .fis and FCL -> FLL must evaluate bit for bit as the file does, and the
 #   FLL text written twice must be the same.
 # Where MATLAB and fuzzylite differ on a .fis file, .fis follows MATLAB: those files are listed
-# as "differs", not failures (see the README's table).
+# as "differs", not failures (see the README's table). A file whose differences are fuzzylite
+# 6.0's mean of maximum only must also agree when both tools read it with centroids in place of
+# its means of maximum.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-/usr/share/doc/fuzzylite/examples}

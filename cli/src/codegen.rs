@@ -68,6 +68,34 @@ fn num<T: Debug>(x: T) -> String {
     format!("{x:?}")
 }
 
+/// A formula as the `const` expression that builds it (its postfix operations and
+/// constants). Needs `fuzzy-core`'s feature `function` where the code is compiled.
+fn formula(f: &fuzzy_core::formula::Formula) -> String {
+    use fuzzy_core::formula::{Op, Operand};
+    let ops: Vec<String> = f
+        .ops()
+        .iter()
+        .map(|op| match op {
+            Op::Load(Operand::Input(i)) => {
+                format!("formula::Op::Load(formula::Operand::Input({i}))")
+            }
+            Op::Load(Operand::Output(i)) => {
+                format!("formula::Op::Load(formula::Operand::Output({i}))")
+            }
+            Op::Load(Operand::Arg) => "formula::Op::Load(formula::Operand::Arg)".to_string(),
+            Op::Const(k) => format!("formula::Op::Const({k})"),
+            Op::Unary(u) => format!("formula::Op::Unary(formula::Unary::{u:?})"),
+            Op::Binary(b) => format!("formula::Op::Binary(formula::Binary::{b:?})"),
+        })
+        .collect();
+    let consts: Vec<String> = f.constants().iter().map(|&c| num(c)).collect();
+    format!(
+        "Crisp::Function(formula::Formula::new(&[{}], &[{}]))",
+        ops.join(", "),
+        consts.join(", ")
+    )
+}
+
 fn mf<T: Debug + Copy>(m: &Mf<T>) -> String {
     let kind = m.kind();
     let params: Vec<String> = (0..m.arity()).filter_map(|i| m.param(i)).map(num).collect();
@@ -427,6 +455,17 @@ where
     if discrete {
         s.push_str("// Its `Discrete` terms need fuzzy-core's feature `discrete`.\n\n");
     }
+    let formulas = match &fis.engine {
+        FisEngine::Sugeno(e) => e
+            .outputs()
+            .iter()
+            .flat_map(|v| v.terms())
+            .any(|t| matches!(t.f, Crisp::Function(_))),
+        _ => false,
+    };
+    if formulas {
+        s.push_str("// Its `Function` terms need fuzzy-core's feature `function`.\n\n");
+    }
     match &fis.engine {
         FisEngine::Hybrid(_) => {
             return Err(Error::new(format!(
@@ -550,6 +589,10 @@ where
                                 num(offset)
                             )
                         }
+                        Crisp::Function(f) => formula(&f),
+                        // A term of a later fuzzy-core: its `Debug` text, which does not
+                        // compile, so that the generated code cannot silently differ.
+                        other => format!("{other:?}"),
                     };
                     let _ = writeln!(
                         s,

@@ -87,6 +87,20 @@ pub fn rule_table<const NI: usize, const NO: usize, const NT: usize, const NR: u
         let (lo, hi) = v.range();
         v.terms().iter().map(|t| position(&t.mf, lo, hi)).collect()
     };
+    let outputs_mid: Vec<f64> = match &model.engine {
+        FisEngine::Sugeno(s) => s
+            .outputs()
+            .iter()
+            .map(|v| (v.range().0 + v.range().1) / 2.0)
+            .collect(),
+        FisEngine::Hybrid(h) => h
+            .sugeno()
+            .outputs()
+            .iter()
+            .map(|v| (v.range().0 + v.range().1) / 2.0)
+            .collect(),
+        _ => Vec::new(),
+    };
     let sugeno_out = |v: &fuzzy_core::SugenoOutput<f64, NI, NT>| -> Vec<f64> {
         v.terms()
             .iter()
@@ -100,6 +114,13 @@ pub fn rule_table<const NI: usize, const NO: usize, const NT: usize, const NR: u
                     let (lo, hi) = v.range();
                     m.tsukamoto::<fuzzy_core::NoMath>(1.0, lo, hi)
                 }
+                // At the middle of the input ranges, earlier outputs at the middle of theirs.
+                Crisp::Function(f) => {
+                    let z = f.eval(&mid, &outputs_mid, 1.0);
+                    if z.is_finite() { z } else { 0.0 }
+                }
+                // (A term of a later fuzzy-core: no rank.)
+                _ => 0.0,
             })
             .collect()
     };

@@ -404,7 +404,14 @@ macro_rules! impl_config {
         }
 
         impl<const NI: usize, const NT: usize> SugenoOutput<$t, NI, NT> {
-            const fn check(&self, math: bool) -> Result<(), (Option<usize>, ErrorKind)> {
+            /// `index`: the output's; `n_inputs`: the engine's (what a formula may read).
+            #[cfg_attr(not(feature = "function"), expect(unused_variables))]
+            const fn check(
+                &self,
+                math: bool,
+                index: usize,
+                n_inputs: usize,
+            ) -> Result<(), (Option<usize>, ErrorKind)> {
                 if let Err(k) = check_sugeno_range($key(self.lo), $key(self.hi), $max) {
                     return Err((None, k));
                 }
@@ -442,6 +449,16 @@ macro_rules! impl_config {
                                 j += 1;
                             }
                             ok
+                        }
+                        #[cfg(feature = "function")]
+                        Crisp::Function(f) => {
+                            if f.check().is_err() {
+                                return Err((Some(i), ErrorKind::MalformedFormula));
+                            }
+                            if !f.reads_within(n_inputs, index) {
+                                return Err((Some(i), ErrorKind::FormulaOperand));
+                            }
+                            true
                         }
                     };
                     if !ok {
@@ -824,7 +841,8 @@ macro_rules! impl_config {
                 let mut o = 0;
                 while o < outputs.len() {
                     let var = &outputs[o];
-                    if let Err((term, k)) = var.check(<M as Math<$t>>::AVAILABLE) {
+                    let n_inputs = self.base.inputs.given();
+                    if let Err((term, k)) = var.check(<M as Math<$t>>::AVAILABLE, o, n_inputs) {
                         let tn = match term {
                             Some(t) => var.terms()[t].name,
                             None => Name::EMPTY,

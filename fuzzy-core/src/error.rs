@@ -93,6 +93,12 @@ pub enum ErrorKind {
     /// A `Binary` or `Discrete` term in a build without fuzzy-core's feature `discrete` (which
     /// gives them room and code; without it a firmware that uses neither pays nothing for them).
     NeedsFeatureDiscrete,
+    /// A `Function` term's formula (feature `function`) does not leave one value, uses a
+    /// constant it does not hold or one that is not finite (a deserialised formula).
+    MalformedFormula,
+    /// A `Function` term's formula reads an input beyond the engine's, or an output that is
+    /// not defuzzified before the term's own (itself or a later one).
+    FormulaOperand,
 }
 
 impl ErrorKind {
@@ -141,6 +147,12 @@ impl ErrorKind {
                 "a firing floor (the strength a rule must exceed) is not in [0, 1]"
             }
             Self::BadPoints => "a Discrete term needs 1 to 8 points",
+            Self::MalformedFormula => {
+                "a Function term's formula does not leave one value or holds a constant that is missing or not finite"
+            }
+            Self::FormulaOperand => {
+                "a Function term's formula reads an input the engine lacks or an output not defuzzified before its own"
+            }
             Self::NeedsFeatureDiscrete => {
                 "Binary and Discrete terms need fuzzy-core's feature `discrete`"
             }

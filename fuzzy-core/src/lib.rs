@@ -12,6 +12,8 @@ mod error;
 pub mod fis;
 #[cfg(feature = "fixed")]
 mod fixed;
+#[cfg(feature = "function")]
+pub mod formula;
 #[cfg(feature = "hedges")]
 mod hedge;
 mod mamdani;

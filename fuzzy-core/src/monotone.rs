@@ -306,7 +306,9 @@ where
 }
 
 /// The static check of a Sugeno rule base: output terms ranked by their constant (linear
-/// terms are ranked by their offset, which is only meaningful if their coefficients agree).
+/// terms are ranked by their offset, which is only meaningful if their coefficients agree;
+/// a formula, feature `function`, by its value at the middle of the input ranges, earlier
+/// outputs at the middle of theirs and `x` = 1).
 pub fn check_sugeno_rule_table<
     T,
     const NI: usize,
@@ -335,6 +337,24 @@ where
                 Crisp::Linear { offset, .. } => offset,
                 // Where the shape reaches 1 (needs no math backend).
                 Crisp::Tsukamoto(mf) => mf.tsukamoto::<crate::num::NoMath>(T::ONE, lo, hi),
+                #[cfg(feature = "function")]
+                Crisp::Function(f) => {
+                    let mut mid = [T::ZERO; NI];
+                    for (m, v) in mid.iter_mut().zip(engine.inputs()) {
+                        *m = (v.lo + v.hi).half();
+                    }
+                    let mut outs = [T::ZERO; NO];
+                    for (m, v) in outs.iter_mut().zip(engine.outputs()) {
+                        let (lo, hi) = v.range();
+                        *m = (lo + hi).half();
+                    }
+                    let z = f.eval(&mid, &outs, T::ONE);
+                    if z.is_finite() {
+                        T::from_f64(z)
+                    } else {
+                        T::ZERO
+                    }
+                }
             };
         }
     }

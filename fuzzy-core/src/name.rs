@@ -68,6 +68,12 @@ impl Name {
     }
 }
 
+impl AsRef<str> for Name {
+    fn as_ref(&self) -> &str {
+        self.as_str()
+    }
+}
+
 impl Default for Name {
     fn default() -> Self {
         Self::EMPTY

@@ -13,11 +13,14 @@ use crate::ops::{AndOr, RuleOps, Sum};
 use crate::rule::{Literal, Rule};
 use crate::variable::Variable;
 
-/// A Sugeno rule output: a constant (zero order), linear in the inputs (first order), or a
-/// monotonic shape inverted at the rule's strength (Tsukamoto inference).
+/// A Sugeno rule output: a constant (zero order), linear in the inputs (first order), a
+/// monotonic shape inverted at the rule's strength (Tsukamoto inference), or (feature
+/// `function`) a formula.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+// (A crate enabling `function` cannot break another's `match`.)
+#[non_exhaustive]
 pub enum Crisp<T, const NI: usize> {
     /// `z = c`.
     Constant(T),
@@ -33,6 +36,13 @@ pub enum Crisp<T, const NI: usize> {
     /// ([`Mf::tsukamoto`](crate::Mf::tsukamoto)); fuzzylite's Tsukamoto engine and `.fis`
     /// `Type='tsukamoto'`. The shape must be monotonic ([`Mf::is_monotonic`](crate::Mf::is_monotonic)).
     Tsukamoto(crate::mf::Mf<T>),
+    /// fuzzylite's `Function`: `z` is the formula's value for the inputs, the outputs
+    /// defuzzified before this one (an engine defuzzifies its outputs in order) and `x` = the
+    /// rule's strength, computed in `f64` ([`crate::formula`]). A value that is not finite
+    /// makes the output's value not finite: its no-fire policy applies
+    /// ([`Status::NonFinite`](crate::Status::NonFinite)).
+    #[cfg(feature = "function")]
+    Function(crate::formula::Formula),
 }
 
 /// A named Sugeno output term.
@@ -346,6 +356,8 @@ where
         for o in 0..self.outputs.len() {
             let var = &self.outputs[o];
             let (mut num, mut den) = (T::ZERO, T::ZERO);
+            #[cfg(feature = "function")]
+            let mut undefined = false;
             for (rule, &w) in self.base.rules.iter().zip(strengths.iter()) {
                 if w <= T::ZERO {
                     continue;
@@ -371,6 +383,13 @@ where
                         }
                         z
                     }
+                    #[cfg(feature = "function")]
+                    Crisp::Function(f) => {
+                        let z = f.eval(x, outputs.get(..o).unwrap_or(&[]), w);
+                        // (A type without NaN or infinities, `Q16`, would saturate.)
+                        undefined |= !z.is_finite();
+                        T::from_f64(z)
+                    }
                 };
                 num = num + w * z;
                 den = den + w;
@@ -379,13 +398,20 @@ where
                 SugenoMethod::WeightedAverage => num / den,
                 SugenoMethod::WeightedSum => num,
             });
+            // A formula that is not finite for these inputs: the output is not.
+            #[cfg(feature = "function")]
+            let raw = raw.filter(|_| !undefined);
             let prev = previous.map(|p| p[o]);
             // `den > 0` exactly when a rule fired: with none, `raw` is `None` for that reason.
             // A held value is not limited to the range (Sugeno outputs may leave it, as in
             // MATLAB); `fallback` makes one that is not finite the midpoint.
+            #[cfg(feature = "function")]
+            let fired = undefined;
+            #[cfg(not(feature = "function"))]
+            let fired = false;
             (outputs[o], status[o]) = settle(
                 raw,
-                || false,
+                || fired,
                 || fallback(self.no_fire[o], var.lo, var.hi, prev),
             );
         }

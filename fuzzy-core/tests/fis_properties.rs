@@ -1032,6 +1032,9 @@ fn build<const NI: usize, const NO: usize, const NR: usize>(
                                     coeffs: std::array::from_fn(|i| coeffs[i]),
                                     offset,
                                 },
+                                #[cfg(feature = "function")]
+                                Crisp::Function(f) => Crisp::Function(f),
+                                _ => unreachable!("the generator makes no other term"),
                             };
                             SugenoTerm::new(n, f)
                         })

@@ -72,6 +72,23 @@ def mom_outputs(path):
     return set(range(len(re.findall(r"^\[Output\d+\]", text, flags=re.M))))
 
 
+def centroid_variant(path, work):
+    """The file with its mean-of-maximum defuzzifiers replaced by centroids, written in WORK:
+    where fuzzylite 6.0's mean of maximum differs, this checks everything else (the rules, the
+    terms, the aggregation) row by row."""
+    text = open(path, encoding="utf-8", errors="replace").read()
+    if path.endswith(".fcl"):
+        text = re.sub(r"METHOD\s*:\s*MM\b", "METHOD : COG", text)
+    elif path.endswith(".fll"):
+        text = re.sub(r"defuzzifier:\s*MeanOfMaximum", "defuzzifier: Centroid", text)
+    else:
+        text = re.sub(r"DefuzzMethod\s*=\s*'mom'", "DefuzzMethod='centroid'", text)
+    out = os.path.join(work, "centroid." + re.sub(r"[^A-Za-z0-9.]", "_", os.path.relpath(path, root)))
+    with open(out, "w", encoding="utf-8") as f:
+        f.write(text)
+    return out
+
+
 def hybrid_weighted(path):
     """A `Type='hybrid'` .fis file's outputs with crisp terms (constant, linear): fuzzydrive
     takes their weighted average, as fuzzylite does for the same system in FLL; fuzzylite's .fis
@@ -123,6 +140,9 @@ for path in files:
     mine = values(mine_r.stdout)
 
     def error(theirs, skip=()):
+        return error_of(theirs, mine, skip)
+
+    def error_of(theirs, mine, skip=()):
         err, skipped = 0.0, 0
         for t_row, m_row in zip(theirs, mine):
             for o, ((lo, hi), t, m) in enumerate(zip(outs, t_row, m_row)):
@@ -155,12 +175,19 @@ for path in files:
             f"differs on outputs {sorted(fixed)} only, Tsukamoto inverses of SShape, ZShape, "
             f"Concave (fuzzylite 6.0's are not inverses; this follows fuzzylite 7): {rel}: {err:.2e}"
         )
-    elif (mom := mom_outputs(path)) and error(theirs, mom)[0] <= TOL:
+    elif (
+        (mom := mom_outputs(path))
+        and error(theirs, mom)[0] <= TOL
+        and (variant := centroid_variant(path, work))
+        and (mine_c := our_eval(variant, stdin)).returncode == 0
+        and error_of(values(run([fl_eval, variant, "100000"], stdin).stdout), values(mine_c.stdout))[0] <= TOL
+    ):
+        # (Checked: with centroids in place of the means of maximum, both agree.)
         counts[ext, "mom"] += 1
         print(
             f"differs on outputs {sorted(mom)} only, mean of maximum on separate maximal "
             f"stretches (fuzzylite 6.0: the middle of the first; MATLAB, fuzzylite 7 and "
-            f"fuzzydrive: the mean of all): {rel}: {err:.2e}"
+            f"fuzzydrive: the mean of all; with centroids instead, both agree): {rel}: {err:.2e}"
         )
     elif (
         (weighted := hybrid_weighted(path))

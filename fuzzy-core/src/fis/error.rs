@@ -164,6 +164,9 @@ pub enum FisErrorKind {
     },
     /// The engine's configuration checks reject the system.
     Config(ConfigError),
+    /// A `Function` term's formula cannot be compiled (feature `function`).
+    #[cfg(feature = "function")]
+    Formula(crate::formula::FormulaError),
 }
 
 impl fmt::Display for FisErrorKind {
@@ -245,6 +248,8 @@ impl fmt::Display for FisErrorKind {
                 write!(f, "this {key} belongs to the other system type (mamdani/sugeno)")
             }
             Self::UnknownMf(name) => write!(f, "unknown membership function type '{name}'"),
+            #[cfg(feature = "function")]
+            Self::Formula(e) => write!(f, "{e}"),
             Self::MfForOtherType => f.write_str(
                 "membership function type not allowed here (Sugeno outputs are 'constant' or 'linear', inputs and Mamdani outputs are shapes)",
             ),

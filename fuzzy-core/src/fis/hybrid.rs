@@ -64,6 +64,12 @@ pub enum HybridError {
         /// The rule's index.
         index: usize,
     },
+    /// A formula of Takagi-Sugeno output `output` (feature `function`) reads a Mamdani
+    /// output, which the Sugeno engine does not compute.
+    Formula {
+        /// The output whose term the formula is.
+        output: usize,
+    },
 }
 
 /// A placeholder for a Takagi-Sugeno output in the Mamdani engine: its name and range (or
@@ -172,6 +178,22 @@ where
         }
         if m_rules.next().is_some() || s_rules.next().is_some() {
             return Err(HybridError::Mismatch);
+        }
+        #[cfg(feature = "function")]
+        for (output, v) in sugeno.outputs().iter().enumerate() {
+            let reads_mamdani = |f: &crate::formula::Formula| {
+                f.operands().any(|v| {
+                    matches!(v, crate::formula::Operand::Output(j)
+                        if weighted.get(usize::from(j)) != Some(&true))
+                })
+            };
+            let bad = v
+                .terms()
+                .iter()
+                .any(|t| matches!(&t.f, crate::Crisp::Function(f) if reads_mamdani(f)));
+            if bad && weighted.get(output) == Some(&true) {
+                return Err(HybridError::Formula { output });
+            }
         }
         let mut all = [Rule::new([Literal::Any; NI], [Literal::Any; NO]); NR];
         let mut in_sugeno = [false; NR];

@@ -84,12 +84,17 @@
 //!   `concavemf [inflection end]` ([`Mf::Spike`], [`Mf::Cosine`], [`Mf::Concave`], written
 //!   back under these names, which fuzzylite reads), and `rampmf [start end]` and
 //!   `rectmf [start end]`, read as the shoulder and the rectangle they are (a third
-//!   parameter, fuzzylite's height, must be 1).
+//!   parameter, fuzzylite's height, must be 1). With the feature `function`, fuzzylite's
+//!   `'function',[text]` on a Sugeno output: a formula of the inputs and the outputs before
+//!   it ([`crate::formula`]).
 //! * Rules: `a1 … an, c1 … cm (weight) : connection`, connection 1 = AND, 2 = OR; index 0 is
 //!   "don't care" (antecedent) or "no contribution" (consequent), a negative index is NOT.
 //!   Octave's spacing variants are accepted; without the comma the first `n` indices are the
 //!   antecedent. An index with a fraction is fuzzylite's code for a hedge (`1.2`: very …),
-//!   which is [`FisErrorKind::Unsupported`].
+//!   read with the feature `hedges` and [`FisErrorKind::Unsupported`] without it; in an
+//!   antecedent the fraction `.99` is fuzzylite's `any` (degree 1, as "don't care" in an AND
+//!   rule; refused in an OR rule with other propositions), `-.99` `not any` (the rule never
+//!   fires).
 //! * Variables with `NumMFs=0` are allowed where fuzzy-core allows them: Sugeno inputs (used
 //!   only by `linear` consequents). Sugeno outputs may have an empty range `[c c]` (its only use
 //!   is the no-fire value `c`).
@@ -128,7 +133,9 @@
 //!   PiShape, SShape, ZShape, Spike, Cosine, Concave, and with feature `discrete` Binary and
 //!   Discrete; `Constant` and `Linear` (one coefficient per input declared before it, then
 //!   the constant) on Takagi-Sugeno outputs. An optional last parameter is fuzzylite's
-//!   height, which must be 1. Function is unsupported, named.
+//!   height, which must be 1. With the feature `function`, `Function text` on a
+//!   Takagi-Sugeno output: a formula of the inputs and of the outputs declared before it
+//!   ([`crate::formula`]; refused, named, without it).
 //! * The engine type from the outputs' defuzzifiers: integral (`Centroid`, `Bisector`,
 //!   `MeanOfMaximum`, `SmallestOfMaximum`, `LargestOfMaximum`, each with its resolution,
 //!   fuzzylite's default 100, read as the number of points) for Mamdani, `WeightedAverage` or
@@ -156,9 +163,12 @@
 //!   any` never fires. With the feature `chained`, an output in the antecedent (`if power is
 //!   low then …`, fuzzylite's chained systems) is a link on that output's term
 //!   (`Rule::with_links`: the degree to which the rules before have activated it, as
-//!   fuzzylite computes it). Parentheses, mixed `and`/`or`, a variable twice, an output in the
-//!   antecedent without `chained`, and the hedges `very`, `somewhat`, `extremely` and
-//!   `seldom` without `hedges` are unsupported, named.
+//!   fuzzylite computes it). A variable named again in an OR rule (`if d is a or d is b`) is
+//!   read as a rule of its own with the same conclusions, right after (exact: the rule must
+//!   conclude only Mamdani outputs aggregated by `Maximum`, with disjunction `Maximum`).
+//!   Parentheses, mixed `and`/`or`, a variable twice otherwise, an output in the antecedent
+//!   without `chained`, and the hedges `very`, `somewhat`, `extremely` and `seldom` without
+//!   `hedges` are unsupported, named.
 //!
 //! The writer writes what FLL holds and `.fis` does not: the defuzzifier's number of points
 //! (the exact centroid as `Centroid 100`, fuzzylite's default), clamped inputs and the no-fire

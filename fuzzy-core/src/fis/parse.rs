@@ -205,6 +205,8 @@ fn shape<T: FisReal>(ty: &str, inside: &str, line: usize) -> Res<Option<Mf<T>>> 
     let Some(kind) = MfKind::from_matlab_name(ty) else {
         return match ty {
             "constant" | "linear" => Ok(None),
+            #[cfg(feature = "function")]
+            "function" => Ok(None),
             "rampmf" | "rectmf" => fuzzylite_shape(ty, inside, line).map(Some),
             _ => fail(line, FisErrorKind::UnknownMf(name_of(ty))),
         };
@@ -290,6 +292,35 @@ const fn unknown_method(key: &'static str, name: Name) -> FisErrorKind {
 }
 
 /// A Sugeno output function: `constant [c …]` or `linear [p1 … pn c]` for `n_in` inputs.
+/// fuzzylite's `Function` term of output `index` (feature `function`): the formula `text`,
+/// whose names are the inputs and the outputs before `index` named so far.
+#[cfg(feature = "function")]
+pub(super) fn formula<T, const NI: usize, const NT: usize>(
+    text: &str,
+    inputs: &[Variable<T, NT>],
+    outputs: &[SugenoOutput<T, NI, NT>],
+    index: usize,
+    line: usize,
+) -> Res<crate::formula::Formula> {
+    use crate::formula::{Formula, FormulaError, Operand};
+    let named = |n: &str, v: &Name| !v.is_empty() && v.as_str() == n;
+    Formula::parse(text, |n| {
+        let name = || name_of(n.get(..crate::NAME_CAPACITY).unwrap_or(n));
+        if let Some(i) = inputs.iter().position(|v| named(n, &v.name)) {
+            return Ok(Operand::Input(i as u8));
+        }
+        match outputs.iter().position(|v| named(n, &v.name)) {
+            Some(j) if j < index => Ok(Operand::Output(j as u8)),
+            Some(_) => Err(FormulaError::LaterOutput(name())),
+            None => Err(FormulaError::UnknownName(name())),
+        }
+    })
+    .map_err(|e| FisError {
+        line,
+        kind: FisErrorKind::Formula(e),
+    })
+}
+
 fn crisp<T: FisReal, const NI: usize>(
     ty: &str,
     inside: &str,
@@ -341,9 +372,9 @@ fn literal(tok: &str, cap: usize, line: usize) -> Res<Result<Literal, usize>> {
         // Not whole, but a number within ±2⁵³: it has a fraction.
         let kind = if tok.parse::<f64>().is_ok_and(|x| x.abs() < WHOLE_LIMIT) {
             FisErrorKind::Unsupported(if cfg!(feature = "hedges") {
-                "a rule index with a fraction that is not one of fuzzylite's hedge codes (.01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very; .99 any is not read)"
+                "a rule index with a fraction that is not one of fuzzylite's hedge codes (.01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any)"
             } else {
-                "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any; read with the feature `hedges`)"
+                "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very; read with the feature `hedges`)"
             })
         } else {
             FisErrorKind::BadInteger
@@ -362,6 +393,14 @@ fn literal(tok: &str, cap: usize, line: usize) -> Res<Result<Literal, usize>> {
     } else {
         Literal::Not(term)
     }))
+}
+
+/// fuzzylite's code for `any` in a rule (an index whose fraction is .99, to within 10⁻⁶ as
+/// fuzzylite compares): `Some(negated)`.
+fn any_code(tok: &str) -> Option<bool> {
+    let x = tok.parse::<f64>().ok()?;
+    let a = x.abs();
+    (a < WHOLE_LIMIT && (a % 1.0 - 0.99).abs() < 1e-6).then_some(x < 0.0)
 }
 
 /// A rule index with fuzzylite's hedge code as its fraction (`2.3`: term 2, extremely;
@@ -898,6 +937,14 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 // A shape on a weighted-average output (MATLAB refuses it; fuzzylite reads it,
                 // and writes `Type='tsukamoto'`, as Tsukamoto inference).
                 (Some(mf), true) => Err(Crisp::Tsukamoto(mf)),
+                #[cfg(feature = "function")]
+                (None, true) if ty == "function" => Err(Crisp::Function(formula(
+                    inside,
+                    &self.inputs,
+                    &self.s_outs,
+                    index,
+                    no,
+                )?)),
                 (None, true) => Err(crisp::<T, NI>(ty, inside, n_in, no)?),
                 _ => return fail(no, FisErrorKind::MfForOtherType),
             };
@@ -1126,12 +1173,24 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 (Ok(_), None) => {}
             }
         };
+        // fuzzylite's `any` (code `.99`, `−.99` for `not any`), as the FLL reader reads it.
+        let (mut any, mut never, mut propositions) = (false, false, 0usize);
         for (j, tok) in ante.split_whitespace().enumerate() {
-            let lit = literal(tok, cap, no)?;
             if split || j < n_in {
+                let code = any_code(tok);
+                let lit = match code {
+                    Some(negated) => {
+                        any = true;
+                        never |= negated;
+                        Ok(Literal::Any)
+                    }
+                    None => literal(tok, cap, no)?,
+                };
+                propositions += usize::from(code.is_some() || lit != Ok(Literal::Any));
                 store(true, n_a, lit);
                 n_a += 1;
             } else {
+                let lit = literal(tok, cap, no)?;
                 store(false, n_c, lit);
                 n_c += 1;
             }
@@ -1140,6 +1199,20 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             let lit = literal(tok, cap, no)?;
             store(false, n_c, lit);
             n_c += 1;
+        }
+        if any && propositions > 1 && (connective == Connective::Or || never) {
+            // `x is any` is 1: the OR would be 1, not the others' OR (and `not any`, 0,
+            // would make an AND 0).
+            return fail(
+                no,
+                FisErrorKind::Unsupported(
+                    "fuzzylite's 'any' (.99) in an OR rule, or 'not any' with other propositions",
+                ),
+            );
+        }
+        if never {
+            // `if x is not any`: 0, an OR of nothing.
+            rule.connective = Connective::Or;
         }
         if n_a != n_in {
             return fail(

@@ -74,7 +74,9 @@ pub fn write_hybrid<
     w.system_and_inputs(name, "hybrid", m.inputs(), counts, methods)?;
     for (o, (v, weighted)) in m.outputs().iter().zip(h.weighted()).enumerate() {
         match s.outputs().get(o) {
-            Some(sv) if *weighted => w.sugeno_output(o, sv, m.inputs().len())?,
+            Some(sv) if *weighted => {
+                w.sugeno_output(o, sv, m.inputs(), s.outputs())?;
+            }
             _ => w.variable("Output", o, v)?,
         }
     }
@@ -193,7 +195,7 @@ where
     let ty = if tsukamoto { "tsukamoto" } else { "sugeno" };
     w.system_and_inputs(name, ty, e.inputs(), counts, methods)?;
     for (o, v) in e.outputs().iter().enumerate() {
-        w.sugeno_output(o, v, n_in)?;
+        w.sugeno_output(o, v, e.inputs(), e.outputs())?;
     }
     w.rules(e.rules(), n_in, e.outputs().len())
 }
@@ -268,13 +270,17 @@ impl<W: Write + ?Sized> Out<'_, W> {
         writeln!(self.0, "]\nNumMFs={n}")
     }
 
-    /// The `[OutputN]` section of a Sugeno output (`n_in` inputs).
+    /// The `[OutputN]` section of a Sugeno output (the engine's `inputs` and `outputs` name
+    /// a formula's variables).
+    #[cfg_attr(not(feature = "function"), expect(unused_variables))]
     fn sugeno_output<T: FisReal, const NI: usize, const NT: usize>(
         &mut self,
         o: usize,
         v: &crate::sugeno::SugenoOutput<T, NI, NT>,
-        n_in: usize,
+        inputs: &[Variable<T, NT>],
+        outputs: &[crate::sugeno::SugenoOutput<T, NI, NT>],
     ) -> fmt::Result {
+        let n_in = inputs.len();
         let w = self;
         w.section("Output", o, &v.name, v.lo, v.hi, v.terms().len())?;
         for (k, term) in v.terms().iter().enumerate() {
@@ -292,6 +298,20 @@ impl<W: Write + ?Sized> Out<'_, W> {
                         w.0.write_char(' ')?;
                     }
                     w.num(offset)?;
+                }
+                // fuzzylite's `.fis` form: the formula between the brackets.
+                #[cfg(feature = "function")]
+                Crisp::Function(f) => {
+                    use crate::formula::Operand;
+                    w.0.write_str("'function',[")?;
+                    f.write(w.0, |v| {
+                        match v {
+                            Operand::Input(i) => inputs.get(usize::from(i)).map(|v| v.name),
+                            Operand::Output(i) => outputs.get(usize::from(i)).map(|v| v.name),
+                            Operand::Arg => Some(Name::new("x")),
+                        }
+                        .unwrap_or(Name::EMPTY)
+                    })?;
                 }
             }
             w.0.write_str("]\n")?;

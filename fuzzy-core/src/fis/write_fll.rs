@@ -300,11 +300,71 @@ impl<W: Write + ?Sized> Out<'_, W> {
                     w.0.write_char(' ')?;
                     w.num(offset)?;
                 }
+                #[cfg(feature = "function")]
+                Crisp::Function(f) => {
+                    use crate::formula::Operand;
+                    w.0.write_str(" Function ")?;
+                    let inputs = || e.inputs().iter().map(|v| v.name);
+                    // Each variable by the label its section has.
+                    f.write(&mut *w.0, |v| {
+                        let mut s = heapless::String::<{ crate::NAME_CAPACITY + 24 }>::new();
+                        let _ = match v {
+                            Operand::Input(i) => write_label(&mut s, inputs(), usize::from(i)),
+                            Operand::Output(i) => write_label(&mut s, names(), usize::from(i)),
+                            Operand::Arg => s.write_str("x"),
+                        };
+                        s
+                    })?;
+                }
             }
             w.0.write_char('\n')?;
         }
         Ok(())
     }
+}
+
+/// Name `k` of `names` as a unique FLL word: its bytes as [`word_char`] makes them
+/// (`unnamed` if empty), with `_k` (1-based) appended if an earlier name is the same word
+/// (a `.fis` file may give two terms one name; rules in FLL refer to terms by name).
+fn write_label<W: Write + ?Sized>(
+    out: &mut W,
+    names: impl Iterator<Item = Name> + Clone,
+    k: usize,
+) -> fmt::Result {
+    let Some(name) = names.clone().nth(k) else {
+        return out.write_str("unnamed");
+    };
+    let s = name.as_str();
+    if s.is_empty() {
+        out.write_str("unnamed")?;
+    }
+    for c in s.chars() {
+        out.write_char(word_char(c))?;
+    }
+    if names.clone().take(k).any(|n| same_word(&n, &name)) {
+        // `_k`, repeated until no name of the list is that word (a later `x_2` would
+        // otherwise share the label of a second `x`).
+        let mut digits = [0u8; 20];
+        let mut at = digits.len();
+        let mut n = k + 1;
+        while n > 0 || at == digits.len() {
+            at -= 1;
+            digits[at] = b'0' + (n % 10) as u8;
+            n /= 10;
+        }
+        let number = core::str::from_utf8(&digits[at..]).unwrap_or("0");
+        let mut times = 1;
+        while names.clone().any(|n| is_suffixed(&n, &name, number, times)) {
+            times += 1;
+        }
+        for _ in 0..times {
+            write!(out, "_{number}")?;
+        }
+    } else if KEYWORDS.iter().any(|w| same_word(&Name::new(w), &name)) {
+        // A rule could not tell the name from the word.
+        out.write_char('_')?;
+    }
+    Ok(())
 }
 
 /// An FLL word's byte: a letter, digit, `_` or `.` as it is, anything else `_`.
@@ -357,44 +417,9 @@ impl<W: Write + ?Sized> Out<'_, W> {
         x.write_decimal(&mut adapter)
     }
 
-    /// Name `k` of `names` as a unique FLL word: its bytes as [`word_char`] makes them
-    /// (`unnamed` if empty), with `_k` (1-based) appended if an earlier name is the same word
-    /// (a `.fis` file may give two terms one name; rules in FLL refer to terms by name).
+    /// Name `k` of `names` as a unique FLL word ([`write_label`]).
     fn label(&mut self, names: impl Iterator<Item = Name> + Clone, k: usize) -> fmt::Result {
-        let Some(name) = names.clone().nth(k) else {
-            return self.0.write_str("unnamed");
-        };
-        let s = name.as_str();
-        if s.is_empty() {
-            self.0.write_str("unnamed")?;
-        }
-        for c in s.chars() {
-            self.0.write_char(word_char(c))?;
-        }
-        if names.clone().take(k).any(|n| same_word(&n, &name)) {
-            // `_k`, repeated until no name of the list is that word (a later `x_2` would
-            // otherwise share the label of a second `x`).
-            let mut digits = [0u8; 20];
-            let mut at = digits.len();
-            let mut n = k + 1;
-            while n > 0 || at == digits.len() {
-                at -= 1;
-                digits[at] = b'0' + (n % 10) as u8;
-                n /= 10;
-            }
-            let number = core::str::from_utf8(&digits[at..]).unwrap_or("0");
-            let mut times = 1;
-            while names.clone().any(|n| is_suffixed(&n, &name, number, times)) {
-                times += 1;
-            }
-            for _ in 0..times {
-                write!(self.0, "_{number}")?;
-            }
-        } else if KEYWORDS.iter().any(|w| same_word(&Name::new(w), &name)) {
-            // A rule could not tell the name from the word.
-            self.0.write_char('_')?;
-        }
-        Ok(())
+        write_label(&mut *self.0, names, k)
     }
 
     fn engine_and_inputs<T: FisReal, const NT: usize>(

@@ -185,6 +185,9 @@ const fn quantize_crisp<const NI: usize>(c: Crisp<f64, NI>) -> Crisp<Q16, NI> {
     match c {
         Crisp::Constant(v) => Crisp::Constant(q(v)),
         Crisp::Tsukamoto(mf) => Crisp::Tsukamoto(quantize_mf(mf)),
+        // (A formula computes in `f64` whatever the engine's type.)
+        #[cfg(feature = "function")]
+        Crisp::Function(f) => Crisp::Function(f),
         Crisp::Linear { coeffs, offset } => {
             let mut out = [Q16::ZERO; NI];
             let mut i = 0;

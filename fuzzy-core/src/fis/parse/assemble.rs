@@ -477,9 +477,14 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         e.base.firing_floor = floor;
         T::check_sugeno(&mut e).map_err(|e| config(renumber(e, &s_at)))?;
         let all = self.rules.get(..n_rules).unwrap_or(&[]);
-        let h = FisHybrid::try_new(m, e, *weighted, all).map_err(|_| FisError {
+        let h = FisHybrid::try_new(m, e, *weighted, all).map_err(|e| FisError {
             line: header,
-            kind: FisErrorKind::Unsupported("this hybrid system"),
+            kind: FisErrorKind::Unsupported(match e {
+                super::super::HybridError::Formula { .. } => {
+                    "a formula reading a Mamdani output in a hybrid system (its Takagi-Sugeno outputs are computed apart)"
+                }
+                _ => "this hybrid system",
+            }),
         })?;
         Ok(FisEngine::Hybrid(h))
     }

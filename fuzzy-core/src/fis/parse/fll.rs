@@ -77,6 +77,9 @@ struct Fll<const NO: usize> {
     lock_range: Option<(bool, usize)>,
     /// The first `Linear` term: its line and the number of inputs it was read against.
     linear: Option<(usize, usize)>,
+    /// The line of the first rule that names a variable twice (read as one rule per repeated
+    /// proposition, exact only with disjunction Maximum; 0: none).
+    split: usize,
 }
 
 /// fuzzylite's words for `true` and `false`.
@@ -181,7 +184,12 @@ fn shape<T: FisReal>(ty: &str, params: &str, line: usize) -> Res<Option<Mf<T>>> 
     let kind = match ty {
         "Constant" | "Linear" => return Ok(None),
         "Ramp" => MfKind::RightShoulder,
-        "Function" => return unsupported("fuzzylite's Function term"),
+        #[cfg(feature = "function")]
+        "Function" => return Ok(None),
+        #[cfg(not(feature = "function"))]
+        "Function" => {
+            return unsupported("fuzzylite's Function term (fuzzy-core's feature `function`)");
+        }
         _ => match MfKind::ALL.into_iter().find(|k| k.fll_name() == ty) {
             Some(k) => k,
             None => return fail(line, FisErrorKind::UnknownMf(name_of(ty))),
@@ -324,6 +332,7 @@ fn start<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR
             block_mamdani: false,
             lock_range: None,
             linear: None,
+            split: 0,
         },
     )
 }
@@ -686,6 +695,18 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             }
             return Ok(());
         }
+        // (Read before the output is borrowed: it names the variables before it.)
+        #[cfg(feature = "function")]
+        let formula = match ty {
+            "Function" => Some(super::formula(
+                params,
+                &self.inputs,
+                &self.s_outs,
+                index,
+                no,
+            )?),
+            _ => None,
+        };
         let (Some(m), Some(s), Some(out)) = (
             self.m_outs.get_mut(index),
             self.s_outs.get_mut(index),
@@ -712,6 +733,14 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                         return fail(no, FisErrorKind::ParamCount { expected: 1, found });
                     };
                     Crisp::Constant(number::<T>(c, no)?)
+                } else if ty == "Function" {
+                    #[cfg(feature = "function")]
+                    match formula {
+                        Some(f) => Crisp::Function(f),
+                        None => return fail(no, FisErrorKind::MfForOtherType),
+                    }
+                    #[cfg(not(feature = "function"))]
+                    return fail(no, FisErrorKind::UnknownMf(name_of(ty)));
                 } else {
                     let n_in = f.n_in;
                     if f.linear.is_none() {
@@ -821,6 +850,9 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         let mut seen = [false; NI];
         #[cfg(feature = "chained")]
         let mut seen_links = [false; NO];
+        // Propositions on a variable named before in the rule (fuzzylite's `Laundry`:
+        // `if Detergent is usual or Detergent is less_than_usual`).
+        let mut repeats = heapless::Vec::<(Side, usize, Literal), 8>::new();
         // One connective per rule: the first `and` or `or` sets it.
         let next_connective = |slot: &mut Option<Connective>, c: Connective| match *slot {
             Some(old) if old != c => fail(
@@ -901,17 +933,21 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             };
             #[cfg(not(feature = "chained"))]
             let (seen, slots) = (&mut seen[..], &mut rule.antecedent[..]);
-            match seen.get_mut(v) {
-                Some(s) if *s => {
+            // A variable again (`if D is a or D is b`): a rule of its own, below.
+            let again = seen.get(v).copied().unwrap_or(false);
+            if let Some(s) = seen.get_mut(v) {
+                *s = true;
+            }
+            if again {
+                if repeats.push((side, v, lit)).is_err() {
                     return fail(
                         no,
-                        FisErrorKind::Unsupported("a variable twice in a rule's antecedent"),
+                        FisErrorKind::Unsupported(
+                            "more than 8 repeated variables in a rule's antecedent",
+                        ),
                     );
                 }
-                Some(s) => *s = true,
-                None => {}
-            }
-            if let Some(slot) = slots.get_mut(v) {
+            } else if let Some(slot) = slots.get_mut(v) {
                 *slot = lit;
             }
             propositions += 1;
@@ -1017,6 +1053,64 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             );
         }
         f.block_mamdani |= integral;
+        if !repeats.is_empty() {
+            // An OR is the maximum of its propositions, and an output aggregated by the
+            // maximum takes the maximum of what its rules conclude, whatever the implication:
+            // `if D is a or D is b then C is c` concludes what `if D is a then C is c` and
+            // `if D is b then C is c` do. Exact only so (checked here and, for the
+            // disjunction, when the file ends); and a repeated link must not see what the
+            // first of the rules concludes.
+            let maximum = concluded().all(|(_, out)| {
+                !weighted(out) && matches!(out.aggregation, Some((Some(AggMethod::Max), _)))
+            });
+            let self_link = repeats.iter().any(|&(side, v, _)| {
+                side == Side::Link && !matches!(rule.consequent.get(v), Some(Literal::Any) | None)
+            });
+            if rule.connective != Connective::Or || !maximum || self_link {
+                return fail(
+                    no,
+                    FisErrorKind::Unsupported(
+                        "a variable twice in a rule's antecedent (read only in an OR rule whose outputs are Mamdani ones aggregated by Maximum, with disjunction Maximum: as one rule per repeated proposition)",
+                    ),
+                );
+            }
+            if f.split == 0 {
+                f.split = no;
+            }
+        }
+        if !repeats.is_empty() && propositions - repeats.len() == 1 {
+            // (One proposition left: the connective of a rule of one, as read alone.)
+            rule.connective = Connective::And;
+        }
+        self.fll_store_rule(rule, no)?;
+        for &(side, v, lit) in &repeats {
+            let mut r = rule;
+            r.connective = Connective::And;
+            r.antecedent = [Literal::Any; NI];
+            #[cfg(feature = "chained")]
+            {
+                r.links = [Literal::Any; NO];
+            }
+            #[cfg(feature = "chained")]
+            let slots = if side == Side::Link {
+                &mut r.links[..]
+            } else {
+                &mut r.antecedent[..]
+            };
+            #[cfg(not(feature = "chained"))]
+            let slots = {
+                let _ = side;
+                &mut r.antecedent[..]
+            };
+            if let Some(slot) = slots.get_mut(v) {
+                *slot = lit;
+            }
+            self.fll_store_rule(r, no)?;
+        }
+        Ok(())
+    }
+
+    fn fll_store_rule(&mut self, rule: Rule<T, NI, NO>, no: usize) -> Res<()> {
         let (Some(slot), Some(line_slot)) = (
             self.rules.get_mut(self.n_rules),
             self.rule_lines.get_mut(self.n_rules),
@@ -1336,6 +1430,14 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 Some((None, line)) => *empty = line,
                 None => *empty = at,
             }
+        }
+        if f.split != 0 && matches!(f.disjunction, Some((Some(m), _)) if m != OrMethod::Max) {
+            return fail(
+                f.split,
+                FisErrorKind::Unsupported(
+                    "a variable twice in a rule's antecedent with a disjunction other than Maximum",
+                ),
+            );
         }
         put(f.conjunction, &mut s.and, &mut empty.and, rules);
         put(f.disjunction, &mut s.or, &mut empty.or, rules);

@@ -397,9 +397,9 @@ fn numbers_and_integers() {
         "1 1, 1 (1) : 2",
         "1 1.5, 1 (1) : 2",
         FisErrorKind::Unsupported(if cfg!(feature = "hedges") {
-            "a rule index with a fraction that is not one of fuzzylite's hedge codes (.01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very; .99 any is not read)"
+            "a rule index with a fraction that is not one of fuzzylite's hedge codes (.01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any)"
         } else {
-            "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any; read with the feature `hedges`)"
+            "a rule index with a fraction (fuzzylite's code for a hedge: .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very; read with the feature `hedges`)"
         }),
     );
     // Commas, extra blanks and exponents are fine.

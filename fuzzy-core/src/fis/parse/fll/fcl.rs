@@ -253,6 +253,12 @@ fn term<T: FisReal>(rest: &str, no: usize, buf: &mut Buf) -> Res<()> {
         return syntax(no, "TERM name := value");
     };
     let (name, value) = (name.trim(), value.trim());
+    // A formula is text: its parentheses and commas are its own.
+    if let Some(formula) = value.strip_prefix("Function") {
+        if formula.starts_with(char::is_whitespace) {
+            return put(buf, no, format_args!("{name} Function {}", formula.trim()));
+        }
+    }
     let mut tokens = value
         .split(['(', ')', ',', ' ', '\t'])
         .filter(|t| !t.is_empty())

@@ -738,17 +738,23 @@ fn an_output_in_an_antecedent_is_a_link() {
     assert!(text.contains("rule: if ambient is dark and power is not low then inverse is low"));
     assert_eq!(F::parse_fll(&text).unwrap(), f);
     assert!(!f.writable_as(Format::Fis));
-    // A link twice on one output, or to a term the output lacks, is refused on its line.
+    // A link twice on one output: in an OR rule, a rule per proposition (exact with the
+    // maximum); in an AND rule refused on its line, as is a link to a term the output lacks.
     let twice = CHAINED_FLL.replace(
         "if power is low then",
         "if power is low or power is high then",
     );
-    assert_eq!(
-        fails(&twice),
-        (
-            26,
-            FisErrorKind::Unsupported("a variable twice in a rule's antecedent")
-        )
+    let split = F::parse_fll(&twice).unwrap();
+    assert_eq!(split.rules().len(), f.rules().len() + 1);
+    let both = CHAINED_FLL.replace(
+        "if power is low then",
+        "if power is low and power is high then",
+    );
+    let (line, kind) = fails(&both);
+    assert_eq!(line, 26);
+    assert!(
+        matches!(kind, FisErrorKind::Unsupported(m) if m.starts_with("a variable twice in a rule's antecedent")),
+        "{kind}"
     );
     let (line, kind) = fails(&CHAINED_FLL.replace("if power is low then", "if power is dim then"));
     assert_eq!(line, 26);
