@@ -10,7 +10,8 @@
 # repository. The script installs `libfuzzylite-dev` and `fuzzylite` with apt-get if they are
 # missing (needs root), and skips with a message if it cannot.
 #
-# For each .fis, .fll and .fcl file fuzzylite loads:
+# For each .fis, .fll and .fcl file fuzzylite loads (and for this repository's own systems with
+# fuzzylite's activation methods, scripts/fuzzylite/activation/*.fll):
 # * `fuzzydrive check` must read it, or the reason is listed (by count);
 # * outputs on 101 inputs spread over the input ranges (an R2 sequence), fuzzylite's integral
 #   defuzzifiers at 100,000 samples and ours at 65,535 (the most a `u16` holds), must agree to
@@ -38,3 +39,7 @@ mkdir -p "$work"
 g++ -O2 -std=c++11 scripts/fuzzylite/fl_eval.cpp -o "$work/fl_eval" $(pkg-config --cflags --libs fuzzylite)
 cargo build --release --locked -q -p fuzzydrive-cli
 python3 scripts/fuzzylite/compare.py "$dir" "$work/fl_eval" target/release/fuzzydrive "$work"
+# fuzzylite's activation methods, on this repository's own systems (no example uses one).
+echo "activation methods (scripts/fuzzylite/activation):"
+NORMS=0 python3 scripts/fuzzylite/compare.py scripts/fuzzylite/activation "$work/fl_eval" target/release/fuzzydrive "$work" |
+  grep -v '^\.f[ic][sl]: 0 files

@@ -531,6 +531,7 @@ where
             );
             s.push_str("    )\n");
             floor(m.firing_floor(), &mut s);
+            activation(fis.activation(), &mut s);
             s.push_str("};\n");
         }
         FisEngine::Sugeno(e) => {
@@ -616,6 +617,7 @@ where
             );
             s.push_str("    )\n");
             floor(e.firing_floor(), &mut s);
+            activation(fis.activation(), &mut s);
             s.push_str("};\n");
         }
         _ => {
@@ -630,6 +632,29 @@ where
 
 /// `.with_firing_floor(x)` for an engine that has one (a system read from FLL fires rules
 /// as fuzzylite does).
+/// `.with_activation(…)` for an engine whose activation method is not fuzzylite's `General`
+/// (needs `fuzzy-core`'s feature `activation` where the code is compiled).
+fn activation<T: Debug + Copy>(a: fuzzy_core::activation::Activation<T>, s: &mut String) {
+    use fuzzy_core::activation::Activation as A;
+    let text = match a {
+        A::General => return,
+        A::First { rules, threshold } => {
+            format!("First {{ rules: {rules}, threshold: {} }}", num(threshold))
+        }
+        A::Last { rules, threshold } => {
+            format!("Last {{ rules: {rules}, threshold: {} }}", num(threshold))
+        }
+        A::Highest { rules } => format!("Highest {{ rules: {rules} }}"),
+        A::Lowest { rules } => format!("Lowest {{ rules: {rules} }}"),
+        A::Proportional => "Proportional".to_string(),
+        A::Threshold { comparison, value } => format!(
+            "Threshold {{ comparison: activation::Comparison::{comparison:?}, value: {} }}",
+            num(value)
+        ),
+    };
+    let _ = writeln!(s, "    .with_activation(activation::Activation::{text})");
+}
+
 fn floor<T: Debug + Copy>(floor: Option<T>, s: &mut String) {
     if let Some(x) = floor {
         let _ = writeln!(s, "    .with_firing_floor({})", num(x));

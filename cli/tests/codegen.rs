@@ -45,6 +45,7 @@ fn fixtures() -> Vec<PathBuf> {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/discrete_binary.fll"),
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/chained.fll"),
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/function.fll"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/activation.fll"),
     ];
     let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/conformance/matlab");
     match std::fs::read_dir(&shared) {
@@ -258,7 +259,7 @@ fn generated_controllers_compile_and_match() {
     std::fs::write(
         dir.join("Cargo.toml"),
         format!(
-            "[package]\nname = \"codegen-check\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[dependencies]\nfuzzy-core = {{ path = {:?}, features = [\"micromath\", \"hedges\", \"discrete\", \"chained\", \"function\"] }}\n\n[workspace]\n",
+            "[package]\nname = \"codegen-check\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[dependencies]\nfuzzy-core = {{ path = {:?}, features = [\"micromath\", \"hedges\", \"discrete\", \"chained\", \"function\", \"activation\"] }}\n\n[workspace]\n",
             core.display().to_string()
         ),
     )

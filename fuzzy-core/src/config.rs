@@ -493,6 +493,34 @@ macro_rules! impl_config {
                         return Err(ConfigError::engine(ErrorKind::FloorOutOfRange));
                     }
                 }
+                #[cfg(feature = "activation")]
+                {
+                    use crate::activation::Activation as A;
+                    let value = match self.activation {
+                        A::First { threshold, .. } | A::Last { threshold, .. } => $key(threshold),
+                        A::Threshold { value, .. } => $key(value),
+                        _ => 0.0,
+                    };
+                    if !finite(value) {
+                        return Err(ConfigError::engine(ErrorKind::BadActivation));
+                    }
+                    // A link is the activation by the rules before, as they fire in order.
+                    #[cfg(feature = "chained")]
+                    if !matches!(self.activation, A::General) {
+                        let rules = self.rules.as_slice();
+                        let mut r = 0;
+                        while r < rules.len() {
+                            let mut o = 0;
+                            while o < NO {
+                                if !matches!(rules[r].links[o], Literal::Any) {
+                                    return Err(ConfigError::rule(r, ErrorKind::BadActivation));
+                                }
+                                o += 1;
+                            }
+                            r += 1;
+                        }
+                    }
+                }
                 let inputs = self.inputs.as_slice();
                 let mut i = 0;
                 while i < inputs.len() {
@@ -601,6 +629,40 @@ macro_rules! impl_config {
             pub const fn try_with_firing_floor(mut self, floor: $t) -> Result<Self, ConfigError> {
                 self.base.firing_floor = Some(floor);
                 self.checked()
+            }
+
+            /// The same engine with fuzzylite's activation method `activation` (feature
+            /// `activation`: which rules fire once every strength is known), checked again.
+            ///
+            /// # Errors
+            /// `ErrorKind::BadActivation` if its threshold or value is not finite, or if a rule
+            /// has links (feature `chained`: a link is what the rules before it activate, as
+            /// they fire in order).
+            #[cfg(feature = "activation")]
+            pub const fn try_with_activation(
+                mut self,
+                activation: crate::activation::Activation<$t>,
+            ) -> Result<Self, ConfigError> {
+                self.base.activation = activation;
+                self.checked()
+            }
+
+            /// As `try_with_activation`.
+            ///
+            /// # Panics
+            /// If `try_with_activation` fails; in a `const` item that is a compile error.
+            #[cfg(feature = "activation")]
+            pub const fn with_activation(
+                self,
+                activation: crate::activation::Activation<$t>,
+            ) -> Self {
+                match self.try_with_activation(activation) {
+                    Ok(e) => e,
+                    Err(e) => {
+                        let message = e.message();
+                        panic!("{}", message.as_str())
+                    }
+                }
             }
 
             /// As `try_with_firing_floor`.
@@ -786,6 +848,40 @@ macro_rules! impl_config {
             pub const fn try_with_firing_floor(mut self, floor: $t) -> Result<Self, ConfigError> {
                 self.base.firing_floor = Some(floor);
                 self.checked()
+            }
+
+            /// The same engine with fuzzylite's activation method `activation` (feature
+            /// `activation`: which rules fire once every strength is known), checked again.
+            ///
+            /// # Errors
+            /// `ErrorKind::BadActivation` if its threshold or value is not finite, or if a rule
+            /// has links (feature `chained`: a link is what the rules before it activate, as
+            /// they fire in order).
+            #[cfg(feature = "activation")]
+            pub const fn try_with_activation(
+                mut self,
+                activation: crate::activation::Activation<$t>,
+            ) -> Result<Self, ConfigError> {
+                self.base.activation = activation;
+                self.checked()
+            }
+
+            /// As `try_with_activation`.
+            ///
+            /// # Panics
+            /// If `try_with_activation` fails; in a `const` item that is a compile error.
+            #[cfg(feature = "activation")]
+            pub const fn with_activation(
+                self,
+                activation: crate::activation::Activation<$t>,
+            ) -> Self {
+                match self.try_with_activation(activation) {
+                    Ok(e) => e,
+                    Err(e) => {
+                        let message = e.message();
+                        panic!("{}", message.as_str())
+                    }
+                }
             }
 
             /// As `try_with_firing_floor`.

@@ -262,6 +262,10 @@ pub(crate) struct RuleBase<T, const NI: usize, const NO: usize, const NT: usize,
     /// strengths, so an engine without one pays a single branch per inference (a `const`
     /// engine none).
     pub(crate) firing_floor: Option<T>,
+    /// Which rules fire once every strength is known (feature `activation`; `General`, every
+    /// rule, by default). Applied after the firing floor.
+    #[cfg(feature = "activation")]
+    pub(crate) activation: crate::activation::Activation<T>,
 }
 
 impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
@@ -351,6 +355,8 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 }
             }
         }
+        #[cfg(feature = "activation")]
+        self.activation.apply(w);
     }
 }
 

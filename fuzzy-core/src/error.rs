@@ -99,6 +99,10 @@ pub enum ErrorKind {
     /// A `Function` term's formula reads an input beyond the engine's, or an output that is
     /// not defuzzified before the term's own (itself or a later one).
     FormulaOperand,
+    /// An activation method (feature `activation`) with a threshold or value that is not
+    /// finite, or other than `General` in an engine whose rules have links (feature
+    /// `chained`).
+    BadActivation,
 }
 
 impl ErrorKind {
@@ -149,6 +153,9 @@ impl ErrorKind {
             Self::BadPoints => "a Discrete term needs 1 to 8 points",
             Self::MalformedFormula => {
                 "a Function term's formula does not leave one value or holds a constant that is missing or not finite"
+            }
+            Self::BadActivation => {
+                "an activation method's threshold is not finite, or a method other than General where rules have links"
             }
             Self::FormulaOperand => {
                 "a Function term's formula reads an input the engine lacks or an output not defuzzified before its own"

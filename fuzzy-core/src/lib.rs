@@ -4,6 +4,8 @@
 #![cfg_attr(docsrs, feature(doc_cfg))]
 #![forbid(unsafe_code)]
 
+#[cfg(feature = "activation")]
+pub mod activation;
 mod bounded;
 mod config;
 mod defuzz;

@@ -245,6 +245,8 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 input_policy: options.inputs,
                 smooth: true,
                 firing_floor: None,
+                #[cfg(feature = "activation")]
+                activation: crate::activation::Activation::General,
             },
             outputs,
             ops,
@@ -282,6 +284,14 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     /// [`Sugeno::try_with_firing_floor`]).
     pub const fn firing_floor(&self) -> Option<T> {
         self.base.firing_floor
+    }
+    /// Its activation method (feature `activation`; see [`Sugeno::try_with_activation`]).
+    #[cfg(feature = "activation")]
+    pub const fn activation(&self) -> crate::activation::Activation<T>
+    where
+        T: Copy,
+    {
+        self.base.activation
     }
     /// The options the engine runs with.
     pub const fn options(&self) -> SugenoOptions<T, NO> {

@@ -259,48 +259,50 @@ RuleBlock:
   rule: if x is not lo and y is hi then z is b with 0.7
   rule: if x is lo or y is not hi then z is b with 0.4
 """
-T_NORMS = "Minimum AlgebraicProduct EinsteinProduct HamacherProduct BoundedDifference DrasticProduct NilpotentMinimum".split()
-S_NORMS = "Maximum AlgebraicSum BoundedSum EinsteinSum HamacherSum DrasticSum NilpotentMaximum NormalizedSum".split()
-rows = "".join(f"{i / 10} {(i * 7) % 11 / 10}\n" for i in range(11))
-norm_worst, norm_bad, norm_n = 0.0, [], 0
-os.makedirs(os.path.join(work, "norms"), exist_ok=True)
-# Every conjunction with every disjunction (two implication/aggregation pairs), then every
-# implication with every aggregation (fuzzylite's UnboundedSum is MATLAB's `sum`).
-combos = [
-    (con, dis, imp, agg)
-    for con in T_NORMS
-    for dis in S_NORMS
-    for imp, agg in (("Minimum", "Maximum"), ("AlgebraicProduct", "AlgebraicSum"))
-] + [
-    ("AlgebraicProduct", "AlgebraicSum", imp, agg)
-    for imp in T_NORMS
-    for agg in S_NORMS + ["UnboundedSum"]
-]
-for con, dis, imp, agg in combos:
-    path = os.path.join(work, "norms", f"{con}_{dis}_{imp}_{agg}.fll")
-    with open(path, "w") as f:
-        f.write(NORMS.format(con=con, dis=dis, imp=imp, agg=agg))
-    theirs = values(run([fl_eval, path, "100000"], rows).stdout)
-    r = our_eval(path, rows)
-    norm_n += 1
-    if r.returncode != 0:
-        norm_bad.append(f"{con}/{dis}/{imp}/{agg}: {r.stderr.strip()}")
-        continue
-    e = max(abs(t - m) for tr, mr in zip(theirs, values(r.stdout)) for t, m in zip(tr, mr) if not math.isnan(t))
-    norm_worst = max(norm_worst, e)
-    if e > TOL:
-        norm_bad.append(f"{con}/{dis}/{imp}/{agg}: {e:.2e}")
-for b in norm_bad:
-    print(f"norms disagree: {b}")
-counts["norms", "disagree"] = len(norm_bad)
+# (NORMS=0: only the files.)
+if os.environ.get("NORMS", "1") != "0":
+    T_NORMS = "Minimum AlgebraicProduct EinsteinProduct HamacherProduct BoundedDifference DrasticProduct NilpotentMinimum".split()
+    S_NORMS = "Maximum AlgebraicSum BoundedSum EinsteinSum HamacherSum DrasticSum NilpotentMaximum NormalizedSum".split()
+    rows = "".join(f"{i / 10} {(i * 7) % 11 / 10}\n" for i in range(11))
+    norm_worst, norm_bad, norm_n = 0.0, [], 0
+    os.makedirs(os.path.join(work, "norms"), exist_ok=True)
+    # Every conjunction with every disjunction (two implication/aggregation pairs), then every
+    # implication with every aggregation (fuzzylite's UnboundedSum is MATLAB's `sum`).
+    combos = [
+        (con, dis, imp, agg)
+        for con in T_NORMS
+        for dis in S_NORMS
+        for imp, agg in (("Minimum", "Maximum"), ("AlgebraicProduct", "AlgebraicSum"))
+    ] + [
+        ("AlgebraicProduct", "AlgebraicSum", imp, agg)
+        for imp in T_NORMS
+        for agg in S_NORMS + ["UnboundedSum"]
+    ]
+    for con, dis, imp, agg in combos:
+        path = os.path.join(work, "norms", f"{con}_{dis}_{imp}_{agg}.fll")
+        with open(path, "w") as f:
+            f.write(NORMS.format(con=con, dis=dis, imp=imp, agg=agg))
+        theirs = values(run([fl_eval, path, "100000"], rows).stdout)
+        r = our_eval(path, rows)
+        norm_n += 1
+        if r.returncode != 0:
+            norm_bad.append(f"{con}/{dis}/{imp}/{agg}: {r.stderr.strip()}")
+            continue
+        e = max(abs(t - m) for tr, mr in zip(theirs, values(r.stdout)) for t, m in zip(tr, mr) if not math.isnan(t))
+        norm_worst = max(norm_worst, e)
+        if e > TOL:
+            norm_bad.append(f"{con}/{dis}/{imp}/{agg}: {e:.2e}")
+    for b in norm_bad:
+        print(f"norms disagree: {b}")
+    counts["norms", "disagree"] = len(norm_bad)
 
-print()
-print(
-    f"norms: {len(T_NORMS)} conjunctions x {len(S_NORMS)} disjunctions x 2 implication/aggregation "
-    f"pairs + {len(T_NORMS)} implications x {len(S_NORMS) + 1} aggregations = {norm_n} engines; "
-    f"{norm_n - len(norm_bad)} agree with fuzzylite (largest difference "
-    f"{norm_worst:.1e} of the range)"
-)
+    print()
+    print(
+        f"norms: {len(T_NORMS)} conjunctions x {len(S_NORMS)} disjunctions x 2 implication/aggregation "
+        f"pairs + {len(T_NORMS)} implications x {len(S_NORMS) + 1} aggregations = {norm_n} engines; "
+        f"{norm_n - len(norm_bad)} agree with fuzzylite (largest difference "
+        f"{norm_worst:.1e} of the range)"
+    )
 for ext in ("fis", "fll", "fcl"):
     c = {k[1]: v for k, v in counts.items() if k[0] == ext}
     print(

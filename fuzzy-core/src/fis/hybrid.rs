@@ -55,8 +55,9 @@ pub struct FisHybrid<
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum HybridError {
     /// The engines' inputs, input policies, firing floors, operators AND and OR, or
-    /// output names differ, they have different numbers of outputs, or an engine holds a
-    /// rule that is not in the list.
+    /// output names differ, they have different numbers of outputs, an engine holds a
+    /// rule that is not in the list, or (feature `activation`) an engine's activation is not
+    /// `General`.
     Mismatch,
     /// Rule `index` (of the whole system, 0-based) concludes outputs of both kinds, names an
     /// output of the other kind in a link, or no output at all.
@@ -70,6 +71,28 @@ pub enum HybridError {
         /// The output whose term the formula is.
         output: usize,
     },
+}
+
+/// Whether both engines fire every rule (feature `activation`: their activation is `General`).
+#[cfg_attr(not(feature = "activation"), expect(unused_variables))]
+fn same_activation<
+    T: FisReal,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+    M,
+>(
+    m: &FisMamdani<T, NI, NO, NT, NR, M>,
+    s: &FisSugeno<T, NI, NO, NT, NR, M>,
+) -> bool {
+    // (fuzzylite activates each rule block apart; a hybrid system has one of each kind at
+    // least, so only `General`, which is the same for any split into blocks.)
+    #[cfg(feature = "activation")]
+    return matches!(m.base.activation, crate::activation::Activation::General)
+        && matches!(s.base.activation, crate::activation::Activation::General);
+    #[cfg(not(feature = "activation"))]
+    true
 }
 
 /// A placeholder for a Takagi-Sugeno output in the Mamdani engine: its name and range (or
@@ -158,6 +181,7 @@ where
         let same = mamdani.inputs() == sugeno.inputs()
             && mamdani.base.input_policy == sugeno.base.input_policy
             && mamdani.base.firing_floor == sugeno.base.firing_floor
+            && same_activation(&mamdani, &sugeno)
             && mamdani.ops().and == sugeno.ops().and
             && mamdani.ops().or == sugeno.ops().or
             && same_outputs

@@ -154,8 +154,9 @@
 //!   `NilpotentMinimum`; disjunction and aggregation `Maximum`, `AlgebraicSum`,
 //!   `BoundedSum`, `EinsteinSum`, `HamacherSum`, `DrasticSum`, `NilpotentMaximum`,
 //!   `NormalizedSum`, and aggregation `UnboundedSum` (MATLAB's `sum`); `none` where no rule
-//!   needs one; `activation: General`
-//!   (every rule fires, as in MATLAB). Takagi-Sugeno engines ignore implication and
+//!   needs one; `activation: General` (every rule fires, as in MATLAB), and with the
+//!   feature `activation` fuzzylite's other methods in a system of one rule block
+//!   ([`crate::activation::Activation`]). Takagi-Sugeno engines ignore implication and
 //!   aggregation, as fuzzylite does.
 //! * Rules: `if` propositions `variable is [not] term` joined by `and` or by `or` (one of the
 //!   two per rule), `then` conclusions `output is [not] term` joined by `and`, optionally
@@ -578,6 +579,34 @@ where
         }
     }
 
+    /// The same system with activation method `activation` (feature `activation`).
+    ///
+    /// # Errors
+    /// `ErrorKind::BadActivation` if its threshold is not finite or the rules have links.
+    #[cfg(feature = "activation")]
+    pub fn with_activation(
+        mut self,
+        activation: crate::activation::Activation<T>,
+    ) -> Result<Self, ConfigError> {
+        let mamdani = |mut m: FisMamdani<T, NI, NO, NT, NR, M>| {
+            m.base.activation = activation;
+            T::check_mamdani(m)
+        };
+        let sugeno = |mut s: FisSugeno<T, NI, NO, NT, NR, M>| {
+            s.base.activation = activation;
+            T::check_sugeno(&mut s).map(|()| s)
+        };
+        self.engine = match self.engine {
+            FisEngine::Mamdani(m) => FisEngine::Mamdani(mamdani(m)?),
+            FisEngine::Sugeno(s) => FisEngine::Sugeno(sugeno(s)?),
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(h) => {
+                FisEngine::Hybrid(h.map_engines(|m, s| Ok((mamdani(m)?, sugeno(s)?)))?)
+            }
+        };
+        Ok(self)
+    }
+
     /// The same system with its rules firing only above strength `floor` (`None`: above 0),
     /// for example fuzzylite's rule activation ([`FUZZYLITE_FIRING_FLOOR`]) for a `.fis` file.
     ///
@@ -743,6 +772,18 @@ where
 impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize, M>
     Fis<T, NI, NO, NT, NR, M>
 {
+    /// Its activation method (feature `activation`): `General` unless an FLL file said
+    /// otherwise (a hybrid system's is `General`).
+    #[cfg(feature = "activation")]
+    pub fn activation(&self) -> crate::activation::Activation<T> {
+        match &self.engine {
+            FisEngine::Mamdani(m) => m.base.activation,
+            FisEngine::Sugeno(s) => s.base.activation,
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(h) => h.mamdani().base.activation,
+        }
+    }
+
     /// Whether the engine is Mamdani.
     pub const fn is_mamdani(&self) -> bool {
         matches!(self.engine, FisEngine::Mamdani(_))

@@ -169,6 +169,9 @@ struct Parser<T, const NI: usize, const NO: usize, const NT: usize, const NR: us
     /// The first rule index too large to store (beyond the term capacity), reported as
     /// [`FisErrorKind::NoSuchTerm`] once the variables' term counts are known.
     over_capacity: Option<OverCapacity>,
+    /// FLL's activation method other than `General` (feature `activation`) and its line.
+    #[cfg(feature = "activation")]
+    activation: Option<(crate::activation::Activation<T>, usize)>,
 }
 
 /// A rule index beyond the term capacity: no variable can have that term.
@@ -506,6 +509,8 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             rules_beyond: false,
             rules_header: 0,
             over_capacity: None,
+            #[cfg(feature = "activation")]
+            activation: None,
         }
     }
 

@@ -20,6 +20,21 @@ pub fn write<T: FisReal, const NI: usize, const NO: usize, const NT: usize, cons
     fis: &Fis<T, NI, NO, NT, NR, M>,
     out: &mut impl Write,
 ) -> fmt::Result {
+    // `.fis` has no activation method: every rule fires (fuzzylite's `General`; write FLL).
+    #[cfg(feature = "activation")]
+    {
+        use crate::activation::Activation;
+        let general = match &fis.engine {
+            FisEngine::Mamdani(e) => matches!(e.base.activation, Activation::General),
+            FisEngine::Sugeno(e) => matches!(e.base.activation, Activation::General),
+            // (Always: `FisHybrid::try_new`.)
+            #[cfg(feature = "hybrid")]
+            FisEngine::Hybrid(_) => true,
+        };
+        if !general {
+            return Err(fmt::Error);
+        }
+    }
     match &fis.engine {
         FisEngine::Mamdani(e) => write_mamdani(&fis.name, e, out),
         FisEngine::Sugeno(e) => write_sugeno(&fis.name, e, out),

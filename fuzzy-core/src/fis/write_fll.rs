@@ -98,6 +98,7 @@ pub fn write_fll_hybrid<
             (names, terms),
             &rules[start..start + run],
             [and, or, imp],
+            activation_of(&m.base),
         )?;
         start += run;
     }
@@ -157,7 +158,13 @@ where
             .map(|t| t.name)
     };
     let (and, or, imp) = (ops.and.fll_name(), ops.or.fll_name(), ops.imp.fll_name());
-    w.rules(e.inputs(), (names, terms), e.rules(), [and, or, imp])
+    w.rules(
+        e.inputs(),
+        (names, terms),
+        e.rules(),
+        [and, or, imp],
+        activation_of(&e.base),
+    )
 }
 
 /// Writes a Sugeno engine as FLL text named `name`: its outputs take fuzzylite's
@@ -200,7 +207,13 @@ where
     };
     let ops = e.ops();
     let operators = [ops.and.fll_name(), ops.or.fll_name(), "none"];
-    w.rules(e.inputs(), (names, terms), e.rules(), operators)
+    w.rules(
+        e.inputs(),
+        (names, terms),
+        e.rules(),
+        operators,
+        activation_of(&e.base),
+    )
 }
 
 impl<W: Write + ?Sized> Out<'_, W> {
@@ -367,6 +380,26 @@ fn write_label<W: Write + ?Sized>(
     Ok(())
 }
 
+/// An engine's activation method (feature `activation`; without it every rule fires).
+#[cfg(feature = "activation")]
+type Act<T> = crate::activation::Activation<T>;
+/// An engine's activation method (feature `activation`; without it every rule fires).
+#[cfg(not(feature = "activation"))]
+type Act<T> = core::marker::PhantomData<T>;
+
+/// The activation method of a rule base.
+fn activation_of<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize>(
+    base: &crate::engine::RuleBase<T, NI, NO, NT, NR>,
+) -> Act<T> {
+    #[cfg(feature = "activation")]
+    return base.activation;
+    #[cfg(not(feature = "activation"))]
+    {
+        let _ = base;
+        core::marker::PhantomData
+    }
+}
+
 /// An FLL word's byte: a letter, digit, `_` or `.` as it is, anything else `_`.
 fn word_char(c: char) -> char {
     if c.is_ascii_alphanumeric() || c == '_' || c == '.' {
@@ -415,6 +448,31 @@ impl<W: Write + ?Sized> Out<'_, W> {
     fn num<T: FisReal>(&mut self, x: T) -> fmt::Result {
         let mut adapter = Adapter(&mut *self.0);
         x.write_decimal(&mut adapter)
+    }
+
+    /// An activation method as fuzzylite writes it (`First 1 0.000`, `Threshold >= 0.5`).
+    #[cfg(feature = "activation")]
+    fn activation<T: FisReal>(&mut self, a: Act<T>) -> fmt::Result {
+        use crate::activation::Activation as A;
+        self.0.write_str(a.fll_name())?;
+        match a {
+            A::First { rules, threshold } | A::Last { rules, threshold } => {
+                write!(self.0, " {rules} ")?;
+                self.num(threshold)
+            }
+            A::Highest { rules } | A::Lowest { rules } => write!(self.0, " {rules}"),
+            A::Threshold { comparison, value } => {
+                write!(self.0, " {} ", comparison.symbol())?;
+                self.num(value)
+            }
+            A::General | A::Proportional => Ok(()),
+        }
+    }
+
+    /// Every rule fires (fuzzylite's `General`: the only method without the feature).
+    #[cfg(not(feature = "activation"))]
+    fn activation<T>(&mut self, _: Act<T>) -> fmt::Result {
+        self.0.write_str("General")
     }
 
     /// Name `k` of `names` as a unique FLL word ([`write_label`]).
@@ -535,16 +593,19 @@ impl<W: Write + ?Sized> Out<'_, W> {
         (outputs, terms): (impl Fn() -> N, impl Fn(usize) -> Tn),
         rules: &[Rule<T, NI, NO>],
         [and, or, imp]: [&str; 3],
+        activation: Act<T>,
     ) -> fmt::Result
     where
         T: FisReal,
         N: Iterator<Item = Name> + Clone,
         Tn: Iterator<Item = Name> + Clone,
     {
-        writeln!(
+        write!(
             self.0,
-            "RuleBlock: \n  enabled: true\n  conjunction: {and}\n  disjunction: {or}\n  implication: {imp}\n  activation: General"
+            "RuleBlock: \n  enabled: true\n  conjunction: {and}\n  disjunction: {or}\n  implication: {imp}\n  activation: "
         )?;
+        self.activation(activation)?;
+        self.0.write_char('\n')?;
         let input_names = || inputs.iter().map(|v| v.name);
         for rule in rules {
             self.0.write_str("  rule: if")?;

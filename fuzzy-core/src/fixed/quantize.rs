@@ -134,6 +134,28 @@ const fn quantize_base<const NI: usize, const NO: usize, const NT: usize, const 
             Some(t) => Some(q(t)),
             None => None,
         },
+        #[cfg(feature = "activation")]
+        activation: {
+            use crate::activation::Activation as A;
+            match b.activation {
+                A::General => A::General,
+                A::First { rules, threshold } => A::First {
+                    rules,
+                    threshold: q(threshold),
+                },
+                A::Last { rules, threshold } => A::Last {
+                    rules,
+                    threshold: q(threshold),
+                },
+                A::Highest { rules } => A::Highest { rules },
+                A::Lowest { rules } => A::Lowest { rules },
+                A::Proportional => A::Proportional,
+                A::Threshold { comparison, value } => A::Threshold {
+                    comparison,
+                    value: q(value),
+                },
+            }
+        },
     }
 }
 

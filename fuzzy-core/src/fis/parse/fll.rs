@@ -77,6 +77,9 @@ struct Fll<const NO: usize> {
     lock_range: Option<(bool, usize)>,
     /// The first `Linear` term: its line and the number of inputs it was read against.
     linear: Option<(usize, usize)>,
+    /// How many rule blocks (an activation method other than `General` needs one: fuzzylite
+    /// activates each block apart).
+    blocks: usize,
     /// The line of the first rule that names a variable twice (read as one rule per repeated
     /// proposition, exact only with disjunction Maximum; 0: none).
     split: usize,
@@ -289,7 +292,79 @@ where
         p.fll_line(&mut f, no, key.trim(), value.trim())?;
     }
     p.fll_finish(&mut f, last, warn)?;
+    #[cfg(feature = "activation")]
+    if let Some((a, line)) = p.activation {
+        return p
+            .finish()?
+            .with_activation(a)
+            .map_err(|e| crate::fis::FisError {
+                line,
+                kind: FisErrorKind::Config(e),
+            });
+    }
     p.finish()
+}
+
+/// fuzzylite's activation method `value` (`First 2 0.5`, `Threshold >= 0.3`, `Highest`):
+/// its name and parameters, with fuzzylite's defaults where none are given.
+#[cfg(feature = "activation")]
+fn activation<T: FisReal>(value: &str, no: usize) -> Res<crate::activation::Activation<T>> {
+    use crate::activation::{Activation, Comparison};
+    let mut words = value.split_whitespace();
+    let method = words.next().unwrap_or("");
+    let params: heapless::Vec<&str, 3> = words.by_ref().take(3).collect();
+    let count = |expected: usize| {
+        fail(
+            no,
+            FisErrorKind::ParamCount {
+                expected,
+                found: params.len(),
+            },
+        )
+    };
+    // A count of rules: a whole number (fuzzylite truncates a fraction; refused here).
+    let rules = |tok: &str| {
+        u16::try_from(integer(tok, no)?).or_else(|_| fail(no, FisErrorKind::BadInteger))
+    };
+    Ok(match (method, params.as_slice()) {
+        ("General", []) => Activation::General,
+        ("Proportional", []) => Activation::Proportional,
+        ("First" | "Last", []) => first_or_last(method, 1, T::ZERO),
+        ("First" | "Last", [n, t]) => first_or_last(method, rules(n)?, number::<T>(t, no)?),
+        ("Highest", []) => Activation::Highest { rules: 1 },
+        ("Lowest", []) => Activation::Lowest { rules: 1 },
+        ("Highest", [n]) => Activation::Highest { rules: rules(n)? },
+        ("Lowest", [n]) => Activation::Lowest { rules: rules(n)? },
+        ("Threshold", []) => Activation::Threshold {
+            comparison: Comparison::GreaterOrEqual,
+            value: T::ZERO,
+        },
+        ("Threshold", [c, v]) => {
+            let Some(&comparison) = Comparison::ALL.iter().find(|k| k.symbol() == *c) else {
+                return fail(
+                    no,
+                    FisErrorKind::Syntax("a comparison: <, <=, ==, !=, >= or >"),
+                );
+            };
+            Activation::Threshold {
+                comparison,
+                value: number::<T>(v, no)?,
+            }
+        }
+        ("General" | "Proportional", _) => return count(0),
+        ("First" | "Last" | "Threshold", _) => return count(2),
+        _ => return count(1),
+    })
+}
+
+#[cfg(feature = "activation")]
+fn first_or_last<T>(method: &str, rules: u16, threshold: T) -> crate::activation::Activation<T> {
+    use crate::activation::Activation;
+    if method == "First" {
+        Activation::First { rules, threshold }
+    } else {
+        Activation::Last { rules, threshold }
+    }
 }
 
 /// Reads FCL (IEC 61131-7, as fuzzylite writes it; see `fcl.rs`): translated into FLL's
@@ -333,6 +408,7 @@ fn start<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR
             lock_range: None,
             linear: None,
             split: 0,
+            blocks: 0,
         },
     )
 }
@@ -416,6 +492,7 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     self.rules_header = no;
                 }
                 f.block = Some(Block::Rules);
+                f.blocks += 1;
                 (f.block_implication, f.block_mamdani) = (None, false);
                 return Ok(());
             }
@@ -804,22 +881,56 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 agree(&mut f.block_implication, m, no)
             }
             // (`Highest 2`, `Threshold > 0.5`: a method and its parameters.)
-            "activation" => match value.split_whitespace().next().unwrap_or("") {
-                "General" => Ok(()),
-                "First" | "Last" | "Highest" | "Lowest" | "Proportional" | "Threshold" => fail(
-                    no,
-                    FisErrorKind::Unsupported(
-                        "an activation method other than General (every rule fires, as in MATLAB)",
-                    ),
-                ),
-                _ => fail(
-                    no,
-                    FisErrorKind::UnknownMethod {
-                        key: "activation",
-                        name: name_of(value.get(..crate::NAME_CAPACITY).unwrap_or(value)),
-                    },
-                ),
-            },
+            "activation" => {
+                let method = value.split_whitespace().next().unwrap_or("");
+                if !matches!(
+                    method,
+                    "General"
+                        | "First"
+                        | "Last"
+                        | "Highest"
+                        | "Lowest"
+                        | "Proportional"
+                        | "Threshold"
+                ) {
+                    return fail(
+                        no,
+                        FisErrorKind::UnknownMethod {
+                            key: "activation",
+                            name: name_of(value.get(..crate::NAME_CAPACITY).unwrap_or(value)),
+                        },
+                    );
+                }
+                #[cfg(feature = "activation")]
+                {
+                    use crate::activation::Activation;
+                    let a = activation::<T>(value, no)?;
+                    match self.activation {
+                        Some((old, _)) if old != a => {
+                            return fail(
+                                no,
+                                FisErrorKind::Unsupported(
+                                    "rule blocks with different activation methods",
+                                ),
+                            );
+                        }
+                        None if a != Activation::General => self.activation = Some((a, no)),
+                        _ => {}
+                    }
+                    Ok(())
+                }
+                #[cfg(not(feature = "activation"))]
+                if method == "General" {
+                    Ok(())
+                } else {
+                    fail(
+                        no,
+                        FisErrorKind::Unsupported(
+                            "an activation method other than General (every rule fires, as in MATLAB; the others need fuzzy-core's feature `activation`)",
+                        ),
+                    )
+                }
+            }
             "rule" => self.fll_rule(f, no, value),
             _ => fail(no, FisErrorKind::UnknownKey),
         }
@@ -1429,6 +1540,17 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 Some((Some(v), line)) => *slot = Some((v, line)),
                 Some((None, line)) => *empty = line,
                 None => *empty = at,
+            }
+        }
+        #[cfg(feature = "activation")]
+        if let Some((_, line)) = self.activation {
+            if f.blocks > 1 {
+                return fail(
+                    line,
+                    FisErrorKind::Unsupported(
+                        "an activation method other than General in a system of several rule blocks (fuzzylite activates each block apart; this engine has one)",
+                    ),
+                );
             }
         }
         if f.split != 0 && matches!(f.disjunction, Some((Some(m), _)) if m != OrMethod::Max) {

@@ -340,6 +340,8 @@ fn each_error_on_its_line() {
         fails_at("defuzzifier: Centroid 101", "defuzzifier: Centroid 100000"),
         K::TooMany { .. }
     ));
+    // (With the feature `activation` it reads: `tests/activation.rs`.)
+    #[cfg(not(feature = "activation"))]
     assert!(u(fails_at("activation: General", "activation: Highest 2")));
     assert_eq!(
         fails_at("enabled: true", "enabled: false"),
