@@ -42,4 +42,4 @@ python3 scripts/fuzzylite/compare.py "$dir" "$work/fl_eval" target/release/fuzzy
 # fuzzylite's activation methods, on this repository's own systems (no example uses one).
 echo "activation methods (scripts/fuzzylite/activation):"
 NORMS=0 python3 scripts/fuzzylite/compare.py scripts/fuzzylite/activation "$work/fl_eval" target/release/fuzzydrive "$work" |
-  grep -v '^\.f[ic][sl]: 0 files
+  grep -v '^\.f[ic][sl]: 0 files'

@@ -278,7 +278,7 @@ mod tests {
         assert_eq!(applied(Lowest { rules: 99 }, &W), W);
         let p = applied(Proportional, &W);
         assert!((p.iter().sum::<f64>() - 1.0).abs() < 1e-15);
-        assert_eq!(p[2], 0.7 / 2.2);
+        assert_eq!(p[2], 0.7 / W.iter().sum::<f64>());
         assert_eq!(applied(Proportional, &[0.0, 0.0]), [0.0; 6]);
         let t = |comparison, value| applied(Threshold { comparison, value }, &W);
         assert_eq!(t(Comparison::Greater, 0.5), [0.0, 0.0, 0.7, 0.0, 0.7, 0.0]);

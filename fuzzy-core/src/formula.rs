@@ -16,13 +16,14 @@
 //!   left), `*` `/` `%` (remainder, as `fmod`), `+` `-`, `and`, `or`; parentheses; a `-` or
 //!   `+` where an operand is expected is a sign (fuzzylite refuses it; written back as `~`);
 //! - the functions `abs`, `acos`, `acosh`, `asin`, `asinh`, `atan`, `atanh`, `ceil`, `cos`,
-//!   `cosh`, `exp`, `expm1`, `fabs`, `floor`, `log`, `log10`, `log1p`, `round`, `sin`, `sinh`,
+//!   `cosh`, `exp`, `fabs`, `floor`, `log`, `log10`, `log1p`, `round`, `sin`, `sinh`,
 //!   `sqrt`, `tan`, `tanh` of one argument and `atan2`, `fmod`, `pow`, `max`, `min`, `eq`,
 //!   `neq`, `gt`, `ge`, `lt`, `le` of two.
 //!
 //! As in fuzzylite, comparisons and logic give 1 or 0 and compare to within 10⁻⁶ (`eq(a, b)`
 //! is 1 when |a − b| < 10⁻⁶; `a and b` is 1 when both are 1 to within 10⁻⁶), `round` rounds
-//! halves away from zero, and `max`/`min` of a NaN are NaN.
+//! halves away from zero, and `max`/`min` of a NaN and a number are the number (fuzzylite
+//! 6.0's `Op::max`; fuzzylite 7 gives NaN).
 //!
 //! # Arithmetic
 //! A formula computes in `f64` with the `libm` crate whatever the engine's number type (its
@@ -40,6 +41,10 @@ pub const FORMULA_OPS: usize = 32;
 pub const FORMULA_CONSTANTS: usize = 8;
 /// fuzzylite's tolerance of comparisons (`fuzzylite::macheps`).
 const MACHEPS: f64 = 1e-6;
+/// The deepest the compiler nests (parentheses, calls, operators' right operands, unary
+/// operators): more than any formula of [`FORMULA_OPS`] operations needs as this module
+/// writes it.
+const MAX_NESTING: usize = 2 * FORMULA_OPS;
 
 /// What a name in a formula stands for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,7 +82,6 @@ pub enum Unary {
     Cos,
     Cosh,
     Exp,
-    Expm1,
     Floor,
     /// Natural logarithm.
     Log,
@@ -163,7 +167,7 @@ pub enum FormulaError {
         expected: usize,
     },
     /// More operations than [`FORMULA_OPS`] or numbers than [`FORMULA_CONSTANTS`], or
-    /// parentheses nested deeper than [`FORMULA_OPS`].
+    /// parentheses nested deeper than twice [`FORMULA_OPS`].
     TooLong {
         /// `"operations"`, `"numbers"` or `"nesting"`.
         what: &'static str,
@@ -205,7 +209,7 @@ impl fmt::Display for FormulaError {
 
 impl core::error::Error for FormulaError {}
 
-const UNARY_NAMES: [(&str, Unary); 23] = [
+const UNARY_NAMES: [(&str, Unary); 22] = [
     ("abs", Unary::Abs),
     ("acos", Unary::Acos),
     ("acosh", Unary::Acosh),
@@ -217,7 +221,6 @@ const UNARY_NAMES: [(&str, Unary); 23] = [
     ("cos", Unary::Cos),
     ("cosh", Unary::Cosh),
     ("exp", Unary::Exp),
-    ("expm1", Unary::Expm1),
     ("fabs", Unary::Abs),
     ("floor", Unary::Floor),
     ("log", Unary::Log),
@@ -276,7 +279,6 @@ impl Unary {
             Self::Cos => libm::cos(a),
             Self::Cosh => libm::cosh(a),
             Self::Exp => libm::exp(a),
-            Self::Expm1 => libm::expm1(a),
             Self::Floor => libm::floor(a),
             Self::Log => libm::log(a),
             Self::Log10 => libm::log10(a),
@@ -330,9 +332,24 @@ impl Binary {
             Self::Ge => truth(close(a, b) || a > b),
             Self::Lt => truth(!close(a, b) && a < b),
             Self::Le => truth(close(a, b) || a < b),
-            Self::Max | Self::Min if a.is_nan() || b.is_nan() => f64::NAN,
-            Self::Max => a.max(b),
-            Self::Min => a.min(b),
+            // fuzzylite 6.0's `Op::max` and `Op::min`: the number of a NaN and a number, and
+            // of equals (0 and −0) the second.
+            Self::Max | Self::Min if a.is_nan() => b,
+            Self::Max | Self::Min if b.is_nan() => a,
+            Self::Max => {
+                if a > b {
+                    a
+                } else {
+                    b
+                }
+            }
+            Self::Min => {
+                if a < b {
+                    a
+                } else {
+                    b
+                }
+            }
         }
     }
 
@@ -596,11 +613,12 @@ impl Formula {
         if n == 1 { stack[0] } else { f64::NAN }
     }
 
-    /// Writes the formula in fuzzylite's language, every operation in parentheses (reads
-    /// back as the same operations); `name` gives each variable's name.
+    /// Writes the formula in fuzzylite's language, every binary operation in parentheses
+    /// (reads back as the same operations); `name` gives each variable's name.
     ///
     /// # Errors
-    /// Those of `out`.
+    /// Those of `out`, and [`fmt::Error`] if a variable's name is not one a formula can say
+    /// (a letter or `_`, then letters, digits and `_`; not `x`, which is the rule's strength).
     pub fn write<W: fmt::Write + ?Sized, S: AsRef<str>>(
         &self,
         out: &mut W,
@@ -654,24 +672,33 @@ impl Formula {
         let left = usize::from(start.get(right).copied().unwrap_or(0)).wrapping_sub(1);
         match op {
             Op::Load(Operand::Arg) => out.write_str("x"),
-            Op::Load(v) => out.write_str(name(v).as_ref()),
+            Op::Load(v) => {
+                let n = name(v);
+                if !is_name(n.as_ref()) {
+                    // (It would not read back as this variable.)
+                    return Err(fmt::Error);
+                }
+                out.write_str(n.as_ref())
+            }
             Op::Const(k) => {
                 let c = self.consts.get(usize::from(k)).copied().unwrap_or(f64::NAN);
-                // (`{}` never writes an exponent, which fuzzylite could not read.)
-                if c < 0.0 {
-                    write!(out, "(~{})", -c)
+                // (`{}` never writes an exponent, which fuzzylite could not read; `~c` reads
+                // back as the negative number.)
+                if c.is_sign_negative() {
+                    write!(out, "~{}", -c)
                 } else {
                     write!(out, "{c}")
                 }
             }
-            Op::Unary(Unary::Neg | Unary::Not) => {
-                out.write_str(if op == Op::Unary(Unary::Neg) {
-                    "(~"
-                } else {
-                    "(!"
-                })?;
-                self.write_at(out, name, start, right)?;
-                out.write_char(')')
+            // The unary operators bind tightest and apply to what follows them: an operand, a
+            // call or a parenthesised operation, as every operand is written.
+            Op::Unary(Unary::Neg) => {
+                out.write_char('~')?;
+                self.write_at(out, name, start, right)
+            }
+            Op::Unary(Unary::Not) => {
+                out.write_char('!')?;
+                self.write_at(out, name, start, right)
             }
             Op::Unary(f) => {
                 write!(out, "{}(", f.name())?;
@@ -696,6 +723,16 @@ impl Formula {
             },
         }
     }
+}
+
+/// Whether `s` reads as a variable's name in a formula.
+fn is_name(s: &str) -> bool {
+    let mut chars = s.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && s != "x"
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -792,6 +829,27 @@ impl<R: FnMut(&str) -> Result<Operand, FormulaError>> Compiler<'_, R> {
         Ok(())
     }
 
+    /// Negates the value just compiled: a number becomes the negative number (so that a
+    /// negative constant, written `(~c)`, reads back as the same operations), anything else
+    /// gets a negation.
+    fn negate(&mut self) -> Result<(), FormulaError> {
+        let last = usize::from(self.out.len).checked_sub(1);
+        if let Some(Op::Const(k)) = last.and_then(|i| self.out.ops.get(i).copied()) {
+            let c = self.out.consts.get(usize::from(k)).copied().unwrap_or(0.0);
+            self.out.len -= 1;
+            // The constant goes if nothing else uses it and it is the last one stored.
+            let used = self.out.ops().contains(&Op::Const(k));
+            if !used && usize::from(k) + 1 == usize::from(self.out.n_consts) {
+                self.out.n_consts -= 1;
+                if let Some(slot) = self.out.consts.get_mut(usize::from(k)) {
+                    *slot = 0.0;
+                }
+            }
+            return self.constant(-c);
+        }
+        self.emit(Op::Unary(Unary::Neg))
+    }
+
     fn constant(&mut self, c: f64) -> Result<(), FormulaError> {
         let known = self
             .out
@@ -814,15 +872,22 @@ impl<R: FnMut(&str) -> Result<Operand, FormulaError>> Compiler<'_, R> {
         self.emit(Op::Const(k as u8))
     }
 
-    /// Precedence climbing: an operand, then operators binding tighter than `min`.
-    fn expression(&mut self, min: u8) -> Result<(), FormulaError> {
+    /// One level deeper: at most [`MAX_NESTING`] (each level is a frame of the compiler's
+    /// recursion).
+    fn enter(&mut self) -> Result<(), FormulaError> {
         self.depth += 1;
-        if self.depth > FORMULA_OPS {
+        if self.depth > MAX_NESTING {
             return Err(FormulaError::TooLong {
                 what: "nesting",
-                capacity: FORMULA_OPS,
+                capacity: MAX_NESTING,
             });
         }
+        Ok(())
+    }
+
+    /// Precedence climbing: an operand, then operators binding tighter than `min`.
+    fn expression(&mut self, min: u8) -> Result<(), FormulaError> {
+        self.enter()?;
         self.operand()?;
         loop {
             let f = match self.lex.peek()? {
@@ -854,20 +919,18 @@ impl<R: FnMut(&str) -> Result<Operand, FormulaError>> Compiler<'_, R> {
             // fuzzylite's unary operators bind tighter than `^`; a sign binds as in
             // arithmetic (`-2^2` is −4).
             Token::Sym(c @ ('~' | '!')) => {
-                self.depth += 1;
-                if self.depth > FORMULA_OPS {
-                    return Err(FormulaError::TooLong {
-                        what: "nesting",
-                        capacity: FORMULA_OPS,
-                    });
-                }
+                self.enter()?;
                 self.operand()?;
                 self.depth -= 1;
-                self.emit(Op::Unary(if c == '~' { Unary::Neg } else { Unary::Not }))
+                if c == '~' {
+                    self.negate()
+                } else {
+                    self.emit(Op::Unary(Unary::Not))
+                }
             }
             Token::Sym('-') => {
                 self.expression(80)?;
-                self.emit(Op::Unary(Unary::Neg))
+                self.negate()
             }
             Token::Sym('+') => self.expression(80),
             Token::Sym('(') => {
@@ -965,6 +1028,11 @@ mod tests {
         assert_eq!(eval("7 % 4", 0.0, 0.0), 3.0);
         assert_eq!(eval("-7 % 4", 0.0, 0.0), -3.0);
         assert_eq!(eval("-2^2", 0.0, 0.0), -4.0);
+        // A sign on a number is a negative number (`(~1.5)` is how one is written).
+        let f = Formula::parse("-1.5 + ~1.5 * 1.5", names).unwrap();
+        assert_eq!(f.constants(), &[-1.5, 1.5]);
+        assert!(!f.ops().contains(&Op::Unary(Unary::Neg)));
+        assert_eq!(f.eval::<f64>(&[], &[], 0.0), -1.5 - 2.25);
         assert_eq!(eval("~2^2", 0.0, 0.0), 4.0);
         assert_eq!(eval("3 * -2", 0.0, 0.0), -6.0);
         assert_eq!(eval("+3", 0.0, 0.0), 3.0);
@@ -995,7 +1063,7 @@ mod tests {
         assert_eq!(eval("1 and 1 or 0", 0.0, 0.0), 1.0);
         assert_eq!(eval("1 and 0", 0.0, 0.0), 0.0);
         assert_eq!(eval("!1 + !0", 0.0, 0.0), 1.0);
-        assert!(eval("max(a, b)", f64::NAN, 1.0).is_nan());
+        assert_eq!(eval("max(a, b) + min(b, a)", f64::NAN, 1.0), 2.0);
         assert!(eval("sin(a)/a", 0.0, 0.0).is_nan());
         assert!((eval("sin(a)/a", 1e-3, 0.0) - 0.999_999_833_333_341_6).abs() < 1e-15);
         for (f, a, want) in [
@@ -1056,7 +1124,7 @@ mod tests {
                 ..
             }
         ));
-        let deep = "(".repeat(40) + "a" + &")".repeat(40);
+        let deep = "(".repeat(70) + "a" + &")".repeat(70);
         assert!(matches!(
             err(&deep),
             FormulaError::TooLong {
@@ -1064,7 +1132,7 @@ mod tests {
                 ..
             }
         ));
-        let unary = "~".repeat(40) + "a";
+        let unary = "~".repeat(70) + "a";
         assert!(matches!(err(&unary), FormulaError::TooLong { .. }));
         assert!(err("1..2").to_string().contains("number"));
     }
@@ -1104,7 +1172,9 @@ mod tests {
             "2 ^ 3 ^ 2 - (1 - 2) - 1",
             "a % b + fmod(a, b) + atan2(a, b) + eq(a, 1) and 1 or 0",
             "max(a, -1.5) * 0.1",
-            "log1p(expm1(a)) / (1 + 2) / 3",
+            "log1p(exp(a)) / (1 + 2) / 3",
+            "~~~~~~~~~~~~~~~~~a + -1.5 * ~2 ^ ~3",
+            "!a and !(b or ~0) or -(a)",
         ] {
             let f = Formula::parse(t, names).unwrap();
             let s = text(&f);
@@ -1119,5 +1189,15 @@ mod tests {
             text(&Formula::parse("sin(a)/a", names).unwrap()),
             "(sin(a) / a)"
         );
+        assert_eq!(
+            text(&Formula::parse("-2 * -a", names).unwrap()),
+            "(~2 * ~a)"
+        );
+        // A name the language cannot say is not written.
+        let f = Formula::parse("a + 1", names).unwrap();
+        for bad in ["my var", "1a", "a.b", "x", ""] {
+            let mut s = String::new();
+            assert!(f.write(&mut s, |_| bad).is_err(), "{bad}");
+        }
     }
 }

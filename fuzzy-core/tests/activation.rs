@@ -291,6 +291,19 @@ fn what_the_reader_refuses() {
     let e = F::parse_fll(&two).unwrap_err();
     assert_eq!(e.line, line);
     assert!(matches!(e.kind, FisErrorKind::Unsupported(_)), "{e}");
+    // A variable twice in an OR rule reads as two rules, which an activation would see apart.
+    let twice = with("Highest 2").replace(
+        "rule: if a is low and b is low then y is l",
+        "rule: if a is low or a is high then y is l",
+    );
+    let e = Fis::<f64, 2, 1, 3, 10>::parse_fll(&twice).unwrap_err();
+    let rule = SYSTEM
+        .lines()
+        .position(|l| l.contains("a is low and b is low"))
+        .unwrap()
+        + 1;
+    assert_eq!(e.line, rule);
+    assert!(matches!(e.kind, FisErrorKind::Unsupported(_)), "{e}");
     let mixed = two.replacen("activation: Highest 2", "activation: General", 1);
     assert!(matches!(
         F::parse_fll(&mixed).unwrap_err().kind,

@@ -165,6 +165,13 @@ END_FUNCTION_BLOCK
     let g = Fis::<f64, 1, 1, 1, 1>::parse_fcl(fcl).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(g.eval(&[2.0]), [8.0]);
     assert_eq!(g.eval(&[0.5]), [0.25]);
+    // A formula may start with its parenthesis (`Function(angle + 1) * 2`).
+    let paren = fcl.replace(
+        "Function max(angle, 1) * pow(angle, 2)",
+        "Function(angle + 1) * 2",
+    );
+    let g = Fis::<f64, 1, 1, 1, 1>::parse_fcl(&paren).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(g.eval(&[2.0]), [6.0]);
 }
 
 #[test]
@@ -317,6 +324,18 @@ fn any_in_a_fis_rule_is_fuzzylite_code_99() {
     let coded = format!("{head}{}", tail.replace("0 0, 0 1 1", "0 0.99, 0 1 1"));
     assert_ne!(coded, fis, "{fis}");
     assert_eq!(F::parse(&coded).unwrap(), F::parse(&fis).unwrap());
+    // Alone in an OR rule too (an OR of nothing would be 0).
+    let alone = format!(
+        "{head}{}",
+        tail.replace("0 0, 0 1 1 (1) : 1", "0 0.99, 0 1 1 (1) : 2")
+    );
+    assert_eq!(
+        F::parse(&alone).unwrap().eval(&[1.0, 1.0]),
+        F::parse(&fis).unwrap().eval(&[1.0, 1.0])
+    );
+    // A term index before the code is not fuzzylite's `any`.
+    let indexed = format!("{head}{}", tail.replace("0 0, 0 1 1", "0 1.99, 0 1 1"));
+    assert!(F::parse(&indexed).is_err());
     // `not any` (−0.99) is 0: the rule never fires.
     let never = format!("{head}{}", tail.replace("0 0, 0 1 1", "0 -0.99, 0 1 1"));
     let g = F::parse(&never).unwrap();
@@ -391,10 +410,45 @@ fn a_variable_twice_in_an_or_rule_reads_as_one_rule_per_proposition() {
             "rule: if soap is little then time is short\n  rule: if soap is some then time is short",
         );
     assert_eq!(G::parse_fll(&apart).unwrap(), f);
-    // … which is the OR: the maximum of the two, by the maximum that aggregates them.
-    for i in 0..=20 {
-        let x = [f64::from(i) * 0.05];
-        assert!(f.eval(&x).iter().all(|v| v.is_finite()));
+    // … which is the OR: the same outputs, bit for bit, as the OR of two distinct variables
+    // with the same values (a second input `load2` = `load`, a second output `soap2` that
+    // its rules make `soap`'s twin).
+    let twin = TWICE
+        .replace(
+            "OutputVariable: soap\n",
+            &format!("{}OutputVariable: soap\n", twin_of(TWICE, "load")),
+        )
+        .replace(
+            "OutputVariable: time\n",
+            &format!("{}OutputVariable: time\n", twin_of(TWICE, "soap")),
+        )
+        .replace(
+            "load is small or load is big",
+            "load is small or load2 is big",
+        )
+        .replace(
+            "soap is little or soap is some",
+            "soap is little or soap2 is some",
+        )
+        .replace(
+            "  rule: if load is small then soap is little\n",
+            "  rule: if load is small then soap is little and soap2 is little\n",
+        )
+        .replace(
+            "  rule: if load is big then soap is lots\n",
+            "  rule: if load is big then soap is lots and soap2 is lots\n",
+        )
+        .replace(
+            "then soap is some with 0.5",
+            "then soap is some and soap2 is some with 0.5",
+        );
+    let g = Fis::<f64, 2, 3, 3, 8>::parse_fll(&twin).unwrap_or_else(|e| panic!("{e}\n{twin}"));
+    assert_eq!(g.rules().len(), 5);
+    for i in 0..=40 {
+        let v = f64::from(i) * 0.025;
+        let (a, b) = (f.eval(&[v]), g.eval(&[v, v]));
+        assert_eq!((a[0], a[1]), (b[0], b[2]), "at {v}");
+        assert_eq!(b[1], b[0]);
     }
     // Refused where splitting would change the result.
     for (from, to) in [
@@ -420,13 +474,69 @@ fn a_variable_twice_in_an_or_rule_reads_as_one_rule_per_proposition() {
     }
 }
 
-/// A formula tree, evaluated directly (the reference) and written in infix.
+/// The block of variable `name` (input or output) of `text`, renamed `name2`.
+fn twin_of(text: &str, name: &str) -> String {
+    let kind = if text.contains(&format!("InputVariable: {name}\n")) {
+        "InputVariable"
+    } else {
+        "OutputVariable"
+    };
+    let start = text.find(&format!("{kind}: {name}\n")).unwrap();
+    let rest = &text[start + 1..];
+    let end = start
+        + 1
+        + ["InputVariable:", "OutputVariable:", "RuleBlock:"]
+            .iter()
+            .filter_map(|k| rest.find(k))
+            .min()
+            .unwrap();
+    text[start..end].replacen(name, &format!("{name}2"), 1)
+}
+
+#[test]
+fn x_is_the_rules_strength() {
+    // One rule fires, at strength 0.5 · 1/3 (its weight, `angle` a third of its way up):
+    // `x` is that, so the weighted average of z = 1 + x is 1 + 1/6.
+    let text = SYSTEM
+        .replace("term: diff Function fabs(exact - coarse) + 0 * x", "term: diff Function 1 + x")
+        .replace(
+            "rule: if gain is any then exact is wave and gap is diff",
+            "rule: if gain is any then exact is wave\n  rule: if angle is high then gap is diff with 0.5",
+        );
+    let f = Fis::<f64, 2, 3, 3, 8>::parse_fll(&text).unwrap();
+    let y = f.eval(&[1.0, 1.0])[2];
+    assert!((y - (1.0 + 0.5 / 3.0)).abs() < 1e-15, "{y}");
+}
+
+/// A formula tree, evaluated directly (the reference, fuzzylite's semantics) and written in
+/// infix with only the parentheses fuzzylite's precedences need.
 #[derive(Clone, Debug)]
 enum Tree {
     Num(f64),
     Var(u8),
     Un(&'static str, Box<Tree>),
     Bin(&'static str, Box<Tree>, Box<Tree>),
+}
+
+/// fuzzylite's `Op::isEq`.
+fn close(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() < 1e-6 || (a.is_nan() && b.is_nan())
+}
+
+fn truth(b: bool) -> f64 {
+    if b { 1.0 } else { 0.0 }
+}
+
+/// A binary operator's precedence and whether it groups right to left (functions: none).
+fn precedence(op: &str) -> Option<(u8, bool)> {
+    Some(match op {
+        "^" => (90, true),
+        "*" | "/" | "%" => (80, false),
+        "+" | "-" => (70, false),
+        "and" => (60, false),
+        "or" => (50, false),
+        _ => return None,
+    })
 }
 
 impl Tree {
@@ -437,11 +547,19 @@ impl Tree {
             Tree::Un(f, a) => {
                 let a = a.eval(v);
                 match *f {
-                    "~" => -a,
+                    "~" | "-" => -a,
+                    "!" => truth(!close(a, 1.0)),
                     "sin" => libm::sin(a),
                     "exp" => libm::exp(a),
                     "fabs" => libm::fabs(a),
                     "sqrt" => libm::sqrt(a),
+                    "round" => {
+                        if a > 0.0 {
+                            libm::floor(a + 0.5)
+                        } else {
+                            libm::ceil(a - 0.5)
+                        }
+                    }
                     _ => unreachable!(),
                 }
             }
@@ -454,7 +572,20 @@ impl Tree {
                     "/" => a / b,
                     "^" => libm::pow(a, b),
                     "%" => libm::fmod(a, b),
+                    "and" => truth(close(a, 1.0) && close(b, 1.0)),
+                    "or" => truth(close(a, 1.0) || close(b, 1.0)),
                     "atan2" => libm::atan2(a, b),
+                    "gt" => truth(!close(a, b) && a > b),
+                    "le" => truth(close(a, b) || a < b),
+                    "max" => {
+                        if a.is_nan() {
+                            b
+                        } else if b.is_nan() || a > b {
+                            a
+                        } else {
+                            b
+                        }
+                    }
                     _ => unreachable!(),
                 }
             }
@@ -465,10 +596,39 @@ impl Tree {
         match self {
             Tree::Num(c) => format!("{c}"),
             Tree::Var(i) => ["a", "b", "x"][usize::from(*i)].to_string(),
-            Tree::Un("~", a) => format!("~{}", a.text()),
+            // `~` and `!` bind tightest: an operation under them needs parentheses.
+            Tree::Un(op @ ("~" | "!"), a) => match **a {
+                Tree::Bin(f, ..) if precedence(f).is_some() => format!("{op}({})", a.text()),
+                // (`~-a` would read as `~` of a sign: the same.)
+                _ => format!("{op}{}", a.text()),
+            },
+            // A sign binds tighter than `*` and looser than `^`; in parentheses of its own,
+            // so that it cannot take what follows (`(-a) ^ 2`).
+            Tree::Un("-", a) => match **a {
+                Tree::Bin(f, ..) if precedence(f).is_some_and(|(p, _)| p <= 80) => {
+                    format!("(-({}))", a.text())
+                }
+                _ => format!("(-{})", a.text()),
+            },
             Tree::Un(f, a) => format!("{f}( {} )", a.text()),
-            Tree::Bin("atan2", a, b) => format!("atan2({},{})", a.text(), b.text()),
-            Tree::Bin(f, a, b) => format!("({} {f} {})", a.text(), b.text()),
+            Tree::Bin(f, a, b) => match precedence(f) {
+                None => format!("{f}({},{})", a.text(), b.text()),
+                Some((p, right)) => {
+                    let side = |t: &Tree, left: bool| {
+                        let needs = match t {
+                            Tree::Bin(g, ..) => precedence(g)
+                                .is_some_and(|(q, _)| q < p || (q == p && right == left)),
+                            _ => false,
+                        };
+                        if needs {
+                            format!("({})", t.text())
+                        } else {
+                            t.text()
+                        }
+                    };
+                    format!("{} {f} {}", side(a, true), side(b, false))
+                }
+            },
         }
     }
 }
@@ -477,16 +637,19 @@ fn tree() -> impl Strategy<Value = Tree> {
     let leaf = prop_oneof![
         (0u32..1000).prop_map(|n| Tree::Num(f64::from(n) / 8.0)),
         (0u8..3).prop_map(Tree::Var),
+        Just(Tree::Num(1.0)),
     ];
-    leaf.prop_recursive(4, 12, 2, |inner| {
+    leaf.prop_recursive(4, 14, 2, |inner| {
         prop_oneof![
             (
-                prop::sample::select(vec!["~", "sin", "exp", "fabs", "sqrt"]),
+                prop::sample::select(vec!["~", "-", "!", "sin", "exp", "fabs", "sqrt", "round"]),
                 inner.clone()
             )
                 .prop_map(|(f, a)| Tree::Un(f, Box::new(a))),
             (
-                prop::sample::select(vec!["+", "-", "*", "/", "^", "%", "atan2"]),
+                prop::sample::select(vec![
+                    "+", "-", "*", "/", "^", "%", "and", "or", "atan2", "gt", "le", "max"
+                ]),
                 inner.clone(),
                 inner
             )

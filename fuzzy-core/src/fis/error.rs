@@ -251,7 +251,7 @@ impl fmt::Display for FisErrorKind {
             #[cfg(feature = "function")]
             Self::Formula(e) => write!(f, "{e}"),
             Self::MfForOtherType => f.write_str(
-                "membership function type not allowed here (Sugeno outputs are 'constant' or 'linear', inputs and Mamdani outputs are shapes)",
+                "membership function type not allowed here (Sugeno outputs are 'constant', 'linear' or fuzzylite's 'function', inputs and Mamdani outputs are shapes)",
             ),
             Self::ParamCount { expected, found } => {
                 write!(f, "{found} parameter(s) where {expected} are needed")

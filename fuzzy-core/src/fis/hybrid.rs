@@ -53,6 +53,7 @@ pub struct FisHybrid<
 
 /// Why two engines do not make a hybrid system ([`FisHybrid::try_new`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum HybridError {
     /// The engines' inputs, input policies, firing floors, operators AND and OR, or
     /// output names differ, they have different numbers of outputs, an engine holds a

@@ -294,7 +294,6 @@ const fn unknown_method(key: &'static str, name: Name) -> FisErrorKind {
     FisErrorKind::UnknownMethod { key, name }
 }
 
-/// A Sugeno output function: `constant [c …]` or `linear [p1 … pn c]` for `n_in` inputs.
 /// fuzzylite's `Function` term of output `index` (feature `function`): the formula `text`,
 /// whose names are the inputs and the outputs before `index` named so far.
 #[cfg(feature = "function")]
@@ -309,11 +308,13 @@ pub(super) fn formula<T, const NI: usize, const NT: usize>(
     let named = |n: &str, v: &Name| !v.is_empty() && v.as_str() == n;
     Formula::parse(text, |n| {
         let name = || name_of(n.get(..crate::NAME_CAPACITY).unwrap_or(n));
+        // (Indices beyond a `u8`, 256 variables, cannot be said: the name is unknown.)
+        let index_of = |i: usize| u8::try_from(i).map_err(|_| FormulaError::UnknownName(name()));
         if let Some(i) = inputs.iter().position(|v| named(n, &v.name)) {
-            return Ok(Operand::Input(i as u8));
+            return index_of(i).map(Operand::Input);
         }
         match outputs.iter().position(|v| named(n, &v.name)) {
-            Some(j) if j < index => Ok(Operand::Output(j as u8)),
+            Some(j) if j < index => index_of(j).map(Operand::Output),
             Some(_) => Err(FormulaError::LaterOutput(name())),
             None => Err(FormulaError::UnknownName(name())),
         }
@@ -324,6 +325,7 @@ pub(super) fn formula<T, const NI: usize, const NT: usize>(
     })
 }
 
+/// A Sugeno output function: `constant [c …]` or `linear [p1 … pn c]` for `n_in` inputs.
 fn crisp<T: FisReal, const NI: usize>(
     ty: &str,
     inside: &str,
@@ -398,12 +400,11 @@ fn literal(tok: &str, cap: usize, line: usize) -> Res<Result<Literal, usize>> {
     }))
 }
 
-/// fuzzylite's code for `any` in a rule (an index whose fraction is .99, to within 10⁻⁶ as
-/// fuzzylite compares): `Some(negated)`.
+/// fuzzylite's code for `any` in a rule (`.99` or `-.99`, to within 10⁻⁶ as fuzzylite
+/// compares; fuzzylite refuses a term index before it, `2.99`): `Some(negated)`.
 fn any_code(tok: &str) -> Option<bool> {
     let x = tok.parse::<f64>().ok()?;
-    let a = x.abs();
-    (a < WHOLE_LIMIT && (a % 1.0 - 0.99).abs() < 1e-6).then_some(x < 0.0)
+    ((x.abs() - 0.99).abs() < 1e-6).then_some(x < 0.0)
 }
 
 /// A rule index with fuzzylite's hedge code as its fraction (`2.3`: term 2, extremely;
@@ -1218,6 +1219,9 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         if never {
             // `if x is not any`: 0, an OR of nothing.
             rule.connective = Connective::Or;
+        } else if any && propositions == 1 {
+            // `if x is any`: 1, an AND of nothing (an OR of nothing would be 0).
+            rule.connective = Connective::And;
         }
         if n_a != n_in {
             return fail(

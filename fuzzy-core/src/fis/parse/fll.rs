@@ -775,15 +775,18 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         // (Read before the output is borrowed: it names the variables before it.)
         #[cfg(feature = "function")]
         let formula = match ty {
-            "Function" => Some(super::formula(
+            "Function" => Some(Crisp::Function(super::formula(
                 params,
                 &self.inputs,
                 &self.s_outs,
                 index,
                 no,
-            )?),
+            )?)),
             _ => None,
         };
+        // (Without the feature `shape` refuses `Function`.)
+        #[cfg(not(feature = "function"))]
+        let formula: Option<Crisp<T, NI>> = None;
         let (Some(m), Some(s), Some(out)) = (
             self.m_outs.get_mut(index),
             self.s_outs.get_mut(index),
@@ -810,14 +813,8 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                         return fail(no, FisErrorKind::ParamCount { expected: 1, found });
                     };
                     Crisp::Constant(number::<T>(c, no)?)
-                } else if ty == "Function" {
-                    #[cfg(feature = "function")]
-                    match formula {
-                        Some(f) => Crisp::Function(f),
-                        None => return fail(no, FisErrorKind::MfForOtherType),
-                    }
-                    #[cfg(not(feature = "function"))]
-                    return fail(no, FisErrorKind::UnknownMf(name_of(ty)));
+                } else if let Some(f) = formula {
+                    f
                 } else {
                     let n_in = f.n_in;
                     if f.linear.is_none() {
@@ -1544,6 +1541,15 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         }
         #[cfg(feature = "activation")]
         if let Some((_, line)) = self.activation {
+            if f.split != 0 {
+                // The rules read apart would be activated apart.
+                return fail(
+                    f.split,
+                    FisErrorKind::Unsupported(
+                        "a variable twice in a rule's antecedent with an activation method other than General",
+                    ),
+                );
+            }
             if f.blocks > 1 {
                 return fail(
                     line,

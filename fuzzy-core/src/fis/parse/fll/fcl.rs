@@ -255,7 +255,7 @@ fn term<T: FisReal>(rest: &str, no: usize, buf: &mut Buf) -> Res<()> {
     let (name, value) = (name.trim(), value.trim());
     // A formula is text: its parentheses and commas are its own.
     if let Some(formula) = value.strip_prefix("Function") {
-        if formula.starts_with(char::is_whitespace) {
+        if formula.starts_with(|c: char| c.is_whitespace() || c == '(') {
             return put(buf, no, format_args!("{name} Function {}", formula.trim()));
         }
     }
