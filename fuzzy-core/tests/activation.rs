@@ -333,3 +333,27 @@ fn links_need_every_rule_to_fire_in_order() {
     };
     assert_eq!(c.kind, ErrorKind::BadActivation);
 }
+
+/// A hybrid system's two engines would activate each kind of rule apart: only `General`.
+#[cfg(feature = "hybrid")]
+#[test]
+fn a_hybrid_system_fires_every_rule() {
+    let z = "OutputVariable: z\n  enabled: true\n  range: 0.000 1.000\n  lock-range: false\n  aggregation: none\n  defuzzifier: WeightedAverage TakagiSugeno\n  default: 0.000\n  lock-previous: false\n  term: c Constant 0.500\nRuleBlock: rules\n";
+    let text = with("Highest 2")
+        .replacen("RuleBlock: rules\n", z, 1)
+        .replace(
+            "then y is h with 0.9",
+            "then y is h with 0.9\n  rule: if a is mid then z is c",
+        );
+    let e = Fis::<f64, 2, 2, 3, 10>::parse_fll(&text).unwrap_err();
+    let line = text
+        .lines()
+        .position(|l| l.contains("activation:"))
+        .unwrap()
+        + 1;
+    assert_eq!(e.line, line);
+    assert!(matches!(e.kind, FisErrorKind::Unsupported(_)), "{e}");
+    // With `General` it reads.
+    let general = text.replace("activation: Highest 2", "activation: General");
+    assert!(Fis::<f64, 2, 2, 3, 10>::parse_fll(&general).is_ok());
+}

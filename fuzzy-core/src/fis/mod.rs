@@ -283,7 +283,8 @@ pub struct Fis<
 /// A system read at run time on a host, with room for what nearly every model needs: 8
 /// inputs, 4 outputs, 64 terms per variable, 256 rules (in `f64`: 83 KB; 163 KB with the
 /// features `discrete`, `hedges` and `chained`; 346 KB with `hybrid` as well, which makes
-/// room for two engines). The `fuzzydrive` tool's standard tier (with all four).
+/// room for two engines; `function` and `activation` add 32 bytes to that). The `fuzzydrive`
+/// tool's standard tier (with all six).
 ///
 /// Inference costs what the model holds, not what the capacities have room for: the
 /// paper-shaped controller of 9 rules takes about as long in this type as in one sized for

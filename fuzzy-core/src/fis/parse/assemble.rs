@@ -237,6 +237,12 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                 };
                 if line == 0 { l.header } else { line }
             };
+            #[cfg(feature = "activation")]
+            if let (Place::Engine, Some((_, line))) = (e.place, self.activation) {
+                if e.kind == ErrorKind::BadActivation {
+                    return line;
+                }
+            }
             match e.place {
                 Place::Engine if e.kind == ErrorKind::TooFewPoints => defuzz_line,
                 Place::Engine => h,
@@ -290,6 +296,17 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         let engine = match ty {
             // Out of line: its working arrays (two engines' outputs and rules) stay out of
             // every other system's frame.
+            // (fuzzylite activates each rule block apart; a hybrid system's two engines would
+            // activate each kind apart even in one block.)
+            #[cfg(all(feature = "hybrid", feature = "activation"))]
+            FisType::Hybrid if self.activation.is_some() => {
+                return fail(
+                    self.activation.map_or(h, |(_, line)| line),
+                    FisErrorKind::Unsupported(
+                        "an activation method other than General in a hybrid system",
+                    ),
+                );
+            }
             #[cfg(feature = "hybrid")]
             FisType::Hybrid => self.hybrid_engine(
                 (n_in, n_out, n_rules),
@@ -313,6 +330,10 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     },
                 );
                 e.base.firing_floor = floor;
+                #[cfg(feature = "activation")]
+                if let Some((a, _)) = self.activation {
+                    e.base.activation = a;
+                }
                 FisEngine::Mamdani(T::check_mamdani(e).map_err(config)?)
             }
             FisType::Sugeno => {
@@ -339,6 +360,10 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
                     },
                 );
                 e.base.firing_floor = floor;
+                #[cfg(feature = "activation")]
+                if let Some((a, _)) = self.activation {
+                    e.base.activation = a;
+                }
                 T::check_sugeno(&mut e).map_err(config)?;
                 FisEngine::Sugeno(e)
             }

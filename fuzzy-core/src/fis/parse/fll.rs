@@ -292,16 +292,6 @@ where
         p.fll_line(&mut f, no, key.trim(), value.trim())?;
     }
     p.fll_finish(&mut f, last, warn)?;
-    #[cfg(feature = "activation")]
-    if let Some((a, line)) = p.activation {
-        return p
-            .finish()?
-            .with_activation(a)
-            .map_err(|e| crate::fis::FisError {
-                line,
-                kind: FisErrorKind::Config(e),
-            });
-    }
     p.finish()
 }
 
