@@ -95,8 +95,8 @@ where
         written,
         "FLL text not a fixed point"
     );
-    // `.fis` holds every system FLL does but hedge chains without one of fuzzylite's codes
-    // and outputs in antecedents (links).
+    // `.fis` holds every system FLL does but hedge chains without one of fuzzylite's codes,
+    // outputs in antecedents (links) and activation methods other than `General`.
     if fis.writable_as(Format::Fis) {
         let fis_text = fis.to_string();
         Model::<T>::parse(&fis_text)
@@ -104,10 +104,12 @@ where
     } else {
         let hedged = |l: &Literal| matches!(l, Literal::Hedged(..));
         let linked = |l: &Literal| *l != Literal::Any;
+        let activated = fis.activation() != fuzzy_core::activation::Activation::General;
         assert!(
-            fis.rules().iter().any(|r| r.links().iter().any(linked)
-                || r.antecedent().iter().chain(r.consequent()).any(hedged)),
-            "FLL without hedges or links that .fis cannot write:\n{written}"
+            activated
+                || fis.rules().iter().any(|r| r.links().iter().any(linked)
+                    || r.antecedent().iter().chain(r.consequent()).any(hedged)),
+            "FLL without hedges, links or an activation method that .fis cannot write:\n{written}"
         );
     }
     for x in spread(fis) {
