@@ -333,18 +333,16 @@ impl Binary {
             Self::Lt => truth(!close(a, b) && a < b),
             Self::Le => truth(close(a, b) || a < b),
             // fuzzylite 6.0's `Op::max` and `Op::min`: the number of a NaN and a number, and
-            // of equals (0 and −0) the second.
-            Self::Max | Self::Min if a.is_nan() => b,
-            Self::Max | Self::Min if b.is_nan() => a,
+            // of equals (0 and −0) the second (a comparison with a NaN is false: `b`).
             Self::Max => {
-                if a > b {
+                if a > b || b.is_nan() {
                     a
                 } else {
                     b
                 }
             }
             Self::Min => {
-                if a < b {
+                if a < b || b.is_nan() {
                     a
                 } else {
                     b
@@ -1077,6 +1075,144 @@ mod tests {
             ("abs(a)", -2.0, 2.0),
         ] {
             assert!((eval(f, a, 0.0) - want).abs() < 1e-15, "{f}");
+        }
+    }
+
+    #[test]
+    fn comparisons_each_way() {
+        for (f, a, b, want) in [
+            ("gt(a, b)", 2.0, 1.0, 1.0f64),
+            ("gt(a, b)", 1.0, 2.0, 0.0),
+            ("ge(a, b)", 2.0, 1.0, 1.0),
+            ("ge(a, b)", 1.0, 2.0, 0.0),
+            ("lt(a, b)", 2.0, 1.0, 0.0),
+            ("lt(a, b)", 1.0, 2.0, 1.0),
+            ("le(a, b)", 2.0, 1.0, 0.0),
+            ("le(a, b)", 1.0, 2.0, 1.0),
+            ("le(a, b)", 1.0, 1.0 + 5e-7, 1.0),
+            ("lt(a, b)", 1.0, 1.0 + 5e-7, 0.0),
+            ("max(a, b)", -0.0, 0.0, 0.0),
+            ("min(a, b)", 0.0, -0.0, -0.0),
+            ("max(a, b)", 1.0, f64::NAN, 1.0),
+            ("min(a, b)", f64::NAN, 1.0, 1.0),
+        ] {
+            let got = eval(f, a, b);
+            assert!(got.to_bits() == want.to_bits(), "{f} at {a}, {b}: {got}");
+        }
+        assert!(eval("max(a, b)", f64::NAN, f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn names_and_operators() {
+        assert_eq!(Unary::Neg.name(), "~");
+        assert_eq!(Unary::Not.name(), "!");
+        assert_eq!(Unary::Abs.name(), "abs");
+        let ops = [
+            (Binary::Add, "+"),
+            (Binary::Sub, "-"),
+            (Binary::Mul, "*"),
+            (Binary::Div, "/"),
+            (Binary::Rem, "%"),
+            (Binary::Pow, "^"),
+            (Binary::And, "and"),
+            (Binary::Or, "or"),
+        ];
+        for (b, sym) in ops {
+            assert_eq!(b.operator(), Some(sym));
+        }
+        assert_eq!(Binary::Atan2.operator(), None);
+        assert_eq!(
+            (Binary::Rem.name(), Binary::Max.name(), Binary::Add.name()),
+            ("fmod", "max", "+")
+        );
+    }
+
+    #[test]
+    fn capacities_and_nesting() {
+        use Op::*;
+        // Exactly the capacities: 32 operations, 8 numbers.
+        let mut ops = std::vec![Load(Operand::Arg)];
+        for _ in 0..15 {
+            ops.extend([Load(Operand::Input(0)), Binary(self::Binary::Add)]);
+        }
+        ops.push(Unary(self::Unary::Neg));
+        assert_eq!(ops.len(), FORMULA_OPS);
+        let f = Formula::try_new(&ops, &[]).unwrap();
+        assert!(f.reads_within(1, 0) && !f.reads_within(0, 0));
+        assert_eq!(f.eval(&[1.0], &[], 0.5), -15.5);
+        ops.push(Unary(self::Unary::Neg));
+        assert!(matches!(
+            Formula::try_new(&ops, &[]),
+            Err(FormulaError::TooLong {
+                what: "operations",
+                ..
+            })
+        ));
+        let eight = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0];
+        let mut sum = std::vec![Const(0)];
+        for k in 1..8 {
+            sum.extend([Const(k), Binary(self::Binary::Add)]);
+        }
+        assert_eq!(
+            Formula::try_new(&sum, &eight)
+                .unwrap()
+                .eval::<f64>(&[], &[], 0.0),
+            36.0
+        );
+        assert!(matches!(
+            Formula::try_new(&sum, &[1.0; 9]),
+            Err(FormulaError::TooLong {
+                what: "numbers",
+                ..
+            })
+        ));
+        // A number that is not finite, an operation before its operands.
+        assert_eq!(
+            Formula::try_new(&[Const(0)], &[f64::NAN]),
+            Err(FormulaError::Malformed)
+        );
+        assert_eq!(
+            Formula::try_new(&[Const(7)], &eight),
+            Ok(Formula::new(&[Const(7)], &eight))
+        );
+        assert_eq!(
+            Formula::try_new(&[Unary(self::Unary::Sin), Load(Operand::Arg)], &[]),
+            Err(FormulaError::Malformed)
+        );
+        assert_eq!(
+            Formula::try_new(
+                &[
+                    Load(Operand::Arg),
+                    Binary(self::Binary::Add),
+                    Load(Operand::Arg)
+                ],
+                &[]
+            ),
+            Err(FormulaError::Malformed)
+        );
+        // Nesting between the number of operations and the limit reads.
+        let deep = "(".repeat(50) + "a" + &")".repeat(50);
+        assert!(Formula::parse(&deep, names).is_ok());
+    }
+
+    /// A deserialised formula is checked: lengths beyond the arrays.
+    #[cfg(feature = "serde")]
+    #[test]
+    fn deserialised_formulas_are_checked() {
+        let f = Formula::parse("a + 1", names).unwrap();
+        let json = serde_json::to_string(&f).unwrap();
+        let g: Formula = serde_json::from_str(&json).unwrap();
+        assert_eq!((g, g.check()), (f, Ok(())));
+        for (from, to) in [
+            ("\"len\":3", "\"len\":40"),
+            ("\"n_consts\":1", "\"n_consts\":9"),
+        ] {
+            assert!(json.contains(from), "{json}");
+            let bad: Formula = serde_json::from_str(&json.replace(from, to)).unwrap();
+            assert_eq!(bad.check(), Err(FormulaError::Malformed));
+            // (Evaluating or writing it anyway does not panic.)
+            let _ = bad.eval::<f64>(&[1.0], &[], 0.0);
+            let _ = bad.write(&mut String::new(), |_| "a");
         }
     }
 

@@ -350,7 +350,9 @@ fn any_in_a_fis_rule_is_fuzzylite_code_99() {
     assert!(matches!(e.kind, FisErrorKind::Unsupported(_)), "{e}");
 }
 
-/// A Mamdani system whose last rules name one input and one output twice, as fuzzylite's `Laundry` does.
+/// A Mamdani system whose last rules name one input and one output twice, as fuzzylite's
+/// `Laundry` does (feature `chained`).
+#[cfg(feature = "chained")]
 const TWICE: &str = "\
 Engine: wash
 InputVariable: load
@@ -475,6 +477,7 @@ fn a_variable_twice_in_an_or_rule_reads_as_one_rule_per_proposition() {
 }
 
 /// The block of variable `name` (input or output) of `text`, renamed `name2`.
+#[cfg(feature = "chained")]
 fn twin_of(text: &str, name: &str) -> String {
     let kind = if text.contains(&format!("InputVariable: {name}\n")) {
         "InputVariable"
