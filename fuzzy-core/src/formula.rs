@@ -1190,9 +1190,23 @@ mod tests {
             ),
             Err(FormulaError::Malformed)
         );
-        // Nesting between the number of operations and the limit reads.
+        // Nesting between the number of operations and the limit reads, up to the limit.
         let deep = "(".repeat(50) + "a" + &")".repeat(50);
         assert!(Formula::parse(&deep, names).is_ok());
+        let deepest = "(".repeat(MAX_NESTING - 1) + "a" + &")".repeat(MAX_NESTING - 1);
+        assert!(Formula::parse(&deepest, names).is_ok());
+        let beyond = "(".repeat(MAX_NESTING) + "a" + &")".repeat(MAX_NESTING);
+        assert!(Formula::parse(&beyond, names).is_err());
+        // Depth is nesting, not length: many shallow parts in a row read.
+        let flat = std::vec!["(((a)))"; 16].join(" + ");
+        assert!(Formula::parse(&flat, names).is_ok());
+        let signs = std::vec!["~~~~1"; 16].join(" + ");
+        assert_eq!(
+            Formula::parse(&signs, names)
+                .unwrap()
+                .eval::<f64>(&[], &[], 0.0),
+            16.0
+        );
     }
 
     /// A deserialised formula is checked: lengths beyond the arrays.

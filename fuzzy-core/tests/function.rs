@@ -6,7 +6,7 @@
 #![cfg(feature = "function")]
 #![expect(clippy::float_cmp, reason = "the same arithmetic gives the same bits")]
 
-use fuzzy_core::fis::{Fis, FisEngine, FisErrorKind, Format};
+use fuzzy_core::fis::{Fis, FisErrorKind, Format};
 use fuzzy_core::formula::{Formula, FormulaError, Operand};
 use fuzzy_core::{
     Crisp, ErrorKind, Literal, Mf, Name, Place, Rule, Status, SugenoOptions, SugenoOutput,
@@ -300,7 +300,7 @@ fn configuration_checks_what_a_formula_reads() {
 fn a_q16_engine_computes_formulas_in_f64() {
     use fuzzy_core::Q16;
     let f = F::parse_fll(SYSTEM).unwrap();
-    let FisEngine::Sugeno(s) = &f.engine else {
+    let fuzzy_core::fis::FisEngine::Sugeno(s) = &f.engine else {
         panic!()
     };
     let q = fuzzy_core::fis::FisSugeno::<Q16, 2, 3, 3, 8>::try_quantize(s).unwrap();
@@ -752,7 +752,7 @@ RuleBlock: sugeno
 ";
     type H = Fis<f64, 1, 3, 2, 4>;
     let h = H::parse_fll(text).unwrap_or_else(|e| panic!("{e}"));
-    assert!(matches!(h.engine, FisEngine::Hybrid(_)));
+    assert!(matches!(h.engine, fuzzy_core::fis::FisEngine::Hybrid(_)));
     let out = h.eval(&[0.25]);
     assert_eq!((out[1], out[2]), (0.5, 0.75));
     assert_eq!(H::parse_fll(&h.fll().to_string()).unwrap(), h);
