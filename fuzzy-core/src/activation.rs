@@ -303,6 +303,8 @@ mod tests {
         assert!(!Comparison::Less.holds(0.5 - 5e-7, 0.5));
         assert!(Comparison::LessOrEqual.holds(0.5 + 5e-7, 0.5));
         assert!(Comparison::NotEqual.holds(0.5, 0.5 + 2e-6));
+        // Within, not at: a difference of exactly the tolerance is a difference.
+        assert!(!Comparison::Equal.holds(0.0, 1e-6));
         assert_eq!(
             Comparison::ALL.map(Comparison::symbol),
             ["<", "<=", "==", "!=", ">=", ">"]

@@ -1053,6 +1053,8 @@ mod tests {
         assert_eq!(eval("round(0.49999999999999994)", 0.0, 0.0), 1.0);
         assert_eq!(eval("eq(a, b)", 1.0, 1.0 + 1e-7), 1.0);
         assert_eq!(eval("gt(a, b)", 1.0, 1.0 - 1e-7), 0.0);
+        // Within, not at: a difference of exactly the tolerance is a difference.
+        assert_eq!(eval("eq(a, b)", 0.0, 1e-6), 0.0);
         assert_eq!(
             eval("gt(a, b) + ge(a, a) + lt(b, a) + le(a, b)", 2.0, 1.0),
             3.0
@@ -1197,8 +1199,9 @@ mod tests {
         assert!(Formula::parse(&deepest, names).is_ok());
         let beyond = "(".repeat(MAX_NESTING) + "a" + &")".repeat(MAX_NESTING);
         assert!(Formula::parse(&beyond, names).is_err());
-        // Depth is nesting, not length: many shallow parts in a row read.
-        let flat = std::vec!["(((a)))"; 16].join(" + ");
+        // Depth is nesting, not length: many shallow parts in a row read (16 parts of 5
+        // levels: 80 in all, beyond the limit, were the depth not given back after each).
+        let flat = std::vec!["((((a))))"; 16].join(" + ");
         assert!(Formula::parse(&flat, names).is_ok());
         let signs = std::vec!["~~~~1"; 16].join(" + ");
         assert_eq!(
