@@ -171,7 +171,7 @@ arrival() {
 arrival 36.46 0.0497 host-q16 host-f32 m0-q16 m4f-q16 m4f-f32 m0-f32
 arrival 25.73 0.0261 host-agile-q16 host-agile-f32 m0-agile-q16 m4f-agile-f32
 # Everything in Q16.16 (examples/firmware/README.md).
-arrival 35.62042236328125 0.0434 host-fixed m0-fixed m4f-fixed
+arrival 35.62042236328125 0.0429 host-fixed m0-fixed m4f-fixed
 # tracking STEADY_MM LOG...: every trace's summary reports a steady RMS error of STEADY_MM
 # (2 decimals, in mm), as the READMEs quote it.
 tracking() {

@@ -252,6 +252,10 @@ fn generated_controllers_compile_and_match() {
     let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
     let dir = tmp.join("codegen-check");
     std::fs::create_dir_all(dir.join("src")).unwrap();
+    // Resolved afresh each run: offline, cargo picks the versions downloaded (those of the
+    // workspace's lock file, after `cargo fetch`), where a lock file left by an earlier run
+    // may name one that is not.
+    let _ = std::fs::remove_file(dir.join("Cargo.lock"));
     let core = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../fuzzy-core")
         .canonicalize()

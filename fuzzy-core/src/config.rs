@@ -149,6 +149,76 @@ pub(crate) const fn chained(mfs: &[Mf<f64>], lo: f64, hi: f64) -> bool {
     true
 }
 
+/// A piecewise-linear shape as the trapezoid `[a, b, c, d]` it is within `[lo, hi]` (0 up to
+/// `a`, rising to 1 at `b`, 1 up to `c`, falling to 0 at `d`; triangles, shoulders and
+/// rectangles are trapezoids), or `None` where it is not one inside the range (a shape with
+/// no width there, one that a range end cuts on an edge, or not a trapezoid at all).
+///
+/// A shape that reaches 1 at or beyond a range end is cut there on its top: MATLAB's end
+/// triangles, such as `trimf(x, [-5 0 5])` on [0, 10], are the trapezoid [0, 0, 0, 5] in
+/// the range. [`Mf::trapezoid_in`] gives the same corners in the number type (these
+/// corners, clamped to the range).
+pub(crate) const fn trapezoid(mf: &Mf<f64>, lo: f64, hi: f64) -> Option<[f64; 4]> {
+    let Some([a, b, c, d]) = mf.corners(lo, hi) else {
+        return None;
+    };
+    let ordered = a <= b && b <= c && c <= d;
+    // Beyond an end only where the shape is at 1 there (its top reaches over the end).
+    let cut = (a < lo && (b > lo || c < lo)) || (d > hi && (c < hi || b > hi));
+    let corners = [
+        within(a, lo, hi),
+        within(b, lo, hi),
+        within(c, lo, hi),
+        within(d, lo, hi),
+    ];
+    if ordered && !cut && corners[0] < corners[3] {
+        Some(corners)
+    } else {
+        None
+    }
+}
+
+/// `x` limited to `[lo, hi]`.
+const fn within(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo {
+        lo
+    } else if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
+/// Whether the shapes `mfs` are [`chained`] trapezoids within `[lo, hi]` ([`trapezoid`]) of
+/// which each overlaps the next only edge to edge: where the next one rises, this one has
+/// finished its top, and it has reached 0 before the next one reaches 1. The terms of a
+/// strong partition of triangles and trapezoids are.
+///
+/// Under max aggregation with min or product implication the exact centroid is then a sum
+/// of closed forms (`defuzz::centroid::trapezoid_centroid`): each set's, less, for each pair
+/// of neighbours, that of the lower of their two edges, a triangle or a trapezoid.
+pub(crate) const fn trapezoids(mfs: &[Mf<f64>], lo: f64, hi: f64) -> bool {
+    if !chained(mfs, lo, hi) {
+        return false;
+    }
+    let mut prev: Option<[f64; 4]> = None;
+    let mut i = 0;
+    while i < mfs.len() {
+        let Some(t) = trapezoid(&mfs[i], lo, hi) else {
+            return false;
+        };
+        if let Some([_, _, c, d]) = prev {
+            // Overlapping (d > t[0]): only this one's rise under the other's fall.
+            if d > t[0] && (c > t[0] || d > t[1]) {
+                return false;
+            }
+        }
+        prev = Some(t);
+        i += 1;
+    }
+    true
+}
+
 /// `max` is the number type's largest value (as `f64`): the width `hi − lo` must not exceed
 /// it, or sample positions and moments would overflow.
 const fn check_range(lo: f64, hi: f64, max: f64) -> Result<(), ErrorKind> {
@@ -355,8 +425,10 @@ macro_rules! impl_config {
         }
 
         impl<const NT: usize> Variable<$t, NT> {
-            /// Whether the terms form a chain ([`chained`]).
-            const fn chained(&self) -> bool {
+            /// Whether the terms form a chain ([`chained`]), and whether they are, besides,
+            /// edge-to-edge trapezoids ([`trapezoids`]). One copy of the shapes, in this
+            /// frame: a large tier's variable has room for 256 terms.
+            const fn chain(&self) -> (bool, bool) {
                 let mut mfs = [Mf::Singleton { c: 0.0 }; NT];
                 let terms = self.terms();
                 let mut i = 0;
@@ -364,7 +436,8 @@ macro_rules! impl_config {
                     mfs[i] = terms[i].mf.key();
                     i += 1;
                 }
-                chained(mfs.split_at(i).0, $key(self.lo), $key(self.hi))
+                let (mfs, lo, hi) = (mfs.split_at(i).0, $key(self.lo), $key(self.hi));
+                (chained(mfs, lo, hi), trapezoids(mfs, lo, hi))
             }
 
             /// Range, term count and shapes; with `exact`, shapes the exact centroid can use.
@@ -716,11 +789,13 @@ macro_rules! impl_config {
                 }
                 self.base.smooth =
                     any_smooth(self.base.inputs.as_slice()) || any_smooth(self.outputs.as_slice());
-                let mut chained = true;
+                let (mut chained, mut trapezoids) = (true, true);
                 let (outputs, rules) = (self.outputs.as_slice(), self.base.rules.as_slice());
                 let mut o = 0;
                 while o < outputs.len() {
-                    chained = chained && outputs[o].chained();
+                    let (chain, edges) = outputs[o].chain();
+                    chained = chained && chain;
+                    trapezoids = trapezoids && edges;
                     let mut r = 0;
                     while r < rules.len() {
                         // A complement is non-zero almost everywhere.
@@ -732,6 +807,7 @@ macro_rules! impl_config {
                     o += 1;
                 }
                 self.chained = chained;
+                self.trapezoids = chained && trapezoids;
                 Ok(self)
             }
 

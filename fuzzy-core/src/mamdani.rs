@@ -97,6 +97,9 @@ pub struct Mamdani<
     /// configuration is checked: the exact centroid then never needs its general sweep. One
     /// flag, not one per output, so that the optimiser can fold it for a `const` engine.
     pub(crate) chained: bool,
+    /// Whether, besides, every output's terms are trapezoids that overlap edge to edge (see
+    /// `config::trapezoids`): the exact centroid is then a sum of closed forms.
+    pub(crate) trapezoids: bool,
     pub(crate) math: PhantomData<fn() -> M>,
 }
 
@@ -126,6 +129,7 @@ impl<T: Copy, const NI: usize, const NO: usize, const NT: usize, const NR: usize
             defuzz: options.defuzz,
             no_fire: options.no_fire,
             chained: false,
+            trapezoids: false,
             math: PhantomData,
         }
     }
@@ -334,6 +338,11 @@ where
         let var = self.outputs.get(o)?;
         if self.chained && matches!(self.defuzz, Defuzz::ExactCentroid) && self.exact_ops() {
             // No rule negates a term of a chained output: `not` is all zero.
+            if self.trapezoids {
+                if let Some(shape) = self.ops.imp().trapezoid() {
+                    return self.aggregate(var).trapezoid_centroid(shape, is);
+                }
+            }
             let sets = is.iter().enumerate().filter(|(_, w)| **w > T::ZERO);
             let sets = sets.map(|(term, &w)| Implied {
                 term,
@@ -556,14 +565,48 @@ mod tests {
         for (out, chained) in [(SETS, true), (unordered, false), (wide, false)] {
             let e = single(out, rules, ops, exact);
             assert_eq!(e.chained, chained);
-            // The sweep gives the same centroid where the flag is cleared by hand.
-            let general = Mamdani {
-                chained: false,
+            // Triangles overlapping edge to edge: the closed form.
+            assert_eq!(e.trapezoids, chained);
+            // The sum of sets and the sweep give the same centroid where the flags are
+            // cleared by hand.
+            let sparse = Mamdani {
+                trapezoids: false,
                 ..e
             };
-            let (a, b) = (e.eval(&[0.5])[0], general.eval(&[0.5])[0]);
-            assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+            let general = Mamdani {
+                chained: false,
+                trapezoids: false,
+                ..e
+            };
+            let a = e.eval(&[0.5])[0];
+            for b in [sparse.eval(&[0.5])[0], general.eval(&[0.5])[0]] {
+                assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+            }
         }
+        // Chained but overlapping more than edge to edge: the sum of sets, not the closed form.
+        let deep = [
+            SETS[0],
+            Mf::triangle(2.0, 4.0, 8.0),
+            Mf::triangle(3.5, 6.0, 10.0),
+        ];
+        let e = single(deep, rules, ops, exact);
+        assert!(e.chained && !e.trapezoids);
+        // And under product implication the closed form of scaled sets.
+        let product = Ops {
+            and: Min,
+            or: Max,
+            imp: Product,
+            agg: Max,
+        };
+        let e = single(SETS, rules, product, exact);
+        let general = Mamdani {
+            chained: false,
+            trapezoids: false,
+            ..e
+        };
+        assert!(e.trapezoids);
+        let (a, b) = (e.eval(&[0.5])[0], general.eval(&[0.5])[0]);
+        assert!((a - b).abs() < 1e-12, "{a} vs {b}");
     }
 
     #[test]

@@ -433,6 +433,20 @@ impl<T> Mf<T> {
 }
 
 impl<T: Copy> Mf<T> {
+    /// The corners `[a, b, c, d]` of a trapezoid-like shape (0 up to `a`, rising to 1 at `b`,
+    /// 1 up to `c`, falling to 0 at `d`; a shoulder's open side at the range end), or `None`
+    /// for any other shape.
+    pub(crate) const fn corners(&self, lo: T, hi: T) -> Option<[T; 4]> {
+        Some(match *self {
+            Self::Triangle { a, b, c } => [a, b, b, c],
+            Self::Trapezoid { a, b, c, d } => [a, b, c, d],
+            Self::LeftShoulder { b, c } => [lo, lo, b, c],
+            Self::RightShoulder { a, b } => [a, b, hi, hi],
+            Self::Rectangle { a, b } => [a, a, b, b],
+            _ => return None,
+        })
+    }
+
     /// fuzzylite's `Discrete` term through the points `(x, y)` (feature `discrete`; see
     /// [`Mf::Discrete`]). More than [`DISCRETE_POINTS`] points, or none, fails to compile.
     ///
@@ -1049,6 +1063,16 @@ impl<T: Real> Mf<T> {
                 }
             }
         }
+    }
+
+    /// The corners `[a, b, c, d]` of this shape as a trapezoid within `[lo, hi]`, as
+    /// `config::trapezoid` gives them (which checks that they are one): the corners, limited
+    /// to the range (where it accepts a shape, `b` is at most `hi` and `c` at least `lo`, so
+    /// two comparisons per end do). `None` for a shape that is never a trapezoid.
+    #[inline]
+    pub(crate) fn trapezoid_in(&self, lo: T, hi: T) -> Option<[T; 4]> {
+        let [a, b, c, d] = self.corners(lo, hi)?;
+        Some([a.max(lo), b.max(lo), c.min(hi), d.min(hi)])
     }
 
     /// The shape as vertices for exact integration, or `None` for smooth shapes.

@@ -45,6 +45,14 @@ pub trait Implication<T>: Copy {
     /// other t-norms: curved sets (Einstein, Hamacher), jumps (drastic, nilpotent), or kinks
     /// the exact centroid does not track (bounded difference).
     fn piecewise_linear(&self) -> bool;
+    /// What this implication makes of a trapezoid of height 1 (a triangle, shoulder or
+    /// rectangle too) at strength `w`, if that is a trapezoid again: its top cut at `w`
+    /// (min) or every height times `w` (product). The exact centroid then integrates it in
+    /// closed form. `None`, the default: vertex by vertex, as any piecewise-linear set.
+    #[inline]
+    fn trapezoid(&self) -> Option<ImpliedTrapezoid> {
+        None
+    }
     /// `mu[j] = self.imply(w, mu[j])` for every `j`: for a choice made at run time
     /// ([`ImpMethod`]), one dispatch for a whole run of samples instead of one per sample.
     #[inline]
@@ -56,6 +64,16 @@ pub trait Implication<T>: Copy {
             *m = self.imply(w, *m);
         }
     }
+}
+
+/// The implied set of a trapezoid of height 1 ([`Implication::trapezoid`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ImpliedTrapezoid {
+    /// The top cut at the strength (min).
+    Clipped,
+    /// Every height times the strength (product).
+    Scaled,
 }
 
 /// How an aggregated set behaves between the kinks of its members (for the exact centroid).
@@ -333,6 +351,10 @@ impl<T: Real> Implication<T> for Min {
         true
     }
     #[inline]
+    fn trapezoid(&self) -> Option<ImpliedTrapezoid> {
+        Some(ImpliedTrapezoid::Clipped)
+    }
+    #[inline]
     fn imply(&self, w: T, mu: T) -> T {
         w.min(mu)
     }
@@ -350,6 +372,10 @@ impl<T: Real> Implication<T> for Min {
 impl<T: Real> Implication<T> for Product {
     fn piecewise_linear(&self) -> bool {
         true
+    }
+    #[inline]
+    fn trapezoid(&self) -> Option<ImpliedTrapezoid> {
+        Some(ImpliedTrapezoid::Scaled)
     }
     #[inline]
     fn imply(&self, w: T, mu: T) -> T {
@@ -591,6 +617,14 @@ impl<T: Real> Implication<T> for ImpMethod {
     }
     fn piecewise_linear(&self) -> bool {
         matches!(self, Self::Min | Self::Product)
+    }
+    #[inline]
+    fn trapezoid(&self) -> Option<ImpliedTrapezoid> {
+        match self {
+            Self::Min => Some(ImpliedTrapezoid::Clipped),
+            Self::Product => Some(ImpliedTrapezoid::Scaled),
+            _ => None,
+        }
     }
     #[inline]
     fn imply_all(&self, w: T, mu: &mut [T]) {

@@ -1,6 +1,6 @@
 //! The exact centroid as a sum of sets: for sum aggregation, and for max where sets overlap
-//! only their neighbours (chained outputs always); the general sweep ([`super::sweep`])
-//! takes the rest.
+//! only their neighbours (chained outputs always), in closed form where they are trapezoids
+//! overlapping edge to edge; the general sweep ([`super::sweep`]) takes the rest.
 
 use heapless::Vec;
 
@@ -8,7 +8,7 @@ use super::moments::{Frame, Moments, Polyline};
 use super::polyline::{IMPLIED_VERTICES, ImpliedSet};
 use super::{Aggregate, Implied};
 use crate::num::Real;
-use crate::ops::{AggShape, Aggregation, Implication};
+use crate::ops::{AggShape, Aggregation, Implication, ImpliedTrapezoid};
 
 /// What the sum of sets gives for one output.
 ///
@@ -62,6 +62,83 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
         }
     }
     line.end(acc);
+}
+
+/// The exact centroid under max aggregation of the sets of an output on `[lo, hi]` whose
+/// terms are edge-to-edge trapezoids (`config::trapezoids`) with the corners `corners`, term
+/// `t` implied at strength `is[t]` (0: not at all) as `shape` says; `None` if the area is zero.
+///
+/// In closed form, as [`Aggregate::sparse_centroid`] sums them, with no polyline built or
+/// walked: each implied set is the trapezoid (a, 0), (b′, h), (c′, h), (d, 0), its moments
+/// two vertices' shares ([`Moments::vertex`]); where two neighbours overlap, the lower of
+/// their two edges is subtracted. Clipped at heights hᵢ and hⱼ (min), that is the triangle
+/// the falling edge and the rising one make (apex at height H = (dᵢ − aⱼ) / ((dᵢ − cᵢ) +
+/// (bⱼ − aⱼ))) cut at min(hᵢ, hⱼ): the triangle itself when H is below, a trapezoid (no
+/// division) otherwise. Scaled (product), the triangle of the two scaled edges, apex
+/// H = hᵢhⱼ(dᵢ − aⱼ) / (hᵢ(bⱼ − aⱼ) + hⱼ(dᵢ − cᵢ)).
+///
+/// A function of the number type alone, of the corners and not of the variable: one copy
+/// serves every output of every engine, and a `const` engine's variables need not be kept in
+/// flash for it. Not inlined on 32-bit targets (on a Cortex-M0 each inlined copy is some
+/// 1.4 KiB of flash).
+#[cfg_attr(not(target_pointer_width = "64"), inline(never))]
+pub(crate) fn trapezoid_centroid<T: Real>(
+    lo: T,
+    hi: T,
+    shape: ImpliedTrapezoid,
+    corners: &[[T; 4]],
+    is: &[T],
+) -> Option<T> {
+    let frame = Frame::new(lo, hi);
+    let zero = T::ZERO;
+    let clipped = matches!(shape, ImpliedTrapezoid::Clipped);
+    let mut acc = Moments::ZERO;
+    let mut minus = Moments::ZERO;
+    // The last set: its corners in the frame and its strength.
+    let mut prev: Option<([T; 4], T)> = None;
+    for (corners, &h) in corners.iter().zip(is) {
+        if h <= zero {
+            continue;
+        }
+        let [a, b, c, d] = corners.map(|x| frame.to(x));
+        // The top: from b′ to c′ at height h (clipped: h ≤ 1, the set's own top, as every
+        // strength the engine computes is a degree in [0, 1]).
+        let (b1, c1) = if clipped {
+            (a + h * (b - a), d - h * (d - c))
+        } else {
+            (b, c)
+        };
+        acc.vertex(a, b1, c1, h);
+        acc.vertex(b1, c1, d, h);
+        if let Some(([_, _, pc, pd], ph)) = prev {
+            // Overlapping: this set's rise (a to b) under the last one's fall (pc to pd).
+            let span = pd - a;
+            if span > zero {
+                let (fall, rise) = (pd - pc, b - a);
+                if clipped {
+                    let m = h.min(ph);
+                    if m * (fall + rise) >= span {
+                        let apex = span / (fall + rise);
+                        minus.vertex(a, a + apex * rise, pd, apex);
+                    } else {
+                        let (u, v) = (a + m * rise, pd - m * fall);
+                        minus.vertex(a, u, v, m);
+                        minus.vertex(u, v, pd, m);
+                    }
+                } else {
+                    let across = ph * rise + h * fall;
+                    if across > zero {
+                        let r = span / across;
+                        minus.vertex(a, a + ph * rise * r, pd, ph * h * r);
+                    }
+                }
+            }
+        }
+        prev = Some(([a, b, c, d], h));
+    }
+    acc.area2 = acc.area2 - minus.area2;
+    acc.moment6 = acc.moment6 - minus.moment6;
+    acc.centroid_in(&frame, lo, hi)
 }
 
 impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'_, T, I, G, NT> {
@@ -137,6 +214,21 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
             }
         }
         self.sweep_centroid(&frame, sets)
+    }
+
+    /// [`trapezoid_centroid`] over this output, its terms implied at strengths `is`, or
+    /// `None` if the area is zero or a term is not a trapezoid (`config::trapezoids` rules
+    /// that out).
+    #[inline]
+    pub(crate) fn trapezoid_centroid(&self, shape: ImpliedTrapezoid, is: &[T]) -> Option<T> {
+        let var = self.var;
+        let mut corners = Vec::<[T; 4], NT>::new();
+        for term in var.terms() {
+            let c = term.mf.trapezoid_in(var.lo, var.hi)?;
+            // At most `NT` terms: `push` always succeeds.
+            let _ = corners.push(c);
+        }
+        trapezoid_centroid(var.lo, var.hi, shape, &corners, is)
     }
 
     /// The exact centroid of the aggregate of `sets` (in order of their terms, none negated) for

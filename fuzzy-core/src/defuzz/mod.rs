@@ -2,7 +2,8 @@
 //!
 //! The exact centroid integrates the aggregated set analytically: the moments of polylines
 //! ([`moments`]), the implied sets as polylines ([`polyline`]), a sum of sets where they
-//! overlap only pairwise ([`centroid`]) and a general sweep otherwise ([`sweep`]). MATLAB's
+//! overlap only pairwise ([`centroid`]; in closed form for trapezoids that overlap edge to
+//! edge) and a general sweep otherwise ([`sweep`]). MATLAB's
 //! methods sample the set ([`sampled`]).
 
 mod centroid;

@@ -255,6 +255,170 @@ fn chained_outputs_never_need_the_sweep() {
     );
 }
 
+/// The closed form for edge-to-edge trapezoids against the general sweep, for min and
+/// product implication, over random partitions of triangles, trapezoids, shoulders and
+/// rectangles (every one of which `config::trapezoids` must accept), some of them cut short
+/// so that neighbours touch or leave gaps, and random shapes (which it sometimes accepts).
+#[test]
+fn trapezoid_closed_form_is_the_sweep() {
+    use crate::ops::{Implication, ImpliedTrapezoid};
+    let mut r = Lcg(23);
+    let (mut accepted, mut overlaps, mut apexes) = (0, 0, 0);
+    for case in 0..20_000 {
+        let partition = case % 4 != 3;
+        let mfs: [Mf<f64>; 4] = if partition {
+            let mut q = [0.0; 6];
+            for x in &mut q {
+                *x = (r.unit() * 20.0).round() / 2.0;
+            }
+            q.sort_by(f64::total_cmp);
+            // Shoulders at the range's ends; now and then a set that ends early or starts late.
+            let mut early = |x: f64, y: f64| {
+                if r.unit() < 0.2 {
+                    x + (y - x) * r.unit()
+                } else {
+                    y
+                }
+            };
+            core::array::from_fn(|i| {
+                let (lo, mid, hi) = (q[i], q[i + 1], q[i + 2]);
+                match (i, case % 5) {
+                    (0, 0) => Mf::left_shoulder(mid, early(mid, hi)),
+                    (3, 0) => Mf::right_shoulder(early(mid, lo), mid),
+                    // MATLAB's end triangles: the peak at a range end, a foot beyond it.
+                    (0, 3) => Mf::triangle(-hi, 0.0, hi),
+                    (3, 3) => Mf::triangle(lo, 10.0, 20.0 - lo),
+                    (_, 1) => Mf::trapezoid(lo, mid, mid, early(mid, hi)),
+                    (_, 2) => Mf::rectangle(mid, mid + (hi - mid) * 0.5),
+                    _ => Mf::triangle(early(mid, lo), mid, early(mid, hi)),
+                }
+            })
+        } else {
+            core::array::from_fn(|_| shape(&mut r))
+        };
+        if !crate::config::trapezoids(&mfs, 0.0, 10.0) {
+            // Rectangles of a partition overlap nothing but may have no width.
+            let degenerate = mfs.iter().any(|mf| match *mf {
+                Mf::Rectangle { a, b } => a >= b,
+                Mf::Triangle { a, c, .. } => a >= c,
+                Mf::Trapezoid { a, d, .. } => a >= d,
+                Mf::LeftShoulder { c, .. } => c <= 0.0,
+                Mf::RightShoulder { a, .. } => a >= 10.0,
+                _ => false,
+            });
+            assert!(!partition || degenerate, "case {case}: {mfs:?}");
+            continue;
+        }
+        accepted += 1;
+        let terms = mfs.map(|mf| Term::new("t", mf));
+        let var = Variable::<f64, 4>::with_terms("y", 0.0, 10.0, &terms);
+        let mut is = [0.0; 4];
+        let mut sets = heapless::Vec::<Implied<f64>, 4>::new();
+        for (term, w) in is.iter_mut().enumerate() {
+            if r.unit() < 0.7 {
+                *w = if r.unit() < 0.2 {
+                    1.0
+                } else {
+                    0.02 + 0.98 * r.unit()
+                };
+                let _ = sets.push(Implied {
+                    term,
+                    negated: false,
+                    w: *w,
+                });
+            }
+        }
+        for pair in mfs.windows(2) {
+            let (p, t) = (
+                crate::config::trapezoid(&pair[0], 0.0, 10.0).unwrap(),
+                crate::config::trapezoid(&pair[1], 0.0, 10.0).unwrap(),
+            );
+            overlaps += usize::from(p[3] > t[0]);
+        }
+        let frame = Frame::new(var.lo, var.hi);
+        macro_rules! compare {
+            ($imp:expr) => {{
+                let aggregate = Aggregate {
+                    var: &var,
+                    imp: &$imp,
+                    agg: &Max,
+                };
+                let shape = Implication::<f64>::trapezoid(&$imp).unwrap();
+                let closed = aggregate.trapezoid_centroid(shape, &is);
+                let sweep = aggregate.sweep_centroid(&frame, &sets);
+                match (closed, sweep) {
+                    (Some(a), Some(b)) => assert!(
+                        (a - b).abs() < 1e-9,
+                        "case {case} ({shape:?}): {a} vs {b}: {mfs:?} {is:?}"
+                    ),
+                    (None, None) => {}
+                    other => panic!("case {case} ({shape:?}): {other:?}: {mfs:?} {is:?}"),
+                }
+                shape
+            }};
+        }
+        assert_eq!(compare!(Min), ImpliedTrapezoid::Clipped);
+        assert_eq!(compare!(Product), ImpliedTrapezoid::Scaled);
+        // How often the clipped overlap is the whole triangle of the two edges.
+        for (t, pair) in mfs.windows(2).enumerate() {
+            let (p, n) = (
+                crate::config::trapezoid(&pair[0], 0.0, 10.0).unwrap(),
+                crate::config::trapezoid(&pair[1], 0.0, 10.0).unwrap(),
+            );
+            let (span, fall, rise) = (p[3] - n[0], p[3] - p[2], n[1] - n[0]);
+            if span > 0.0 && is[t].min(is[t + 1]) * (fall + rise) >= span {
+                apexes += 1;
+            }
+        }
+    }
+    // Every path is taken often.
+    assert!(
+        accepted > 12_000 && overlaps > 10_000 && apexes > 1_000,
+        "{accepted} {overlaps} {apexes}"
+    );
+}
+
+/// Shapes `config::trapezoids` refuses: cut by a range end, overlapping more than edge to
+/// edge, out of order, smooth.
+#[test]
+fn trapezoids_refused() {
+    use crate::config::trapezoid;
+    // On [0, 10] unless said.
+    let tz = |mfs: &[Mf<f64>]| crate::config::trapezoids(mfs, 0.0, 10.0);
+    let ok = [
+        Mf::left_shoulder(2.0, 4.0),
+        Mf::triangle(3.0, 5.0, 7.0),
+        Mf::right_shoulder(6.0, 8.0),
+    ];
+    assert!(tz(&ok));
+    // The shoulder's fall starts before the range does; the triangle ends past it.
+    assert!(!crate::config::trapezoids(&ok, 3.0, 10.0));
+    assert!(!tz(&[Mf::triangle(3.0, 5.0, 11.0)]));
+    // The next set rises before this one's top ends; or is not at 1 when this one reaches 0.
+    let (p, q) = (Mf::triangle(4.0, 6.0, 8.0), Mf::triangle(0.0, 2.0, 6.0));
+    assert!(!tz(&[Mf::triangle(0.0, 5.0, 7.0), p]));
+    assert!(!tz(&[Mf::triangle(0.0, 2.0, 7.0), p]));
+    assert!(tz(&[q, p]));
+    // MATLAB's end triangles (the peak at the end) are cut on their top; an edge cut is not.
+    let ends = [Mf::triangle(-5.0, 0.0, 5.0), Mf::triangle(5.0, 10.0, 15.0)];
+    assert!(tz(&ends));
+    assert_eq!(trapezoid(&ends[0], 0.0, 10.0), Some([0.0, 0.0, 0.0, 5.0]));
+    for cut in [
+        Mf::triangle(-2.0, 2.0, 5.0),
+        Mf::triangle(5.0, 12.0, 14.0),
+        Mf::trapezoid(-3.0, -2.0, -1.0, 4.0),
+        Mf::right_shoulder(5.0, 12.0),
+        Mf::trapezoid(5.0, 8.0, 9.0, 12.0),
+    ] {
+        assert!(!tz(&[cut]), "{cut:?}");
+    }
+    assert!(tz(&[Mf::trapezoid(5.0, 8.0, 10.0, 12.0)]));
+    // Out of order; a smooth shape; a set of no width.
+    assert!(!tz(&[p, q]));
+    assert!(!tz(&[Mf::gauss(1.0, 5.0)]));
+    assert!(!tz(&[Mf::triangle(5.0, 5.0, 5.0)]));
+}
+
 /// The defensive NaN path, by construction (no configuration is known to make the engine's
 /// arithmetic give a NaN here): a NaN centroid stays NaN through the range limit and reaches
 /// the engine's last step (`settle`) as not finite, which gives the output's no-fire value

@@ -183,6 +183,7 @@ where
             defuzz: engine.defuzz,
             no_fire: quantize_no_fire(&engine.no_fire),
             chained: false,
+            trapezoids: false,
             math: core::marker::PhantomData,
         };
         e.checked()
