@@ -586,26 +586,10 @@ where
     /// `ErrorKind::BadActivation` if its threshold is not finite or the rules have links.
     #[cfg(feature = "activation")]
     pub fn with_activation(
-        mut self,
+        self,
         activation: crate::activation::Activation<T>,
     ) -> Result<Self, ConfigError> {
-        let mamdani = |mut m: FisMamdani<T, NI, NO, NT, NR, M>| {
-            m.base.activation = activation;
-            T::check_mamdani(m)
-        };
-        let sugeno = |mut s: FisSugeno<T, NI, NO, NT, NR, M>| {
-            s.base.activation = activation;
-            T::check_sugeno(&mut s).map(|()| s)
-        };
-        self.engine = match self.engine {
-            FisEngine::Mamdani(m) => FisEngine::Mamdani(mamdani(m)?),
-            FisEngine::Sugeno(s) => FisEngine::Sugeno(sugeno(s)?),
-            #[cfg(feature = "hybrid")]
-            FisEngine::Hybrid(h) => {
-                FisEngine::Hybrid(h.map_engines(|m, s| Ok((mamdani(m)?, sugeno(s)?)))?)
-            }
-        };
-        Ok(self)
+        self.with_rule_base(|base| base.activation = activation)
     }
 
     /// The same system with its rules firing only above strength `floor` (`None`: above 0),
@@ -613,13 +597,22 @@ where
     ///
     /// # Errors
     /// `ErrorKind::FloorOutOfRange` if it is not in [0, 1].
-    pub fn with_firing_floor(mut self, floor: Option<T>) -> Result<Self, ConfigError> {
+    pub fn with_firing_floor(self, floor: Option<T>) -> Result<Self, ConfigError> {
+        self.with_rule_base(|base| base.firing_floor = floor)
+    }
+
+    /// The same system with `edit` applied to the rule base of each of its engines, each
+    /// checked again.
+    fn with_rule_base(
+        mut self,
+        edit: impl Fn(&mut crate::engine::RuleBase<T, NI, NO, NT, NR>),
+    ) -> Result<Self, ConfigError> {
         let mamdani = |mut m: FisMamdani<T, NI, NO, NT, NR, M>| {
-            m.base.firing_floor = floor;
+            edit(&mut m.base);
             T::check_mamdani(m)
         };
         let sugeno = |mut s: FisSugeno<T, NI, NO, NT, NR, M>| {
-            s.base.firing_floor = floor;
+            edit(&mut s.base);
             T::check_sugeno(&mut s).map(|()| s)
         };
         self.engine = match self.engine {

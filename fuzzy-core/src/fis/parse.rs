@@ -28,6 +28,28 @@ use crate::variable::{Term, Variable};
 
 type Res<V> = Result<V, FisError>;
 
+/// The connective that gives a rule with fuzzylite's `any` among its `propositions` (`never`:
+/// a `not any` among them) fuzzylite's degree, from the connective `c` it was read with; `None`
+/// where none does. `x is any` is 1: in an OR of others the OR would be 1, not the others' OR
+/// (and `not any`, 0, would make an AND 0). Alone, `any` is an AND of nothing (1; an OR of
+/// nothing would be 0) and `not any` an OR of nothing (0). Both readers, `.fis` and FLL.
+pub(super) const fn any_connective(
+    c: Connective,
+    any: bool,
+    never: bool,
+    propositions: usize,
+) -> Option<Connective> {
+    if any && propositions > 1 && (matches!(c, Connective::Or) || never) {
+        None
+    } else if never {
+        Some(Connective::Or)
+    } else if any && propositions == 1 {
+        Some(Connective::And)
+    } else {
+        Some(c)
+    }
+}
+
 const fn fail<V>(line: usize, kind: FisErrorKind) -> Res<V> {
     Err(FisError { line, kind })
 }
@@ -1206,23 +1228,15 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
             store(false, n_c, lit);
             n_c += 1;
         }
-        if any && propositions > 1 && (connective == Connective::Or || never) {
-            // `x is any` is 1: the OR would be 1, not the others' OR (and `not any`, 0,
-            // would make an AND 0).
+        let Some(c) = any_connective(connective, any, never, propositions) else {
             return fail(
                 no,
                 FisErrorKind::Unsupported(
                     "fuzzylite's 'any' (.99) in an OR rule, or 'not any' with other propositions",
                 ),
             );
-        }
-        if never {
-            // `if x is not any`: 0, an OR of nothing.
-            rule.connective = Connective::Or;
-        } else if any && propositions == 1 {
-            // `if x is any`: 1, an AND of nothing (an OR of nothing would be 0).
-            rule.connective = Connective::And;
-        }
+        };
+        rule.connective = c;
         if n_a != n_in {
             return fail(
                 no,

@@ -1059,20 +1059,15 @@ impl<T: FisReal, const NI: usize, const NO: usize, const NT: usize, const NR: us
         if let Some(c) = connective {
             rule.connective = c;
         }
-        if any && propositions > 1 && (rule.connective == Connective::Or || never) {
-            // `x is any` is 1: the OR would be 1, not the others' OR (and `not any`, 0,
-            // would make an AND 0).
+        let Some(c) = super::any_connective(rule.connective, any, never, propositions) else {
             return fail(
                 no,
                 FisErrorKind::Unsupported(
                     "'any' in an OR rule, or 'not any' with other propositions",
                 ),
             );
-        }
-        if never {
-            // `if x is not any`: 0, an OR of nothing.
-            rule.connective = Connective::Or;
-        }
+        };
+        rule.connective = c;
         let mut seen = [false; NO];
         let mut carried = Chain::default();
         loop {
