@@ -1,7 +1,9 @@
 //! A model read at run time against the same model as types, in interleaved rounds.
 //!
-//! For each model, three engines of it over the same 1024 inputs: its `const`-style engine
-//! (capacities and operators in the types, as `fuzzydrive codegen` writes it), and the
+//! For each model, three engines of it over the same 1024 inputs: its typed engine
+//! (capacities and operators in the types, as `fuzzydrive codegen` writes it; for the seed
+//! controller a `const` item, whose configuration the optimiser folds into the code that calls
+//! it, as in a firmware; the grids, built by a function, are held in a variable), and the
 //! [`Fis`](fuzzy_core::fis::Fis) that `fuzzydrive` builds from its `.fis` text (operators chosen at run time) in
 //! the tool's standard tier ([`StandardFis`]; models of at most 256 rules) and its large
 //! tier ([`LargeFis`]). The rounds go engine by engine in turn, so that the machine's drift
@@ -29,7 +31,7 @@ use fuzzy_core::{
     Defuzz, Engine, Literal, Mamdani, Max, Mf, Min, Name, NoMath, Ops, Options, Rule, Term,
     Variable,
 };
-use fuzzydrive::controllers::SEED;
+use fuzzydrive::controllers::{PaperController, SEED};
 
 /// The number of distinct input vectors, cycled through.
 const INPUTS: usize = 1024;
@@ -55,16 +57,28 @@ fn inputs<const NI: usize>(ranges: &[(f64, f64)]) -> Vec<[f64; NI]> {
         .collect()
 }
 
-/// Nanoseconds per inference of one pass of `reps` × the inputs.
-fn time<E: Engine<NI, NO, Num = f64>, const NI: usize, const NO: usize>(
-    e: &E,
+/// The seed controller as `const` items, one per defuzzifier of the table.
+const SEED_EXACT: PaperController<f64> = seed(Defuzz::ExactCentroid);
+const SEED_101: PaperController<f64> = seed(Defuzz::Centroid { points: 101 });
+const SEED_1000: PaperController<f64> = seed(Defuzz::Centroid { points: 1000 });
+
+const fn seed(defuzz: Defuzz) -> PaperController<f64> {
+    SEED.with_options(Options {
+        defuzz,
+        ..SEED.options()
+    })
+}
+
+/// Nanoseconds per inference of one pass of `reps` × the inputs, `eval` an engine's `eval`.
+fn time<F: Fn(&[f64; NI]) -> [f64; NO], const NI: usize, const NO: usize>(
+    eval: &F,
     xs: &[[f64; NI]],
     reps: usize,
 ) -> f64 {
     let start = Instant::now();
     for _ in 0..reps {
         for x in xs {
-            black_box(e.eval(black_box(x)));
+            black_box(eval(black_box(x)));
         }
     }
     start.elapsed().as_secs_f64() * 1e9 / (reps * xs.len()) as f64
@@ -78,17 +92,19 @@ struct Row {
     engines: Vec<(&'static str, Vec<f64>)>,
 }
 
-/// Times `typed` against the same model read from `text` in both tiers (the standard tier
-/// only if the model fits it), `rounds` interleaved rounds.
-fn compare<E, const NI: usize, const NO: usize>(
+/// Times `typed` (its `eval` as `typed_eval`: a `const` item's, called by name, folds) against
+/// the same model read from `text` in both tiers (the standard tier only if the model fits
+/// it), `rounds` interleaved rounds.
+fn compare<E, F, const NI: usize, const NO: usize>(
     model: &str,
     defuzz: &'static str,
-    typed: &E,
+    (typed, typed_eval): (&E, F),
     text: &str,
     rounds: usize,
 ) -> Row
 where
     E: Engine<NI, NO, Num = f64>,
+    F: Fn(&[f64; NI]) -> [f64; NO],
 {
     let d = match defuzz {
         "exact" => Defuzz::ExactCentroid,
@@ -121,7 +137,7 @@ where
     // The engines agree: the same model, the same numbers (the typed engine to the rounding
     // of the `.fis` text's numbers; the two tiers bit for bit).
     for ((x, xl), x8) in xs.iter().zip(&xs_large).zip(&xs_standard) {
-        let (a, b) = (typed.eval(x), large.eval(xl));
+        let (a, b) = (typed_eval(x), large.eval(xl));
         let c = standard.as_ref().map(|s| s.eval(x8));
         for o in 0..NO {
             assert!(
@@ -134,7 +150,7 @@ where
         }
     }
     // About 5 ms per engine and round.
-    let probe = time(typed, &xs, 1).max(1.0);
+    let probe = time(&typed_eval, &xs, 1).max(1.0);
     let reps = ((5e6 / (probe * INPUTS as f64)) as usize).clamp(1, 200);
     let mut engines = vec![
         ("typed", Vec::new()),
@@ -142,11 +158,11 @@ where
         ("large", Vec::new()),
     ];
     for _ in 0..rounds {
-        engines[0].1.push(time(typed, &xs, reps));
+        engines[0].1.push(time(&typed_eval, &xs, reps));
         if let Some(s) = &standard {
-            engines[1].1.push(time(&**s, &xs_standard, reps));
+            engines[1].1.push(time(&|x| s.eval(x), &xs_standard, reps));
         }
-        engines[2].1.push(time(&*large, &xs_large, reps));
+        engines[2].1.push(time(&|x| large.eval(x), &xs_large, reps));
     }
     Row {
         model: model.to_owned(),
@@ -292,41 +308,66 @@ fn run() {
         return;
     }
 
-    // The seed controller's `const` engine samples as the options say.
-    let seed = |d: Defuzz| {
-        SEED.with_options(Options {
-            defuzz: d,
-            ..SEED.options()
-        })
-    };
+    // The seed controller's `const` items, each called by name.
     let mut rows = vec![
         compare(
             "seed",
             "exact",
-            &seed(Defuzz::ExactCentroid),
+            (&SEED_EXACT, |x| SEED_EXACT.eval(x)),
             &seed_text,
             rounds,
         ),
         compare(
             "seed",
             "101",
-            &seed(Defuzz::Centroid { points: 101 }),
+            (&SEED_101, |x| SEED_101.eval(x)),
             &seed_text,
             rounds,
         ),
         compare(
             "seed",
             "1000",
-            &seed(Defuzz::Centroid { points: 1000 }),
+            (&SEED_1000, |x| SEED_1000.eval(x)),
             &seed_text,
             rounds,
         ),
     ];
-    rows.push(compare("grid_9", "exact", &l9, &ladders[0].1, rounds));
-    rows.push(compare("grid_49", "exact", &l49, &ladders[1].1, rounds));
-    rows.push(compare("grid_125", "exact", &l125, &ladders[2].1, rounds));
-    rows.push(compare("grid_343", "exact", &l343, &ladders[3].1, rounds));
-    rows.push(compare("grid_625", "exact", &l625, &ladders[4].1, rounds));
+    // The grids' engines, built by `ladder`, held in variables.
+    rows.push(compare(
+        "grid_9",
+        "exact",
+        (&l9, |x| l9.eval(x)),
+        &ladders[0].1,
+        rounds,
+    ));
+    rows.push(compare(
+        "grid_49",
+        "exact",
+        (&l49, |x| l49.eval(x)),
+        &ladders[1].1,
+        rounds,
+    ));
+    rows.push(compare(
+        "grid_125",
+        "exact",
+        (&l125, |x| l125.eval(x)),
+        &ladders[2].1,
+        rounds,
+    ));
+    rows.push(compare(
+        "grid_343",
+        "exact",
+        (&l343, |x| l343.eval(x)),
+        &ladders[3].1,
+        rounds,
+    ));
+    rows.push(compare(
+        "grid_625",
+        "exact",
+        (&l625, |x| l625.eval(x)),
+        &ladders[4].1,
+        rounds,
+    ));
 
     if json {
         for r in &mut rows {
@@ -345,7 +386,7 @@ fn run() {
         return;
     }
     println!(
-        "| model | rules | defuzzifier | typed (`const`) | run time, standard tier | run time, large tier |"
+        "| model | rules | defuzzifier | typed (seed: `const` item) | run time, standard tier | run time, large tier |"
     );
     println!("|---|---|---|---|---|---|");
     for r in &mut rows {

@@ -291,7 +291,8 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
     /// The work and the memory written follow the model's own counts (inputs, terms, rules),
     /// not the capacities: an engine with room for 256 rules that holds 9 fills 9 strengths.
     /// Written through `&mut`, not returned: a returned vector is copied whole.
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     pub(crate) fn strengths<A: TNorm<T>, O: SNorm<T>, G: Aggregation<T>, M: Math<T>>(
         &self,
         and: &A,
@@ -461,7 +462,8 @@ pub(crate) fn fallback<T: Real>(nf: NoFire<T>, lo: T, hi: T, previous: Option<T>
 
 /// Turns a raw output into a value and a [`Status`]: `raw` is the computed value, `None` if
 /// none came about; `fired` says (called only then) whether a rule fired for the output.
-#[inline]
+#[cfg_attr(target_pointer_width = "64", inline(always))]
+#[cfg_attr(not(target_pointer_width = "64"), inline)]
 pub(crate) fn settle<T: Real>(
     raw: Option<T>,
     fired: impl FnOnce() -> bool,

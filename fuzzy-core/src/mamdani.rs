@@ -193,7 +193,8 @@ where
     M: Math<T>,
 {
     /// The crisp outputs for inputs `x` (stateless; [`NoFire::Hold`] gives the midpoint).
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     #[must_use]
     pub fn eval(&self, x: &[T; NI]) -> [T; NO] {
         self.run(x, None, false, &mut Strengths::new()).0
@@ -201,7 +202,8 @@ where
 
     /// Outputs, their status and every rule's firing strength for inputs `x` (stateless;
     /// [`NoFire::Hold`] gives the midpoint).
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     #[must_use]
     pub fn infer(&self, x: &[T; NI]) -> Inference<T, NO, NR> {
         let mut strengths = Strengths::new();
@@ -210,7 +212,8 @@ where
     }
 
     /// As [`Mamdani::infer`], holding outputs in `state` for [`NoFire::Hold`].
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     pub fn step(&self, state: &mut State<T, NO>, x: &[T; NI]) -> Inference<T, NO, NR> {
         let mut strengths = Strengths::new();
         let (outputs, status) = self.run(x, Some(&state.last), true, &mut strengths);
@@ -237,6 +240,7 @@ where
     /// not returned: a constant array of empty vectors is written out whole (every capacity)
     /// and a returned one copied whole, which made a model with 9 rules in an engine with
     /// room for 256 cost twice its own (measured, `benches/runtime.rs`).
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
     fn run(
         &self,
         x: &[T; NI],
@@ -304,7 +308,8 @@ where
     /// Per output and term, the largest strength of the rules that conclude the term (`is`)
     /// or its complement (`not`): one entry per term of each output, written to `is` and `not`
     /// (empty before).
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     fn term_strengths(&self, w: &[T], is: &mut [Vec<T, NT>; NO], not: &mut [Vec<T, NT>; NO]) {
         let zero = T::ZERO;
         for ((is, not), var) in is.iter_mut().zip(not.iter_mut()).zip(&self.outputs) {
@@ -333,7 +338,8 @@ where
 
     /// The defuzzified output over `var` whose terms have strengths `is` (and complements
     /// `not`), or `None` if none is non-zero.
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     fn output_per_term(&self, o: usize, is: &[T], not: &[T]) -> Option<T> {
         let var = self.outputs.get(o)?;
         if self.chained && matches!(self.defuzz, Defuzz::ExactCentroid) && self.exact_ops() {

@@ -908,17 +908,21 @@ impl<T: Real> Mf<T> {
     /// parameters). Piecewise-linear shapes then give a degree in [0, 1] by construction
     /// (rounding is monotone, so `(x − a)/(b − a)` with `a < x < b` stays in it, and an
     /// infinite `x` takes a constant branch): only smooth shapes need the guard.
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     pub(crate) fn degree<M: Math<T>>(&self, x: T) -> T {
         if x.is_nan() {
             T::ZERO
-        } else if self.is_piecewise_linear() {
+        } else if !M::AVAILABLE || self.is_piecewise_linear() {
+            // Without a math backend every shape is piecewise linear (the checks refuse
+            // the others): no need to ask.
             self.raw::<M>(x)
         } else {
             self.eval::<M>(x)
         }
     }
 
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
     fn raw<M: Math<T>>(&self, x: T) -> T {
         let zero = T::ZERO;
         let one = T::ONE;

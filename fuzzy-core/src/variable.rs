@@ -158,7 +158,8 @@ impl<T: Real, const NT: usize> Variable<T, NT> {
 
     /// The membership degree of `x` in each term, into `mu` (emptied first; one entry per
     /// term), for a variable that passed the configuration checks ([`Mf::degree`](crate::mf::Mf)).
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     pub(crate) fn degrees_into<M: Math<T>>(&self, x: T, mu: &mut heapless::Vec<T, NT>) {
         mu.clear();
         for term in self.terms() {

@@ -82,6 +82,7 @@ fn add_lower<T: Real>(acc: &mut Moments<T>, a: &ImpliedSet<T>, b: &ImpliedSet<T>
 /// flash for it. Not inlined on 32-bit targets (on a Cortex-M0 each inlined copy is some
 /// 1.4 KiB of flash).
 #[cfg_attr(not(target_pointer_width = "64"), inline(never))]
+#[cfg_attr(target_pointer_width = "64", inline(always))]
 pub(crate) fn trapezoid_centroid<T: Real>(
     lo: T,
     hi: T,
@@ -100,7 +101,7 @@ pub(crate) fn trapezoid_centroid<T: Real>(
         if h <= zero {
             continue;
         }
-        let [a, b, c, d] = corners.map(|x| frame.to(x));
+        let [a, b, c, d] = frame.each_to(*corners);
         // The top: from b′ to c′ at height h (clipped: h ≤ 1, the set's own top, as every
         // strength the engine computes is a degree in [0, 1]).
         let (b1, c1) = if clipped {
@@ -219,7 +220,8 @@ impl<T: Real, I: Implication<T>, G: Aggregation<T>, const NT: usize> Aggregate<'
     /// [`trapezoid_centroid`] over this output, its terms implied at strengths `is`, or
     /// `None` if the area is zero or a term is not a trapezoid (`config::trapezoids` rules
     /// that out).
-    #[inline]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
     pub(crate) fn trapezoid_centroid(&self, shape: ImpliedTrapezoid, is: &[T]) -> Option<T> {
         let var = self.var;
         let mut corners = Vec::<[T; 4], NT>::new();

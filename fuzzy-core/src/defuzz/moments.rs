@@ -134,6 +134,16 @@ impl<T: Real> Frame<T> {
         }
     }
 
+    /// [`Frame::to`] of each of `xs`, the scale asked once.
+    #[inline]
+    pub(super) fn each_to<const K: usize>(&self, xs: [T; K]) -> [T; K] {
+        if self.scale == T::ONE {
+            xs.map(|x| x - self.mid)
+        } else {
+            xs.map(|x| (x - self.mid) * self.scale)
+        }
+    }
+
     #[inline]
     pub(super) fn back(&self, u: T) -> T {
         if self.inverse == T::ONE {
