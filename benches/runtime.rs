@@ -1,10 +1,11 @@
 //! A model read at run time against the same model as types, in interleaved rounds.
 //!
-//! For each model, three engines of it over the same 1024 inputs: its typed engine
+//! For each model, four engines of it over the same 1024 inputs: its typed engine
 //! (capacities and operators in the types, as `fuzzydrive codegen` writes it; for the seed
 //! controller a `const` item, whose configuration the optimiser folds into the code that calls
-//! it, as in a firmware; the grids, built by a function, are held in a variable), and the
-//! [`Fis`](fuzzy_core::fis::Fis) that `fuzzydrive` builds from its `.fis` text (operators chosen at run time) in
+//! it, as in a firmware; the grids, built by a function, are held in a variable), the same
+//! typed engine through a reference the optimiser cannot see through (its configuration read
+//! as data), and the [`Fis`](fuzzy_core::fis::Fis) that `fuzzydrive` builds from its `.fis` text (operators chosen at run time) in
 //! the tool's standard tier ([`StandardFis`]; models of at most 256 rules) and its large
 //! tier ([`LargeFis`]). The rounds go engine by engine in turn, so that the machine's drift
 //! (2–4× over hours here) falls on all of them alike; the ratio is the median of the
@@ -152,17 +153,22 @@ where
     // About 5 ms per engine and round.
     let probe = time(&typed_eval, &xs, 1).max(1.0);
     let reps = ((5e6 / (probe * INPUTS as f64)) as usize).clamp(1, 200);
+    // The typed engine through a reference the optimiser cannot see through: a `const`
+    // item's configuration read as data, as from an engine held in a variable.
+    let held = black_box(typed);
     let mut engines = vec![
         ("typed", Vec::new()),
+        ("held", Vec::new()),
         ("standard", Vec::new()),
         ("large", Vec::new()),
     ];
     for _ in 0..rounds {
         engines[0].1.push(time(&typed_eval, &xs, reps));
+        engines[1].1.push(time(&|x| held.eval(x), &xs, reps));
         if let Some(s) = &standard {
-            engines[1].1.push(time(&|x| s.eval(x), &xs_standard, reps));
+            engines[2].1.push(time(&|x| s.eval(x), &xs_standard, reps));
         }
-        engines[2].1.push(time(&|x| large.eval(x), &xs_large, reps));
+        engines[3].1.push(time(&|x| large.eval(x), &xs_large, reps));
     }
     Row {
         model: model.to_owned(),
@@ -386,22 +392,30 @@ fn run() {
         return;
     }
     println!(
-        "| model | rules | defuzzifier | typed (seed: `const` item) | run time, standard tier | run time, large tier |"
+        "| model | rules | defuzzifier | typed (seed: `const` item) | typed, held in a variable | run time, standard tier | run time, large tier |"
     );
-    println!("|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|");
     for r in &mut rows {
         let typed = r.engines[0].1.clone();
-        let cell = |ns: &[f64]| {
+        let held = r.engines[1].1.clone();
+        // ns per inference, and the median per-round ratios to each of `against`.
+        let cell = |ns: &[f64], against: &[&[f64]]| {
             if ns.is_empty() {
                 return "— (over 256 rules)".to_owned();
             }
-            let mut ratios: Vec<f64> = ns.iter().zip(&typed).map(|(a, b)| a / b).collect();
+            let ratios: Vec<String> = against
+                .iter()
+                .map(|base| {
+                    let mut r: Vec<f64> = ns.iter().zip(*base).map(|(a, b)| a / b).collect();
+                    format!("{:.2}×", median(&mut r))
+                })
+                .collect();
             let mut ns = ns.to_vec();
-            format!("{:.0} ns ({:.2}×)", median(&mut ns), median(&mut ratios))
+            format!("{:.0} ns ({})", median(&mut ns), ratios.join(" / "))
         };
         let mut t = typed.clone();
         println!(
-            "| {} | {} | {} | {:.0} ns | {} | {} |",
+            "| {} | {} | {} | {:.0} ns | {} | {} | {} |",
             r.model,
             r.rules,
             match r.defuzz {
@@ -410,8 +424,9 @@ fn run() {
                 _ => "centroid, 1000 points",
             },
             median(&mut t),
-            cell(&r.engines[1].1),
-            cell(&r.engines[2].1)
+            cell(&held, &[&typed]),
+            cell(&r.engines[2].1, &[&typed, &held]),
+            cell(&r.engines[3].1, &[&typed, &held])
         );
     }
 }

@@ -6,7 +6,11 @@
 # per-round ratios. Models: the controller of conformance/exact/seed.fis (as our writer writes
 # it) and full rule grids of 9 to 625 rules. scikit-fuzzy (if it installs from PyPI) runs once
 # on the seed controller. Prints two Markdown tables.
-# Usage: bash benches/peers/run.sh [ROUNDS]   (default 5; needs root for apt-get)
+# With NO_ASLR=1 every timed process (fuzzylite's and ours alike) runs with address-space
+# randomisation off (`setarch -R`): here the same binary's speed depends on where the loader
+# puts things, by up to 2x between processes (README, "Performance"); without randomisation
+# every process gets the same layout.
+# Usage: [NO_ASLR=1] bash benches/peers/run.sh [ROUNDS]   (default 5; needs root for apt-get)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 rounds="${1:-5}"
@@ -26,16 +30,21 @@ echo "building our side..." >&2
 cargo bench --locked --bench runtime -- --write-models "$work/models" >/dev/null 2>"$work/build.log" \
   || { cat "$work/build.log"; exit 1; }
 models="seed grid_9 grid_49 grid_125 grid_343 grid_625"
+layout=()
+if [ "${NO_ASLR:-0}" = 1 ]; then
+  command -v setarch >/dev/null || { echo "NO_ASLR=1 needs setarch (util-linux)"; exit 1; }
+  layout=(setarch -R)
+fi
 
 for r in $(seq "$rounds"); do
   echo "round $r of $rounds..." >&2
   for m in $models; do
     grid=()
     [ "$m" = seed ] && grid=(--grid "$shared/reference_grid.csv")
-    "$work/fuzzylite_bench" "${grid[@]}" "$work/models/$m.fis" "$work/models/$m.inputs" 101 1000 \
+    "${layout[@]}" "$work/fuzzylite_bench" "${grid[@]}" "$work/models/$m.fis" "$work/models/$m.inputs" 101 1000 \
       | sed "s/^/$r /" >> "$work/fuzzylite.txt"
   done
-  cargo bench --locked --bench runtime -- --rounds 3 --json 2>"$work/bench.log" \
+  "${layout[@]}" cargo bench --locked --bench runtime -- --rounds 3 --json 2>"$work/bench.log" \
     | sed "s/^/$r /" >> "$work/ours.txt" || { cat "$work/bench.log"; exit 1; }
 done
 
@@ -53,9 +62,9 @@ fi
 err=$(cargo test --release --locked --test exact_reference exact_centroid_f64 -- --nocapture 2>/dev/null \
       | sed -n 's/.*max abs error \([^ ]*\) .*/\1/p' | head -1)
 
-python3 - "$work" "${err:-nan}" <<'PY'
+python3 - "$work" "${err:-nan}" "${NO_ASLR:-0}" <<'PY'
 import collections, datetime, json, os, statistics, subprocess, sys
-work, our_err = sys.argv[1], sys.argv[2]
+work, our_err, no_aslr = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
 fl = collections.defaultdict(dict)       # (model, res) -> {round: ns}
 fl_err = {}
 for line in open(f"{work}/fuzzylite.txt"):
@@ -82,10 +91,10 @@ cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.start
 rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
 n_rounds = len({r for d in fl.values() for r in d})
 print(f"Measured {datetime.date.today()} on {cpu} ({os.cpu_count()} cores), {rustc}, same inputs for all, "
-      f"{n_rounds} interleaved rounds:\n")
+      f"{n_rounds} interleaved rounds" + (", address-space randomisation off" if no_aslr else "") + ":\n")
 print("| engine | defuzzifier | ns per inference (both outputs) | fuzzylite at 101 samples / ours | at 1000 / ours | max abs error vs exact grid |")
 print("|---|---|---|---|---|---|")
-labels = {"typed": "fuzzydrive, `const` engine (f64)", "standard": "fuzzydrive, `.fis` read at run time (f64)"}
+labels = {"typed": "fuzzydrive, `const` item (f64)", "standard": "fuzzydrive, `.fis` read at run time (f64)"}
 for engine in ("typed", "standard"):
     for defuzz, label in (("exact", "exact centroid"), ("101", "centroid, 101 points"), ("1000", "centroid, 1000 points")):
         o = ours[("seed", engine, defuzz)]
@@ -98,9 +107,9 @@ for line in open(f"{work}/skfuzzy.txt"):
     _, res, ns, err = line.split()
     print(f"| scikit-fuzzy | centroid, {res} samples | {float(ns):,.0f} | | | {float(err):.1e} |")
 
-print("\nBy size (full rule grids; ours with the exact centroid; the run-time engine in the tool's "
-      "standard tier up to 256 rules, in its large tier beyond):\n")
-print("| rules | fuzzylite, 101 samples | fuzzylite, 1000 | ours, `const` | ours, run time | `const` vs fuzzylite 101 / 1000 | run time vs fuzzylite 101 / 1000 |")
+print("\nBy size (full rule grids; ours with the exact centroid, the typed engine held in a variable, "
+      "the run-time engine in the tool's standard tier up to 256 rules, in its large tier beyond):\n")
+print("| rules | fuzzylite, 101 samples | fuzzylite, 1000 | ours, typed | ours, run time | typed vs fuzzylite 101 / 1000 | run time vs fuzzylite 101 / 1000 |")
 print("|---|---|---|---|---|---|---|")
 for model in ("grid_9", "grid_49", "grid_125", "grid_343", "grid_625"):
     t = ours[(model, "typed", "exact")]
