@@ -7,7 +7,7 @@ use heapless::Vec;
 
 use crate::bounded::Bounded;
 use crate::num::{Math, NoMath, Real};
-use crate::ops::{Aggregation, SNorm, TNorm};
+use crate::ops::{Aggregation, SNorm, TNorm, TNormTask};
 use crate::rule::{Connective, Literal, Rule};
 use crate::variable::Variable;
 
@@ -313,6 +313,44 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
                 var.degrees_into::<NoMath>(xi, m);
             }
         }
+        // The rule loop with the t-norm as a type: a run-time `AndMethod` picks it once.
+        and.with_type(RuleLoop {
+            base: self,
+            or,
+            agg,
+            mu: &mu,
+            w: &mut *w,
+            math: core::marker::PhantomData::<M>,
+        });
+        if let Some(floor) = self.firing_floor {
+            for wr in w.iter_mut() {
+                if *wr <= floor {
+                    *wr = T::ZERO;
+                }
+            }
+        }
+        #[cfg(feature = "activation")]
+        self.activation.apply(w);
+    }
+
+    /// Every rule's firing strength from the degrees `mu`, into `w` (emptied first).
+    #[cfg_attr(
+        not(any(feature = "hedges", feature = "chained")),
+        expect(
+            clippy::extra_unused_type_parameters,
+            reason = "hedges take roots from `M`"
+        )
+    )]
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
+    fn rule_strengths<A: TNorm<T>, O: SNorm<T>, G: Aggregation<T>, M: Math<T>>(
+        &self,
+        (and, or, agg): (&A, &O, &G),
+        mu: &[Vec<T, NT>; NI],
+        w: &mut Strengths<T, NR>,
+    ) {
+        #[cfg(not(feature = "chained"))]
+        let _ = agg;
         w.clear();
         let degree = |lit: Literal, mu_i: &[T]| match lit {
             Literal::Any => None,
@@ -325,7 +363,7 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         };
         let n_inputs = self.inputs.len();
         for rule in &self.rules {
-            let literals = rule.antecedent.iter().zip(&mu).take(n_inputs);
+            let literals = rule.antecedent.iter().zip(mu).take(n_inputs);
             let acc = match rule.connective {
                 Connective::And => literals
                     .filter_map(|(&lit, m)| degree(lit, m))
@@ -349,15 +387,37 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
             // At most `NR` rules: never full.
             let _ = w.push(wr);
         }
-        if let Some(floor) = self.firing_floor {
-            for wr in w.iter_mut() {
-                if *wr <= floor {
-                    *wr = T::ZERO;
-                }
-            }
-        }
-        #[cfg(feature = "activation")]
-        self.activation.apply(w);
+    }
+}
+
+/// [`RuleBase::rule_strengths`] as a [`TNormTask`], for [`TNorm::with_type`].
+struct RuleLoop<'a, T, O, G, M, const NI: usize, const NO: usize, const NT: usize, const NR: usize>
+{
+    base: &'a RuleBase<T, NI, NO, NT, NR>,
+    or: &'a O,
+    agg: &'a G,
+    mu: &'a [Vec<T, NT>; NI],
+    w: &'a mut Strengths<T, NR>,
+    math: core::marker::PhantomData<M>,
+}
+
+impl<
+    T: Real,
+    O: SNorm<T>,
+    G: Aggregation<T>,
+    M: Math<T>,
+    const NI: usize,
+    const NO: usize,
+    const NT: usize,
+    const NR: usize,
+> TNormTask<T> for RuleLoop<'_, T, O, G, M, NI, NO, NT, NR>
+{
+    type Output = ();
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline)]
+    fn run<A: TNorm<T>>(self, and: A) {
+        self.base
+            .rule_strengths::<A, O, G, M>((&and, self.or, self.agg), self.mu, self.w);
     }
 }
 

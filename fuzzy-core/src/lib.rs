@@ -48,7 +48,7 @@ pub use ops::{
     AggMethod, AggShape, Aggregation, AndMethod, AndOr, BoundedDifference, BoundedSum,
     DrasticProduct, DrasticSum, EinsteinProduct, EinsteinSum, HamacherProduct, HamacherSum,
     ImpMethod, Implication, MamdaniOps, Max, Min, NilpotentMaximum, NilpotentMinimum,
-    NormalizedSum, Ops, OrMethod, ProbOr, Product, RuleOps, SNorm, Sum, TNorm,
+    NormalizedSum, Ops, OrMethod, ProbOr, Product, RuleOps, SNorm, Sum, TNorm, TNormTask,
 };
 pub use rule::{Connective, Literal, Rule, grid};
 pub use sugeno::{Crisp, Sugeno, SugenoMethod, SugenoOptions, SugenoOutput, SugenoTerm};

@@ -20,6 +20,23 @@ use crate::num::Real;
 pub trait TNorm<T>: Copy {
     /// `a AND b`.
     fn and(&self, a: T, b: T) -> T;
+
+    /// Runs `task` with this t-norm as a type of its own. A t-norm chosen at run time
+    /// ([`AndMethod`]) makes its choice once, here, rather than at every [`TNorm::and`] of the
+    /// task (the engines' rule loop: one dispatch per inference instead of one per literal).
+    /// The default runs `task` with `self`.
+    #[inline(always)]
+    fn with_type<K: TNormTask<T>>(&self, task: K) -> K::Output {
+        task.run(*self)
+    }
+}
+
+/// Work generic over a t-norm, for [`TNorm::with_type`].
+pub trait TNormTask<T> {
+    /// What the task gives.
+    type Output;
+    /// Runs the task with `and`.
+    fn run<A: TNorm<T>>(self, and: A) -> Self::Output;
 }
 
 /// An s-norm: the OR of two membership degrees.
@@ -577,6 +594,18 @@ impl<T: Real> TNorm<T> for AndMethod {
             Self::NilpotentMinimum => NilpotentMinimum.and(a, b),
         }
     }
+    #[inline]
+    fn with_type<K: TNormTask<T>>(&self, task: K) -> K::Output {
+        match self {
+            Self::Min => task.run(Min),
+            Self::Product => task.run(Product),
+            Self::EinsteinProduct => task.run(EinsteinProduct),
+            Self::HamacherProduct => task.run(HamacherProduct),
+            Self::BoundedDifference => task.run(BoundedDifference),
+            Self::DrasticProduct => task.run(DrasticProduct),
+            Self::NilpotentMinimum => task.run(NilpotentMinimum),
+        }
+    }
 }
 impl<T: Real> SNorm<T> for OrMethod {
     #[inline]
@@ -801,6 +830,52 @@ mod tests {
         assert_eq!(NilpotentMaximum.or(0.5f64, 0.5), 1.0);
         assert_eq!(NilpotentMaximum.or(0.75f64, 0.5), 1.0);
         assert_eq!(HamacherProduct.and(0.0f64, 0.0), 0.0);
+    }
+
+    /// `with_type` hands the task the t-norm the run-time choice names: the same AND, bit for
+    /// bit, on degrees that tell the seven apart.
+    #[test]
+    fn run_time_and_dispatches_once_to_its_own_norm() {
+        struct Table;
+        impl TNormTask<f64> for Table {
+            type Output = [f64; 6];
+            fn run<A: TNorm<f64>>(self, and: A) -> [f64; 6] {
+                let pairs = [
+                    (0.75, 0.5),
+                    (0.25, 0.5),
+                    (0.5, 0.5),
+                    (1.0, 0.3),
+                    (0.9, 0.8),
+                    (0.0, 0.7),
+                ];
+                pairs.map(|(a, b)| and.and(a, b))
+            }
+        }
+        let methods = [
+            AndMethod::Min,
+            AndMethod::Product,
+            AndMethod::EinsteinProduct,
+            AndMethod::HamacherProduct,
+            AndMethod::BoundedDifference,
+            AndMethod::DrasticProduct,
+            AndMethod::NilpotentMinimum,
+        ];
+        let mut tables = [[0.0; 6]; 7];
+        for (method, table) in methods.iter().zip(&mut tables) {
+            *table = method.with_type(Table);
+            let direct = Table.run(*method);
+            assert_eq!(
+                table.map(f64::to_bits),
+                direct.map(f64::to_bits),
+                "{method:?}"
+            );
+        }
+        // Seven different tables: each arm runs its own norm, not one of the others.
+        for (i, a) in tables.iter().enumerate() {
+            for b in &tables[i + 1..] {
+                assert_ne!(a, b);
+            }
+        }
     }
 
     /// The run-time choice finds the same kinks (where the implied set's polyline bends) as
