@@ -339,41 +339,22 @@ fn run() {
         ),
     ];
     // The grids' engines, built by `ladder`, held in variables.
-    rows.push(compare(
-        "grid_9",
-        "exact",
-        (&l9, |x| l9.eval(x)),
-        &ladders[0].1,
-        rounds,
-    ));
-    rows.push(compare(
-        "grid_49",
-        "exact",
-        (&l49, |x| l49.eval(x)),
-        &ladders[1].1,
-        rounds,
-    ));
-    rows.push(compare(
-        "grid_125",
-        "exact",
-        (&l125, |x| l125.eval(x)),
-        &ladders[2].1,
-        rounds,
-    ));
-    rows.push(compare(
-        "grid_343",
-        "exact",
-        (&l343, |x| l343.eval(x)),
-        &ladders[3].1,
-        rounds,
-    ));
-    rows.push(compare(
-        "grid_625",
-        "exact",
-        (&l625, |x| l625.eval(x)),
-        &ladders[4].1,
-        rounds,
-    ));
+    macro_rules! grid {
+        ($name:literal, $engine:ident, $k:literal) => {
+            rows.push(compare(
+                $name,
+                "exact",
+                (&$engine, |x| $engine.eval(x)),
+                &ladders[$k].1,
+                rounds,
+            ))
+        };
+    }
+    grid!("grid_9", l9, 0);
+    grid!("grid_49", l49, 1);
+    grid!("grid_125", l125, 2);
+    grid!("grid_343", l343, 3);
+    grid!("grid_625", l625, 4);
 
     if json {
         for r in &mut rows {

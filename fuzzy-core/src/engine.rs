@@ -301,8 +301,6 @@ impl<T: Real, const NI: usize, const NO: usize, const NT: usize, const NR: usize
         x: &[T; NI],
         w: &mut Strengths<T, NR>,
     ) {
-        #[cfg(not(feature = "chained"))]
-        let _ = agg;
         // Built at run time, not from a constant: a constant array of empty vectors is written
         // out whole (every capacity), a vector built here sets its length alone.
         let mut mu: [Vec<T, NT>; NI] = core::array::from_fn(|_| Vec::new());
